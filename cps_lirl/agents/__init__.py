@@ -1,0 +1,1 @@
+"""Agents (LIRL learners and hybrid-action baselines) and shared non-learning policies."""

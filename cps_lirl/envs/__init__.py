@@ -1,0 +1,1 @@
+"""Environments: assembly, traffic (libsumo), evgrid. One contract for all (see DESIGN.md)."""

@@ -1,0 +1,1 @@
+"""Running, evaluating, sweeping and reporting experiments."""

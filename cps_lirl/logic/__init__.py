@@ -1,0 +1,19 @@
+"""Declarative constraints: discrete predicates, continuous polytopes, and the independent checker."""
+
+from cps_lirl.logic.constraints import Availability, Capacity, Eligibility, Precedence
+from cps_lirl.logic.spec import (
+    CHECK_TOL,
+    Block,
+    Candidates,
+    Checker,
+    ContinuousConstraint,
+    DiscreteConstraint,
+    HybridAction,
+    HybridSpec,
+    block_row_violations,
+)
+
+__all__ = [
+    "CHECK_TOL", "Availability", "Block", "Candidates", "Capacity", "Checker", "ContinuousConstraint",
+    "DiscreteConstraint", "Eligibility", "HybridAction", "HybridSpec", "Precedence", "block_row_violations",
+]

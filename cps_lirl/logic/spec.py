@@ -1,0 +1,239 @@
+"""Declarative hybrid-action specifications: the one place a scenario's logic is written.
+
+A *spec* declares, for one domain, which hybrid actions are feasible in a state:
+
+* discrete constraints (:class:`DiscreteConstraint`) restrict which (task, resource) pairs may be
+  chosen at a decision point and how many tasks a resource may take;
+* continuous constraints (:class:`ContinuousConstraint`) contribute linear inequalities
+  ``A x <= b`` on the continuous variables of a :class:`Block`, conditioned on the discrete choice.
+
+Both the projector (:mod:`cps_lirl.projection`) and the independent :class:`Checker` read the same
+declaration: the projector asks each constraint for its ``mask`` / ``rows``, the checker asks each
+constraint to count ``violations`` of an executed :class:`HybridAction`.  The checker never calls
+the projector.
+
+A domain provides a :class:`HybridSpec` subclass that says what the candidate pairs and their
+scoring features are (``candidates``) and which continuous blocks a discrete choice opens
+(``blocks``).  Everything else (decoding a latent, assignment, QP, checking) is generic.
+"""
+
+from __future__ import annotations
+
+import abc
+from dataclasses import dataclass, field
+from typing import Any, Callable, Hashable, Mapping, Sequence
+
+import numpy as np
+
+#: Absolute tolerance the checker uses on every continuous inequality.
+CHECK_TOL = 1e-9
+
+
+@dataclass
+class Candidates:
+    """The discrete decision universe at one decision point.
+
+    Attributes:
+        tasks: ``(k,)`` task index of each candidate pair (domain-defined numbering).
+        resources: ``(k,)`` resource index of each candidate pair.
+        features: ``(k, n_features)`` scoring features of each pair; the latent's discrete part is
+            a weight vector over these columns (score = features @ w).  Features should be scaled
+            to roughly [-1, 1].
+        slots: mapping resource index -> number of tasks it may still take at this decision point
+            (its free capacity); resources absent from the mapping take none.
+        allow_unassigned: if True a task may stay unassigned; a pair is then chosen only if its
+            score is positive (the assignment includes one zero-score "stay" option per task).
+    """
+
+    tasks: np.ndarray
+    resources: np.ndarray
+    features: np.ndarray
+    slots: Mapping[int, int]
+    allow_unassigned: bool = False
+
+    def __post_init__(self) -> None:
+        self.tasks = np.asarray(self.tasks, dtype=np.int64).reshape(-1)
+        self.resources = np.asarray(self.resources, dtype=np.int64).reshape(-1)
+        self.features = np.asarray(self.features, dtype=np.float64).reshape(len(self.tasks), -1)
+        if len(self.resources) != len(self.tasks):
+            raise ValueError("Candidates: tasks and resources must have the same length")
+
+    def __len__(self) -> int:
+        return len(self.tasks)
+
+
+@dataclass
+class Block:
+    """A group of continuous variables opened by a discrete choice, with its feasible polytope.
+
+    The feasible set is ``{x : A x <= b, lb <= x <= ub}``.  ``A``'s sparsity pattern must depend
+    only on ``pattern`` (same key, same structural non-zeros): the projector compiles one QP per
+    key and only updates the numbers.
+
+    Attributes:
+        pattern: hashable key identifying the structure (variable count, rows, non-zeros).
+        lb, ub: ``(n,)`` bounds (finite).
+        A: ``(m, n)`` inequality matrix (``m`` may be 0).
+        b: ``(m,)`` right-hand side.
+        anchor: a strictly feasible point (every row holds with slack); the projector falls back
+            towards it so that solver tolerances never leak into an executed action.
+        decode_lo, decode_hi: the box a latent in [-1, 1] is rescaled into before projecting
+            (defaults to ``lb``/``ub``).
+        decoder: optional ``f(z_c) -> v`` replacing the affine rescale (for blocks whose size is
+            not the latent's, e.g. one power set-point per connected car).
+        label: who the block belongs to (e.g. the chosen pair), for records.
+    """
+
+    pattern: Hashable
+    lb: np.ndarray
+    ub: np.ndarray
+    A: np.ndarray
+    b: np.ndarray
+    anchor: np.ndarray
+    decode_lo: np.ndarray | None = None
+    decode_hi: np.ndarray | None = None
+    decoder: Callable[[np.ndarray], np.ndarray] | None = None
+    label: Any = None
+
+    def __post_init__(self) -> None:
+        self.lb = np.asarray(self.lb, dtype=np.float64).reshape(-1)
+        self.ub = np.asarray(self.ub, dtype=np.float64).reshape(-1)
+        n = self.lb.shape[0]
+        self.A = np.asarray(self.A, dtype=np.float64).reshape(-1, n)
+        self.b = np.asarray(self.b, dtype=np.float64).reshape(-1)
+        self.anchor = np.asarray(self.anchor, dtype=np.float64).reshape(-1)
+        if self.decode_lo is None:
+            self.decode_lo = self.lb
+        if self.decode_hi is None:
+            self.decode_hi = self.ub
+        if self.A.shape[0] != self.b.shape[0]:
+            raise ValueError("Block: A and b have different row counts")
+        if not (np.all(np.isfinite(self.lb)) and np.all(np.isfinite(self.ub))):
+            raise ValueError("Block: bounds must be finite")
+        if np.any(self.lb > self.ub):
+            raise ValueError("Block: lb > ub")
+
+    @property
+    def n(self) -> int:
+        return self.lb.shape[0]
+
+    def residual(self, x: np.ndarray) -> float:
+        """Largest violation of any row or bound at ``x`` (0 when feasible)."""
+        x = np.asarray(x, dtype=np.float64)
+        r = max(float(np.max(self.lb - x, initial=0.0)), float(np.max(x - self.ub, initial=0.0)))
+        if self.A.shape[0]:
+            r = max(r, float(np.max(self.A @ x - self.b, initial=0.0)))
+        return r
+
+
+@dataclass
+class HybridAction:
+    """An executed hybrid action: chosen (task, resource) pairs and one vector per block."""
+
+    pairs: np.ndarray  # (k, 2) int: task, resource
+    x: list[np.ndarray] = field(default_factory=list)
+    blocks: list[Block] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.pairs = np.asarray(self.pairs, dtype=np.int64).reshape(-1, 2)
+
+
+class DiscreteConstraint(abc.ABC):
+    """A predicate on the discrete part, declared once.
+
+    ``mask`` filters candidate pairs for the projector; ``violations`` counts how often an executed
+    action breaks the rule, from the state alone (the checker's path).
+    """
+
+    name: str = "discrete"
+
+    @abc.abstractmethod
+    def mask(self, state: Any, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
+        """Boolean array: which candidate pairs satisfy this constraint individually."""
+
+    @abc.abstractmethod
+    def violations(self, state: Any, action: HybridAction) -> int:
+        """Number of violations of this constraint by ``action`` in ``state``."""
+
+
+class ContinuousConstraint(abc.ABC):
+    """Linear inequalities on one block's continuous variables, conditioned on the discrete choice."""
+
+    name: str = "continuous"
+
+    @abc.abstractmethod
+    def violations(self, state: Any, action: HybridAction) -> int:
+        """Number of violated rows (or physical limits) over all blocks of ``action``."""
+
+
+class HybridSpec(abc.ABC):
+    """A domain's declaration of its feasible hybrid actions.
+
+    Subclasses set ``discrete`` and ``continuous`` (lists of constraints), ``n_features`` (columns
+    of :attr:`Candidates.features`), ``n_continuous`` (latent entries for the continuous part) and
+    implement :meth:`candidates` and :meth:`blocks`.
+    """
+
+    discrete: Sequence[DiscreteConstraint] = ()
+    continuous: Sequence[ContinuousConstraint] = ()
+    n_features: int = 0
+    n_continuous: int = 0
+
+    @property
+    def latent_dim(self) -> int:
+        return self.n_features + self.n_continuous
+
+    @abc.abstractmethod
+    def candidates(self, state: Any) -> Candidates:
+        """All pairs the domain considers at this decision point (before constraint masks)."""
+
+    @abc.abstractmethod
+    def blocks(self, state: Any, pairs: np.ndarray) -> list[Block]:
+        """The continuous blocks the chosen pairs open, with their polytopes."""
+
+    def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:
+        """AND of every discrete constraint's mask."""
+        ok = np.ones(len(cands), dtype=bool)
+        for c in self.discrete:
+            if not ok.any():
+                break
+            ok &= np.asarray(c.mask(state, cands.tasks, cands.resources), dtype=bool)
+        return ok
+
+
+class Checker:
+    """Independent checker: counts violations of every declared constraint by an executed action.
+
+    It evaluates the constraints' own ``violations`` methods on the state and the action; it never
+    calls the projector and never trusts a solver status.
+    """
+
+    def __init__(self, spec: HybridSpec) -> None:
+        self.spec = spec
+        self.names = [c.name for c in (*spec.discrete, *spec.continuous)]
+        if len(set(self.names)) != len(self.names):
+            raise ValueError(f"Checker: duplicate constraint names {self.names}")
+
+    def violations(self, state: Any, action: HybridAction) -> dict[str, int]:
+        """Named violation counts (every declared constraint appears, 0 when satisfied)."""
+        out: dict[str, int] = {}
+        for c in (*self.spec.discrete, *self.spec.continuous):
+            out[c.name] = int(c.violations(state, action))
+        return out
+
+    def total(self, state: Any, action: HybridAction) -> int:
+        return sum(self.violations(state, action).values())
+
+
+def block_row_violations(blocks: Sequence[Block], xs: Sequence[np.ndarray], tol: float = CHECK_TOL) -> int:
+    """Count violated rows and bounds of declared blocks at executed points (checker helper)."""
+    count = 0
+    for blk, x in zip(blocks, xs):
+        x = np.asarray(x, dtype=np.float64)
+        if x.shape != blk.lb.shape or not np.all(np.isfinite(x)):
+            count += 1
+            continue
+        count += int(np.sum(x < blk.lb - tol)) + int(np.sum(x > blk.ub + tol))
+        if blk.A.shape[0]:
+            count += int(np.sum(blk.A @ x > blk.b + tol))
+    return count

@@ -1,0 +1,66 @@
+"""Discrete projection: the best feasible assignment of tasks to resource slots.
+
+Scores ``u = features @ w`` are decoded from the latent's discrete part ``w``.  Feasible pairs are
+those every declared discrete constraint admits; at one decision point each task takes at most one
+resource and each resource at most its free slots.  Maximising the summed score over that set is
+a linear assignment (``scipy.optimize.linear_sum_assignment``); several idle resources are assigned
+together, never "first pair first".
+
+Without ``allow_unassigned`` the assignment has maximum cardinality first (every free slot that
+can be filled is filled: a non-delay decision), then maximum score.  With it, each task also has a
+zero-score "stay" option, so a pair is chosen only when its score is positive.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from cps_lirl.logic.spec import Candidates
+
+
+def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.ndarray:
+    """Indices (into ``cands``) of the chosen pairs.
+
+    Args:
+        cands: the decision point's candidate pairs and free slots.
+        feasible: boolean mask of pairs admitted by every discrete constraint.
+        scores: finite score per pair.
+
+    Returns:
+        ``(k,)`` int array of chosen candidate indices, feasible by construction.
+    """
+    idx = np.flatnonzero(feasible)
+    if idx.size == 0:
+        return idx
+    tasks = cands.tasks[idx]
+    res = cands.resources[idx]
+    # columns: one per free slot of each resource that appears among the feasible pairs
+    res_ids = [r for r in np.unique(res) if cands.slots.get(int(r), 0) > 0]
+    if not res_ids:
+        return np.zeros(0, dtype=np.int64)
+    col_res = np.concatenate([np.full(int(cands.slots[int(r)]), r) for r in res_ids])
+    task_ids, row_of = np.unique(tasks, return_inverse=True)
+    n_rows, n_cols = len(task_ids), len(col_res)
+    s = np.asarray(scores, dtype=np.float64)[idx]
+    big = 1.0 + 4.0 * (float(np.sum(np.abs(s))) + 1.0)
+    cost = np.full((n_rows, n_cols), big)
+    owner = np.full((n_rows, n_cols), -1, dtype=np.int64)
+    for j, r in enumerate(res_ids):
+        cols = np.flatnonzero(col_res == r)
+        sel = np.flatnonzero(res == r)
+        # a (task, resource) pair may appear once; keep the best score if repeated
+        for p in sel:
+            rr = row_of[p]
+            if owner[rr, cols[0]] < 0 or s[p] > -cost[rr, cols[0]]:
+                cost[rr, cols] = -s[p]
+                owner[rr, cols] = idx[p]
+    if cands.allow_unassigned:
+        stay = np.full((n_rows, n_rows), big)
+        np.fill_diagonal(stay, 0.0)
+        cost = np.hstack([cost, stay])
+        owner = np.hstack([owner, np.full((n_rows, n_rows), -1, dtype=np.int64)])
+    rows, cols = linear_sum_assignment(cost)
+    chosen = owner[rows, cols]
+    keep = (chosen >= 0) & (cost[rows, cols] < big)
+    return np.sort(chosen[keep])

@@ -1,0 +1,138 @@
+"""The state-conditioned projection ``Pi_s(z) = (a_d, a_c)``.
+
+The latent ``z`` has ``spec.n_features`` discrete entries (weights over candidate features) followed
+by ``spec.n_continuous`` continuous entries.  Hostile latents are sanitised first: NaN -> 0,
++-inf and huge values -> clipped into the latent box [-1, 1].
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from cps_lirl.logic.spec import Block, HybridAction, HybridSpec
+from cps_lirl.projection.discrete import assign
+from cps_lirl.projection.qp import QPProjector, QPResult
+
+
+def sanitize_latent(z: np.ndarray, dim: int) -> np.ndarray:
+    """Map any array to a finite latent in [-1, 1]^dim (NaN -> 0, +-inf -> +-1)."""
+    z = np.asarray(z, dtype=np.float64).reshape(-1)
+    if z.shape[0] != dim:
+        raise ValueError(f"latent has {z.shape[0]} entries, the projection expects {dim}")
+    return np.clip(np.nan_to_num(z, nan=0.0, posinf=1.0, neginf=-1.0), -1.0, 1.0)
+
+
+def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
+    """The preliminary continuous point ``v = f_c(z)`` of a block."""
+    if block.decoder is not None:
+        return np.asarray(block.decoder(z_c), dtype=np.float64).reshape(-1)
+    n = block.n
+    if z_c.shape[0] < n:
+        raise ValueError(f"block needs {n} continuous latent entries, latent has {z_c.shape[0]}")
+    return block.decode_lo + 0.5 * (z_c[:n] + 1.0) * (block.decode_hi - block.decode_lo)
+
+
+def encode_block(block: Block, x: np.ndarray) -> np.ndarray:
+    """Inverse of the affine decode: a block point back into latent coordinates."""
+    span = np.where(block.decode_hi > block.decode_lo, block.decode_hi - block.decode_lo, 1.0)
+    return 2.0 * (np.asarray(x) - block.decode_lo) / span - 1.0
+
+
+@dataclass
+class Preference:
+    """A non-learning controller's wish, executed through the same projection (so it is legal).
+
+    Attributes:
+        scores: one score per candidate pair of the decision point (replaces ``features @ w``);
+            infeasible pairs are still masked out.
+        continuous: ``f(blocks) -> list of preferred points``, one per block (replaces the latent
+            decode); each is projected onto its block.
+    """
+
+    scores: np.ndarray | None = None
+    continuous: Callable[[list[Block]], list[np.ndarray]] | None = None
+
+
+@dataclass
+class ProjectionResult:
+    """What a projection returns.
+
+    Attributes:
+        action: the executed hybrid action (chosen pairs, one continuous point per block).
+        chosen: indices of the chosen pairs in the decision point's candidates.
+        status: ``ok``; ``empty`` when no feasible pair exists (nothing is executed).
+        qp: one :class:`QPResult` per block (solver status, residual, active set, time).
+        residual: largest continuous violation over all blocks, from the blocks themselves.
+        solve_time_s: wall time of the whole projection.
+        n_candidates, n_feasible: size of the discrete universe and of its feasible part.
+    """
+
+    action: HybridAction
+    chosen: np.ndarray
+    status: str
+    qp: list[QPResult] = field(default_factory=list)
+    residual: float = 0.0
+    solve_time_s: float = 0.0
+    n_candidates: int = 0
+    n_feasible: int = 0
+
+
+class Projector:
+    """Projects latents onto a spec's feasible hybrid actions.
+
+    Args:
+        spec: the domain's declaration.
+        backend: QP backend, ``"osqp"`` or ``"piqp"``.
+        eps: QP solver tolerance before the exact finish.
+    """
+
+    def __init__(self, spec: HybridSpec, backend: str = "osqp", eps: float = 1e-7) -> None:
+        self.spec = spec
+        self.qp = QPProjector(backend=backend, eps=eps)
+
+    @property
+    def latent_dim(self) -> int:
+        return self.spec.latent_dim
+
+    def __call__(self, state: Any, z: np.ndarray) -> ProjectionResult:
+        return self.project(state, z)
+
+    def project(self, state: Any, z: np.ndarray | None, cands=None, feasible: np.ndarray | None = None,
+                preference: Preference | None = None) -> ProjectionResult:
+        """Project latent ``z`` (or a controller's ``preference``) onto the feasible hybrid actions.
+
+        ``cands`` / ``feasible`` may be passed when the caller has already built them for this state.
+        """
+        t0 = time.perf_counter()
+        spec = self.spec
+        z = sanitize_latent(np.zeros(spec.latent_dim) if z is None else z, spec.latent_dim)
+        w, z_c = z[: spec.n_features], z[spec.n_features:]
+        if cands is None:
+            cands = spec.candidates(state)
+        if feasible is None:
+            feasible = spec.feasible_mask(state, cands)
+        n_feasible = int(np.count_nonzero(feasible))
+        if n_feasible == 0:
+            return ProjectionResult(HybridAction(np.zeros((0, 2))), np.zeros(0, dtype=np.int64), "empty",
+                                    solve_time_s=time.perf_counter() - t0, n_candidates=len(cands))
+        if preference is not None and preference.scores is not None:
+            scores = np.nan_to_num(np.asarray(preference.scores, dtype=np.float64), nan=0.0, posinf=1e6, neginf=-1e6)
+        else:
+            scores = cands.features @ w
+        chosen = assign(cands, feasible, scores)
+        pairs = np.stack([cands.tasks[chosen], cands.resources[chosen]], axis=1)
+        blocks = spec.blocks(state, pairs) if len(chosen) else []
+        if preference is not None and preference.continuous is not None and blocks:
+            vs = preference.continuous(blocks)
+        else:
+            vs = [decode_block(b, z_c) for b in blocks]
+        qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
+        action = HybridAction(pairs, [r.x for r in qps], blocks)
+        residual = max((r.residual for r in qps), default=0.0)
+        status = "ok" if len(chosen) else "empty"
+        return ProjectionResult(action, chosen, status, qps, residual, time.perf_counter() - t0,
+                                len(cands), n_feasible)
