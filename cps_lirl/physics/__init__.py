@@ -1,0 +1,1 @@
+"""Physical models: robot arm dynamics, feeder power flow, SUMO network helpers."""

@@ -1,0 +1,878 @@
+"""Robot-arm trajectory physics for the assembly workcell (UR-class arms from example-robot-data).
+
+One *operation* moves the arm at rest from ``q_start`` to ``q_goal`` along the straight joint-space
+line ``q(s) = q_start + s (q_goal - q_start)``, ``s in [0, 1]``, with a time scaling ``s(t)`` given by
+a clamped uniform cubic B-spline in normalised time ``tau = t / T``. The continuous decision is
+
+    x = (T, sigma_2, ..., sigma_{n-3})        T: duration [s], sigma_j: free spline control points [-]
+
+Along the path the inverse dynamics is exact and cheap (RNEA is linear in ``qdd`` and quadratic in
+``qd``)::
+
+    tau(t) = a(s) s_ddot + b(s) s_dot^2 + c(s),   a = M(q) dq,  b = C(q, dq) dq,  c = g(q)
+
+so ``a, b, c`` are tabulated once per operation with Pinocchio and the electrical energy of any ``x``
+is a few vectorised numpy operations. Joint velocity/acceleration limits become linear inequalities
+``A x <= b`` through the convex-hull property of B-splines (:meth:`PathDynamics.polytope`), and an
+independent dense-sampling check (:meth:`PathDynamics.check`) verifies executed trajectories.
+
+Units: rad, rad/s, rad/s^2, N m, kg, s, W, J.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import logging
+import math
+import pathlib
+import sysconfig
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike, NDArray
+from scipy.interpolate import BSpline
+from scipy.optimize import linprog, minimize, minimize_scalar
+
+log = logging.getLogger(__name__)
+
+FloatArray = NDArray[np.float64]
+
+_ERD_DIST = "example-robot-data"
+_UR_URDF_DIR = "share/example-robot-data/robots/ur_description/urdf"
+_TOOL_FRAME = "tool0"
+
+
+# --------------------------------------------------------------------------------------------------
+# URDF lookup
+# --------------------------------------------------------------------------------------------------
+def find_urdf(name: str = "ur5") -> pathlib.Path:
+    """Return the path of the URDF of a Universal Robots arm shipped by ``example-robot-data``.
+
+    ``name`` is ``"ur3"``, ``"ur5"`` or ``"ur10"`` (file ``<name>_robot.urdf``); any other file stem
+    of that folder (e.g. ``"ur5_gripper"``) is accepted as well. The file is located through the
+    installed distribution's file list (``importlib.metadata``), falling back to the ``sysconfig``
+    site-packages folders, so no virtual-environment path is hard-coded.
+
+    Raises:
+        FileNotFoundError: the package ``example-robot-data`` is not installed, or it has no such URDF
+            (the message lists the available ones).
+    """
+    candidates = (f"{name}_robot.urdf", f"{name}.urdf")
+    folders: list[pathlib.Path] = []
+    try:
+        dist = importlib.metadata.distribution(_ERD_DIST)
+    except importlib.metadata.PackageNotFoundError:
+        dist = None
+    if dist is not None:
+        found: dict[str, pathlib.Path] = {}
+        for f in dist.files or ():
+            posix = f.as_posix()
+            if _UR_URDF_DIR in posix and posix.endswith(".urdf"):
+                path = pathlib.Path(str(dist.locate_file(f)))
+                if path.name in candidates and path.is_file():
+                    found[path.name] = path
+                folders.append(path.parent)
+        for cand in candidates:  # "<name>_robot.urdf" first ("ur3.urdf" is a xacro stub)
+            if cand in found:
+                return found[cand]
+    for key in ("purelib", "platlib"):
+        folder = pathlib.Path(sysconfig.get_paths()[key]) / "cmeel.prefix" / _UR_URDF_DIR
+        for cand in candidates:
+            if (folder / cand).is_file():
+                return folder / cand
+        if folder.is_dir():
+            folders.append(folder)
+    if dist is None and not folders:
+        raise FileNotFoundError(
+            f"URDF for robot {name!r} not found: the Python package {_ERD_DIST!r} "
+            "(pip install example-robot-data) is not installed in this environment"
+        )
+    known = sorted({p.stem.removesuffix("_robot") for d in set(folders) for p in d.glob("*.urdf")})
+    raise FileNotFoundError(
+        f"no URDF for robot {name!r} in package {_ERD_DIST!r}; known UR models: {known}"
+    )
+
+
+# --------------------------------------------------------------------------------------------------
+# Motor / arm models
+# --------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class MotorModel:
+    """Electrical loss model of the joint drives.
+
+    Electrical power drawn by the arm [W]::
+
+        P = sum_i pos(tau_i * qd_i) + sum_i copper_coeff_i * tau_i^2 + standby_w
+
+    with ``pos(p) = max(p, 0)`` when ``regen`` is False (braking energy is burnt in the drives' dump
+    resistor, as in UR control boxes) and ``pos(p) = p`` when it is True.
+
+    Defaults (UR5-class: size-3 joints for base/shoulder/elbow, size-1 joints for the wrists):
+
+    * ``copper_coeff`` = R / (k_t G)^2 seen at the joint output. With a ~101:1 harmonic drive,
+      k_t ~ 0.12 N m/A and R ~ 0.3 ohm (size 3) this is ~0.002 W/(N m)^2, i.e. ~45 W of copper loss at
+      the 150 N m peak torque; the smaller wrist drives (k_t G ~ 4 N m/A, R ~ 0.3 ohm) give
+      ~0.02 W/(N m)^2, i.e. ~16 W at their 28 N m peak.
+    * ``standby_w`` = 1 W: the *incremental* drive-electronics power attributable to an operation.
+      The control cabinet and the joints' idle electronics (tens of W) draw the same whether the arm
+      moves or waits, so they belong to the workcell's idle baseline, not to the operation.
+    * ``rotor_inertia`` = 0.1 kg m^2 per joint, the armature of the MuJoCo Menagerie UR5e model.
+
+    How they were chosen: within these plausible ranges, copper coefficients and standby power were
+    set at the low end so that for typical workcell operations (home pose to pick/place poses
+    0.5-2 rad away, 0.5-3 kg payload, the default 6 rad/s^2 acceleration limit) the energy-versus-
+    duration curve is U-shaped inside ``[T_min, 4 T_min]``: near ``T_min`` the kinetic energy that is
+    not recovered (no regeneration) and the copper loss of the acceleration torques dominate (they
+    fall like 1/T^2 and 1/T^3); at long durations the copper loss of the gravity holding torque plus
+    ``standby_w`` (both proportional to T) dominate. With the UR5's URDF inertias the fast-side terms
+    are modest, so the curve stays U-shaped only while the slow-side power is a few watts: with
+    ``standby_w`` >~ 6 W, or for operations in stretched poses with large holding torques, it is
+    monotone increasing (the fastest motion is the cheapest), as measurements on UR arms often show.
+    Pass your own values for other accounting conventions.
+    """
+
+    copper_coeff: tuple[float, ...] = (0.002, 0.002, 0.002, 0.02, 0.02, 0.02)
+    """Copper-loss coefficient per joint [W / (N m)^2] at the joint output, ``R / (k_t G)^2``."""
+    standby_w: float = 1.0
+    """Incremental drive-electronics power while the arm executes the operation [W], whole arm."""
+    regen: bool = False
+    """Whether negative mechanical power is recovered (False: it is dissipated)."""
+    rotor_inertia: tuple[float, ...] = (0.1,) * 6
+    """Reflected rotor inertia ``J_m G^2`` per joint [kg m^2], added to M(q) as Pinocchio armature."""
+
+    def coeffs(self, nq: int) -> FloatArray:
+        """Copper coefficients as an array of length ``nq`` [W/(N m)^2] (a single value broadcasts)."""
+        if self.standby_w < 0:
+            raise ValueError("standby_w must be non-negative")
+        return self._per_joint(self.copper_coeff, nq, "copper_coeff")
+
+    def armature(self, nq: int) -> FloatArray:
+        """Reflected rotor inertias as an array of length ``nq`` [kg m^2]."""
+        return self._per_joint(self.rotor_inertia, nq, "rotor_inertia")
+
+    @staticmethod
+    def _per_joint(values: tuple[float, ...], nq: int, name: str) -> FloatArray:
+        k = np.asarray(values, dtype=float).reshape(-1)
+        if k.size == 1:
+            k = np.full(nq, float(k[0]))
+        if k.shape != (nq,):
+            raise ValueError(f"{name} has {k.size} entries, the arm has {nq} joints")
+        if np.any(k < 0) or not np.all(np.isfinite(k)):
+            raise ValueError(f"{name} must be finite and non-negative")
+        return k
+
+
+class ArmModel:
+    """A fixed-base arm loaded from an example-robot-data URDF with Pinocchio.
+
+    Args:
+        robot: UR model name passed to :func:`find_urdf` (``"ur5"``, ``"ur3"``, ``"ur10"``).
+        accel_limits: joint acceleration limits [rad/s^2], scalar or one per joint (the URDF has none).
+        motor: electrical loss model.
+        velocity_scale: factor on the URDF velocity limits (e.g. a speed override), > 0.
+
+    The payload is a point mass [kg] at the tool frame (``tool0``) added to the inertia of the last
+    link on a copy of the model; models are cached per payload value.
+    """
+
+    def __init__(
+        self,
+        robot: str = "ur5",
+        accel_limits: ArrayLike = 6.0,
+        motor: MotorModel | None = None,
+        velocity_scale: float = 1.0,
+    ) -> None:
+        self.urdf_path: pathlib.Path = find_urdf(robot)
+        self.model: pin.Model = pin.buildModelFromUrdf(str(self.urdf_path))
+        self.model_name: str = str(self.model.name)
+        self.nq: int = int(self.model.nq)
+        if self.model.nv != self.nq:
+            raise ValueError("only arms with revolute/prismatic joints (nq == nv) are supported")
+        if velocity_scale <= 0:
+            raise ValueError(f"velocity_scale must be > 0, got {velocity_scale}")
+        self.motor: MotorModel = motor if motor is not None else MotorModel()
+        self.copper_coeff: FloatArray = self.motor.coeffs(self.nq)
+        self.model.armature = self.motor.armature(self.nq)
+        self.velocity_limits: FloatArray = np.array(self.model.velocityLimit, dtype=float) * float(
+            velocity_scale
+        )
+        acc = np.broadcast_to(np.asarray(accel_limits, dtype=float), (self.nq,)).copy()
+        if np.any(acc <= 0) or np.any(self.velocity_limits <= 0):
+            raise ValueError("velocity and acceleration limits must be positive")
+        self.accel_limits: FloatArray = acc
+        self.effort_limits: FloatArray = np.array(self.model.effortLimit, dtype=float)
+        self.position_lower: FloatArray = np.array(self.model.lowerPositionLimit, dtype=float)
+        self.position_upper: FloatArray = np.array(self.model.upperPositionLimit, dtype=float)
+        self.joint_names: list[str] = [str(n) for n in self.model.names[1:]]
+        self._tool_frame = (
+            self.model.getFrameId(_TOOL_FRAME) if self.model.existFrame(_TOOL_FRAME) else None
+        )
+        self._cache: dict[float, tuple[pin.Model, Any]] = {}
+
+    def __repr__(self) -> str:
+        return f"ArmModel({self.model_name!r}, nq={self.nq}, urdf={self.urdf_path.name!r})"
+
+    # -- payload models ----------------------------------------------------------------------------
+    def model_for(self, payload_kg: float = 0.0) -> tuple[pin.Model, Any]:
+        """Return ``(model, data)`` with a point-mass payload [kg] at the tool frame (cached)."""
+        key = float(payload_kg)
+        if not math.isfinite(key) or key < 0:
+            raise ValueError(f"payload_kg must be a finite non-negative mass, got {payload_kg}")
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        model = self.model.copy()
+        if key > 0:
+            if self._tool_frame is not None:
+                frame = model.frames[self._tool_frame]
+                joint, lever = frame.parentJoint, np.array(frame.placement.translation)
+            else:
+                joint, lever = model.njoints - 1, np.zeros(3)
+            model.inertias[joint] = model.inertias[joint] + pin.Inertia(
+                key, lever, np.zeros((3, 3))
+            )
+        entry = (model, model.createData())
+        self._cache[key] = entry
+        return entry
+
+    # -- dynamics ----------------------------------------------------------------------------------
+    def _q(self, v: ArrayLike) -> FloatArray:
+        arr = np.asarray(v, dtype=float).reshape(-1)
+        if arr.shape != (self.nq,):
+            raise ValueError(f"expected a vector of {self.nq} joint values, got shape {arr.shape}")
+        return arr
+
+    def gravity_torque(self, q: ArrayLike, payload_kg: float = 0.0) -> FloatArray:
+        """Static gravity torque g(q) [N m] with the payload [kg] at the tool."""
+        model, data = self.model_for(payload_kg)
+        return np.array(pin.computeGeneralizedGravity(model, data, self._q(q)))
+
+    def holding_power(self, q: ArrayLike, payload_kg: float = 0.0) -> float:
+        """Electrical power [W] to hold pose ``q``: copper loss of g(q) plus standby power."""
+        g = self.gravity_torque(q, payload_kg)
+        return float(self.copper_coeff @ (g * g) + self.motor.standby_w)
+
+    def rnea(
+        self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, payload_kg: float = 0.0
+    ) -> FloatArray:
+        """Inverse dynamics tau = M(q) qdd + C(q, qd) qd + g(q) [N m] (Pinocchio RNEA)."""
+        model, data = self.model_for(payload_kg)
+        return np.array(pin.rnea(model, data, self._q(q), self._q(qd), self._q(qdd)))
+
+    def electrical_power(self, tau: ArrayLike, qd: ArrayLike) -> FloatArray:
+        """Electrical power [W] for torques and velocities of shape ``(..., nq)``."""
+        tau = np.asarray(tau, dtype=float)
+        mech = tau * np.asarray(qd, dtype=float)
+        if not self.motor.regen:
+            mech = np.maximum(mech, 0.0)
+        return mech.sum(-1) + (tau * tau) @ self.copper_coeff + self.motor.standby_w
+
+
+# --------------------------------------------------------------------------------------------------
+# Time scaling
+# --------------------------------------------------------------------------------------------------
+class TimeScaling:
+    """Clamped uniform cubic B-spline time scaling ``s(tau)``, ``tau in [0, 1]``.
+
+    Control points ``sigma_0..sigma_{n-1}`` with ``sigma_0 = sigma_1 = 0`` and
+    ``sigma_{n-2} = sigma_{n-1} = 1`` fixed, so ``s(0) = 0``, ``s(1) = 1`` and ``s'(0) = s'(1) = 0``
+    (the arm is at rest at both ends). The free *shape* parameters are ``sigma_2..sigma_{n-3}``.
+    Knots: ``[0]*4 + uniform interior (n-4 knots) + [1]*4`` (``n - 3`` polynomial pieces).
+
+    ``D1`` ((n-1) x n) maps sigma to the control points of ``s'`` (a quadratic B-spline on knots
+    ``t[1:-1]``) and ``D2`` ((n-2) x n) maps sigma to the control points of ``s''`` (piecewise linear,
+    knots ``t[2:-2]``).
+    """
+
+    degree = 3
+
+    def __init__(self, n_ctrl: int = 8) -> None:
+        if n_ctrl < 5:
+            raise ValueError(f"n_ctrl must be >= 5 (at least one free shape parameter), got {n_ctrl}")
+        self.n_ctrl = int(n_ctrl)
+        n, k = self.n_ctrl, self.degree
+        self.knots: FloatArray = np.r_[np.zeros(k + 1), np.linspace(0, 1, n - 2)[1:-1], np.ones(k + 1)]
+        self.D1: FloatArray = self._diff(self.knots, k, n)
+        self.D2: FloatArray = self._diff(self.knots[1:-1], k - 1, n - 1) @ self.D1
+        # sigma = E @ shape + f
+        self.E: FloatArray = np.zeros((n, self.n_shape))
+        self.E[2 : n - 2] = np.eye(self.n_shape)
+        self.f: FloatArray = np.zeros(n)
+        self.f[n - 2 :] = 1.0
+
+    @staticmethod
+    def _diff(t: FloatArray, k: int, n: int) -> FloatArray:
+        """Matrix of the derivative coefficients ``k (c_{j+1} - c_j) / (t_{j+k+1} - t_{j+1})``."""
+        D = np.zeros((n - 1, n))
+        for j in range(n - 1):
+            h = t[j + k + 1] - t[j + 1]
+            D[j, j], D[j, j + 1] = -k / h, k / h
+        return D
+
+    @property
+    def n_shape(self) -> int:
+        """Number of free shape parameters, ``n_ctrl - 4``."""
+        return self.n_ctrl - 4
+
+    @property
+    def breakpoints(self) -> FloatArray:
+        """Distinct knots in [0, 1] (ends of the polynomial pieces)."""
+        return np.unique(self.knots)
+
+    def default_shape(self) -> FloatArray:
+        """Evenly spaced, strictly increasing interior control points in (0, 1)."""
+        return np.linspace(0.0, 1.0, self.n_ctrl - 2)[1:-1].copy()
+
+    def full(self, shape: ArrayLike) -> FloatArray:
+        """All control points sigma (length n_ctrl) from the shape parameters."""
+        z = np.asarray(shape, dtype=float).reshape(-1)
+        if z.shape != (self.n_shape,):
+            raise ValueError(f"expected {self.n_shape} shape parameters, got {z.shape}")
+        return self.E @ z + self.f
+
+    def basis(self, taus: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Matrices ``(B0, B1, B2)``, each ``(len(taus), n_ctrl)``: ``s^(r)(taus) = B_r @ sigma``.
+
+        Derivatives are with respect to normalised time tau.
+        """
+        x = np.clip(np.asarray(taus, dtype=float).reshape(-1), 0.0, 1.0)
+        t, k = self.knots, self.degree
+        B0 = BSpline.design_matrix(x, t, k).toarray()
+        B1 = BSpline.design_matrix(x, t[1:-1], k - 1).toarray() @ self.D1
+        B2 = BSpline.design_matrix(x, t[2:-2], k - 2).toarray() @ self.D2
+        return B0, B1, B2
+
+    def spline(self, sigma: ArrayLike) -> BSpline:
+        """The scipy BSpline ``s(tau)`` for control points sigma."""
+        return BSpline(self.knots, np.asarray(sigma, dtype=float), self.degree)
+
+
+# --------------------------------------------------------------------------------------------------
+# Path dynamics
+# --------------------------------------------------------------------------------------------------
+@dataclass
+class _Quadrature:
+    """Fixed quadrature in tau with precomputed basis rows (affine in the shape parameters)."""
+
+    taus: FloatArray
+    weights: FloatArray  # sums to 1 over tau in [0, 1]
+    P: FloatArray = field(repr=False)  # (3, m, n_shape): B_r @ E
+    p: FloatArray = field(repr=False)  # (3, m): B_r @ f
+
+    def __post_init__(self) -> None:
+        self.m = len(self.taus)
+        self.P_flat = self.P.reshape(3 * self.m, -1)
+        self.p_flat = self.p.reshape(-1)
+
+
+class PathDynamics:
+    """Dynamics, limits and energy of one straight joint-space operation.
+
+    Args:
+        arm: the arm.
+        q_start, q_goal: start and goal joint positions [rad].
+        payload_kg: payload mass at the tool [kg].
+        scaling: time scaling (default ``TimeScaling(8)``).
+        n_grid: number of s-grid points for the tabulated coefficients a, b, c.
+        duration_ratio: ``T_max = duration_ratio * T_min``.
+        n_quad: approximate number of quadrature nodes of :meth:`energy` (Gauss-Legendre, the same
+            count on every polynomial piece of the spline).
+        min_duration: lower bound on T [s] of the time-optimal LP (matters only for a null move).
+
+    Decision ``x = (T, sigma_2..sigma_{n-3})``; ``dim = 1 + scaling.n_shape``.
+
+    Polytope rows (:meth:`polytope`), always ``4 n - 10`` of them in this order, for every path
+    (coefficients that are zero for a path stay as entries of their row), with ``h = dq``,
+    ``rv = max_i |h_i| / vmax_i`` and ``ra = max_i |h_i| / amax_i``:
+
+    * ``n - 3`` monotonicity rows ``sigma_j - sigma_{j+1} <= 0``, j = 1..n-3;
+    * ``n - 3`` velocity rows ``rv d_j - T <= 0`` for the derivative control points
+      ``d = D1 sigma``, j = 1..n-3 (``d_0 = d_{n-2} = 0`` identically);
+    * ``2 (n - 2)`` acceleration rows ``+-ra e_j - 2 T_ref T <= -T_ref^2`` for ``e = D2 sigma``,
+      ordered ``+e_0, -e_0, +e_1, -e_1, ...``.
+
+    Since ``qd_i = h_i s'/T`` and ``qdd_i = h_i s''/T^2`` on a straight line, and ``s'`` (``s''``) lies
+    in the convex hull of ``d`` (``e``), these rows bound the whole continuous trajectory; the
+    acceleration rows use the tangent ``T_ref (2T - T_ref) <= T^2``, an inner approximation valid for
+    every T.
+    """
+
+    def __init__(
+        self,
+        arm: ArmModel,
+        q_start: ArrayLike,
+        q_goal: ArrayLike,
+        payload_kg: float = 0.0,
+        scaling: TimeScaling | None = None,
+        n_grid: int = 201,
+        duration_ratio: float = 4.0,
+        n_quad: int = 64,
+        min_duration: float = 0.05,
+    ) -> None:
+        if n_grid < 2:
+            raise ValueError("n_grid must be >= 2")
+        if duration_ratio <= 1.0:
+            raise ValueError(f"duration_ratio must be > 1, got {duration_ratio}")
+        self.arm = arm
+        self.q_start: FloatArray = arm._q(q_start).copy()
+        self.q_goal: FloatArray = arm._q(q_goal).copy()
+        self.dq: FloatArray = self.q_goal - self.q_start
+        self.payload_kg = float(payload_kg)
+        self.scaling = scaling if scaling is not None else TimeScaling()
+        self.n_grid = int(n_grid)
+        self.duration_ratio = float(duration_ratio)
+        self.min_duration = float(min_duration)
+        self.dim = 1 + self.scaling.n_shape
+        self.r_vel = float(np.max(np.abs(self.dq) / arm.velocity_limits))
+        self.r_acc = float(np.max(np.abs(self.dq) / arm.accel_limits))
+        self._k = arm.copper_coeff
+        self._standby = float(arm.motor.standby_w)
+        self._regen = bool(arm.motor.regen)
+        self._tabulate()
+        self._quad = self._make_quadrature(n_quad)
+        self._w_ones = np.multiply.outer(self._quad.weights, np.ones(arm.nq))
+        self._w_k = np.multiply.outer(self._quad.weights, self._k)
+        # scratch for energy(): [s'', s'^2, 1, w s'', w s'^2, w] per node (not thread-safe)
+        self._coef_buf = np.ones((self._quad.m, 6))
+        self._build_rows()
+        self.T_ref = 0.0
+        self._x_topt = self._solve_time_optimal()
+        self.T_min = float(self._x_topt[0])
+        self.T_max = self.duration_ratio * self.T_min
+        self.T_ref = self.T_min
+        self._x_anchor: FloatArray | None = None
+        self._x_eopt: FloatArray | None = None
+
+    # -- tabulation ---------------------------------------------------------------------------------
+    def _tabulate(self) -> None:
+        model, data = self.arm.model_for(self.payload_kg)
+        nq = self.arm.nq
+        zero = np.zeros(nq)
+        self.s_grid: FloatArray = np.linspace(0.0, 1.0, self.n_grid)
+        abc = np.empty((self.n_grid, 3, nq))
+        for i, s in enumerate(self.s_grid):
+            q = self.q_start + s * self.dq
+            g = np.array(pin.rnea(model, data, q, zero, zero))
+            abc[i, 0] = np.array(pin.rnea(model, data, q, zero, self.dq)) - g
+            abc[i, 1] = np.array(pin.rnea(model, data, q, self.dq, zero)) - g
+            abc[i, 2] = g
+        self.abc: FloatArray = abc  # (n_grid, 3, nq): a, b, c [N m]
+        self._abc_flat = abc.reshape(self.n_grid, 3 * nq)
+        self._dabc_flat = np.vstack([np.diff(self._abc_flat, axis=0), np.zeros((1, 3 * nq))])
+        # (a, b, c, da, db, dc) per grid interval, for one-gather interpolation in energy()
+        self._table = np.hstack([self._abc_flat, self._dabc_flat]).reshape(self.n_grid, 6 * nq)
+
+    def coefficients(self, s: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Interpolated ``a(s), b(s), c(s)`` [N m], each ``(len(s), nq)``."""
+        V = self._interp(np.asarray(s, dtype=float).reshape(-1)).reshape(-1, 3, self.arm.nq)
+        return V[:, 0], V[:, 1], V[:, 2]
+
+    def _interp(self, s: FloatArray) -> FloatArray:
+        """Linear interpolation of the flattened (a, b, c) table at s (any shape) -> (..., 3 nq)."""
+        idx, w = self._cell(s)
+        return self._abc_flat[idx] + w[..., None] * self._dabc_flat[idx]
+
+    def _cell(self, s: FloatArray) -> tuple[NDArray[np.intp], FloatArray]:
+        """Grid interval index and fractional position of s (clipped to [0, 1])."""
+        u = np.minimum(np.maximum(s, 0.0), 1.0) * (self.n_grid - 1)
+        idx = u.astype(np.intp)
+        np.minimum(idx, self.n_grid - 2, out=idx)
+        return idx, u - idx
+
+    def _make_quadrature(self, n_quad: int) -> _Quadrature:
+        bp = self.scaling.breakpoints
+        per = max(2, math.ceil(n_quad / (len(bp) - 1)))
+        xg, wg = np.polynomial.legendre.leggauss(per)
+        lo, hi = bp[:-1, None], bp[1:, None]
+        taus = (0.5 * (hi - lo) * (xg[None] + 1.0) + lo).ravel()
+        weights = (0.5 * (hi - lo) * wg[None]).ravel()
+        B = self.scaling.basis(taus)
+        P = np.stack([Br @ self.scaling.E for Br in B])
+        p = np.stack([Br @ self.scaling.f for Br in B])
+        return _Quadrature(taus=taus, weights=weights, P=P, p=p)
+
+    # -- constraints --------------------------------------------------------------------------------
+    def _build_rows(self) -> None:
+        sc = self.scaling
+        n = sc.n_ctrl
+        E, f = sc.E, sc.f
+        # monotonicity: sigma_j - sigma_{j+1} <= 0, j = 1..n-3
+        Dm = np.zeros((n - 3, n))
+        for r, j in enumerate(range(1, n - 2)):
+            Dm[r, j], Dm[r, j + 1] = 1.0, -1.0
+        self._mono = (Dm @ E, -(Dm @ f))
+        D1 = sc.D1[1 : n - 2]
+        self._vel = (self.r_vel * (D1 @ E), -self.r_vel * (D1 @ f))
+        D2 = np.repeat(sc.D2, 2, axis=0) * np.tile([1.0, -1.0], n - 2)[:, None]
+        self._acc = (self.r_acc * (D2 @ E), -self.r_acc * (D2 @ f))
+        self.n_rows = 4 * n - 10
+
+    def polytope(self, T_ref: float | None = None) -> tuple[FloatArray, FloatArray]:
+        """Linear inequalities ``A x <= b`` guaranteeing the velocity/acceleration limits.
+
+        Args:
+            T_ref: tangent point [s] of the acceleration rows; default ``self.T_ref`` (= ``T_min``).
+
+        Returns:
+            ``A`` of shape ``(4 n - 10, dim)`` and ``b`` of shape ``(4 n - 10,)``; see the class
+            docstring for the row order.
+        """
+        Tr = self.T_ref if T_ref is None else float(T_ref)
+        (Am, bm), (Av, bv), (Aa, ba) = self._mono, self._vel, self._acc
+        A = np.zeros((self.n_rows, self.dim))
+        b = np.empty(self.n_rows)
+        nm, nv = len(bm), len(bv)
+        A[:nm, 1:], b[:nm] = Am, bm
+        A[nm : nm + nv, 0], A[nm : nm + nv, 1:], b[nm : nm + nv] = -1.0, Av, bv
+        A[nm + nv :, 0], A[nm + nv :, 1:] = -2.0 * Tr, Aa
+        b[nm + nv :] = ba - Tr * Tr
+        return A, b
+
+    def bounds(self) -> tuple[FloatArray, FloatArray]:
+        """Box ``lb <= x <= ub``: T in [T_min, T_max] [s], shape parameters in [0, 1]."""
+        lb = np.r_[self.T_min, np.zeros(self.scaling.n_shape)]
+        ub = np.r_[self.T_max, np.ones(self.scaling.n_shape)]
+        return lb, ub
+
+    def is_feasible(self, x: ArrayLike, tol: float = 1e-9) -> bool:
+        """Whether ``x`` satisfies the polytope and the bounds (within ``tol``)."""
+        x = self._x(x)
+        A, b = self.polytope()
+        lb, ub = self.bounds()
+        return bool(np.all(A @ x <= b + tol) and np.all(x >= lb - tol) and np.all(x <= ub + tol))
+
+    def _x(self, x: ArrayLike) -> FloatArray:
+        arr = np.asarray(x, dtype=float).reshape(-1)
+        if arr.shape != (self.dim,):
+            raise ValueError(f"expected x of length {self.dim} (T, shape...), got {arr.shape}")
+        return arr
+
+    # -- reference points ---------------------------------------------------------------------------
+    def _solve_time_optimal(self, iters: int = 12, rtol: float = 1e-10) -> FloatArray:
+        """Min T over the polytope by a fixed-point iteration on the tangent point T_ref.
+
+        For the acceleration rows the update ``T_ref <- T*`` is Newton's iteration for
+        ``T^2 = ra max|e|``: every iterate is feasible for the exact (quadratic) constraint and the
+        sequence decreases to the fixed point, the time-optimal T of the exact problem. The returned
+        point is feasible for ``polytope(T_ref=T*)`` because ``T*^2 >= T_prev (2 T* - T_prev)``.
+        """
+        sc = self.scaling
+        sig = sc.full(sc.default_shape())
+        T_ref = max(
+            self.min_duration,
+            self.r_vel * float(np.max(sc.D1 @ sig)),
+            math.sqrt(self.r_acc * float(np.max(np.abs(sc.D2 @ sig)))),
+        )
+        c = np.r_[1.0, np.zeros(sc.n_shape)]
+        bnds = [(self.min_duration, None)] + [(0.0, 1.0)] * sc.n_shape
+        x = None
+        for it in range(iters):
+            A, b = self.polytope(T_ref)
+            res = linprog(c, A_ub=A, b_ub=b, bounds=bnds, method="highs")
+            if res.status != 0:
+                raise RuntimeError(f"time-optimal LP failed: {res.message}")
+            x = self._tighten(np.asarray(res.x[1:], dtype=float), T_ref)
+            done = abs(x[0] - T_ref) <= rtol * T_ref
+            T_ref = float(x[0])
+            if done:
+                break
+        log.debug("time-optimal T=%.6f s after %d LP(s)", T_ref, it + 1)
+        assert x is not None
+        return x
+
+    def _tighten(self, z: FloatArray, T_ref: float) -> FloatArray:
+        """Exactly feasible ``(T, z)`` with the smallest T for shape z (removes LP tolerances)."""
+        z = np.maximum.accumulate(np.clip(z, 0.0, 1.0))
+        sigma = self.scaling.full(z)
+        d = self.scaling.D1 @ sigma
+        e = np.abs(self.scaling.D2 @ sigma)
+        T = max(
+            self.min_duration,
+            self.r_vel * float(d.max()),
+            (self.r_acc * float(e.max()) + T_ref * T_ref) / (2.0 * T_ref),
+        )
+        return np.r_[T * (1.0 + 1e-12), z]
+
+    def time_optimal(self) -> FloatArray:
+        """Time-optimal decision ``x`` (its T is ``T_min`` [s]); feasible for :meth:`polytope`."""
+        return self._x_topt.copy()
+
+    def anchor(self) -> FloatArray:
+        """A strictly interior point of polytope and bounds (safe fallback for projections).
+
+        ``T = (T_min + T_max)/2`` with the default (evenly spaced) shape when that is strictly
+        interior; otherwise the Chebyshev centre (largest normalised slack) of the feasible set at
+        that T, found by an LP.
+        """
+        if self._x_anchor is not None:
+            return self._x_anchor.copy()
+        T = 0.5 * (self.T_min + self.T_max)
+        x = np.r_[T, self.scaling.default_shape()]
+        if self._min_slack(x) <= 1e-6:
+            x = self._chebyshev(T)
+        if self._min_slack(x) <= 0.0:
+            raise RuntimeError("could not find a strictly interior anchor point")
+        self._x_anchor = x
+        return x.copy()
+
+    def _min_slack(self, x: FloatArray) -> float:
+        A, b = self.polytope()
+        lb, ub = self.bounds()
+        norms = np.maximum(np.linalg.norm(A, axis=1), 1e-12)
+        return float(min(np.min((b - A @ x) / norms), np.min(x - lb), np.min(ub - x)))
+
+    def _chebyshev(self, T: float) -> FloatArray:
+        A, b = self.polytope()
+        m = self.scaling.n_shape
+        Az, bz = A[:, 1:], b - A[:, 0] * T
+        rows = np.vstack([Az, np.eye(m), -np.eye(m)])
+        rhs = np.r_[bz, np.ones(m), np.zeros(m)]
+        norms = np.maximum(np.linalg.norm(rows, axis=1), 1e-12)
+        res = linprog(
+            np.r_[np.zeros(m), -1.0],
+            A_ub=np.hstack([rows, norms[:, None]]),
+            b_ub=rhs,
+            bounds=[(None, None)] * m + [(0.0, None)],
+            method="highs",
+        )
+        if res.status != 0:
+            raise RuntimeError(f"anchor LP failed: {res.message}")
+        return np.r_[T, res.x[:m]]
+
+    def pull_inside(self, x: ArrayLike, towards: ArrayLike | None = None) -> FloatArray:
+        """Move ``x`` on the segment to a feasible point until it satisfies polytope and bounds.
+
+        ``towards`` (default: :meth:`anchor`) must itself be feasible; ``x`` is returned unchanged
+        when it is already feasible.
+        """
+        x = self._x(x)
+        if self.is_feasible(x, tol=0.0):
+            return x
+        xa = self.anchor() if towards is None else self._x(towards)
+        A, b = self.polytope()
+        lb, ub = self.bounds()
+        G = np.vstack([A, -np.eye(self.dim), np.eye(self.dim)])
+        h = np.r_[b, -lb, ub]
+        d = G @ (x - xa)
+        slack = np.maximum(h - G @ xa, 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratios = np.where(d > 0, slack / d, np.inf)
+        theta = min(1.0, float(np.min(ratios))) * (1.0 - 1e-12)
+        return xa + theta * (x - xa)
+
+    # -- trajectory ---------------------------------------------------------------------------------
+    def samples(self, x: ArrayLike, n: int = 25) -> dict[str, FloatArray]:
+        """Trajectory at ``n >= 2`` uniform times including both ends.
+
+        Returns ``t`` (n,) [s], ``q``, ``qd``, ``qdd`` (n, nq) [rad, rad/s, rad/s^2] and ``s`` (n,).
+        """
+        if n < 2:
+            raise ValueError("n must be >= 2")
+        x = self._x(x)
+        T = float(x[0])
+        sigma = self.scaling.full(x[1:])
+        taus = np.linspace(0.0, 1.0, n)
+        B0, B1, B2 = self.scaling.basis(taus)
+        s, sp, spp = B0 @ sigma, B1 @ sigma, B2 @ sigma
+        return {
+            "t": taus * T,
+            "s": s,
+            "q": self.q_start + s[:, None] * self.dq,
+            "qd": (sp / T)[:, None] * self.dq,
+            "qdd": (spp / T**2)[:, None] * self.dq,
+        }
+
+    def check(self, x: ArrayLike, n: int = 400) -> dict[str, float | bool]:
+        """Independent physical check by dense sampling (does not use the polytope).
+
+        The trajectory is evaluated with scipy's BSpline at ``n`` uniform times plus the spline
+        knots. Returns ``vel_ratio`` = max |qd_i|/vmax_i, ``acc_ratio`` = max |qdd_i|/amax_i,
+        ``s_min``, ``s_max``, ``pos_ok`` (joint position limits), ``duration`` [s] and ``ok``
+        (ratios <= 1 + 1e-9 and positions within limits).
+        """
+        x = self._x(x)
+        T = float(x[0])
+        spl = self.scaling.spline(self.scaling.full(x[1:]))
+        taus = np.union1d(np.linspace(0.0, 1.0, max(int(n), 2)), self.scaling.breakpoints)
+        s, sp, spp = spl(taus), spl.derivative(1)(taus), spl.derivative(2)(taus)
+        q = self.q_start + s[:, None] * self.dq
+        qd = (sp / T)[:, None] * self.dq
+        qdd = (spp / T**2)[:, None] * self.dq
+        vel = float(np.max(np.abs(qd) / self.arm.velocity_limits))
+        acc = float(np.max(np.abs(qdd) / self.arm.accel_limits))
+        pos_ok = bool(
+            np.all(q >= self.arm.position_lower - 1e-12) and np.all(q <= self.arm.position_upper + 1e-12)
+        )
+        ok = vel <= 1 + 1e-9 and acc <= 1 + 1e-9 and pos_ok and T > 0
+        return {
+            "vel_ratio": vel,
+            "acc_ratio": acc,
+            "s_min": float(s.min()),
+            "s_max": float(s.max()),
+            "pos_ok": pos_ok,
+            "duration": T,
+            "ok": bool(ok),
+        }
+
+    # -- energy -------------------------------------------------------------------------------------
+    def energy(self, x: ArrayLike) -> float:
+        """Electrical energy [J] of the operation ``x = (T, shape)``.
+
+        ``T * sum_k w_k P(tau_k)`` with Gauss-Legendre nodes on every spline piece, the joint torques
+        from the tabulated ``a, b, c`` (linear interpolation in s) and the power of
+        :class:`MotorModel`. Vectorised numpy only (about 20 us per call).
+        """
+        x = np.asarray(x, dtype=float)
+        T = float(x[0])
+        Q = self._quad
+        m = Q.m
+        sv = Q.P_flat @ x[1:] + Q.p_flat  # s, s', s'' at the nodes
+        s = sv[:m]
+        sd = sv[m : 2 * m] * (1.0 / T)
+        sdd = sv[2 * m :] * (1.0 / (T * T))
+        idx, w = self._cell(s)
+        C = self._coef_buf
+        C[:, 0] = sdd
+        C[:, 1] = sd * sd
+        C[:, 3:] = C[:, :3] * w[:, None]
+        L = self._table.take(idx, axis=0).reshape(m, 6, self.arm.nq)
+        tau = np.einsum("kj,kji->ki", C, L)  # (m, nq) joint torques [N m]
+        mech = tau * np.multiply.outer(sd, self.dq)
+        if not self._regen:
+            np.maximum(mech, 0.0, out=mech)
+        return T * (np.vdot(self._w_ones, mech) + np.vdot(self._w_k, tau * tau) + self._standby)
+
+    def energy_batch(self, X: ArrayLike) -> FloatArray:
+        """Energies [J] of many decisions, ``X`` of shape ``(N, dim)`` -> ``(N,)``."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if X.ndim != 2 or X.shape[1] != self.dim:
+            raise ValueError(f"expected X of shape (N, {self.dim}), got {X.shape}")
+        out = np.empty(X.shape[0])
+        Q, nq, m = self._quad, self.arm.nq, self._quad.m
+        chunk = 256
+        for lo in range(0, X.shape[0], chunk):
+            Xc = X[lo : lo + chunk]
+            n = Xc.shape[0]
+            T = Xc[:, :1]
+            SV = Xc[:, 1:] @ Q.P_flat.T + Q.p_flat
+            s = SV[:, :m]
+            sd = SV[:, m : 2 * m] / T
+            sdd = SV[:, 2 * m :] / (T * T)
+            idx, w = self._cell(s)
+            C = np.empty((n, m, 6))
+            C[..., 0] = sdd
+            C[..., 1] = sd * sd
+            C[..., 2] = 1.0
+            C[..., 3:] = C[..., :3] * w[..., None]
+            L = self._table.take(idx, axis=0).reshape(n, m, 6, nq)
+            tau = np.einsum("nkj,nkji->nki", C, L)
+            mech = tau * (sd[..., None] * self.dq)
+            if not self._regen:
+                np.maximum(mech, 0.0, out=mech)
+            per = mech.reshape(n, -1) @ self._w_ones.ravel() + (tau * tau).reshape(n, -1) @ (
+                self._w_k.ravel()
+            )
+            out[lo : lo + chunk] = T[:, 0] * (per + self._standby)
+        return out
+
+    # -- energy optimisation ------------------------------------------------------------------------
+    def _best_shape(self, T: float, z0: FloatArray, maxiter: int = 60) -> tuple[FloatArray, float]:
+        """Minimise energy over the shape at fixed duration T (SLSQP), starting from feasible z0."""
+        A, b = self.polytope()
+        Az, bz = A[:, 1:], b - A[:, 0] * T
+        cons = {"type": "ineq", "fun": lambda z: bz - Az @ z, "jac": lambda z: -Az}
+        fun = lambda z: self.energy(np.r_[T, z])  # noqa: E731
+        res = minimize(
+            fun,
+            z0,
+            method="SLSQP",
+            bounds=[(0.0, 1.0)] * self.scaling.n_shape,
+            constraints=[cons],
+            options={"maxiter": maxiter, "ftol": 1e-10},
+        )
+        x0 = np.r_[T, z0]
+        x = self.pull_inside(np.r_[T, res.x], towards=x0)  # keeps T fixed
+        e, e0 = self.energy(x), self.energy(x0)
+        if e0 < e:  # SLSQP did not improve on the (feasible) start
+            return np.asarray(z0, dtype=float).copy(), e0
+        return x[1:], e
+
+    def energy_curve(
+        self, n: int = 25, optimise_shape: bool = True
+    ) -> tuple[FloatArray, FloatArray]:
+        """Energy [J] versus duration on ``n`` uniform T values [s] in ``[T_min, T_max]``.
+
+        With ``optimise_shape`` (default) each value is the minimum over the shape at that T (SLSQP,
+        warm-started along increasing T from the time-optimal shape, which is feasible for every
+        T >= T_min); otherwise the time-optimal shape is used for every T.
+        """
+        Ts = np.linspace(self.T_min, self.T_max, n)
+        z = self._x_topt[1:].copy()
+        E = np.empty(n)
+        for i, T in enumerate(Ts):
+            if optimise_shape:
+                z, E[i] = self._best_shape(float(T), z)
+            else:
+                E[i] = self.energy(np.r_[T, z])
+        return Ts, E
+
+    def energy_optimal(self, n_scan: int = 9) -> FloatArray:
+        """Minimum-energy decision over polytope and bounds.
+
+        A scan of ``n_scan`` durations with the best shape at each (:meth:`energy_curve`), a bounded
+        Brent search on T around the best scan point (inner SLSQP over the shape), then an SLSQP
+        polish over the full ``x``; the result is pulled inside the feasible set. Cached.
+        """
+        if self._x_eopt is not None:
+            return self._x_eopt.copy()
+        Ts = np.linspace(self.T_min, self.T_max, n_scan)
+        shapes, energies = [], []
+        z = self._x_topt[1:].copy()
+        for T in Ts:
+            z, e = self._best_shape(float(T), z)
+            shapes.append(z)
+            energies.append(e)
+        k = int(np.argmin(energies))
+        best = (energies[k], np.r_[Ts[k], shapes[k]])
+        lo, hi = Ts[max(k - 1, 0)], Ts[min(k + 1, n_scan - 1)]
+        z_lo = shapes[max(k - 1, 0)]  # feasible for every T >= its own T
+
+        def inner(T: float) -> float:
+            nonlocal best
+            zz, e = self._best_shape(T, z_lo)
+            if e < best[0]:
+                best = (e, np.r_[T, zz])
+            return e
+
+        minimize_scalar(inner, bounds=(lo, hi), method="bounded", options={"xatol": 1e-4 * self.T_min})
+        A, b = self.polytope()
+        lb, ub = self.bounds()
+        res = minimize(
+            self.energy,
+            best[1],
+            method="SLSQP",
+            bounds=list(zip(lb, ub)),
+            constraints=[{"type": "ineq", "fun": lambda x: b - A @ x, "jac": lambda x: -A}],
+            options={"maxiter": 100, "ftol": 1e-12},
+        )
+        x = self.pull_inside(res.x, towards=best[1])
+        if self.energy(x) < best[0]:
+            best = (self.energy(x), x)
+        self._x_eopt = np.asarray(best[1], dtype=float)
+        log.debug("energy-optimal T=%.4f s, E=%.3f J", self._x_eopt[0], best[0])
+        return self._x_eopt.copy()
+
+
+def direct_energy(arm: ArmModel, path: PathDynamics, x: ArrayLike, n: int = 2001) -> float:
+    """Reference energy [J] of ``x`` with one Pinocchio RNEA call per sample (slow; for tests).
+
+    ``n`` uniform samples in time, trapezoidal rule.
+    """
+    smp = path.samples(x, n)
+    tau = np.array(
+        [arm.rnea(q, qd, qdd, path.payload_kg) for q, qd, qdd in zip(smp["q"], smp["qd"], smp["qdd"])]
+    )
+    power = arm.electrical_power(tau, smp["qd"])
+    return float(np.trapezoid(power, smp["t"]))
