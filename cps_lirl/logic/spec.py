@@ -54,7 +54,8 @@ class Candidates:
     def __post_init__(self) -> None:
         self.tasks = np.asarray(self.tasks, dtype=np.int64).reshape(-1)
         self.resources = np.asarray(self.resources, dtype=np.int64).reshape(-1)
-        self.features = np.asarray(self.features, dtype=np.float64).reshape(len(self.tasks), -1)
+        feats = np.asarray(self.features, dtype=np.float64)
+        self.features = feats.reshape(len(self.tasks), feats.shape[-1] if feats.ndim == 2 else -1)
         if len(self.resources) != len(self.tasks):
             raise ValueError("Candidates: tasks and resources must have the same length")
 

@@ -36,25 +36,28 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     tasks = cands.tasks[idx]
     res = cands.resources[idx]
     # columns: one per free slot of each resource that appears among the feasible pairs
-    res_ids = [r for r in np.unique(res) if cands.slots.get(int(r), 0) > 0]
-    if not res_ids:
+    slots = np.array([max(int(cands.slots.get(int(r), 0)), 0) for r in np.unique(res)], dtype=np.int64)
+    res_ids = np.unique(res)
+    keep = slots[np.searchsorted(res_ids, res)] > 0
+    if not keep.any():
         return np.zeros(0, dtype=np.int64)
-    col_res = np.concatenate([np.full(int(cands.slots[int(r)]), r) for r in res_ids])
+    idx, tasks, res = idx[keep], tasks[keep], res[keep]
+    col_start = np.concatenate([[0], np.cumsum(slots)])[:-1]
+    n_cols = int(slots.sum())
     task_ids, row_of = np.unique(tasks, return_inverse=True)
-    n_rows, n_cols = len(task_ids), len(col_res)
+    n_rows = len(task_ids)
     s = np.asarray(scores, dtype=np.float64)[idx]
     big = 1.0 + 4.0 * (float(np.sum(np.abs(s))) + 1.0)
     cost = np.full((n_rows, n_cols), big)
     owner = np.full((n_rows, n_cols), -1, dtype=np.int64)
-    for j, r in enumerate(res_ids):
-        cols = np.flatnonzero(col_res == r)
-        sel = np.flatnonzero(res == r)
-        # a (task, resource) pair may appear once; keep the best score if repeated
-        for p in sel:
-            rr = row_of[p]
-            if owner[rr, cols[0]] < 0 or s[p] > -cost[rr, cols[0]]:
-                cost[rr, cols] = -s[p]
-                owner[rr, cols] = idx[p]
+    # each (task, resource) pair fills every free slot column of its resource
+    r_pos = np.searchsorted(res_ids, res)
+    reps = slots[r_pos]
+    pair_rep = np.repeat(np.arange(len(idx)), reps)
+    offs = np.arange(len(pair_rep)) - np.repeat(np.cumsum(reps) - reps, reps)
+    cols = col_start[r_pos][pair_rep] + offs
+    cost[row_of[pair_rep], cols] = -s[pair_rep]
+    owner[row_of[pair_rep], cols] = idx[pair_rep]
     if cands.allow_unassigned:
         stay = np.full((n_rows, n_rows), big)
         np.fill_diagonal(stay, 0.0)

@@ -69,6 +69,9 @@ class ProjectionResult:
         residual: largest continuous violation over all blocks, from the blocks themselves.
         solve_time_s: wall time of the whole projection.
         n_candidates, n_feasible: size of the discrete universe and of its feasible part.
+        executed_latent: the executed action written back in latent coordinates: the discrete
+            weights as given, the first block's projected point encoded into the continuous part
+            (for critics that learn on the executed action).
     """
 
     action: HybridAction
@@ -79,6 +82,7 @@ class ProjectionResult:
     solve_time_s: float = 0.0
     n_candidates: int = 0
     n_feasible: int = 0
+    executed_latent: np.ndarray | None = None
 
 
 class Projector:
@@ -134,5 +138,9 @@ class Projector:
         action = HybridAction(pairs, [r.x for r in qps], blocks)
         residual = max((r.residual for r in qps), default=0.0)
         status = "ok" if len(chosen) else "empty"
+        executed = z.copy()
+        if blocks and blocks[0].decoder is None:
+            k = blocks[0].n
+            executed[spec.n_features:spec.n_features + k] = np.clip(encode_block(blocks[0], qps[0].x), -1.0, 1.0)
         return ProjectionResult(action, chosen, status, qps, residual, time.perf_counter() - t0,
-                                len(cands), n_feasible)
+                                len(cands), n_feasible, executed)

@@ -1,0 +1,537 @@
+"""Robotic reducer assembly (R^2AMS): jobs x robot workcells, five operations per reducer.
+
+Description:
+    ``jobs`` reducers each need five operations in order (place bottom shell, small gear
+    assembling, large gear assembling, top shell, move reducer to buffer). Each operation is a
+    point-to-point motion of a workcell's arm (a UR robot from ``example-robot-data``) from the pose
+    where the arm stands to the operation's goal pose, carrying the operation's payload. A decision
+    point occurs whenever at least one workcell is idle and at least one operation is ready; all
+    idle workcells are assigned at once (a linear assignment) and each assigned operation gets its
+    trajectory parameters ``x = (T, sigma_2..sigma_5)`` (duration and B-spline time-scaling shape).
+    Between decision points the line runs event to event; idle workcells hold their pose and draw
+    holding power.
+
+Hybrid action (lirl mode):
+    latent ``z in [-1, 1]^12``: 7 weights over per-(operation, workcell) features (see
+    :meth:`AssemblySpec.candidates`) and 5 continuous entries decoded into each assigned
+    operation's duration range ``[T_min, T_max]`` and shape range, then projected onto the
+    trajectory polytope (joint velocity and acceleration limits along the whole trajectory).
+
+Raw mode (``projection="raw"``):
+    ``a in [-1, 1]^7``: ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
+    parameters over their box (no polytope). Discretely infeasible actions are rejected (nothing
+    happens, the violation is counted); kinematically infeasible trajectories are executed and
+    counted.
+
+Observation (``Dict``):
+    ``job_progress`` (J,) operations done / 5; ``job_busy`` (J,) time until the job's running
+    operation ends / time scale (clipped to 10); ``cell_busy`` (R,) time until each workcell is free
+    / time scale; ``cell_pose`` (R,) index of the pose the arm stands at / 5; ``cell_available`` (R,)
+    1 if the workcell is up; ``progress`` (1,) fraction of all operations started.
+
+Reward:
+    per step ``-(alpha * dC / s_C + (1 - alpha) * dE / s_E)``, with ``dC`` the growth of the
+    schedule's end time and ``dE`` the energy added (operations + holding), plus
+    ``alpha * m_C / s_C + (1 - alpha) * m_E / s_E`` on the last step, so an episode's rewards sum to
+    ``R = -(alpha * (C - m_C) / s_C + (1 - alpha) * (E - m_E) / s_E)`` with the scenario's
+    normalisation statistics (random feasible rollouts, stored in the scenario file).
+
+Episode end:
+    terminated when every operation has finished; truncated after ``max_steps`` (raw mode only:
+    projected episodes assign at least one operation per step).
+
+Arguments:
+    scenario: scenario name (``assembly/J10R3``) or path of a scenario file.
+    alpha: makespan weight in [0, 1] (default: the scenario's).
+    projection: ``"lirl"`` or ``"raw"``.
+    qp_backend: ``"osqp"`` or ``"piqp"``.
+    physical_check: the checker also samples every executed trajectory densely (200 points plus
+        the spline knots) against the URDF velocity and the scenario's acceleration limits, on top
+        of the declared rows (default off in training for speed; the tests and
+        ``cps-lirl evaluate --export`` verify exported schedules densely).
+    max_steps: step cap (default ``20 * jobs * 5``).
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from cps_lirl.errors import ConfigError, check_alpha
+from cps_lirl.envs.assembly_scenario import N_OPS, AssemblyScenario, load_scenario
+from cps_lirl.logic.constraints import Availability, Capacity, Eligibility, Precedence
+from cps_lirl.logic.spec import (
+    Block,
+    Candidates,
+    Checker,
+    ContinuousConstraint,
+    HybridAction,
+    HybridSpec,
+    block_row_violations,
+)
+from cps_lirl.paths import scenario_file
+from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
+
+SHAPE_DECODE_HALF_WIDTH = 0.15
+N_FEATURES = 7
+N_CONTINUOUS = 5
+
+
+# ------------------------------------------------------------------------------------------------
+# physics cache: one PathDynamics per (arm, start pose, goal pose, payload)
+# ------------------------------------------------------------------------------------------------
+@functools.lru_cache(maxsize=32)
+def _arm(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple) -> Any:
+    from cps_lirl.physics.robot import ArmModel, MotorModel
+
+    motor = MotorModel(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in motor_items}) if motor_items else MotorModel()
+    return ArmModel(robot, accel_limits=np.asarray(accel), motor=motor, velocity_scale=vscale)
+
+
+@functools.lru_cache(maxsize=4096)
+def _path(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple, q0: tuple, q1: tuple,
+          payload: float, ratio: float) -> Any:
+    from cps_lirl.physics.robot import PathDynamics
+
+    return PathDynamics(_arm(robot, accel, vscale, motor_items), np.asarray(q0), np.asarray(q1), payload,
+                        duration_ratio=ratio)
+
+
+def _motor_items(motor: dict[str, Any]) -> tuple:
+    return tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in motor.items()))
+
+
+# ------------------------------------------------------------------------------------------------
+# state
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class AssemblyState:
+    """The plant at a decision point; the arrays the declared constraints read (see logic.constraints)."""
+
+    now: float
+    load: np.ndarray  # (R,) int
+    capacity: np.ndarray  # (R,) int
+    available: np.ndarray  # (R,) bool
+    task_type: np.ndarray  # (T,) int, op index
+    eligible: np.ndarray  # (N_OPS, R) bool
+    pred: np.ndarray  # (T,) int
+    finished: np.ndarray  # (T,) bool
+    started: np.ndarray  # (T,) bool
+    pose: np.ndarray  # (R,) int: 0 home, k + 1 goal of op k
+    free_at: np.ndarray  # (R,) float
+    idle_since: np.ndarray  # (R,) float
+    running: np.ndarray  # (R,) int task or -1
+    job_next: np.ndarray  # (J,) int, next op not started
+    job_ready: np.ndarray  # (J,) float, time the job's last started op ends
+
+
+class TrajectoryLimits(ContinuousConstraint):
+    """Joint velocity (URDF) and acceleration (scenario) limits along each executed trajectory.
+
+    Declared as the trajectory polytope of :class:`~cps_lirl.physics.robot.PathDynamics` (rows
+    that bound the whole continuous trajectory). The checker rebuilds each path from the state,
+    counts violated rows and bounds, and (``physical=True``) also samples the trajectory densely
+    against the limits, independently of the rows.
+    """
+
+    name = "kinematics"
+
+    def __init__(self, spec: "AssemblySpec", physical: bool = True) -> None:
+        self.spec = spec
+        self.physical = physical
+
+    def violations(self, state: AssemblyState, action: HybridAction) -> int:
+        count = 0
+        for (task, res), x in zip(action.pairs, action.x):
+            if not (0 <= task < len(state.task_type) and 0 <= res < len(state.load)):
+                count += 1
+                continue
+            pose, op = int(state.pose[res]), int(state.task_type[task])
+            path = self.spec.path(int(res), pose, op)
+            count += block_row_violations([self.spec.block(int(res), pose, op)], [x])
+            if self.physical and np.all(np.isfinite(x)) and x[0] > 0:
+                chk = path.check(x, n=200)
+                count += int(chk["vel_ratio"] > 1 + 1e-9) + int(chk["acc_ratio"] > 1 + 1e-9)
+        return count
+
+
+class AssemblySpec(HybridSpec):
+    """The assembly logic: capacity, precedence, eligibility, availability; trajectory polytopes."""
+
+    n_features = N_FEATURES
+    n_continuous = N_CONTINUOUS
+
+    def __init__(self, scenario: AssemblyScenario, physical_check: bool = True) -> None:
+        self.sc = scenario
+        self.discrete = (Capacity(), Precedence(), Eligibility(), Availability())
+        self.continuous = (TrajectoryLimits(self, physical=physical_check),)
+        R = scenario.n_workcells
+        self._motor = _motor_items(scenario.motor)
+        # poses: 0 = each cell's home, k + 1 = goal of op k
+        self._paths: dict[tuple[int, int, int], Any] = {}
+        self._blocks: dict[tuple[int, int, int], Block] = {}
+        self.t_min = np.zeros((R, N_OPS + 1, N_OPS))
+        self.e_fast = np.zeros((R, N_OPS + 1, N_OPS))
+        for r in range(R):
+            for p in range(N_OPS + 1):
+                for k in range(N_OPS):
+                    path = self.path(r, p, k)
+                    self.t_min[r, p, k] = path.T_min
+                    self.e_fast[r, p, k] = path.energy(path.time_optimal())
+        self.t_scale = float(np.mean(self.t_min))
+        self.e_scale = float(np.mean(self.e_fast))
+        self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
+                                 for p in range(N_OPS + 1)] for r in range(R)])
+
+    def pose_q(self, r: int, p: int) -> np.ndarray:
+        return np.asarray(self.sc.workcells[r].home if p == 0 else self.sc.operations[p - 1].goal)
+
+    def path(self, r: int, pose: int, op: int) -> Any:
+        key = (r, pose, op)
+        path = self._paths.get(key)
+        if path is None:
+            cell = self.sc.workcells[r]
+            path = _path(cell.robot, self.sc.accel_limits, cell.velocity_scale, self._motor,
+                         tuple(self.pose_q(r, pose)), self.sc.operations[op].goal,
+                         self.sc.operations[op].payload_kg, self.sc.duration_ratio)
+            self._paths[key] = path
+        return path
+
+    # -- discrete universe -----------------------------------------------------------------------
+    def candidates(self, state: AssemblyState) -> Candidates:
+        jobs = np.flatnonzero(state.job_next < N_OPS)
+        R = len(state.load)
+        tasks = np.repeat(jobs * N_OPS + state.job_next[jobs], R)
+        res = np.tile(np.arange(R), len(jobs))
+        op = tasks % N_OPS
+        pose = state.pose[res]
+        feats = np.empty((len(tasks), N_FEATURES))
+        feats[:, 0] = 1.0
+        feats[:, 1] = (N_OPS - op) / N_OPS
+        feats[:, 2] = -self.t_min[res, pose, op] / self.t_scale
+        feats[:, 3] = -self.e_fast[res, pose, op] / self.e_scale
+        jw = np.clip(state.now - state.job_ready[tasks // N_OPS], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
+        feats[:, 4] = jw
+        feats[:, 5] = np.clip(state.now - state.idle_since[res], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
+        feats[:, 6] = op / (N_OPS - 1)
+        slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R)}
+        return Candidates(tasks, res, feats, slots)
+
+    # -- continuous blocks -----------------------------------------------------------------------
+    def block(self, r: int, pose: int, op: int) -> Block:
+        """The trajectory polytope of op ``op`` on workcell ``r`` standing at ``pose`` (cached)."""
+        key = (r, pose, op)
+        blk = self._blocks.get(key)
+        if blk is None:
+            path = self.path(r, pose, op)
+            A, b = path.polytope()
+            lb, ub = path.bounds()
+            shape0 = path.scaling.default_shape()
+            dlo = np.r_[path.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)]
+            dhi = np.r_[path.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)]
+            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key)
+            self._blocks[key] = blk
+        return blk
+
+    def blocks(self, state: AssemblyState, pairs: np.ndarray) -> list[Block]:
+        return [self.block(int(r), int(state.pose[r]), int(state.task_type[task])) for task, r in pairs]
+
+
+# ------------------------------------------------------------------------------------------------
+# environment
+# ------------------------------------------------------------------------------------------------
+def resolve_scenario(scenario: str | Path | AssemblyScenario) -> AssemblyScenario:
+    if isinstance(scenario, AssemblyScenario):
+        return scenario
+    p = Path(str(scenario))
+    if p.suffix == ".json" and p.exists():
+        return load_scenario(p)
+    return load_scenario(scenario_file(str(scenario)))
+
+
+class AssemblyEnv(gym.Env):
+    __doc__ = __doc__
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario: str | Path | AssemblyScenario = "assembly/J10R3", alpha: float | None = None,
+                 projection: str = "lirl", qp_backend: str = "osqp", physical_check: bool = False,
+                 max_steps: int | None = None) -> None:
+        super().__init__()
+        if projection not in ("lirl", "raw"):
+            raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        self.sc = resolve_scenario(scenario)
+        self.scenario_name = self.sc.name
+        self.alpha = check_alpha(self.sc.alpha if alpha is None else alpha, "env")
+        self.mode = projection
+        self.spec_logic = AssemblySpec(self.sc, physical_check=physical_check)
+        self.checker = Checker(self.spec_logic)
+        self.projector = Projector(self.spec_logic, backend=qp_backend)
+        J, R = self.sc.jobs, self.sc.n_workcells
+        self.J, self.R = J, R
+        self.max_steps = int(max_steps) if max_steps else 20 * J * N_OPS
+        norm = self.sc.normalisation
+        if norm is None:  # un-normalised scenario (e.g. while computing the statistics)
+            self.norm = (0.0, 1.0, 0.0, 1.0)
+        else:
+            self.norm = (norm.makespan_mean, norm.makespan_std, norm.energy_mean, norm.energy_std)
+        self.observation_space = spaces.Dict({
+            "job_progress": spaces.Box(0.0, 1.0, (J,), np.float32),
+            "job_busy": spaces.Box(0.0, 10.0, (J,), np.float32),
+            "cell_busy": spaces.Box(0.0, 10.0, (R,), np.float32),
+            "cell_pose": spaces.Box(0.0, 1.0, (R,), np.float32),
+            "cell_available": spaces.Box(0.0, 1.0, (R,), np.float32),
+            "progress": spaces.Box(0.0, 1.0, (1,), np.float32),
+        })
+        dim = self.spec_logic.latent_dim if projection == "lirl" else 2 + N_CONTINUOUS
+        self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
+        self._eligible = np.zeros((N_OPS, R), dtype=bool)
+        for r, c in enumerate(self.sc.workcells):
+            self._eligible[list(c.eligible_ops), r] = True
+        self.state: AssemblyState | None = None
+        self.records: list[dict[str, Any]] = []
+
+    # -- helpers -----------------------------------------------------------------------------------
+    def decision_state(self) -> AssemblyState:
+        assert self.state is not None, "call reset() first"
+        return self.state
+
+    def _obs(self) -> dict[str, np.ndarray]:
+        s = self.state
+        ts = self.spec_logic.t_scale
+        job_busy = np.clip((s.job_ready - s.now) / ts, 0.0, 10.0)
+        return {
+            "job_progress": (np.minimum(s.job_next, N_OPS) / N_OPS).astype(np.float32),
+            "job_busy": job_busy.astype(np.float32),
+            "cell_busy": np.clip((s.free_at - s.now) / ts, 0.0, 10.0).astype(np.float32),
+            "cell_pose": (s.pose / N_OPS).astype(np.float32),
+            "cell_available": s.available.astype(np.float32),
+            "progress": np.array([s.started.mean()], dtype=np.float32),
+        }
+
+    def _has_decision(self) -> bool:
+        """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""
+        s = self.state
+        cands = self.spec_logic.candidates(s)
+        feas = self.spec_logic.feasible_mask(s, cands)
+        self._cands = (cands, feas)
+        return bool(feas.any())
+
+    def _advance(self) -> float:
+        """Run events until a decision point or the end; returns holding energy accrued [J]."""
+        s = self.state
+        hold = 0.0
+        while not s.finished.all():
+            if self._has_decision():
+                break
+            busy = s.running >= 0
+            if not busy.any():
+                raise RuntimeError("assembly deadlock: no running operation and no feasible decision "
+                                   "(is every operation eligible on an available workcell?)")
+            t_next = float(np.min(s.free_at[busy]))
+            hold += self._hold(t_next)
+            s.now = t_next
+            done = busy & (s.free_at <= t_next)
+            for r in np.flatnonzero(done):
+                task = s.running[r]
+                s.finished[task] = True
+                s.running[r] = -1
+                s.load[r] = 0
+                s.idle_since[r] = s.free_at[r]
+        return hold
+
+    def _hold(self, t_next: float) -> float:
+        """Holding energy of idle, available workcells from now to ``t_next``."""
+        s = self.state
+        idle = (s.running < 0) & s.available
+        dt = max(t_next - s.now, 0.0)
+        if dt == 0.0 or not idle.any():
+            return 0.0
+        w = self.spec_logic.hold_w[np.flatnonzero(idle), s.pose[idle]]
+        return float(np.sum(w) * dt)
+
+    def _makespan_so_far(self) -> float:
+        s = self.state
+        return float(max(s.now, np.max(s.free_at)))
+
+    # -- gym API -----------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        J, R = self.J, self.R
+        T = J * N_OPS
+        tasks = np.arange(T)
+        self.state = AssemblyState(
+            now=0.0,
+            load=np.zeros(R, dtype=np.int64), capacity=np.ones(R, dtype=np.int64),
+            available=np.ones(R, dtype=bool), task_type=tasks % N_OPS, eligible=self._eligible,
+            pred=np.where(tasks % N_OPS == 0, -1, tasks - 1), finished=np.zeros(T, dtype=bool),
+            started=np.zeros(T, dtype=bool), pose=np.zeros(R, dtype=np.int64), free_at=np.zeros(R),
+            idle_since=np.zeros(R), running=np.full(R, -1, dtype=np.int64), job_next=np.zeros(J, dtype=np.int64),
+            job_ready=np.zeros(J),
+        )
+        self.records = []
+        self._energy = self._advance()
+        self._ops_energy = 0.0
+        self._hold_energy = self._energy
+        self._steps = 0
+        self._violations = 0
+        self._rejected = 0
+        self._return = 0.0
+        self._last_c = self._makespan_so_far()
+        return self._obs(), {"decision_time": self.state.now}
+
+    def _execute(self, pairs: np.ndarray, xs: list[np.ndarray]) -> float:
+        s = self.state
+        e_ops = 0.0
+        for (task, r), x in zip(pairs, xs):
+            task, r = int(task), int(r)
+            op, job = task % N_OPS, task // N_OPS
+            pose = int(s.pose[r])
+            path = self.spec_logic.path(r, pose, op)
+            x = np.asarray(x, dtype=np.float64)
+            energy = float(path.energy(x))
+            start, end = s.now, s.now + float(x[0])
+            self.records.append({"job": job, "op": op, "robot": r, "start": start, "end": end, "energy": energy,
+                                 "x": x.copy(), "pose_from": pose})
+            s.started[task] = True
+            s.running[r] = task
+            s.load[r] += 1
+            s.free_at[r] = end
+            s.pose[r] = op + 1
+            s.job_next[job] = op + 1
+            s.job_ready[job] = end
+            e_ops += energy
+        return e_ops
+
+    def _raw_action(self, a: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
+        s = self.state
+        a = np.clip(np.nan_to_num(np.asarray(a, dtype=np.float64), nan=0.0), -1.0, 1.0)
+        job = min(int((a[0] + 1.0) / 2.0 * self.J), self.J - 1)
+        r = min(int((a[1] + 1.0) / 2.0 * self.R), self.R - 1)
+        op = int(s.job_next[job])
+        task = job * N_OPS + min(op, N_OPS - 1) if op < N_OPS else job * N_OPS + N_OPS - 1
+        path = self.spec_logic.path(r, int(s.pose[r]), int(s.task_type[task]))
+        lb, ub = path.bounds()
+        x = lb + 0.5 * (a[2:2 + len(lb)] + 1.0) * (ub - lb)
+        return np.array([[task, r]]), [x]
+
+    def step(self, action: Any):
+        assert self.state is not None, "call reset() first"
+        s = self.state
+        self._steps += 1
+        info: dict[str, Any] = {}
+        if self.mode == "lirl" or isinstance(action, Preference):
+            pref = action if isinstance(action, Preference) else None
+            z = None if pref is not None else action
+            cands, feas = self._cands
+            res = self.projector.project(s, z, cands, feas, preference=pref)
+            pairs, xs = res.action.pairs, res.action.x
+            info["projection"] = {"status": res.status, "residual": res.residual, "solve_time_s": res.solve_time_s,
+                                  "qp_status": [q.status for q in res.qp], "blocks": res.action.blocks}
+            info["executed_latent"] = res.executed_latent
+            violations = self.checker.violations(s, res.action)
+            executed = True
+        else:
+            pairs, xs = self._raw_action(action)
+            violations = self.checker.violations(s, HybridAction(pairs, xs))
+            discrete_bad = sum(v for k, v in violations.items() if k != "kinematics")
+            executed = discrete_bad == 0
+            if not executed:
+                self._rejected += 1
+        cost = int(sum(violations.values()))
+        self._violations += cost
+        e_step = self._execute(pairs, xs) if executed else 0.0
+        self._ops_energy += e_step
+        hold = self._advance() if executed else 0.0
+        self._hold_energy += hold
+        e_step += hold
+        self._energy += e_step
+        c_now = self._makespan_so_far()
+        mc, sc_, me, se = self.norm
+        a = self.alpha
+        reward = -(a * (c_now - self._last_c) / sc_ + (1 - a) * e_step / se)
+        self._last_c = c_now
+        terminated = bool(s.finished.all())
+        truncated = (not terminated) and self._steps >= self.max_steps
+        if terminated:
+            reward += a * mc / sc_ + (1 - a) * me / se
+        self._return += reward
+        info.update({"cost": cost, "violations": violations, "executed": executed, "makespan": c_now,
+                     "energy": self._energy, "decision_time": s.now})
+        if terminated or truncated:
+            info["episode_metrics"] = self.episode_metrics()
+        return self._obs(), float(reward), terminated, truncated, info
+
+    # -- metrics and export ------------------------------------------------------------------------
+    def objective(self, makespan: float, energy: float) -> float:
+        mc, sc_, me, se = self.norm
+        return -(self.alpha * (makespan - mc) / sc_ + (1 - self.alpha) * (energy - me) / se)
+
+    def episode_metrics(self) -> dict[str, float]:
+        s = self.state
+        makespan = self._makespan_so_far()
+        return {
+            "makespan": makespan,
+            "energy": self._energy,
+            "energy_ops": self._ops_energy,
+            "energy_holding": self._hold_energy,
+            "objective": self.objective(makespan, self._energy),
+            "return": self._return,
+            "violations": float(self._violations),
+            "rejected": float(self._rejected),
+            "steps": float(self._steps),
+            "completed": float(s.finished.all()),
+        }
+
+    def export_record(self, directory: str | Path, samples: int = 25) -> list[Path]:
+        """Write ``schedule.json`` and ``robot.json`` for the most recent episode (atomically)."""
+        from cps_lirl.experiments.io import atomic_write_json
+
+        directory = Path(directory)
+        directory.mkdir(parents=True, exist_ok=True)
+        ops = []
+        for rec in self.records:
+            path = self.spec_logic.path(rec["robot"], rec["pose_from"], rec["op"])
+            x = rec["x"]
+            smp = path.samples(x, n=max(samples, 25))
+            ops.append({
+                "job": rec["job"], "op": rec["op"], "op_name": self.sc.operations[rec["op"]].name,
+                "robot": rec["robot"], "start": rec["start"], "end": rec["end"], "duration": rec["end"] - rec["start"],
+                "energy": rec["energy"], "payload_kg": path.payload_kg,
+                "q_start": path.q_start.tolist(), "q_goal": path.q_goal.tolist(),
+                "trajectory": {
+                    "type": "straight joint-space line, clamped uniform cubic B-spline time scaling s(t/T)",
+                    "T": float(x[0]), "shape": x[1:].tolist(),
+                    "sigma": path.scaling.full(x[1:]).tolist(),
+                    "knots": path.scaling.knots.tolist() if hasattr(path.scaling, "knots") else None,
+                },
+                "samples": {"t": (rec["start"] + smp["t"]).tolist(), "q": smp["q"].tolist(), "qd": smp["qd"].tolist()},
+            })
+        m = self.episode_metrics()
+        schedule = {"scenario": self.scenario_name, "alpha": self.alpha, "makespan": m["makespan"],
+                    "energy": m["energy"], "energy_ops": m["energy_ops"], "energy_holding": m["energy_holding"],
+                    "objective": m["objective"], "units": {"time": "s", "energy": "J", "angle": "rad"},
+                    "operations": ops}
+        robots = []
+        for r, cell in enumerate(self.sc.workcells):
+            arm = self.spec_logic.path(r, 0, 0).arm
+            robots.append({"robot": r, "model": cell.robot, "urdf": str(arm.urdf_path), "urdf_file": arm.urdf_path.name,
+                           "joint_names": list(arm.joint_names),
+                           "velocity_limits": arm.velocity_limits.tolist(), "velocity_scale": cell.velocity_scale,
+                           "acceleration_limits": arm.accel_limits.tolist(), "home": list(cell.home)})
+        p1 = atomic_write_json(directory / "schedule.json", schedule)
+        p2 = atomic_write_json(directory / "robot.json", {"units": {"velocity": "rad/s", "acceleration": "rad/s^2"},
+                                                          "workcells": robots})
+        return [p1, p2]
+
+
+def scenario_summary(env: AssemblyEnv) -> dict[str, Any]:
+    return {"name": env.scenario_name, "jobs": env.J, "workcells": env.R, "alpha": env.alpha}
+
+
+__all__ = ["AssemblyEnv", "AssemblySpec", "AssemblyState", "TrajectoryLimits"]

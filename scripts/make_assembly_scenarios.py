@@ -1,0 +1,92 @@
+"""Generate the assembly scenario files and their normalisation statistics.
+
+Usage::
+
+    python scripts/make_assembly_scenarios.py [--only J10R3 ...] [--episodes N]
+
+Writes ``scenarios/assembly/<name>.json``. The layout (poses, payloads, workcells) is written out
+below; the normalisation statistics (mean and standard deviation of makespan [s] and energy [J])
+come from random feasible rollouts: the ``random`` policy (uniform latent through the projection)
+with seeds ``0..episodes-1``, on the scenario's own physics. Re-run it after changing the physics
+or the layout; the files record how their statistics were made.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from cps_lirl.envs.assembly import AssemblyEnv
+from cps_lirl.envs.assembly_scenario import parse_scenario
+from cps_lirl.experiments.io import atomic_write_json
+
+HOME = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]
+OPERATIONS = [  # goal joint configuration [rad] of each operation's motion, payload carried [kg]
+    {"name": "place bottom shell", "goal": [0.9, -1.2, 1.4, -1.8, -1.571, 0.3], "payload_kg": 1.5},
+    {"name": "small gear assembling", "goal": [-0.6, -1.0, 1.2, -1.7, -1.571, -0.5], "payload_kg": 0.4},
+    {"name": "large gear assembling", "goal": [-1.2, -1.4, 1.8, -1.9, -1.571, 0.8], "payload_kg": 1.0},
+    {"name": "top shell", "goal": [1.4, -1.1, 1.0, -1.5, -1.571, 1.2], "payload_kg": 1.3},
+    {"name": "move reducer to buffer", "goal": [2.2, -0.8, 0.9, -1.6, -1.571, 0.0], "payload_kg": 3.5},
+]
+CELLS = {  # robot model and speed override of each workcell
+    "J10R3": [("ur5", 1.0), ("ur5", 1.0), ("ur5", 0.8)],
+    "J20R3": [("ur5", 1.0), ("ur5", 1.0), ("ur5", 0.8)],
+    "J50R5": [("ur5", 1.0), ("ur5", 1.0), ("ur5", 0.8), ("ur5", 0.8), ("ur10", 1.0)],
+    "J100R5": [("ur5", 1.0), ("ur5", 1.0), ("ur5", 0.8), ("ur10", 1.0), ("ur10", 0.8)],
+}
+JOBS = {"J10R3": 10, "J20R3": 20, "J50R5": 50, "J100R5": 100}
+EPISODES = {"J10R3": 200, "J20R3": 200, "J50R5": 100, "J100R5": 50}
+
+
+def layout(name: str) -> dict:
+    return {
+        "name": f"assembly/{name}",
+        "description": f"reducer assembly, {JOBS[name]} jobs x {len(CELLS[name])} robot workcells, 5 operations per reducer",
+        "jobs": JOBS[name],
+        "operations": OPERATIONS,
+        "workcells": [{"robot": r, "home": HOME, "eligible_ops": [0, 1, 2, 3, 4], "velocity_scale": v} for r, v in CELLS[name]],
+        "robot": {"accel_limits": [6.0] * 6, "duration_ratio": 4.0},
+        "motor": {},
+        "alpha": 0.5,
+    }
+
+
+def statistics(data: dict, episodes: int) -> dict:
+    env = AssemblyEnv(parse_scenario(data))
+    space = env.action_space
+    ms, es = [], []
+    for seed in range(episodes):
+        rng = np.random.default_rng(seed)
+        env.reset(seed=seed)
+        done = False
+        while not done:
+            _, _, term, trunc, info = env.step(rng.uniform(space.low, space.high))
+            done = term or trunc
+        m = info["episode_metrics"]
+        assert m["violations"] == 0
+        ms.append(m["makespan"])
+        es.append(m["energy"])
+    return {"makespan_mean": float(np.mean(ms)), "makespan_std": float(np.std(ms, ddof=1)),
+            "energy_mean": float(np.mean(es)), "energy_std": float(np.std(es, ddof=1)),
+            "episodes": episodes, "seed": 0, "policy": "random"}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", nargs="*", default=list(JOBS))
+    ap.add_argument("--episodes", type=int, default=None)
+    ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent.parent / "scenarios" / "assembly")
+    args = ap.parse_args()
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    for name in args.only:
+        data = layout(name)
+        data["normalisation"] = statistics(data, args.episodes or EPISODES[name])
+        path = atomic_write_json(args.out / f"{name}.json", data)
+        logging.info("%s: %s", path, data["normalisation"])
+
+
+if __name__ == "__main__":
+    main()
