@@ -1,0 +1,159 @@
+"""What every learning agent shares: the agent contract, batches, replay buffer, small networks."""
+
+from __future__ import annotations
+
+import abc
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import numpy as np
+import torch
+from torch import nn
+
+
+class Transition(NamedTuple):
+    """One environment step seen by an agent (all arrays are float32 numpy)."""
+
+    obs: np.ndarray
+    latent: np.ndarray
+    reward: float
+    next_obs: np.ndarray
+    terminated: bool
+    truncated: bool
+    cost: float
+    executed: np.ndarray | None = None  # executed action in latent coordinates (when the env reports it)
+
+
+class ReplayBatch(NamedTuple):
+    obs: torch.Tensor
+    latent: torch.Tensor
+    reward: torch.Tensor
+    next_obs: torch.Tensor
+    done: torch.Tensor
+    executed: torch.Tensor
+    index: np.ndarray
+
+
+def mlp(sizes: list[int], act: type[nn.Module] = nn.ReLU, out_act: type[nn.Module] | None = None) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for i in range(len(sizes) - 1):
+        layers.append(nn.Linear(sizes[i], sizes[i + 1]))
+        if i < len(sizes) - 2:
+            layers.append(act())
+        elif out_act is not None:
+            layers.append(out_act())
+    return nn.Sequential(*layers)
+
+
+class ReplayBuffer:
+    """Fixed-size FIFO replay buffer over flat observations and latents (saved with checkpoints)."""
+
+    def __init__(self, obs_dim: int, act_dim: int, size: int) -> None:
+        self.size = int(size)
+        self.obs = np.zeros((self.size, obs_dim), np.float32)
+        self.next_obs = np.zeros((self.size, obs_dim), np.float32)
+        self.latent = np.zeros((self.size, act_dim), np.float32)
+        self.executed = np.zeros((self.size, act_dim), np.float32)
+        self.reward = np.zeros(self.size, np.float32)
+        self.done = np.zeros(self.size, np.float32)
+        self.ptr = 0
+        self.full = False
+
+    def __len__(self) -> int:
+        return self.size if self.full else self.ptr
+
+    def add(self, t: Transition) -> None:
+        i = self.ptr
+        self.obs[i], self.next_obs[i], self.latent[i] = t.obs, t.next_obs, t.latent
+        self.executed[i] = t.latent if t.executed is None else t.executed
+        self.reward[i] = t.reward
+        self.done[i] = float(t.terminated)  # truncation bootstraps
+        self.ptr = (i + 1) % self.size
+        self.full = self.full or self.ptr == 0
+
+    def sample(self, n: int, rng: np.random.Generator, device: torch.device) -> ReplayBatch:
+        idx = rng.integers(0, len(self), size=n)
+        f = lambda a: torch.as_tensor(a[idx], device=device)  # noqa: E731
+        return ReplayBatch(f(self.obs), f(self.latent), f(self.reward), f(self.next_obs), f(self.done),
+                           f(self.executed), idx)
+
+    def state(self) -> dict[str, Any]:
+        n = len(self)
+        return {"obs": self.obs[:n], "next_obs": self.next_obs[:n], "latent": self.latent[:n],
+                "executed": self.executed[:n], "reward": self.reward[:n], "done": self.done[:n],
+                "ptr": self.ptr, "full": self.full}
+
+    def load(self, st: dict[str, Any]) -> None:
+        n = len(st["reward"])
+        for k in ("obs", "next_obs", "latent", "executed", "reward", "done"):
+            getattr(self, k)[:n] = np.asarray(st[k])
+        self.ptr, self.full = int(st["ptr"]), bool(st["full"])
+
+
+def config_from_options(cls: type, options: dict[str, Any], where: str) -> Any:
+    """Build a config dataclass from CLI/JSON options; unknown keys raise naming the allowed ones."""
+    from cps_lirl.errors import ConfigError
+
+    names = {f.name: f for f in fields(cls)}
+    unknown = sorted(set(options) - set(names))
+    if unknown:
+        raise ConfigError(where, unknown[0], "is not an option", sorted(names))
+    kwargs = {}
+    for k, v in options.items():
+        default = getattr(cls, k, None)
+        if isinstance(default, tuple) and isinstance(v, list):
+            v = tuple(v)
+        kwargs[k] = v
+    return cls(**kwargs)
+
+
+class Agent(abc.ABC):
+    """The agent contract: ``act(obs) -> z``, ``observe(transition)``, ``update()``, ``save``/``load``.
+
+    Agents see flat observations and latents in the env's box; they never special-case a domain.
+    """
+
+    name: str = "agent"
+
+    def __init__(self, obs_dim: int, act_dim: int, seed: int = 0, device: str = "auto") -> None:
+        self.obs_dim, self.act_dim = int(obs_dim), int(act_dim)
+        self.device = torch.device("cuda" if device == "auto" and torch.cuda.is_available() else
+                                   ("cpu" if device == "auto" else device))
+        self.rng = np.random.default_rng(seed)
+        self.steps = 0
+        self.last_losses: dict[str, float] = {}
+
+    @abc.abstractmethod
+    def act(self, obs: np.ndarray, explore: bool = True) -> np.ndarray:
+        """Latent for a flat observation (exploration noise applied when ``explore``)."""
+
+    @abc.abstractmethod
+    def observe(self, t: Transition, stream: Any = 0) -> None:
+        """Take one transition (``stream`` separates agents sharing parameters)."""
+
+    @abc.abstractmethod
+    def state_dict(self) -> dict[str, Any]:
+        ...
+
+    @abc.abstractmethod
+    def load_state_dict(self, st: dict[str, Any]) -> None:
+        ...
+
+    def config_dict(self) -> dict[str, Any]:
+        return asdict(self.cfg)  # type: ignore[attr-defined]
+
+    def save(self, path: str | Path) -> None:
+        from cps_lirl.experiments.io import atomic_write_bytes
+        import io
+
+        buf = io.BytesIO()
+        torch.save({"agent": self.name, "state": self.state_dict(), "rng": self.rng.bit_generator.state,
+                    "steps": self.steps}, buf)
+        atomic_write_bytes(path, buf.getvalue())
+
+    def load(self, path: str | Path) -> None:
+        ck = torch.load(path, map_location=self.device, weights_only=False)
+        self.load_state_dict(ck["state"])
+        self.rng.bit_generator.state = ck["rng"]
+        self.steps = int(ck["steps"])

@@ -1,0 +1,169 @@
+"""lirl-ppo: score-function policy gradient on the latent (the LIRL paper's Theorem 1 setting).
+
+A Gaussian policy ``pi_theta(z | s)`` over the latent; the environment projects the (clipped)
+sample, so the projection appears only in the return, never inside the score term:
+``grad J = E[sum_t grad log pi(z_t | s_t) A_t]``. Advantages by GAE(lambda) with a learned value
+baseline, the PPO clipped surrogate for stable steps (``clip=0`` gives the plain score-function
+estimator). Transitions are grouped by ``stream`` so that agents sharing parameters (one per
+traffic light, say) keep separate trajectories.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from cps_lirl.agents.base import Agent, Transition, config_from_options, mlp
+
+
+@dataclass
+class PPOConfig:
+    hidden: tuple[int, ...] = (128, 64)
+    """Hidden widths of the policy and value networks."""
+    lr: float = 3e-4
+    """Adam learning rate (policy and value)."""
+    gamma: float = 0.98
+    """Discount factor."""
+    gae_lambda: float = 0.95
+    """GAE lambda."""
+    rollout_steps: int = 512
+    """Transitions (over all streams) per policy update."""
+    epochs: int = 10
+    """Optimisation epochs per rollout."""
+    minibatch_size: int = 128
+    """Minibatch size."""
+    clip: float = 0.2
+    """PPO clip range (0: plain score-function gradient, one step per rollout)."""
+    ent_coef: float = 0.0
+    """Entropy bonus."""
+    vf_coef: float = 0.5
+    """Value loss weight."""
+    init_log_std: float = -0.5
+    """Initial log standard deviation of the latent policy."""
+    max_grad_norm: float = 0.5
+    """Gradient clipping."""
+    reward_scale: float = 1.0
+    """Rewards are multiplied by this before learning."""
+
+
+class PPOAgent(Agent):
+    name = "lirl-ppo"
+
+    def __init__(self, obs_dim: int, act_dim: int, seed: int = 0, device: str = "auto", **options: Any) -> None:
+        super().__init__(obs_dim, act_dim, seed, device)
+        self.cfg = c = config_from_options(PPOConfig, options, "agent lirl-ppo")
+        torch.manual_seed(seed)
+        self.mu = mlp([obs_dim, *c.hidden, act_dim], act=nn.Tanh).to(self.device)
+        self.log_std = nn.Parameter(torch.full((act_dim,), c.init_log_std, device=self.device))
+        self.v = mlp([obs_dim, *c.hidden, 1], act=nn.Tanh).to(self.device)
+        self.opt = torch.optim.Adam([*self.mu.parameters(), self.log_std, *self.v.parameters()], lr=c.lr)
+        self.gen = torch.Generator(device="cpu").manual_seed(seed)
+        self._streams: dict[Any, list[Transition]] = defaultdict(list)
+        self._ready: list[list[Transition]] = []
+        self._n = 0
+
+    def _dist(self, obs: torch.Tensor) -> torch.distributions.Normal:
+        return torch.distributions.Normal(self.mu(obs), self.log_std.exp().expand(obs.shape[0], -1))
+
+    @torch.no_grad()
+    def act(self, obs: np.ndarray, explore: bool = True) -> np.ndarray:
+        o = torch.as_tensor(np.asarray(obs, np.float32), device=self.device).unsqueeze(0)
+        mean = self.mu(o)[0]
+        if not explore:
+            return np.clip(mean.cpu().numpy(), -1.0, 1.0).astype(np.float32)
+        eps = torch.randn(self.act_dim, generator=self.gen).to(self.device)
+        z = mean + self.log_std.exp() * eps
+        # the unclipped sample is stored (its log-probability is the score term); the env clips
+        return z.cpu().numpy().astype(np.float32)
+
+    def observe(self, t: Transition, stream: Any = 0) -> None:
+        self._streams[stream].append(t._replace(reward=t.reward * self.cfg.reward_scale))
+        self._n += 1
+        self.steps += 1
+        if t.terminated or t.truncated:
+            self._ready.append(self._streams.pop(stream))
+        if self._n >= self.cfg.rollout_steps:
+            # cut open trajectories: they bootstrap from the value of their last next_obs
+            self._ready.extend(self._streams.values())
+            self._streams = defaultdict(list)
+            self.update()
+
+    def _flatten(self) -> dict[str, torch.Tensor]:
+        c = self.cfg
+        obs, z, adv, ret = [], [], [], []
+        for traj in self._ready:
+            o = np.stack([t.obs for t in traj])
+            o2 = np.stack([t.next_obs for t in traj])
+            r = np.array([t.reward for t in traj], np.float32)
+            term = np.array([t.terminated for t in traj], np.float32)
+            with torch.no_grad():
+                v = self.v(torch.as_tensor(o, device=self.device)).squeeze(-1).cpu().numpy()
+                v2 = self.v(torch.as_tensor(o2, device=self.device)).squeeze(-1).cpu().numpy()
+            a = np.zeros_like(r)
+            last = 0.0
+            for i in reversed(range(len(traj))):
+                delta = r[i] + c.gamma * v2[i] * (1 - term[i]) - v[i]
+                cont = 0.0 if i == len(traj) - 1 else 1.0
+                last = delta + c.gamma * c.gae_lambda * cont * last
+                a[i] = last
+            obs.append(o)
+            z.append(np.stack([t.latent for t in traj]))
+            adv.append(a)
+            ret.append(a + v)
+        f = lambda xs: torch.as_tensor(np.concatenate(xs), device=self.device)  # noqa: E731
+        return {"obs": f(obs), "z": f(z), "adv": f(adv), "ret": f(ret)}
+
+    def update(self) -> dict[str, float]:
+        c = self.cfg
+        d = self._flatten()
+        self._ready, self._n = [], 0
+        with torch.no_grad():
+            logp_old = self._dist(d["obs"]).log_prob(d["z"]).sum(-1)
+        adv = d["adv"]
+        adv = (adv - adv.mean()) / (adv.std() + 1e-8) if len(adv) > 1 else adv
+        n = len(adv)
+        epochs = c.epochs if c.clip > 0 else 1
+        losses = {}
+        for _ in range(epochs):
+            perm = torch.as_tensor(self.rng.permutation(n), device=self.device)
+            for lo in range(0, n, c.minibatch_size):
+                idx = perm[lo:lo + c.minibatch_size]
+                dist = self._dist(d["obs"][idx])
+                logp = dist.log_prob(d["z"][idx]).sum(-1)
+                if c.clip > 0:
+                    ratio = (logp - logp_old[idx]).exp()
+                    pg = -torch.min(ratio * adv[idx], ratio.clamp(1 - c.clip, 1 + c.clip) * adv[idx]).mean()
+                else:
+                    pg = -(logp * adv[idx]).mean()
+                vloss = (self.v(d["obs"][idx]).squeeze(-1) - d["ret"][idx]).pow(2).mean()
+                ent = dist.entropy().sum(-1).mean()
+                loss = pg + c.vf_coef * vloss - c.ent_coef * ent
+                self.opt.zero_grad()
+                loss.backward()
+                nn.utils.clip_grad_norm_([*self.mu.parameters(), self.log_std, *self.v.parameters()], c.max_grad_norm)
+                self.opt.step()
+                losses = {"losses/policy": float(pg), "losses/value": float(vloss), "losses/entropy": float(ent)}
+        self.last_losses = losses
+        return losses
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"mu": self.mu.state_dict(), "v": self.v.state_dict(), "log_std": self.log_std.detach().clone(),
+                "opt": self.opt.state_dict(), "gen": self.gen.get_state(),
+                "pending": {"streams": dict(self._streams), "ready": self._ready, "n": self._n}}
+
+    def load_state_dict(self, st: dict[str, Any]) -> None:
+        self.mu.load_state_dict(st["mu"])
+        self.v.load_state_dict(st["v"])
+        with torch.no_grad():
+            self.log_std.copy_(st["log_std"])
+        self.opt.load_state_dict(st["opt"])
+        self.gen.set_state(st["gen"])
+        p = st["pending"]
+        self._streams = defaultdict(list, {k: [Transition(*t) for t in v] for k, v in p["streams"].items()})
+        self._ready = [[Transition(*t) for t in traj] for traj in p["ready"]]
+        self._n = int(p["n"])
