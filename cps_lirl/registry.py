@@ -12,7 +12,10 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 
-class UnknownNameError(KeyError):
+from cps_lirl.errors import UserError
+
+
+class UnknownNameError(UserError):
     """A registry lookup failed; ``str()`` names the field and the allowed values."""
 
     def __init__(self, kind: str, name: str, known: list[str]) -> None:

@@ -1,6 +1,7 @@
 """Non-learning policies shared by every domain, and the policy contract.
 
-A *policy* is anything with ``reset(env, seed)`` and ``act(env, obs)``; ``act`` returns what the
+A *policy* is anything with ``reset(env, seed)`` and ``act(env, obs, agent=None)`` (``obs`` flat;
+``agent`` the PettingZoo agent id in multi-agent envs, else None); ``act`` returns what the
 environment's ``step`` takes: a latent (projected), a raw action (for a raw-mode env), or a
 :class:`~cps_lirl.projection.Preference` (a baseline's wish, projected so it stays legal).
 Domain baselines (dispatching rules, max-pressure, EDF, ...) live in :mod:`cps_lirl.planners` and
@@ -24,15 +25,15 @@ class Policy:
     def reset(self, env: Any, seed: int | None = None) -> None:
         self.rng = np.random.default_rng(seed)
 
-    def act(self, env: Any, obs: Any) -> Any:  # pragma: no cover - interface
+    def act(self, env: Any, obs: Any, agent: Any = None) -> Any:  # pragma: no cover - interface
         raise NotImplementedError
 
 
 class RandomLatentPolicy(Policy):
     """Uniform random latent in the env's action box, executed through the projection (feasible)."""
 
-    def act(self, env: Any, obs: Any) -> np.ndarray:
-        space = env.action_space
+    def act(self, env: Any, obs: Any, agent: Any = None) -> np.ndarray:
+        space = env.action_space(agent) if agent is not None else env.action_space
         return self.rng.uniform(space.low, space.high).astype(space.dtype)
 
 

@@ -1,0 +1,163 @@
+"""``cps-lirl``: list, train, evaluate and plot from the command line.
+
+Bad input (unknown scenario, agent or policy, malformed file, alpha outside [0, 1], a directory
+that is not a run) ends with one line naming the field and the allowed values, exit status 2, no
+traceback and nothing written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+from cps_lirl.errors import UserError
+
+log = logging.getLogger("cps_lirl")
+
+
+def _kv(items: Sequence[str] | None, flag: str) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for it in items or []:
+        key, sep, val = it.partition("=")
+        if not sep or not key:
+            raise UserError(f"{flag} {it!r}: expected KEY=VALUE")
+        try:
+            out[key] = json.loads(val)
+        except json.JSONDecodeError:
+            out[key] = val
+    return out
+
+
+def _fmt_metrics(mean: dict[str, float], keys: Sequence[str]) -> str:
+    parts = []
+    for k in keys:
+        if k in mean:
+            v = mean[k]
+            parts.append(f"{k} {v:.4g}" if abs(v) < 1e5 else f"{k} {v:.6g}")
+    return ", ".join(parts)
+
+
+HEADLINE = ("makespan", "energy", "objective", "delay", "throughput", "revenue", "success_rate", "violations")
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
+
+    reg = {"scenarios": SCENARIOS, "agents": AGENTS, "policies": POLICIES}[args.command]
+    for name in reg.names():
+        e = reg.entry(name)
+        print(f"{name:28s} {e.description}")
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.run import RunConfig, evaluate, train
+
+    cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
+                    env_options=_kv(args.env_opt, "--env-opt"), agent_options=_kv(args.set, "--set"),
+                    checkpoint_every=args.checkpoint_every, device=args.device)
+    run_dir = train(cfg, out=args.out, resume=args.resume, progress=not args.no_progress)
+    print(f"run directory: {run_dir}")
+    if args.eval_episodes > 0:
+        res = evaluate(str(run_dir), episodes=args.eval_episodes, export=run_dir / "export")
+        s = res.summary()
+        print(f"evaluation over {s['n_episodes']} episodes (greedy policy): {_fmt_metrics(s['mean'], HEADLINE)}")
+        print(f"exported: {', '.join(res.exported)}")
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.run import evaluate
+
+    popts = _kv(args.policy_opt, "--policy-opt")
+    if args.time_limit is not None:
+        popts["time_limit"] = args.time_limit
+    res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
+                   export=args.export, env_options=_kv(args.env_opt, "--env-opt"), policy_options=popts)
+    s = res.summary()
+    if args.json:
+        print(json.dumps({k: s[k] for k in ("scenario", "controller", "n_episodes", "mean", "std")}, indent=1))
+    else:
+        print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
+        if res.exported:
+            print(f"exported: {', '.join(res.exported)}")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.plots import energy_curve_plot
+
+    out = energy_curve_plot(args.scenario, Path(args.out) if args.out else None, points=args.points)
+    print(f"figure: {out}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="cps-lirl", description="Logic-informed RL for cyber-physical systems.")
+    p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    sub = p.add_subparsers(dest="command", required=True)
+    for name, help_ in (("scenarios", "list scenarios"), ("agents", "list learning agents"),
+                        ("policies", "list non-learning policies and baselines")):
+        sp = sub.add_parser(name, help=help_)
+        sp.set_defaults(func=cmd_list)
+
+    t = sub.add_parser("train", help="train an agent on a scenario")
+    t.add_argument("scenario")
+    t.add_argument("--agent", required=True)
+    t.add_argument("--episodes", type=int, default=200)
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--alpha", type=float, default=None, help="makespan weight in [0, 1] (assembly)")
+    t.add_argument("--out", default="runs", help="parent directory of run directories (or a run directory with --resume)")
+    t.add_argument("--resume", action="store_true", help="continue the newest matching run from its last checkpoint")
+    t.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    t.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
+    t.add_argument("--checkpoint-every", type=int, default=10)
+    t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
+    t.add_argument("--device", default="auto")
+    t.add_argument("--no-progress", action="store_true")
+    t.set_defaults(func=cmd_train)
+
+    e = sub.add_parser("evaluate", help="evaluate a run directory, or a policy on a scenario")
+    e.add_argument("source", help="RUN_DIR or SCENARIO")
+    e.add_argument("--policy", default=None)
+    e.add_argument("--episodes", type=int, default=5)
+    e.add_argument("--seed", type=int, default=10_000)
+    e.add_argument("--alpha", type=float, default=None)
+    e.add_argument("--export", default=None, metavar="DIR", help="write the first episode's checkable record here")
+    e.add_argument("--time-limit", type=float, default=None, help="solver time limit [s] for planner policies")
+    e.add_argument("--policy-opt", action="append", metavar="KEY=VALUE")
+    e.add_argument("--env-opt", action="append", metavar="KEY=VALUE")
+    e.add_argument("--json", action="store_true", help="print the summary as JSON")
+    e.set_defaults(func=cmd_evaluate)
+
+    pl = sub.add_parser("plot", help="figures")
+    psub = pl.add_subparsers(dest="figure", required=True)
+    ec = psub.add_parser("energy-curve", help="energy vs duration of each operation (U-shaped)")
+    ec.add_argument("scenario")
+    ec.add_argument("--out", default=None, help="PNG path (default: energy-curve_<scenario>.png)")
+    ec.add_argument("--points", type=int, default=25)
+    ec.set_defaults(func=cmd_plot)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    try:
+        return int(args.func(args) or 0)
+    except UserError as e:
+        print(f"cps-lirl: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cps-lirl: interrupted (results written so far are kept; resume with --resume)", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,54 @@
+"""Figures generated from the project's own models and results (matplotlib, Agg backend)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from cps_lirl.errors import UserError
+
+
+def _pyplot():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise UserError("plotting needs matplotlib: pip install 'cps-lirl[plot]'") from None
+    return plt
+
+
+def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) -> Path:
+    """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T)."""
+    from cps_lirl.envs.assembly import AssemblySpec, resolve_scenario
+    from cps_lirl.experiments.io import atomic_write_bytes
+
+    if not scenario.startswith("assembly/") and not scenario.endswith(".json"):
+        raise UserError(f"energy-curve: scenario {scenario!r} is not an assembly scenario (allowed: assembly/...)")
+    sc = resolve_scenario(scenario)
+    spec = AssemblySpec(sc)
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for k, op in enumerate(sc.operations):
+        pose = k  # the arm stands at the previous operation's goal (home for the first)
+        path = spec.path(0, pose, k)
+        Ts, E = path.energy_curve(points)
+        ax.plot(Ts, E, marker=".", label=f"{k}: {op.name} ({op.payload_kg:g} kg)")
+        i = int(np.argmin(E))
+        ax.plot(Ts[i], E[i], "k*", ms=9)
+    ax.set_xlabel("operation duration T [s]")
+    ax.set_ylabel("electrical energy [J]")
+    ax.set_title(f"{sc.name}: energy vs duration (workcell 0, {sc.workcells[0].robot}); * = minimum")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    out = out or Path(f"energy-curve_{sc.name.replace('/', '-')}.png")
+    import io
+
+    buf = io.BytesIO()
+    fig.tight_layout()
+    fig.savefig(buf, format="png", dpi=120)
+    plt.close(fig)
+    atomic_write_bytes(out, buf.getvalue())
+    return out

@@ -1,0 +1,492 @@
+"""Training and evaluation runs: config, run directory, metrics, checkpoints, resume.
+
+A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
+
+* ``config.json``: the resolved :class:`RunConfig` plus the code version;
+* ``episodes.csv``: one row per training episode (domain metrics, ``charts/``, ``cost/`` and
+  ``losses/`` keys);
+* ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes and ``checkpoints/latest.json``
+  pointing at the newest; ``final.pt`` when training ends;
+* ``evaluation.json`` after ``evaluate``.
+
+Everything is written atomically. ``train(..., resume=True)`` continues from the latest checkpoint:
+episode seeds are a function of (seed, episode), the agent's networks, optimisers, replay buffer
+and random generators are in the checkpoint, so a resumed run repeats the uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime as _dt
+import io
+import json
+import logging
+import platform
+import subprocess
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+import numpy as np
+
+from cps_lirl.agents.base import Agent, Transition
+from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.experiments.io import atomic_write_json, atomic_write_text
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class RunConfig:
+    """One training run."""
+
+    scenario: str
+    """Scenario name (``cps-lirl scenarios``)."""
+    agent: str
+    """Agent name (``cps-lirl agents``)."""
+    episodes: int = 200
+    """Training episodes."""
+    seed: int = 0
+    """Seed of everything (networks, exploration, episode seeds)."""
+    alpha: float | None = None
+    """Trade-off weight where the domain has one (None: the scenario's)."""
+    env_options: dict[str, Any] = field(default_factory=dict)
+    """Extra keyword options of the environment."""
+    agent_options: dict[str, Any] = field(default_factory=dict)
+    """Agent config overrides (see the agent's config dataclass)."""
+    checkpoint_every: int = 10
+    """Episodes between checkpoints."""
+    device: str = "auto"
+    """torch device (``auto``: CUDA when present, else CPU)."""
+
+
+def code_version() -> dict[str, str]:
+    import cps_lirl
+    import torch
+
+    out = {"cps_lirl": cps_lirl.__version__, "python": platform.python_version(), "torch": torch.__version__}
+    try:
+        root = Path(__file__).resolve().parents[2]
+        out["git"] = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"], capture_output=True,
+                                    text=True, timeout=5).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return out
+
+
+def seed_everything(seed: int) -> None:
+    """The one place global generators are seeded (torch; numpy generators are explicit objects)."""
+    import random
+
+    import torch
+
+    random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def episode_seed(seed: int, episode: int) -> int:
+    return int(seed) * 1_000_003 + int(episode)
+
+
+def is_multiagent(env: Any) -> bool:
+    return hasattr(env, "possible_agents") and callable(getattr(env, "observation_space", None))
+
+
+def env_options_for(scenario: str, alpha: float | None, extra: dict[str, Any]) -> dict[str, Any]:
+    opts = dict(extra)
+    if alpha is not None:
+        opts["alpha"] = check_alpha(alpha)
+    return opts
+
+
+def build_env(scenario: str, alpha: float | None = None, **extra: Any) -> Any:
+    SCENARIOS.entry(scenario)  # raises UnknownNameError listing the scenarios
+    return SCENARIOS.build(scenario, **env_options_for(scenario, alpha, extra))
+
+
+class Flattener:
+    """Flattens Dict observations with ``gymnasium.spaces.flatten`` (never by position)."""
+
+    def __init__(self, space: Any) -> None:
+        from gymnasium import spaces
+
+        self.space = space
+        self.dim = int(spaces.flatdim(space))
+        self._flatten = spaces.flatten
+
+    def __call__(self, obs: Any) -> np.ndarray:
+        return np.asarray(self._flatten(self.space, obs), dtype=np.float32)
+
+
+def _spaces(env: Any) -> tuple[Any, Any]:
+    if is_multiagent(env):
+        a0 = env.possible_agents[0]
+        return env.observation_space(a0), env.action_space(a0)
+    return env.observation_space, env.action_space
+
+
+def build_agent(name: str, env: Any, seed: int, options: dict[str, Any], device: str = "auto") -> Agent:
+    obs_space, act_space = _spaces(env)
+    return AGENTS.build(name, obs_dim=Flattener(obs_space).dim, act_dim=int(np.prod(act_space.shape)), seed=seed,
+                        device=device, **options)
+
+
+# ------------------------------------------------------------------------------------------------
+# episodes
+# ------------------------------------------------------------------------------------------------
+def run_episode(env: Any, act: Any, seed: int, observe: Any = None) -> dict[str, float]:
+    """One episode; ``act(obs, agent_id) -> action``; ``observe(transition, agent_id)`` for learners.
+
+    Returns the env's episode metrics plus ``charts/episodic_return``, ``cost/episode`` and
+    ``charts/length``.
+    """
+    if is_multiagent(env):
+        return _run_parallel(env, act, seed, observe)
+    obs_space = env.observation_space
+    flat = Flattener(obs_space)
+    obs, _ = env.reset(seed=seed)
+    o = flat(obs)
+    ret, cost, n = 0.0, 0.0, 0
+    metrics: dict[str, float] = {}
+    while True:
+        a = act(o, None)
+        obs2, r, term, trunc, info = env.step(a)
+        o2 = flat(obs2)
+        ret += float(r)
+        cost += float(info.get("cost", 0))
+        n += 1
+        if observe is not None:
+            observe(Transition(o, np.asarray(a, np.float32), float(r), o2, bool(term), bool(trunc),
+                               float(info.get("cost", 0)), _executed(info, a)), None)
+        o = o2
+        if term or trunc:
+            metrics = dict(info.get("episode_metrics", {}))
+            break
+    metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
+    return metrics
+
+
+def _executed(info: dict[str, Any], a: Any) -> np.ndarray | None:
+    ex = info.get("executed_latent")
+    return None if ex is None else np.asarray(ex, np.float32)
+
+
+def _run_parallel(env: Any, act: Any, seed: int, observe: Any) -> dict[str, float]:
+    flat = Flattener(env.observation_space(env.possible_agents[0]))
+    obs, _ = env.reset(seed=seed)
+    ret, cost, n = 0.0, 0.0, 0
+    metrics: dict[str, float] = {}
+    while env.agents:
+        o = {a: flat(obs[a]) for a in env.agents}
+        actions = {a: act(o[a], a) for a in env.agents}
+        obs2, rew, term, trunc, infos = env.step(actions)
+        n += 1
+        for a in actions:
+            r = float(rew.get(a, 0.0))
+            info = infos.get(a, {})
+            ret += r
+            cost += float(info.get("cost", 0))
+            if observe is not None and a in obs2:
+                observe(Transition(o[a], np.asarray(actions[a], np.float32), r, flat(obs2[a]), bool(term.get(a, False)),
+                                   bool(trunc.get(a, False)), float(info.get("cost", 0)), _executed(info, actions[a])), a)
+            if "episode_metrics" in info:
+                metrics = dict(info["episode_metrics"])
+        obs = obs2
+    metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
+    return metrics
+
+
+# ------------------------------------------------------------------------------------------------
+# metrics sink
+# ------------------------------------------------------------------------------------------------
+class EpisodeLog:
+    """``episodes.csv`` (always) and TensorBoard (when installed); header fixed by the first row."""
+
+    def __init__(self, path: Path, tensorboard_dir: Path | None = None) -> None:
+        self.path = path
+        self.rows: list[dict[str, Any]] = []
+        if path.exists():
+            with path.open() as f:
+                self.rows = list(csv.DictReader(f))
+        self.tb = None
+        if tensorboard_dir is not None:
+            try:
+                from torch.utils.tensorboard import SummaryWriter
+
+                self.tb = SummaryWriter(str(tensorboard_dir))
+            except Exception:  # tensorboard not installed: CSV only
+                self.tb = None
+
+    def truncate(self, n_episodes: int) -> None:
+        self.rows = [r for r in self.rows if int(r["episode"]) < n_episodes]
+        self._write()
+
+    def append(self, row: dict[str, Any]) -> None:
+        self.rows.append(row)
+        self._write()
+        if self.tb is not None:
+            for k, v in row.items():
+                if isinstance(v, (int, float)) and k != "episode":
+                    self.tb.add_scalar(k, v, int(row["episode"]))
+
+    def _write(self) -> None:
+        if not self.rows:
+            atomic_write_text(self.path, "")
+            return
+        keys: list[str] = []
+        for r in self.rows:
+            keys.extend(k for k in r if k not in keys)
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=keys, lineterminator="\n")
+        w.writeheader()
+        w.writerows(self.rows)
+        atomic_write_text(self.path, buf.getvalue())
+
+
+# ------------------------------------------------------------------------------------------------
+# train
+# ------------------------------------------------------------------------------------------------
+def run_name(cfg: RunConfig) -> str:
+    t = _dt.datetime.now().strftime("%Y%m%d-%H%M%S-%f")
+    return f"{cfg.scenario.replace('/', '-')}__{cfg.agent}__{cfg.seed}__{t}"
+
+
+def is_run_dir(path: Path) -> bool:
+    return (path / "config.json").is_file() and (path / "checkpoints").is_dir()
+
+
+def load_run_config(run_dir: Path) -> RunConfig:
+    if not is_run_dir(run_dir):
+        raise UserError(f"{run_dir} is not a run directory (no config.json and checkpoints/); "
+                        "give a directory written by 'cps-lirl train'")
+    data = json.loads((run_dir / "config.json").read_text())["run"]
+    return RunConfig(**data)
+
+
+def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
+    ptr = run_dir / "checkpoints" / "latest.json"
+    if not ptr.is_file():
+        return None
+    d = json.loads(ptr.read_text())
+    return int(d["episodes_done"]), run_dir / "checkpoints" / d["file"]
+
+
+def find_resumable(out: Path, cfg: RunConfig) -> Path | None:
+    """The newest run under ``out`` with the same scenario, agent and seed (or ``out`` itself)."""
+    if is_run_dir(out):
+        return out
+    prefix = f"{cfg.scenario.replace('/', '-')}__{cfg.agent}__{cfg.seed}__"
+    cands = sorted(p for p in out.glob(prefix + "*") if is_run_dir(p))
+    return cands[-1] if cands else None
+
+
+def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progress: bool = True) -> Path:
+    """Train ``cfg.agent`` on ``cfg.scenario``; returns the run directory."""
+    out = Path(out)
+    SCENARIOS.entry(cfg.scenario)
+    AGENTS.entry(cfg.agent)
+    if cfg.alpha is not None:
+        cfg.alpha = check_alpha(cfg.alpha)
+    if cfg.episodes < 1:
+        raise ConfigError("train", "episodes", f"is {cfg.episodes}", "a positive integer")
+    run_dir: Path | None = find_resumable(out, cfg) if resume else None
+    start = 0
+    if run_dir is not None:
+        saved = load_run_config(run_dir)
+        saved.episodes = cfg.episodes
+        cfg = saved
+    seed_everything(cfg.seed)
+    env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)
+    agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
+    if run_dir is not None:
+        ck = latest_checkpoint(run_dir)
+        if ck is not None:
+            start, path = ck
+            agent.load(path)
+            log.info("resuming %s from %s (%d episodes done)", run_dir, path.name, start)
+        else:
+            log.info("resuming %s from the start (no checkpoint yet)", run_dir)
+    else:
+        run_dir = out / run_name(cfg)
+        (run_dir / "checkpoints").mkdir(parents=True, exist_ok=False)
+    atomic_write_json(run_dir / "config.json", {"run": asdict(cfg), "agent_config": agent.config_dict(),
+                                                "code": code_version()})
+    elog = EpisodeLog(run_dir / "episodes.csv", run_dir / "tb")
+    elog.truncate(start)
+    hook = _projection_hook(agent, env)
+    act = lambda o, _a: agent.act(o, explore=True)  # noqa: E731
+
+    def observe(t: Transition, stream: Any) -> None:
+        if hook is not None:
+            hook.remember(agent, t)
+        agent.observe(t, stream)
+
+    bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
+    for ep in bar:
+        m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
+        row = {"episode": ep, **m, **agent.last_losses, "charts/steps": agent.steps}
+        elog.append(row)
+        if hasattr(bar, "set_postfix"):
+            bar.set_postfix(ret=f"{m['charts/episodic_return']:.3f}", viol=int(m.get("violations", m["cost/episode"])))
+        if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+            save_checkpoint(run_dir, agent, ep + 1)
+    agent.save(run_dir / "final.pt")
+    return run_dir
+
+
+def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int) -> Path:
+    name = f"ep{episodes_done:06d}.pt"
+    path = run_dir / "checkpoints" / name
+    agent.save(path)
+    atomic_write_json(run_dir / "checkpoints" / "latest.json", {"episodes_done": episodes_done, "file": name})
+    return path
+
+
+def _progress(it: Any, on: bool, desc: str, initial: int, total: int) -> Any:
+    if not on:
+        return it
+    from tqdm.auto import tqdm
+
+    return tqdm(it, desc=desc, initial=initial, total=total, unit="ep", dynamic_ncols=True)
+
+
+class _ProjectedHook:
+    """For ``critic_input="projected"``: re-projects actor latents differentiably in the update.
+
+    Remembers, per replay slot, the first continuous block of the executed action; the actor's
+    continuous latent is decoded, projected with :func:`project_torch` and encoded back; the
+    discrete weights pass straight through.
+    """
+
+    def __init__(self, n_features: int, size: int) -> None:
+        from cps_lirl.projection.qp import QPProjector
+
+        self.n_features = n_features
+        self.blocks: list[Any] = [None] * size
+        self.qp = QPProjector()
+        self.pending: Any = None
+
+    def remember(self, agent: Any, t: Transition) -> None:
+        self.blocks[agent.buffer.ptr] = self.pending
+        self.pending = None
+
+    def __call__(self, z: Any, index: np.ndarray) -> Any:
+        import torch
+
+        from cps_lirl.projection.torch_layer import project_torch
+
+        rows = []
+        nf = self.n_features
+        for i, k in enumerate(index):
+            blk = self.blocks[int(k)]
+            if blk is None:
+                rows.append(z[i])
+                continue
+            n = blk.n
+            lo = torch.as_tensor(blk.decode_lo, dtype=z.dtype)
+            hi = torch.as_tensor(blk.decode_hi, dtype=z.dtype)
+            zc = z[i, nf:nf + n].clamp(-1, 1)
+            v = lo + 0.5 * (zc + 1) * (hi - lo)
+            x = project_torch(v.double(), blk, self.qp).to(z.dtype)
+            span = torch.where(hi > lo, hi - lo, torch.ones_like(hi))
+            rows.append(torch.cat([z[i, :nf], 2 * (x - lo) / span - 1, z[i, nf + n:]]))
+        return torch.stack(rows)
+
+
+def _projection_hook(agent: Agent, env: Any) -> _ProjectedHook | None:
+    if getattr(getattr(agent, "cfg", None), "critic_input", "latent") != "projected":
+        return None
+    spec = getattr(getattr(env, "unwrapped", env), "spec_logic", None)
+    if spec is None:
+        raise ConfigError("agent", "critic_input", "is 'projected' but the env exposes no spec_logic", ("latent",))
+    hook = _ProjectedHook(spec.n_features, agent.buffer.size)  # type: ignore[attr-defined]
+    agent.projection_hook = hook  # type: ignore[attr-defined]
+    orig_step = env.step
+
+    def step(action: Any):  # capture the executed block for the replay slot
+        out = orig_step(action)
+        blocks = out[-1].get("projection", {}).get("blocks") or []
+        hook.pending = blocks[0] if blocks else None
+        return out
+
+    env.step = step
+    return hook
+
+
+# ------------------------------------------------------------------------------------------------
+# evaluate
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class EvalResult:
+    source: str
+    scenario: str
+    controller: str
+    episodes: list[dict[str, float]]
+    exported: list[str]
+
+    def summary(self) -> dict[str, Any]:
+        keys = [k for k in self.episodes[0] if isinstance(self.episodes[0][k], (int, float))]
+        mean = {k: float(np.mean([e[k] for e in self.episodes])) for k in keys}
+        std = {k: float(np.std([e[k] for e in self.episodes])) for k in keys}
+        return {"source": self.source, "scenario": self.scenario, "controller": self.controller,
+                "n_episodes": len(self.episodes), "mean": mean, "std": std, "episodes": self.episodes,
+                "exported": self.exported}
+
+
+def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: int = 10_000, alpha: float | None = None,
+             export: str | Path | None = None, env_options: dict[str, Any] | None = None,
+             policy_options: dict[str, Any] | None = None) -> EvalResult:
+    """Evaluate a trained run (``source`` = run directory) or a named policy on a scenario.
+
+    The first episode's checkable record is exported to ``export`` when given.
+    """
+    if episodes < 1:
+        raise ConfigError("evaluate", "episodes", f"is {episodes}", "a positive integer")
+    if alpha is not None:
+        alpha = check_alpha(alpha)
+    src = Path(source)
+    env_options = dict(env_options or {})
+    if policy is None:
+        if source in SCENARIOS:
+            raise UserError(f"evaluate {source}: give --policy NAME (allowed: {', '.join(POLICIES.names())}) "
+                            "or a run directory")
+        cfg = load_run_config(src)
+        env = build_env(cfg.scenario, cfg.alpha if alpha is None else alpha, **{**cfg.env_options, **env_options})
+        agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
+        ck = src / "final.pt"
+        if not ck.is_file():
+            latest = latest_checkpoint(src)
+            if latest is None:
+                raise UserError(f"{src} has no final.pt and no checkpoint to evaluate")
+            ck = latest[1]
+        agent.load(ck)
+        act = lambda o, _a: agent.act(o, explore=False)  # noqa: E731
+        scenario, controller = cfg.scenario, f"{cfg.agent} ({src.name})"
+    else:
+        SCENARIOS.entry(source)
+        pol = POLICIES.build(policy, **(policy_options or {}))
+        env = build_env(source, alpha, **{**getattr(pol, "env_options", {}), **env_options})
+        scenario, controller = source, policy
+        pol.reset(env, seed)
+        raw_env = env.unwrapped if hasattr(env, "unwrapped") else env
+        act = lambda o, a: pol.act(raw_env, o, a)  # noqa: E731
+    rows = []
+    exported: list[str] = []
+    for i in range(episodes):
+        m = run_episode(env, act, seed + i)
+        rows.append(m)
+        if i == 0 and export is not None:
+            target = env.unwrapped if hasattr(env, "unwrapped") else env
+            exported = [str(p) for p in target.export_record(Path(export))]
+    res = EvalResult(str(source), scenario, controller, rows, exported)
+    if export is not None:
+        atomic_write_json(Path(export) / "evaluation.json", res.summary())
+    if policy is None:
+        atomic_write_json(src / "evaluation.json", res.summary())
+    return res
+
+
+def iter_rows(path: Path) -> Iterator[dict[str, str]]:
+    with path.open() as f:
+        yield from csv.DictReader(f)
