@@ -24,12 +24,19 @@ from cps_lirl.envs.assembly_scenario import parse_scenario
 from cps_lirl.experiments.io import atomic_write_json
 
 HOME = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]
-OPERATIONS = [  # goal joint configuration [rad] of each operation's motion, payload carried [kg]
-    {"name": "place bottom shell", "goal": [0.9, -1.2, 1.4, -1.8, -1.571, 0.3], "payload_kg": 1.5},
-    {"name": "small gear assembling", "goal": [-0.6, -1.0, 1.2, -1.7, -1.571, -0.5], "payload_kg": 0.4},
-    {"name": "large gear assembling", "goal": [-1.2, -1.4, 1.8, -1.9, -1.571, 0.8], "payload_kg": 1.0},
-    {"name": "top shell", "goal": [1.4, -1.1, 1.0, -1.5, -1.571, 1.2], "payload_kg": 1.3},
-    {"name": "move reducer to buffer", "goal": [2.2, -0.8, 0.9, -1.6, -1.571, 0.0], "payload_kg": 3.5},
+# Each operation fetches its part at "pick" (approach, unloaded) and brings it to "goal" (transfer,
+# carrying payload_kg). Joint configurations [rad] of a UR arm around one assembly fixture.
+OPERATIONS = [
+    {"name": "place bottom shell", "pick": [1.2, -1.0, 1.3, -1.9, -1.571, 0.3],
+     "goal": [0.0, -1.2, 1.5, -1.9, -1.571, 0.0], "payload_kg": 1.5},
+    {"name": "small gear assembling", "pick": [-0.9, -1.1, 1.6, -2.0, -1.571, -0.5],
+     "goal": [0.05, -1.15, 1.45, -1.85, -1.571, 0.4], "payload_kg": 0.4},
+    {"name": "large gear assembling", "pick": [-1.4, -1.3, 1.8, -2.0, -1.571, 0.6],
+     "goal": [-0.05, -1.15, 1.45, -1.85, -1.571, -0.4], "payload_kg": 1.0},
+    {"name": "top shell", "pick": [1.6, -0.9, 1.1, -1.8, -1.571, 1.0],
+     "goal": [0.0, -1.25, 1.5, -1.85, -1.571, 0.2], "payload_kg": 1.3},
+    {"name": "move reducer to buffer", "pick": [0.0, -1.3, 1.55, -1.85, -1.571, 0.0],
+     "goal": [2.2, -0.8, 0.9, -1.6, -1.571, 0.0], "payload_kg": 3.5},
 ]
 CELLS = {  # robot model and speed override of each workcell
     "J10R3": [("ur5", 1.0), ("ur5", 1.0), ("ur5", 0.8)],

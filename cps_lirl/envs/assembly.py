@@ -2,23 +2,23 @@
 
 Description:
     ``jobs`` reducers each need five operations in order (place bottom shell, small gear
-    assembling, large gear assembling, top shell, move reducer to buffer). Each operation is a
-    point-to-point motion of a workcell's arm (a UR robot from ``example-robot-data``) from the pose
-    where the arm stands to the operation's goal pose, carrying the operation's payload. A decision
-    point occurs whenever at least one workcell is idle and at least one operation is ready; all
-    idle workcells are assigned at once (a linear assignment) and each assigned operation gets its
-    trajectory parameters ``x = (T, sigma_2..sigma_5)`` (duration and B-spline time-scaling shape).
-    Between decision points the line runs event to event; idle workcells hold their pose and draw
-    holding power.
+    assembling, large gear assembling, top shell, move reducer to buffer). An operation is a motion
+    of a workcell's arm (a UR robot from ``example-robot-data``): an unloaded approach from where the
+    arm stands to the part's pick pose, then a loaded transfer to the operation's goal pose (see
+    :class:`OperationMotion`). A decision point occurs whenever at least one workcell is idle and
+    at least one operation is ready; all idle workcells are assigned at once (a linear assignment)
+    and each assigned operation gets its trajectory parameters ``x = (T_a, shape_a, T_t, shape_t)``
+    (duration and B-spline time-scaling shape of each segment). Between decision points the line
+    runs event to event; idle workcells hold their pose and draw holding power.
 
 Hybrid action (lirl mode):
-    latent ``z in [-1, 1]^12``: 7 weights over per-(operation, workcell) features (see
-    :meth:`AssemblySpec.candidates`) and 5 continuous entries decoded into each assigned
-    operation's duration range ``[T_min, T_max]`` and shape range, then projected onto the
+    latent ``z in [-1, 1]^17``: 7 weights over per-(operation, workcell) features (see
+    :meth:`AssemblySpec.candidates`) and 10 continuous entries decoded into each assigned
+    operation's duration ranges ``[T_min, T_max]`` and shape ranges, then projected onto the
     trajectory polytope (joint velocity and acceleration limits along the whole trajectory).
 
 Raw mode (``projection="raw"``):
-    ``a in [-1, 1]^7``: ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
+    ``a in [-1, 1]^12``: ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
     parameters over their box (no polytope). Discretely infeasible actions are rejected (nothing
     happens, the violation is counted); kinematically infeasible trajectories are executed and
     counted.
@@ -80,7 +80,7 @@ from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
 
 SHAPE_DECODE_HALF_WIDTH = 0.15
 N_FEATURES = 7
-N_CONTINUOUS = 5
+N_CONTINUOUS = 10
 
 
 # ------------------------------------------------------------------------------------------------
@@ -105,6 +105,83 @@ def _path(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tupl
 
 def _motor_items(motor: dict[str, Any]) -> tuple:
     return tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in motor.items()))
+
+
+class OperationMotion:
+    """One operation's arm motion: an unloaded *approach* from where the arm stands to the part's
+    pick pose, then a loaded *transfer* from the pick pose to the operation's goal pose.
+
+    Decision ``x = (T_a, shape_a, T_t, shape_t)`` (2 x 5 numbers; see
+    :class:`~cps_lirl.physics.robot.PathDynamics`). The segments are independent, so the polytope is
+    block diagonal, the time- and energy-optimal decisions are those of each segment, and the
+    duration is ``T_a + T_t``. The arm is at rest between segments (both time scalings start and
+    end at rest), so the whole motion is continuous in position and velocity.
+    """
+
+    def __init__(self, approach: Any, transfer: Any) -> None:
+        self.segments = (approach, transfer)
+        self.approach, self.transfer = approach, transfer
+        self.arm = transfer.arm
+        self.scaling = transfer.scaling
+        self.seg_dim = approach.dim
+        self.dim = 2 * self.seg_dim
+        self.payload_kg = transfer.payload_kg
+        self.q_start, self.q_pick, self.q_goal = approach.q_start, transfer.q_start, transfer.q_goal
+        self.T_min = approach.T_min + transfer.T_min
+        self.T_max = approach.T_max + transfer.T_max
+        A1, b1 = approach.polytope()
+        A2, b2 = transfer.polytope()
+        self._A = np.block([[A1, np.zeros((A1.shape[0], A2.shape[1]))], [np.zeros((A2.shape[0], A1.shape[1])), A2]])
+        self._b = np.r_[b1, b2]
+        (l1, u1), (l2, u2) = approach.bounds(), transfer.bounds()
+        self._lb, self._ub = np.r_[l1, l2], np.r_[u1, u2]
+
+    def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        x = np.asarray(x, dtype=np.float64)
+        return x[: self.seg_dim], x[self.seg_dim:]
+
+    def duration(self, x: np.ndarray) -> float:
+        xa, xt = self.split(x)
+        return float(xa[0] + xt[0])
+
+    def polytope(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._A, self._b
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._lb, self._ub
+
+    def anchor(self) -> np.ndarray:
+        return np.r_[self.approach.anchor(), self.transfer.anchor()]
+
+    def time_optimal(self) -> np.ndarray:
+        return np.r_[self.approach.time_optimal(), self.transfer.time_optimal()]
+
+    def energy_optimal(self) -> np.ndarray:
+        return np.r_[self.approach.energy_optimal(), self.transfer.energy_optimal()]
+
+    def energy(self, x: np.ndarray) -> float:
+        xa, xt = self.split(x)
+        return float(self.approach.energy(xa) + self.transfer.energy(xt))
+
+    def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
+        xa, xt = self.split(x)
+        ca, ct = self.approach.check(xa, n=n), self.transfer.check(xt, n=n)
+        return {"vel_ratio": max(ca["vel_ratio"], ct["vel_ratio"]), "acc_ratio": max(ca["acc_ratio"], ct["acc_ratio"]),
+                "pos_ok": bool(ca["pos_ok"] and ct["pos_ok"]), "ok": bool(ca["ok"] and ct["ok"])}
+
+    def samples(self, x: np.ndarray, n: int = 25) -> dict[str, np.ndarray]:
+        """Samples of the whole motion in time from 0 to its duration (both ends, the junction twice)."""
+        xa, xt = self.split(x)
+        na = max(2, n // 2 + 1)
+        sa, st = self.approach.samples(xa, n=na), self.transfer.samples(xt, n=max(2, n - na + 1))
+        return {"t": np.r_[sa["t"], xa[0] + st["t"]], "q": np.vstack([sa["q"], st["q"]]),
+                "qd": np.vstack([sa["qd"], st["qd"]]), "qdd": np.vstack([sa["qdd"], st["qdd"]])}
+
+    def energy_curve(self, n: int = 25) -> tuple[np.ndarray, np.ndarray]:
+        """Energy vs total duration: the approach at its energy optimum, the transfer's curve on top."""
+        xa = self.approach.energy_optimal()
+        Ts, E = self.transfer.energy_curve(n)
+        return Ts + xa[0], E + self.approach.energy(xa)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -155,7 +232,7 @@ class TrajectoryLimits(ContinuousConstraint):
             pose, op = int(state.pose[res]), int(state.task_type[task])
             path = self.spec.path(int(res), pose, op)
             count += block_row_violations([self.spec.block(int(res), pose, op)], [x])
-            if self.physical and np.all(np.isfinite(x)) and x[0] > 0:
+            if self.physical and np.all(np.isfinite(x)) and min(seg[0] for seg in path.split(x)) > 0:
                 chk = path.check(x, n=200)
                 count += int(chk["vel_ratio"] > 1 + 1e-9) + int(chk["acc_ratio"] > 1 + 1e-9)
         return count
@@ -192,14 +269,17 @@ class AssemblySpec(HybridSpec):
     def pose_q(self, r: int, p: int) -> np.ndarray:
         return np.asarray(self.sc.workcells[r].home if p == 0 else self.sc.operations[p - 1].goal)
 
-    def path(self, r: int, pose: int, op: int) -> Any:
+    def path(self, r: int, pose: int, op: int) -> OperationMotion:
+        """The motion of operation ``op`` on workcell ``r`` whose arm stands at ``pose`` (cached)."""
         key = (r, pose, op)
         path = self._paths.get(key)
         if path is None:
             cell = self.sc.workcells[r]
-            path = _path(cell.robot, self.sc.accel_limits, cell.velocity_scale, self._motor,
-                         tuple(self.pose_q(r, pose)), self.sc.operations[op].goal,
-                         self.sc.operations[op].payload_kg, self.sc.duration_ratio)
+            o = self.sc.operations[op]
+            args = (cell.robot, self.sc.accel_limits, cell.velocity_scale, self._motor)
+            approach = _path(*args, tuple(self.pose_q(r, pose)), o.pick, 0.0, self.sc.duration_ratio)
+            transfer = _path(*args, o.pick, o.goal, o.payload_kg, self.sc.duration_ratio)
+            path = OperationMotion(approach, transfer)
             self._paths[key] = path
         return path
 
@@ -233,8 +313,8 @@ class AssemblySpec(HybridSpec):
             A, b = path.polytope()
             lb, ub = path.bounds()
             shape0 = path.scaling.default_shape()
-            dlo = np.r_[path.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)]
-            dhi = np.r_[path.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)]
+            dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
+            dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
             blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key)
             self._blocks[key] = blk
         return blk
@@ -395,7 +475,7 @@ class AssemblyEnv(gym.Env):
             path = self.spec_logic.path(r, pose, op)
             x = np.asarray(x, dtype=np.float64)
             energy = float(path.energy(x))
-            start, end = s.now, s.now + float(x[0])
+            start, end = s.now, s.now + path.duration(x)
             self.records.append({"job": job, "op": op, "robot": r, "start": start, "end": end, "energy": energy,
                                  "x": x.copy(), "pose_from": pose})
             s.started[task] = True
@@ -409,6 +489,7 @@ class AssemblyEnv(gym.Env):
         return e_ops
 
     def _raw_action(self, a: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Raw hybrid action: job, workcell and the trajectory over its box (no polytope)."""
         s = self.state
         a = np.clip(np.nan_to_num(np.asarray(a, dtype=np.float64), nan=0.0), -1.0, 1.0)
         job = min(int((a[0] + 1.0) / 2.0 * self.J), self.J - 1)
@@ -504,11 +585,14 @@ class AssemblyEnv(gym.Env):
                 "robot": rec["robot"], "start": rec["start"], "end": rec["end"], "duration": rec["end"] - rec["start"],
                 "energy": rec["energy"], "payload_kg": path.payload_kg,
                 "q_start": path.q_start.tolist(), "q_goal": path.q_goal.tolist(),
+                "q_pick": path.q_pick.tolist(),
                 "trajectory": {
-                    "type": "straight joint-space line, clamped uniform cubic B-spline time scaling s(t/T)",
-                    "T": float(x[0]), "shape": x[1:].tolist(),
-                    "sigma": path.scaling.full(x[1:]).tolist(),
-                    "knots": path.scaling.knots.tolist() if hasattr(path.scaling, "knots") else None,
+                    "type": "two straight joint-space segments (approach unloaded, transfer loaded), each with a "
+                            "clamped uniform cubic B-spline time scaling s(t/T) from rest to rest",
+                    "segments": [{"name": name, "q_from": seg.q_start.tolist(), "q_to": seg.q_goal.tolist(),
+                                  "payload_kg": seg.payload_kg, "T": float(xs[0]), "shape": xs[1:].tolist(),
+                                  "sigma": seg.scaling.full(xs[1:]).tolist(), "knots": seg.scaling.knots.tolist()}
+                                 for name, seg, xs in zip(("approach", "transfer"), path.segments, path.split(x))],
                 },
                 "samples": {"t": (rec["start"] + smp["t"]).tolist(), "q": smp["q"].tolist(), "qd": smp["qd"].tolist()},
             })

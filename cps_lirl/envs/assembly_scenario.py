@@ -5,7 +5,8 @@ A scenario is a JSON file under ``scenarios/assembly/``::
     {
       "name": "assembly/J10R3",
       "jobs": 10,
-      "operations": [ {"name": "place bottom shell", "goal": [6 rad], "payload_kg": 1.2}, ... 5 ],
+      "operations": [ {"name": "place bottom shell", "pick": [6 rad], "goal": [6 rad],
+                       "payload_kg": 1.2}, ... 5 ],
       "workcells": [ {"robot": "ur5", "home": [6 rad], "eligible_ops": [0, 1, 2, 3, 4],
                       "velocity_scale": 1.0}, ... ],
       "robot": {"accel_limits": [6 rad/s^2], "duration_ratio": 4.0},
@@ -35,7 +36,10 @@ ROBOTS = ("ur3", "ur5", "ur10")
 
 @dataclass(frozen=True)
 class OperationType:
+    """An operation: fetch its part at ``pick`` (unloaded approach), bring it to ``goal`` (loaded)."""
+
     name: str
+    pick: tuple[float, ...]
     goal: tuple[float, ...]
     payload_kg: float
 
@@ -117,8 +121,8 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
     for i, o in enumerate(ops_raw):
         w = f"{where}: operations[{i}]"
         if not isinstance(o, dict):
-            raise ConfigError(w, "<entry>", "is not an object", "an object with name, goal, payload_kg")
-        ops.append(OperationType(str(o.get("name", f"op{i}")), _vec(w, "goal", o.get("goal")),
+            raise ConfigError(w, "<entry>", "is not an object", "an object with name, pick, goal, payload_kg")
+        ops.append(OperationType(str(o.get("name", f"op{i}")), _vec(w, "pick", o.get("pick")), _vec(w, "goal", o.get("goal")),
                                  _num(w, "payload_kg", o.get("payload_kg", 0.0), 0.0, 50.0, "a mass in kg")))
     wc_raw = data["workcells"]
     if not isinstance(wc_raw, list) or not (1 <= len(wc_raw) <= 64):
