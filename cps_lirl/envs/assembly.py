@@ -375,6 +375,7 @@ class AssemblyEnv(gym.Env):
             self._eligible[list(c.eligible_ops), r] = True
         self.state: AssemblyState | None = None
         self.records: list[dict[str, Any]] = []
+        self.last_projection = None
 
     # -- helpers -----------------------------------------------------------------------------------
     def decision_state(self) -> AssemblyState:
@@ -512,8 +513,9 @@ class AssemblyEnv(gym.Env):
             cands, feas = self._cands
             res = self.projector.project(s, z, cands, feas, preference=pref)
             pairs, xs = res.action.pairs, res.action.x
-            info["projection"] = {"status": res.status, "residual": res.residual, "solve_time_s": res.solve_time_s,
-                                  "qp_status": [q.status for q in res.qp], "blocks": res.action.blocks}
+            self.last_projection = res  # full result (blocks, solve times) for tools; info stays deterministic
+            info["projection"] = {"status": res.status, "residual": res.residual,
+                                  "qp_status": [q.status for q in res.qp]}
             info["executed_latent"] = res.executed_latent
             violations = self.checker.violations(s, res.action)
             executed = True

@@ -404,9 +404,12 @@ def _projection_hook(agent: Agent, env: Any) -> _ProjectedHook | None:
     agent.projection_hook = hook  # type: ignore[attr-defined]
     orig_step = env.step
 
+    raw = getattr(env, "unwrapped", env)
+
     def step(action: Any):  # capture the executed block for the replay slot
         out = orig_step(action)
-        blocks = out[-1].get("projection", {}).get("blocks") or []
+        res = getattr(raw, "last_projection", None)
+        blocks = res.action.blocks if res is not None else []
         hook.pending = blocks[0] if blocks else None
         return out
 
