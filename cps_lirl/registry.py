@@ -84,6 +84,10 @@ POLICIES = Registry("policy")
 for _name in ("J10R3", "J20R3", "J50R5", "J100R5"):
     SCENARIOS.register(f"assembly/{_name}", "cps_lirl.envs.assembly:AssemblyEnv", scenario=f"assembly/{_name}",
                        domain="assembly", description=f"robotic reducer assembly {_name}")
+SCENARIOS.register("evgrid/default", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/default", domain="evgrid",
+                   description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
+SCENARIOS.register("evgrid/large", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/large", domain="evgrid",
+                   description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
 
 # --- agents ----------------------------------------------------------------------------------
 AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", description="DDPG on the latent, projection in the loop")

@@ -625,7 +625,7 @@ class EVGridEnv(gym.Env):
             s.base_p = st.grid.base_p[t]
             s.base_q = st.grid.base_q[t]
         # arrivals of this step join the queue (a full queue turns them away)
-        new = np.flatnonzero(s.arrival == t)
+        new = np.flatnonzero(s.arrival == t) if t < self.horizon else np.zeros(0, dtype=np.int64)
         for c in new:
             if int(np.count_nonzero(s.waiting)) >= self.Q:
                 self._balked += 1

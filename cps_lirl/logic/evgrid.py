@@ -1,0 +1,606 @@
+"""EV-charging logic: which car may take which charger, and the grid limits on the power set-points.
+
+Declared once, read by the projector (masks, rows) and by the independent checker (``violations``).
+
+Discrete (per decision step, a linear assignment of waiting cars to chargers):
+    ``capacity`` (a charger holds one car), ``eligibility`` (connector compatibility), ``availability``
+    (a charger out of service takes nothing) -- the generic constraints of :mod:`cps_lirl.logic.constraints`
+    reading ``load``/``capacity``/``available``/``task_type``/``eligible`` from :class:`EVState` -- and
+    ``waiting`` (only a car that is waiting now may be plugged in, once).
+
+Continuous (one block over the power set-points of every connected car, in kW, grid side):
+    ``car_power`` (the car's own maximum, and 0 where no car is plugged in), ``car_energy`` (no more than
+    the energy still requested), ``charger_power`` (rated power), ``charger_current`` (rated current at
+    the bus voltage), ``transformer`` (apparent power <= kVA), ``line_ampacity`` (every cable's thermal
+    current), ``voltage`` (every bus within the band, default [0.95, 1.05] pu).
+
+How the grid limits become linear rows, and the margin that makes them safe under the exact flow
+----------------------------------------------------------------------------------------------------
+The projection uses LinDistFlow (:class:`~cps_lirl.physics.feeder.Feeder`); the checker solves the
+nonlinear backward/forward sweep.  LinDistFlow drops the losses, and every term it drops *lowers*
+voltages and *raises* flows, so each row carries a margin computed from bounds on the branch currents
+(``i_max`` per branch = the smaller of the branch's own limit and ``(sum(|S| of what hangs below) + a bound
+on the losses strictly below) / v_lo`` with the set-points at their upper bounds, computed leaves first):
+
+* voltage, bus ``j``: ``U_lin_j - du_j >= v_lo^2`` with ``du`` from
+  :meth:`~cps_lirl.physics.feeder.Feeder.linearisation_error_bound` (``2 (r dP + x dQ)`` of the losses
+  below each branch on the path, plus ``|z|^2 i_max^2``).  Only leaf buses need a row: with loads only,
+  a child's linear voltage and margin are never better than its parent's.  The upper band needs no row:
+  the exact voltage is below the linear one, which is below the slack's.
+* line ``l``: ``|S_lin_l| <= v_lo * I_amp_l - |dS_down_l|`` (receiving-end power of the branch = loads
+  below + losses below; its current is that over the child voltage, which the voltage rows keep
+  ``>= v_lo``).
+* transformer: ``|S_lin| <= S_rated - |dS_total|`` (the slack delivers the loads plus every loss).
+* ``|S| <= c`` is a disc; it is replaced by an *inscribed* polygon: facets ``cos(t) P + sin(t) Q <=
+  cos(w / 2) c`` whose arcs (width ``w <= 15 deg``) cover the range of power-factor angles the loads
+  below can produce (one exact facet when they all share one power factor).
+* charger current: ``P_i / pf_i <= sqrt(3) V_nom v_lo I_max_i`` (a bound on ``P_i``), safe because the bus
+  voltage is ``>= v_lo``.
+* every row also keeps ``safety_pu`` (1e-6 pu) of slack against rounding in the sweep.
+
+Soundness: along ``lambda * x`` for ``lambda`` from 0 (strictly feasible: checked when the station
+loads) to 1 the exact currents and voltages move continuously; while every exact limit holds the
+current bounds hold, so each exact quantity stays within its linear value plus margin, i.e. strictly
+inside its limit -- no limit can be reached first.  ``tests/test_evgrid_env.py`` checks this against the
+sweep for hostile latents and for LP vertices that push single rows to their bounds.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from cps_lirl.logic.constraints import Availability, Capacity, Eligibility
+from cps_lirl.logic.spec import (
+    CHECK_TOL,
+    Block,
+    Candidates,
+    ContinuousConstraint,
+    DiscreteConstraint,
+    HybridAction,
+    HybridSpec,
+)
+from cps_lirl.physics.feeder import SQRT3, Feeder
+
+#: widest arc (degrees) one facet of a linearised apparent-power disc may cover
+MAX_FACET_ARC_DEG = 15.0
+#: slack every grid row keeps against rounding (per unit)
+SAFETY_PU = 1e-6
+#: relative tolerance of the checker on physical limits (the sweep converges to 1e-12 pu)
+REL_TOL = 1e-7
+
+N_FEATURES = 7
+N_CONTINUOUS = 4
+
+
+# ------------------------------------------------------------------------------------------------
+# the state the logic reads
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class EVState:
+    """The station at a decision step (the arrays the declared constraints read).
+
+    Cars are numbered by their session index in the day; chargers by their position in the station file.
+    """
+
+    t: int  # step index
+    dt_h: float  # step length [h]
+    load: np.ndarray  # (R,) int, 1 if a car is plugged in
+    capacity: np.ndarray  # (R,) int, ones
+    available: np.ndarray  # (R,) bool
+    task_type: np.ndarray  # (T,) int, connector type of each car
+    eligible: np.ndarray  # (n_types, R) bool
+    waiting: np.ndarray  # (T,) bool, car is in the queue now
+    car_at: np.ndarray  # (R,) int, car plugged into each charger (-1: none)
+    arrival: np.ndarray  # (T,) int, arrival step
+    departure: np.ndarray  # (T,) int, departure step (the car is present for steps arrival..departure-1)
+    energy_req: np.ndarray  # (T,) kWh requested
+    energy_rem: np.ndarray  # (T,) kWh still wanted
+    max_power: np.ndarray  # (T,) kW the car accepts
+    tariff: float  # price of energy bought now [per kWh]
+    base_p: np.ndarray  # (B,) base load now [pu]
+    base_q: np.ndarray  # (B,) [pu]
+
+
+def cars_after(state: EVState, pairs: np.ndarray) -> np.ndarray:
+    """Car plugged into each charger once ``pairs`` are executed (pairs onto busy chargers are ignored)."""
+    car = state.car_at.copy()
+    R = len(car)
+    for c, r in np.asarray(pairs, dtype=np.int64).reshape(-1, 2):
+        if 0 <= r < R and car[r] < 0 and 0 <= c < len(state.waiting) and state.waiting[c] and c not in car:
+            car[r] = c
+    return car
+
+
+# ------------------------------------------------------------------------------------------------
+# the linearised grid
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class ChargerData:
+    """What the logic needs about the chargers (arrays over chargers)."""
+
+    bus: np.ndarray  # (R,) bus index
+    power_factor: np.ndarray  # (R,)
+    max_power_kw: np.ndarray  # (R,) rated power
+    max_current_a: np.ndarray  # (R,) rated current (per phase, three-phase)
+
+    @property
+    def tan_phi(self) -> np.ndarray:
+        pf = self.power_factor
+        return np.sqrt(np.maximum(1.0 - pf ** 2, 0.0)) / pf
+
+
+def _facets(angles: np.ndarray, max_arc_deg: float = MAX_FACET_ARC_DEG) -> tuple[np.ndarray, float]:
+    """Normals of an inscribed polygon covering the angle range of ``angles`` and its shrink ``cos(w/2)``."""
+    lo, hi = float(np.min(angles)), float(np.max(angles))
+    span = hi - lo
+    n = max(1, int(np.ceil(span / np.deg2rad(max_arc_deg) - 1e-12)))
+    w = span / n
+    theta = lo + (np.arange(n) + 0.5) * w
+    return theta, float(np.cos(w / 2.0))
+
+
+@dataclass
+class GridCheck:
+    """The nonlinear flow of one executed step and its limit violations."""
+
+    flow: Any
+    transformer_kva: float
+    transformer_kw: float
+    transformer_kvar: float
+    v_min: float
+    v_max: float
+    line_loading: np.ndarray  # (B,) |I| / ampacity per branch (nan where no limit)
+    charger_current_a: np.ndarray  # (R,)
+    counts: dict[str, int] = field(default_factory=dict)
+
+
+class GridModel:
+    """Linear rows over the chargers' power set-points, their state-dependent right-hand sides, and the exact check.
+
+    Args:
+        feeder: the radial network (bus 0 = slack behind the transformer).
+        chargers: charger arrays.
+        transformer_branch: bus index of the transformer's low-voltage side (its branch is the transformer).
+        transformer_kva: rating.
+        v0: slack voltage [pu].
+        v_band: ``(v_lo, v_hi)`` [pu].
+        base_p_kw, base_q_kvar: ``(steps, B)`` base load of every bus at every step.
+        safety_pu: extra slack per row.
+    """
+
+    def __init__(self, feeder: Feeder, chargers: ChargerData, transformer_branch: int, transformer_kva: float,
+                 v0: float, v_band: tuple[float, float], base_p_kw: np.ndarray, base_q_kvar: np.ndarray,
+                 safety_pu: float = SAFETY_PU) -> None:
+        self.feeder = f = feeder
+        self.ch = chargers
+        self.tb = int(transformer_branch)
+        self.kva = float(transformer_kva)
+        self.v0 = float(v0)
+        self.v_lo, self.v_hi = float(v_band[0]), float(v_band[1])
+        self.safety = float(safety_pu)
+        S = f.s_base_kva
+        self.base_p = np.asarray(base_p_kw, dtype=np.float64) / S  # (steps, B) pu
+        self.base_q = np.asarray(base_q_kvar, dtype=np.float64) / S
+        R = len(chargers.bus)
+        self.R = R
+        bus = chargers.bus
+        tphi = chargers.tan_phi
+        self.tan_phi = tphi
+        # charger power limit from its current at the lowest admissible voltage (kW, V in kV)
+        self.p_current_kw = SQRT3 * f.v_base_kv * self.v_lo * chargers.max_current_a * chargers.power_factor
+        self.p_limit_kw = np.minimum(chargers.max_power_kw, self.p_current_kw)
+        # injection maps: charger kW -> bus p, q [pu]
+        Ep = np.zeros((f.n_bus, R))
+        Ep[bus, np.arange(R)] = 1.0 / S
+        Eq = Ep * tphi[None, :]
+        self._Ep, self._Eq = Ep, Eq
+        # angle of every device, per bus (chargers and the base load whenever it is non-zero)
+        dev_angles: list[list[float]] = [[] for _ in range(f.n_bus)]
+        for i in range(R):
+            dev_angles[bus[i]].append(float(np.arctan(tphi[i])))
+        bp, bq = self.base_p, self.base_q
+        for j in range(f.n_bus):
+            on = (bp[:, j] > 0) | (bq[:, j] > 0)
+            if on.any():
+                ang = np.arctan2(bq[on, j], bp[on, j])
+                dev_angles[j] += [float(ang.min()), float(ang.max())]
+        rows_A: list[np.ndarray] = []
+        self.kind: list[tuple] = []
+        # constant part of each row's rhs: ("trafo"|"line", shrink, index) or ("volt", leaf)
+        self._row_meta: list[tuple] = []
+        # transformer facets
+        all_ang = np.array([a for lst in dev_angles for a in lst]) if any(dev_angles) else np.zeros(1)
+        theta, shrink = _facets(all_ang)
+        for th in theta:
+            rows_A.append((np.cos(th) * Ep.sum(0) + np.sin(th) * Eq.sum(0)))
+            self.kind.append(("transformer", float(th)))
+            self._row_meta.append(("trafo", shrink, np.cos(th), np.sin(th), -1))
+        # line facets (branches with a finite ampacity that carry at least one charger)
+        self.lines = []
+        for l in range(1, f.n_bus):
+            if l == self.tb or not np.isfinite(f.ampacity_a[l]):
+                continue
+            below = f.down[l] > 0
+            if not np.any(below[bus]):
+                continue
+            self.lines.append(l)
+            ang = np.array([a for j in np.flatnonzero(below) for a in dev_angles[j]])
+            theta, shrink = _facets(ang)
+            for th in theta:
+                rows_A.append(f.down[l] @ (np.cos(th) * Ep + np.sin(th) * Eq))
+                self.kind.append(("line", l, float(th)))
+                self._row_meta.append(("line", shrink, np.cos(th), np.sin(th), l))
+        # voltage lower band at the leaves
+        for j in f.leaves:
+            rows_A.append(2.0 * (f.R[j] @ Ep + f.X[j] @ Eq))
+            self.kind.append(("voltage", int(j)))
+            self._row_meta.append(("volt", 1.0, 0.0, 0.0, int(j)))
+        self.A_full = np.vstack(rows_A) if rows_A else np.zeros((0, R))
+        self.m = self.A_full.shape[0]
+        # vectorised rhs pieces
+        meta = self._row_meta
+        self._is_trafo = np.array([m[0] == "trafo" for m in meta])
+        self._is_line = np.array([m[0] == "line" for m in meta])
+        self._is_volt = np.array([m[0] == "volt" for m in meta])
+        self._shrink = np.array([m[1] for m in meta])
+        self._cos = np.array([m[2] for m in meta])
+        self._sin = np.array([m[3] for m in meta])
+        self._idx = np.array([m[4] for m in meta], dtype=np.int64)
+        # current caps per branch [pu]: lines their ampacity, the transformer its kVA at the slack voltage
+        cap = f.amps_to_pu(f.ampacity_a)
+        cap[self.tb] = min(cap[self.tb], (self.kva / S) / self.v0)
+        cap[0] = 0.0
+        self.i_cap = cap
+        self._zabs = np.abs(f.z)
+        self._leaves_first = [int(j) for j in f.order[::-1] if j != 0]
+        self.s_rated_pu = self.kva / S
+        # base-load part of every row at every step: (steps, m)
+        P_down = bp @ f.path  # (steps, B) linear flows of the base load
+        Q_down = bq @ f.path
+        base_row = np.zeros((bp.shape[0], self.m))
+        for k, (kind, _, c, s_, idx) in enumerate(meta):
+            if kind == "trafo":
+                base_row[:, k] = c * bp.sum(1) + s_ * bq.sum(1)
+            elif kind == "line":
+                base_row[:, k] = c * P_down[:, idx] + s_ * Q_down[:, idx]
+            else:
+                base_row[:, k] = 2.0 * (bp @ f.R[idx] + bq @ f.X[idx])
+        self._base_row = base_row
+        self._A_cache: OrderedDict[tuple, np.ndarray] = OrderedDict()
+
+    @property
+    def steps(self) -> int:
+        return self.base_p.shape[0]
+
+    def A_cols(self, cols: np.ndarray) -> np.ndarray:
+        """The rows restricted to the given chargers (cached, so unchanged sets keep one array object)."""
+        key = tuple(int(c) for c in cols)
+        A = self._A_cache.get(key)
+        if A is None:
+            A = np.ascontiguousarray(self.A_full[:, cols])
+            self._A_cache[key] = A
+            if len(self._A_cache) > 256:
+                self._A_cache.popitem(last=False)
+        else:
+            self._A_cache.move_to_end(key)
+        return A
+
+    def current_bounds(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
+        """Upper bound on every branch current [pu] when the chargers draw at most ``ub_kw``."""
+        f = self.feeder
+        s_ch = (ub_kw / self.ch.power_factor) / f.s_base_kva  # |S| of each charger [pu]
+        s_bus = np.hypot(self.base_p[t], self.base_q[t])
+        np.add.at(s_bus, self.ch.bus, s_ch)
+        s_down = s_bus @ f.path  # |S| of the loads at or below each branch
+        # the receiving end of branch l also carries the losses strictly below it: bound them from the
+        # children's bounds, leaves first (|loss_k| <= |z_k| i_k^2), so the bound holds with losses
+        i = np.zeros(f.n_bus)
+        loss_below = np.zeros(f.n_bus)  # bound on the losses at or below each branch (incl. its own)
+        for l in self._leaves_first:
+            kids = f.children[l]
+            strictly = float(loss_below[kids].sum()) if len(kids) else 0.0
+            i[l] = min(self.i_cap[l], (s_down[l] + strictly) / self.v_lo)
+            loss_below[l] = strictly + self._zabs[l] * i[l] ** 2
+        return i
+
+    def margins(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
+        """Per-row margin (pu, in row units) that makes the linear rows safe for the exact flow."""
+        bound = self.feeder.linearisation_error_bound(self.current_bounds(t, ub_kw))
+        out = np.zeros(self.m)
+        out[self._is_volt] = bound["du"][self._idx[self._is_volt]]
+        li = self._idx[self._is_line]
+        out[self._is_line] = self._shrink[self._is_line] * np.hypot(bound["dp_down"][li], bound["dq_down"][li])
+        out[self._is_trafo] = self._shrink[self._is_trafo] * float(np.hypot(bound["dp_total"], bound["dq_total"]))
+        return out
+
+    def rhs_static(self) -> np.ndarray:
+        """The rows' limits before base load and margins."""
+        out = np.zeros(self.m)
+        out[self._is_trafo] = self._shrink[self._is_trafo] * self.s_rated_pu
+        li = self._idx[self._is_line]
+        out[self._is_line] = self._shrink[self._is_line] * self.v_lo * self.i_cap[li]
+        out[self._is_volt] = self.v0 ** 2 - self.v_lo ** 2
+        return out
+
+    def rhs(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
+        """``b`` of the rows at step ``t`` with the chargers bounded by ``ub_kw`` (full charger vector)."""
+        return self.rhs_static() - self._base_row[t] - self.margins(t, ub_kw) - self.safety
+
+    # -- the exact check ------------------------------------------------------------------------------
+    def check(self, t: int, p_kw: np.ndarray) -> GridCheck:
+        """Nonlinear power flow of the executed set-points and counts of violated grid limits."""
+        f = self.feeder
+        p_kw = np.asarray(p_kw, dtype=np.float64)
+        finite = np.all(np.isfinite(p_kw))
+        pk = np.where(np.isfinite(p_kw), p_kw, 0.0)
+        p = self.base_p[t] + self._Ep @ pk
+        q = self.base_q[t] + self._Eq @ pk
+        flow = f.sweep(p, q, v0=self.v0)
+        vm = flow.v_mag[1:]
+        S = f.s_base_kva
+        s_t = flow.s_send[self.tb] * S
+        i_a = np.abs(flow.i_branch) * f.i_base
+        with np.errstate(divide="ignore", invalid="ignore"):
+            loading = np.where(np.isfinite(f.ampacity_a), i_a / f.ampacity_a, np.nan)
+        loading[0] = np.nan
+        v_bus = flow.v_mag[self.ch.bus]
+        i_ch = (np.abs(pk) / self.ch.power_factor) / (SQRT3 * f.v_base_kv * np.maximum(v_bus, 1e-9))
+        bad_flow = not (flow.converged and finite and np.all(np.isfinite(flow.v)))
+        line_idx = [l for l in range(1, f.n_bus) if l != self.tb and np.isfinite(f.ampacity_a[l])]
+        counts = {
+            "transformer": int(bad_flow or abs(s_t) > self.kva * (1 + REL_TOL)),
+            "line_ampacity": int(bad_flow) + int(np.sum(i_a[line_idx] > f.ampacity_a[line_idx] * (1 + REL_TOL))),
+            "voltage": int(bad_flow) + int(np.sum((vm < self.v_lo * (1 - REL_TOL)) | (vm > self.v_hi * (1 + REL_TOL)))),
+            "charger_current": int(np.sum(i_ch > self.ch.max_current_a * (1 + REL_TOL))) + int(not finite),
+        }
+        return GridCheck(flow, float(abs(s_t)), float(s_t.real), float(s_t.imag), float(vm.min()), float(vm.max()),
+                         loading, i_ch, counts)
+
+
+# ------------------------------------------------------------------------------------------------
+# constraints
+# ------------------------------------------------------------------------------------------------
+class Waiting(DiscreteConstraint):
+    """Only a car that is waiting now may be plugged in, and only once."""
+
+    name = "waiting"
+
+    def mask(self, state: EVState, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
+        return np.asarray(state.waiting)[tasks]
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        T = len(state.waiting)
+        c = action.pairs[:, 0]
+        valid = (c >= 0) & (c < T)
+        cv = c[valid]
+        return int(np.sum(~valid)) + int(np.sum(~state.waiting[cv])) + (len(cv) - len(np.unique(cv)))
+
+
+class _PowerConstraint(ContinuousConstraint):
+    """A limit on the executed set-points ``action.x[0]`` (kW per charger, full vector)."""
+
+    def __init__(self, spec: "EVSpec") -> None:
+        self.spec = spec
+
+    @staticmethod
+    def power(state: EVState, action: HybridAction) -> np.ndarray:
+        R = len(state.car_at)
+        if not action.x:
+            return np.zeros(R)
+        return np.asarray(action.x[0], dtype=np.float64).reshape(-1)
+
+
+class CarPower(_PowerConstraint):
+    """A car draws at most its own maximum power; an empty charger draws nothing; no negative power."""
+
+    name = "car_power"
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.power(state, action)
+        if p.shape != state.car_at.shape:
+            return 1
+        car = cars_after(state, action.pairs)
+        has = car >= 0
+        lim = np.where(has, state.max_power[np.maximum(car, 0)], 0.0)
+        bad = ~np.isfinite(p) | (p < -CHECK_TOL) | (p > lim * (1 + REL_TOL) + CHECK_TOL)
+        return int(np.sum(bad))
+
+
+class CarEnergy(_PowerConstraint):
+    """No car receives more energy in a step than it still requests."""
+
+    name = "car_energy"
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.power(state, action)
+        if p.shape != state.car_at.shape:
+            return 1
+        car = cars_after(state, action.pairs)
+        has = car >= 0
+        rem = np.where(has, state.energy_rem[np.maximum(car, 0)], 0.0)
+        e = np.where(np.isfinite(p), p, np.inf) * state.dt_h
+        return int(np.sum(has & (e > rem * (1 + REL_TOL) + CHECK_TOL)))
+
+
+class ChargerPower(_PowerConstraint):
+    """A charger delivers at most its rated power."""
+
+    name = "charger_power"
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.power(state, action)
+        if p.shape != state.car_at.shape:
+            return 1
+        lim = self.spec.grid.ch.max_power_kw
+        return int(np.sum(~np.isfinite(p) | (p > lim * (1 + REL_TOL) + CHECK_TOL)))
+
+
+class _GridConstraint(_PowerConstraint):
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.power(state, action)
+        if p.shape != state.car_at.shape:
+            return 1
+        return self.spec.grid_check(state, p).counts[self.name]
+
+
+class ChargerCurrent(_GridConstraint):
+    """Each charger's phase current, at its bus voltage from the exact flow, within its rating."""
+
+    name = "charger_current"
+
+
+class TransformerLimit(_GridConstraint):
+    """Apparent power through the transformer (exact flow, losses included) within its kVA rating."""
+
+    name = "transformer"
+
+
+class LineAmpacity(_GridConstraint):
+    """Every cable's current (exact flow) within its ampacity."""
+
+    name = "line_ampacity"
+
+
+class VoltageBand(_GridConstraint):
+    """Every bus voltage (exact flow) within the band."""
+
+    name = "voltage"
+
+
+# ------------------------------------------------------------------------------------------------
+# the spec
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class StationLogic:
+    """Per-charger data the spec's features need besides the grid."""
+
+    sell_price: np.ndarray  # (R,) per kWh
+    tariff_max: float
+    energy_scale_kwh: float
+    laxity_scale_h: float
+    max_wait_steps: int
+
+
+class EVSpec(HybridSpec):
+    """EV-station logic: assignment of waiting cars to chargers; one QP block over all set-points.
+
+    Discrete features of a pair (car ``c``, charger ``r``), columns of :attr:`Candidates.features`:
+    ``0`` bias (the assignment plugs a car in only where the score is positive), ``1`` how long the
+    car has waited (fraction of the maximum wait), ``2`` the charger's power limit over the station's
+    largest, ``3`` the fraction of the car's acceptance the charger can deliver, ``4`` the car's
+    urgency (``1 - 2 laxity / laxity_scale``, clipped), ``5`` energy requested / energy scale,
+    ``6`` the charger's unused power beyond what the car accepts / the largest limit.
+
+    Continuous latent (4 entries ``w``), decoded per connected car ``i`` into the preliminary
+    set-point ``v_i = ub_i * clip(0.5 + phi_i . w, 0, 1)`` with ``phi_i = (1, urgency, margin,
+    remaining)``: urgency as above, ``margin = 2 (price_i - tariff) / price_i - 1`` and
+    ``remaining = 2 E_rem / E_req - 1``; so the latent size does not depend on the station size.
+    """
+
+    n_features = N_FEATURES
+    n_continuous = N_CONTINUOUS
+
+    def __init__(self, grid: GridModel, info: StationLogic) -> None:
+        self.grid = grid
+        self.info = info
+        self.discrete = (Capacity(), Eligibility(), Availability(), Waiting())
+        self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
+                           TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
+        self._p_lim_max = float(np.max(grid.p_limit_kw))
+        self._check_cache: tuple[Any, GridCheck] | None = None
+
+    # -- features ---------------------------------------------------------------------------------------
+    def urgency(self, state: EVState, cars: np.ndarray, p_cap: np.ndarray) -> np.ndarray:
+        """``1 - 2 laxity / laxity_scale`` clipped to [-1, 1]; laxity = time left - time to finish at ``p_cap``."""
+        left_h = (state.departure[cars] - state.t) * state.dt_h
+        need_h = state.energy_rem[cars] / np.maximum(p_cap, 1e-9)
+        lax = left_h - need_h
+        return np.clip(1.0 - 2.0 * lax / self.info.laxity_scale_h, -1.0, 1.0)
+
+    def candidates(self, state: EVState) -> Candidates:
+        cars = np.flatnonzero(state.waiting)
+        R = len(state.car_at)
+        tasks = np.repeat(cars, R)
+        res = np.tile(np.arange(R), len(cars))
+        p_lim = self.grid.p_limit_kw[res]
+        car_max = state.max_power[tasks]
+        rate = np.minimum(p_lim, car_max)
+        feats = np.empty((len(tasks), N_FEATURES))
+        feats[:, 0] = 1.0
+        feats[:, 1] = np.clip((state.t - state.arrival[tasks]) / max(self.info.max_wait_steps, 1), 0.0, 1.0)
+        feats[:, 2] = p_lim / self._p_lim_max
+        feats[:, 3] = rate / np.maximum(car_max, 1e-9)
+        feats[:, 4] = self.urgency(state, tasks, rate)
+        feats[:, 5] = np.clip(state.energy_req[tasks] / self.info.energy_scale_kwh, 0.0, 1.0)
+        feats[:, 6] = np.maximum(p_lim - car_max, 0.0) / self._p_lim_max
+        slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R) if state.available[r]}
+        return Candidates(tasks, res, feats, slots, allow_unassigned=True)
+
+    # -- the continuous block -----------------------------------------------------------------------------
+    def upper_bounds(self, state: EVState, car: np.ndarray) -> np.ndarray:
+        """Upper bound of every charger's set-point given the car plugged into each (0 where none)."""
+        has = car >= 0
+        c = np.maximum(car, 0)
+        ub = np.minimum(self.grid.p_limit_kw, np.minimum(state.max_power[c], state.energy_rem[c] / state.dt_h))
+        return np.where(has, np.maximum(ub, 0.0), 0.0)
+
+    def block_for(self, state: EVState, car: np.ndarray) -> Block | None:
+        """The power block of the chargers with a car (``car`` per charger), or None if none is plugged in."""
+        cols = np.flatnonzero(car >= 0)
+        if cols.size == 0:
+            return None
+        ub_full = self.upper_bounds(state, car)
+        ub = ub_full[cols]
+        A = self.grid.A_cols(cols)
+        b = self.grid.rhs(state.t, ub_full)
+        Au = A @ ub
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(Au > 0, b / Au, np.inf)
+        tau = min(0.5, 0.5 * float(np.min(ratio, initial=np.inf)))
+        anchor = tau * ub
+        cars = car[cols]
+        info = self.info
+        urg = self.urgency(state, cars, np.maximum(ub, 1e-9))
+        price = info.sell_price[cols]
+        margin = np.clip(2.0 * (price - state.tariff) / np.maximum(price, 1e-9) - 1.0, -1.0, 1.0)
+        remaining = 2.0 * state.energy_rem[cars] / np.maximum(state.energy_req[cars], 1e-9) - 1.0
+        phi = np.stack([np.ones_like(urg), urg, margin, np.clip(remaining, -1.0, 1.0)], axis=1)
+
+        def decoder(z_c: np.ndarray, _phi=phi, _ub=ub) -> np.ndarray:
+            w = np.asarray(z_c, dtype=np.float64)[:N_CONTINUOUS]
+            return _ub * np.clip(0.5 + _phi @ w, 0.0, 1.0)
+
+        return Block(("evgrid", cols.size), np.zeros(cols.size), ub, A, b, anchor, decoder=decoder,
+                     label={"chargers": cols, "cars": cars})
+
+    def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
+        blk = self.block_for(state, cars_after(state, pairs))
+        return [] if blk is None else [blk]
+
+    # -- the exact check ----------------------------------------------------------------------------------
+    def grid_check(self, state: EVState, p_kw: np.ndarray) -> GridCheck:
+        """Nonlinear flow and grid violation counts of executed set-points (cached for the last call)."""
+        key = (id(state), state.t, np.asarray(p_kw, dtype=np.float64).tobytes())
+        if self._check_cache is not None and self._check_cache[0] == key:
+            return self._check_cache[1]
+        res = self.grid.check(state.t, p_kw)
+        self._check_cache = (key, res)
+        return res
+
+
+def full_power(block: Block, x: np.ndarray, n_chargers: int) -> np.ndarray:
+    """A block point scattered into the vector of every charger's set-point (0 where no car)."""
+    p = np.zeros(n_chargers)
+    p[block.label["chargers"]] = x
+    return p
+
+
+__all__ = [
+    "N_CONTINUOUS", "N_FEATURES", "CarEnergy", "CarPower", "ChargerCurrent", "ChargerData", "ChargerPower", "EVSpec",
+    "EVState", "GridCheck", "GridModel", "LineAmpacity", "StationLogic", "TransformerLimit", "VoltageBand", "Waiting",
+    "cars_after", "full_power",
+]
