@@ -50,6 +50,9 @@ Arguments:
         of the declared rows (default off in training for speed; the tests and
         ``cps-lirl evaluate --export`` verify exported schedules densely).
     max_steps: step cap (default ``20 * jobs * 5``).
+    allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
+        (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
+        the next event). Off by default: decisions are non-delay. Never when nothing is running.
 """
 
 from __future__ import annotations
@@ -246,6 +249,7 @@ class AssemblySpec(HybridSpec):
 
     def __init__(self, scenario: AssemblyScenario, physical_check: bool = True) -> None:
         self.sc = scenario
+        self.allow_idle = False
         self.discrete = (Capacity(), Precedence(), Eligibility(), Availability())
         self.continuous = (TrajectoryLimits(self, physical=physical_check),)
         R = scenario.n_workcells
@@ -301,7 +305,8 @@ class AssemblySpec(HybridSpec):
         feats[:, 5] = np.clip(state.now - state.idle_since[res], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
         feats[:, 6] = op / (N_OPS - 1)
         slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R)}
-        return Candidates(tasks, res, feats, slots)
+        idle_ok = self.allow_idle and bool(np.any(state.running >= 0))
+        return Candidates(tasks, res, feats, slots, allow_unassigned=idle_ok)
 
     # -- continuous blocks -----------------------------------------------------------------------
     def block(self, r: int, pose: int, op: int) -> Block:
@@ -341,7 +346,7 @@ class AssemblyEnv(gym.Env):
 
     def __init__(self, scenario: str | Path | AssemblyScenario = "assembly/J10R3", alpha: float | None = None,
                  projection: str = "lirl", qp_backend: str = "osqp", physical_check: bool = False,
-                 max_steps: int | None = None) -> None:
+                 max_steps: int | None = None, allow_idle: bool = False) -> None:
         super().__init__()
         if projection not in ("lirl", "raw"):
             raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
@@ -350,6 +355,7 @@ class AssemblyEnv(gym.Env):
         self.alpha = check_alpha(self.sc.alpha if alpha is None else alpha, "env")
         self.mode = projection
         self.spec_logic = AssemblySpec(self.sc, physical_check=physical_check)
+        self.spec_logic.allow_idle = bool(allow_idle)
         self.checker = Checker(self.spec_logic)
         self.projector = Projector(self.spec_logic, backend=qp_backend)
         J, R = self.sc.jobs, self.sc.n_workcells
@@ -403,13 +409,17 @@ class AssemblyEnv(gym.Env):
         self._cands = (cands, feas)
         return bool(feas.any())
 
-    def _advance(self) -> float:
-        """Run events until a decision point or the end; returns holding energy accrued [J]."""
+    def _advance(self, wait: bool = False) -> float:
+        """Run events until a decision point or the end; returns holding energy accrued [J].
+
+        ``wait``: the decision point was declined (``allow_idle``), so run at least one event.
+        """
         s = self.state
         hold = 0.0
         while not s.finished.all():
-            if self._has_decision():
+            if not wait and self._has_decision():
                 break
+            wait = False
             busy = s.running >= 0
             if not busy.any():
                 raise RuntimeError("assembly deadlock: no running operation and no feasible decision "
@@ -530,7 +540,7 @@ class AssemblyEnv(gym.Env):
         self._violations += cost
         e_step = self._execute(pairs, xs) if executed else 0.0
         self._ops_energy += e_step
-        hold = self._advance() if executed else 0.0
+        hold = self._advance(wait=len(pairs) == 0) if executed else 0.0
         self._hold_energy += hold
         e_step += hold
         self._energy += e_step
