@@ -152,7 +152,8 @@ class DDPGAgent(Agent):
             for net, tgt in ((self.actor, self.actor_t), (self.critic, self.critic_t)):
                 for p, pt in zip(net.parameters(), tgt.parameters()):
                     pt.mul_(1 - c.tau).add_(c.tau * p)
-        self.last_losses = {"losses/critic": float(loss_c), "losses/actor": float(loss_a), "losses/q": float(q.mean())}
+        self.last_losses = {"losses/critic": loss_c.item(), "losses/actor": loss_a.item(),
+                            "losses/q": q.mean().item()}
         return self.last_losses
 
     def state_dict(self) -> dict[str, Any]:
