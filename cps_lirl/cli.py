@@ -80,7 +80,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                    export=args.export, env_options=_kv(args.env_opt, "--env-opt"), policy_options=popts)
     s = res.summary()
     if args.json:
-        print(json.dumps({k: s[k] for k in ("scenario", "controller", "n_episodes", "mean", "std")}, indent=1))
+        print(json.dumps(s, indent=1))
     else:
         print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
         if res.exported:

@@ -1,0 +1,129 @@
+"""The CLI and run directories: one-line errors, determinism, resume, export, the README's promises."""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cps_lirl.cli import main
+from cps_lirl.experiments.run import RunConfig, train
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def rows(run_dir: Path) -> list[dict[str, str]]:
+    with open(run_dir / "episodes.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def learning_columns(rs: list[dict[str, str]]) -> list[tuple]:
+    keys = ("episode", "makespan", "energy", "objective", "return", "violations", "charts/steps")
+    return [tuple(r[k] for k in keys) for r in rs]
+
+
+# -- errors -------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("argv, needle", [
+    (["train", "assembly/J10R3", "--agent", "nope", "--episodes", "1"], "lirl-ddpg"),
+    (["train", "assembly/nope", "--agent", "lirl-ddpg", "--episodes", "1"], "assembly/J10R3"),
+    (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--alpha", "2"], "alpha"),
+    (["evaluate", "assembly/J10R3", "--policy", "nope"], "random"),
+    (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--set", "no_such_option=3"],
+     "no_such_option"),
+])
+def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle, tmp_path, capsys):
+    code = main(argv + (["--out", str(tmp_path)] if argv[0] == "train" else []))
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert len(err.splitlines()) == 1 and needle in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+# -- training runs --------------------------------------------------------------------------------------
+def test_training_is_deterministic_and_resume_continues_exactly(tmp_path):
+    cfg = lambda n: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=n, seed=3, alpha=0.5,  # noqa: E731
+                              checkpoint_every=2, agent_options={"learning_starts": 40, "batch_size": 32})
+    straight = train(cfg(4), tmp_path / "a", progress=False)
+    again = train(cfg(4), tmp_path / "b", progress=False)
+    assert learning_columns(rows(straight)) == learning_columns(rows(again))
+
+    first = train(cfg(2), tmp_path / "c", progress=False)
+    assert len(rows(first)) == 2
+    assert json.loads((first / "checkpoints" / "latest.json").read_text())["episodes_done"] == 2
+    resumed = train(cfg(4), tmp_path / "c", resume=True, progress=False)
+    assert resumed == first
+    assert learning_columns(rows(resumed)) == learning_columns(rows(straight))
+    cfg_saved = json.loads((resumed / "config.json").read_text())
+    assert cfg_saved["run"]["scenario"] == "assembly/J10R3" and cfg_saved["run"]["alpha"] == 0.5
+    assert all(float(r["violations"]) == 0 for r in rows(resumed))
+
+
+def test_ppo_trains_without_violations(tmp_path):
+    run = train(RunConfig(scenario="assembly/J10R3", agent="lirl-ppo", episodes=2, seed=0), tmp_path, progress=False)
+    rs = rows(run)
+    assert len(rs) == 2 and all(float(r["violations"]) == 0 for r in rs)
+    assert (run / "final.pt").exists()
+
+
+def test_cli_train_then_evaluate_run_dir_with_export(tmp_path, capsys):
+    assert main(["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "2", "--out", str(tmp_path),
+                 "--eval-episodes", "0", "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    run_dir = Path(re.search(r"run directory: (\S+)", out).group(1))
+    export = tmp_path / "export"
+    assert main(["evaluate", str(run_dir), "--episodes", "2", "--export", str(export), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["mean"]["violations"] == 0
+    sched = json.loads((export / "schedule.json").read_text())
+    ops = sched["operations"]
+    assert len(ops) == 10 * 5
+    # independent of the project: a workcell runs one operation at a time, a job's operations in order
+    for key in ("robot", "job"):
+        by: dict = {}
+        for o in ops:
+            by.setdefault(o[key], []).append((o["start"], o["end"], o["op"]))
+        for spans in by.values():
+            spans.sort()
+            for (s0, e0, op0), (s1, e1, op1) in zip(spans, spans[1:]):
+                assert s1 >= e0 - 1e-9
+                if key == "job":
+                    assert op1 == op0 + 1
+    assert abs(max(o["end"] for o in ops) - summary["episodes"][0]["makespan"]) < 1e-6
+    assert summary["exported"] and abs(sched["makespan"] - summary["episodes"][0]["makespan"]) < 1e-9
+
+
+def test_raw_random_shows_the_checker_can_fail(capsys):
+    assert main(["evaluate", "assembly/J10R3", "--policy", "raw-random", "--episodes", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mean"]["violations"] > 0
+
+
+# -- the README ----------------------------------------------------------------------------------------
+def readme() -> str:
+    return (ROOT / "README.md").read_text()
+
+
+def test_ci_runs_the_test_command_written_in_the_readme():
+    blocks = re.findall(r"```bash\n(.*?)```", readme(), flags=re.S)
+    test_cmd = next(line for b in blocks for line in b.splitlines() if "pytest" in line)
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert test_cmd.strip() in ci
+
+
+def test_readme_main_command_names_registered_things():
+    from cps_lirl.registry import AGENTS, SCENARIOS
+
+    blocks = re.findall(r"```bash\n(.*?)```", readme(), flags=re.S)
+    main_cmd = next(line for b in blocks for line in b.splitlines() if "cps-lirl train" in line)
+    parts = main_cmd.split("cps-lirl", 1)[1].split()
+    assert parts[0] == "train" and parts[1] in SCENARIOS and parts[parts.index("--agent") + 1] in AGENTS
+
+
+def test_readme_python_example_runs():
+    code = re.search(r"```python\n(.*?)```", readme(), flags=re.S).group(1)
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, timeout=300)
