@@ -94,7 +94,7 @@ class Projector:
         eps: QP solver tolerance before the exact finish.
     """
 
-    def __init__(self, spec: HybridSpec, backend: str = "osqp", eps: float = 1e-7) -> None:
+    def __init__(self, spec: HybridSpec, backend: str = "osqp", eps: float = 1e-3) -> None:
         self.spec = spec
         self.qp = QPProjector(backend=backend, eps=eps)
 

@@ -5,12 +5,17 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 
 1. if ``v`` is already feasible it is its own projection (exact, no solve);
 2. a pure box is projected in closed form (clip);
-3. otherwise the QP is solved, then *finished exactly*: the active set the solver found is used to
-   solve the equality-constrained projection in closed form (KKT), accepted when it is primal
-   feasible and its multipliers are non-negative (then it is the exact projection, to rounding);
-4. if the finished point still violates a row by any amount, it is pulled along the segment
-   towards the block's strictly feasible ``anchor`` just far enough to satisfy every row
-   (``status="pulled"``; the distance moved is reported in ``pull``).
+3. otherwise (a) up to ``warm_iter`` active-set corrections are tried from the rows ``v`` violates;
+   when they reach the KKT conditions the result is exact and no solver is called; else (b) the QP is solved to a loose tolerance (default 1e-3: it only has to find the active
+   set), then *finished exactly*: starting from the solver's active set, the equality-constrained
+   projection is solved in closed form and the set corrected (a row with a negative multiplier
+   leaves, the most violated row joins) until the KKT conditions hold -- primal feasible to 1e-12,
+   multipliers non-negative -- so the result is the exact projection to rounding
+   (``status="exact"``); measured with ``scripts/bench_assembly.py``, the loose tolerance plus
+   the finish is faster than a tight solve and agrees with SLSQP at ftol 1e-12 to ~1e-12;
+4. if the finished point still violates a row by any amount (rounding), it is pulled along the
+   segment towards the block's strictly feasible ``anchor`` just far enough to satisfy every row;
+   a move of more than 1e-9 is reported as ``status="pulled"`` (distance in ``pull``).
 """
 
 from __future__ import annotations
@@ -91,7 +96,7 @@ class _OSQPSolver:
         self.solver = osqp.OSQP()
         self.solver.setup(
             sp.identity(n, format="csc"), np.zeros(n), M, l, u,
-            verbose=False, eps_abs=eps, eps_rel=eps, polishing=True, warm_starting=True,
+            verbose=False, eps_abs=eps, eps_rel=eps, polishing=False, warm_starting=True,
             max_iter=max_iter, check_termination=5, scaling=10,
         )
 
@@ -154,15 +159,23 @@ class QPProjector:
         eps: solver tolerance (absolute and relative) before the exact finish.
         active_tol: a row counts as active for the exact finish when within this of its bound.
         max_iter: solver iteration cap.
+        finish_iter: active-set corrections allowed after the solver.
+        warm_iter: active-set corrections tried *before* the solver, from the rows ``v`` violates
+            (0: always call the solver). Small QPs whose violated rows are (nearly) the active set
+            -- most of the assembly and EV blocks -- are then solved exactly without the solver
+            (``solver_status == ""``); the rest go to OSQP/PIQP and the finish.
     """
 
-    def __init__(self, backend: str = "osqp", eps: float = 1e-7, active_tol: float = 1e-6, max_iter: int = 10000) -> None:
+    def __init__(self, backend: str = "osqp", eps: float = 1e-3, active_tol: float = 1e-6, max_iter: int = 10000,
+                 finish_iter: int = 25, warm_iter: int = 6) -> None:
         if backend not in BACKENDS:
             raise ValueError(f"qp backend {backend!r} is not one of {list(BACKENDS)}")
         self.backend = backend
         self.eps = eps
         self.active_tol = active_tol
         self.max_iter = max_iter
+        self.finish_iter = finish_iter
+        self.warm_iter = warm_iter
         self._solvers: dict[Hashable, object] = {}
 
     def _solver(self, block: Block):
@@ -192,29 +205,64 @@ class QPProjector:
             active = np.flatnonzero(np.abs(G @ x - h) <= 0.0)
             return QPResult(x, "box", "", block.residual(x), active, 0.0, time.perf_counter() - t0)
         G, h = stacked(block)
-        x_solver, solver_status = self._solver(block).solve(block, v)
-        if x_solver is None:
-            x = block.anchor.copy()
-            return QPResult(x, "anchor", solver_status, block.residual(x), np.zeros(0, dtype=np.int64),
-                            float(np.linalg.norm(x - v)), time.perf_counter() - t0)
-        # 3. exact finish on the solver's active set
-        slack = G @ x_solver - h
-        active = np.flatnonzero(slack >= -self.active_tol)
-        x_eq, lam = equality_projection(v, G[active], h[active])
-        viol_eq = _max_violation(G, h, x_eq)
-        if np.all(lam >= -1e-9) and viol_eq <= 1e-12:
-            x, viol, status = x_eq, viol_eq, "exact"
-        else:
-            viol_s = _max_violation(G, h, x_solver)
-            x, viol, status = (x_eq, viol_eq, "solver") if viol_eq < viol_s else (x_solver, viol_s, "solver")
+        r0 = G @ v - h
+        ok = False
+        if self.warm_iter > 0:
+            # 3a. a few active-set corrections from the rows v violates: exact when they converge
+            x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(r0 > 0.0), self.warm_iter)
+            solver_status = ""
+        if not ok:
+            x_solver, solver_status = self._solver(block).solve(block, v)
+            if x_solver is None:
+                x = block.anchor.copy()
+                return QPResult(x, "anchor", solver_status, block.residual(x), np.zeros(0, dtype=np.int64),
+                                float(np.linalg.norm(x - v)), time.perf_counter() - t0)
+            # 3b. exact finish: start from the solver's active set and correct it (drop a row whose
+            #     multiplier is negative, add the most violated row) until the KKT conditions hold
+            slack = G @ x_solver - h
+            x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(slack >= -self.active_tol), self.finish_iter)
+            if not ok:
+                viol_s = _max_violation(G, h, x_solver)
+                if viol_s < viol:
+                    x, viol = x_solver, viol_s
+        status = "exact" if ok else "solver"
+        active = np.flatnonzero(G @ x - h >= -self.active_tol)
         # 4. pull towards the strictly feasible anchor if any row is still violated (by rounding
         #    after an exact finish: the move is then ~1e-16 and the status stays "exact")
         pull = 0.0
         if viol > 0.0:
             x, pull = pull_to_anchor(G, h, x, block.anchor)
-            if pull > 1e-12:
+            if pull > 1e-9:  # more than rounding
                 status = "pulled"
         return QPResult(x, status, solver_status, block.residual(x), active, pull, time.perf_counter() - t0)
+
+
+def active_set_finish(v: np.ndarray, G: np.ndarray, h: np.ndarray, active: np.ndarray,
+                      max_iter: int = 25) -> tuple[np.ndarray, float, bool]:
+    """Exact projection of ``v`` onto ``{x : G x <= h}`` from an estimate of the active set.
+
+    A primal-dual active-set correction: project onto the active rows as equalities; a row with a
+    negative multiplier leaves the set, else the most violated row joins it; stop when the point is
+    feasible (to 1e-12, rounding is left to the anchor pull) and every multiplier is non-negative,
+    i.e. the KKT conditions of the strictly convex QP hold, so the point is *the* projection.
+    Returns ``(x, max violation, converged)``.
+    """
+    W = list(active)
+    x, viol = v, np.inf
+    for _ in range(max_iter):
+        x, lam = equality_projection(v, G[W], h[W])
+        if lam.size and lam.min() < -1e-10:
+            W.pop(int(np.argmin(lam)))
+            continue
+        r = G @ x - h
+        k = int(np.argmax(r))
+        viol = float(r[k])
+        if viol <= 1e-12:
+            return x, viol, True
+        if k in W:  # numerically dependent rows: give up, the caller falls back
+            break
+        W.append(k)
+    return x, float(np.max(G @ x - h)), False
 
 
 def pull_to_anchor(G: np.ndarray, h: np.ndarray, x: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray, float]:
