@@ -1,0 +1,566 @@
+"""Traffic-signal control on a real SUMO network through libsumo (PettingZoo ``ParallelEnv``).
+
+Description:
+    One agent per traffic light of the network.  At a decision point an intersection chooses its
+    next green phase and that phase's green time; the environment shows the yellow (and all-red)
+    transition, then the green, and asks again when the green ends.  A step runs SUMO second by
+    second until the next decision point of any intersection (agents not at a decision point this
+    step have their action ignored; ``info[agent]["decision"]`` says which ones decided).
+    Phases, controlled links and the foe relation are read from the network file
+    (:mod:`cps_lirl.physics.sumo_net`); the rules are :mod:`cps_lirl.logic.traffic`.
+
+Hybrid action (lirl mode, per agent):
+    latent ``z in [-1, 1]^7``: 6 weights over each candidate phase's features
+    (:data:`cps_lirl.logic.traffic.FEATURES`) choose the phase (constrained argmax: conflicting
+    phases, an over-long keep and phases that would starve a movement past ``max_red`` are masked),
+    ``z[6]`` is decoded into ``[min_green, max_green]`` and projected onto the phase's green-time
+    interval ``[min_green, d_max]``.  A :class:`~cps_lirl.projection.Preference` is projected the same
+    way (baselines).
+
+Raw mode (``projection="raw"``):
+    ``a in [-1, 1]^3``: ``a[0]`` picks any candidate phase (conflicting ones included), ``a[1]`` the
+    green time over ``[1, 2 max_green]``, ``a[2]`` the yellow time over ``[0, 2 yellow]``; executed as
+    asked (no all-red), violations counted.
+
+Program modes (``signals="fixed-time"`` or ``"actuated"``):
+    SUMO runs the network's own fixed-time program or the actuated program of the
+    ``.actuated.add.xml`` file; actions are ignored; a step is ``program_step_s`` seconds.
+
+Observation (``Dict`` per agent, padded to the largest intersection):
+    ``queue`` (L,) halting vehicles / lane capacity and ``density`` (L,) vehicles / capacity on the
+    approach lanes; ``phase`` (K,) one-hot of the current candidate phase; ``elapsed`` (1,) green
+    time of the current phase / max_green; ``red_age`` (N,) time each link has waited / max_red.
+
+Reward:
+    per agent ``-(halting vehicles on its approach lanes at the step end) * step seconds / 1000``.
+
+Episode end:
+    truncated for every agent when the simulation reaches ``horizon`` seconds.
+
+Metrics (RESCO conventions, ``info[agent]["episode_metrics"]`` at the end): ``delay`` (mean
+tripinfo timeLoss + departDelay of arrived vehicles), ``trip_time``, ``waiting_time``, ``queue``
+(halting vehicles per intersection, sampled every 10 s), ``throughput`` (arrived veh/h),
+``violations`` (counted by the :class:`~cps_lirl.logic.traffic.SignalMonitor` from the states
+SUMO shows every second) and one ``violations/<rule>`` per rule.
+
+Arguments:
+    net, routes: ``.net.xml`` and ``.rou.xml`` paths (any network with traffic lights).
+    additional: actuated programs (``signals="actuated"``; default ``<net stem>.actuated.add.xml``).
+    horizon: episode length in simulated seconds.
+    projection: ``"lirl"`` or ``"raw"``.  signals: ``"agent"``, ``"fixed-time"``, ``"actuated"``.
+    min_green, max_green, max_red, yellow, allred: rules (seconds; yellow/allred None: the network's).
+    qp_backend: ``"osqp"`` or ``"piqp"``.  program_step_s: step length in program modes.
+
+libsumo runs one simulation per process: a second live ``TrafficEnv`` in the same process raises;
+use subprocess environments to run several.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import weakref
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.logic.spec import Checker, HybridAction
+from cps_lirl.logic.traffic import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
+from cps_lirl.physics.sumo_net import SumoInputError, check_routes, green_of, read_network, transition
+from cps_lirl.projection.projector import Preference, Projector
+
+SIGNALS = ("agent", "fixed-time", "actuated")
+REWARD_SCALE = 1.0 / 1000.0
+QUEUE_SAMPLE_S = 10
+
+_LIVE: weakref.ReferenceType | None = None  # the env that owns this process's libsumo simulation
+
+
+class SumoRunError(UserError):
+    """SUMO failed during a run; results written so far are kept."""
+
+
+def _libsumo():
+    try:
+        import libsumo
+    except ImportError as e:  # optional simulator
+        raise UserError("traffic scenarios need libsumo (pip install 'cps-lirl[sumo]')") from e
+    return libsumo
+
+
+def _net_edges(path: Path) -> set[str]:
+    root = ET.parse(path).getroot()
+    return {e.get("id") for e in root.iter("edge") if e.get("function") != "internal"}
+
+
+class TrafficEnv(ParallelEnv):
+    __doc__ = __doc__
+    metadata = {"render_modes": [], "name": "cps_lirl_traffic_v0"}
+
+    def __init__(self, net: str | Path | None = None, routes: str | Path | None = None,
+                 additional: str | Path | None = None, horizon: float = 3600, projection: str = "lirl",
+                 signals: str = "agent", min_green: float = 5.0, max_green: float = 60.0, max_red: float = 120.0,
+                 yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
+                 program_step_s: int = 5, scenario_name: str = "traffic") -> None:
+        if projection not in ("lirl", "raw"):
+            raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        if signals not in SIGNALS:
+            raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
+        if net is None or routes is None:
+            raise ConfigError("env", "net" if net is None else "routes", "is missing",
+                              "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml)")
+        try:
+            horizon = int(round(float(horizon)))
+        except (TypeError, ValueError):
+            raise ConfigError("env", "horizon", f"is {horizon!r}", "a positive number of seconds") from None
+        if horizon < 1:
+            raise ConfigError("env", "horizon", f"is {horizon}", "a positive number of seconds")
+        self.net_path = Path(net).resolve()
+        self.routes_path = Path(routes).resolve()
+        self.rules = SignalRules(float(min_green), float(max_green), float(max_red),
+                                 None if yellow is None else float(yellow), None if allred is None else float(allred))
+        self.rules.validate("env")
+        self.network = read_network(self.net_path)
+        check_routes(self.routes_path, _net_edges(self.net_path))
+        self.additional = None
+        if signals == "actuated":
+            add = Path(additional) if additional else self.net_path.with_name(
+                self.net_path.name.replace(".net.xml", ".actuated.add.xml"))
+            if not add.is_file():
+                raise SumoInputError(f"actuated programs file {add} not found (give additional=PATH)")
+            self.additional = add.resolve()
+        self.horizon = horizon
+        self.mode = projection
+        self.signals = signals
+        self.program_step_s = int(program_step_s)
+        self.scenario_name = scenario_name
+        self.tables = [PhaseTable(it, self.rules) for it in self.network.intersections]
+        self.spec_logic = TrafficSpec(self.rules)
+        self.checker = Checker(self.spec_logic)
+        self.projector = Projector(self.spec_logic, backend=qp_backend)
+        self.monitor = SignalMonitor(self.tables, self.rules)
+        self.possible_agents = list(self.network.tls_ids)
+        self.agents: list[str] = []
+        self._idx = {a: i for i, a in enumerate(self.possible_agents)}
+        # padded sizes and lane bookkeeping
+        self.L = max(len(it.approach_lanes) for it in self.network.intersections)
+        self.K = max(t.k for t in self.tables)
+        self.N = max(t.n for t in self.tables)
+        lanes: list[str] = []
+        for it in self.network.intersections:
+            for ln in (*it.approach_lanes, *it.in_lanes, *it.out_lanes):
+                if ln not in lanes:
+                    lanes.append(ln)
+        self.lanes = lanes
+        lane_ix = {ln: k for k, ln in enumerate(lanes)}
+        self.cap = np.array([self.network.capacity(ln) for ln in lanes])
+        self.app_ix = [np.array([lane_ix[x] for x in it.approach_lanes]) for it in self.network.intersections]
+        self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
+        self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
+        obs = spaces.Dict({
+            "queue": spaces.Box(0.0, 1.0, (self.L,), np.float32),
+            "density": spaces.Box(0.0, 1.0, (self.L,), np.float32),
+            "phase": spaces.Box(0.0, 1.0, (self.K,), np.float32),
+            "elapsed": spaces.Box(0.0, 1.0, (1,), np.float32),
+            "red_age": spaces.Box(0.0, 1.0, (self.N,), np.float32),
+        })
+        dim = self.spec_logic.latent_dim if projection == "lirl" else 3
+        act = spaces.Box(-1.0, 1.0, (dim,), np.float32)
+        self._obs_spaces = {a: obs for a in self.possible_agents}
+        self._act_spaces = {a: act for a in self.possible_agents}
+        self._tmp = tempfile.mkdtemp(prefix="cps_lirl_sumo_")
+        self._running = False
+        self.np_random = np.random.default_rng()
+        self.signal_log: list[tuple[int, list[str]]] = []
+        self.last_metrics: dict[str, float] = {}
+        self.last_projection: dict[str, Any] = {}
+        self.now = 0
+
+    # -- PettingZoo ---------------------------------------------------------------------------------
+    def observation_space(self, agent: str) -> spaces.Space:
+        return self._obs_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Space:
+        return self._act_spaces[agent]
+
+    # -- simulator boundary (every libsumo call is in these methods) ---------------------------------
+    def _start(self, seed: int) -> None:
+        global _LIVE
+        owner = _LIVE() if _LIVE is not None else None
+        if owner is not None and owner is not self and owner._running:
+            raise RuntimeError("libsumo runs one simulation per process and another TrafficEnv is live; "
+                               "close it first or run environments in subprocesses")
+        ls = _libsumo()
+        self._ls = ls
+        self._tripinfo = os.path.join(self._tmp, "tripinfo.xml")
+        args = ["sumo", "-n", str(self.net_path), "-r", str(self.routes_path), "--begin", "0",
+                "--seed", str(int(seed)), "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable",
+                "true", "--tripinfo-output", self._tripinfo, "--time-to-teleport", "300"]
+        if self.additional is not None:
+            args += ["-a", str(self.additional)]
+        try:
+            ls.start(args)
+        except Exception as e:
+            raise SumoRunError(f"SUMO could not start on {self.net_path.name} / {self.routes_path.name}: {e}") from None
+        _LIVE = weakref.ref(self)
+        self._running = True
+        tc = ls.constants
+        for ln in self.lanes:
+            ls.lane.subscribe(ln, [tc.LAST_STEP_VEHICLE_HALTING_NUMBER, tc.LAST_STEP_VEHICLE_NUMBER])
+        if self.signals == "actuated":
+            for tid in self.possible_agents:
+                ls.trafficlight.setProgram(tid, "actuated")
+
+    def _stop(self) -> None:
+        global _LIVE
+        if self._running:
+            try:
+                self._ls.close()
+            except Exception:
+                pass
+            self._running = False
+            if _LIVE is not None and _LIVE() is self:
+                _LIVE = None
+
+    def _lane_data(self) -> tuple[np.ndarray, np.ndarray]:
+        res = self._ls.lane.getAllSubscriptionResults()
+        tc = self._ls.constants
+        halt = np.array([res[ln][tc.LAST_STEP_VEHICLE_HALTING_NUMBER] if ln in res else 0 for ln in self.lanes], float)
+        cnt = np.array([res[ln][tc.LAST_STEP_VEHICLE_NUMBER] if ln in res else 0 for ln in self.lanes], float)
+        return halt, cnt
+
+    def _advance(self, until: int) -> None:
+        """Run SUMO second by second up to ``until`` (exclusive), applying the signal schedule."""
+        ls = self._ls
+        tl = ls.trafficlight
+        ids = self.possible_agents
+        try:
+            while self.now < until:
+                t = self.now
+                if self.signals == "agent" and t >= self._next_set:
+                    nxt = np.inf
+                    for i, sched in enumerate(self._sched):
+                        while sched and sched[0][0] <= t:
+                            tl.setRedYellowGreenState(ids[i], sched.pop(0)[1])
+                        if sched:
+                            nxt = min(nxt, sched[0][0])
+                    self._next_set = nxt
+                states = [tl.getRedYellowGreenState(x) for x in ids]
+                self.monitor.observe(t, states)
+                self.signal_log.append((t, states))
+                if t % QUEUE_SAMPLE_S == 0:
+                    halt, _ = self._lane_data() if t > 0 else (np.zeros(len(self.lanes)), None)
+                    self._queue_samples.append(float(np.mean([halt[ix].sum() for ix in self.app_ix])))
+                ls.simulationStep()
+                self._arrived += ls.simulation.getArrivedNumber()
+                self.now = t + 1
+        except Exception as e:
+            if isinstance(e, UserError):
+                raise
+            self._stop()
+            raise SumoRunError(f"SUMO failed at t={self.now} s on {self.net_path.name}: {e}") from None
+
+    # -- state ------------------------------------------------------------------------------------------
+    def decision_state(self, agent: str | None = None) -> SignalState:
+        """The :class:`SignalState` of ``agent`` (default: the first agent) now."""
+        i = self._idx[agent if agent is not None else self.possible_agents[0]]
+        tab = self.tables[i]
+        cur = self._cur[i]
+        green_now = tab.green[cur] if cur >= 0 else np.zeros(tab.n, bool)
+        elapsed = float(self.now - self._green_start[i]) if cur >= 0 else 0.0
+        halt, cnt = self._lanes
+        return SignalState(tab, float(self.now), cur, elapsed, self._red_since[i].copy(), green_now.copy(),
+                           halt[self.in_ix[i]], cnt[self.in_ix[i]], cnt[self.out_ix[i]])
+
+    def at_decision(self, agent: str) -> bool:
+        i = self._idx[agent]
+        return self.signals == "agent" and self._green_end[i] <= self.now
+
+    def _obs(self, i: int) -> dict[str, np.ndarray]:
+        halt, cnt = self._lanes
+        ix = self.app_ix[i]
+        tab = self.tables[i]
+        q = np.zeros(self.L, np.float32)
+        d = np.zeros(self.L, np.float32)
+        q[: len(ix)] = np.clip(halt[ix] / self.cap[ix], 0, 1)
+        d[: len(ix)] = np.clip(cnt[ix] / self.cap[ix], 0, 1)
+        ph = np.zeros(self.K, np.float32)
+        el = np.zeros(1, np.float32)
+        ra = np.zeros(self.N, np.float32)
+        if self.signals == "agent":
+            cur = self._cur[i]
+            if cur >= 0:
+                ph[cur] = 1.0
+                el[0] = np.clip((self.now - self._green_start[i]) / self.rules.max_green, 0.0, 1.0)
+            green = tab.green[cur] if cur >= 0 else np.zeros(tab.n, bool)
+            ra[: tab.n] = np.clip(np.where(green, 0.0, self.now - self._red_since[i]) / self.rules.max_red, 0, 1)
+        else:
+            st = self.signal_log[-1][1][i] if self.signal_log else ""
+            if st in tab.phases:
+                ph[tab.index(st)] = 1.0
+        return {"queue": q, "density": d, "phase": ph, "elapsed": el, "red_age": ra}
+
+    # -- episode ------------------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self.np_random = np.random.default_rng(seed)
+        self._stop()
+        self._start(int(self.np_random.integers(0, 2**31 - 1)))
+        n = len(self.possible_agents)
+        self.agents = list(self.possible_agents)
+        self.now = 0
+        self._cur = [-1] * n
+        self._green_start = [0] * n
+        self._green_end = [0] * n
+        self._red_since = [np.zeros(t.n) for t in self.tables]
+        self._sched: list[list[tuple[int, str]]] = [[] for _ in range(n)]
+        self._next_set = 0
+        self._arrived = 0
+        self._queue_samples: list[float] = []
+        self._return = 0.0
+        self._decisions = 0
+        self.signal_log = []
+        self.monitor.reset(0.0)
+        self._viol_seen = 0
+        self.last_metrics = {}
+        self.last_projection = {}
+        if self.signals == "agent":
+            for i, tid in enumerate(self.possible_agents):
+                self._ls.trafficlight.setRedYellowGreenState(tid, "r" * self.tables[i].n)
+        self._lanes = (np.zeros(len(self.lanes)), np.zeros(len(self.lanes)))
+        obs = {a: self._obs(i) for i, a in enumerate(self.possible_agents)}
+        infos = {a: {"decision": self.at_decision(a)} for a in self.agents}
+        return obs, infos
+
+    def _decide(self, i: int, agent: str, action: Any) -> dict[str, Any]:
+        tab = self.tables[i]
+        s = self.decision_state(agent)
+        info: dict[str, Any] = {"decision": True}
+        if self.mode == "lirl" or isinstance(action, Preference):
+            pref = action if isinstance(action, Preference) else None
+            z = None if pref is not None else action
+            res = self.projector.project(s, z, preference=pref)
+            if res.status != "ok":  # cannot happen by the max-red invariant; keep the rules anyway
+                raise RuntimeError(f"traffic light {agent}: empty feasible phase set at t={self.now}")
+            p = int(res.action.pairs[0, 0])
+            d = int(round(float(res.action.x[0][0])))
+            yellow = None
+            self.last_projection[agent] = res
+            info["executed_latent"] = res.executed_latent
+            act = HybridAction(res.action.pairs, [np.array([float(d)])], res.action.blocks)
+        else:
+            a = np.clip(np.nan_to_num(np.asarray(action, np.float64).reshape(-1), nan=0.0), -1, 1)
+            p = min(int((a[0] + 1) / 2 * tab.k), tab.k - 1)
+            d = max(1, int(round(1 + (a[1] + 1) / 2 * (2 * self.rules.max_green - 1))))
+            yellow = int(round((a[2] + 1) / 2 * 2 * tab.yellow_s))
+            act = HybridAction(np.array([[p, 0]]), [np.array([float(d)])])
+        info["decision_violations"] = self.checker.violations(s, act)
+        info["phase"] = tab.phases[p]
+        info["green_s"] = d
+        self._apply(i, p, d, yellow)
+        self._decisions += 1
+        return info
+
+    def _apply(self, i: int, p: int, d: int, yellow: int | None) -> None:
+        tab, now = self.tables[i], self.now
+        cur = self._cur[i]
+        if cur == p:
+            self._green_end[i] = now + d
+            return
+        if cur >= 0:
+            y = tab.yellow_s if yellow is None else yellow
+            ar = tab.allred_s if yellow is None else 0
+            steps = [(st, s) for st, s in transition(tab.phases[cur], tab.phases[p], y, ar) if s > 0]
+            lost = tab.green[cur] & ~tab.green[p]
+            self._red_since[i][lost] = now
+        else:
+            steps = []
+        t = now
+        sched = []
+        for st, secs in steps:
+            sched.append((t, st))
+            t += secs
+        sched.append((t, tab.phases[p]))
+        self._sched[i] = sched
+        self._next_set = min(self._next_set, now)
+        self._cur[i] = p
+        self._green_start[i] = t
+        self._green_end[i] = t + d
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            raise RuntimeError("step() after the episode ended; call reset()")
+        infos: dict[str, dict[str, Any]] = {a: {"decision": False} for a in self.agents}
+        t0 = self.now
+        if self.signals == "agent":
+            for i, a in enumerate(self.possible_agents):
+                if self._green_end[i] <= self.now:
+                    if a not in actions:
+                        raise ValueError(f"agent {a} is at a decision point and got no action")
+                    infos[a] = self._decide(i, a, actions[a])
+            until = min(min(self._green_end), self.horizon)
+        else:
+            until = min(self.now + self.program_step_s, self.horizon)
+        self._advance(max(until, self.now + 1))
+        self.monitor.check_running(self.now)
+        self._lanes = self._lane_data()
+        dt = self.now - t0
+        total = self.monitor.total()
+        step_cost = total - self._viol_seen
+        self._viol_seen = total
+        done = self.now >= self.horizon
+        obs, rew = {}, {}
+        for i, a in enumerate(self.possible_agents):
+            obs[a] = self._obs(i)
+            rew[a] = -float(self._lanes[0][self.app_ix[i]].sum()) * dt * REWARD_SCALE
+            self._return += rew[a]
+        viol = dict(self.monitor.counts)
+        for a in self.agents:
+            infos[a].update({"cost": float(step_cost), "violations": viol, "time": self.now})
+        if done:
+            metrics = self._finish()
+            for a in self.agents:
+                infos[a]["episode_metrics"] = metrics
+        term = {a: False for a in self.agents}
+        trunc = {a: done for a in self.agents}
+        if done:
+            self.agents = []
+        return obs, rew, term, trunc, infos
+
+    def _finish(self) -> dict[str, float]:
+        self._stop()
+        delay, trip, wait = [], [], []
+        try:
+            root = ET.parse(self._tripinfo).getroot()
+            for ti in root.iter("tripinfo"):
+                delay.append(float(ti.get("timeLoss", 0)) + float(ti.get("departDelay", 0)))
+                trip.append(float(ti.get("duration", 0)))
+                wait.append(float(ti.get("waitingTime", 0)))
+        except (OSError, ET.ParseError) as e:
+            raise SumoRunError(f"SUMO wrote no readable tripinfo ({e})") from None
+        mean = lambda v: float(np.mean(v)) if v else 0.0  # noqa: E731
+        m = {
+            "delay": mean(delay), "trip_time": mean(trip), "waiting_time": mean(wait),
+            "queue": mean(self._queue_samples), "throughput": len(delay) * 3600.0 / self.horizon,
+            "arrived": float(len(delay)), "violations": float(self.monitor.total()), "return": self._return,
+            "decisions": float(self._decisions), "horizon_s": float(self.horizon),
+        }
+        for k in MONITORED:
+            m[f"violations/{k}"] = float(self.monitor.counts[k])
+        self.last_metrics = m
+        return m
+
+    def close(self) -> None:
+        self._stop()
+
+    def __del__(self) -> None:
+        try:
+            self._stop()
+            shutil.rmtree(self._tmp, ignore_errors=True)
+        except Exception:
+            pass
+
+    # -- record ------------------------------------------------------------------------------------------
+    def export_record(self, directory: str | Path) -> list[Path]:
+        """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json`` and the network."""
+        from cps_lirl.experiments.io import atomic_write_json, atomic_write_text
+
+        directory = Path(directory)
+        directory.mkdir(parents=True, exist_ok=True)
+        ids = self.possible_agents
+        lines = ["time,tls_id,state"]
+        for t, states in self.signal_log:
+            lines.extend(f"{t},{tid},{st}" for tid, st in zip(ids, states))
+        p1 = atomic_write_text(directory / "signals.csv", "\n".join(lines) + "\n")
+        meta = {"scenario": self.scenario_name, "net": self.net_path.name, "routes": self.routes_path.name,
+                "signals": self.signals, "projection": self.mode, "horizon_s": self.horizon,
+                "rules": {"min_green": self.rules.min_green, "max_green": self.rules.max_green,
+                          "max_red": self.rules.max_red,
+                          "yellow_s": {t.inter.tls_id: t.yellow_s for t in self.tables},
+                          "allred_s": {t.inter.tls_id: t.allred_s for t in self.tables}},
+                "metrics": self.last_metrics}
+        p2 = atomic_write_json(directory / "metrics.json", meta)
+        tmp = directory / (self.net_path.name + ".tmp")
+        shutil.copyfile(self.net_path, tmp)
+        p3 = directory / self.net_path.name
+        os.replace(tmp, p3)
+        return [p1, p2, p3]
+
+
+class TrafficGymEnv(gym.Env):
+    """Single-agent (centralised) Gymnasium view of :class:`TrafficEnv`.
+
+    Observation: ``Dict`` of every intersection's ``Dict``; action: the agents' actions
+    concatenated in ``possible_agents`` order; reward: the sum over intersections; ``info`` carries
+    the step's ``cost`` and ``violations`` and, at the end, ``episode_metrics``.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, **options: Any) -> None:
+        super().__init__()
+        self.par = TrafficEnv(**options)
+        agents = self.par.possible_agents
+        self.observation_space = spaces.Dict({a: self.par.observation_space(a) for a in agents})
+        self.dim = int(self.par.action_space(agents[0]).shape[0])
+        self.action_space = spaces.Box(-1.0, 1.0, (self.dim * len(agents),), np.float32)
+        self.spec_logic, self.checker, self.projector = self.par.spec_logic, self.par.checker, self.par.projector
+
+    def decision_state(self, agent: str | None = None) -> SignalState:
+        return self.par.decision_state(agent)
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        obs, _ = self.par.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
+        return obs, {}
+
+    def step(self, action: Any):
+        agents = self.par.possible_agents
+        if isinstance(action, dict):
+            acts = action
+        else:
+            a = np.asarray(action, np.float32).reshape(len(agents), self.dim)
+            acts = {ag: a[k] for k, ag in enumerate(agents)}
+        obs, rew, term, trunc, infos = self.par.step(acts)
+        i0 = infos[agents[0]]
+        info = {"cost": i0["cost"], "violations": i0["violations"], "time": i0["time"]}
+        if "episode_metrics" in i0:
+            info["episode_metrics"] = i0["episode_metrics"]
+        return obs, float(sum(rew.values())), all(term.values()), all(trunc.values()), info
+
+    def export_record(self, directory: str | Path) -> list[Path]:
+        return self.par.export_record(directory)
+
+    def close(self) -> None:
+        self.par.close()
+
+
+def _resolve(path: str | Path | None) -> Path | None:
+    if path is None:
+        return None
+    p = Path(path)
+    if p.is_absolute() or p.exists():
+        return p
+    from cps_lirl.paths import scenarios_dir
+
+    return scenarios_dir() / p
+
+
+def make_traffic(net: str | Path | None = None, routes: str | Path | None = None, additional: str | Path | None = None,
+                 central: bool = False, **options: Any) -> TrafficEnv | TrafficGymEnv:
+    """A traffic env; relative paths that do not exist from here are read under ``scenarios/``.
+
+    ``central=True`` gives the single-agent Gymnasium view.
+    """
+    opts = dict(net=_resolve(net), routes=_resolve(routes), additional=_resolve(additional), **options)
+    return TrafficGymEnv(**opts) if central else TrafficEnv(**opts)
+
+
+__all__ = ["SIGNALS", "SumoRunError", "TrafficEnv", "TrafficGymEnv", "make_traffic"]
