@@ -8,6 +8,7 @@ Unknown or duplicate names raise with the list of known ones.
 from __future__ import annotations
 
 import importlib
+from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -76,7 +77,41 @@ class Registry:
         return load_entry(e.target)(**{**e.kwargs, **overrides})
 
 
-SCENARIOS = Registry("scenario")
+class ScenarioRegistry(Registry):
+    """Scenarios by name, or by the path of a scenario file (its domain read from its contents).
+
+    ``cps-lirl evaluate path/to/my-line.json --policy random`` works like a registered name, so a
+    user's own (or malformed) file reaches the domain's own loader and its field-naming errors.
+    """
+
+    #: keys that identify a domain's scenario file -> the env that reads it
+    FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.envs.assembly:AssemblyEnv"),
+                    ({"chargers", "grid"}, "evgrid", "cps_lirl.envs.evgrid:EVGridEnv"))
+
+    def entry(self, name: str) -> Entry:
+        if name in self._entries:
+            return self._entries[name]
+        path = Path(name)
+        if path.suffix == ".json" and path.is_file():
+            import json
+
+            try:
+                data = json.loads(path.read_text())
+            except (OSError, json.JSONDecodeError) as e:
+                raise UserError(f"scenario file {path}: not valid JSON ({e})") from None
+            keys = set(data) if isinstance(data, dict) else set()
+            for need, domain, target in self.FILE_DOMAINS:
+                if need <= keys:
+                    return Entry(str(path), target, {"scenario": str(path)}, f"{domain} scenario file", domain)
+            raise UserError(f"scenario file {path}: cannot tell its domain; an assembly file has the keys "
+                            f"'operations' and 'workcells', an evgrid station file 'chargers' and 'grid'")
+        return super().entry(name)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._entries
+
+
+SCENARIOS = ScenarioRegistry("scenario")
 AGENTS = Registry("agent")
 POLICIES = Registry("policy")
 
@@ -88,6 +123,26 @@ SCENARIOS.register("evgrid/default", "cps_lirl.envs.evgrid:EVGridEnv", scenario=
                    description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
 SCENARIOS.register("evgrid/large", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/large", domain="evgrid",
                    description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
+for _name, _net, _rou, _desc in (
+        ("grid3x5", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5.rou.xml", "SUMO 3x5 grid, 15 signals, ~3,000 veh/h"),
+        ("grid3x5-heavy", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5-heavy.rou.xml", "SUMO 3x5 grid, ~4,000 veh/h"),
+        ("spider", "spider/spider.net.xml", "spider/spider.rou.xml", "SUMO spider network, 11 signals, ~2,000 veh/h")):
+    SCENARIOS.register(f"traffic/{_name}", "cps_lirl.envs.traffic:make_traffic", net=f"sumo/{_net}",
+                       routes=f"sumo/{_rou}", scenario_name=f"traffic/{_name}", domain="traffic",
+                       description=f"{_desc} (libsumo, PettingZoo)")
+SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.envs.traffic:make_traffic", net="sumo/grid3x5/grid3x5.net.xml",
+                   routes="sumo/grid3x5/grid3x5.rou.xml", scenario_name="traffic/grid3x5-central", central=True,
+                   domain="traffic", description="SUMO 3x5 grid, single-agent Gymnasium view (joint action)")
+SCENARIOS.register("traffic", "cps_lirl.envs.traffic:make_traffic", scenario_name="traffic", domain="traffic",
+                   description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml")
+POLICIES.register("fixed-time", "cps_lirl.planners.traffic:FixedTimePolicy", domain="traffic",
+                  description="SUMO's own fixed-time program (raw, no override)")
+POLICIES.register("actuated", "cps_lirl.planners.traffic:ActuatedPolicy", domain="traffic",
+                  description="SUMO's actuated program from <net>.actuated.add.xml (raw)")
+POLICIES.register("max-pressure", "cps_lirl.planners.traffic:MaxPressurePolicy", domain="traffic",
+                  description="max-pressure phase, min-green steps (projected)")
+POLICIES.register("greedy", "cps_lirl.planners.traffic:GreedyPolicy", domain="traffic",
+                  description="longest queue served, min-green steps (projected)")
 
 # --- agents ----------------------------------------------------------------------------------
 AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", description="DDPG on the latent, projection in the loop")
@@ -98,6 +153,24 @@ POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
                   description="uniform random latent through the projection (feasible)")
 POLICIES.register("raw-random", "cps_lirl.agents.policies:RawRandomPolicy",
                   description="uniform random raw actions, unprojected; violations counted")
+POLICIES.register("uncontrolled", "cps_lirl.planners.evgrid:UncontrolledPolicy", domain="evgrid",
+                  description="first come, maximum power, executed raw (shows what the limits prevent)")
+POLICIES.register("equal-share", "cps_lirl.planners.evgrid:EqualSharePolicy", domain="evgrid",
+                  description="plug in every car that fits, max-min fair power (projected)")
+POLICIES.register("edf", "cps_lirl.planners.evgrid:EDFPolicy", domain="evgrid",
+                  description="earliest departure first (projected)")
+POLICIES.register("llf", "cps_lirl.planners.evgrid:LLFPolicy", domain="evgrid",
+                  description="least laxity first (projected)")
+POLICIES.register("offline-optimal", "cps_lirl.planners.evgrid:OfflineOptimalPolicy", domain="evgrid",
+                  description="perfect knowledge of the day: MILP over the horizon (HiGHS), replayed")
+POLICIES.register("energy-opt", "cps_lirl.planners.assembly:EnergyOptPolicy", domain="assembly",
+                  description="hierarchical: energy-optimal trajectories, then CP-SAT makespan schedule")
+POLICIES.register("time-opt", "cps_lirl.planners.assembly:TimeOptPolicy", domain="assembly",
+                  description="hierarchical: time-optimal trajectories, then CP-SAT makespan schedule")
+POLICIES.register("cpsat-ref", "cps_lirl.planners.assembly:CPSatRefPolicy", domain="assembly",
+                  description="CP-SAT over allocation, sequencing and 8+ trajectory modes; weighted objective, bound, gap")
+POLICIES.register("dispatch", "cps_lirl.planners.assembly:DispatchPolicy", domain="assembly",
+                  description="non-delay FIFO dispatching at energy-optimal trajectories")
 
 
 def scenario_names(domain: str | None = None) -> list[str]:
@@ -106,7 +179,8 @@ def scenario_names(domain: str | None = None) -> list[str]:
 
 def make(name: str, **options: Any) -> Any:
     """The environment of a scenario by name (Gymnasium ``Env`` or PettingZoo ``ParallelEnv``)."""
-    return SCENARIOS.build(name, **options)
+    e = SCENARIOS.entry(name)
+    return load_entry(e.target)(**{**e.kwargs, **options})
 
 
 def register_gymnasium() -> None:

@@ -127,3 +127,17 @@ def test_readme_main_command_names_registered_things():
 def test_readme_python_example_runs():
     code = re.search(r"```python\n(.*?)```", readme(), flags=re.S).group(1)
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, timeout=300)
+
+
+def test_a_scenario_file_path_works_and_a_malformed_one_names_the_field(tmp_path, capsys):
+    data = json.loads((ROOT / "scenarios" / "assembly" / "J10R3.json").read_text())
+    good = tmp_path / "line.json"
+    good.write_text(json.dumps(data))
+    assert main(["evaluate", str(good), "--policy", "random", "--episodes", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mean"]["violations"] == 0
+    data["operations"][0]["payload_kg"] = -1
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    assert main(["evaluate", str(bad), "--policy", "random", "--episodes", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "payload_kg" in err and "allowed" in err

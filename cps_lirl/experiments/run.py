@@ -101,8 +101,9 @@ def env_options_for(scenario: str, alpha: float | None, extra: dict[str, Any]) -
 
 
 def build_env(scenario: str, alpha: float | None = None, **extra: Any) -> Any:
-    SCENARIOS.entry(scenario)  # raises UnknownNameError listing the scenarios
-    return SCENARIOS.build(scenario, **env_options_for(scenario, alpha, extra))
+    from cps_lirl.registry import make
+
+    return make(scenario, **env_options_for(scenario, alpha, extra))  # unknown: lists the scenarios
 
 
 class Flattener:
@@ -478,6 +479,8 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
     exported: list[str] = []
     for i in range(episodes):
         m = run_episode(env, act, seed + i)
+        if policy is not None and hasattr(pol, "episode_info"):  # planners: solver status, bound, gap
+            m.update(pol.episode_info())
         rows.append(m)
         if i == 0 and export is not None:
             target = env.unwrapped if hasattr(env, "unwrapped") else env
