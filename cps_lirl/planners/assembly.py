@@ -1,0 +1,501 @@
+"""Assembly baselines and references: hierarchical CP-SAT schedulers, a dispatching rule and the
+CP-SAT best-known reference over allocation, sequencing and trajectory modes.
+
+Every planner is a :class:`~cps_lirl.agents.policies.Policy`: it plans at ``reset`` and then, at each
+decision point of the env, returns a :class:`~cps_lirl.projection.Preference` (scores over the
+candidate pairs, the planned trajectory for each assigned operation), which the env projects and
+the independent checker grades, so their metrics come from the same simulator as LIRL's.
+
+* ``energy-opt`` / ``time-opt`` (hierarchical): every operation's trajectory is fixed first to its
+  energy-optimal (time-optimal) parameters (:mod:`cps_lirl.planners.assembly_modes`), then a CP-SAT
+  model allocates and sequences the operations minimising the makespan.
+* ``cpsat-ref``: one CP-SAT model over allocation, sequencing and ``n_modes`` (default 8) trajectory
+  modes per operation, minimising the alpha-weighted normalised objective
+  ``alpha * C / s_C + (1 - alpha) * E / s_E`` directly (operation energies plus holding energy of
+  idle arms); it reports its objective, bound and gap.
+* ``dispatch``: non-delay rule, no solver: whenever workcells are idle they take the ready
+  operations of the jobs waiting longest (FIFO), each at its energy-optimal trajectory.
+
+Sequence-dependent setup. An operation's approach starts at the pose its workcell's previous
+operation left (home for the first). With ``setup="exact"`` the model has one circuit per workcell
+(``AddCircuit`` over the tasks eligible there), a previous-pose variable per (task, workcell) fixed
+by the chosen arc, and the duration/energy of each (task, workcell) read from the mode table at
+(previous pose, mode): the plan's durations are those the env executes (up to the time grid,
+rounded up), and holding energy is exact per idle gap. The circuits have ``n^2`` arcs per workcell,
+so above ``exact_max_tasks`` tasks (``setup="auto"``) the model uses ``setup="max"``: no circuits,
+each operation's duration is its largest over the previous poses (so the plan is conservative and
+its semi-active execution never starts later), its energy the mean over previous poses, holding at
+each workcell's mean holding power. The reported bound is then the bound of that estimate, not of
+the exact problem; ``planner/setup`` says which model ran.
+
+Execution. The plan is a sequence per workcell. The env is built with ``allow_idle=True``: at each
+decision point a workcell takes the next operation of its sequence if that is ready, and otherwise
+stays idle (semi-active execution; never later than the plan when durations are exact). If the env
+forces a decision that the plan does not contain (only possible when nothing is running) the
+preference falls back to the plan's order and ``planner/deviations`` counts it.
+
+Time limit (``time_limit`` seconds, default 60) bounds the whole planning call: mode tables,
+model building and the solve; the solver gets what is left. ``planner/status`` is ``OPTIMAL`` or
+``FEASIBLE`` (stopped at the limit, with ``planner/gap`` > 0). Times are on a grid of ``time_unit``
+seconds (default 0.01 s).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from cps_lirl.agents.policies import Policy
+from cps_lirl.envs.assembly_scenario import N_OPS
+from cps_lirl.errors import ConfigError
+from cps_lirl.planners.assembly_modes import ModeTable, mode_table
+from cps_lirl.projection.projector import Preference
+
+log = logging.getLogger(__name__)
+
+SETUPS = ("auto", "exact", "max")
+ENERGY_UNIT = 0.01  # J per integer energy unit in the model
+
+
+@dataclass
+class Plan:
+    """A schedule: per workcell the ordered tasks with their mode; what the solver said."""
+
+    sequences: list[list[tuple[int, int]]]  # per workcell: (task, mode) in order
+    start: np.ndarray  # (T,) planned start [s]
+    end: np.ndarray  # (T,) planned end [s]
+    cell: np.ndarray  # (T,) workcell
+    mode: np.ndarray  # (T,) mode index
+    info: dict[str, Any] = field(default_factory=dict)
+
+
+def _weights(env: Any, alpha: float) -> tuple[float, float, float]:
+    """``(w_C per s, w_E per J, constant)``: env objective = -(w_C C + w_E E - constant)."""
+    mc, sc_, me, se = env.norm
+    return alpha / sc_, (1 - alpha) / se, alpha * mc / sc_ + (1 - alpha) * me / se
+
+
+def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time_limit: float = 60.0,
+                   setup: str = "auto", exact_max_tasks: int = 100, time_unit: float = 0.01, workers: int = 2,
+                   seed: int = 0, deadline: float | None = None) -> Plan:
+    """Allocate and sequence every operation (and choose its mode) with CP-SAT.
+
+    Args:
+        env: the (unwrapped) :class:`~cps_lirl.envs.assembly.AssemblyEnv` (scenario, alpha, norm).
+        table: trajectory modes (one mode for the hierarchical schedulers).
+        objective: ``"makespan"`` or ``"weighted"`` (the env's alpha-weighted normalised objective).
+        time_limit: solver limit [s] (``deadline``, a ``perf_counter`` time, caps it further).
+        setup: ``"exact"`` (circuits), ``"max"`` (conservative estimate) or ``"auto"``.
+    """
+    from ortools.sat.python import cp_model as cp
+
+    t_build = time.perf_counter()
+    if objective not in ("makespan", "weighted"):
+        raise ConfigError("planner", "objective", f"is {objective!r}", ("makespan", "weighted"))
+    if setup not in SETUPS:
+        raise ConfigError("planner", "setup", f"is {setup!r}", SETUPS)
+    J, R = env.J, env.R
+    T = J * N_OPS
+    if setup == "auto":
+        setup = "exact" if T <= exact_max_tasks else "max"
+    M = table.n_modes
+    P = N_OPS + 1
+    unit = float(time_unit)
+    Dint = np.ceil(table.duration / unit - 1e-9).astype(np.int64)  # (R, P, K, M), rounded up
+    Eint = np.round(table.energy / ENERGY_UNIT).astype(np.int64)
+    elig = table.eligible
+    task_op = np.arange(T) % N_OPS
+    # horizon: every operation in series at its slowest
+    H = int(sum(Dint[:, :, k, :][elig[:, k]].max() for k in task_op)) + 1
+    m = cp.CpModel()
+    s = [m.new_int_var(0, H, f"s{t}") for t in range(T)]
+    e = [m.new_int_var(0, H, f"e{t}") for t in range(T)]
+    C = m.new_int_var(0, H, "C")
+    if M > 1:
+        mode = [m.new_int_var(0, M - 1, f"m{t}") for t in range(T)]
+    else:
+        mode = [m.new_constant(0) for _ in range(T)]
+    emax = int(Eint.max())
+    en = [m.new_int_var(0, emax, f"E{t}") for t in range(T)]
+    dmax = int(Dint.max())
+    dur = [m.new_int_var(0, dmax, f"d{t}") for t in range(T)]
+    pres: dict[tuple[int, int], Any] = {}
+    V: dict[str, dict[Any, Any]] = {k: {} for k in ("idx", "d_tr", "e_tr", "b", "empty", "init", "first", "last",
+                                                    "gap", "arc")}
+    Dmax = Dint.max(axis=1)  # (R, K, M): "max" setup estimates
+    Emean = np.round(Eint.mean(axis=1)).astype(np.int64)
+    prev_of: dict[tuple[int, int], Any] = {}
+    for t in range(T):
+        k = task_op[t]
+        lits = []
+        for r in np.flatnonzero(elig[:, k]):
+            lit = m.new_bool_var(f"x{t}_{r}")
+            pres[t, int(r)] = lit
+            lits.append(lit)
+        m.add_exactly_one(lits)
+        m.add(e[t] == s[t] + dur[t])
+        m.add(C >= e[t])
+        if k > 0:
+            m.add(s[t] >= e[t - 1])
+    idle_terms: list[tuple[float, Any]] = []  # (holding W per time unit, var)
+    for r in range(R):
+        tasks_r = [t for t in range(T) if (t, r) in pres]
+        ivs = []
+        for t in tasks_r:
+            k, lit = task_op[t], pres[t, r]
+            ivs.append(m.new_optional_interval_var(s[t], dur[t], e[t], lit, f"iv{t}_{r}"))
+            if setup == "exact":
+                prev = m.new_int_var(0, P - 1, f"p{t}_{r}")
+                idx = m.new_int_var(0, P * M - 1, f"i{t}_{r}")
+                m.add(idx == prev * M + mode[t])
+                d_tr = m.new_int_var(0, dmax, f"d{t}_{r}")
+                e_tr = m.new_int_var(0, emax, f"E{t}_{r}")
+                V["idx"][t, r] = idx
+                m.add_element(idx, Dint[r, :, k, :].reshape(-1).tolist(), d_tr)
+                m.add_element(idx, Eint[r, :, k, :].reshape(-1).tolist(), e_tr)
+                prev_of[t, r] = prev
+            else:
+                d_tr = m.new_int_var(0, dmax, f"d{t}_{r}")
+                e_tr = m.new_int_var(0, emax, f"E{t}_{r}")
+                m.add_element(mode[t], Dint[r, :, k, :].max(axis=0).tolist(), d_tr)
+                m.add_element(mode[t], Emean[r, k].tolist(), e_tr)
+            V["d_tr"][t, r], V["e_tr"][t, r] = d_tr, e_tr
+            m.add(dur[t] == d_tr).only_enforce_if(lit)
+            m.add(en[t] == e_tr).only_enforce_if(lit)
+            if setup == "max" and objective == "weighted":  # busy time of the cell at mean holding power
+                b = m.new_int_var(0, dmax, f"b{t}_{r}")
+                m.add(b == d_tr).only_enforce_if(lit)
+                m.add(b == 0).only_enforce_if(~lit)
+                V["b"][t, r] = b
+                idle_terms.append((-float(table.hold_w[r].mean()), b))
+        m.add_no_overlap(ivs)
+        if setup == "max" and objective == "weighted":
+            idle_terms.append((float(table.hold_w[r].mean()), C))
+        if setup == "exact":
+            node = {t: i + 1 for i, t in enumerate(tasks_r)}
+            arcs = []
+            empty = m.new_bool_var(f"empty{r}")
+            arcs.append((0, 0, empty))
+            V["empty"][r] = empty
+            init = m.new_int_var(0, H, f"init{r}") if objective == "weighted" else None
+            if init is not None:
+                m.add(init == C).only_enforce_if(empty)
+                V["init"][r] = init
+                idle_terms.append((float(table.hold_w[r, 0]), init))
+            idle = {}
+            for t in tasks_r:
+                lit = pres[t, r]
+                arcs.append((node[t], node[t], ~lit))
+                first, last = m.new_bool_var(f"f{t}_{r}"), m.new_bool_var(f"l{t}_{r}")
+                arcs.append((0, node[t], first))
+                arcs.append((node[t], 0, last))
+                V["first"][t, r], V["last"][t, r] = first, last
+                m.add(prev_of[t, r] == 0).only_enforce_if(first)
+                if objective == "weighted":
+                    gap = m.new_int_var(0, H, f"g{t}_{r}")
+                    idle[t] = gap
+                    V["gap"][t, r] = gap
+                    m.add(gap == 0).only_enforce_if(~lit)
+                    m.add(gap == C - e[t]).only_enforce_if(last)
+                    m.add(init == s[t]).only_enforce_if(first)
+                    idle_terms.append((float(table.hold_w[r, task_op[t] + 1]), gap))
+            for i in tasks_r:
+                for j in tasks_r:
+                    if i == j or (i // N_OPS == j // N_OPS and j < i):  # a job's later op never precedes
+                        continue
+                    a = m.new_bool_var(f"a{i}_{j}_{r}")
+                    arcs.append((node[i], node[j], a))
+                    V["arc"][i, j, r] = a
+                    m.add(s[j] >= e[i]).only_enforce_if(a)
+                    m.add(prev_of[j, r] == int(task_op[i]) + 1).only_enforce_if(a)
+                    if objective == "weighted":
+                        m.add(idle[i] == s[j] - e[i]).only_enforce_if(a)
+            m.add_circuit(arcs)
+    m.add(sum(dur) <= R * C)  # redundant: total work fits R workcells
+    wC, wE, const = _weights(env, env.alpha)
+    # a complete hint: earliest-finish-time list schedule on the model's own durations
+    hint_mode = np.zeros((R, P, N_OPS), dtype=int)
+    if M > 1:
+        cost = wC * table.duration / R + wE * table.energy  # per-op proxy of the weighted objective
+        hint_mode = np.argmin(cost if objective == "weighted" else table.duration, axis=-1)
+    g = _eft_schedule(J, R, elig, Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape),
+                      hint_mode)
+    _add_hint(m, g, V, s, e, dur, en, mode, C, pres, prev_of, Dint, Eint, Dmax, Emean, M, setup)
+    if objective == "makespan":
+        m.minimize(C)
+        scale = unit  # model objective -> seconds
+    else:
+        expr = wC * unit * C + wE * ENERGY_UNIT * sum(en)
+        expr += sum(wE * w * unit * v for w, v in idle_terms)
+        m.minimize(expr)
+        scale = 1.0
+    build_s = time.perf_counter() - t_build
+    limit = float(time_limit)
+    if deadline is not None:
+        limit = min(limit, deadline - time.perf_counter() - 1.0)  # CP-SAT overshoots by ~0.3 s; then the read-out
+    limit = max(limit, 0.5)
+    solver = cp.CpSolver()
+    solver.parameters.max_time_in_seconds = limit
+    solver.parameters.num_workers = int(workers)
+    solver.parameters.random_seed = int(seed)
+    solver.parameters.cp_model_probing_level = 0  # probing the circuit literals costs seconds per model
+    t0 = time.perf_counter()
+    status = solver.solve(m)
+    solve_s = time.perf_counter() - t0
+    name = solver.status_name(status)
+    if status in (cp.OPTIMAL, cp.FEASIBLE):
+        obj, bound = solver.objective_value * scale, solver.best_objective_bound * scale
+        start = np.array([solver.value(v) for v in s], dtype=float) * unit
+        end = np.array([solver.value(v) for v in e], dtype=float) * unit
+        cell = np.array([next(r for r in range(R) if (t, r) in pres and solver.boolean_value(pres[t, r]))
+                         for t in range(T)])
+        modes = np.array([solver.value(v) for v in mode], dtype=int)
+    else:  # stopped before its first solution (e.g. in presolve): the hint is the plan, no bound
+        log.warning("CP-SAT stopped with status %s after %.1f s on %s: executing its hint (EFT list schedule)", name,
+                    limit, env.scenario_name)
+        name = f"{name}:hint"
+        start, cell, modes = g["start"] * unit, g["cell"].copy(), g["mode"].copy()
+        end = start + g["dur"] * unit
+        obj, bound = float("nan"), float("nan")
+    seqs = [[(int(t), int(modes[t])) for t in sorted(np.flatnonzero(cell == r), key=lambda t: (start[t], t))]
+            for r in range(R)]
+    info = {"planner/status": name, "planner/objective_kind": objective, "planner/setup": setup,
+            "planner/model_objective": obj, "planner/model_bound": bound,
+            "planner/gap": float((obj - bound) / max(abs(obj), 1e-9)),
+            "planner/plan_makespan": float(end.max()), "planner/solve_s": solve_s, "planner/build_s": build_s,
+            "planner/time_limit_s": limit, "planner/n_modes": float(M)}
+    if objective == "weighted":  # the same numbers on the env's (higher is better) scale
+        info["planner/model_env_objective"] = const - obj
+        info["planner/model_env_bound"] = const - bound
+    log.info("CP-SAT %s (%s, setup %s) on %s: %s, objective %.6g, bound %.6g, %.1f s", objective, table.kind, setup,
+             env.scenario_name, name, obj, bound, solve_s)
+    return Plan(seqs, start, end, cell, modes, info)
+
+
+def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np.ndarray) -> dict[str, Any]:
+    """Greedy earliest-finish-time list schedule (integer times) used as the solver's hint."""
+    T = J * N_OPS
+    free, pose = np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64)
+    nxt, ready = np.zeros(J, dtype=np.int64), np.zeros(J, dtype=np.int64)
+    start, cell, mode, prev = (np.zeros(T, dtype=np.int64) for _ in range(4))
+    dur = np.zeros(T, dtype=np.int64)
+    seqs: list[list[int]] = [[] for _ in range(R)]
+    for _ in range(T):
+        best = None
+        for j in np.flatnonzero(nxt < N_OPS):
+            k = int(nxt[j])
+            for r in np.flatnonzero(elig[:, k]):
+                mm = int(hint_mode[r, pose[r], k])
+                d = int(D[r, pose[r], k, mm])
+                st = max(int(free[r]), int(ready[j]))
+                key = (st + d, st, int(j), int(r))
+                if best is None or key < best[0]:
+                    best = (key, int(j), int(r), mm, d, st)
+        _, j, r, mm, d, st = best
+        t = j * N_OPS + int(nxt[j])
+        start[t], dur[t], cell[t], mode[t], prev[t] = st, d, r, mm, pose[r]
+        seqs[r].append(t)
+        free[r], ready[j], pose[r] = st + d, st + d, nxt[j] + 1
+        nxt[j] += 1
+    return {"start": start, "dur": dur, "cell": cell, "mode": mode, "prev": prev, "seqs": seqs}
+
+
+def _add_hint(m: Any, g: dict[str, Any], V: dict[str, dict[Any, Any]], s: list, e: list, dur: list, en: list,
+              mode: list, C: Any, pres: dict, prev_of: dict, Dint: np.ndarray, Eint: np.ndarray, Dmax: np.ndarray,
+              Emean: np.ndarray, M: int, setup: str) -> None:
+    start, d, cell, md, prev = g["start"], g["dur"], g["cell"], g["mode"], g["prev"]
+    end = start + d
+    Cv = int(end.max())
+    m.add_hint(C, Cv)
+    nxt_start: dict[int, int] = {}
+    for seq in g["seqs"]:
+        for a, b in zip(seq, seq[1:]):
+            nxt_start[a] = b
+    for t in range(len(start)):
+        k = t % N_OPS
+        m.add_hint(s[t], int(start[t]))
+        m.add_hint(e[t], int(end[t]))
+        m.add_hint(dur[t], int(d[t]))
+        if M > 1:
+            m.add_hint(mode[t], int(md[t]))
+        r0 = int(cell[t])
+        for (tt, r), lit in pres.items():
+            if tt != t:
+                continue
+            on = r == r0
+            m.add_hint(lit, on)
+            p = int(prev[t]) if on else 0
+            if setup == "exact":
+                m.add_hint(prev_of[t, r], p)
+                m.add_hint(V["idx"][t, r], p * M + int(md[t]))
+                dv, ev = int(Dint[r, p, k, md[t]]), int(Eint[r, p, k, md[t]])
+            else:
+                dv, ev = int(Dmax[r, k, md[t]]), int(Emean[r, k, md[t]])
+            m.add_hint(V["d_tr"][t, r], dv)
+            m.add_hint(V["e_tr"][t, r], ev)
+            if on:
+                m.add_hint(en[t], ev)
+            if (t, r) in V["b"]:
+                m.add_hint(V["b"][t, r], dv if on else 0)
+            if (t, r) in V["first"]:
+                seq = g["seqs"][r]
+                m.add_hint(V["first"][t, r], on and seq[0] == t)
+                m.add_hint(V["last"][t, r], on and seq[-1] == t)
+            if (t, r) in V["gap"]:
+                gap = 0
+                if on:
+                    gap = (int(start[nxt_start[t]]) if t in nxt_start else Cv) - int(end[t])
+                m.add_hint(V["gap"][t, r], gap)
+    for r, lit in V["empty"].items():
+        m.add_hint(lit, not g["seqs"][r])
+    for r, v in V["init"].items():
+        m.add_hint(v, int(start[g["seqs"][r][0]]) if g["seqs"][r] else Cv)
+    succ = {(a, b, r) for r, seq in enumerate(g["seqs"]) for a, b in zip(seq, seq[1:])}
+    for key, lit in V["arc"].items():
+        m.add_hint(lit, key in succ)
+
+
+class PlanPolicy(Policy):
+    """Plans once per (scenario, alpha) at ``reset``, then executes the plan through the projection."""
+
+    env_options = {"allow_idle": True}
+    kind = "energy"
+    objective = "makespan"
+
+    def __init__(self, time_limit: float = 60.0, setup: str = "auto", exact_max_tasks: int = 100,
+                 time_unit: float = 0.01, workers: int = 2, n_modes: int = 8, use_cache: bool = True) -> None:
+        if not (time_limit > 0):
+            raise ConfigError("planner", "time_limit", f"is {time_limit}", "a positive number of seconds")
+        if setup not in SETUPS:
+            raise ConfigError("planner", "setup", f"is {setup!r}", SETUPS)
+        if self.kind == "grid" and int(n_modes) < 8:
+            raise ConfigError("planner", "n_modes", f"is {n_modes}", "an integer >= 8")
+        self.time_limit, self.setup, self.exact_max_tasks = float(time_limit), setup, int(exact_max_tasks)
+        self.time_unit, self.workers, self.n_modes, self.use_cache = float(time_unit), int(workers), int(n_modes), use_cache
+        self.plan: Plan | None = None
+        self.table: ModeTable | None = None
+        self._key: tuple | None = None
+
+    def reset(self, env: Any, seed: int | None = None) -> None:
+        super().reset(env, seed)
+        key = (env.scenario_name, env.alpha, id(env.spec_logic))
+        if self._key != key:
+            t0 = time.perf_counter()
+            deadline = t0 + self.time_limit
+            self.table = mode_table(env.spec_logic, self.kind, self.n_modes, self.use_cache)
+            self.plan = solve_schedule(env, self.table, self.objective, self.time_limit, self.setup,
+                                       self.exact_max_tasks, self.time_unit, self.workers, seed or 0, deadline)
+            self.plan.info["planner/modes_s"] = self.table.build_s
+            self.plan.info["planner/wall_s"] = time.perf_counter() - t0
+            self._key = key
+        self._env = env
+
+    def _next(self, state: Any) -> list[int]:
+        """Per workcell the next planned task not yet started (-1: none)."""
+        out = []
+        for seq in self.plan.sequences:
+            nxt = next((t for t, _ in seq if not state.started[t]), -1)
+            out.append(nxt)
+        return out
+
+    def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
+        state = env.decision_state()
+        cands = env.spec_logic.candidates(state)
+        nxt = self._next(state)
+        plan, table = self.plan, self.table
+        want = np.array([nxt[r] == t for t, r in zip(cands.tasks, cands.resources)], dtype=bool)
+        # wanted pairs score 2; the others (chosen only when the env forces a non-delay decision,
+        # i.e. nothing is running) in (-1, 0), earlier planned starts and planned cells first
+        order = plan.start[cands.tasks] / max(float(plan.end.max()), 1e-9)
+        other = -0.75 - 0.2 * order + 0.2 * (plan.cell[cands.tasks] == cands.resources)
+        scores = np.where(want, 2.0, other)
+
+        def continuous(blocks: list[Any]) -> list[np.ndarray]:
+            out = []
+            for b in blocks:
+                r, pose, op = b.label
+                t = nxt[r]
+                mode = int(plan.mode[t]) if t >= 0 and t % N_OPS == op else 0
+                out.append(table.x[r, pose, op, mode].copy())
+            return out
+
+        return Preference(scores=scores, continuous=continuous)
+
+    def episode_info(self) -> dict[str, Any]:
+        """Planner metrics for the evaluation (merged into the episode's metrics)."""
+        info = dict(self.plan.info) if self.plan is not None else {}
+        info["planner/deviations"] = float(plan_deviations(self.plan, self._env.records))
+        return info
+
+
+def plan_deviations(plan: Plan, records: list[dict[str, Any]]) -> int:
+    """Executed operations whose workcell or position in the workcell's sequence differs from the plan."""
+    pos = {t: (r, i) for r, seq in enumerate(plan.sequences) for i, (t, _) in enumerate(seq)}
+    count, seen = 0, [0] * len(plan.sequences)
+    for rec in sorted(records, key=lambda q: (q["start"], q["robot"])):
+        t, r = rec["job"] * N_OPS + rec["op"], rec["robot"]
+        if pos.get(t) != (r, seen[r]):
+            count += 1
+        seen[r] += 1
+    return count
+
+
+class EnergyOptPolicy(PlanPolicy):
+    """Hierarchical: energy-optimal trajectories fixed, then CP-SAT minimises the makespan."""
+
+    kind = "energy"
+
+
+class TimeOptPolicy(PlanPolicy):
+    """Hierarchical: time-optimal (fastest) trajectories fixed, then CP-SAT minimises the makespan."""
+
+    kind = "time"
+
+
+class CPSatRefPolicy(PlanPolicy):
+    """CP-SAT over allocation, sequencing and ``n_modes`` trajectory modes; the weighted objective."""
+
+    kind = "grid"
+    objective = "weighted"
+
+
+class DispatchPolicy(Policy):
+    """Non-delay FIFO dispatching: idle workcells take the ready operations of the longest-waiting
+    jobs (ties: lower job index), each at its energy-optimal trajectory."""
+
+    def __init__(self, use_cache: bool = True, time_limit: float | None = None) -> None:
+        self.use_cache = use_cache
+        self.table: ModeTable | None = None
+        self._spec: Any = None
+
+    def reset(self, env: Any, seed: int | None = None) -> None:
+        super().reset(env, seed)
+        if self._spec is not env.spec_logic:
+            self.table = mode_table(env.spec_logic, "energy", use_cache=self.use_cache)
+            self._spec = env.spec_logic
+
+    def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
+        state = env.decision_state()
+        cands = env.spec_logic.candidates(state)
+        job = cands.tasks // N_OPS
+        wait = state.now - state.job_ready[job]
+        ts = max(env.spec_logic.t_scale, 1e-9)
+        fast = env.spec_logic.t_min[cands.resources, state.pose[cands.resources], cands.tasks % N_OPS] / ts
+        scores = 1.0 + wait / ts - 1e-3 * job / max(env.J, 1) - 1e-4 * fast
+        table = self.table
+
+        def continuous(blocks: list[Any]) -> list[np.ndarray]:
+            return [table.x[b.label[0], b.label[1], b.label[2], 0].copy() for b in blocks]
+
+        return Preference(scores=scores, continuous=continuous)
+
+    def episode_info(self) -> dict[str, Any]:
+        return {"planner/modes_s": float(self.table.build_s) if self.table is not None else 0.0}
+
+
+__all__ = ["CPSatRefPolicy", "DispatchPolicy", "EnergyOptPolicy", "Plan", "PlanPolicy", "TimeOptPolicy",
+           "solve_schedule"]

@@ -1,0 +1,155 @@
+"""Trajectory modes of the assembly operations, from the physics, for the schedulers.
+
+An operation on workcell ``r`` whose arm stands at pose ``p`` (0 home, ``k + 1`` goal of op ``k``) is
+the motion :meth:`AssemblySpec.path(r, p, k) <cps_lirl.envs.assembly.AssemblySpec.path>`: an
+approach segment (depends on ``p``: the schedulers' sequence-dependent setup) and a transfer
+segment. A *mode* fixes both segments' parameters ``(T, shape)``; mode tables give, per
+``(r, p, k, m)``, the decision ``x`` (10 numbers), the duration ``T_a + T_t`` [s] and the energy [J]
+computed by the same :class:`~cps_lirl.physics.robot.PathDynamics` the env executes.
+
+Kinds of table:
+
+* ``"time"``: one mode, each segment time-optimal (fastest feasible; the LP of the physics);
+* ``"energy"``: one mode, each segment energy-optimal (:meth:`PathDynamics.energy_optimal`);
+* ``"grid"``: ``n_modes`` modes per segment sorted by duration, spanning ``[T_min, T_max]``: the
+  time-optimal point, ``n_modes - 4`` durations evenly between ``T_min`` and the energy-optimal
+  duration ``T_E``, the energy-optimal point, the midpoint of ``[T_E, T_max]`` and ``T_max``; the
+  shape at each intermediate duration minimises the energy at that duration (SLSQP, warm-started
+  along increasing T as in :meth:`PathDynamics.energy_curve`). Mode ``m`` of an operation is mode
+  ``m`` of both its segments.
+
+The energy-optimal point costs about a second per segment, so segment modes are cached on disk
+(``$CPS_LIRL_CACHE`` or ``~/.cache/cps_lirl``), keyed by a fingerprint of the segment's physics
+(arm, poses, payload, limits, ``T_min`` and the energy at the time-optimal point).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cps_lirl.envs.assembly_scenario import N_OPS
+
+log = logging.getLogger(__name__)
+
+CACHE_VERSION = "modes-v1"
+KINDS = ("time", "energy", "grid")
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("CPS_LIRL_CACHE")
+    return Path(root) if root else Path.home() / ".cache" / "cps_lirl"
+
+
+def _fingerprint(seg: Any, n_modes: int) -> str:
+    x_t = seg.time_optimal()
+    parts = [CACHE_VERSION, repr(seg.arm), seg.arm.velocity_limits.round(9).tolist(),
+             seg.arm.accel_limits.round(9).tolist(), seg.q_start.round(9).tolist(), seg.q_goal.round(9).tolist(),
+             round(seg.payload_kg, 9), round(seg.duration_ratio, 9), round(seg.T_min, 9),
+             round(float(seg.energy(x_t)), 6), int(n_modes)]
+    return hashlib.sha256(json.dumps(parts).encode()).hexdigest()[:24]
+
+
+def _grid(seg: Any, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(n_modes, dim)`` decisions sorted by duration and their energies (see the module doc)."""
+    x_t, x_e = seg.time_optimal(), seg.energy_optimal()
+    T_min, T_e, T_max = seg.T_min, float(x_e[0]), seg.T_max
+    n_low = n_modes - 4
+    xs = [x_t]
+    z = x_t[1:].copy()
+    for T in np.linspace(T_min, T_e, n_low + 2)[1:-1]:
+        z, _ = seg._best_shape(float(T), z)
+        xs.append(np.r_[T, z])
+    xs.append(x_e)
+    z = x_e[1:].copy()
+    for T in (0.5 * (T_e + T_max), T_max):
+        z, _ = seg._best_shape(float(T), z)
+        xs.append(np.r_[T, z])
+    X = np.array(xs)
+    return X, np.array([seg.energy(x) for x in X])
+
+
+def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> np.ndarray:
+    """Decisions ``(M, dim)`` of one segment for a table kind (``M = 1`` for time/energy)."""
+    if kind == "time":
+        return seg.time_optimal()[None, :]
+    if kind not in ("energy", "grid"):
+        raise ValueError(f"unknown mode table kind {kind!r}; allowed: {', '.join(KINDS)}")
+    if kind == "grid" and n_modes < 4:
+        raise ValueError(f"n_modes is {n_modes}; the grid needs at least 4 (time-opt, energy-opt, 2 slower)")
+    n = n_modes if kind == "grid" else 1
+    mem = _MEMO.get((id(seg), kind, n))
+    if mem is not None:
+        return mem
+    path = cache_dir() / "assembly-modes" / f"{kind}-{_fingerprint(seg, n)}.json"
+    X = None
+    if use_cache and path.is_file():
+        try:
+            X = np.asarray(json.loads(path.read_text())["x"], dtype=float)
+        except (OSError, ValueError, KeyError):
+            X = None
+        if X is not None and (X.ndim != 2 or X.shape[1] != seg.dim or not seg.is_feasible(X[0], tol=1e-7)):
+            X = None
+    if X is None:
+        X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes)[0]
+        if use_cache:
+            from cps_lirl.experiments.io import atomic_write_json
+
+            path.parent.mkdir(parents=True, exist_ok=True)
+            atomic_write_json(path, {"kind": kind, "n_modes": n, "x": X.tolist()})
+    _MEMO[(id(seg), kind, n)] = X
+    return X
+
+
+_MEMO: dict[tuple[int, str, int], np.ndarray] = {}
+
+
+@dataclass
+class ModeTable:
+    """Per ``(r, p, k, m)``: decision ``x`` (10), duration [s], energy [J]; ``eligible (R, N_OPS)``."""
+
+    kind: str
+    x: np.ndarray  # (R, P, K, M, 10)
+    duration: np.ndarray  # (R, P, K, M)
+    energy: np.ndarray  # (R, P, K, M)
+    eligible: np.ndarray  # (R, K) bool
+    hold_w: np.ndarray  # (R, P) holding power at each pose [W]
+    build_s: float
+
+    @property
+    def n_modes(self) -> int:
+        return int(self.duration.shape[-1])
+
+
+def mode_table(spec: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> ModeTable:
+    """The mode table of an :class:`~cps_lirl.envs.assembly.AssemblySpec`."""
+    t0 = time.perf_counter()
+    R, P = spec.sc.n_workcells, N_OPS + 1
+    M = n_modes if kind == "grid" else 1
+    X = np.zeros((R, P, N_OPS, M, 10))
+    D = np.zeros((R, P, N_OPS, M))
+    E = np.zeros((R, P, N_OPS, M))
+    elig = np.zeros((R, N_OPS), dtype=bool)
+    for r, cell in enumerate(spec.sc.workcells):
+        elig[r, list(cell.eligible_ops)] = True
+        for p in range(P):
+            for k in range(N_OPS):
+                path = spec.path(r, p, k)
+                xa = segment_modes(path.approach, kind, n_modes, use_cache)
+                xt = segment_modes(path.transfer, kind, n_modes, use_cache)
+                for m in range(M):
+                    x = np.r_[xa[m], xt[m]]
+                    X[r, p, k, m] = x
+                    D[r, p, k, m] = path.duration(x)
+                    E[r, p, k, m] = path.energy(x)
+    dt = time.perf_counter() - t0
+    log.info("mode table %s (%d modes) for %s in %.1f s", kind, M, spec.sc.name, dt)
+    return ModeTable(kind, X, D, E, elig, np.asarray(spec.hold_w, dtype=float), dt)

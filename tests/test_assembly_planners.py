@@ -1,0 +1,155 @@
+"""Assembly planners: feasible exports, independent schedule checks, solver bounds, a hand-worked optimum."""
+
+from __future__ import annotations
+
+import itertools
+import json
+
+import numpy as np
+import pytest
+
+from cps_lirl.envs.assembly import AssemblyEnv
+from cps_lirl.envs.assembly_scenario import N_OPS, parse_scenario
+from cps_lirl.experiments.run import evaluate
+from cps_lirl.paths import scenario_file
+from cps_lirl.planners.assembly import CPSatRefPolicy, TimeOptPolicy, solve_schedule
+from cps_lirl.planners.assembly_modes import mode_table
+from cps_lirl.registry import POLICIES
+
+PLANNERS = ("energy-opt", "time-opt", "cpsat-ref", "dispatch")
+TOL = 1e-6
+
+
+def check_schedule(schedule: dict, jobs: int, robots: int) -> None:
+    """Precedence, capacity and pose continuity read from schedule.json alone."""
+    ops = schedule["operations"]
+    assert len(ops) == jobs * N_OPS
+    by_job: dict[int, dict[int, dict]] = {}
+    for o in ops:
+        assert o["op"] not in by_job.setdefault(o["job"], {}), "an operation ran twice"
+        by_job[o["job"]][o["op"]] = o
+        assert 0 <= o["robot"] < robots
+        seg_T = sum(s["T"] for s in o["trajectory"]["segments"])
+        assert o["end"] - o["start"] == pytest.approx(seg_T, abs=1e-9)
+    for j, d in by_job.items():
+        assert sorted(d) == list(range(N_OPS))
+        for k in range(1, N_OPS):
+            assert d[k]["start"] >= d[k - 1]["end"] - TOL, f"job {j}: op {k} starts before op {k - 1} ends"
+    for r in range(robots):
+        seq = sorted((o for o in ops if o["robot"] == r), key=lambda o: o["start"])
+        for a, b in zip(seq, seq[1:]):
+            assert b["start"] >= a["end"] - TOL, f"workcell {r} runs two operations at once"
+            assert np.allclose(b["q_start"], a["q_goal"]), "an approach must start where the arm stands"
+    assert schedule["makespan"] == pytest.approx(max(o["end"] for o in ops), abs=1e-9)
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    out = {}
+    for name in PLANNERS:
+        d = tmp_path_factory.mktemp(name)
+        opts = {} if name == "dispatch" else {"time_limit": 8.0}
+        res = evaluate("assembly/J10R3", policy=name, episodes=1, alpha=0.5, export=d,
+                       env_options={"physical_check": True}, policy_options=opts)
+        out[name] = (res.episodes[0], json.loads((d / "schedule.json").read_text()))
+    return out
+
+
+@pytest.mark.parametrize("name", PLANNERS)
+def test_planner_schedule_passes_checker_and_independent_checks(exported, name):
+    metrics, schedule = exported[name]
+    assert name in POLICIES
+    assert metrics["completed"] == 1.0
+    assert metrics["violations"] == 0.0
+    check_schedule(schedule, jobs=10, robots=3)
+    assert schedule["makespan"] == pytest.approx(metrics["makespan"])
+
+
+@pytest.mark.parametrize("name", ("energy-opt", "time-opt", "cpsat-ref"))
+def test_planner_reports_status_and_follows_its_plan(exported, name):
+    m, _ = exported[name]
+    assert m["planner/status"] in ("OPTIMAL", "FEASIBLE")
+    assert m["planner/model_bound"] <= m["planner/model_objective"] + 1e-9
+    assert m["planner/gap"] >= 0.0
+    assert m["planner/deviations"] == 0.0
+    assert m["planner/wall_s"] <= 8.0 + 0.5
+    # semi-active execution of exact (rounded-up) durations never ends later than the plan
+    assert m["makespan"] <= m["planner/plan_makespan"] + 1e-6
+
+
+def test_hierarchical_tradeoff_and_reference(exported):
+    """Time-opt is fastest, energy-opt spends least on motions; cpsat-ref's executed objective agrees
+    with its model (same physics, durations rounded to the 10 ms grid)."""
+    e, t, c = exported["energy-opt"][0], exported["time-opt"][0], exported["cpsat-ref"][0]
+    assert t["makespan"] < e["makespan"]
+    assert e["energy_ops"] < t["energy_ops"]
+    assert c["objective"] == pytest.approx(c["planner/model_env_objective"], abs=0.05 * abs(c["objective"]))
+    assert c["planner/model_env_bound"] >= c["planner/model_env_objective"] - 1e-9
+
+
+def tiny_env(jobs: int = 2, alpha: float = 0.5) -> AssemblyEnv:
+    data = json.loads(scenario_file("assembly/J10R3").read_text())
+    data["jobs"] = jobs
+    data["workcells"] = data["workcells"][:1]
+    data["name"] = f"assembly/tiny-J{jobs}R1"
+    return AssemblyEnv(parse_scenario(data), alpha=alpha, allow_idle=True, physical_check=True)
+
+
+def brute_force(table, cost) -> tuple[float, tuple[int, ...]]:
+    """Best interleaving of two 5-op jobs on one workcell (no idle time on a single cell)."""
+    best = (np.inf, ())
+    for firsts in itertools.combinations(range(2 * N_OPS), N_OPS):
+        order, nxt, pose, total = [], [0, 0], 0, 0.0
+        for i in range(2 * N_OPS):
+            j = 0 if i in firsts else 1
+            k = nxt[j]
+            total += cost(pose, k)
+            pose, nxt[j] = k + 1, k + 1
+            order.append(j)
+        best = min(best, (total, tuple(order)))
+    return best
+
+
+def test_hand_worked_time_optimal_makespan():
+    """Two jobs, one workcell: the makespan is the sum of the sequence-dependent durations; the
+    best of all 252 interleavings is the CP-SAT optimum (on its 10 ms grid)."""
+    env = tiny_env()
+    table = mode_table(env.spec_logic, "time")
+    Dint = np.ceil(table.duration[0, :, :, 0] / 0.01 - 1e-9)
+    opt, _ = brute_force(table, lambda p, k: Dint[p, k])
+    plan = solve_schedule(env, table, "makespan", time_limit=20.0, setup="exact")
+    assert plan.info["planner/status"] == "OPTIMAL"
+    assert plan.info["planner/model_objective"] == pytest.approx(opt * 0.01, abs=1e-9)
+    # executed through the env: the same number up to the grid rounding
+    pol = TimeOptPolicy(time_limit=20.0)
+    obs, _ = env.reset(seed=0)
+    pol.reset(env, 0)
+    done = False
+    while not done:
+        obs, _, done, trunc, info = env.step(pol.act(env, obs))
+        assert info["cost"] == 0 and not trunc
+    ms = info["episode_metrics"]["makespan"]
+    assert opt * 0.01 - 0.01 * 2 * N_OPS <= ms <= opt * 0.01 + 1e-9
+
+
+def test_hand_worked_weighted_optimum():
+    """Same instance, cpsat-ref: with one workcell nothing idles, so the weighted objective is a sum
+    over the sequence of each operation's best mode; brute force over interleavings x modes."""
+    env = tiny_env(alpha=0.7)
+    pol = CPSatRefPolicy(time_limit=30.0, setup="exact")
+    table = mode_table(env.spec_logic, "grid", 8)
+    mc, sc_, me, se = env.norm
+    a = env.alpha
+    Dint = np.ceil(table.duration[0] / 0.01 - 1e-9) * 0.01
+    Eint = np.round(table.energy[0] / 0.01) * 0.01
+    per_op = a / sc_ * Dint + (1 - a) / se * Eint  # (P, K, M)
+    opt, _ = brute_force(table, lambda p, k: per_op[p, k].min())
+    plan = solve_schedule(env, table, "weighted", time_limit=30.0, setup="exact")
+    assert plan.info["planner/status"] == "OPTIMAL"
+    assert plan.info["planner/model_objective"] == pytest.approx(opt, rel=1e-6)
+    assert plan.info["planner/model_bound"] <= plan.info["planner/model_objective"] + 1e-9
+    assert pol.n_modes >= 8 and table.n_modes >= 8
+    # the modes span the feasible durations: first the time-optimal, last T_max
+    path = env.spec_logic.path(0, 0, 0)
+    assert table.duration[0, 0, 0, 0] == pytest.approx(path.T_min, rel=1e-6)
+    assert table.duration[0, 0, 0, -1] == pytest.approx(path.T_max, rel=1e-6)
