@@ -96,6 +96,28 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def _csv(text: str, kind: type, flag: str) -> tuple:
+    try:
+        return tuple(kind(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise UserError(f"{flag} {text!r}: expected a comma-separated list of {kind.__name__}") from None
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.sweep import SweepConfig, run_sweep, summarise
+
+    cfg = SweepConfig(scales=_csv(args.scales, str, "--scales"), alphas=_csv(args.alphas, float, "--alphas"),
+                      methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=args.episodes,
+                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"))
+    if args.summarise_only:
+        summarise(Path(args.out), cfg)
+    else:
+        run_sweep(cfg, args.out, progress=not args.no_progress)
+    print(f"results: {Path(args.out) / 'results.md'}, {Path(args.out) / 'results.csv'}, "
+          f"{Path(args.out) / 'objective_vs_alpha.png'}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cps-lirl", description="Logic-informed RL for cyber-physical systems.")
     p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
@@ -141,6 +163,21 @@ def build_parser() -> argparse.ArgumentParser:
     ec.add_argument("--out", default=None, help="PNG path (default: energy-curve_<scenario>.png)")
     ec.add_argument("--points", type=int, default=25)
     ec.set_defaults(func=cmd_plot)
+
+    sw = sub.add_parser("sweep", help="experiments over a grid of settings (resumable)")
+    swsub = sw.add_subparsers(dest="sweep", required=True)
+    sa = swsub.add_parser("alpha", help="assembly: methods x scales x alpha (see docs/experiments.md)")
+    sa.add_argument("--scales", default="J10R3,J20R3", help="assembly scenarios, comma-separated")
+    sa.add_argument("--alphas", default="0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9")
+    sa.add_argument("--methods", default="lirl-ddpg,energy-opt,time-opt,cpsat-ref", help="agents and policies")
+    sa.add_argument("--seeds", type=int, default=3, help="seeds per learner (planners: one run)")
+    sa.add_argument("--episodes", type=int, default=100, help="training episodes per learner cell")
+    sa.add_argument("--time-limit", type=float, default=60.0, help="planner time limit [s]")
+    sa.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    sa.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
+    sa.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    sa.add_argument("--no-progress", action="store_true")
+    sa.set_defaults(func=cmd_sweep)
     return p
 
 
