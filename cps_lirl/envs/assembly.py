@@ -291,8 +291,11 @@ class AssemblySpec(HybridSpec):
     def candidates(self, state: AssemblyState) -> Candidates:
         jobs = np.flatnonzero(state.job_next < N_OPS)
         R = len(state.load)
-        tasks = np.repeat(jobs * N_OPS + state.job_next[jobs], R)
-        res = np.tile(np.arange(R), len(jobs))
+        # the universe: each unfinished job's next operation on every workcell with a free slot
+        # (a busy workcell could never be feasible; the constraints still decide the rest)
+        free = np.flatnonzero(state.load < state.capacity)
+        tasks = np.repeat(jobs * N_OPS + state.job_next[jobs], len(free))
+        res = np.tile(free, len(jobs))
         op = tasks % N_OPS
         pose = state.pose[res]
         feats = np.empty((len(tasks), N_FEATURES))
