@@ -54,11 +54,31 @@ def cmd_list(args: argparse.Namespace) -> int:
     return 0
 
 
+def _env_opts(args: argparse.Namespace) -> dict[str, Any]:
+    """``--env-opt`` pairs plus the traffic shortcuts ``--net``, ``--routes``, ``--horizon``."""
+    opts = _kv(args.env_opt, "--env-opt")
+    for key in ("net", "routes"):
+        val = getattr(args, key, None)
+        if val is not None:
+            opts[key] = str(Path(val).resolve())
+    if getattr(args, "horizon", None) is not None:
+        if args.horizon <= 0:
+            raise UserError(f"--horizon {args.horizon}: expected a positive number of seconds")
+        opts["horizon"] = args.horizon
+    return opts
+
+
+def _traffic_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--net", default=None, metavar="X.net.xml", help="SUMO network (traffic scenarios)")
+    p.add_argument("--routes", default=None, metavar="Y.rou.xml", help="SUMO routes (traffic scenarios)")
+    p.add_argument("--horizon", type=float, default=None, metavar="SECONDS", help="episode length (traffic)")
+
+
 def cmd_train(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.run import RunConfig, evaluate, train
 
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
-                    env_options=_kv(args.env_opt, "--env-opt"), agent_options=_kv(args.set, "--set"),
+                    env_options=_env_opts(args), agent_options=_kv(args.set, "--set"),
                     checkpoint_every=args.checkpoint_every, device=args.device)
     run_dir = train(cfg, out=args.out, resume=args.resume, progress=not args.no_progress)
     print(f"run directory: {run_dir}")
@@ -77,7 +97,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.time_limit is not None:
         popts["time_limit"] = args.time_limit
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
-                   export=args.export, env_options=_kv(args.env_opt, "--env-opt"), policy_options=popts)
+                   export=args.export, env_options=_env_opts(args), policy_options=popts)
     s = res.summary()
     if args.json:
         print(json.dumps(s, indent=1))
@@ -137,6 +157,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--resume", action="store_true", help="continue the newest matching run from its last checkpoint")
     t.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     t.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
+    _traffic_args(t)
     t.add_argument("--checkpoint-every", type=int, default=10)
     t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
     t.add_argument("--device", default="auto")
@@ -154,6 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--policy-opt", action="append", metavar="KEY=VALUE")
     e.add_argument("--env-opt", action="append", metavar="KEY=VALUE")
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
+    _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
 
     pl = sub.add_parser("plot", help="figures")
