@@ -47,6 +47,9 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     task_ids, row_of = np.unique(tasks, return_inverse=True)
     n_rows = len(task_ids)
     s = np.asarray(scores, dtype=np.float64)[idx]
+    fast = _row_maxima_fit(tasks, res, s, res_ids, slots, cands.allow_unassigned)
+    if fast is not None:
+        return np.sort(idx[fast])
     big = 1.0 + 4.0 * (float(np.sum(np.abs(s))) + 1.0)
     cost = np.full((n_rows, n_cols), big)
     owner = np.full((n_rows, n_cols), -1, dtype=np.int64)
@@ -67,3 +70,42 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     chosen = owner[rows, cols]
     keep = (chosen >= 0) & (cost[rows, cols] < big)
     return np.sort(chosen[keep])
+
+
+def _row_maxima_fit(tasks: np.ndarray, res: np.ndarray, s: np.ndarray, res_ids: np.ndarray, slots: np.ndarray,
+                       allow_unassigned: bool) -> np.ndarray | None:
+    """Exact shortcut: every task gets one of its best options, when those fit the free slots together.
+
+    A task's options are its pairs (and, with ``allow_unassigned``, staying at score 0, preferred on a
+    tie). The sum of the row maxima bounds every assignment's score, so an assignment that gives every
+    task a row maximum is optimal (and of maximum cardinality without ``allow_unassigned``: every task
+    is assigned). Tied best pairs (identical resources) are filled greedily, lowest resource first.
+    Returns local pair indices, or None when the shortcut does not apply (then the full assignment runs).
+    """
+    o = np.lexsort((res, -s, tasks))
+    ts, ss = tasks[o], s[o]
+    n = len(o)
+    start = np.flatnonzero(np.r_[True, ts[1:] != ts[:-1]])
+    best = np.repeat(ss[start], np.diff(np.r_[start, n]))
+    is_best = ss == best  # the pairs achieving their task's maximum
+    if allow_unassigned:
+        is_best &= best > 0.0
+    first_task = np.r_[True, ts[1:] != ts[:-1]]
+    need = int(np.count_nonzero(ss[start] > 0.0)) if allow_unassigned else len(start)
+    if need == 0:
+        return np.zeros(0, dtype=np.int64)
+    k_best = np.flatnonzero(is_best)
+    task_of = np.cumsum(first_task)[k_best]
+    r_of = np.searchsorted(res_ids, res[o[k_best]])
+    free = slots.tolist()
+    chosen: list[int] = []
+    done = -1
+    for k, t, r in zip(k_best.tolist(), task_of.tolist(), r_of.tolist()):
+        if t == done or free[r] <= 0:
+            continue
+        free[r] -= 1
+        chosen.append(int(o[k]))
+        done = t
+    if len(chosen) < need:
+        return None
+    return np.asarray(chosen, dtype=np.int64)
