@@ -603,6 +603,7 @@ class EVGridEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self.state: EVState | None = None
         self.sessions: Sessions | None = None
+        self.last_projection: ProjectionResult | None = None
 
     # -- helpers -----------------------------------------------------------------------------------------
     def decision_state(self) -> EVState:
@@ -765,11 +766,13 @@ class EVGridEnv(gym.Env):
             res = self._project(None if pref is not None else action, pref)
             pairs = res.action.pairs
             p = full_power(res.action.blocks[0], res.action.x[0], self.R) if res.action.blocks else np.zeros(self.R)
-            info["projection"] = {"status": res.status, "residual": res.residual, "solve_time_s": res.solve_time_s,
-                                  "qp_status": [q.status for q in res.qp]}
+            # timings stay off info (deterministic); the full result is on last_projection
+            info["projection"] = {"status": res.status, "residual": res.residual, "qp_status": [q.status for q in res.qp]}
+            self.last_projection = res
             self.proj_times.append(res.solve_time_s)
             executed_pairs = pairs
         else:
+            self.last_projection = None
             pairs, p_cmd = self._decode_raw(action)
             # discretely infeasible plug-ins are rejected (the car keeps waiting); counted below
             ok = np.array([self._pair_ok(c, r, pairs[:k]) for k, (c, r) in enumerate(pairs)], dtype=bool)

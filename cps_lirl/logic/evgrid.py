@@ -19,8 +19,8 @@ How the grid limits become linear rows, and the margin that makes them safe unde
 The projection uses LinDistFlow (:class:`~cps_lirl.physics.feeder.Feeder`); the checker solves the
 nonlinear backward/forward sweep.  LinDistFlow drops the losses, and every term it drops *lowers*
 voltages and *raises* flows, so each row carries a margin computed from bounds on the branch currents
-(``i_max`` per branch = the smaller of the branch's own limit and ``(sum(|S| of what hangs below) + a bound
-on the losses strictly below) / v_lo`` with the set-points at their upper bounds, computed leaves first):
+(``i_max`` per branch = the smaller of the branch's own limit and ``(sum(|S| of what hangs below) + the
+losses strictly below with every branch at its limit) / v_lo`` with the set-points at their upper bounds):
 
 * voltage, bus ``j``: ``U_lin_j - du_j >= v_lo^2`` with ``du`` from
   :meth:`~cps_lirl.physics.feeder.Feeder.linearisation_error_bound` (``2 (r dP + x dQ)`` of the losses
@@ -255,8 +255,11 @@ class GridModel:
         cap[self.tb] = min(cap[self.tb], (self.kva / S) / self.v0)
         cap[0] = 0.0
         self.i_cap = cap
-        self._zabs = np.abs(f.z)
-        self._leaves_first = [int(j) for j in f.order[::-1] if j != 0]
+        # bound on the losses strictly below each branch with every branch at its cap (lines: ampacity,
+        # transformer: its kVA); a branch without a cap below (none: all lines have one) would make it inf
+        cap_loss = np.abs(f.z) * np.where(np.isfinite(cap), cap, 0.0) ** 2
+        cap_loss[0] = 0.0
+        self._loss_cap_below = f.down @ cap_loss - cap_loss
         self.s_rated_pu = self.kva / S
         # base-load part of every row at every step: (steps, m)
         P_down = bp @ f.path  # (steps, B) linear flows of the base load
@@ -270,6 +273,8 @@ class GridModel:
             else:
                 base_row[:, k] = 2.0 * (bp @ f.R[idx] + bq @ f.X[idx])
         self._base_row = base_row
+        self._rhs_base = self.rhs_static()[None, :] - base_row - self.safety  # (steps, m)
+        self._compile_margins()
         self._A_cache: OrderedDict[tuple, np.ndarray] = OrderedDict()
 
     @property
@@ -296,19 +301,51 @@ class GridModel:
         s_bus = np.hypot(self.base_p[t], self.base_q[t])
         np.add.at(s_bus, self.ch.bus, s_ch)
         s_down = s_bus @ f.path  # |S| of the loads at or below each branch
-        # the receiving end of branch l also carries the losses strictly below it: bound them from the
-        # children's bounds, leaves first (|loss_k| <= |z_k| i_k^2), so the bound holds with losses
-        i = np.zeros(f.n_bus)
-        loss_below = np.zeros(f.n_bus)  # bound on the losses at or below each branch (incl. its own)
-        for l in self._leaves_first:
-            kids = f.children[l]
-            strictly = float(loss_below[kids].sum()) if len(kids) else 0.0
-            i[l] = min(self.i_cap[l], (s_down[l] + strictly) / self.v_lo)
-            loss_below[l] = strictly + self._zabs[l] * i[l] ** 2
-        return i
+        # the receiving end of branch l also carries the losses strictly below it, each at most
+        # |z_k| cap_k^2 while every exact limit holds (the soundness argument's premise)
+        return np.minimum(self.i_cap, (s_down + self._loss_cap_below) / self.v_lo)
 
     def margins(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
-        """Per-row margin (pu, in row units) that makes the linear rows safe for the exact flow."""
+        """Per-row margin (pu, in row units) that makes the linear rows safe for the exact flow.
+
+        The bound of :meth:`~cps_lirl.physics.feeder.Feeder.linearisation_error_bound` is linear in the
+        squared current bounds, so it is precompiled into two matrices: ``shrink * hypot(Mp i^2, Mq i^2)``
+        (:meth:`margins_reference` evaluates it the long way; the tests compare the two).
+        """
+        s_down = self._base_abs_down[t] + self._K_ub @ ub_kw
+        i = np.minimum(self.i_cap, (s_down + self._loss_cap_below) / self.v_lo)
+        i2 = i * i
+        return self._shrink * np.hypot(self._Mp @ i2, self._Mq @ i2)
+
+    def _compile_margins(self) -> None:
+        f = self.feeder
+        B = f.n_bus
+        # s_down = |S| of the loads at or below each branch = base part + K @ ub
+        E = np.zeros((B, self.R))
+        E[self.ch.bus, np.arange(self.R)] = 1.0 / (self.ch.power_factor * f.s_base_kva)
+        self._K_ub = f.path.T @ E
+        self._base_abs_down = np.hypot(self.base_p, self.base_q) @ f.path  # (steps, B)
+        # margins from i^2 (columns: branches; branch 0 carries nothing)
+        keep = np.ones(B)
+        keep[0] = 0.0
+        D = f.down - np.eye(B)  # strictly below
+        Dr, Dx = D * (f.r * keep)[None, :], D * (f.x * keep)[None, :]
+        per_branch = 2.0 * (f.r[:, None] * Dr + f.x[:, None] * Dx) + np.diag((f.r ** 2 + f.x ** 2) * keep)
+        Mu = f.path @ per_branch
+        Mp = np.zeros((self.m, B))
+        Mq = np.zeros((self.m, B))
+        for k in range(self.m):
+            idx = self._idx[k]
+            if self._is_volt[k]:
+                Mp[k] = Mu[idx]
+            elif self._is_line[k]:
+                Mp[k], Mq[k] = Dr[idx], Dx[idx]
+            else:
+                Mp[k], Mq[k] = f.r * keep, f.x * keep
+        self._Mp, self._Mq = Mp, Mq
+
+    def margins_reference(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
+        """:meth:`margins` the long way, from :meth:`current_bounds` and the feeder's error bound."""
         bound = self.feeder.linearisation_error_bound(self.current_bounds(t, ub_kw))
         out = np.zeros(self.m)
         out[self._is_volt] = bound["du"][self._idx[self._is_volt]]
@@ -328,7 +365,7 @@ class GridModel:
 
     def rhs(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
         """``b`` of the rows at step ``t`` with the chargers bounded by ``ub_kw`` (full charger vector)."""
-        return self.rhs_static() - self._base_row[t] - self.margins(t, ub_kw) - self.safety
+        return self._rhs_base[t] - self.margins(t, ub_kw)
 
     # -- the exact check ------------------------------------------------------------------------------
     def check(self, t: int, p_kw: np.ndarray) -> GridCheck:
@@ -549,32 +586,40 @@ class EVSpec(HybridSpec):
         return np.where(has, np.maximum(ub, 0.0), 0.0)
 
     def block_for(self, state: EVState, car: np.ndarray) -> Block | None:
-        """The power block of the chargers with a car (``car`` per charger), or None if none is plugged in."""
+        """The power block of the chargers with a car (``car`` per charger), or None if none is plugged in.
+
+        Written with few numpy calls (it runs every step): the same bounds as :meth:`upper_bounds`, the
+        rows of :meth:`GridModel.rhs`, the features of the class docstring.
+        """
         cols = np.flatnonzero(car >= 0)
-        if cols.size == 0:
+        n = cols.size
+        if n == 0:
             return None
-        ub_full = self.upper_bounds(state, car)
-        ub = ub_full[cols]
+        cars = car[cols]
+        rem = state.energy_rem[cars]
+        ub = np.maximum(np.minimum(self.grid.p_limit_kw[cols], np.minimum(state.max_power[cars], rem / state.dt_h)), 0.0)
+        ub_full = np.zeros(len(car))
+        ub_full[cols] = ub
         A = self.grid.A_cols(cols)
         b = self.grid.rhs(state.t, ub_full)
         Au = A @ ub
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(Au > 0, b / Au, np.inf)
-        tau = min(0.5, 0.5 * float(np.min(ratio, initial=np.inf)))
-        anchor = tau * ub
-        cars = car[cols]
+        pos = Au > 0
+        tau = 0.5 * min(1.0, float(np.min(b[pos] / Au[pos]))) if pos.any() else 0.5
         info = self.info
-        urg = self.urgency(state, cars, np.maximum(ub, 1e-9))
+        phi = np.empty((n, N_CONTINUOUS))
+        phi[:, 0] = 1.0
+        lax = (state.departure[cars] - state.t) * state.dt_h - rem / np.maximum(ub, 1e-9)
+        phi[:, 1] = 1.0 - 2.0 * lax / info.laxity_scale_h
         price = info.sell_price[cols]
-        margin = np.clip(2.0 * (price - state.tariff) / np.maximum(price, 1e-9) - 1.0, -1.0, 1.0)
-        remaining = 2.0 * state.energy_rem[cars] / np.maximum(state.energy_req[cars], 1e-9) - 1.0
-        phi = np.stack([np.ones_like(urg), urg, margin, np.clip(remaining, -1.0, 1.0)], axis=1)
+        phi[:, 2] = 2.0 * (price - state.tariff) / np.maximum(price, 1e-9) - 1.0
+        phi[:, 3] = 2.0 * rem / np.maximum(state.energy_req[cars], 1e-9) - 1.0
+        np.minimum(np.maximum(phi, -1.0, out=phi), 1.0, out=phi)
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub) -> np.ndarray:
             w = np.asarray(z_c, dtype=np.float64)[:N_CONTINUOUS]
-            return _ub * np.clip(0.5 + _phi @ w, 0.0, 1.0)
+            return _ub * np.minimum(np.maximum(0.5 + _phi @ w, 0.0), 1.0)
 
-        return Block(("evgrid", cols.size), np.zeros(cols.size), ub, A, b, anchor, decoder=decoder,
+        return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
                      label={"chargers": cols, "cars": cars})
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:

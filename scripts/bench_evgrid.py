@@ -1,0 +1,129 @@
+"""Benchmark the EV-charging domain: steps per second and projection latency, against a naive reference.
+
+For every scenario a random latent policy runs days of the real environment (LinDistFlow projection
+in the loop, the nonlinear sweep as checker) until ``--steps`` decision steps have been made.
+Measured side by side in the same process, so that ratios hold on a noisy machine:
+
+* ``steps_per_s``: decision steps / wall time of ``env.step`` (projection + checker + simulation);
+* ``projection_us_p50`` / ``_p99``: wall time of the whole projection ``Pi_s`` per decision step
+  (assignment of waiting cars + the power QP over every connected car with its exact finish), from
+  the env's own timer;
+* ``qp_us_p50``: the power QP alone (ours), per step that has one;
+* ``reference_us_p50``: the naive reference projection on the first ``--reference`` steps that have a
+  block: the same assignment and rows (their measured time), with the QP (same block, same decoded
+  point ``v``) solved by ``scipy.optimize.minimize(method="SLSQP")`` from ``v`` instead of ours -- the
+  same unit as ``projection_us``; ``reference_speedup`` = its p50 / ours;
+* ``qp_us_p50_on_reference_steps`` / ``slsqp_us_p50``: the QP alone, ours and SLSQP, on those steps;
+* ``qp_us_p50_active`` / ``slsqp_us_p50_active``: the QP alone, ours and SLSQP, on the reference steps where the
+  decoded point is outside the polytope (a real projection; elsewhere both only confirm feasibility);
+* ``reference_max_abs_diff`` (kW): largest distance between SLSQP's and our solution (a sanity check of
+  both) and ``reference_failures`` (SLSQP reports failure or returns an infeasible point);
+* ``qp_status``: how often each path of the continuous projection was taken.
+
+Usage::
+
+    python scripts/bench_evgrid.py [--scenarios evgrid/default,evgrid/large] [--steps 3000] [--reference 300]
+
+Prints one JSON object keyed by scenario.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from collections import Counter
+
+import numpy as np
+from scipy.optimize import minimize
+
+from cps_lirl.envs.evgrid import EVGridEnv
+from cps_lirl.projection.projector import decode_block, sanitize_latent
+
+
+def slsqp(block, v: np.ndarray) -> tuple[np.ndarray, bool, float]:
+    t0 = time.perf_counter()
+    cons = [{"type": "ineq", "fun": lambda x: block.b - block.A @ x, "jac": lambda x: -block.A}] if block.A.shape[0] else []
+    res = minimize(lambda x: float((x - v) @ (x - v)), np.clip(v, block.lb, block.ub), jac=lambda x: 2 * (x - v),
+                   bounds=list(zip(block.lb, block.ub)), constraints=cons, method="SLSQP",
+                   options={"ftol": 1e-12, "maxiter": 500})
+    dt = time.perf_counter() - t0
+    ok = bool(res.success) and block.residual(res.x) <= 1e-6
+    return res.x, ok, dt
+
+
+def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
+    env = EVGridEnv(scenario)
+    spec = env.spec_logic
+    rng = np.random.default_rng(seed)
+    env.reset(seed=seed)
+    step_s, proj_us, qp_us, ref_us = [], [], [], []
+    statuses: Counter = Counter()
+    max_diff, ref_fail, days, blocks = 0.0, 0, 0, []
+    while len(step_s) < steps:
+        z = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+        t0 = time.perf_counter()
+        _, _, term, trunc, info = env.step(z)
+        step_s.append(time.perf_counter() - t0)
+        if info["cost"] != 0:
+            raise AssertionError(f"{scenario}: a projected step has violations {info['violations']}")
+        res = env.last_projection
+        proj_us.append(res.solve_time_s * 1e6)
+        for q in res.qp:
+            qp_us.append(q.solve_time_s * 1e6)
+            statuses[q.status] += 1
+        if len(blocks) < n_ref and res.action.blocks:
+            z_c = sanitize_latent(z, spec.latent_dim)[spec.n_features:]
+            # the rest of this step's projection (assignment, rows, margins) is shared with the reference
+            rest_s = res.solve_time_s - sum(q.solve_time_s for q in res.qp)
+            blocks.extend((b, decode_block(b, z_c), q.x, q.status, q.solve_time_s, rest_s)
+                          for b, q in zip(res.action.blocks, res.qp))
+        if term or trunc:
+            days += 1
+            env.reset(seed=seed + days)
+    ref_active, ours_active, slsqp_us, ours_qp = [], [], [], []
+    for b, v, x, status, ours_s, rest_s in blocks[:n_ref]:  # after the timed loop: SLSQP does not disturb ours
+        x_ref, ok, dt = slsqp(b, v)
+        ref_us.append((rest_s + dt) * 1e6)
+        slsqp_us.append(dt * 1e6)
+        ours_qp.append(ours_s * 1e6)
+        if status != "interior":
+            ref_active.append(dt * 1e6)
+            ours_active.append(ours_s * 1e6)
+        ref_fail += not ok
+        if ok:
+            max_diff = max(max_diff, float(np.max(np.abs(x_ref - x))))
+    n_qp = sum(statuses.values())
+    p50 = float(np.percentile(proj_us, 50))
+    ref50 = float(np.percentile(ref_us, 50)) if ref_us else float("nan")
+    return {
+        "steps": len(step_s), "days_finished": days, "chargers": env.R, "grid_rows": spec.grid.m,
+        "steps_per_s": round(len(step_s) / float(np.sum(step_s)), 1),
+        "step_us_p50": round(float(np.percentile(step_s, 50)) * 1e6, 1),
+        "projection_us_p50": round(p50, 1), "projection_us_p99": round(float(np.percentile(proj_us, 99)), 1),
+        "qp_us_p50": round(float(np.percentile(qp_us, 50)), 1) if qp_us else None,
+        "reference_us_p50": round(ref50, 1), "reference_speedup": round(ref50 / p50, 2),
+        "qp_us_p50_on_reference_steps": round(float(np.percentile(ours_qp, 50)), 1) if ours_qp else None,
+        "slsqp_us_p50": round(float(np.percentile(slsqp_us, 50)), 1) if slsqp_us else None,
+        "reference_steps": len(ref_us), "reference_failures": ref_fail,
+        "active_steps": len(ref_active),
+        "qp_us_p50_active": round(float(np.percentile(ours_active, 50)), 1) if ours_active else None,
+        "slsqp_us_p50_active": round(float(np.percentile(ref_active, 50)), 1) if ref_active else None,
+        "reference_max_abs_diff": max_diff,
+        "qp_status": {k: round(v / n_qp, 4) for k, v in sorted(statuses.items())},
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenarios", default="evgrid/default,evgrid/large")
+    ap.add_argument("--steps", type=int, default=3000)
+    ap.add_argument("--reference", type=int, default=300, help="steps whose QP is also solved by the SLSQP reference")
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    out = {s: bench(s, args.steps, args.reference, args.seed) for s in args.scenarios.split(",")}
+    print(json.dumps(out, indent=1))
+
+
+if __name__ == "__main__":
+    main()
