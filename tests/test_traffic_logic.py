@@ -137,10 +137,16 @@ def test_max_red_makes_feasible_set_state_dependent(table):
     assert ok.any()
     # at 110 s of waiting, keeping the current phase is still possible but only briefly:
     # the green time is bounded by the waiting movements' deadline, not by max green
+    # (decision grid of 1 s so that every whole second is a possible green time)
+    rules1 = SignalRules(decision_s=1)
+    spec1, table1 = TrafficSpec(rules1), PhaseTable(table.inter, rules1)
     rs[left_other] = now - 110.0
-    s_keep = state(table, now=now, elapsed=20.0, red_since=rs)
-    feasible, dmax = spec.green_limit(s_keep, 0)
+    s_keep = state(table1, now=now, elapsed=20.0, red_since=rs)
+    feasible, dmax = spec1.green_limit(s_keep, 0)
     assert feasible and dmax == 120 - 110 - 3  # the left must be green by now + 10, after a 3 s yellow
+    # on the default 5 s grid only the minimum keep (5 s) fits before that deadline
+    s_keep5 = state(table, now=now, elapsed=20.0, red_since=rs)
+    assert spec.green_limit(s_keep5, 0) == (True, 5.0)
     # with the same waits but no starving link every conflict-free phase is admissible
     s_free = state(table, now=now, elapsed=20.0, red_since=np.where(g0, now, now - 20.0))
     ok_free = spec.feasible_mask(s_free, spec.candidates(s_free))
@@ -163,6 +169,10 @@ def test_projection_is_feasible_for_hostile_latents(table):
         assert checker.total(s, res.action) == 0
         d = float(res.action.x[0][0])
         assert RULES.min_green <= d <= RULES.max_green
+        p = int(res.action.pairs[0, 0])
+        g = spec.snap(s, p, d)  # executed green: transition + green ends on the 5 s grid
+        assert RULES.min_green <= g <= spec.green_limit(s, p)[1]
+        assert (g + table.switch_time(cur, p)) % RULES.decision_s == 0
 
 
 def test_bad_rules_are_one_line_errors(table):

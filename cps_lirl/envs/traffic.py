@@ -3,9 +3,10 @@
 Description:
     One agent per traffic light of the network.  At a decision point an intersection chooses its
     next green phase and that phase's green time; the environment shows the yellow (and all-red)
-    transition, then the green, and asks again when the green ends.  A step runs SUMO second by
-    second until the next decision point of any intersection (agents not at a decision point this
-    step have their action ignored; ``info[agent]["decision"]`` says which ones decided).
+    transition, then the green, and asks again when the green ends.  Decisions fall on a grid of
+    ``decision_s`` seconds (default 5): a step runs SUMO second by second to the next grid time at
+    which some intersection's green ends (agents not at a decision point this step have their action
+    ignored; ``info[agent]["decision"]`` says which ones decided).
     Phases, controlled links and the foe relation are read from the network file
     (:mod:`cps_lirl.physics.sumo_net`); the rules are :mod:`cps_lirl.logic.traffic`.
 
@@ -13,18 +14,19 @@ Hybrid action (lirl mode, per agent):
     latent ``z in [-1, 1]^7``: 6 weights over each candidate phase's features
     (:data:`cps_lirl.logic.traffic.FEATURES`) choose the phase (constrained argmax: conflicting
     phases, an over-long keep and phases that would starve a movement past ``max_red`` are masked),
-    ``z[6]`` is decoded into ``[min_green, max_green]`` and projected onto the phase's green-time
-    interval ``[min_green, d_max]``.  A :class:`~cps_lirl.projection.Preference` is projected the same
+    ``z[6]`` is decoded into ``[min_green, max_green]``, projected onto the phase's green-time
+    interval ``[lb, ub]`` (grid-compatible, ``ub`` bounded by max green and the max-red schedule) and
+    executed as the nearest grid-compatible value.  A :class:`~cps_lirl.projection.Preference` is projected the same
     way (baselines).
 
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^3``: ``a[0]`` picks any candidate phase (conflicting ones included), ``a[1]`` the
     green time over ``[1, 2 max_green]``, ``a[2]`` the yellow time over ``[0, 2 yellow]``; executed as
-    asked (no all-red), violations counted.
+    asked (no all-red; the green stretched to the next grid time), violations counted.
 
 Program modes (``signals="fixed-time"`` or ``"actuated"``):
     SUMO runs the network's own fixed-time program or the actuated program of the
-    ``.actuated.add.xml`` file; actions are ignored; a step is ``program_step_s`` seconds.
+    ``.actuated.add.xml`` file; actions are ignored; a step is ``decision_s`` seconds.
 
 Observation (``Dict`` per agent, padded to the largest intersection):
     ``queue`` (L,) halting vehicles / lane capacity and ``density`` (L,) vehicles / capacity on the
@@ -49,7 +51,7 @@ Arguments:
     horizon: episode length in simulated seconds.
     projection: ``"lirl"`` or ``"raw"``.  signals: ``"agent"``, ``"fixed-time"``, ``"actuated"``.
     min_green, max_green, max_red, yellow, allred: rules (seconds; yellow/allred None: the network's).
-    qp_backend: ``"osqp"`` or ``"piqp"``.  program_step_s: step length in program modes.
+    decision_s: decision period (s).  qp_backend: ``"osqp"`` or ``"piqp"``.
 
 libsumo runs one simulation per process: a second live ``TrafficEnv`` in the same process raises;
 use subprocess environments to run several.
@@ -108,7 +110,7 @@ class TrafficEnv(ParallelEnv):
                  additional: str | Path | None = None, horizon: float = 3600, projection: str = "lirl",
                  signals: str = "agent", min_green: float = 5.0, max_green: float = 60.0, max_red: float = 120.0,
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
-                 program_step_s: int = 5, scenario_name: str = "traffic") -> None:
+                 decision_s: int = 5, scenario_name: str = "traffic") -> None:
         if projection not in ("lirl", "raw"):
             raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
         if signals not in SIGNALS:
@@ -125,7 +127,8 @@ class TrafficEnv(ParallelEnv):
         self.net_path = Path(net).resolve()
         self.routes_path = Path(routes).resolve()
         self.rules = SignalRules(float(min_green), float(max_green), float(max_red),
-                                 None if yellow is None else float(yellow), None if allred is None else float(allred))
+                                 None if yellow is None else float(yellow), None if allred is None else float(allred),
+                                 decision_s)
         self.rules.validate("env")
         self.network = read_network(self.net_path)
         check_routes(self.routes_path, _net_edges(self.net_path))
@@ -139,7 +142,7 @@ class TrafficEnv(ParallelEnv):
         self.horizon = horizon
         self.mode = projection
         self.signals = signals
-        self.program_step_s = int(program_step_s)
+        self.decision_s = int(decision_s)
         self.scenario_name = scenario_name
         self.tables = [PhaseTable(it, self.rules) for it in self.network.intersections]
         self.spec_logic = TrafficSpec(self.rules)
@@ -350,7 +353,7 @@ class TrafficEnv(ParallelEnv):
             if res.status != "ok":  # cannot happen by the max-red invariant; keep the rules anyway
                 raise RuntimeError(f"traffic light {agent}: empty feasible phase set at t={self.now}")
             p = int(res.action.pairs[0, 0])
-            d = int(round(float(res.action.x[0][0])))
+            d = self.spec_logic.snap(s, p, float(res.action.x[0][0]))
             yellow = None
             self.last_projection[agent] = res
             info["executed_latent"] = res.executed_latent
@@ -360,6 +363,8 @@ class TrafficEnv(ParallelEnv):
             p = min(int((a[0] + 1) / 2 * tab.k), tab.k - 1)
             d = max(1, int(round(1 + (a[1] + 1) / 2 * (2 * self.rules.max_green - 1))))
             yellow = int(round((a[2] + 1) / 2 * 2 * tab.yellow_s))
+            y = yellow if (s.current >= 0 and p != s.current and tab.leaves[s.current, p]) else 0
+            d = int(self.rules.up(d + y)) - y  # stretched so that the next decision is on the grid
             act = HybridAction(np.array([[p, 0]]), [np.array([float(d)])])
         info["decision_violations"] = self.checker.violations(s, act)
         info["phase"] = tab.phases[p]
@@ -407,7 +412,7 @@ class TrafficEnv(ParallelEnv):
                     infos[a] = self._decide(i, a, actions[a])
             until = min(min(self._green_end), self.horizon)
         else:
-            until = min(self.now + self.program_step_s, self.horizon)
+            until = min(self.now + self.decision_s, self.horizon)
         self._advance(max(until, self.now + 1))
         self.monitor.check_running(self.now)
         self._lanes = self._lane_data()

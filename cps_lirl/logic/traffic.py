@@ -10,7 +10,11 @@ Declared once here, read by the projector (masks, the green-time block) and by t
   time before any foe gains green.  The environment inserts this transition; the
   :class:`SignalMonitor` verifies it on the states SUMO shows.
 * ``min_green`` / ``max_green``: a green lasts ``[min_green, max_green]`` seconds (default 5, 60);
-  keeping the current phase is allowed only while ``elapsed + min_green <= max_green``.
+  keeping the current phase is allowed only while another minimum green fits under the maximum.
+* decisions fall on a grid of ``decision_s`` seconds (default 5, as in sumo-rl's ``delta_time``):
+  a green time is executed so that transition + green ends on the grid, and the green-time
+  interval ``[lb, ub]`` of each phase is made of grid-compatible values inside
+  ``[min_green, max_green]`` (with ``decision_s=1`` every whole second is allowed).
 * ``max_red``: no movement served by the signal program stays red longer than ``max_red`` (default
   120 s).  This makes the feasible set depend on the state: a phase is feasible only when, after
   it (with its transition), a schedule of program greens at minimum green still reaches every
@@ -52,6 +56,7 @@ class SignalRules:
         yellow_s: shortest yellow allowed; the executed yellow is ``max(yellow_s, network yellow)``
             (None: the network's own).
         allred_s: all-red after a yellow (None: the network's own).
+        decision_s: decision period: every decision (and so every green end) falls on a multiple.
     """
 
     min_green: float = 5.0
@@ -59,6 +64,15 @@ class SignalRules:
     max_red: float = 120.0
     yellow_s: float | None = None
     allred_s: float | None = None
+    decision_s: int = 5
+
+    def up(self, x: float | np.ndarray) -> float | np.ndarray:
+        """Smallest grid time >= x."""
+        return np.ceil(np.asarray(x) / self.decision_s - 1e-9) * self.decision_s
+
+    def down(self, x: float | np.ndarray) -> float | np.ndarray:
+        """Largest grid time <= x."""
+        return np.floor(np.asarray(x) / self.decision_s + 1e-9) * self.decision_s
 
     def validate(self, where: str = "traffic") -> None:
         for name in ("min_green", "max_green", "max_red"):
@@ -69,6 +83,8 @@ class SignalRules:
             raise SumoInputError(f"{where}: min_green {self.min_green} s is above max_green {self.max_green} s")
         if self.yellow_s is not None and self.yellow_s < 3:
             raise SumoInputError(f"{where}: yellow {self.yellow_s} s is shorter than 3 s")
+        if int(self.decision_s) != self.decision_s or self.decision_s < 1:
+            raise SumoInputError(f"{where}: decision_s is {self.decision_s}, expected a whole number of seconds >= 1")
         if self.allred_s is not None and self.allred_s < 0:
             raise SumoInputError(f"{where}: allred {self.allred_s} s is negative")
 
@@ -93,10 +109,24 @@ class PhaseTable:
         self.allred_s = int(np.ceil(inter.allred_s if rules.allred_s is None else rules.allred_s))
         self.switch_s = self.yellow_s + self.allred_s
         n_prog = int(self.program.sum())
-        need = n_prog * (rules.min_green + self.switch_s) + self.switch_s
+        #: length of one future phase in the max-red schedule: decision, transition, minimum green
+        self.cycle_step = float(rules.up(rules.min_green + self.switch_s))
+        need = (n_prog + 1) * self.cycle_step + self.switch_s
         if rules.max_red < need:
-            raise SumoInputError(f"traffic light {inter.tls_id!r}: max_red {rules.max_red} s cannot be met; one cycle "
-                                 f"of its {n_prog} program greens at min green takes {need:g} s")
+            raise SumoInputError(f"traffic light {inter.tls_id!r}: max_red {rules.max_red} s cannot be met; a cycle "
+                                 f"of its {n_prog} program greens at min green (decision period "
+                                 f"{rules.decision_s} s) needs {need:g} s")
+        if rules.down(rules.max_green + self.switch_s) - self.switch_s < rules.up(rules.min_green + self.switch_s) \
+                - self.switch_s:
+            raise SumoInputError(f"traffic light {inter.tls_id!r}: no green time in [{rules.min_green:g}, "
+                                 f"{rules.max_green:g}] s ends on the {rules.decision_s} s decision grid after a "
+                                 f"{self.switch_s} s transition")
+        # bitmasks for the max-red schedule
+        self.masks = [sum(1 << int(j) for j in np.flatnonzero(g)) for g in self.green]
+        self.served_mask = sum(1 << int(j) for j in np.flatnonzero(self.served))
+        self.cover = [[int(q) for q in np.flatnonzero(self.program) if self.green[q, j]] for j in range(self.n)]
+        leaves = self.green[:, None, :] & ~self.green[None, :, :]
+        self.leaves = leaves.any(axis=2)  # (k, k): some link loses green from phase a to phase b
         # lanes: link -> incoming lane index, outgoing lane index
         self.in_lanes = list(inter.in_lanes)
         self.out_lanes = list(inter.out_lanes)
@@ -118,7 +148,7 @@ class PhaseTable:
         """Yellow + all-red seconds between green phases ``cur`` and ``nxt`` (0 when no link leaves)."""
         if cur < 0 or cur == nxt:
             return 0
-        return self.switch_s if np.any(self.green[cur] & ~self.green[nxt]) else 0
+        return self.switch_s if self.leaves[cur, nxt] else 0
 
 
 @dataclass
@@ -163,40 +193,68 @@ class TrafficSpec(HybridSpec):
         self.continuous = [GreenTime(self)]
 
     # -- the state-dependent bounds -----------------------------------------------------------------
-    def green_limit(self, s: SignalState, p: int) -> tuple[bool, float]:
-        """(admissible by the max-red rule, largest green time) of phase ``p`` in state ``s``.
+    def limits(self, s: SignalState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per candidate phase: admissible by the max-red rule, green-time lower and upper bound.
 
-        Earliest-deadline-first over the program greens at minimum green after ``p`` ends; the
-        schedule's smallest slack is how much longer than ``min_green`` phase ``p`` may stay green.
+        Phase ``p`` shows after a transition of ``sw`` s; its green ``d`` ends on the decision grid.
+        Then, earliest deadline first, each waiting movement's program green follows at one
+        ``cycle_step`` per phase (decision, transition, minimum green).  The schedule's smallest
+        slack, rounded down to the grid, is how much longer than its minimum ``p`` may stay green.
         """
-        key = ("limit", p)
-        if key in s._cache:
-            return s._cache[key]
+        if "limits" in s._cache:
+            return s._cache["limits"]
         r, t = self.rules, s.table
+        k = t.k
         deadline = np.where(s.green_now, s.now + r.max_red, s.red_since + r.max_red)
-        s0 = s.now + t.switch_time(s.current, p)
-        gp = t.green[p]
-        gaining = gp & ~s.green_now & t.served
-        ok = bool(np.all(deadline[gaining] >= s0))
-        # links not green in p: red from now (or earlier) until some later program green
-        unserved = t.served & ~gp
-        tau = s0 + r.min_green + t.switch_s
-        slack = np.inf
-        while ok and unserved.any():
-            idx = np.flatnonzero(unserved)
-            first = idx[np.argmin(deadline[idx])]
-            cover = t.prog_idx[t.green[t.prog_idx, first]]
-            q = cover[np.argmax((t.green[cover] & unserved).sum(axis=1))]
-            hit = t.green[q] & unserved
-            slack = min(slack, float(np.min(deadline[hit] - tau)))
-            unserved &= ~hit
-            tau += r.min_green + t.switch_s
-        dmax = r.max_green if s.current != p else r.max_green - s.elapsed
-        dmax = min(dmax, r.min_green + slack)
-        ok = ok and dmax >= r.min_green - 1e-9
-        out = (ok, float(np.floor(dmax + 1e-9)) if ok else float(r.min_green))
-        s._cache[key] = out
+        if s.current >= 0:
+            sw = np.where(t.leaves[s.current], float(t.switch_s), 0.0)
+            sw[s.current] = 0.0
+        else:
+            sw = np.zeros(k)
+        s0 = s.now + sw
+        gaining = t.green & ~s.green_now[None, :] & t.served[None, :]
+        gain_ok = np.where(gaining, deadline[None, :], np.inf).min(axis=1) >= s0 - 1e-9
+        lb = r.up(r.min_green + sw) - sw
+        ub = r.down(r.max_green + sw) - sw
+        if s.current >= 0:
+            lb[s.current] = r.up(r.min_green)
+            ub[s.current] = r.down(r.max_green - s.elapsed)
+        e_min = s.now + sw + lb
+        order = [int(j) for j in np.argsort(deadline, kind="stable")]
+        dl = deadline.tolist()
+        step, S = t.cycle_step, t.switch_s
+        slack = np.full(k, np.inf)
+        for p in range(k):
+            unserved = t.served_mask & ~t.masks[p]
+            kk, sl = 0, np.inf
+            for j in order:
+                if not unserved:
+                    break
+                if not (unserved >> j) & 1:
+                    continue
+                sl = min(sl, dl[j] - (e_min[p] + kk * step + S))
+                q = max(t.cover[j], key=lambda q: (t.masks[q] & unserved).bit_count())
+                unserved &= ~t.masks[q]
+                kk += 1
+            slack[p] = sl
+        extra = np.where(np.isfinite(slack), r.down(np.where(np.isfinite(slack), slack, 0.0)), np.inf)
+        ub = np.minimum(ub, lb + extra)
+        ok = gain_ok & (slack >= -1e-9) & (ub >= lb - 1e-9)
+        out = (ok, lb, np.maximum(ub, lb))
+        s._cache["limits"] = out
         return out
+
+    def green_limit(self, s: SignalState, p: int) -> tuple[bool, float]:
+        """(admissible by the max-red rule, largest green time) of phase ``p`` in state ``s``."""
+        ok, _, ub = self.limits(s)
+        return bool(ok[p]), float(ub[p])
+
+    def snap(self, s: SignalState, p: int, x: float) -> int:
+        """The executed green time: the grid-compatible value of ``[lb, ub]`` nearest to ``x``."""
+        _, lb, ub = self.limits(s)
+        g = self.rules.decision_s
+        d = lb[p] + np.round((float(x) - lb[p]) / g) * g
+        return int(round(float(np.clip(d, lb[p], ub[p]))))
 
     def phase_features(self, s: SignalState) -> np.ndarray:
         t, r = self.rules, s.table
@@ -207,9 +265,9 @@ class TrafficSpec(HybridSpec):
         press = press / (1.0 + float(np.abs(press_link).sum()))
         cur = (np.arange(r.k) == s.current).astype(np.float64)
         age = np.where(s.green_now, 0.0, s.now - s.red_since)
-        red_age = np.array([age[r.green[p]].max(initial=0.0) for p in range(r.k)]) / t.max_red
-        slack = np.array([(self.green_limit(s, p)[1] - t.min_green) / max(t.max_green - t.min_green, 1.0)
-                          for p in range(r.k)])
+        red_age = np.where(r.green, age[None, :], 0.0).max(axis=1) / t.max_red
+        _, lb, ub = self.limits(s)
+        slack = (ub - lb) / max(t.max_green - t.min_green, 1.0)
         served = r.green.sum(axis=1) / r.n
         return np.clip(np.stack([q_share, press, cur, red_age, slack, served], axis=1), -1.0, 1.0)
 
@@ -221,11 +279,11 @@ class TrafficSpec(HybridSpec):
     def blocks(self, s: SignalState, pairs: np.ndarray) -> list[Block]:
         out = []
         r = self.rules
+        _, lb, ub = self.limits(s)
         for p, _ in np.asarray(pairs).reshape(-1, 2):
-            ok, dmax = self.green_limit(s, int(p))
-            ub = max(dmax, r.min_green)
-            out.append(Block(pattern=("green", 1), lb=[r.min_green], ub=[ub], A=np.zeros((0, 1)), b=np.zeros(0),
-                             anchor=[r.min_green], decode_lo=np.array([r.min_green]), decode_hi=np.array([r.max_green]),
+            p = int(p)
+            out.append(Block(pattern=("green", 1), lb=[lb[p]], ub=[ub[p]], A=np.zeros((0, 1)), b=np.zeros(0),
+                             anchor=[lb[p]], decode_lo=np.array([r.min_green]), decode_hi=np.array([r.max_green]),
                              label=int(p)))
         return out
 
@@ -256,7 +314,7 @@ class KeepWithinMaxGreen(DiscreteConstraint):
     def mask(self, s: SignalState, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
         r = self.spec.rules
         keep = tasks == s.current
-        return ~keep | (s.elapsed + r.min_green <= r.max_green + 1e-9)
+        return ~keep | (s.elapsed + r.up(r.min_green) <= r.max_green + 1e-9)
 
     def violations(self, s: SignalState, action: HybridAction) -> int:
         r = self.spec.rules
@@ -277,7 +335,7 @@ class MaxRed(DiscreteConstraint):
         self.spec = spec
 
     def mask(self, s: SignalState, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
-        return np.array([self.spec.green_limit(s, int(p))[0] for p in tasks], dtype=bool)
+        return self.spec.limits(s)[0][np.asarray(tasks, dtype=np.int64)]
 
     def violations(self, s: SignalState, action: HybridAction) -> int:
         bad = 0
