@@ -59,6 +59,10 @@ class RunConfig:
     """Episodes between checkpoints."""
     device: str = "auto"
     """torch device (``auto``: CUDA when present, else CPU)."""
+    torch_threads: int = 1
+    """CPU threads of torch. The networks are small: one thread is as fast on an idle machine and
+    several times faster on a busy one (measured: a 60-128-64-17 MLP update took 1-4 ms with one
+    thread, 15-28 ms with two, on 2 loaded cores)."""
 
 
 def code_version() -> dict[str, str]:
@@ -83,6 +87,14 @@ def seed_everything(seed: int) -> None:
 
     random.seed(seed)
     torch.manual_seed(seed)
+
+
+def configure_torch(threads: int) -> None:
+    import torch
+
+    if threads < 1:
+        raise ConfigError("train", "torch_threads", f"is {threads}", "a positive integer")
+    torch.set_num_threads(int(threads))
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -298,6 +310,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         saved.episodes = cfg.episodes
         cfg = saved
     seed_everything(cfg.seed)
+    configure_torch(cfg.torch_threads)
     env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)
     agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
     if run_dir is not None:
@@ -456,6 +469,7 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
             raise UserError(f"evaluate {source}: give --policy NAME (allowed: {', '.join(POLICIES.names())}) "
                             "or a run directory")
         cfg = load_run_config(src)
+        configure_torch(cfg.torch_threads)
         env = build_env(cfg.scenario, cfg.alpha if alpha is None else alpha, **{**cfg.env_options, **env_options})
         agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
         ck = src / "final.pt"
