@@ -48,7 +48,7 @@ def exported(tmp_path_factory):
     out = {}
     for name in PLANNERS:
         d = tmp_path_factory.mktemp(name)
-        opts = {} if name == "dispatch" else {"time_limit": 8.0}
+        opts = {} if name == "dispatch" else {"time_limit": 6.0}
         res = evaluate("assembly/J10R3", policy=name, episodes=1, alpha=0.5, export=d,
                        env_options={"physical_check": True}, policy_options=opts)
         out[name] = (res.episodes[0], json.loads((d / "schedule.json").read_text()))
@@ -68,11 +68,13 @@ def test_planner_schedule_passes_checker_and_independent_checks(exported, name):
 @pytest.mark.parametrize("name", ("energy-opt", "time-opt", "cpsat-ref"))
 def test_planner_reports_status_and_follows_its_plan(exported, name):
     m, _ = exported[name]
-    assert m["planner/status"] in ("OPTIMAL", "FEASIBLE")
+    # on a loaded machine CP-SAT may still be in presolve at the limit: then its hint is the plan
+    assert m["planner/status"] in ("OPTIMAL", "FEASIBLE", "UNKNOWN:hint")
+    assert np.isfinite(m["planner/model_objective"]) and np.isfinite(m["planner/model_bound"])
     assert m["planner/model_bound"] <= m["planner/model_objective"] + 1e-9
     assert m["planner/gap"] >= 0.0
     assert m["planner/deviations"] == 0.0
-    assert m["planner/wall_s"] <= 8.0 + 0.5
+    assert m["planner/wall_s"] <= 6.0 + 0.5
     # semi-active execution of exact (rounded-up) durations never ends later than the plan
     assert m["makespan"] <= m["planner/plan_makespan"] + 1e-6
 
@@ -153,3 +155,31 @@ def test_hand_worked_weighted_optimum():
     path = env.spec_logic.path(0, 0, 0)
     assert table.duration[0, 0, 0, 0] == pytest.approx(path.T_min, rel=1e-6)
     assert table.duration[0, 0, 0, -1] == pytest.approx(path.T_max, rel=1e-6)
+
+
+def test_alpha_sweep_is_resumable_and_tabulates(tmp_path):
+    from cps_lirl.experiments.sweep import SweepConfig, run_sweep, weighted_cost
+
+    cfg = SweepConfig(scales=("J10R3",), alphas=(0.3, 0.7), methods=("lirl-ddpg", "dispatch"), seeds=1, episodes=1,
+                      agent_options={"learning_starts": 10_000})
+    run_sweep(cfg, tmp_path, progress=False)
+    cells = sorted((tmp_path / "cells").glob("*.json"))
+    assert len(cells) == 4
+    stamps = [p.stat().st_mtime_ns for p in cells]
+    run_sweep(cfg, tmp_path, progress=False)  # every cell is done: nothing re-runs
+    assert [p.stat().st_mtime_ns for p in cells] == stamps
+    import csv
+
+    rows = list(csv.DictReader((tmp_path / "results.csv").open()))
+    assert {(r["alpha"], r["method"]) for r in rows} == {(a, m) for a in ("0.3", "0.7") for m in ("lirl-ddpg", "dispatch")}
+    for r in rows:
+        assert float(r["violations"]) == 0.0
+        if r["method"] == "lirl-ddpg":
+            d = next(q for q in rows if q["method"] == "dispatch" and q["alpha"] == r["alpha"])
+            J_l, J_d = float(r["cost_J"]), float(d["cost_J"])
+            assert float(r["improvement_vs_dispatch_%"]) == pytest.approx(100 * (J_d - J_l) / J_d)
+            cell = json.loads((tmp_path / "cells" / f"J10R3__a{float(r['alpha']):.2f}__lirl-ddpg__s0.json").read_text())
+            env = AssemblyEnv("assembly/J10R3")
+            assert J_l == pytest.approx(weighted_cost(cell["metrics"], float(r["alpha"]), env.norm))
+    assert (tmp_path / "objective_vs_alpha.png").stat().st_size > 1000
+    assert "| J10R3 |" in (tmp_path / "results.md").read_text()

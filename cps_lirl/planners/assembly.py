@@ -217,13 +217,15 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
             m.add_circuit(arcs)
     m.add(sum(dur) <= R * C)  # redundant: total work fits R workcells
     wC, wE, const = _weights(env, env.alpha)
-    # a complete hint: earliest-finish-time list schedule on the model's own durations
-    hint_mode = np.zeros((R, P, N_OPS), dtype=int)
+    # a complete hint: the best earliest-finish-time list schedule on the model's own durations, over
+    # a few mode choices (grid: all time-optimal, all energy-optimal, a per-operation cost proxy)
+    hint_modes = [np.zeros((R, P, N_OPS), dtype=int)]
     if M > 1:
-        cost = wC * table.duration / R + wE * table.energy  # per-op proxy of the weighted objective
-        hint_mode = np.argmin(cost if objective == "weighted" else table.duration, axis=-1)
-    g = _eft_schedule(J, R, elig, Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape),
-                      hint_mode)
+        proxy = wC * table.duration / R + wE * table.energy
+        hint_modes += [np.full((R, P, N_OPS), M - 3, dtype=int), np.argmin(proxy, axis=-1)]
+    D_model = Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape)
+    hints = [_eft_schedule(J, R, elig, D_model, hm) for hm in hint_modes]
+    g = min(hints, key=lambda h: _hint_objective(h, objective, table, Eint, Emean, setup, unit, wC, wE))
     _add_hint(m, g, V, s, e, dur, en, mode, C, pres, prev_of, Dint, Eint, Dmax, Emean, M, setup)
     if objective == "makespan":
         m.minimize(C)
@@ -236,7 +238,8 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
     build_s = time.perf_counter() - t_build
     limit = float(time_limit)
     if deadline is not None:
-        limit = min(limit, deadline - time.perf_counter() - 1.0)  # CP-SAT overshoots by ~0.3 s; then the read-out
+        # CP-SAT overshoots by ~0.3 s; then the read-out (~1 s per 500 tasks on a loaded core)
+        limit = min(limit, deadline - time.perf_counter() - 1.0 - T / 500)
     limit = max(limit, 0.5)
     solver = cp.CpSolver()
     solver.parameters.max_time_in_seconds = limit
@@ -254,26 +257,59 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
         cell = np.array([next(r for r in range(R) if (t, r) in pres and solver.boolean_value(pres[t, r]))
                          for t in range(T)])
         modes = np.array([solver.value(v) for v in mode], dtype=int)
-    else:  # stopped before its first solution (e.g. in presolve): the hint is the plan, no bound
+    else:  # stopped before its first solution (e.g. in presolve): the hint is the plan
         log.warning("CP-SAT stopped with status %s after %.1f s on %s: executing its hint (EFT list schedule)", name,
                     limit, env.scenario_name)
         name = f"{name}:hint"
         start, cell, modes = g["start"] * unit, g["cell"].copy(), g["mode"].copy()
         end = start + g["dur"] * unit
-        obj, bound = float("nan"), float("nan")
+        obj, bound = _hint_objective(g, objective, table, Eint, Emean, setup, unit, wC, wE), -np.inf
+    # a valid bound of the model even when the search has none yet: every duration and energy at its minimum
+    Dm = Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape)
+    Em = Eint if setup == "exact" else np.broadcast_to(Emean[:, None], Eint.shape)
+    dmin = np.array([Dm[elig[:, k]][:, :, k, :].min() for k in range(N_OPS)])
+    emin = np.array([Em[elig[:, k]][:, :, k, :].min() for k in range(N_OPS)])
+    c_lb = max(float(dmin.sum()), np.ceil(J * dmin.sum() / R))
+    lb = c_lb * unit if objective == "makespan" else wC * unit * c_lb + wE * ENERGY_UNIT * J * float(emin.sum())
+    bound_source = "solver" if bound >= lb else "analytic"
+    bound = float(max(bound, lb))
     seqs = [[(int(t), int(modes[t])) for t in sorted(np.flatnonzero(cell == r), key=lambda t: (start[t], t))]
             for r in range(R)]
     info = {"planner/status": name, "planner/objective_kind": objective, "planner/setup": setup,
-            "planner/model_objective": obj, "planner/model_bound": bound,
+            "planner/model_objective": obj, "planner/model_bound": bound, "planner/bound_source": bound_source,
             "planner/gap": float((obj - bound) / max(abs(obj), 1e-9)),
             "planner/plan_makespan": float(end.max()), "planner/solve_s": solve_s, "planner/build_s": build_s,
             "planner/time_limit_s": limit, "planner/n_modes": float(M)}
     if objective == "weighted":  # the same numbers on the env's (higher is better) scale
         info["planner/model_env_objective"] = const - obj
         info["planner/model_env_bound"] = const - bound
-    log.info("CP-SAT %s (%s, setup %s) on %s: %s, objective %.6g, bound %.6g, %.1f s", objective, table.kind, setup,
-             env.scenario_name, name, obj, bound, solve_s)
+    log.info("CP-SAT %s (%s, setup %s) on %s: %s%s, objective %.6g, bound %.6g (gap %.2f%%), %.1f s", objective,
+             table.kind, setup, env.scenario_name, name, "" if name == "OPTIMAL" else " (stopped at the time limit)",
+             obj, bound, 100 * info["planner/gap"], solve_s)
     return Plan(seqs, start, end, cell, modes, info)
+
+
+def _hint_objective(g: dict[str, Any], objective: str, table: ModeTable, Eint: np.ndarray, Emean: np.ndarray,
+                    setup: str, unit: float, wC: float, wE: float) -> float:
+    """The model's objective at the hint schedule (same terms as the model)."""
+    start, d, cell, md, prev = g["start"], g["dur"], g["cell"], g["mode"], g["prev"]
+    end = start + d
+    C = int(end.max())
+    if objective == "makespan":
+        return C * unit
+    k = np.arange(len(start)) % N_OPS
+    E = Eint[cell, prev, k, md] if setup == "exact" else Emean[cell, k, md]
+    hold = 0.0
+    for r, seq in enumerate(g["seqs"]):
+        if setup != "exact":
+            hold += table.hold_w[r].mean() * (C - sum(int(d[t]) for t in seq))
+            continue
+        t_prev, p = 0, 0
+        for t in seq:
+            hold += table.hold_w[r, p] * (int(start[t]) - t_prev)
+            t_prev, p = int(end[t]), int(k[t]) + 1
+        hold += table.hold_w[r, p] * (C - t_prev)
+    return wC * unit * C + wE * ENERGY_UNIT * float(E.sum()) + wE * unit * hold
 
 
 def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np.ndarray) -> dict[str, Any]:
