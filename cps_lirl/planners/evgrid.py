@@ -27,12 +27,14 @@ a charger of ``g``), ``p`` (kW) and ``s`` (binary, the car is plugged in at ``t`
 still wait). Constraints: one plug-in per car; occupied only after the plug-in and without gaps; at most
 ``n_g`` cars per group; ``p <= min(car max, charger limit) * o``; energy <= requested; a car leaves
 its charger before departure only when full (the simulator unplugs exactly then); and at every step
-the projection's LinDistFlow rows with the margins of *every* charger at full power (the widest
-margins, so the plan is feasible in whatever state the simulator is in). Objective: revenue (energy
-sold times price minus tariff) plus ``START_BONUS`` per car served (a tie-break). HiGHS' dual bound is
-an upper bound on the revenue any controller can get under those rows; the replayed metrics come from
-the simulator. The model ignores the queue size (a car turned away by a full queue in the replay is
-lost to the plan) and the simulator's slightly wider rows when fewer cars are plugged in.
+the projection's LinDistFlow rows with the margins of the base load alone (the widest rows the
+simulator ever allows). Every trajectory of the simulator satisfies all of that (its queue limit and
+state-dependent margins only restrict it further), so the model is a relaxation: its LP value (or
+HiGHS' dual bound for the MILP) is an upper bound on the daily revenue of *any* controller, learning or
+not. Objective: revenue (energy sold times price minus tariff) plus ``START_BONUS`` per car served (a
+tie-break, kept in the bound). The LP plan is fractional and its powers may exceed the simulator's
+tighter rows, so the replay takes from it who is plugged in where, and the order in which cars are
+served; the replayed metrics come from the simulator.
 """
 
 from __future__ import annotations
@@ -208,7 +210,7 @@ class OfflinePlan:
     start_mass: dict[tuple[int, int, int], float]
     power: dict[tuple[int, int], float]
     objective_revenue: float  # revenue of the plan under the model
-    bound_revenue: float  # upper bound on the model's revenue (the LP value, or HiGHS' dual bound)
+    bound_revenue: float  # upper bound on any controller's revenue (the LP value, or HiGHS' dual bound)
     status: str
     mip_gap: float
     solve_s: float
@@ -249,9 +251,10 @@ def solve_offline(env: Any, time_limit_s: float = 120.0, mip_rel_gap: float = 1e
     n_g = np.bincount(grp, minlength=G)
     avail_g = np.array([st.chargers[r].available for r in rep])
     elig_g = st.eligible[:, rep]  # (types, G)
-    # rows with every charger at full power (the widest margins): valid in any simulator state
+    # the rows with the margins of no charger at all: the widest the simulator ever allows, so every
+    # trajectory of the simulator satisfies them (the model is a relaxation of the simulator)
     A_g = grid.A_full[:, rep]  # (m, G)
-    b_t = np.stack([grid.rhs(t, grid.p_limit_kw) for t in range(H)])  # (H, m)
+    b_t = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)])  # (H, m)
     price_g = st.sell_price[rep]
     tariff = st.tariff[:H]
     cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
@@ -349,11 +352,12 @@ def solve_offline(env: Any, time_limit_s: float = 120.0, mip_rel_gap: float = 1e
             power[(c, t)] = power.get((c, t), 0.0) + float(x[j])
     n_start = float(sum(x[j] for j in idx_s.values()))
     revenue = float(-res.fun) - START_BONUS * n_start
+    # the bound keeps the start bonus: max(revenue + bonus * starts) >= any trajectory's revenue
     if relax:
-        bound_rev, gap = revenue, 0.0
+        bound_rev, gap = float(-res.fun), 0.0
     else:
         bound = getattr(res, "mip_dual_bound", None)
-        bound_rev = float(-bound) - START_BONUS * n_start if bound is not None and np.isfinite(bound) else float("nan")
+        bound_rev = float(-bound) if bound is not None and np.isfinite(bound) else float("nan")
         gap = float(getattr(res, "mip_gap", float("nan")))
     log.info("offline-optimal: %d cars, %d variables (%d binary), %s in %.1f s, revenue %.3f, bound %.3f",
              len(cars), nv, int(sum(integ)), res.message, solve_s, revenue, bound_rev)

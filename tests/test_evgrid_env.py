@@ -1,0 +1,350 @@
+"""EV station env: conformance, zero violations under the nonlinear check, a hand-worked limit, bad input,
+an independent re-check of the export, and the baselines' feasibility."""
+
+from __future__ import annotations
+
+import copy
+import csv
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from scipy.optimize import linprog
+
+from cps_lirl.cli import main
+from cps_lirl.envs.evgrid import EVGridEnv, Sessions, load_station, parse_station, read_sessions
+from cps_lirl.errors import ConfigError
+from cps_lirl.experiments.run import run_episode
+from cps_lirl.logic.evgrid import EVState
+from cps_lirl.logic.spec import HybridAction
+from cps_lirl.paths import scenario_file
+from cps_lirl.registry import POLICIES, make
+
+SQRT3 = math.sqrt(3.0)
+
+
+def day(env, policy, seed: int) -> dict[str, float]:
+    policy.reset(env, seed)
+    return run_episode(env, lambda o, a: policy.act(env, o, a), seed)
+
+
+# -- conformance -------------------------------------------------------------------------------------
+@pytest.mark.parametrize("mode", ["lirl", "raw"])
+def test_check_env(mode):
+    env = make("evgrid/default", projection=mode, horizon=120)
+    check_env(env, skip_render_check=True)
+    assert env.action_space.shape == ((11,) if mode == "lirl" else (env.Q + env.R,))
+
+
+def test_same_seed_same_day():
+    env = make("evgrid/default", horizon=144)
+    pol = POLICIES.build("random")
+    assert day(env, pol, 3) == day(env, pol, 3)
+
+
+# -- zero violations under the exact flow ----------------------------------------------------------------
+def hostile_latents(rng: np.random.Generator, dim: int):
+    k = 0
+    while True:
+        k += 1
+        z = rng.uniform(-1.0, 1.0, dim)
+        if k % 5 == 1:
+            z = z * 1e12
+        elif k % 5 == 2:
+            z[rng.integers(dim)] = np.nan
+        elif k % 5 == 3:
+            z = np.where(rng.uniform(size=dim) < 0.5, np.inf, -np.inf)
+        elif k % 5 == 4:
+            z = np.ones(dim)  # everyone at full power, every pair plugged in
+        yield z
+
+
+@pytest.mark.parametrize("scenario, horizon", [("evgrid/default", None), ("evgrid/large", 200)])
+@pytest.mark.parametrize("hostile", [False, True])
+def test_projected_days_have_no_violations_under_the_sweep(scenario, horizon, hostile):
+    env = make(scenario, horizon=horizon)
+    rng = np.random.default_rng(7)
+    env.reset(seed=7)
+    gen = hostile_latents(rng, env.action_space.shape[0]) if hostile else None
+    grid = env.station.grid
+    steps = 0
+    while True:
+        z = next(gen) if hostile else rng.uniform(-1.0, 1.0, env.action_space.shape[0])
+        t = env.state.t
+        _, _, term, _, info = env.step(z)
+        steps += 1
+        assert info["cost"] == 0, info["violations"]
+        # an independent look at the exact flow of what was executed
+        res = env.last_projection
+        if res is not None and res.action.blocks:
+            p = np.zeros(env.R)
+            p[res.action.blocks[0].label["chargers"]] = res.action.x[0]
+            chk = grid.check(t, p)
+            assert chk.transformer_kva <= env.station.transformer_kva * (1 + 1e-9)
+            assert chk.v_min >= env.station.v_band[0] * (1 - 1e-9)
+            assert np.nanmax(np.append(chk.line_loading, 0.0)) <= 1 + 1e-9
+        if term:
+            break
+    m = info["episode_metrics"]
+    assert m["violations"] == 0 and m["energy_delivered_kwh"] > 0 and steps > 50
+    assert m["peak_transformer_loading"] > 0.9  # the grid binds: the zero is not for want of load
+
+
+def test_lp_vertices_that_push_single_rows_to_their_bounds_are_safe():
+    """For mid-day states, maximise each linear row alone over the block; the sweep must still accept it."""
+    env = make("evgrid/large")
+    rng = np.random.default_rng(1)
+    env.reset(seed=1)
+    checked = 0
+    grid = env.station.grid
+    while env.state.t < 200:
+        env.step(rng.uniform(-1, 1, env.action_space.shape[0]))
+        s = env.state
+        if env.state.t % 20 or not np.any(s.car_at >= 0):
+            continue
+        blk = env.spec_logic.block_for(s, s.car_at)
+        for k in range(blk.A.shape[0]):
+            lp = linprog(-blk.A[k], A_ub=blk.A, b_ub=blk.b, bounds=list(zip(blk.lb, blk.ub)), method="highs")
+            assert lp.status == 0
+            p = np.zeros(env.R)
+            p[blk.label["chargers"]] = lp.x
+            counts = grid.check(s.t, p).counts
+            assert sum(counts.values()) == 0, (s.t, grid.kind[k], counts)
+            checked += 1
+    assert checked > 20
+
+
+def test_precompiled_margins_equal_the_long_way():
+    grid = load_station(scenario_file("evgrid/large")).grid
+    rng = np.random.default_rng(0)
+    for t in range(0, grid.steps, 13):
+        ub = grid.p_limit_kw * rng.uniform(0, 1, grid.R) * (rng.uniform(size=grid.R) < 0.6)
+        np.testing.assert_allclose(grid.margins(t, ub), grid.margins_reference(t, ub), rtol=1e-12, atol=1e-15)
+
+
+# -- the checker can fail ----------------------------------------------------------------------------------
+def test_uncontrolled_raw_violates_the_limits():
+    pol = POLICIES.build("uncontrolled")
+    env = make("evgrid/default", **pol.env_options)
+    m = day(env, pol, 0)
+    assert m["violations"] > 0 and m["violation_rate"] > 0
+    assert m["violations/transformer"] + m["violations/voltage"] + m["violations/line_ampacity"] > 0
+
+
+# -- a hand-worked case ------------------------------------------------------------------------------------
+def one_charger_station(**over) -> dict:
+    """One 50 kW charger (pf 1, 80 A) on the LV bus of a 60 kVA transformer; 20 kW base load at 00:00-01:00."""
+    st = {
+        "name": "hand",
+        "time": {"step_minutes": 5, "steps": 288},
+        "grid": {"voltage_kv": 0.4, "base_kva": 1000.0, "slack_voltage_pu": 1.0, "voltage_band_pu": [0.95, 1.05],
+                 "transformer": {"kva": 60.0, "uk_percent": 4.0, "r_percent": 1.1, "lv_bus": "lv"}, "lines": []},
+        "chargers": [{"id": "DC1", "bus": "lv", "kind": "DC", "connectors": ["ccs"], "max_power_kw": 50.0,
+                      "max_current_a": 80.0, "power_factor": 1.0}],
+        "base_load": {"kw_by_hour": [20.0] + [0.0] * 23, "power_factor": 1.0, "bus_share": {"lv": 1.0}},
+        "tariff": {"price_per_kwh_by_hour": [0.2] * 24},
+        "selling_price_per_kwh": {"DC": 0.6},
+        "connectors": {"ccs": ["ccs"]},
+        "arrivals": {"rate_per_hour": [1.0] * 24, "max_wait_minutes": 15, "queue_size": 4,
+                     "fleet": [{"name": "ccs", "share": 1.0, "connector": "ccs", "max_power_kw": [50.0],
+                                "energy_kwh": [10.0, 40.0], "dwell_hours": [1.0, 3.0]}]},
+    }
+    for k, v in over.items():
+        st[k] = v
+    return st
+
+
+def write_sessions(path: Path, rows: list[dict], columns=("session_id", "arrival", "departure", "energy_kwh",
+                                                            "max_power_kw", "connector")) -> Path:
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(columns), extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    return path
+
+
+def test_hand_worked_transformer_limit(tmp_path):
+    """At 00:00 the transformer binds. By hand (1000 kVA base, pf 1 everywhere, so one exact facet):
+
+    transformer z = uk * S_base / S_rated = 0.04 * 1000 / 60 = 0.666667 pu; its current cap is
+    60 kVA / 1.0 pu = 0.06 pu, below (20 + 50) / 1000 / 0.95 = 0.0737 pu, so i_max = 0.06 and the
+    loss margin is |z| i_max^2 = 0.0024 pu = 2.4 kW; the row is P_base + P <= S_rated - margin - 1e-6 pu:
+    P <= 60 - 20 - 2.4 - 0.001 = 37.599 kW (the charger's own limit is min(50, sqrt3 0.4 0.95 80) = 50 kW;
+    the voltage row allows 2 r (P_b + P) <= 1 - 0.95^2 - |z|^2 i_max^2, P <= 241 kW).
+    """
+    path = tmp_path / "hand.json"
+    path.write_text(json.dumps(one_charger_station()))
+    ses = write_sessions(tmp_path / "s.csv", [{"session_id": "car", "arrival": 0, "departure": 300,
+                                               "energy_kwh": 100, "max_power_kw": 50, "connector": "ccs"}])
+    env = EVGridEnv(path, sessions=ses, horizon=24)
+    env.reset(seed=0)
+    z_full = np.ones(env.action_space.shape[0])  # plug in, full power wished
+    _, r, _, _, info = env.step(z_full)
+    p = env.last_projection.action.x[0]
+    z_pu = 0.04 * 1000.0 / 60.0
+    expected = 60.0 - 20.0 - 1000.0 * z_pu * 0.06 ** 2 - 1000.0 * 1e-6
+    assert expected == pytest.approx(37.599, abs=1e-9)
+    assert p[0] == pytest.approx(expected, rel=1e-9)
+    assert info["cost"] == 0
+    chk = env.station.grid.check(0, p)
+    assert chk.transformer_kva < 60.0  # the exact flow, losses included, is inside the rating
+    assert r == pytest.approx(expected * (0.6 - 0.2) / 12.0, rel=1e-9)  # revenue of 5 minutes
+    # after 01:00 (no base load) the charger's own 50 kW limit binds instead
+    env.reset(seed=0)
+    for _ in range(13):
+        env.step(z_full)
+    assert env.last_projection.action.x[0][0] == pytest.approx(50.0, rel=1e-12)
+
+
+# -- bad input --------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("mutate, needles", [
+    (lambda st: st["chargers"][0].__setitem__("max_power_kw", -22.0), ["chargers[0]", "max_power_kw"]),
+    (lambda st: st["chargers"][0].__setitem__("max_current_a", -5.0), ["chargers[0]", "max_current_a"]),
+    (lambda st: st["chargers"][0].update(max_power_kw=150.0, max_current_a=250.0),
+     ["chargers[0]", "max_power_kw", "never carry"]),
+    (lambda st: st["grid"]["transformer"].__setitem__("kva", -60.0), ["grid.transformer.kva"]),
+    (lambda st: st["base_load"].__setitem__("kw_by_hour", [80.0] * 24), ["base_load", "no room"]),
+])
+def test_bad_station_names_the_field_and_writes_nothing(tmp_path, capsys, mutate, needles):
+    st = one_charger_station()
+    mutate(st)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(st))
+    with pytest.raises(ConfigError) as e:
+        parse_station(copy.deepcopy(st))
+    for n in needles:
+        assert n in str(e.value)
+    out = tmp_path / "export"
+    assert main(["evaluate", str(path), "--policy", "edf", "--episodes", "1", "--export", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and needles[-1] in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("rows, columns, needles", [
+    ([{"arrival": 0, "departure": 60, "energy_kwh": 10, "max_power_kw": 50}],
+     ("arrival", "departure", "energy_kwh", "max_power_kw"), ["connector", "missing"]),
+    ([{"session_id": "a", "arrival": 0, "departure": 60, "energy_kwh": 10, "max_power_kw": 50, "connector": "ccs"},
+      {"session_id": "late", "arrival": 120, "departure": 90, "energy_kwh": 10, "max_power_kw": 50, "connector": "ccs"}],
+     None, ["row 3", "late", "departure"]),
+    ([{"session_id": "a", "arrival": 0, "departure": 60, "energy_kwh": -1, "max_power_kw": 50, "connector": "ccs"}],
+     None, ["row 2", "energy_kwh"]),
+])
+def test_bad_session_csv_names_the_column_or_row_and_writes_nothing(tmp_path, capsys, rows, columns, needles):
+    station = tmp_path / "hand.json"
+    station.write_text(json.dumps(one_charger_station()))
+    kw = {} if columns is None else {"columns": columns}
+    ses = write_sessions(tmp_path / "s.csv", rows, **kw)
+    with pytest.raises(ConfigError) as e:
+        read_sessions(ses, load_station(station))
+    for n in needles:
+        assert n in str(e.value)
+    out = tmp_path / "export"
+    assert main(["evaluate", str(station), "--policy", "edf", "--episodes", "1", "--export", str(out),
+                 "--env-opt", f"sessions={ses}"]) == 2
+    assert needles[-1] in capsys.readouterr().err
+    assert not out.exists()
+
+
+# -- the export, checked independently against limits.json ------------------------------------------------
+def recheck(export: Path) -> dict[str, int]:
+    """Count limit breaches in charging.csv / feeder.csv against limits.json (no project code)."""
+    lim = json.loads((export / "limits.json").read_text())
+    ch = {c["id"]: c for c in lim["chargers"]}
+    lo, hi = lim["voltage_pu"]
+    bad = {"charger_power": 0, "charger_current": 0, "transformer": 0, "voltage": 0, "line": 0}
+    per_step: dict[int, float] = {}
+    with (export / "charging.csv").open() as f:
+        for row in csv.DictReader(f):
+            c = ch[row["charger"]]
+            p, i = float(row["power_kw"]), float(row["current_a"])
+            bad["charger_power"] += p > c["max_power_kw"] * (1 + 1e-6)
+            bad["charger_current"] += i > c["max_current_a"] * (1 + 1e-6)
+            if p > 0:
+                assert row["vehicle"], row
+                # I = P / (sqrt3 V pf) at a bus voltage inside the band (or the breach is counted above)
+                v_kv = lim["nominal_voltage_kv"]
+                assert p / (SQRT3 * v_kv * hi * c["power_factor"]) * (1 - 1e-6) <= i
+            per_step[int(row["step"])] = per_step.get(int(row["step"]), 0.0) + p
+    with (export / "feeder.csv").open() as f:
+        for row in csv.DictReader(f):
+            s = math.hypot(float(row["transformer_kw"]), float(row["transformer_kvar"]))
+            bad["transformer"] += s > lim["transformer_kva"] * (1 + 1e-6)
+            bad["voltage"] += float(row["min_voltage_pu"]) < lo * (1 - 1e-6) or float(row["max_voltage_pu"]) > hi * (1 + 1e-6)
+            bad["line"] += float(row["max_line_loading"]) > 1 + 1e-6
+            # the transformer delivers the chargers plus base load plus losses
+            assert float(row["transformer_kw"]) >= per_step[int(row["step"])] * (1 - 1e-9)
+    return bad
+
+
+@pytest.mark.parametrize("policy, clean", [("edf", True), ("uncontrolled", False)])
+def test_export_agrees_with_limits(tmp_path, policy, clean):
+    out = tmp_path / "export"
+    assert main(["evaluate", "evgrid/default", "--policy", policy, "--episodes", "1", "--export", str(out)]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"charging.csv", "feeder.csv", "limits.json", "metrics.json", "station.json"} <= names
+    assert json.loads((out / "station.json").read_text()) == json.loads(scenario_file("evgrid/default").read_text())
+    bad = recheck(out)
+    m = json.loads((out / "metrics.json").read_text())["metrics"]
+    with (out / "charging.csv").open() as f:
+        energy = sum(float(r["power_kw"]) for r in csv.DictReader(f)) * 5 / 60
+    assert energy == pytest.approx(m["energy_delivered_kwh"], rel=1e-5)
+    if clean:
+        assert sum(bad.values()) == 0 and m["violations"] == 0
+    else:
+        assert bad["transformer"] + bad["voltage"] + bad["line"] > 0 and m["violations"] > 0
+
+
+# -- baselines ----------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("name", ["equal-share", "edf", "llf"])
+def test_projected_baselines_are_feasible_and_serve_cars(name):
+    pol = POLICIES.build(name)
+    env = make("evgrid/default", **pol.env_options)
+    m = day(env, pol, 0)
+    assert m["violations"] == 0
+    assert m["success_rate"] > 0.8 and m["energy_fraction"] > 0.7
+
+
+def test_greedy_points_are_their_own_projection():
+    """EDF's point is computed on the block's rows, so the projection executes it unchanged."""
+    pol = POLICIES.build("edf")
+    env = make("evgrid/default", horizon=200)
+    pol.reset(env, 0)
+    obs, _ = env.reset(seed=0)
+    statuses = set()
+    while True:
+        obs, _, term, _, info = env.step(pol.act(env, obs))
+        statuses.update(info["projection"]["qp_status"])
+        if term:
+            break
+    assert statuses == {"interior"}
+
+
+def test_offline_optimal_is_feasible_and_bounds_its_plan(tmp_path):
+    st = one_charger_station()
+    st["chargers"].append({"id": "DC2", "bus": "lv", "kind": "DC", "connectors": ["ccs"], "max_power_kw": 50.0,
+                           "max_current_a": 80.0, "power_factor": 1.0})
+    st["grid"]["transformer"]["kva"] = 80.0
+    path = tmp_path / "two.json"
+    path.write_text(json.dumps(st))
+    rows = [{"session_id": f"c{k}", "arrival": 5 * k, "departure": 5 * k + 90, "energy_kwh": 20 + 3 * k,
+             "max_power_kw": 50, "connector": "ccs"} for k in range(6)]
+    ses = write_sessions(tmp_path / "s.csv", rows)
+    env = EVGridEnv(path, sessions=ses, horizon=48)
+    pol = POLICIES.build("offline-optimal")
+    m = day(env, pol, 0)
+    assert m["violations"] == 0
+    plan = pol.plan
+    assert plan.status.startswith("Optimization terminated successfully")
+    # energy of the plan cannot exceed what was requested, nor the transformer's capacity over the horizon
+    planned_kwh = sum(plan.power.values()) * 5 / 60
+    assert planned_kwh <= sum(r["energy_kwh"] for r in rows) + 1e-6
+    assert planned_kwh <= 80.0 * 48 * 5 / 60
+    # the model is a relaxation of the simulator: its LP value bounds the replay and EDF alike
+    assert m["energy_delivered_kwh"] > 0
+    assert m["revenue"] <= plan.bound_revenue * (1 + 1e-9)
+    edf = day(EVGridEnv(path, sessions=ses, horizon=48), POLICIES.build("edf"), 0)
+    assert edf["revenue"] <= plan.bound_revenue * (1 + 1e-9)
