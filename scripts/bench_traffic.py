@@ -1,0 +1,95 @@
+"""Benchmark: SUMO alone (fixed-time program) vs the cps-lirl traffic env with a random latent policy.
+
+Both run the same network and demand over the same simulated horizon (default 3,600 s), one after
+the other in this process (libsumo: one simulation per process).  The env decides on its default
+5 s grid (``decision_s``); the random policy draws a uniform latent for every intersection at
+every step, so each decision is a full projection (phase scores, masks, max-red schedule, green
+time).  Prints one JSON object::
+
+    {"sumo_fixed_s": ..., "env_random_s": ..., "ratio": ...,  # ratio = env / SUMO alone (target <= 1.5)
+     "horizon_s": ..., "scenario": ..., "decisions": ..., "env_steps": ..., "violations": ...,
+     "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...}
+
+``env_sumo_step_s`` is the part of ``env_random_s`` spent inside SUMO's own ``simulationStep``
+(a random signal plan congests the network, so SUMO itself runs slower than under fixed time);
+``env_overhead_s`` is the rest (Python: projection, monitor, observations).
+
+Usage::
+
+    python scripts/bench_traffic.py [--scenario traffic/grid3x5] [--horizon 3600] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+from cps_lirl.registry import make
+
+log = logging.getLogger("bench_traffic")
+
+
+def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) -> tuple[float, int]:
+    """Wall seconds of libsumo running the network's fixed-time program, and arrived vehicles."""
+    import libsumo
+
+    t0 = time.perf_counter()
+    libsumo.start(["sumo", "-n", net, "-r", routes, "--begin", "0", "--seed", str(seed), "--no-step-log", "true",
+                   "--no-warnings", "true", "--duration-log.disable", "true", "--tripinfo-output", tripinfo,
+                   "--time-to-teleport", "300"])
+    for _ in range(horizon):
+        libsumo.simulationStep()
+    libsumo.close()
+    wall = time.perf_counter() - t0
+    return wall, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
+
+
+def env_random(scenario: str, horizon: int, seed: int) -> tuple[float, dict[str, float], int]:
+    """Wall seconds of the env (construction excluded, reset included) under a random latent policy."""
+    env = make(scenario, horizon=horizon)
+    rng = np.random.default_rng(seed)
+    t0 = time.perf_counter()
+    env.reset(seed=seed)
+    steps, infos = 0, {}
+    while env.agents:
+        acts = {a: rng.uniform(-1.0, 1.0, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+        _, _, _, _, infos = env.step(acts)
+        steps += 1
+    wall = time.perf_counter() - t0
+    metrics = dict(infos[env.possible_agents[0]]["episode_metrics"])
+    metrics["sim_wall_s"] = env.sim_wall_s
+    env.close()
+    return wall, metrics, steps
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--scenario", default="traffic/grid3x5")
+    p.add_argument("--horizon", type=int, default=3600)
+    p.add_argument("--seed", type=int, default=0)
+    args = p.parse_args()
+    import tempfile
+
+    from cps_lirl.registry import SCENARIOS
+    from cps_lirl.envs.traffic import _resolve
+
+    kw = SCENARIOS.entry(args.scenario).kwargs
+    net, routes = str(_resolve(kw["net"])), str(_resolve(kw["routes"]))
+    with tempfile.TemporaryDirectory() as tmp:
+        sumo_s, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
+    env_s, m, steps = env_random(args.scenario, args.horizon, args.seed)
+    print(json.dumps({
+        "sumo_fixed_s": round(sumo_s, 3), "env_random_s": round(env_s, 3), "ratio": round(env_s / sumo_s, 3),
+        "horizon_s": args.horizon, "scenario": args.scenario, "decisions": int(m["decisions"]), "env_steps": steps,
+        "violations": int(m["violations"]), "sumo_arrived": sumo_arrived, "env_arrived": int(m["arrived"]),
+        "env_sumo_step_s": round(m["sim_wall_s"], 3), "env_overhead_s": round(env_s - m["sim_wall_s"], 3),
+    }))
+
+
+if __name__ == "__main__":
+    main()
