@@ -33,8 +33,9 @@ state-dependent margins only restrict it further), so the model is a relaxation:
 HiGHS' dual bound for the MILP) is an upper bound on the daily revenue of *any* controller, learning or
 not. Objective: revenue (energy sold times price minus tariff) plus ``START_BONUS`` per car served (a
 tie-break, kept in the bound). The LP plan is fractional and its powers may exceed the simulator's
-tighter rows, so the replay takes from it who is plugged in where, and the order in which cars are
-served; the replayed metrics come from the simulator.
+tighter rows, so the replay takes from it who is plugged in where (cars the LP serves, on the charger
+group it uses most for them) and serves the connected cars earliest departure first, each as much as
+the simulator's rows allow; the replayed metrics come from the simulator.
 """
 
 from __future__ import annotations
@@ -359,8 +360,9 @@ def solve_offline(env: Any, time_limit_s: float = 120.0, mip_rel_gap: float = 1e
         bound = getattr(res, "mip_dual_bound", None)
         bound_rev = float(-bound) if bound is not None and np.isfinite(bound) else float("nan")
         gap = float(getattr(res, "mip_gap", float("nan")))
-    log.info("offline-optimal: %d cars, %d variables (%d binary), %s in %.1f s, revenue %.3f, bound %.3f",
-             len(cars), nv, int(sum(integ)), res.message, solve_s, revenue, bound_rev)
+    log.info("offline-optimal (%s): %d cars, %d variables (%d binary in the MILP), %s in %.1f s, plan revenue %.3f, "
+             "upper bound %.3f", "LP relaxation" if relax else "MILP", len(cars), nv, int(sum(integ)), res.message, solve_s,
+             revenue, bound_rev)
     return OfflinePlan(start_mass, power, revenue, bound_rev, str(res.message), gap, solve_s, int(sum(integ)), relax,
                        grp)
 
@@ -369,9 +371,10 @@ class OfflineOptimalPolicy(Policy):
     """Perfect knowledge of the day: the offline plan, replayed through the projection.
 
     The plan's upper bound is on :attr:`plan` (``bound_revenue``); the replay's metrics come from the
-    simulator. Replay: a waiting car is plugged into a charger of the group the plan starts it on (the
-    group with the most plug-in mass up to now, if that is at least ``min_start_mass``); every connected
-    car's preferred power is the plan's (finished exactly where the plan fills the car), projected.
+    simulator. Replay: a waiting car whose plug-in mass in the plan is at least ``min_start_mass`` is
+    plugged in as soon as a charger fits, preferring the charger group the plan uses most for it; the
+    connected cars are served earliest departure first (ties: most planned power now), each as much as
+    the simulator's rows allow.
 
     Args:
         relax: solve the LP relaxation (default) instead of the MILP.
@@ -435,8 +438,9 @@ class OfflineOptimalPolicy(Policy):
             for b in blocks:
                 cars = b.label["cars"]
                 planned = np.array([plan.power.get((int(c), t), 0.0) for c in cars])
-                # serve in the plan's order (most planned power now first), then by departure
-                order = np.lexsort((s.departure[cars], -planned))
+                # earliest departure first, then the plan's order (most planned power now first); the
+                # plan's own powers come from a relaxation and are not followed (that replays worse)
+                order = np.lexsort((-planned, s.departure[cars]))
                 out.append(priority_fill(b, order))
             return out
 
