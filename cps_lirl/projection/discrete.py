@@ -82,6 +82,8 @@ def _row_maxima_fit(tasks: np.ndarray, res: np.ndarray, s: np.ndarray, res_ids: 
     is assigned). Tied best pairs (identical resources) are filled greedily, lowest resource first.
     Returns local pair indices, or None when the shortcut does not apply (then the full assignment runs).
     """
+    if not allow_unassigned and len(np.unique(tasks)) > int(slots.sum()):
+        return None  # more tasks than free slots: not every task can have its best option
     o = np.lexsort((res, -s, tasks))
     ts, ss = tasks[o], s[o]
     n = len(o)
