@@ -87,17 +87,20 @@ def _row_maxima_fit(tasks: np.ndarray, res: np.ndarray, s: np.ndarray, res_ids: 
     o = np.lexsort((res, -s, tasks))
     ts, ss = tasks[o], s[o]
     n = len(o)
-    start = np.flatnonzero(np.r_[True, ts[1:] != ts[:-1]])
-    best = np.repeat(ss[start], np.diff(np.r_[start, n]))
+    first_task = np.empty(n, dtype=bool)
+    first_task[0] = True
+    np.not_equal(ts[1:], ts[:-1], out=first_task[1:])
+    start = np.flatnonzero(first_task)
+    task_no = np.cumsum(first_task)
+    best = ss[start][task_no - 1]
     is_best = ss == best  # the pairs achieving their task's maximum
     if allow_unassigned:
         is_best &= best > 0.0
-    first_task = np.r_[True, ts[1:] != ts[:-1]]
     need = int(np.count_nonzero(ss[start] > 0.0)) if allow_unassigned else len(start)
     if need == 0:
         return np.zeros(0, dtype=np.int64)
     k_best = np.flatnonzero(is_best)
-    task_of = np.cumsum(first_task)[k_best]
+    task_of = task_no[k_best]
     r_of = np.searchsorted(res_ids, res[o[k_best]])
     free = slots.tolist()
     chosen: list[int] = []
