@@ -275,7 +275,7 @@ class GridModel:
         self._base_row = base_row
         self._rhs_base = self.rhs_static()[None, :] - base_row - self.safety  # (steps, m)
         self._compile_margins()
-        self._A_cache: OrderedDict[tuple, np.ndarray] = OrderedDict()
+        self._A_cache: OrderedDict[bytes, np.ndarray] = OrderedDict()
 
     @property
     def steps(self) -> int:
@@ -283,7 +283,7 @@ class GridModel:
 
     def A_cols(self, cols: np.ndarray) -> np.ndarray:
         """The rows restricted to the given chargers (cached, so unchanged sets keep one array object)."""
-        key = tuple(int(c) for c in cols)
+        key = np.asarray(cols, dtype=np.int64).tobytes()
         A = self._A_cache.get(key)
         if A is None:
             A = np.ascontiguousarray(self.A_full[:, cols])
