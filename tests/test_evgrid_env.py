@@ -15,11 +15,9 @@ from gymnasium.utils.env_checker import check_env
 from scipy.optimize import linprog
 
 from cps_lirl.cli import main
-from cps_lirl.envs.evgrid import EVGridEnv, Sessions, load_station, parse_station, read_sessions
+from cps_lirl.envs.evgrid import EVGridEnv, load_station, parse_station, read_sessions
 from cps_lirl.errors import ConfigError
 from cps_lirl.experiments.run import run_episode
-from cps_lirl.logic.evgrid import EVState
-from cps_lirl.logic.spec import HybridAction
 from cps_lirl.paths import scenario_file
 from cps_lirl.registry import POLICIES, make
 
