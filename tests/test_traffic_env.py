@@ -148,3 +148,33 @@ def test_bad_input_before_sumo_starts(tmp_path):
         make_traffic(NET, ROU, yellow=2)
     with pytest.raises(ValueError, match="net"):
         make_traffic(None, ROU)
+
+
+def test_sumo_error_mid_run_ends_the_run_with_a_message(monkeypatch):
+    import libsumo
+
+    from cps_lirl.envs.traffic import SumoRunError
+
+    env = make_traffic(NET, ROU, horizon=60)
+    try:
+        env.reset(seed=0)
+        env.step({a: np.zeros(7, np.float32) for a in env.agents})
+        real_step = libsumo.simulationStep
+        fail_at = env.now + 3
+
+        def failing_step(*args):
+            if env.now >= fail_at:
+                raise libsumo.TraCIException("simulated SUMO failure")
+            return real_step(*args)
+
+        monkeypatch.setattr(libsumo, "simulationStep", failing_step)
+        with pytest.raises(SumoRunError, match=f"SUMO failed at t={fail_at} s.*simulated SUMO failure"):
+            while env.agents:
+                env.step({a: np.zeros(7, np.float32) for a in env.agents})
+        monkeypatch.undo()
+        assert len(env.signal_log) == fail_at + 1  # the seconds simulated so far are kept for export
+        assert not env._running  # the simulation is closed, the process can start another
+        env.reset(seed=0)
+        assert env._running
+    finally:
+        env.close()
