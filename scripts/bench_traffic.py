@@ -8,11 +8,14 @@ time).  Prints one JSON object::
 
     {"sumo_fixed_s": ..., "env_random_s": ..., "ratio": ...,  # ratio = env / SUMO alone (target <= 1.5)
      "horizon_s": ..., "scenario": ..., "decisions": ..., "env_steps": ..., "violations": ...,
-     "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...}
+     "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...,
+     "env_fixed_s": ..., "env_fixed_ratio": ...}
 
 ``env_sumo_step_s`` is the part of ``env_random_s`` spent inside SUMO's own ``simulationStep``
 (a random signal plan congests the network, so SUMO itself runs slower than under fixed time);
-``env_overhead_s`` is the rest (Python: projection, monitor, observations).
+``env_overhead_s`` is the rest (Python: projection, monitor, observations).  ``env_fixed_s`` runs
+the env in ``signals="fixed-time"`` mode (SUMO's program, the same traffic as SUMO alone, every
+second still read and checked by the monitor), so ``env_fixed_ratio`` isolates the env loop's cost.
 
 Usage::
 
@@ -49,9 +52,9 @@ def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) ->
     return wall, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
 
 
-def env_random(scenario: str, horizon: int, seed: int) -> tuple[float, dict[str, float], int]:
+def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float, dict[str, float], int]:
     """Wall seconds of the env (construction excluded, reset included) under a random latent policy."""
-    env = make(scenario, horizon=horizon)
+    env = make(scenario, horizon=horizon, **options)
     rng = np.random.default_rng(seed)
     t0 = time.perf_counter()
     env.reset(seed=seed)
@@ -83,11 +86,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         sumo_s, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
     env_s, m, steps = env_random(args.scenario, args.horizon, args.seed)
+    fixed_s, mf, _ = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
     print(json.dumps({
         "sumo_fixed_s": round(sumo_s, 3), "env_random_s": round(env_s, 3), "ratio": round(env_s / sumo_s, 3),
         "horizon_s": args.horizon, "scenario": args.scenario, "decisions": int(m["decisions"]), "env_steps": steps,
         "violations": int(m["violations"]), "sumo_arrived": sumo_arrived, "env_arrived": int(m["arrived"]),
         "env_sumo_step_s": round(m["sim_wall_s"], 3), "env_overhead_s": round(env_s - m["sim_wall_s"], 3),
+        "env_fixed_s": round(fixed_s, 3), "env_fixed_ratio": round(fixed_s / sumo_s, 3),
     }))
 
 

@@ -288,14 +288,13 @@ class TrafficEnv(ParallelEnv):
         i = self._idx[agent]
         return self.signals == "agent" and self._green_end[i] <= self.now
 
-    def _obs(self, i: int) -> dict[str, np.ndarray]:
-        halt, cnt = self._lanes
-        ix = self.app_ix[i]
+    def _obs(self, i: int, halt_n: np.ndarray, cnt_n: np.ndarray) -> dict[str, np.ndarray]:
         tab = self.tables[i]
+        k = len(self.app_ix[i])
         q = np.zeros(self.L, np.float32)
         d = np.zeros(self.L, np.float32)
-        q[: len(ix)] = np.clip(halt[ix] / self.cap[ix], 0, 1)
-        d[: len(ix)] = np.clip(cnt[ix] / self.cap[ix], 0, 1)
+        q[:k] = halt_n[self.app_ix[i]]
+        d[:k] = cnt_n[self.app_ix[i]]
         ph = np.zeros(self.K, np.float32)
         el = np.zeros(1, np.float32)
         ra = np.zeros(self.N, np.float32)
@@ -303,14 +302,22 @@ class TrafficEnv(ParallelEnv):
             cur = self._cur[i]
             if cur >= 0:
                 ph[cur] = 1.0
-                el[0] = np.clip((self.now - self._green_start[i]) / self.rules.max_green, 0.0, 1.0)
-            green = tab.green[cur] if cur >= 0 else np.zeros(tab.n, bool)
-            ra[: tab.n] = np.clip(np.where(green, 0.0, self.now - self._red_since[i]) / self.rules.max_red, 0, 1)
+                el[0] = min(max((self.now - self._green_start[i]) / self.rules.max_green, 0.0), 1.0)
+                wait = np.where(tab.green[cur], 0.0, self.now - self._red_since[i])
+            else:
+                wait = self.now - self._red_since[i]
+            ra[: tab.n] = np.clip(wait / self.rules.max_red, 0.0, 1.0)
         else:
             st = self.signal_log[-1][1][i] if self.signal_log else ""
             if st in tab.phases:
                 ph[tab.index(st)] = 1.0
         return {"queue": q, "density": d, "phase": ph, "elapsed": el, "red_age": ra}
+
+    def _all_obs(self) -> dict[str, dict[str, np.ndarray]]:
+        halt, cnt = self._lanes
+        halt_n = np.clip(halt / self.cap, 0.0, 1.0)
+        cnt_n = np.clip(cnt / self.cap, 0.0, 1.0)
+        return {a: self._obs(i, halt_n, cnt_n) for i, a in enumerate(self.possible_agents)}
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
@@ -341,7 +348,7 @@ class TrafficEnv(ParallelEnv):
             for i, tid in enumerate(self.possible_agents):
                 self._ls.trafficlight.setRedYellowGreenState(tid, "r" * self.tables[i].n)
         self._lanes = (np.zeros(len(self.lanes)), np.zeros(len(self.lanes)))
-        obs = {a: self._obs(i) for i, a in enumerate(self.possible_agents)}
+        obs = self._all_obs()
         infos = {a: {"decision": self.at_decision(a)} for a in self.agents}
         return obs, infos
 
@@ -424,9 +431,8 @@ class TrafficEnv(ParallelEnv):
         step_cost = total - self._viol_seen
         self._viol_seen = total
         done = self.now >= self.horizon
-        obs, rew = {}, {}
+        obs, rew = self._all_obs(), {}
         for i, a in enumerate(self.possible_agents):
-            obs[a] = self._obs(i)
             rew[a] = -float(self._lanes[0][self.app_ix[i]].sum()) * dt * REWARD_SCALE
             self._return += rew[a]
         viol = dict(self.monitor.counts)

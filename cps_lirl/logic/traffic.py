@@ -388,6 +388,7 @@ class SignalMonitor:
     def __init__(self, tables: Sequence[PhaseTable], rules: SignalRules) -> None:
         self.tables = list(tables)
         self.rules = rules
+        self._seen: list[dict[str, tuple[np.ndarray, int]]] = [{} for _ in self.tables]
         self.reset(0.0)
 
     def reset(self, t0: float) -> None:
@@ -417,7 +418,14 @@ class SignalMonitor:
 
     def _change(self, i: int, t: float, st: str) -> None:
         tab, r, c = self.tables[i], self.rules, self.counts
-        new = classify(st)
+        cached = self._seen[i].get(st)
+        if cached is None:  # states repeat: classify and count conflicts once per distinct string
+            cls = classify(st)
+            if cls.shape[0] != tab.n:
+                raise ValueError(f"traffic light {tab.inter.tls_id!r} shows {st!r}, expected {tab.n} links")
+            cached = (cls, int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, cls), 1))))
+            self._seen[i][st] = cached
+        new = cached[0]
         old = self.last_cls[i]
         first = self.last[i] is None
         if not first:
@@ -462,7 +470,7 @@ class SignalMonitor:
         self.last_cls[i] = new
         self.since_state[i] = t
         self.green_flag[i] = False
-        self.conf_now[i] = int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, new), 1)))
+        self.conf_now[i] = cached[1]
 
     def check_running(self, t_end: float) -> None:
         """Count ongoing runs that already exceed a limit at ``t_end`` (each run counted once)."""
