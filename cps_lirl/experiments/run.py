@@ -186,10 +186,25 @@ def _executed(info: dict[str, Any], a: Any) -> np.ndarray | None:
 
 
 def _run_parallel(env: Any, act: Any, seed: int, observe: Any) -> dict[str, float]:
+    """Parameter sharing: each agent's own ``(obs, z, r, obs')`` is a transition of the shared learner.
+
+    Where an env says per agent whether its action was used this step (``info["decision"]``, e.g.
+    a traffic light in the middle of a green), an ignored action makes no transition: its reward
+    is added to the agent's last decision, whose transition ends at the agent's next decision (or
+    the episode's end) -- the semi-Markov view, so the learner never sees actions that did nothing.
+    """
     flat = Flattener(env.observation_space(env.possible_agents[0]))
     obs, _ = env.reset(seed=seed)
     ret, cost, n = 0.0, 0.0, 0
     metrics: dict[str, float] = {}
+    pending: dict[Any, list] = {}  # agent -> [obs, action, reward so far, cost so far, info of the decision]
+
+    def emit(a: Any, o_next: np.ndarray, terminated: bool, truncated: bool) -> None:
+        p = pending.pop(a, None)
+        if p is not None and observe is not None:
+            observe(Transition(p[0], np.asarray(p[1], np.float32), p[2], o_next, terminated, truncated, p[3],
+                               _executed(p[4], p[1])), a)
+
     while env.agents:
         o = {a: flat(obs[a]) for a in env.agents}
         actions = {a: act(o[a], a) for a in env.agents}
@@ -198,11 +213,18 @@ def _run_parallel(env: Any, act: Any, seed: int, observe: Any) -> dict[str, floa
         for a in actions:
             r = float(rew.get(a, 0.0))
             info = infos.get(a, {})
+            c = float(info.get("cost", 0))
             ret += r
-            cost += float(info.get("cost", 0))
-            if observe is not None and a in obs2:
-                observe(Transition(o[a], np.asarray(actions[a], np.float32), r, flat(obs2[a]), bool(term.get(a, False)),
-                                   bool(trunc.get(a, False)), float(info.get("cost", 0)), _executed(info, actions[a])), a)
+            cost += c
+            if info.get("decision", True) or a not in pending:
+                emit(a, o[a], False, False)  # the previous decision ends where this one starts
+                pending[a] = [o[a], actions[a], r, c, info]
+            else:  # ignored action: its step belongs to the running decision
+                pending[a][2] += r
+                pending[a][3] += c
+            done_t, done_tr = bool(term.get(a, False)), bool(trunc.get(a, False))
+            if a in obs2 and (done_t or done_tr or "decision" not in info):
+                emit(a, flat(obs2[a]), done_t, done_tr)
             if "episode_metrics" in info:
                 metrics = dict(info["episode_metrics"])
         obs = obs2
