@@ -18,8 +18,8 @@ Layout of ``DIR``:
 * ``results.csv`` / ``results.md``: per (scale, alpha, method) the mean (and std over seeds) of
   makespan [s], energy [J], the env's normalised objective (higher is better) and the weighted cost
   ``J = alpha C / s_C + (1 - alpha) E / s_E`` (lower is better); for each learner its improvement
-  over each other non-reference method and its gap to ``cpsat-ref`` (definitions in
-  ``docs/experiments.md``);
+  over each other non-reference method, its gap to ``cpsat-ref`` and to the best-known cost (the
+  lowest of every method in the cell; definitions in ``docs/experiments.md``);
 * ``objective_vs_alpha.png``: the normalised objective vs alpha, one panel per scale.
 
 The tables and the figure are regenerated from the cell files alone (``summarise``).
@@ -207,6 +207,8 @@ def summarise(out: str | Path, cfg: SweepConfig | None = None) -> list[dict[str,
             r[f"improvement_vs_{b}_%"] = (100.0 * (rb["cost_J"] - r["cost_J"]) / rb["cost_J"]) if rb else float("nan")
         ref = by.get((r["scale"], r["alpha"], REFERENCE))
         r[f"gap_to_{REFERENCE}_%"] = (100.0 * (r["cost_J"] - ref["cost_J"]) / ref["cost_J"]) if ref else float("nan")
+        best = min(q["cost_J"] for q in rows if q["scale"] == r["scale"] and q["alpha"] == r["alpha"])
+        r["gap_to_best_known_%"] = 100.0 * (r["cost_J"] - best) / best
     keys: list[str] = []
     for r in rows:
         keys.extend(k for k in r if k not in keys)

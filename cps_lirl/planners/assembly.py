@@ -45,7 +45,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -81,7 +81,8 @@ def _weights(env: Any, alpha: float) -> tuple[float, float, float]:
 
 def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time_limit: float = 60.0,
                    setup: str = "auto", exact_max_tasks: int = 100, time_unit: float = 0.01, workers: int = 2,
-                   seed: int = 0, deadline: float | None = None) -> Plan:
+                   seed: int = 0, deadline: float | None = None,
+                   warm_starts: Sequence[tuple[Plan, int]] = ()) -> Plan:
     """Allocate and sequence every operation (and choose its mode) with CP-SAT.
 
     Args:
@@ -90,6 +91,8 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
         objective: ``"makespan"`` or ``"weighted"`` (the env's alpha-weighted normalised objective).
         time_limit: solver limit [s] (``deadline``, a ``perf_counter`` time, caps it further).
         setup: ``"exact"`` (circuits), ``"max"`` (conservative estimate) or ``"auto"``.
+        warm_starts: ``(plan, mode)`` pairs: earlier plans (e.g. the hierarchical ones) whose
+            sequences, every operation at ``mode`` of this table, are candidate hints.
     """
     from ortools.sat.python import cp_model as cp
 
@@ -225,7 +228,10 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
         hint_modes += [np.full((R, P, N_OPS), M - 3, dtype=int), np.argmin(proxy, axis=-1)]
     D_model = Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape)
     hints = [_eft_schedule(J, R, elig, D_model, hm) for hm in hint_modes]
-    g = min(hints, key=lambda h: _hint_objective(h, objective, table, Eint, Emean, setup, unit, wC, wE))
+    hints += [_semi_active(J, R, p, mm, D_model) for p, mm in warm_starts]
+    hint_obj = [_hint_objective(h, objective, table, Eint, Emean, setup, unit, wC, wE) for h in hints]
+    g = hints[int(np.argmin(hint_obj))]
+    log.debug("hint objectives %s", hint_obj)
     _add_hint(m, g, V, s, e, dur, en, mode, C, pres, prev_of, Dint, Eint, Dmax, Emean, M, setup)
     if objective == "makespan":
         m.minimize(C)
@@ -310,6 +316,26 @@ def _hint_objective(g: dict[str, Any], objective: str, table: ModeTable, Eint: n
             t_prev, p = int(end[t]), int(k[t]) + 1
         hold += table.hold_w[r, p] * (C - t_prev)
     return wC * unit * C + wE * ENERGY_UNIT * float(E.sum()) + wE * unit * hold
+
+
+def _semi_active(J: int, R: int, plan: Plan, mode: int, D: np.ndarray) -> dict[str, Any]:
+    """A hint from another plan's sequences, every operation at ``mode``, each started as early as its
+    workcell and its job allow (in the plan's order of starts, so the result is feasible)."""
+    T = J * N_OPS
+    free, pose = np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64)
+    ready = np.zeros(J, dtype=np.int64)
+    start, dur, prev = (np.zeros(T, dtype=np.int64) for _ in range(3))
+    cell = np.asarray(plan.cell, dtype=np.int64).copy()
+    seqs: list[list[int]] = [[] for _ in range(R)]
+    for t in sorted(range(T), key=lambda t: (plan.start[t], t % N_OPS, t)):
+        r, j, k = int(cell[t]), t // N_OPS, t % N_OPS
+        d = int(D[r, pose[r], k, mode])
+        st = max(int(free[r]), int(ready[j]))
+        start[t], dur[t], prev[t] = st, d, pose[r]
+        seqs[r].append(t)
+        free[r], ready[j], pose[r] = st + d, st + d, k + 1
+    return {"start": start, "dur": dur, "cell": cell, "mode": np.full(T, mode, dtype=np.int64), "prev": prev,
+            "seqs": seqs}
 
 
 def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np.ndarray) -> dict[str, Any]:
@@ -423,12 +449,15 @@ class PlanPolicy(Policy):
             t0 = time.perf_counter()
             deadline = t0 + self.time_limit
             self.table = mode_table(env.spec_logic, self.kind, self.n_modes, self.use_cache)
-            self.plan = solve_schedule(env, self.table, self.objective, self.time_limit, self.setup,
-                                       self.exact_max_tasks, self.time_unit, self.workers, seed or 0, deadline)
+            self.plan = self._solve(env, deadline, seed or 0)
             self.plan.info["planner/modes_s"] = self.table.build_s
             self.plan.info["planner/wall_s"] = time.perf_counter() - t0
             self._key = key
         self._env = env
+
+    def _solve(self, env: Any, deadline: float, seed: int) -> Plan:
+        return solve_schedule(env, self.table, self.objective, self.time_limit, self.setup, self.exact_max_tasks,
+                              self.time_unit, self.workers, seed, deadline)
 
     def _next(self, state: Any) -> list[int]:
         """Per workcell the next planned task not yet started (-1: none)."""
@@ -493,10 +522,38 @@ class TimeOptPolicy(PlanPolicy):
 
 
 class CPSatRefPolicy(PlanPolicy):
-    """CP-SAT over allocation, sequencing and ``n_modes`` trajectory modes; the weighted objective."""
+    """CP-SAT over allocation, sequencing and ``n_modes`` trajectory modes; the weighted objective.
+
+    Warm-started: the first ``warm_fraction`` of the time limit solves the two hierarchical models
+    (time-optimal and energy-optimal trajectories, makespan), whose schedules are hints of the
+    joint model, which gets the rest of the time. Its mode set contains both hierarchical
+    trajectories, so its model objective is never worse than their schedules' in the same model.
+    """
 
     kind = "grid"
     objective = "weighted"
+
+    def __init__(self, *args: Any, warm_fraction: float = 0.5, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        if not (0.0 <= warm_fraction < 1.0):
+            raise ConfigError("planner", "warm_fraction", f"is {warm_fraction}", "a number in [0, 1)")
+        self.warm_fraction = float(warm_fraction)
+
+    def _solve(self, env: Any, deadline: float, seed: int) -> Plan:
+        warm: list[tuple[Plan, int]] = []
+        infos: dict[str, Any] = {}
+        if self.warm_fraction > 0:
+            each = self.warm_fraction * self.time_limit / 2
+            for kind, mode in (("time", 0), ("energy", self.n_modes - 3)):
+                tab = mode_table(env.spec_logic, kind, self.n_modes, self.use_cache)
+                p = solve_schedule(env, tab, "makespan", each, self.setup, self.exact_max_tasks, self.time_unit,
+                                   self.workers, seed, time.perf_counter() + each + 1.0 + env.J * N_OPS / 500)
+                warm.append((p, mode))
+                infos[f"planner/warm_{kind}_status"] = p.info["planner/status"]
+        plan = solve_schedule(env, self.table, self.objective, self.time_limit, self.setup, self.exact_max_tasks,
+                              self.time_unit, self.workers, seed, deadline, warm_starts=warm)
+        plan.info.update(infos)
+        return plan
 
 
 class DispatchPolicy(Policy):
