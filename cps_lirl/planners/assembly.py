@@ -34,8 +34,11 @@ stays idle (semi-active execution; never later than the plan when durations are 
 forces a decision that the plan does not contain (only possible when nothing is running) the
 preference falls back to the plan's order and ``planner/deviations`` counts it.
 
-Time limit (``time_limit`` seconds, default 60) bounds the whole planning call: mode tables,
-model building and the solve; the solver gets what is left. ``planner/status`` is ``OPTIMAL`` or
+Time limit (``time_limit`` seconds, default 60) bounds the planning once the trajectory modes are
+known: model building and the solve (``planner/plan_s``); the solver gets what is left. The mode
+tables come first (``planner/modes_s``): one trajectory optimisation per motion segment, cached on
+disk, so about 40 s for J10R3 on a cold cache and well under a second afterwards; ``planner/wall_s``
+is the whole call. ``planner/status`` is ``OPTIMAL`` or
 ``FEASIBLE`` (stopped at the limit, with ``planner/gap`` > 0). Times are on a grid of ``time_unit``
 seconds (default 0.01 s).
 """
@@ -447,13 +450,18 @@ class PlanPolicy(Policy):
         key = (env.scenario_name, env.alpha, id(env.spec_logic))
         if self._key != key:
             t0 = time.perf_counter()
-            deadline = t0 + self.time_limit
             self.table = mode_table(env.spec_logic, self.kind, self.n_modes, self.use_cache)
-            self.plan = self._solve(env, deadline, seed or 0)
+            self._prepare(env)
+            t1 = time.perf_counter()  # the limit starts once the trajectories are known
+            self.plan = self._solve(env, t1 + self.time_limit, seed or 0)
             self.plan.info["planner/modes_s"] = self.table.build_s
+            self.plan.info["planner/plan_s"] = time.perf_counter() - t1
             self.plan.info["planner/wall_s"] = time.perf_counter() - t0
             self._key = key
         self._env = env
+
+    def _prepare(self, env: Any) -> None:
+        """Other mode tables the solve needs, built before the time limit starts (memoised)."""
 
     def _solve(self, env: Any, deadline: float, seed: int) -> Plan:
         return solve_schedule(env, self.table, self.objective, self.time_limit, self.setup, self.exact_max_tasks,
@@ -538,6 +546,11 @@ class CPSatRefPolicy(PlanPolicy):
         if not (0.0 <= warm_fraction < 1.0):
             raise ConfigError("planner", "warm_fraction", f"is {warm_fraction}", "a number in [0, 1)")
         self.warm_fraction = float(warm_fraction)
+
+    def _prepare(self, env: Any) -> None:
+        if self.warm_fraction > 0:
+            for kind in ("time", "energy"):
+                mode_table(env.spec_logic, kind, self.n_modes, self.use_cache)
 
     def _solve(self, env: Any, deadline: float, seed: int) -> Plan:
         warm: list[tuple[Plan, int]] = []
