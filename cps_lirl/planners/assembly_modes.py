@@ -87,8 +87,8 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True)
         raise ValueError(f"n_modes is {n_modes}; the grid needs at least 4 (time-opt, energy-opt, 2 slower)")
     n = n_modes if kind == "grid" else 1
     mem = _MEMO.get((id(seg), kind, n))
-    if mem is not None:
-        return mem
+    if mem is not None and mem[0] is seg:  # the memo holds the segment, so its id is not reused
+        return mem[1]
     path = cache_dir() / "assembly-modes" / f"{kind}-{_fingerprint(seg, n)}.json"
     X = None
     if use_cache and path.is_file():
@@ -105,11 +105,11 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True)
 
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write_json(path, {"kind": kind, "n_modes": n, "x": X.tolist()})
-    _MEMO[(id(seg), kind, n)] = X
+    _MEMO[(id(seg), kind, n)] = (seg, X)
     return X
 
 
-_MEMO: dict[tuple[int, str, int], np.ndarray] = {}
+_MEMO: dict[tuple[int, str, int], tuple[Any, np.ndarray]] = {}
 
 
 @dataclass
