@@ -8,9 +8,10 @@ the same process, so that ratios hold on a noisy machine:
 * ``projection_us_p50`` / ``_p99``: wall time of the whole projection ``Π_s`` per decision
   (assignment + every continuous QP with its exact finish), from the projector's own timer;
 * ``qp_us_p50``: one continuous QP (ours) per block;
-* ``reference_us_p50``: the same continuous QPs (same block, same decoded point ``v``) solved by
-  ``scipy.optimize.minimize(method="SLSQP")`` from ``v``, per decision (sum over the decision's
-  blocks, the same unit as ``projection_us``), on the first ``--reference`` decisions;
+* ``reference_us_p50``: a naive reference projection of the same decision: our assignment and
+  decoding, with every continuous QP (same block, same decoded point ``v``) solved by
+  ``scipy.optimize.minimize(method="SLSQP")`` from ``v`` instead of our QP, on the first
+  ``--reference`` decisions (``slsqp_us_p50``: SLSQP alone, per block, beside ``qp_us_p50``);
 * ``reference_max_abs_diff``: largest distance between SLSQP's and our solution (a sanity check of
   both) and ``reference_failures`` (SLSQP reports failure or returns an infeasible point);
 * ``qp_status``: how often each path of the continuous projection was taken.
@@ -52,7 +53,7 @@ def bench(scale: str, decisions: int, n_ref: int, seed: int) -> dict:
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
-    step_s, proj_us, qp_us, ref_us = [], [], [], []
+    step_s, proj_us, qp_us, ref_us, slsqp_us = [], [], [], [], []
     statuses: Counter = Counter()
     max_diff, ref_fail, episodes = 0.0, 0, 0
     while len(step_s) < decisions:
@@ -73,10 +74,12 @@ def bench(scale: str, decisions: int, n_ref: int, seed: int) -> dict:
             for b, q in zip(res.action.blocks, res.qp):
                 x_ref, ok, dt = slsqp(b, decode_block(b, z_c))
                 total += dt
+                slsqp_us.append(dt * 1e6)
                 ref_fail += not ok
                 if ok:
                     max_diff = max(max_diff, float(np.max(np.abs(x_ref - q.x))))
-            ref_us.append(total * 1e6)
+            # the same projection with SLSQP in place of our QP: its assignment and decode time plus SLSQP
+            ref_us.append((res.solve_time_s - sum(q.solve_time_s for q in res.qp) + total) * 1e6)
         if term or trunc:
             episodes += 1
             env.reset(seed=seed + episodes)
@@ -89,6 +92,7 @@ def bench(scale: str, decisions: int, n_ref: int, seed: int) -> dict:
         "step_us_p50": round(float(np.percentile(step_s, 50)) * 1e6, 1),
         "projection_us_p50": round(p50, 1), "projection_us_p99": round(float(np.percentile(proj_us, 99)), 1),
         "qp_us_p50": round(float(np.percentile(qp_us, 50)), 1) if qp_us else None,
+        "slsqp_us_p50": round(float(np.percentile(slsqp_us, 50)), 1) if slsqp_us else None,
         "reference_us_p50": round(ref50, 1), "reference_speedup": round(ref50 / p50, 2),
         "reference_decisions": len(ref_us), "reference_failures": ref_fail,
         "reference_max_abs_diff": max_diff,
