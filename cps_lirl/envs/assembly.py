@@ -53,6 +53,26 @@ Arguments:
     allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
         (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
         the next event). Off by default: decisions are non-delay. Never when nothing is running.
+    time_noise: process-time noise factor ``s`` (0 = off, the default; the robustness experiment
+        uses 0.1, 0.3, 0.5). Each executed operation draws ``eps ~ N(0, (s * mu)^2)`` from
+        ``np_random`` with ``mu = T_min + 0.5 (T_max - T_min)`` of its motion (the feasible duration
+        range at the arm's pose). Model: *process dwell*. The projected trajectory is executed as
+        checked (its duration ``d`` and energy unchanged); the operation then occupies its workcell
+        and its job for ``d + max(eps, 0)``, the arm holding at the goal pose and drawing its holding
+        power over the dwell (``energy_dwell``). A negative draw cannot shorten a motion that has to
+        run to its end, so it is clipped to 0: the realised extra time is half-normal, mean
+        ``0.399 s mu``, and the occupancy always stays ``>= d > 0``.
+    breakdown_p: breakdown probability per workcell per operation start (0 = off, the default;
+        the experiment uses 0.01, 0.03, 0.05). When an operation starts on a workcell, with this
+        probability (drawn from ``np_random``) the workcell fails at a time uniform over the
+        operation's occupancy. The operation is interrupted: its partial energy is counted (the
+        motion's energy times the fraction of its duration executed, plus dwell holding), the task
+        returns to the queue (its job's next operation is it again, on any workcell) and must be
+        re-executed; the workcell is down (``state.available[r] = False``: the feasibility mask and
+        the checker's ``availability`` constraint exclude it, and it draws no holding power) for
+        ``U(1.5, 3)`` times the interrupted operation's nominal time (its planned motion duration
+        ``d``). The repair returns the arm to the pose it started the operation from. At most
+        ``max_breakdowns`` (10) failures per episode.
 """
 
 from __future__ import annotations
@@ -349,10 +369,19 @@ class AssemblyEnv(gym.Env):
 
     def __init__(self, scenario: str | Path | AssemblyScenario = "assembly/J10R3", alpha: float | None = None,
                  projection: str = "lirl", qp_backend: str = "osqp", physical_check: bool = False,
-                 max_steps: int | None = None, allow_idle: bool = False) -> None:
+                 max_steps: int | None = None, allow_idle: bool = False, time_noise: float = 0.0,
+                 breakdown_p: float = 0.0, max_breakdowns: int = 10) -> None:
         super().__init__()
         if projection not in ("lirl", "raw"):
             raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        if not (np.isfinite(time_noise) and 0.0 <= float(time_noise) <= 10.0):
+            raise ConfigError("env", "time_noise", f"is {time_noise!r}", "a sigma factor in [0, 10]")
+        if not (np.isfinite(breakdown_p) and 0.0 <= float(breakdown_p) < 1.0):
+            raise ConfigError("env", "breakdown_p", f"is {breakdown_p!r}", "a probability in [0, 1)")
+        if int(max_breakdowns) < 0:
+            raise ConfigError("env", "max_breakdowns", f"is {max_breakdowns!r}", "an integer >= 0")
+        self.time_noise, self.breakdown_p = float(time_noise), float(breakdown_p)
+        self.max_breakdowns = int(max_breakdowns)
         self.sc = resolve_scenario(scenario)
         self.scenario_name = self.sc.name
         self.alpha = check_alpha(self.sc.alpha if alpha is None else alpha, "env")
@@ -424,12 +453,20 @@ class AssemblyEnv(gym.Env):
                 break
             wait = False
             busy = s.running >= 0
-            if not busy.any():
+            down = ~s.available
+            if not busy.any() and not down.any():
                 raise RuntimeError("assembly deadlock: no running operation and no feasible decision "
                                    "(is every operation eligible on an available workcell?)")
-            t_next = float(np.min(s.free_at[busy]))
+            t_next = float(np.min(np.r_[s.free_at[busy], self._fail_at[busy], self._repair_until[down]]))
             hold += self._hold(t_next)
             s.now = t_next
+            for r in np.flatnonzero(busy & (self._fail_at <= t_next)):
+                self._interrupt(int(r))
+            busy = s.running >= 0
+            for r in np.flatnonzero(down & (self._repair_until <= t_next)):
+                s.available[r] = True
+                s.idle_since[r] = t_next
+                self._repair_until[r] = np.inf
             done = busy & (s.free_at <= t_next)
             for r in np.flatnonzero(done):
                 task = s.running[r]
@@ -437,7 +474,37 @@ class AssemblyEnv(gym.Env):
                 s.running[r] = -1
                 s.load[r] = 0
                 s.idle_since[r] = s.free_at[r]
+                self._fail_at[r] = np.inf
         return hold
+
+    def _interrupt(self, r: int) -> None:
+        """A breakdown of workcell ``r`` now: the running operation stops, its task is queued again."""
+        s = self.state
+        task = int(s.running[r])
+        rec = self.records[self._running_rec[r]]
+        elapsed = s.now - rec["start"]
+        d = rec["motion_duration"]
+        partial = rec["energy"] * min(elapsed / d, 1.0) + rec["dwell_power"] * max(elapsed - d, 0.0)
+        full = rec["energy"] + rec["energy_dwell"]
+        self._refund += full - partial
+        self._ops_energy -= rec["energy"] - rec["energy"] * min(elapsed / d, 1.0)
+        self._dwell_energy -= rec["energy_dwell"] - rec["dwell_power"] * max(elapsed - d, 0.0)
+        rec.update({"interrupted": True, "end": s.now, "energy_partial": partial})
+        op, job = task % N_OPS, task // N_OPS
+        s.started[task] = False
+        s.running[r] = -1
+        s.load[r] = 0
+        s.free_at[r] = s.now
+        s.pose[r] = rec["pose_from"]
+        s.job_next[job] = op
+        s.job_ready[job] = s.now
+        s.available[r] = False
+        repair = float(self.np_random.uniform(1.5, 3.0)) * d
+        self._repair_until[r] = s.now + repair
+        rec["repair_until"] = s.now + repair
+        self._fail_at[r] = np.inf
+        self._repair_time += repair
+        self._breakdowns += 1
 
     def _hold(self, t_next: float) -> float:
         """Holding energy of idle, available workcells from now to ``t_next``."""
@@ -469,8 +536,17 @@ class AssemblyEnv(gym.Env):
             job_ready=np.zeros(J),
         )
         self.records = []
-        self._energy = self._advance()
+        self._fail_at = np.full(R, np.inf)
+        self._repair_until = np.full(R, np.inf)
+        self._running_rec = np.full(R, -1, dtype=np.int64)
+        self._breakdowns = 0
+        self._scheduled_breakdowns = 0
+        self._repair_time = 0.0
+        self._refund = 0.0
+        self._dwell_energy = 0.0
+        self._dwell_time = 0.0
         self._ops_energy = 0.0
+        self._energy = self._advance()
         self._hold_energy = self._energy
         self._steps = 0
         self._violations = 0
@@ -489,9 +565,24 @@ class AssemblyEnv(gym.Env):
             path = self.spec_logic.path(r, pose, op)
             x = np.asarray(x, dtype=np.float64)
             energy = float(path.energy(x))
-            start, end = s.now, s.now + path.duration(x)
+            d = path.duration(x)
+            dwell, dwell_w = 0.0, 0.0
+            if self.time_noise > 0:
+                mu = path.T_min + 0.5 * (path.T_max - path.T_min)
+                dwell = max(float(self.np_random.normal(0.0, self.time_noise * mu)), 0.0)
+                dwell_w = float(self.spec_logic.hold_w[r, op + 1])
+            start, end = s.now, s.now + d + dwell
+            if (self.breakdown_p > 0 and self._scheduled_breakdowns < self.max_breakdowns
+                    and self.np_random.random() < self.breakdown_p):
+                self._scheduled_breakdowns += 1
+                self._fail_at[r] = start + float(self.np_random.uniform(0.0, 1.0)) * (end - start)
+            self._running_rec[r] = len(self.records)
             self.records.append({"job": job, "op": op, "robot": r, "start": start, "end": end, "energy": energy,
-                                 "x": x.copy(), "pose_from": pose})
+                                 "x": x.copy(), "pose_from": pose, "motion_duration": d, "dwell": dwell,
+                                 "dwell_power": dwell_w, "energy_dwell": dwell_w * dwell, "interrupted": False})
+            self._dwell_energy += dwell_w * dwell
+            self._dwell_time += dwell
+            e_ops += dwell_w * dwell
             s.started[task] = True
             s.running[r] = task
             s.load[r] += 1
@@ -541,11 +632,13 @@ class AssemblyEnv(gym.Env):
                 self._rejected += 1
         cost = int(sum(violations.values()))
         self._violations += cost
+        dwell0 = self._dwell_energy
         e_step = self._execute(pairs, xs) if executed else 0.0
-        self._ops_energy += e_step
+        self._ops_energy += e_step - (self._dwell_energy - dwell0)
+        self._refund = 0.0
         hold = self._advance(wait=len(pairs) == 0) if executed else 0.0
         self._hold_energy += hold
-        e_step += hold
+        e_step += hold - self._refund
         self._energy += e_step
         c_now = self._makespan_so_far()
         mc, sc_, me, se = self.norm
@@ -576,12 +669,18 @@ class AssemblyEnv(gym.Env):
             "energy": self._energy,
             "energy_ops": self._ops_energy,
             "energy_holding": self._hold_energy,
+            "energy_dwell": self._dwell_energy,
             "objective": self.objective(makespan, self._energy),
             "return": self._return,
             "violations": float(self._violations),
             "rejected": float(self._rejected),
             "steps": float(self._steps),
             "completed": float(s.finished.all()),
+            "breakdowns": float(self._breakdowns),
+            "repair_time": self._repair_time,
+            "noise": self.time_noise,
+            "noise_dwell_time": self._dwell_time,
+            "breakdown_p": self.breakdown_p,
         }
 
     def export_record(self, directory: str | Path, samples: int = 25) -> list[Path]:
@@ -598,7 +697,10 @@ class AssemblyEnv(gym.Env):
             ops.append({
                 "job": rec["job"], "op": rec["op"], "op_name": self.sc.operations[rec["op"]].name,
                 "robot": rec["robot"], "start": rec["start"], "end": rec["end"], "duration": rec["end"] - rec["start"],
-                "energy": rec["energy"], "payload_kg": path.payload_kg,
+                "energy": rec.get("energy_partial", rec["energy"] + rec.get("energy_dwell", 0.0)),
+                "motion_duration": rec.get("motion_duration", rec["end"] - rec["start"]),
+                "dwell": rec.get("dwell", 0.0), "interrupted": bool(rec.get("interrupted", False)),
+                "payload_kg": path.payload_kg,
                 "q_start": path.q_start.tolist(), "q_goal": path.q_goal.tolist(),
                 "q_pick": path.q_pick.tolist(),
                 "trajectory": {
