@@ -161,18 +161,25 @@ def test_sumo_error_mid_run_ends_the_run_with_a_message(monkeypatch):
         env.step({a: np.zeros(7, np.float32) for a in env.agents})
         real_step = libsumo.simulationStep
         fail_at = env.now + 3
+        failed = []
 
-        def failing_step(*args):
-            if env.now >= fail_at:
+        def failing_step(*args):  # fails on the call that would simulate second fail_at
+            target = args[0] if args else env.now + 1
+            if target > fail_at:
+                failed.append((env.now, target))
                 raise libsumo.TraCIException("simulated SUMO failure")
             return real_step(*args)
 
         monkeypatch.setattr(libsumo, "simulationStep", failing_step)
-        with pytest.raises(SumoRunError, match=f"SUMO failed at t={fail_at} s.*simulated SUMO failure"):
+        with pytest.raises(SumoRunError, match="SUMO failed at t=\\d+ s.*simulated SUMO failure") as err:
             while env.agents:
                 env.step({a: np.zeros(7, np.float32) for a in env.agents})
         monkeypatch.undo()
-        assert len(env.signal_log) == fail_at + 1  # the seconds simulated so far are kept for export
+        (t_fail, target), = failed
+        target = int(target)
+        assert t_fail <= fail_at < target and f"t={t_fail} s" in str(err.value)
+        # the seconds shown so far, the failed run of seconds included, are kept for export
+        assert [t for t, _ in env.signal_log] == list(range(target))
         assert not env._running  # the simulation is closed, the process can start another
         env.reset(seed=0)
         assert env._running

@@ -168,6 +168,7 @@ class TrafficEnv(ParallelEnv):
         self.app_ix = [np.array([lane_ix[x] for x in it.approach_lanes]) for it in self.network.intersections]
         self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
         self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
+        self.app_flat = np.concatenate(self.app_ix)  # every intersection's approach lanes, one after another
         obs = spaces.Dict({
             "queue": spaces.Box(0.0, 1.0, (self.L,), np.float32),
             "density": spaces.Box(0.0, 1.0, (self.L,), np.float32),
@@ -215,9 +216,13 @@ class TrafficEnv(ParallelEnv):
             raise SumoRunError(f"SUMO could not start on {self.net_path.name} / {self.routes_path.name}: {e}") from None
         _LIVE = weakref.ref(self)
         self._running = True
-        # plain getters at step ends: lane subscriptions would make every simulated second slower
-        self._get_halt = ls.lane.getLastStepHaltingNumber
-        self._get_count = ls.lane.getLastStepVehicleNumber
+        # plain getters at step ends (lane subscriptions would be evaluated at every simulationStep
+        # call); the extension functions directly, without the wrapper's Python frame
+        lib = getattr(ls, "_libsumo", None)
+        self._get_halt = getattr(lib, "lane_getLastStepHaltingNumber", ls.lane.getLastStepHaltingNumber)
+        self._get_count = getattr(lib, "lane_getLastStepVehicleNumber", ls.lane.getLastStepVehicleNumber)
+        self._get_state = getattr(lib, "trafficlight_getRedYellowGreenState", ls.trafficlight.getRedYellowGreenState)
+        self._get_next_switch = getattr(lib, "trafficlight_getNextSwitch", ls.trafficlight.getNextSwitch)
         if self.signals == "actuated":
             for tid in self.possible_agents:
                 ls.trafficlight.setProgram(tid, "actuated")
@@ -234,20 +239,32 @@ class TrafficEnv(ParallelEnv):
                 _LIVE = None
 
     def _lane_data(self) -> tuple[np.ndarray, np.ndarray]:
-        gh, gc = self._get_halt, self._get_count
-        halt = np.fromiter((gh(ln) for ln in self.lanes), float, len(self.lanes))
-        cnt = np.fromiter((gc(ln) for ln in self.lanes), float, len(self.lanes))
+        n = len(self.lanes)
+        halt = np.fromiter(map(self._get_halt, self.lanes), float, n)
+        cnt = np.fromiter(map(self._get_count, self.lanes), float, n)
         return halt, cnt
 
     def _advance(self, until: int) -> None:
-        """Run SUMO second by second up to ``until`` (exclusive), applying the signal schedule."""
+        """Run SUMO up to ``until`` (exclusive), applying the signal schedule.
+
+        SUMO steps several seconds at once (``simulationStep(t_end)``) over a run of seconds in
+        which no shown state can change: up to the next time this env sets a state, the next queue
+        sample, and the earliest next switch SUMO reports for any traffic light
+        (``getNextSwitch``: the program's next phase; 86,400 s for a state this env set).  The
+        states are read from SUMO at the start of every run and recorded for each of its seconds.
+        Actuated programs may switch before their reported next switch: they step second by second.
+        """
         ls = self._ls
         tl = ls.trafficlight
         ids = self.possible_agents
+        get_state, next_switch = self._get_state, self._get_next_switch
+        agent = self.signals == "agent"
+        per_second = self.signals == "actuated"
+        t = self.now
         try:
             while self.now < until:
                 t = self.now
-                if self.signals == "agent" and t >= self._next_set:
+                if agent and t >= self._next_set:
                     nxt = np.inf
                     for i, sched in enumerate(self._sched):
                         while sched and sched[0][0] <= t:
@@ -255,22 +272,29 @@ class TrafficEnv(ParallelEnv):
                         if sched:
                             nxt = min(nxt, sched[0][0])
                     self._next_set = nxt
-                states = [tl.getRedYellowGreenState(x) for x in ids]
-                self.monitor.observe(t, states)
-                self.signal_log.append((t, states))
+                states = list(map(get_state, ids))
+                end = t + 1
+                if not per_second:
+                    switch = min(map(next_switch, ids))
+                    end = max(end, int(min(until, self._next_set if agent else np.inf,
+                                           (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S, np.floor(switch + 1e-6))))
+                self.monitor.observe_run(t, states, end - t)
+                self.signal_log.extend((u, states) for u in range(t, end))
                 if t % QUEUE_SAMPLE_S == 0:
-                    halt, _ = self._lane_data()
-                    self._queue_samples.append(float(np.mean([halt[ix].sum() for ix in self.app_ix])))
+                    halt = np.fromiter(map(self._get_halt, self.lanes), float, len(self.lanes))
+                    self._queue_samples.append(float(halt[self.app_flat].sum()) / len(self.app_ix))
                 w = time.perf_counter()
-                ls.simulationStep()
+                if end == t + 1:
+                    ls.simulationStep()
+                else:
+                    ls.simulationStep(float(end))
                 self.sim_wall_s += time.perf_counter() - w
-                self._arrived += ls.simulation.getArrivedNumber()
-                self.now = t + 1
+                self.now = end
         except Exception as e:
             if isinstance(e, UserError):
                 raise
             self._stop()
-            raise SumoRunError(f"SUMO failed at t={self.now} s on {self.net_path.name}: {e}") from None
+            raise SumoRunError(f"SUMO failed at t={t} s on {self.net_path.name}: {e}") from None
 
     # -- state ------------------------------------------------------------------------------------------
     def decision_state(self, agent: str | None = None) -> SignalState:
@@ -335,7 +359,6 @@ class TrafficEnv(ParallelEnv):
         self._red_since = [np.zeros(t.n) for t in self.tables]
         self._sched: list[list[tuple[int, str]]] = [[] for _ in range(n)]
         self._next_set = 0
-        self._arrived = 0
         self._queue_samples: list[float] = []
         self._return = 0.0
         self._decisions = 0

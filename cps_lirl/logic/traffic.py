@@ -416,6 +416,14 @@ class SignalMonitor:
                 self._change(i, t, st)
             c["conflict"] += self.conf_now[i]
 
+    def observe_run(self, t: float, states: Sequence[str], seconds: int) -> None:
+        """Record the same states shown during ``[t, t + seconds)``: exactly ``seconds`` calls of
+        :meth:`observe` (after the first second nothing changes, so only conflicts accumulate)."""
+        self.observe(t, states)
+        if seconds > 1:
+            self.counts["conflict"] += (seconds - 1) * sum(self.conf_now)
+            self.now = t + seconds - 1
+
     def _change(self, i: int, t: float, st: str) -> None:
         tab, r, c = self.tables[i], self.rules, self.counts
         cached = self._seen[i].get(st)
