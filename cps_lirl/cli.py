@@ -138,6 +138,22 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_robustness(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.robustness import RobustnessConfig, run_robustness, summarise
+
+    cfg = RobustnessConfig(scale=args.scale, noise=_csv(args.noise, float, "--noise"),
+                           breakdown=_csv(args.breakdown, float, "--breakdown"), episodes_train=args.episodes_train,
+                           eval_episodes=args.eval_episodes, alpha=args.alpha, agent=args.agent, seed=args.seed,
+                           agent_options=_kv(args.set, "--set"))
+    if args.summarise_only:
+        summarise(Path(args.out))
+    else:
+        run_robustness(cfg, args.out, progress=not args.no_progress)
+    print(f"results: {Path(args.out) / 'results.md'}, {Path(args.out) / 'results.csv'}, "
+          f"{Path(args.out) / 'distributions.png'}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cps-lirl", description="Logic-informed RL for cyber-physical systems.")
     p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
@@ -201,6 +217,20 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
     sa.add_argument("--no-progress", action="store_true")
     sa.set_defaults(func=cmd_sweep)
+    sr = swsub.add_parser("robustness", help="assembly: LIRL trained clean vs perturbed, evaluated perturbed")
+    sr.add_argument("--scale", default="J10R3", help="assembly scenario")
+    sr.add_argument("--noise", default="0.1,0.3,0.5", help="process-time noise factors (empty: none)")
+    sr.add_argument("--breakdown", default="0.01,0.03,0.05", help="breakdown probabilities (empty: none)")
+    sr.add_argument("--episodes-train", type=int, default=100, help="training episodes per policy")
+    sr.add_argument("--eval-episodes", type=int, default=30, help="evaluation episodes per (level, mode)")
+    sr.add_argument("--alpha", type=float, default=None)
+    sr.add_argument("--agent", default="lirl-ddpg")
+    sr.add_argument("--seed", type=int, default=0)
+    sr.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    sr.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
+    sr.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    sr.add_argument("--no-progress", action="store_true")
+    sr.set_defaults(func=cmd_robustness)
     return p
 
 

@@ -8,6 +8,7 @@ import pytest
 from cps_lirl.envs.assembly import AssemblyEnv
 from cps_lirl.envs.assembly_scenario import N_OPS
 from cps_lirl.errors import ConfigError
+from cps_lirl.experiments.robustness import coverage, distribution
 
 
 def rollout(env: AssemblyEnv, seed: int) -> tuple[list[float], dict, list[dict]]:
@@ -174,3 +175,36 @@ def test_planners_under_breakdowns(policy):
             assert pol.episode_info()["planner/deviations"] >= m["breakdowns"]
     assert total > 0
 
+
+def test_coverage_and_distribution():
+    assert coverage([1.0, 2.0], [0.0, 3.0]) == 1.0
+    assert coverage([0.0, 4.0], [2.0, 6.0]) == pytest.approx(0.5)
+    assert coverage([0.0, 1.0], [2.0, 3.0]) == 0.0
+    assert coverage([1.0, 1.0], [1.0, 1.0]) == 1.0
+    d = distribution([1.0, 2.0, 3.0, 4.0])
+    assert d["mean"] == 2.5 and d["q50"] == 2.5 and d["min"] == 1.0 and d["max"] == 4.0
+    assert d["std"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1))
+
+
+def test_robustness_experiment_tiny_and_resumable(tmp_path):
+    from cps_lirl.experiments.robustness import RobustnessConfig, run_robustness
+
+    cfg = RobustnessConfig(scale="J10R3", noise=(0.5,), breakdown=(0.3,), episodes_train=2, eval_episodes=3)
+    out = run_robustness(cfg, tmp_path / "rob", progress=False)
+    cells = sorted(p.name for p in (out / "cells").glob("*.json"))
+    assert cells == ["fail0.3__generalisation.json", "fail0.3__training.json", "noise0.5__generalisation.json",
+                     "noise0.5__training.json"]
+    import json
+
+    for name in cells:
+        row = json.loads((out / "cells" / name).read_text())
+        assert len(row["episodes"]) == 3 and all(e["violations"] == 0 and e["completed"] == 1 for e in row["episodes"])
+        if name.startswith("fail"):
+            assert sum(e["breakdowns"] for e in row["episodes"]) > 0
+            assert "clean" in row["policy"] if "generalisation" in name else "fail0.3" in row["policy"]
+    mtimes = {p: p.stat().st_mtime_ns for p in (out / "cells").glob("*.json")}
+    run_robustness(cfg, out, progress=False)  # every cell done: nothing re-run
+    assert mtimes == {p: p.stat().st_mtime_ns for p in (out / "cells").glob("*.json")}
+    table = (out / "results.md").read_text()
+    assert table.count("| fail0.3 |") == 3 and table.count("| noise0.5 |") == 3
+    assert (out / "distributions.png").stat().st_size > 10_000

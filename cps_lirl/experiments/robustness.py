@@ -1,0 +1,301 @@
+"""The robustness experiment on the assembly domain: clean- vs perturbation-trained LIRL, resumable.
+
+``cps-lirl experiment robustness --scale J10R3 --noise 0.1,0.3,0.5 --breakdown 0.01,0.03,0.05
+--episodes-train 100 --eval-episodes 30 --out DIR``
+
+Perturbations are the env options ``time_noise`` (process-time noise, sigma = s * mu) and
+``breakdown_p`` (workcell breakdowns per operation start); see :class:`~cps_lirl.envs.assembly.AssemblyEnv`.
+A *level* is one of them at one value (``noise0.3``, ``fail0.05``); ``clean`` is neither.
+
+* Training cells: the agent is trained clean once, and once per level on the perturbed env
+  (``runs/{level}``; an interrupted training resumes from its last checkpoint).
+* Evaluation cells, per level: **generalisation** = the clean-trained policy evaluated on the
+  perturbed env; **training** = the policy trained at that level evaluated on it. Both use the same
+  ``eval_episodes`` evaluation seeds (greedy policy, the perturbation drawn from each episode's seed).
+  Each cell is written atomically to ``cells/{level}__{mode}.json`` when done; a rerun skips every
+  finished cell.
+* ``results.csv`` / ``results.md``: per (level, mode) and metric (makespan [s], energy [J], weighted cost
+  ``J = alpha C / s_C + (1 - alpha) E / s_E``, lower is better) the mean, std, min, 5/25/50/75/95 %
+  quantiles and max over the evaluation episodes; per (level, metric) the **coverage** and the
+  relative gap of the means (definitions below); ``distributions.png``: the distributions side by side.
+
+Coverage (the paper's "Cov": the generalisation solutions cover the range of the training
+solutions): with ``[a, b]`` the range (min to max) of the training distribution and ``[c, d]`` that of
+the generalisation one, ``coverage = |[a, b] & [c, d]| / |[a, b]|`` (1 when ``a == b`` lies in
+``[c, d]``). Mean gap: ``(mean_gen - mean_train) / |mean_train|``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import logging
+import re
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from cps_lirl.errors import ConfigError, check_alpha
+from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.registry import AGENTS
+
+log = logging.getLogger(__name__)
+
+METRICS = ("makespan", "energy", "cost")
+QUANTILES = (0.05, 0.25, 0.5, 0.75, 0.95)
+
+
+@dataclass
+class RobustnessConfig:
+    """One robustness experiment."""
+
+    scale: str = "J10R3"
+    """Assembly scenario name without the ``assembly/`` prefix."""
+    noise: tuple[float, ...] = (0.1, 0.3, 0.5)
+    """Process-time noise factors ``s`` (sigma = s mu)."""
+    breakdown: tuple[float, ...] = (0.01, 0.03, 0.05)
+    """Breakdown probabilities per workcell per operation start."""
+    episodes_train: int = 100
+    """Training episodes per policy."""
+    eval_episodes: int = 30
+    """Evaluation episodes per (level, mode)."""
+    alpha: float | None = None
+    """Makespan weight (None: the scenario's)."""
+    agent: str = "lirl-ddpg"
+    """The agent trained."""
+    seed: int = 0
+    """Training seed (the same for every policy)."""
+    eval_seed: int = 20_000
+    """First evaluation episode seed."""
+    agent_options: dict[str, Any] = field(default_factory=dict)
+    """Agent config overrides."""
+
+
+def levels(cfg: RobustnessConfig) -> list[tuple[str, dict[str, float]]]:
+    out = [(f"noise{s:g}", {"time_noise": float(s)}) for s in cfg.noise]
+    return out + [(f"fail{p:g}", {"breakdown_p": float(p)}) for p in cfg.breakdown]
+
+
+def validate(cfg: RobustnessConfig) -> None:
+    if cfg.agent not in AGENTS:
+        raise ConfigError("robustness", "agent", f"is {cfg.agent!r}", AGENTS.names())
+    if cfg.episodes_train < 1 or cfg.eval_episodes < 2:
+        raise ConfigError("robustness", "episodes_train/eval_episodes", "too small", ">= 1 / >= 2")
+    if not cfg.noise and not cfg.breakdown:
+        raise ConfigError("robustness", "noise/breakdown", "are both empty", "at least one level")
+    if any(not 0 < s <= 10 for s in cfg.noise) or any(not 0 < p < 1 for p in cfg.breakdown):
+        raise ConfigError("robustness", "noise/breakdown", "has a value out of range", "noise in (0, 10], p in (0, 1)")
+    if cfg.alpha is not None:
+        check_alpha(cfg.alpha, "robustness")
+
+
+def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float]) -> Path:
+    from cps_lirl.experiments.run import RunConfig, train
+
+    rc = RunConfig(scenario=f"assembly/{cfg.scale}", agent=cfg.agent, episodes=cfg.episodes_train, seed=cfg.seed,
+                   alpha=cfg.alpha, env_options=dict(opts), agent_options=dict(cfg.agent_options or {}))
+    return train(rc, out=out / "runs" / name, resume=True, progress=False)
+
+
+def run_cell(out: Path, cfg: RobustnessConfig, level: str, opts: dict[str, float], mode: str) -> dict[str, Any]:
+    """Train (or resume) the policy the cell needs and evaluate it on the perturbed env."""
+    from cps_lirl.experiments.run import evaluate
+
+    t0 = time.perf_counter()
+    run_dir = _train(out, cfg, "clean" if mode == "generalisation" else level,
+                     {} if mode == "generalisation" else opts)
+    t1 = time.perf_counter()
+    res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=cfg.eval_seed, alpha=cfg.alpha,
+                   env_options=dict(opts))
+    row = {"scale": cfg.scale, "level": level, "mode": mode, "env_options": opts, "policy": str(run_dir),
+           "train_s": t1 - t0, "eval_s": time.perf_counter() - t1, "episodes": res.episodes}
+    atomic_write_json(out / "cells" / f"{level}__{mode}.json", row)
+    return row
+
+
+def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True) -> Path:
+    """Run every missing cell, then write the tables and the figure; returns ``out``."""
+    validate(cfg)
+    out = Path(out)
+    (out / "cells").mkdir(parents=True, exist_ok=True)
+    atomic_write_json(out / "robustness.json", {k: (list(v) if isinstance(v, tuple) else v)
+                                                for k, v in cfg.__dict__.items()})
+    cells = [(lv, o, mode) for lv, o in levels(cfg) for mode in ("generalisation", "training")]
+    todo = [c for c in cells if not (out / "cells" / f"{c[0]}__{c[2]}.json").is_file()]
+    log.info("robustness: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
+    it: Any = todo
+    if progress:
+        from tqdm.auto import tqdm
+
+        it = tqdm(todo, desc="robustness", unit="cell", dynamic_ncols=True)
+    for c in it:
+        if hasattr(it, "set_postfix_str"):
+            it.set_postfix_str(f"{c[0]}/{c[2]}")
+        row = run_cell(out, cfg, *c)
+        v = [int(e["violations"]) for e in row["episodes"]]
+        log.info("%s/%s: makespan %.2f s, energy %.1f J, violations %d (train %.0f s, eval %.0f s)", c[0], c[2],
+                 np.mean([e["makespan"] for e in row["episodes"]]), np.mean([e["energy"] for e in row["episodes"]]),
+                 sum(v), row["train_s"], row["eval_s"])
+    summarise(out)
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# statistics, tables and figure, from the cell files alone
+# ------------------------------------------------------------------------------------------------
+def distribution(values: Sequence[float]) -> dict[str, float]:
+    """Mean, sample std, min, quantiles and max of ``values``."""
+    v = np.asarray(values, dtype=np.float64)
+    d = {"n": float(len(v)), "mean": float(v.mean()), "std": float(v.std(ddof=1)) if len(v) > 1 else 0.0,
+         "min": float(v.min())}
+    for q in QUANTILES:
+        d[f"q{int(round(100 * q)):02d}"] = float(np.quantile(v, q))
+    d["max"] = float(v.max())
+    return d
+
+
+def coverage(train: Sequence[float], gen: Sequence[float]) -> float:
+    """Fraction of the training range ``[min, max]`` that the generalisation range covers."""
+    a, b = float(np.min(train)), float(np.max(train))
+    c, d = float(np.min(gen)), float(np.max(gen))
+    if b == a:
+        return float(c <= a <= d)
+    return max(0.0, min(b, d) - max(a, c)) / (b - a)
+
+
+def _level_key(level: str) -> tuple[str, float]:
+    """``noise0.1`` -> ("noise", 0.1): kinds apart, values ascending."""
+    m = re.fullmatch(r"([a-z]+)([0-9.]+)", level)
+    return (m.group(1), float(m.group(2))) if m else (level, 0.0)
+
+
+def _cost(e: dict[str, float], alpha: float, norm: tuple[float, float, float, float]) -> float:
+    from cps_lirl.experiments.sweep import weighted_cost
+
+    return weighted_cost(e, alpha, norm)
+
+
+def summarise(out: str | Path) -> list[dict[str, Any]]:
+    """Write ``results.csv``, ``results.md`` and ``distributions.png`` from ``cells/``."""
+    from cps_lirl.envs.assembly import resolve_scenario
+    from cps_lirl.experiments.sweep import _norm
+
+    out = Path(out)
+    cells = [json.loads(p.read_text()) for p in sorted((out / "cells").glob("*.json"))]
+    if not cells:
+        raise ConfigError("robustness", "out", f"{out} has no finished cells", "a robustness run directory")
+    meta = json.loads((out / "robustness.json").read_text())
+    scale = cells[0]["scale"]
+    alpha = meta.get("alpha")
+    alpha = resolve_scenario(f"assembly/{scale}").alpha if alpha is None else float(alpha)
+    norm = _norm(scale)
+    values: dict[tuple[str, str], dict[str, list[float]]] = {}
+    for c in cells:
+        eps = c["episodes"]
+        values[(c["level"], c["mode"])] = {
+            "makespan": [e["makespan"] for e in eps], "energy": [e["energy"] for e in eps],
+            "cost": [_cost(e, alpha, norm) for e in eps],
+            "violations": [e["violations"] for e in eps], "breakdowns": [e.get("breakdowns", 0.0) for e in eps],
+            "repair_time": [e.get("repair_time", 0.0) for e in eps]}
+    order = sorted({c["level"] for c in cells}, key=_level_key)
+    rows: list[dict[str, Any]] = []
+    for lv in order:
+        for metric in METRICS:
+            row: dict[str, Any] = {"level": lv, "metric": metric}
+            for mode in ("training", "generalisation"):
+                v = values.get((lv, mode))
+                if v is None:
+                    continue
+                for k, x in distribution(v[metric]).items():
+                    row[f"{mode}_{k}"] = x
+            t, g = values.get((lv, "training")), values.get((lv, "generalisation"))
+            if t is not None and g is not None:
+                row["coverage"] = coverage(t[metric], g[metric])
+                mt = float(np.mean(t[metric]))
+                row["mean_gap"] = (float(np.mean(g[metric])) - mt) / abs(mt)
+            for mode in ("training", "generalisation"):
+                v = values.get((lv, mode))
+                if v is not None:
+                    row[f"{mode}_violations"] = float(np.sum(v["violations"]))
+                    row[f"{mode}_breakdowns_mean"] = float(np.mean(v["breakdowns"]))
+                    row[f"{mode}_repair_time_mean"] = float(np.mean(v["repair_time"]))
+            rows.append(row)
+    keys: list[str] = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=keys)
+    w.writeheader()
+    w.writerows(rows)
+    atomic_write_text(out / "results.csv", buf.getvalue())
+    atomic_write_text(out / "results.md", _markdown(rows, scale, alpha))
+    atomic_write_bytes(out / "distributions.png", _figure(values, order, scale))
+    return rows
+
+
+def _f(v: Any, nd: int = 2) -> str:
+    return "-" if v is None else f"{v:.{nd}f}"
+
+
+def _markdown(rows: list[dict[str, Any]], scale: str, alpha: float) -> str:
+    lines = [f"# Robustness, assembly/{scale}, alpha {alpha:g}", "",
+             "Mean ± std [5%, 50%, 95% quantiles] over the evaluation episodes. `cost` is "
+             "`J = alpha C / s_C + (1 - alpha) E / s_E` (lower is better). Coverage: fraction of the training range "
+             "(min to max) covered by the generalisation range. Mean gap: (gen - train) / train.", "",
+             "| level | metric | training | generalisation | coverage | mean gap | violations (train / gen) | "
+             "breakdowns per episode (train / gen) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        nd = 1 if r["metric"] == "energy" else 2
+
+        def cell(mode: str) -> str:
+            if f"{mode}_mean" not in r:
+                return "-"
+            return (f"{_f(r[f'{mode}_mean'], nd)} ± {_f(r[f'{mode}_std'], nd)} "
+                    f"[{_f(r[f'{mode}_q05'], nd)}, {_f(r[f'{mode}_q50'], nd)}, {_f(r[f'{mode}_q95'], nd)}]")
+
+        cov = f"{100 * r['coverage']:.1f}%" if "coverage" in r else "-"
+        gap = f"{100 * r['mean_gap']:+.2f}%" if "mean_gap" in r else "-"
+        viol = f"{_f(r.get('training_violations'), 0)} / {_f(r.get('generalisation_violations'), 0)}"
+        brk = f"{_f(r.get('training_breakdowns_mean'))} / {_f(r.get('generalisation_breakdowns_mean'))}"
+        lines.append(f"| {r['level']} | {r['metric']} | {cell('training')} | {cell('generalisation')} | {cov} | {gap} "
+                     f"| {viol} | {brk} |")
+    return "\n".join(lines) + "\n"
+
+
+def _figure(values: dict[tuple[str, str], dict[str, list[float]]], order: list[str], scale: str) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = {"makespan": "makespan [s]", "energy": "energy [J]", "cost": "weighted cost J (lower is better)"}
+    fig, axes = plt.subplots(1, len(METRICS), figsize=(5.0 * len(METRICS), 4.2), squeeze=False)
+    for ax, metric in zip(axes[0], METRICS):
+        for k, (mode, color) in enumerate((("training", "tab:blue"), ("generalisation", "tab:orange"))):
+            pos = [i + (k - 0.5) * 0.36 for i, lv in enumerate(order) if (lv, mode) in values]
+            data = [values[(lv, mode)][metric] for lv in order if (lv, mode) in values]
+            if not data:
+                continue
+            parts = ax.violinplot(data, positions=pos, widths=0.34, showmedians=True)
+            for b in parts["bodies"]:
+                b.set_facecolor(color)
+                b.set_alpha(0.5)
+            ax.plot([], [], color=color, lw=6, alpha=0.5, label=mode)
+        ax.set_xticks(range(len(order)), order, rotation=30)
+        ax.set_ylabel(labels[metric])
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"assembly/{scale}: trained perturbed (training) vs trained clean (generalisation)")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+__all__ = ["RobustnessConfig", "coverage", "distribution", "levels", "run_cell", "run_robustness", "summarise"]
