@@ -78,6 +78,27 @@ def test_assignment_capacity_k():
     assert assign(cands, np.ones(3, bool), np.array([1.0, 3.0, 2.0])).tolist() == [1, 2]
 
 
+def test_assignment_one_free_slot_matches_linear_sum_assignment():
+    # one free slot: the best feasible pair, ties to the lowest index -- what the full assignment picks
+    from scipy.optimize import linear_sum_assignment
+
+    rng = np.random.default_rng(0)
+    for trial in range(400):
+        k = int(rng.integers(1, 10))
+        res = rng.integers(0, 2, k)
+        slots = {0: 1, 1: 0} if trial % 3 else {0: 1}
+        cands = Candidates(tasks=np.arange(k), resources=res, features=np.zeros((k, 1)), slots=slots)
+        feas = rng.random(k) < 0.7
+        scores = rng.integers(-2, 3, k).astype(float) if trial % 2 else rng.normal(size=k)
+        ok = np.flatnonzero(feas & (res == 0))
+        chosen = assign(cands, feas, scores)
+        if ok.size == 0:
+            assert chosen.size == 0
+            continue
+        rows, _ = linear_sum_assignment(-scores[ok][:, None])
+        assert chosen.tolist() == [int(ok[rows[0]])]
+
+
 def halfplane_block() -> Block:
     # {x1 + x2 <= 1, 0 <= x <= 2}
     return Block("hp", np.zeros(2), 2 * np.ones(2), np.array([[1.0, 1.0]]), np.array([1.0]), np.array([0.25, 0.25]))

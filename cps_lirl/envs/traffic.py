@@ -169,6 +169,10 @@ class TrafficEnv(ParallelEnv):
         self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
         self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
         self.app_flat = np.concatenate(self.app_ix)  # every intersection's approach lanes, one after another
+        self._app_pad = np.full((len(self.app_ix), self.L), -1, dtype=np.int64)
+        for i, ix in enumerate(self.app_ix):
+            self._app_pad[i, : len(ix)] = ix
+        self._app_none = self._app_pad < 0
         obs = spaces.Dict({
             "queue": spaces.Box(0.0, 1.0, (self.L,), np.float32),
             "density": spaces.Box(0.0, 1.0, (self.L,), np.float32),
@@ -312,36 +316,35 @@ class TrafficEnv(ParallelEnv):
         i = self._idx[agent]
         return self.signals == "agent" and self._green_end[i] <= self.now
 
-    def _obs(self, i: int, halt_n: np.ndarray, cnt_n: np.ndarray) -> dict[str, np.ndarray]:
-        tab = self.tables[i]
-        k = len(self.app_ix[i])
-        q = np.zeros(self.L, np.float32)
-        d = np.zeros(self.L, np.float32)
-        q[:k] = halt_n[self.app_ix[i]]
-        d[:k] = cnt_n[self.app_ix[i]]
-        ph = np.zeros(self.K, np.float32)
-        el = np.zeros(1, np.float32)
-        ra = np.zeros(self.N, np.float32)
-        if self.signals == "agent":
-            cur = self._cur[i]
-            if cur >= 0:
-                ph[cur] = 1.0
-                el[0] = min(max((self.now - self._green_start[i]) / self.rules.max_green, 0.0), 1.0)
-                wait = np.where(tab.green[cur], 0.0, self.now - self._red_since[i])
-            else:
-                wait = self.now - self._red_since[i]
-            ra[: tab.n] = np.clip(wait / self.rules.max_red, 0.0, 1.0)
-        else:
-            st = self.signal_log[-1][1][i] if self.signal_log else ""
-            if st in tab.phases:
-                ph[tab.index(st)] = 1.0
-        return {"queue": q, "density": d, "phase": ph, "elapsed": el, "red_age": ra}
-
     def _all_obs(self) -> dict[str, dict[str, np.ndarray]]:
         halt, cnt = self._lanes
-        halt_n = np.clip(halt / self.cap, 0.0, 1.0)
-        cnt_n = np.clip(cnt / self.cap, 0.0, 1.0)
-        return {a: self._obs(i, halt_n, cnt_n) for i, a in enumerate(self.possible_agents)}
+        pad = self._app_pad  # (agents, L) lane index per approach slot, -1 past an intersection's lanes
+        halt_n = np.clip(halt / self.cap, 0.0, 1.0)[pad].astype(np.float32)
+        cnt_n = np.clip(cnt / self.cap, 0.0, 1.0)[pad].astype(np.float32)
+        halt_n[self._app_none] = 0.0
+        cnt_n[self._app_none] = 0.0
+        n = len(self.possible_agents)
+        ph = np.zeros((n, self.K), np.float32)
+        el = np.zeros((n, 1), np.float32)
+        ra = np.zeros((n, self.N), np.float32)
+        if self.signals == "agent":
+            now, max_green, max_red = self.now, self.rules.max_green, self.rules.max_red
+            for i, tab in enumerate(self.tables):
+                cur = self._cur[i]
+                if cur >= 0:
+                    ph[i, cur] = 1.0
+                    el[i, 0] = min(max((now - self._green_start[i]) / max_green, 0.0), 1.0)
+                    wait = np.where(tab.green[cur], 0.0, now - self._red_since[i])
+                else:
+                    wait = now - self._red_since[i]
+                ra[i, : tab.n] = np.clip(wait / max_red, 0.0, 1.0)
+        elif self.signal_log:
+            for i, tab in enumerate(self.tables):
+                st = self.signal_log[-1][1][i]
+                if st in tab.phases:
+                    ph[i, tab.index(st)] = 1.0
+        return {a: {"queue": halt_n[i], "density": cnt_n[i], "phase": ph[i], "elapsed": el[i], "red_age": ra[i]}
+                for i, a in enumerate(self.possible_agents)}
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):

@@ -300,7 +300,8 @@ class NoConflictingGreens(DiscreteConstraint):
         return s.table.conflicts[tasks] == 0
 
     def violations(self, s: SignalState, action: HybridAction) -> int:
-        return int(sum(s.table.inter.conflicts(s.table.phases[int(p)]) for p, _ in action.pairs))
+        # table.conflicts[p] is the network's count for phase p's state string (PhaseTable)
+        return int(sum(s.table.conflicts[int(p)] for p, _ in action.pairs))
 
 
 class KeepWithinMaxGreen(DiscreteConstraint):
@@ -487,15 +488,16 @@ class SignalMonitor:
             if self.last[i] is None:
                 continue
             cls = self.last_cls[i]
-            green = cls >= MINOR
-            if green.any() and not (cls == YELLOW).any() and not self.green_flag[i]:
-                if t_end - self.since_state[i] > r.max_green + 1e-9:
+            # the time tests first: most calls end there, with no array work
+            if not self.green_flag[i] and t_end - self.since_state[i] > r.max_green + 1e-9:
+                if (cls >= MINOR).any() and not (cls == YELLOW).any():
                     c["max_green"] += 1
                     self.green_flag[i] = True
-            over = ~green & tab.served & ~self.red_flag[i] & (t_end - self.red_since[i] > r.max_red + 1e-9)
-            if over.any():
-                c["max_red"] += int(np.count_nonzero(over))
-                self.red_flag[i] |= over
+            if t_end - self.red_since[i].min() > r.max_red + 1e-9:
+                over = ~(cls >= MINOR) & tab.served & ~self.red_flag[i] & (t_end - self.red_since[i] > r.max_red + 1e-9)
+                if over.any():
+                    c["max_red"] += int(np.count_nonzero(over))
+                    self.red_flag[i] |= over
 
     def total(self) -> int:
         return int(sum(self.counts.values()))

@@ -42,8 +42,12 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     if not keep.any():
         return np.zeros(0, dtype=np.int64)
     idx, tasks, res = idx[keep], tasks[keep], res[keep]
-    col_start = np.concatenate([[0], np.cumsum(slots)])[:-1]
     n_cols = int(slots.sum())
+    if n_cols == 1 and not cands.allow_unassigned:
+        # one free slot: the best feasible pair; ties go to the lowest index, as linear_sum_assignment's
+        s1 = np.asarray(scores, dtype=np.float64)[idx]
+        return idx[[int(np.argmax(s1))]]
+    col_start = np.concatenate([[0], np.cumsum(slots)])[:-1]
     task_ids, row_of = np.unique(tasks, return_inverse=True)
     n_rows = len(task_ids)
     s = np.asarray(scores, dtype=np.float64)[idx]
