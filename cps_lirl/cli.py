@@ -143,7 +143,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
 
     cfg = RobustnessConfig(scale=args.scale, noise=_csv(args.noise, float, "--noise"),
                            breakdown=_csv(args.breakdown, float, "--breakdown"), episodes_train=args.episodes_train,
-                           eval_episodes=args.eval_episodes, alpha=args.alpha, agent=args.agent, seed=args.seed,
+                           eval_episodes=args.eval_episodes, alpha=args.alpha, agent=args.agent, seeds=args.seeds,
                            agent_options=_kv(args.set, "--set"))
     if args.summarise_only:
         summarise(Path(args.out))
@@ -225,7 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
     sr.add_argument("--eval-episodes", type=int, default=30, help="evaluation episodes per (level, mode)")
     sr.add_argument("--alpha", type=float, default=None)
     sr.add_argument("--agent", default="lirl-ddpg")
-    sr.add_argument("--seed", type=int, default=0)
+    sr.add_argument("--seeds", type=int, default=1, help="training seeds (each trains every policy)")
     sr.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     sr.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
     sr.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")

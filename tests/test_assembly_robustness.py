@@ -189,16 +189,16 @@ def test_coverage_and_distribution():
 def test_robustness_experiment_tiny_and_resumable(tmp_path):
     from cps_lirl.experiments.robustness import RobustnessConfig, run_robustness
 
-    cfg = RobustnessConfig(scale="J10R3", noise=(0.5,), breakdown=(0.3,), episodes_train=2, eval_episodes=3)
+    cfg = RobustnessConfig(scale="J10R3", noise=(0.5,), breakdown=(0.3,), episodes_train=2, eval_episodes=3, seeds=2)
     out = run_robustness(cfg, tmp_path / "rob", progress=False)
     cells = sorted(p.name for p in (out / "cells").glob("*.json"))
-    assert cells == ["fail0.3__generalisation.json", "fail0.3__training.json", "noise0.5__generalisation.json",
-                     "noise0.5__training.json"]
+    assert cells == sorted(f"{lv}__{mode}__s{seed}.json" for lv in ("fail0.3", "noise0.5")
+                           for mode in ("generalisation", "training") for seed in (0, 1))
     import json
 
     for name in cells:
         row = json.loads((out / "cells" / name).read_text())
-        assert len(row["episodes"]) == 3 and all(e["violations"] == 0 and e["completed"] == 1 for e in row["episodes"])
+        assert len(row["episodes"]) == 3 and f"/s{row['seed']}/" in row["policy"] and all(e["violations"] == 0 and e["completed"] == 1 for e in row["episodes"])
         if name.startswith("fail"):
             assert sum(e["breakdowns"] for e in row["episodes"]) > 0
             assert "clean" in row["policy"] if "generalisation" in name else "fail0.3" in row["policy"]
@@ -206,5 +206,5 @@ def test_robustness_experiment_tiny_and_resumable(tmp_path):
     run_robustness(cfg, out, progress=False)  # every cell done: nothing re-run
     assert mtimes == {p: p.stat().st_mtime_ns for p in (out / "cells").glob("*.json")}
     table = (out / "results.md").read_text()
-    assert table.count("| fail0.3 |") == 3 and table.count("| noise0.5 |") == 3
+    assert table.count("| fail0.3 |") == 3 and table.count("| noise0.5 |") == 3 and "(2 seeds)" in table
     assert (out / "distributions.png").stat().st_size > 10_000

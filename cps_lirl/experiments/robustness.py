@@ -7,13 +7,13 @@ Perturbations are the env options ``time_noise`` (process-time noise, sigma = s 
 ``breakdown_p`` (workcell breakdowns per operation start); see :class:`~cps_lirl.envs.assembly.AssemblyEnv`.
 A *level* is one of them at one value (``noise0.3``, ``fail0.05``); ``clean`` is neither.
 
-* Training cells: the agent is trained clean once, and once per level on the perturbed env
-  (``runs/{level}``; an interrupted training resumes from its last checkpoint).
+* Training: per seed, the agent is trained clean once, and once per level on the perturbed env
+  (``runs/{level}/s{seed}``; an interrupted training resumes from its last checkpoint).
 * Evaluation cells, per level: **generalisation** = the clean-trained policy evaluated on the
   perturbed env; **training** = the policy trained at that level evaluated on it. Both use the same
   ``eval_episodes`` evaluation seeds (greedy policy, the perturbation drawn from each episode's seed).
-  Each cell is written atomically to ``cells/{level}__{mode}.json`` when done; a rerun skips every
-  finished cell.
+  Each cell (level, mode, seed) is written atomically to ``cells/{level}__{mode}__s{seed}.json`` when
+  done; a rerun skips every finished cell. The distributions pool the episodes of every seed.
 * ``results.csv`` / ``results.md``: per (level, mode) and metric (makespan [s], energy [J], weighted cost
   ``J = alpha C / s_C + (1 - alpha) E / s_E``, lower is better) the mean, std, min, 5/25/50/75/95 %
   quantiles and max over the evaluation episodes; per (level, metric) the **coverage** and the
@@ -67,8 +67,8 @@ class RobustnessConfig:
     """Makespan weight (None: the scenario's)."""
     agent: str = "lirl-ddpg"
     """The agent trained."""
-    seed: int = 0
-    """Training seed (the same for every policy)."""
+    seeds: int = 1
+    """Training seeds 0..seeds-1; each trains every policy (clean and per level) once."""
     eval_seed: int = 20_000
     """First evaluation episode seed."""
     agent_options: dict[str, Any] = field(default_factory=dict)
@@ -83,8 +83,8 @@ def levels(cfg: RobustnessConfig) -> list[tuple[str, dict[str, float]]]:
 def validate(cfg: RobustnessConfig) -> None:
     if cfg.agent not in AGENTS:
         raise ConfigError("robustness", "agent", f"is {cfg.agent!r}", AGENTS.names())
-    if cfg.episodes_train < 1 or cfg.eval_episodes < 2:
-        raise ConfigError("robustness", "episodes_train/eval_episodes", "too small", ">= 1 / >= 2")
+    if cfg.episodes_train < 1 or cfg.eval_episodes < 2 or cfg.seeds < 1:
+        raise ConfigError("robustness", "episodes_train/eval_episodes/seeds", "too small", ">= 1 / >= 2 / >= 1")
     if not cfg.noise and not cfg.breakdown:
         raise ConfigError("robustness", "noise/breakdown", "are both empty", "at least one level")
     if any(not 0 < s <= 10 for s in cfg.noise) or any(not 0 < p < 1 for p in cfg.breakdown):
@@ -93,27 +93,32 @@ def validate(cfg: RobustnessConfig) -> None:
         check_alpha(cfg.alpha, "robustness")
 
 
-def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float]) -> Path:
+def cell_name(level: str, mode: str, seed: int) -> str:
+    return f"{level}__{mode}__s{seed}"
+
+
+def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float], seed: int) -> Path:
     from cps_lirl.experiments.run import RunConfig, train
 
-    rc = RunConfig(scenario=f"assembly/{cfg.scale}", agent=cfg.agent, episodes=cfg.episodes_train, seed=cfg.seed,
+    rc = RunConfig(scenario=f"assembly/{cfg.scale}", agent=cfg.agent, episodes=cfg.episodes_train, seed=seed,
                    alpha=cfg.alpha, env_options=dict(opts), agent_options=dict(cfg.agent_options or {}))
-    return train(rc, out=out / "runs" / name, resume=True, progress=False)
+    return train(rc, out=out / "runs" / name / f"s{seed}", resume=True, progress=False)
 
 
-def run_cell(out: Path, cfg: RobustnessConfig, level: str, opts: dict[str, float], mode: str) -> dict[str, Any]:
+def run_cell(out: Path, cfg: RobustnessConfig, level: str, opts: dict[str, float], mode: str,
+             seed: int) -> dict[str, Any]:
     """Train (or resume) the policy the cell needs and evaluate it on the perturbed env."""
     from cps_lirl.experiments.run import evaluate
 
     t0 = time.perf_counter()
     run_dir = _train(out, cfg, "clean" if mode == "generalisation" else level,
-                     {} if mode == "generalisation" else opts)
+                     {} if mode == "generalisation" else opts, seed)
     t1 = time.perf_counter()
     res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=cfg.eval_seed, alpha=cfg.alpha,
                    env_options=dict(opts))
-    row = {"scale": cfg.scale, "level": level, "mode": mode, "env_options": opts, "policy": str(run_dir),
+    row = {"scale": cfg.scale, "level": level, "mode": mode, "seed": seed, "env_options": opts, "policy": str(run_dir),
            "train_s": t1 - t0, "eval_s": time.perf_counter() - t1, "episodes": res.episodes}
-    atomic_write_json(out / "cells" / f"{level}__{mode}.json", row)
+    atomic_write_json(out / "cells" / f"{cell_name(level, mode, seed)}.json", row)
     return row
 
 
@@ -124,8 +129,9 @@ def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True
     (out / "cells").mkdir(parents=True, exist_ok=True)
     atomic_write_json(out / "robustness.json", {k: (list(v) if isinstance(v, tuple) else v)
                                                 for k, v in cfg.__dict__.items()})
-    cells = [(lv, o, mode) for lv, o in levels(cfg) for mode in ("generalisation", "training")]
-    todo = [c for c in cells if not (out / "cells" / f"{c[0]}__{c[2]}.json").is_file()]
+    cells = [(lv, o, mode, seed) for seed in range(cfg.seeds) for lv, o in levels(cfg)
+             for mode in ("generalisation", "training")]
+    todo = [c for c in cells if not (out / "cells" / f"{cell_name(c[0], c[2], c[3])}.json").is_file()]
     log.info("robustness: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
     it: Any = todo
     if progress:
@@ -134,10 +140,11 @@ def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True
         it = tqdm(todo, desc="robustness", unit="cell", dynamic_ncols=True)
     for c in it:
         if hasattr(it, "set_postfix_str"):
-            it.set_postfix_str(f"{c[0]}/{c[2]}")
+            it.set_postfix_str(cell_name(c[0], c[2], c[3]))
         row = run_cell(out, cfg, *c)
         v = [int(e["violations"]) for e in row["episodes"]]
-        log.info("%s/%s: makespan %.2f s, energy %.1f J, violations %d (train %.0f s, eval %.0f s)", c[0], c[2],
+        log.info("%s: makespan %.2f s, energy %.1f J, violations %d (train %.0f s, eval %.0f s)",
+                 cell_name(c[0], c[2], c[3]),
                  np.mean([e["makespan"] for e in row["episodes"]]), np.mean([e["energy"] for e in row["episodes"]]),
                  sum(v), row["train_s"], row["eval_s"])
     summarise(out)
@@ -194,13 +201,18 @@ def summarise(out: str | Path) -> list[dict[str, Any]]:
     alpha = resolve_scenario(f"assembly/{scale}").alpha if alpha is None else float(alpha)
     norm = _norm(scale)
     values: dict[tuple[str, str], dict[str, list[float]]] = {}
+    seed_means: dict[tuple[str, str], list[float]] = {}
     for c in cells:
         eps = c["episodes"]
-        values[(c["level"], c["mode"])] = {
-            "makespan": [e["makespan"] for e in eps], "energy": [e["energy"] for e in eps],
-            "cost": [_cost(e, alpha, norm) for e in eps],
-            "violations": [e["violations"] for e in eps], "breakdowns": [e.get("breakdowns", 0.0) for e in eps],
-            "repair_time": [e.get("repair_time", 0.0) for e in eps]}
+        v = values.setdefault((c["level"], c["mode"]), {k: [] for k in ("makespan", "energy", "cost", "violations",
+                                                                        "breakdowns", "repair_time")})
+        v["makespan"] += [e["makespan"] for e in eps]
+        v["energy"] += [e["energy"] for e in eps]
+        v["cost"] += [_cost(e, alpha, norm) for e in eps]
+        v["violations"] += [e["violations"] for e in eps]
+        v["breakdowns"] += [e.get("breakdowns", 0.0) for e in eps]
+        v["repair_time"] += [e.get("repair_time", 0.0) for e in eps]
+        seed_means.setdefault((c["level"], c["mode"]), []).append(float(np.mean([_cost(e, alpha, norm) for e in eps])))
     order = sorted({c["level"] for c in cells}, key=_level_key)
     rows: list[dict[str, Any]] = []
     for lv in order:
@@ -212,6 +224,10 @@ def summarise(out: str | Path) -> list[dict[str, Any]]:
                     continue
                 for k, x in distribution(v[metric]).items():
                     row[f"{mode}_{k}"] = x
+                if metric == "cost":
+                    sm = seed_means[(lv, mode)]
+                    row[f"{mode}_seeds"] = float(len(sm))
+                    row[f"{mode}_seed_std"] = float(np.std(sm, ddof=1)) if len(sm) > 1 else 0.0
             t, g = values.get((lv, "training")), values.get((lv, "generalisation"))
             if t is not None and g is not None:
                 row["coverage"] = coverage(t[metric], g[metric])
@@ -245,10 +261,11 @@ def _markdown(rows: list[dict[str, Any]], scale: str, alpha: float) -> str:
     lines = [f"# Robustness, assembly/{scale}, alpha {alpha:g}", "",
              "Mean ± std [5%, 50%, 95% quantiles] over the evaluation episodes. `cost` is "
              "`J = alpha C / s_C + (1 - alpha) E / s_E` (lower is better). Coverage: fraction of the training range "
-             "(min to max) covered by the generalisation range. Mean gap: (gen - train) / train.", "",
+             "(min to max) covered by the generalisation range. Mean gap: (gen - train) / train. Episodes of every training "
+             "seed pooled; the last column is the std over seeds of each seed's mean cost.", "",
              "| level | metric | training | generalisation | coverage | mean gap | violations (train / gen) | "
-             "breakdowns per episode (train / gen) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "breakdowns per episode (train / gen) | seed std of mean cost (train / gen) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         nd = 1 if r["metric"] == "energy" else 2
 
@@ -262,8 +279,10 @@ def _markdown(rows: list[dict[str, Any]], scale: str, alpha: float) -> str:
         gap = f"{100 * r['mean_gap']:+.2f}%" if "mean_gap" in r else "-"
         viol = f"{_f(r.get('training_violations'), 0)} / {_f(r.get('generalisation_violations'), 0)}"
         brk = f"{_f(r.get('training_breakdowns_mean'))} / {_f(r.get('generalisation_breakdowns_mean'))}"
+        seeds = (f"{_f(r.get('training_seed_std'))} / {_f(r.get('generalisation_seed_std'))} "
+                 f"({_f(r.get('training_seeds'), 0)} seeds)" if r["metric"] == "cost" else "")
         lines.append(f"| {r['level']} | {r['metric']} | {cell('training')} | {cell('generalisation')} | {cov} | {gap} "
-                     f"| {viol} | {brk} |")
+                     f"| {viol} | {brk} | {seeds} |")
     return "\n".join(lines) + "\n"
 
 
