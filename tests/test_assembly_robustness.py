@@ -192,13 +192,16 @@ def test_robustness_experiment_tiny_and_resumable(tmp_path):
     cfg = RobustnessConfig(scale="J10R3", noise=(0.5,), breakdown=(0.3,), episodes_train=2, eval_episodes=3, seeds=2)
     out = run_robustness(cfg, tmp_path / "rob", progress=False)
     cells = sorted(p.name for p in (out / "cells").glob("*.json"))
-    assert cells == sorted(f"{lv}__{mode}__s{seed}.json" for lv in ("fail0.3", "noise0.5")
-                           for mode in ("generalisation", "training") for seed in (0, 1))
+    assert cells == sorted([f"{lv}__{mode}__s{seed}.json" for lv in ("fail0.3", "noise0.5")
+                            for mode in ("generalisation", "training") for seed in (0, 1)]
+                           + ["clean__training__s0.json", "clean__training__s1.json"])
     import json
 
     for name in cells:
         row = json.loads((out / "cells" / name).read_text())
         assert len(row["episodes"]) == 3 and f"/s{row['seed']}/" in row["policy"] and all(e["violations"] == 0 and e["completed"] == 1 for e in row["episodes"])
+        if name.startswith("clean"):
+            assert row["env_options"] == {} and all(e["breakdowns"] == 0 and e["noise"] == 0 for e in row["episodes"])
         if name.startswith("fail"):
             assert sum(e["breakdowns"] for e in row["episodes"]) > 0
             assert "clean" in row["policy"] if "generalisation" in name else "fail0.3" in row["policy"]
@@ -207,4 +210,5 @@ def test_robustness_experiment_tiny_and_resumable(tmp_path):
     assert mtimes == {p: p.stat().st_mtime_ns for p in (out / "cells").glob("*.json")}
     table = (out / "results.md").read_text()
     assert table.count("| fail0.3 |") == 3 and table.count("| noise0.5 |") == 3 and "(2 seeds)" in table
+    assert table.count("| clean |") == 3
     assert (out / "distributions.png").stat().st_size > 10_000

@@ -12,6 +12,7 @@ A *level* is one of them at one value (``noise0.3``, ``fail0.05``); ``clean`` is
 * Evaluation cells, per level: **generalisation** = the clean-trained policy evaluated on the
   perturbed env; **training** = the policy trained at that level evaluated on it. Both use the same
   ``eval_episodes`` evaluation seeds (greedy policy, the perturbation drawn from each episode's seed).
+  The level ``clean`` (mode training only) is the clean policy on the clean env, for reference.
   Each cell (level, mode, seed) is written atomically to ``cells/{level}__{mode}__s{seed}.json`` when
   done; a rerun skips every finished cell. The distributions pool the episodes of every seed.
 * ``results.csv`` / ``results.md``: per (level, mode) and metric (makespan [s], energy [J], weighted cost
@@ -131,6 +132,7 @@ def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True
                                                 for k, v in cfg.__dict__.items()})
     cells = [(lv, o, mode, seed) for seed in range(cfg.seeds) for lv, o in levels(cfg)
              for mode in ("generalisation", "training")]
+    cells += [("clean", {}, "training", seed) for seed in range(cfg.seeds)]  # the reference: clean on clean
     todo = [c for c in cells if not (out / "cells" / f"{cell_name(c[0], c[2], c[3])}.json").is_file()]
     log.info("robustness: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
     it: Any = todo
