@@ -147,7 +147,7 @@ class PPOAgent(Agent):
                 loss.backward()
                 nn.utils.clip_grad_norm_([*self.mu.parameters(), self.log_std, *self.v.parameters()], c.max_grad_norm)
                 self.opt.step()
-                losses = {"losses/policy": float(pg), "losses/value": float(vloss), "losses/entropy": float(ent)}
+                losses = {"losses/policy": pg.item(), "losses/value": vloss.item(), "losses/entropy": ent.item()}
         self.last_losses = losses
         return losses
 
