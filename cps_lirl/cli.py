@@ -79,7 +79,8 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                     env_options=_env_opts(args), agent_options=_kv(args.set, "--set"),
-                    checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads)
+                    checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
+                    num_envs=args.num_envs)
     run_dir = train(cfg, out=args.out, resume=args.resume, progress=not args.no_progress)
     print(f"run directory: {run_dir}")
     if args.eval_episodes > 0:
@@ -178,6 +179,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
     t.add_argument("--device", default="auto")
     t.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch (small networks: 1 is fastest)")
+    t.add_argument("--num-envs", type=int, default=1,
+                   help="environments collecting episodes at once, one process each (1: in this process)")
     t.add_argument("--no-progress", action="store_true")
     t.set_defaults(func=cmd_train)
 

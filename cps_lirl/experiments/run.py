@@ -59,6 +59,10 @@ class RunConfig:
     """Episodes between checkpoints."""
     device: str = "auto"
     """torch device (``auto``: CUDA when present, else CPU)."""
+    num_envs: int = 1
+    """Environments collecting episodes at once, each in its own process (1: this process, as before).
+    Episodes ``ep .. ep + num_envs - 1`` run in lockstep for the same agent; their transitions reach it
+    in env order, so a fixed seed and ``num_envs`` give the same run."""
     torch_threads: int = 1
     """CPU threads of torch. The networks are small: one thread is as fast on an idle machine and
     several times faster on a busy one (measured: a 60-128-64-17 MLP update took 1-4 ms with one
@@ -154,17 +158,54 @@ def run_episode(env: Any, act: Any, seed: int, observe: Any = None) -> dict[str,
     Returns the env's episode metrics plus ``charts/episodic_return``, ``cost/episode`` and
     ``charts/length``.
     """
-    if is_multiagent(env):
-        return _run_parallel(env, act, seed, observe)
+    loop = _parallel_loop if is_multiagent(env) else _single_loop
+    gen = loop(env, act, seed, observe)
+    try:
+        request = next(gen)
+        while True:  # the loop's requests, answered by the env in this process
+            kind, arg = request
+            request = gen.send(env.reset(seed=arg) if kind == "reset" else env.step(arg))
+    except StopIteration as stop:
+        return stop.value
+
+
+def run_episodes(envs: Any, act: Any, seeds: list[int], observe: Any = None) -> list[dict[str, float]]:
+    """One episode per seed on subprocess envs (:class:`~cps_lirl.envs.subproc.SubprocEnvs`), in lockstep.
+
+    Every child steps at once; the parent answers them in env order (its transitions, then its next
+    actions), so the result depends only on the seeds and the agent. ``observe`` gets stream
+    ``(env index, agent id)``.
+    """
+    if len(seeds) > len(envs):
+        raise ValueError(f"run_episodes: {len(seeds)} seeds for {len(envs)} environments")
+    gens: dict[int, Any] = {}
+    for k, sd in enumerate(seeds):
+        env = envs.envs[k]
+        obs_k = None if observe is None else (lambda t, a, k=k: observe(t, (k, a)))
+        gens[k] = (_parallel_loop if env.multiagent else _single_loop)(env, act, sd, obs_k)
+        env.send(next(gens[k]))
+    out: dict[int, dict[str, float]] = {}
+    while gens:
+        for k in sorted(gens):
+            try:
+                envs.envs[k].send(gens[k].send(envs.envs[k].recv()))
+            except StopIteration as stop:
+                out[k] = stop.value
+                del gens[k]
+    return [out[k] for k in range(len(seeds))]
+
+
+def _single_loop(env: Any, act: Any, seed: int, observe: Any):
+    """Episode loop of a Gymnasium env; yields ``("reset", seed)`` / ``("step", action)``, is sent the answer."""
     obs_space = env.observation_space
     flat = Flattener(obs_space)
-    obs, _ = env.reset(seed=seed)
+    obs, _ = yield ("reset", seed)
     o = flat(obs)
     ret, cost, n = 0.0, 0.0, 0
     metrics: dict[str, float] = {}
     while True:
         a = act(o, None)
-        obs2, r, term, trunc, info = env.step(a)
+        obs2, r, term, trunc, info = yield ("step", a)
         o2 = flat(obs2)
         ret += float(r)
         cost += float(info.get("cost", 0))
@@ -185,16 +226,17 @@ def _executed(info: dict[str, Any], a: Any) -> np.ndarray | None:
     return None if ex is None else np.asarray(ex, np.float32)
 
 
-def _run_parallel(env: Any, act: Any, seed: int, observe: Any) -> dict[str, float]:
+def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
     """Parameter sharing: each agent's own ``(obs, z, r, obs')`` is a transition of the shared learner.
 
     Where an env says per agent whether its action was used this step (``info["decision"]``, e.g.
     a traffic light in the middle of a green), an ignored action makes no transition: its reward
     is added to the agent's last decision, whose transition ends at the agent's next decision (or
     the episode's end) -- the semi-Markov view, so the learner never sees actions that did nothing.
+    Yields ``("reset", seed)`` / ``("step", actions)`` and is sent the env's answer.
     """
     flat = Flattener(env.observation_space(env.possible_agents[0]))
-    obs, _ = env.reset(seed=seed)
+    obs, _ = yield ("reset", seed)
     ret, cost, n = 0.0, 0.0, 0
     metrics: dict[str, float] = {}
     pending: dict[Any, list] = {}  # agent -> [obs, action, reward so far, cost so far, info of the decision]
@@ -208,7 +250,7 @@ def _run_parallel(env: Any, act: Any, seed: int, observe: Any) -> dict[str, floa
     while env.agents:
         o = {a: flat(obs[a]) for a in env.agents}
         actions = {a: act(o[a], a) for a in env.agents}
-        obs2, rew, term, trunc, infos = env.step(actions)
+        obs2, rew, term, trunc, infos = yield ("step", actions)
         n += 1
         for a in actions:
             r = float(rew.get(a, 0.0))
@@ -325,6 +367,8 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         cfg.alpha = check_alpha(cfg.alpha)
     if cfg.episodes < 1:
         raise ConfigError("train", "episodes", f"is {cfg.episodes}", "a positive integer")
+    if cfg.num_envs < 1:
+        raise ConfigError("train", "num_envs", f"is {cfg.num_envs}", "a positive integer")
     run_dir: Path | None = find_resumable(out, cfg) if resume else None
     start = 0
     if run_dir is not None:
@@ -351,6 +395,9 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     elog = EpisodeLog(run_dir / "episodes.csv", run_dir / "tb")
     elog.truncate(start)
     hook = _projection_hook(agent, env)
+    if hook is not None and cfg.num_envs > 1:
+        raise ConfigError("train", "num_envs", f"is {cfg.num_envs} with critic_input='projected'",
+                          "1 (the projected critic reads the env's last projection in this process)")
     act = lambda o, _a: agent.act(o, explore=True)  # noqa: E731
 
     def observe(t: Transition, stream: Any) -> None:
@@ -359,16 +406,37 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         agent.observe(t, stream)
 
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
-    for ep in bar:
-        m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
-        row = {"episode": ep, **m, **agent.last_losses, "charts/steps": agent.steps}
-        elog.append(row)
-        if hasattr(bar, "set_postfix"):
-            bar.set_postfix(ret=f"{m['charts/episodic_return']:.3f}", viol=int(m.get("violations", m["cost/episode"])))
-        if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-            save_checkpoint(run_dir, agent, ep + 1)
+    if cfg.num_envs == 1:
+        for ep in bar:
+            m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
+            _log_episode(elog, bar, agent, ep, m)
+            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+                save_checkpoint(run_dir, agent, ep + 1)
+    else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
+        from cps_lirl.envs.subproc import SubprocEnvs
+
+        env.close()
+        with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:
+            for first in range(start, cfg.episodes, cfg.num_envs):
+                eps = list(range(first, min(first + cfg.num_envs, cfg.episodes)))
+                ms = run_episodes(envs, act, [episode_seed(cfg.seed, ep) for ep in eps], observe)
+                for ep, m in zip(eps, ms):
+                    _log_episode(elog, None, agent, ep, m)
+                if hasattr(bar, "update"):
+                    bar.update(len(eps))
+                done = eps[-1] + 1
+                if done // cfg.checkpoint_every > first // cfg.checkpoint_every or done == cfg.episodes:
+                    save_checkpoint(run_dir, agent, done)
+        if hasattr(bar, "close"):
+            bar.close()
     agent.save(run_dir / "final.pt")
     return run_dir
+
+
+def _log_episode(elog: EpisodeLog, bar: Any, agent: Agent, ep: int, m: dict[str, float]) -> None:
+    elog.append({"episode": ep, **m, **agent.last_losses, "charts/steps": agent.steps})
+    if hasattr(bar, "set_postfix"):
+        bar.set_postfix(ret=f"{m['charts/episodic_return']:.3f}", viol=int(m.get("violations", m["cost/episode"])))
 
 
 def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int) -> Path:
