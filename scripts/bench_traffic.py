@@ -9,13 +9,16 @@ time).  Prints one JSON object::
     {"sumo_fixed_s": ..., "env_random_s": ..., "ratio": ...,  # ratio = env / SUMO alone (target <= 1.5)
      "horizon_s": ..., "scenario": ..., "decisions": ..., "env_steps": ..., "violations": ...,
      "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...,
-     "env_fixed_s": ..., "env_fixed_ratio": ...}
+     "env_fixed_s": ..., "env_fixed_ratio": ..., "sumo_fixed_cpu_s": ..., "env_random_cpu_s": ..., "cpu_ratio": ...,
+     "env_fixed_cpu_s": ..., "env_fixed_cpu_ratio": ...}
 
 ``env_sumo_step_s`` is the part of ``env_random_s`` spent inside SUMO's own ``simulationStep``
 (a random signal plan congests the network, so SUMO itself runs slower than under fixed time);
 ``env_overhead_s`` is the rest (Python: projection, monitor, observations).  ``env_fixed_s`` runs
 the env in ``signals="fixed-time"`` mode (SUMO's program, the same traffic as SUMO alone, every
 second still read and checked by the monitor), so ``env_fixed_ratio`` isolates the env loop's cost.
+The ``*_cpu_s`` fields are this process's CPU seconds (``time.process_time``) over the same spans:
+on a shared machine they vary less than wall seconds.
 
 Usage::
 
@@ -37,37 +40,37 @@ from cps_lirl.registry import make
 log = logging.getLogger("bench_traffic")
 
 
-def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) -> tuple[float, int]:
-    """Wall seconds of libsumo running the network's fixed-time program, and arrived vehicles."""
+def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) -> tuple[float, float, int]:
+    """Wall and CPU seconds of libsumo running the network's fixed-time program, and arrived vehicles."""
     import libsumo
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     libsumo.start(["sumo", "-n", net, "-r", routes, "--begin", "0", "--seed", str(seed), "--no-step-log", "true",
                    "--no-warnings", "true", "--duration-log.disable", "true", "--tripinfo-output", tripinfo,
                    "--time-to-teleport", "300"])
     for _ in range(horizon):
         libsumo.simulationStep()
     libsumo.close()
-    wall = time.perf_counter() - t0
-    return wall, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
 
 
-def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float, dict[str, float], int]:
-    """Wall seconds of the env (construction excluded, reset included) under a random latent policy."""
+def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float, float, dict[str, float], int]:
+    """Wall and CPU seconds of the env (construction excluded, reset included) under a random latent policy."""
     env = make(scenario, horizon=horizon, **options)
     rng = np.random.default_rng(seed)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     env.reset(seed=seed)
     steps, infos = 0, {}
     while env.agents:
         acts = {a: rng.uniform(-1.0, 1.0, env.action_space(a).shape).astype(np.float32) for a in env.agents}
         _, _, _, _, infos = env.step(acts)
         steps += 1
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     metrics = dict(infos[env.possible_agents[0]]["episode_metrics"])
     metrics["sim_wall_s"] = env.sim_wall_s
     env.close()
-    return wall, metrics, steps
+    return wall, cpu, metrics, steps
 
 
 def main() -> None:
@@ -84,15 +87,18 @@ def main() -> None:
     kw = SCENARIOS.entry(args.scenario).kwargs
     net, routes = str(_resolve(kw["net"])), str(_resolve(kw["routes"]))
     with tempfile.TemporaryDirectory() as tmp:
-        sumo_s, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
-    env_s, m, steps = env_random(args.scenario, args.horizon, args.seed)
-    fixed_s, mf, _ = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
+        sumo_s, sumo_cpu, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
+    env_s, env_cpu, m, steps = env_random(args.scenario, args.horizon, args.seed)
+    fixed_s, fixed_cpu, mf, _ = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
     print(json.dumps({
         "sumo_fixed_s": round(sumo_s, 3), "env_random_s": round(env_s, 3), "ratio": round(env_s / sumo_s, 3),
         "horizon_s": args.horizon, "scenario": args.scenario, "decisions": int(m["decisions"]), "env_steps": steps,
         "violations": int(m["violations"]), "sumo_arrived": sumo_arrived, "env_arrived": int(m["arrived"]),
         "env_sumo_step_s": round(m["sim_wall_s"], 3), "env_overhead_s": round(env_s - m["sim_wall_s"], 3),
         "env_fixed_s": round(fixed_s, 3), "env_fixed_ratio": round(fixed_s / sumo_s, 3),
+        "sumo_fixed_cpu_s": round(sumo_cpu, 3), "env_random_cpu_s": round(env_cpu, 3),
+        "cpu_ratio": round(env_cpu / sumo_cpu, 3), "env_fixed_cpu_s": round(fixed_cpu, 3),
+        "env_fixed_cpu_ratio": round(fixed_cpu / sumo_cpu, 3),
     }))
 
 
