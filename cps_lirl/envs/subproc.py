@@ -148,7 +148,13 @@ class SubprocEnvs:
             for k, conn in enumerate(self._conns):
                 if not conn.poll(timeout_s):
                     raise SubprocEnvError(f"environment process {k} did not start within {timeout_s:.0f} s")
-                status, payload = conn.recv()
+                try:
+                    status, payload = conn.recv()
+                except EOFError:
+                    self._procs[k].join(5)
+                    raise SubprocEnvError(f"environment process {k} exited while starting (exit code "
+                                          f"{self._procs[k].exitcode}; with the spawn start method a script "
+                                          "must create environments under if __name__ == '__main__')") from None
                 if status != "ok":
                     raise SubprocEnvError(f"environment process {k} failed to build {scenario}: {payload}")
                 self.envs.append(RemoteEnv(k, conn, payload))
