@@ -35,21 +35,10 @@ import time
 from collections import Counter
 
 import numpy as np
-from scipy.optimize import minimize
 
 from cps_lirl.envs.evgrid import EVGridEnv
 from cps_lirl.projection.projector import decode_block, sanitize_latent
-
-
-def slsqp(block, v: np.ndarray) -> tuple[np.ndarray, bool, float]:
-    t0 = time.perf_counter()
-    cons = [{"type": "ineq", "fun": lambda x: block.b - block.A @ x, "jac": lambda x: -block.A}] if block.A.shape[0] else []
-    res = minimize(lambda x: float((x - v) @ (x - v)), np.clip(v, block.lb, block.ub), jac=lambda x: 2 * (x - v),
-                   bounds=list(zip(block.lb, block.ub)), constraints=cons, method="SLSQP",
-                   options={"ftol": 1e-12, "maxiter": 500})
-    dt = time.perf_counter() - t0
-    ok = bool(res.success) and block.residual(res.x) <= 1e-6
-    return res.x, ok, dt
+from cps_lirl.projection.reference import slsqp_projection as slsqp
 
 
 def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
