@@ -8,12 +8,13 @@ Unknown or duplicate names raise with the list of known ones.
 from __future__ import annotations
 
 import importlib
+import inspect
 from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
 
-from cps_lirl.errors import UserError
+from cps_lirl.errors import ConfigError, UserError
 
 
 class UnknownNameError(UserError):
@@ -74,7 +75,28 @@ class Registry:
 
     def build(self, name: str, **overrides: Any) -> Any:
         e = self.entry(name)
-        return load_entry(e.target)(**{**e.kwargs, **overrides})
+        factory = load_entry(e.target)
+        _check_options(self.kind, name, factory, overrides)
+        return factory(**{**e.kwargs, **overrides})
+
+
+def _check_options(kind: str, name: str, factory: Callable[..., Any], options: dict[str, Any]) -> None:
+    """Options a factory does not take are a one-line error naming the option and those it takes."""
+    if not options:
+        return
+    try:
+        sig = inspect.signature(factory)
+    except (TypeError, ValueError):
+        return
+    params = sig.parameters.values()
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params):
+        return
+    takes = [p.name for p in params if p.kind in (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)]
+    for key in options:
+        if key not in takes:
+            hint = " (--time-limit applies to planner policies)" if key == "time_limit" else ""
+            raise ConfigError(f"{kind} {name!r}", key, f"is not an option of this {kind}{hint}",
+                              takes if takes else "none")
 
 
 class ScenarioRegistry(Registry):

@@ -36,6 +36,7 @@ def learning_columns(rs: list[dict[str, str]]) -> list[tuple]:
     (["evaluate", "assembly/J10R3", "--policy", "nope"], "random"),
     (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--set", "no_such_option=3"],
      "no_such_option"),
+    (["evaluate", "assembly/J10R3", "--policy", "random", "--episodes", "1", "--time-limit", "5"], "time_limit"),
 ])
 def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle, tmp_path, capsys):
     code = main(argv + (["--out", str(tmp_path)] if argv[0] == "train" else []))
