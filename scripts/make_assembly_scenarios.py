@@ -6,8 +6,9 @@ Usage::
 
 Writes ``scenarios/assembly/<name>.json``. The layout (poses, payloads, workcells) is written out
 below; the normalisation statistics (mean and standard deviation of makespan [s] and energy [J])
-come from random feasible rollouts: the ``random`` policy (uniform latent through the projection)
-with seeds ``0..episodes-1``, on the scenario's own physics. Re-run it after changing the physics
+come from random feasible rollouts: the ``random`` policy (uniform latent through the projection,
+trajectories decoded over the whole box, ``trajectory_decode="box"``, so the scale does not depend on
+how a method decodes its latent) with seeds ``0..episodes-1``, on the scenario's own physics. Re-run it after changing the physics
 or the layout; the files record how their statistics were made.
 """
 
@@ -62,7 +63,7 @@ def layout(name: str) -> dict:
 
 
 def statistics(data: dict, episodes: int) -> dict:
-    env = AssemblyEnv(parse_scenario(data))
+    env = AssemblyEnv(parse_scenario(data), trajectory_decode="box")
     space = env.action_space
     ms, es = [], []
     for seed in range(episodes):

@@ -60,8 +60,9 @@ def test_rewards_sum_to_episode_objective(alpha):
 
 
 def test_normalisation_statistics_reproduce_within_tolerance():
-    """The stored statistics come from random feasible rollouts: 40 fresh ones agree within 3 standard errors."""
-    env = AssemblyEnv("assembly/J10R3")
+    """The stored statistics come from random feasible rollouts (trajectories uniform over the whole box):
+    40 fresh ones agree within 3 standard errors."""
+    env = AssemblyEnv("assembly/J10R3", trajectory_decode="box")
     ms, es = [], []
     for seed in range(1000, 1040):
         _, info = rollout(env, seed)

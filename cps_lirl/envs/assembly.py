@@ -14,8 +14,12 @@ Description:
 Hybrid action (lirl mode):
     latent ``z in [-1, 1]^17``: 7 weights over per-(operation, workcell) features (see
     :meth:`AssemblySpec.candidates`) and 10 continuous entries decoded into each assigned
-    operation's duration ranges ``[T_min, T_max]`` and shape ranges, then projected onto the
-    trajectory polytope (joint velocity and acceleration limits along the whole trajectory).
+    operation's trajectory parameters, then projected onto the trajectory polytope (joint velocity
+    and acceleration limits along the whole trajectory). Decoding (``trajectory_decode``):
+    ``"pareto"`` (default) maps each entry affinely from the segment's time-optimal parameter
+    (``-1``) to its energy-optimal one (``+1``), so the latent spans the time/energy trade-off of
+    every operation (longer than energy-optimal is slower *and* costlier, so it is left out);
+    ``"box"`` maps durations over ``[T_min, T_max]`` and shapes over the default shape +- 0.15.
 
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^12``: ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
@@ -50,6 +54,7 @@ Arguments:
         of the declared rows (default off in training for speed; the tests and
         ``cps-lirl evaluate --export`` verify exported schedules densely).
     max_steps: step cap (default ``20 * jobs * 5``).
+    trajectory_decode: ``"pareto"`` or ``"box"`` (see *Hybrid action*).
     allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
         (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
         the next event). Off by default: decisions are non-delay. Never when nothing is running.
@@ -102,6 +107,7 @@ from cps_lirl.paths import scenario_file
 from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
 
 SHAPE_DECODE_HALF_WIDTH = 0.15
+TRAJECTORY_DECODES = ("pareto", "box")
 N_FEATURES = 7
 N_CONTINUOUS = 10
 
@@ -270,6 +276,7 @@ class AssemblySpec(HybridSpec):
     def __init__(self, scenario: AssemblyScenario, physical_check: bool = True) -> None:
         self.sc = scenario
         self.allow_idle = False
+        self.trajectory_decode = "pareto"
         self.discrete = (Capacity(), Precedence(), Eligibility(), Availability())
         self.continuous = (TrajectoryLimits(self, physical=physical_check),)
         R = scenario.n_workcells
@@ -340,9 +347,19 @@ class AssemblySpec(HybridSpec):
             path = self.path(r, pose, op)
             A, b = path.polytope()
             lb, ub = path.bounds()
-            shape0 = path.scaling.default_shape()
-            dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
-            dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
+            if self.trajectory_decode == "pareto":
+                from cps_lirl.planners.assembly_modes import segment_modes  # the disk-cached optima
+
+                # z = -1: each segment time-optimal; z = +1: energy-optimal (per entry, so a latent
+                # with all entries equal interpolates between the two optima)
+                dlo = np.concatenate([segment_modes(seg, "time")[0] for seg in path.segments])
+                dhi = np.concatenate([segment_modes(seg, "energy")[0] for seg in path.segments])
+            else:
+                shape0 = path.scaling.default_shape()
+                dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)]
+                                      for seg in path.segments])
+                dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)]
+                                      for seg in path.segments])
             blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key)
             self._blocks[key] = blk
         return blk
@@ -370,10 +387,12 @@ class AssemblyEnv(gym.Env):
     def __init__(self, scenario: str | Path | AssemblyScenario = "assembly/J10R3", alpha: float | None = None,
                  projection: str = "lirl", qp_backend: str = "osqp", physical_check: bool = False,
                  max_steps: int | None = None, allow_idle: bool = False, time_noise: float = 0.0,
-                 breakdown_p: float = 0.0, max_breakdowns: int = 10) -> None:
+                 breakdown_p: float = 0.0, max_breakdowns: int = 10, trajectory_decode: str = "pareto") -> None:
         super().__init__()
         if projection not in ("lirl", "raw"):
             raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        if trajectory_decode not in TRAJECTORY_DECODES:
+            raise ConfigError("env", "trajectory_decode", f"is {trajectory_decode!r}", TRAJECTORY_DECODES)
         if not (np.isfinite(time_noise) and 0.0 <= float(time_noise) <= 10.0):
             raise ConfigError("env", "time_noise", f"is {time_noise!r}", "a sigma factor in [0, 10]")
         if not (np.isfinite(breakdown_p) and 0.0 <= float(breakdown_p) < 1.0):
@@ -388,6 +407,7 @@ class AssemblyEnv(gym.Env):
         self.mode = projection
         self.spec_logic = AssemblySpec(self.sc, physical_check=physical_check)
         self.spec_logic.allow_idle = bool(allow_idle)
+        self.spec_logic.trajectory_decode = trajectory_decode
         self.checker = Checker(self.spec_logic)
         self.projector = Projector(self.spec_logic, backend=qp_backend)
         J, R = self.sc.jobs, self.sc.n_workcells

@@ -493,7 +493,7 @@ class _ProjectedHook:
             zc = z[i, nf:nf + n].clamp(-1, 1)
             v = lo + 0.5 * (zc + 1) * (hi - lo)
             x = project_torch(v.double(), blk, self.qp).to(z.dtype)
-            span = torch.where(hi > lo, hi - lo, torch.ones_like(hi))
+            span = torch.where((hi - lo).abs() > 1e-12, hi - lo, torch.ones_like(hi))
             rows.append(torch.cat([z[i, :nf], 2 * (x - lo) / span - 1, z[i, nf + n:]]))
         return torch.stack(rows)
 

@@ -38,7 +38,8 @@ def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
 
 def encode_block(block: Block, x: np.ndarray) -> np.ndarray:
     """Inverse of the affine decode: a block point back into latent coordinates."""
-    span = np.where(block.decode_hi > block.decode_lo, block.decode_hi - block.decode_lo, 1.0)
+    span = block.decode_hi - block.decode_lo  # may be negative (a decode box may run high to low)
+    span = np.where(np.abs(span) > 1e-12, span, 1.0)
     return 2.0 * (np.asarray(x) - block.decode_lo) / span - 1.0
 
 
