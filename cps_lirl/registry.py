@@ -168,6 +168,8 @@ POLICIES.register("greedy", "cps_lirl.planners.traffic:GreedyPolicy", domain="tr
 
 # --- agents ----------------------------------------------------------------------------------
 AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", description="DDPG on the latent, projection in the loop")
+AGENTS.register("lirl-td3", "cps_lirl.agents.ddpg:TD3Agent",
+                description="TD3 on the latent (twin critics, delayed actor, target smoothing), projection in the loop")
 AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", description="score-function policy gradient on the latent")
 
 # --- policies (no learning) ------------------------------------------------------------------

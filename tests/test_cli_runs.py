@@ -47,8 +47,9 @@ def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle,
 
 
 # -- training runs --------------------------------------------------------------------------------------
-def test_training_is_deterministic_and_resume_continues_exactly(tmp_path):
-    cfg = lambda n: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=n, seed=3, alpha=0.5,  # noqa: E731
+@pytest.mark.parametrize("agent", ["lirl-ddpg", "lirl-td3"])
+def test_training_is_deterministic_and_resume_continues_exactly(tmp_path, agent):
+    cfg = lambda n: RunConfig(scenario="assembly/J10R3", agent=agent, episodes=n, seed=3, alpha=0.5,  # noqa: E731
                               checkpoint_every=2, agent_options={"learning_starts": 40, "batch_size": 32})
     straight = train(cfg(4), tmp_path / "a", progress=False)
     again = train(cfg(4), tmp_path / "b", progress=False)

@@ -61,6 +61,17 @@ class DDPGConfig:
     """``latent`` (Q(s, z)) or ``projected`` (Q(s, executed action in latent coordinates))."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this before learning."""
+    preact_penalty: float = 0.0
+    """Weight of the mean squared pre-tanh actor output in the actor loss: keeps the actor off the
+    flat ends of tanh, where it saturates at the latent box's faces and stops learning."""
+    twin_critic: bool = False
+    """TD3's clipped double Q: two critics, the target uses the smaller."""
+    policy_delay: int = 1
+    """Actor and target updates once every ``policy_delay`` critic updates (TD3: 2)."""
+    target_noise: float = 0.0
+    """TD3's target policy smoothing: std of the Gaussian noise on the target action (latent units)."""
+    target_noise_clip: float = 0.5
+    """Clip of the target policy smoothing noise."""
 
 
 class Actor(nn.Module):
@@ -70,6 +81,11 @@ class Actor(nn.Module):
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         return self.net(obs)
+
+    def forward_pre(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The action and its pre-tanh value."""
+        pre = self.net[:-1](obs)
+        return torch.tanh(pre), pre
 
 
 class Critic(nn.Module):
@@ -86,14 +102,17 @@ class Critic(nn.Module):
 
 class DDPGAgent(Agent):
     name = "lirl-ddpg"
+    defaults: dict[str, Any] = {}
 
     def __init__(self, obs_dim: int, act_dim: int, seed: int = 0, device: str = "auto", **options: Any) -> None:
         super().__init__(obs_dim, act_dim, seed, device)
-        self.cfg = config_from_options(DDPGConfig, options, "agent lirl-ddpg")
-        if self.cfg.critic_input not in ("latent", "projected"):
-            from cps_lirl.errors import ConfigError
+        from cps_lirl.errors import ConfigError
 
-            raise ConfigError("agent lirl-ddpg", "critic_input", f"is {self.cfg.critic_input!r}", ("latent", "projected"))
+        self.cfg = config_from_options(DDPGConfig, {**self.defaults, **options}, f"agent {self.name}")
+        if self.cfg.critic_input not in ("latent", "projected"):
+            raise ConfigError(f"agent {self.name}", "critic_input", f"is {self.cfg.critic_input!r}", ("latent", "projected"))
+        if int(self.cfg.policy_delay) < 1:
+            raise ConfigError(f"agent {self.name}", "policy_delay", f"is {self.cfg.policy_delay!r}", "an integer >= 1")
         torch.manual_seed(seed)
         c = self.cfg
         self.actor = Actor(obs_dim, act_dim, c.actor_hidden).to(self.device)
@@ -103,7 +122,15 @@ class DDPGAgent(Agent):
         self.actor_t.load_state_dict(self.actor.state_dict())
         self.critic_t.load_state_dict(self.critic.state_dict())
         self.opt_a = torch.optim.Adam(self.actor.parameters(), lr=c.actor_lr)
-        self.opt_c = torch.optim.Adam(self.critic.parameters(), lr=c.critic_lr)
+        critic_params = list(self.critic.parameters())
+        self.critic2 = self.critic2_t = None
+        if c.twin_critic:
+            self.critic2 = Critic(obs_dim, act_dim, c).to(self.device)
+            self.critic2_t = Critic(obs_dim, act_dim, c).to(self.device)
+            self.critic2_t.load_state_dict(self.critic2.state_dict())
+            critic_params += list(self.critic2.parameters())
+        self.opt_c = torch.optim.Adam(critic_params, lr=c.critic_lr)
+        self.n_updates = 0
         self.buffer = ReplayBuffer(obs_dim, act_dim, c.buffer_size)
         self.projection_hook = None  # set by the trainer for critic_input="projected" (see module doc)
 
@@ -135,33 +162,65 @@ class DDPGAgent(Agent):
         act_in = b.executed if c.critic_input == "projected" else b.latent
         with torch.no_grad():
             z_next = self.actor_t(b.next_obs)
-            target = b.reward + c.gamma * (1.0 - b.done) * self.critic_t(b.next_obs, z_next)
+            if c.target_noise > 0:
+                eps = torch.as_tensor(self.rng.normal(0.0, c.target_noise, tuple(z_next.shape)), dtype=z_next.dtype,
+                                      device=self.device)
+                z_next = (z_next + eps.clamp(-c.target_noise_clip, c.target_noise_clip)).clamp(-1.0, 1.0)
+            q_next = self.critic_t(b.next_obs, z_next)
+            if self.critic2_t is not None:
+                q_next = torch.minimum(q_next, self.critic2_t(b.next_obs, z_next))
+            target = b.reward + c.gamma * (1.0 - b.done) * q_next
         q = self.critic(b.obs, act_in)
         loss_c = nn.functional.mse_loss(q, target)
+        if self.critic2 is not None:
+            loss_c = loss_c + nn.functional.mse_loss(self.critic2(b.obs, act_in), target)
         self.opt_c.zero_grad()
         loss_c.backward()
         self.opt_c.step()
-        z = self.actor(b.obs)
+        self.n_updates += 1
+        self.last_losses = {"losses/critic": loss_c.item(), "losses/q": q.mean().item(),
+                            "losses/actor": self.last_losses.get("losses/actor", float("nan"))}
+        if self.n_updates % int(c.policy_delay):
+            return self.last_losses
+        z, pre = self.actor.forward_pre(b.obs)
         if c.critic_input == "projected" and self.projection_hook is not None:
             z = self.projection_hook(z, b.index)
         loss_a = -self.critic(b.obs, z).mean()
+        if c.preact_penalty > 0:
+            loss_a = loss_a + c.preact_penalty * pre.pow(2).mean()
         self.opt_a.zero_grad()
         loss_a.backward()
         self.opt_a.step()
+        pairs = [(self.actor, self.actor_t), (self.critic, self.critic_t)]
+        if self.critic2 is not None:
+            pairs.append((self.critic2, self.critic2_t))
         with torch.no_grad():
-            for net, tgt in ((self.actor, self.actor_t), (self.critic, self.critic_t)):
+            for net, tgt in pairs:
                 for p, pt in zip(net.parameters(), tgt.parameters()):
                     pt.mul_(1 - c.tau).add_(c.tau * p)
-        self.last_losses = {"losses/critic": loss_c.item(), "losses/actor": loss_a.item(),
-                            "losses/q": q.mean().item()}
+        self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
 
+    def _nets(self) -> tuple[str, ...]:
+        twin = ("critic2", "critic2_t") if self.critic2 is not None else ()
+        return ("actor", "actor_t", "critic", "critic_t", *twin, "opt_a", "opt_c")
+
     def state_dict(self) -> dict[str, Any]:
-        return {"actor": self.actor.state_dict(), "actor_t": self.actor_t.state_dict(),
-                "critic": self.critic.state_dict(), "critic_t": self.critic_t.state_dict(),
-                "opt_a": self.opt_a.state_dict(), "opt_c": self.opt_c.state_dict(), "buffer": self.buffer.state()}
+        return {**{k: getattr(self, k).state_dict() for k in self._nets()}, "buffer": self.buffer.state(),
+                "n_updates": self.n_updates}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
-        for k in ("actor", "actor_t", "critic", "critic_t", "opt_a", "opt_c"):
+        for k in self._nets():
             getattr(self, k).load_state_dict(st[k])
         self.buffer.load(st["buffer"])
+        self.n_updates = int(st.get("n_updates", 0))
+
+
+class TD3Agent(DDPGAgent):
+    """lirl-td3: the same latent actor-critic with TD3's three fixes (Fujimoto et al. 2018): clipped
+    double Q (twin critics), delayed actor updates and target policy smoothing; plus the pre-tanh
+    penalty, so the actor does not saturate at the faces of the latent box."""
+
+    name = "lirl-td3"
+    defaults = {"twin_critic": True, "policy_delay": 2, "target_noise": 0.2, "target_noise_clip": 0.5,
+                "preact_penalty": 1e-2}
