@@ -57,6 +57,13 @@ class DDPGConfig:
     """Final noise std."""
     noise_decay_steps: int = 5000
     """Steps over which the noise decays linearly."""
+    noise_type: str = "gaussian"
+    """Exploration noise: ``gaussian`` (independent each step), ``ou`` (Ornstein-Uhlenbeck,
+    ``theta = ou_theta``, stationary std ``noise_std``; the original DDPG paper's) or ``episode``
+    (one draw held for a whole episode, then redrawn: temporally consistent exploration, as
+    parameter-space noise)."""
+    ou_theta: float = 0.15
+    """Mean reversion of the OU noise per step."""
     critic_input: str = "latent"
     """``latent`` (Q(s, z)) or ``projected`` (Q(s, executed action in latent coordinates))."""
     reward_scale: float = 1.0
@@ -72,6 +79,9 @@ class DDPGConfig:
     """TD3's target policy smoothing: std of the Gaussian noise on the target action (latent units)."""
     target_noise_clip: float = 0.5
     """Clip of the target policy smoothing noise."""
+
+
+NOISE_TYPES = ("gaussian", "ou", "episode")
 
 
 class Actor(nn.Module):
@@ -111,6 +121,8 @@ class DDPGAgent(Agent):
         self.cfg = config_from_options(DDPGConfig, {**self.defaults, **options}, f"agent {self.name}")
         if self.cfg.critic_input not in ("latent", "projected"):
             raise ConfigError(f"agent {self.name}", "critic_input", f"is {self.cfg.critic_input!r}", ("latent", "projected"))
+        if self.cfg.noise_type not in NOISE_TYPES:
+            raise ConfigError(f"agent {self.name}", "noise_type", f"is {self.cfg.noise_type!r}", NOISE_TYPES)
         if int(self.cfg.policy_delay) < 1:
             raise ConfigError(f"agent {self.name}", "policy_delay", f"is {self.cfg.policy_delay!r}", "an integer >= 1")
         torch.manual_seed(seed)
@@ -131,6 +143,8 @@ class DDPGAgent(Agent):
             critic_params += list(self.critic2.parameters())
         self.opt_c = torch.optim.Adam(critic_params, lr=c.critic_lr)
         self.n_updates = 0
+        self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
+        self._noise_fresh = True
         self.buffer = ReplayBuffer(obs_dim, act_dim, c.buffer_size)
         self.projection_hook = None  # set by the trainer for critic_input="projected" (see module doc)
 
@@ -146,12 +160,33 @@ class DDPGAgent(Agent):
         if explore:
             if self.steps < self.cfg.learning_starts:
                 return self.rng.uniform(-1.0, 1.0, self.act_dim).astype(np.float32)
-            z = z + self.rng.normal(0.0, self.noise_std(), self.act_dim)
+            z = z + self.noise_std() * self._draw_noise()
         return np.clip(z, -1.0, 1.0).astype(np.float32)
+
+    def _draw_noise(self) -> np.ndarray:
+        """Unit-std exploration noise of this step (see ``noise_type``)."""
+        kind = self.cfg.noise_type
+        if kind == "gaussian":
+            return self.rng.normal(0.0, 1.0, self.act_dim)
+        if kind == "episode":
+            if self._noise_fresh:
+                self._noise = self.rng.normal(0.0, 1.0, self.act_dim)
+                self._noise_fresh = False
+            return self._noise
+        # OU: x <- (1 - theta) x + sqrt(1 - (1 - theta)^2) eps has unit stationary std
+        th = float(self.cfg.ou_theta)
+        if self._noise_fresh:
+            self._noise = self.rng.normal(0.0, 1.0, self.act_dim)
+            self._noise_fresh = False
+        else:
+            self._noise = (1 - th) * self._noise + np.sqrt(1 - (1 - th) ** 2) * self.rng.normal(0.0, 1.0, self.act_dim)
+        return self._noise
 
     def observe(self, t: Transition, stream: Any = 0) -> None:
         self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
         self.steps += 1
+        if t.terminated or t.truncated:
+            self._noise_fresh = True  # temporally correlated noise restarts with the next episode
         if len(self.buffer) >= self.cfg.learning_starts:
             for _ in range(self.cfg.updates_per_step):
                 self.update()
@@ -207,13 +242,15 @@ class DDPGAgent(Agent):
 
     def state_dict(self) -> dict[str, Any]:
         return {**{k: getattr(self, k).state_dict() for k in self._nets()}, "buffer": self.buffer.state(),
-                "n_updates": self.n_updates}
+                "n_updates": self.n_updates, "noise": self._noise.copy(), "noise_fresh": self._noise_fresh}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
             getattr(self, k).load_state_dict(st[k])
         self.buffer.load(st["buffer"])
         self.n_updates = int(st.get("n_updates", 0))
+        self._noise = np.asarray(st.get("noise", np.zeros(self.act_dim)), dtype=np.float64)
+        self._noise_fresh = bool(st.get("noise_fresh", True))
 
 
 class TD3Agent(DDPGAgent):
