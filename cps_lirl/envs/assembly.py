@@ -107,7 +107,7 @@ from cps_lirl.paths import scenario_file
 from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
 
 SHAPE_DECODE_HALF_WIDTH = 0.15
-TRAJECTORY_DECODES = ("pareto", "box")
+TRAJECTORY_DECODES = ("pareto", "tradeoff", "box")
 N_FEATURES = 7
 N_CONTINUOUS = 10
 
@@ -347,20 +347,29 @@ class AssemblySpec(HybridSpec):
             path = self.path(r, pose, op)
             A, b = path.polytope()
             lb, ub = path.bounds()
-            if self.trajectory_decode == "pareto":
+            decoder = None
+            if self.trajectory_decode in ("pareto", "tradeoff"):
                 from cps_lirl.planners.assembly_modes import segment_modes  # the disk-cached optima
 
                 # z = -1: each segment time-optimal; z = +1: energy-optimal (per entry, so a latent
                 # with all entries equal interpolates between the two optima)
                 dlo = np.concatenate([segment_modes(seg, "time")[0] for seg in path.segments])
                 dhi = np.concatenate([segment_modes(seg, "energy")[0] for seg in path.segments])
+                if self.trajectory_decode == "tradeoff":
+                    # one entry per segment (its first) moves all its parameters along the segment
+                    # between its two optima; the segment's other entries are unused
+                    d = path.segments[0].dim
+                    lead = np.repeat(np.arange(0, len(path.segments) * d, d), d)
+
+                    def decoder(z_c: np.ndarray, _lo=dlo, _hi=dhi, _lead=lead) -> np.ndarray:
+                        return _lo + 0.5 * (np.asarray(z_c, dtype=np.float64)[_lead] + 1.0) * (_hi - _lo)
             else:
                 shape0 = path.scaling.default_shape()
                 dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)]
                                       for seg in path.segments])
                 dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)]
                                       for seg in path.segments])
-            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key)
+            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, decoder=decoder, label=key)
             self._blocks[key] = blk
         return blk
 
