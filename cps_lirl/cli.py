@@ -155,6 +155,23 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_curves(args: argparse.Namespace) -> int:
+    from cps_lirl.experiments.curves import CurvesConfig, SummaryParams, run_curves, summarise
+
+    params = SummaryParams(window=args.window, terminal=args.terminal_episodes, fraction=args.fraction)
+    out = Path(args.out)
+    if args.summarise_only:
+        summarise(out, params)
+    else:
+        cfg = CurvesConfig(scale=args.scale, alpha=args.alpha, agents=_csv(args.agents, str, "--agents"),
+                           seeds=args.seeds, episodes=args.episodes, eval_episodes=args.eval_episodes,
+                           agent_options=_kv(args.set, "--set"), env_options=_kv(args.env_opt, "--env-opt"),
+                           jobs=args.jobs, checkpoint_every=args.checkpoint_every, torch_threads=args.torch_threads)
+        run_curves(cfg, out, params, progress=not args.no_progress)
+    print(f"results: {out / 'summary.md'}, {out / 'summary.json'}, {out / 'curves.csv'}, {out / 'learning_curves.png'}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cps-lirl", description="Logic-informed RL for cyber-physical systems.")
     p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
@@ -234,6 +251,26 @@ def build_parser() -> argparse.ArgumentParser:
     sr.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
     sr.add_argument("--no-progress", action="store_true")
     sr.set_defaults(func=cmd_robustness)
+    sc = swsub.add_parser("curves", help="assembly: learning curves over seeds, episodes to 95%% of the final return")
+    sc.add_argument("--scale", default="J100R5", help="assembly scenario")
+    sc.add_argument("--alpha", type=float, default=0.5)
+    sc.add_argument("--agents", default="lirl-ddpg", help="learning agents, comma-separated")
+    sc.add_argument("--seeds", type=int, default=10, help="training seeds 0..N-1 per agent")
+    sc.add_argument("--episodes", type=int, default=100, help="training episodes per run")
+    sc.add_argument("--eval-episodes", type=int, default=1, help="greedy evaluation episodes of each final policy")
+    sc.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    sc.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
+    sc.add_argument("--jobs", type=int, default=1, help="runs trained at once, one process each")
+    sc.add_argument("--checkpoint-every", type=int, default=10)
+    sc.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch per process")
+    sc.add_argument("--window", type=int, default=10, help="trailing smoothing window [episodes] of the curves")
+    sc.add_argument("--terminal-episodes", type=int, default=10,
+                    help="K: the terminal (initial) return is the mean of the last (first) K episodes")
+    sc.add_argument("--fraction", type=float, default=0.95, help="'episodes to reach FRACTION of the final return'")
+    sc.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
+    sc.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    sc.add_argument("--no-progress", action="store_true")
+    sc.set_defaults(func=cmd_curves)
     return p
 
 

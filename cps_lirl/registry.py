@@ -73,6 +73,10 @@ class Registry:
     def __contains__(self, name: str) -> bool:
         return name in self._entries
 
+    def check_options(self, name: str, options: dict[str, Any]) -> None:
+        """Raise the one-line error :meth:`build` would for an option ``name`` does not take, building nothing."""
+        _check_options(self.kind, name, load_entry(self.entry(name).target), options)
+
     def build(self, name: str, **overrides: Any) -> Any:
         e = self.entry(name)
         factory = load_entry(e.target)
