@@ -248,6 +248,7 @@ def run_cell(out: Path, cfg: CurvesConfig, agent: str, seed: int, progress: bool
 
 def _cell_in_child(out: str, meta: dict[str, Any], agent: str, seed: int) -> dict[str, Any]:
     """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     cfg = CurvesConfig(**{**meta, "agents": tuple(meta["agents"])})
     try:
         return run_cell(Path(out), cfg, agent, seed)
