@@ -14,6 +14,9 @@ attribute          meaning
 ``pred``           ``(T,)`` int, the task that must finish first (-1: none)
 ``finished``       ``(T,)`` bool, task has finished
 ``started``        ``(T,)`` bool, task has started (it cannot be assigned again)
+``bound``          ``(T,)`` int, the resource a task must run on (-1: any); :class:`Binding` only
+``reserved``       ``(R,)`` int, the task group a resource is reserved for (-1: none); ditto
+``task_group``     ``(T,)`` int, the group (job) of each task; ditto
 =================  ==========================================================================
 """
 
@@ -98,3 +101,35 @@ class Availability(DiscreteConstraint):
         r = action.pairs[:, 1]
         valid = (r >= 0) & (r < n_r)
         return int(np.sum(~valid)) + int(np.sum(~np.asarray(state.available)[r[valid]]))
+
+
+class Binding(DiscreteConstraint):
+    """Tasks bound to a resource run there; a resource reserved for a group takes only its tasks.
+
+    Reads ``bound`` (T,) int, the resource a task must run on (-1: any), ``reserved`` (R,) int, the
+    group a resource is reserved for (-1: none), and ``task_group`` (T,) int. The assembly env uses
+    it for ``"routing": "same_workcell"``: a workpiece (group = job) is bound to the workcell its first
+    operation runs on, and that workcell takes no other workpiece until this one's last operation
+    has finished (the workpiece sits in the workcell's fixture).
+    """
+
+    name = "routing"
+
+    def mask(self, state: Any, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
+        bound = np.asarray(state.bound)[tasks]
+        res = np.asarray(state.reserved)[resources]
+        return ((bound < 0) | (bound == resources)) & ((res < 0) | (res == np.asarray(state.task_group)[tasks]))
+
+    def violations(self, state: Any, action: HybridAction) -> int:
+        n_t, n_r = len(state.bound), len(state.reserved)
+        t, r = action.pairs[:, 0], action.pairs[:, 1]
+        valid = (t >= 0) & (t < n_t) & (r >= 0) & (r < n_r)
+        t, r = t[valid], r[valid]
+        bound = np.asarray(state.bound)[t]
+        res = np.asarray(state.reserved)[r]
+        group = np.asarray(state.task_group)[t]
+        count = int(np.sum(~valid)) + int(np.sum((bound >= 0) & (bound != r))) + int(np.sum((res >= 0) & (res != group)))
+        # two new groups onto one free resource at once (capacity > 1): the reservation admits one
+        for rr in np.unique(r[res < 0]):
+            count += max(len(np.unique(group[(r == rr) & (res < 0)])) - 1, 0)
+        return count
