@@ -83,6 +83,8 @@ class Block:
         decoder: optional ``f(z_c) -> v`` replacing the affine rescale (for blocks whose size is
             not the latent's, e.g. one power set-point per connected car).
         label: who the block belongs to (e.g. the chosen pair), for records.
+        latent_offset: where the block's slice starts in the latent's continuous part (default 0:
+            every block reads the same leading entries; a spec with one slice per resource sets it).
     """
 
     pattern: Hashable
@@ -95,6 +97,7 @@ class Block:
     decode_hi: np.ndarray | None = None
     decoder: Callable[[np.ndarray], np.ndarray] | None = None
     label: Any = None
+    latent_offset: int = 0
 
     def __post_init__(self) -> None:
         self.lb = np.asarray(self.lb, dtype=np.float64).reshape(-1)

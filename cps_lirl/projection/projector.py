@@ -30,10 +30,10 @@ def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
     """The preliminary continuous point ``v = f_c(z)`` of a block."""
     if block.decoder is not None:
         return np.asarray(block.decoder(z_c), dtype=np.float64).reshape(-1)
-    n = block.n
-    if z_c.shape[0] < n:
-        raise ValueError(f"block needs {n} continuous latent entries, latent has {z_c.shape[0]}")
-    return block.decode_lo + 0.5 * (z_c[:n] + 1.0) * (block.decode_hi - block.decode_lo)
+    n, off = block.n, block.latent_offset
+    if z_c.shape[0] < off + n:
+        raise ValueError(f"block needs {n} continuous latent entries from {off}, latent has {z_c.shape[0]}")
+    return block.decode_lo + 0.5 * (z_c[off:off + n] + 1.0) * (block.decode_hi - block.decode_lo)
 
 
 def encode_block(block: Block, x: np.ndarray) -> np.ndarray:
@@ -71,7 +71,8 @@ class ProjectionResult:
         n_candidates, n_feasible: size of the discrete universe and of its feasible part.
         executed_latent: the executed action written back in latent coordinates: the discrete
             weights as given, the first block's projected point encoded into the continuous part
-            (for critics that learn on the executed action).
+            (for critics that learn on the executed action); with per-block latent offsets, the
+            first block of each slice.
     """
 
     action: HybridAction
@@ -139,8 +140,13 @@ class Projector:
         residual = max((r.residual for r in qps), default=0.0)
         status = "ok" if len(chosen) else "empty"
         executed = z.copy()
+        written: set[int] = set()
         if blocks and blocks[0].decoder is None:
-            k = blocks[0].n
-            executed[spec.n_features:spec.n_features + k] = np.clip(encode_block(blocks[0], qps[0].x), -1.0, 1.0)
+            for b, q in zip(blocks, qps):
+                if b.decoder is not None or b.latent_offset in written:
+                    continue
+                off = spec.n_features + b.latent_offset
+                executed[off:off + b.n] = np.clip(encode_block(b, q.x), -1.0, 1.0)
+                written.add(b.latent_offset)
         return ProjectionResult(action, chosen, status, qps, residual, time.perf_counter() - t0,
                                 len(cands), n_feasible, executed)
