@@ -78,6 +78,9 @@ Arguments:
 from __future__ import annotations
 
 import functools
+import logging
+import re
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -86,9 +89,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from cps_lirl.errors import ConfigError, check_alpha
-from cps_lirl.envs.assembly_scenario import N_OPS, AssemblyScenario, load_scenario
-from cps_lirl.logic.constraints import Availability, Capacity, Eligibility, Precedence
+from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.envs.assembly_scenario import AssemblyScenario, load_scenario
+from cps_lirl.logic.constraints import Availability, Binding, Capacity, Eligibility, Precedence
 from cps_lirl.logic.spec import (
     Block,
     Candidates,
@@ -100,6 +103,8 @@ from cps_lirl.logic.spec import (
 )
 from cps_lirl.paths import scenario_file
 from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
+
+log = logging.getLogger(__name__)
 
 SHAPE_DECODE_HALF_WIDTH = 0.15
 N_FEATURES = 7
@@ -207,6 +212,102 @@ class OperationMotion:
         return Ts + xa[0], E + self.approach.energy(xa)
 
 
+class CellMotion:
+    """One operation of a multi-arm workcell: every arm makes its own :class:`OperationMotion`
+    (approach unloaded, transfer loaded, from where that arm stands), all starting together; then
+    the workcell's machine runs its step of ``machine_s`` seconds. The operation ends when the last
+    arm has arrived and the machine step is done::
+
+        duration(x) = max_i d_i(x_i) + machine_s
+
+    Decision ``x``: the arms' decisions one after the other (``10 * n_arms`` numbers); the polytope
+    is block diagonal (each arm's own joint limits). Energy [J]: every arm's motion energy, plus
+    each arm's holding power at its goal while it waits (for the slower arm, then for the machine
+    step), plus ``machine_power_w * machine_s``; so an arm that needlessly races the other, or a
+    slow arm that keeps the other waiting, costs energy. The arms move in disjoint workspaces of
+    the cell (the scenario's poses), so they are not coupled kinematically.
+    """
+
+    def __init__(self, motions: list[OperationMotion], machine_s: float, machine_w: float,
+                 hold_goal_w: list[float]) -> None:
+        self.motions = tuple(motions)
+        self.n_arms = len(self.motions)
+        self.machine_s, self.machine_w = float(machine_s), float(machine_w)
+        self.hold_goal_w = np.asarray(hold_goal_w, dtype=np.float64)
+        self.segments = tuple(seg for m in self.motions for seg in m.segments)
+        self.arm = self.motions[0].arm
+        self.scaling = self.motions[0].scaling
+        self.seg_dim = self.motions[0].seg_dim
+        self.arm_dim = self.motions[0].dim
+        self.dim = sum(m.dim for m in self.motions)
+        self.payload_kg = self.motions[0].payload_kg
+        self.q_start, self.q_pick, self.q_goal = self.motions[0].q_start, self.motions[0].q_pick, self.motions[0].q_goal
+        self.T_min = max(m.T_min for m in self.motions) + self.machine_s
+        self.T_max = max(m.T_max for m in self.motions) + self.machine_s
+        As = [m.polytope() for m in self.motions]
+        n_rows = sum(A.shape[0] for A, _ in As)
+        A = np.zeros((n_rows, self.dim))
+        i = j = 0
+        for Ai, _ in As:
+            A[i:i + Ai.shape[0], j:j + Ai.shape[1]] = Ai
+            i, j = i + Ai.shape[0], j + Ai.shape[1]
+        self._A, self._b = A, np.concatenate([b for _, b in As])
+        self._lb = np.concatenate([m.bounds()[0] for m in self.motions])
+        self._ub = np.concatenate([m.bounds()[1] for m in self.motions])
+
+    def per_arm(self, x: np.ndarray) -> list[np.ndarray]:
+        x = np.asarray(x, dtype=np.float64)
+        out, j = [], 0
+        for m in self.motions:
+            out.append(x[j:j + m.dim])
+            j += m.dim
+        return out
+
+    def split(self, x: np.ndarray) -> list[np.ndarray]:
+        """Every segment's decision (arm 0 approach, arm 0 transfer, arm 1 approach, ...)."""
+        return [p for m, xi in zip(self.motions, self.per_arm(x)) for p in m.split(xi)]
+
+    def arm_durations(self, x: np.ndarray) -> np.ndarray:
+        return np.array([m.duration(xi) for m, xi in zip(self.motions, self.per_arm(x))])
+
+    def duration(self, x: np.ndarray) -> float:
+        return float(np.max(self.arm_durations(x)) + self.machine_s)
+
+    def polytope(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._A, self._b
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return self._lb, self._ub
+
+    def anchor(self) -> np.ndarray:
+        return np.concatenate([m.anchor() for m in self.motions])
+
+    def time_optimal(self) -> np.ndarray:
+        return np.concatenate([m.time_optimal() for m in self.motions])
+
+    def energy_optimal(self) -> np.ndarray:
+        """Each arm's motion at its own energy optimum (the waiting terms are not optimised)."""
+        return np.concatenate([m.energy_optimal() for m in self.motions])
+
+    def energy_parts(self, x: np.ndarray) -> dict[str, float]:
+        """``arms`` (motions), ``wait`` (arms holding at their goals), ``machine`` [J]."""
+        xs = self.per_arm(x)
+        d = np.array([m.duration(xi) for m, xi in zip(self.motions, xs)])
+        total = float(np.max(d) + self.machine_s)
+        return {"arms": float(sum(m.energy(xi) for m, xi in zip(self.motions, xs))),
+                "wait": float(np.sum(self.hold_goal_w * (total - d))),
+                "machine": self.machine_w * self.machine_s}
+
+    def energy(self, x: np.ndarray) -> float:
+        p = self.energy_parts(x)
+        return p["arms"] + p["wait"] + p["machine"]
+
+    def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
+        cs = [m.check(xi, n=n) for m, xi in zip(self.motions, self.per_arm(x))]
+        return {"vel_ratio": max(c["vel_ratio"] for c in cs), "acc_ratio": max(c["acc_ratio"] for c in cs),
+                "pos_ok": all(c["pos_ok"] for c in cs), "ok": all(c["ok"] for c in cs)}
+
+
 # ------------------------------------------------------------------------------------------------
 # state
 # ------------------------------------------------------------------------------------------------
@@ -219,7 +320,7 @@ class AssemblyState:
     capacity: np.ndarray  # (R,) int
     available: np.ndarray  # (R,) bool
     task_type: np.ndarray  # (T,) int, op index
-    eligible: np.ndarray  # (N_OPS, R) bool
+    eligible: np.ndarray  # (K, R) bool, K operations per job
     pred: np.ndarray  # (T,) int
     finished: np.ndarray  # (T,) bool
     started: np.ndarray  # (T,) bool
@@ -229,6 +330,9 @@ class AssemblyState:
     running: np.ndarray  # (R,) int task or -1
     job_next: np.ndarray  # (J,) int, next op not started
     job_ready: np.ndarray  # (J,) float, time the job's last started op ends
+    bound: np.ndarray | None = None  # (T,) int: workcell a task must run on (-1 any); routing "same_workcell"
+    reserved: np.ndarray | None = None  # (R,) int: job whose workpiece the workcell holds (-1 none); ditto
+    task_group: np.ndarray | None = None  # (T,) int: job of each task
 
 
 class TrajectoryLimits(ContinuousConstraint):
@@ -262,7 +366,11 @@ class TrajectoryLimits(ContinuousConstraint):
 
 
 class AssemblySpec(HybridSpec):
-    """The assembly logic: capacity, precedence, eligibility, availability; trajectory polytopes."""
+    """The assembly logic: capacity, precedence, eligibility, availability (and routing, when the
+    scenario binds jobs to workcells); trajectory polytopes.
+
+    ``n_continuous`` is 10 per arm of the largest workcell (10 for the single-arm reducer cells).
+    """
 
     n_features = N_FEATURES
     n_continuous = N_CONTINUOUS
@@ -270,63 +378,98 @@ class AssemblySpec(HybridSpec):
     def __init__(self, scenario: AssemblyScenario, physical_check: bool = True) -> None:
         self.sc = scenario
         self.allow_idle = False
+        self.K = K = scenario.n_ops
+        self.same_workcell = scenario.routing == "same_workcell"
         self.discrete = (Capacity(), Precedence(), Eligibility(), Availability())
+        if self.same_workcell:
+            self.discrete += (Binding(),)
         self.continuous = (TrajectoryLimits(self, physical=physical_check),)
+        self.n_arms = max(c.n_arms for c in scenario.workcells)
+        self.slice = N_CONTINUOUS * self.n_arms  # latent entries of one workcell's operation
+        self.per_workcell = scenario.latent == "per_workcell"
+        self.n_continuous = self.slice * (scenario.n_workcells if self.per_workcell else 1)
         R = scenario.n_workcells
         self._motor = _motor_items(scenario.motor)
         # poses: 0 = each cell's home, k + 1 = goal of op k
         self._paths: dict[tuple[int, int, int], Any] = {}
         self._blocks: dict[tuple[int, int, int], Block] = {}
-        self.t_min = np.zeros((R, N_OPS + 1, N_OPS))
-        self.e_fast = np.zeros((R, N_OPS + 1, N_OPS))
+        self.t_min = np.zeros((R, K + 1, K))
+        self.e_fast = np.zeros((R, K + 1, K))
         for r in range(R):
-            for p in range(N_OPS + 1):
-                for k in range(N_OPS):
+            for p in range(K + 1):
+                for k in range(K):
+                    if k not in scenario.workcells[r].eligible_ops and scenario.multi_arm:
+                        self.t_min[r, p, k] = np.nan
+                        self.e_fast[r, p, k] = np.nan
+                        continue
                     path = self.path(r, p, k)
                     self.t_min[r, p, k] = path.T_min
                     self.e_fast[r, p, k] = path.energy(path.time_optimal())
-        self.t_scale = float(np.mean(self.t_min))
-        self.e_scale = float(np.mean(self.e_fast))
-        self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
-                                 for p in range(N_OPS + 1)] for r in range(R)])
+        self.t_scale = float(np.nanmean(self.t_min))
+        self.e_scale = float(np.nanmean(self.e_fast))
+        if not scenario.multi_arm:
+            self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
+                                     for p in range(K + 1)] for r in range(R)])
+        else:  # every arm of the cell holds at its pose
+            self.hold_w = np.array([[sum(self.hold_arm_w(r, a, p) for a in range(scenario.workcells[r].n_arms))
+                                     for p in range(K + 1)] for r in range(R)])
 
-    def pose_q(self, r: int, p: int) -> np.ndarray:
-        return np.asarray(self.sc.workcells[r].home if p == 0 else self.sc.operations[p - 1].goal)
+    def pose_q(self, r: int, p: int, arm: int = 0) -> np.ndarray:
+        """Joint configuration of arm ``arm`` of workcell ``r`` at pose ``p`` (0 home, k + 1 goal of op k)."""
+        if p == 0:
+            return np.asarray(self.sc.workcells[r].all_arms[arm].home)
+        return np.asarray(self.sc.operations[p - 1].motions[arm].goal)
 
-    def path(self, r: int, pose: int, op: int) -> OperationMotion:
-        """The motion of operation ``op`` on workcell ``r`` whose arm stands at ``pose`` (cached)."""
+    def hold_arm_w(self, r: int, arm: int, p: int) -> float:
+        """Holding power [W] of arm ``arm`` of workcell ``r`` at pose ``p`` (unloaded)."""
+        a = self.sc.workcells[r].all_arms[arm]
+        return float(_arm(a.robot, self.sc.accel_limits, a.velocity_scale, self._motor).holding_power(
+            self.pose_q(r, p, arm), 0.0))
+
+    def path(self, r: int, pose: int, op: int) -> OperationMotion | CellMotion:
+        """The motion of operation ``op`` on workcell ``r`` whose arms stand at ``pose`` (cached):
+        an :class:`OperationMotion` for a single-arm cell without machine step, else a :class:`CellMotion`."""
         key = (r, pose, op)
         path = self._paths.get(key)
         if path is None:
             cell = self.sc.workcells[r]
             o = self.sc.operations[op]
-            args = (cell.robot, self.sc.accel_limits, cell.velocity_scale, self._motor)
-            approach = _path(*args, tuple(self.pose_q(r, pose)), o.pick, 0.0, self.sc.duration_ratio)
-            transfer = _path(*args, o.pick, o.goal, o.payload_kg, self.sc.duration_ratio)
-            path = OperationMotion(approach, transfer)
+            motions = []
+            for a, (arm, mo) in enumerate(zip(cell.all_arms, o.motions)):
+                args = (arm.robot, self.sc.accel_limits, arm.velocity_scale, self._motor)
+                approach = _path(*args, tuple(self.pose_q(r, pose, a)), mo.pick, 0.0, self.sc.duration_ratio)
+                transfer = _path(*args, mo.pick, mo.goal, mo.payload_kg, self.sc.duration_ratio)
+                motions.append(OperationMotion(approach, transfer))
+            if len(motions) == 1 and o.machine_s == 0.0:
+                path = motions[0]
+            else:
+                path = CellMotion(motions, o.machine_s, cell.machine_power_w,
+                                  [self.hold_arm_w(r, a, op + 1) for a in range(len(motions))])
             self._paths[key] = path
         return path
 
     # -- discrete universe -----------------------------------------------------------------------
     def candidates(self, state: AssemblyState) -> Candidates:
-        jobs = np.flatnonzero(state.job_next < N_OPS)
+        K = self.K
+        jobs = np.flatnonzero(state.job_next < K)
         R = len(state.load)
         # the universe: each unfinished job's next operation on every workcell with a free slot
         # (a busy workcell could never be feasible; the constraints still decide the rest)
         free = np.flatnonzero(state.load < state.capacity)
-        tasks = np.repeat(jobs * N_OPS + state.job_next[jobs], len(free))
+        tasks = np.repeat(jobs * K + state.job_next[jobs], len(free))
         res = np.tile(free, len(jobs))
-        op = tasks % N_OPS
+        op = tasks % K
         pose = state.pose[res]
         feats = np.empty((len(tasks), N_FEATURES))
         feats[:, 0] = 1.0
-        feats[:, 1] = (N_OPS - op) / N_OPS
-        feats[:, 2] = -self.t_min[res, pose, op] / self.t_scale
-        feats[:, 3] = -self.e_fast[res, pose, op] / self.e_scale
-        jw = np.clip(state.now - state.job_ready[tasks // N_OPS], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
+        feats[:, 1] = (K - op) / K
+        # an ineligible pair (NaN: no motion) is masked by the eligibility constraint anyway
+        feats[:, 2] = -np.nan_to_num(self.t_min[res, pose, op]) / self.t_scale
+        feats[:, 3] = -np.nan_to_num(self.e_fast[res, pose, op]) / self.e_scale
+        jw = np.clip(state.now - state.job_ready[tasks // K], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
         feats[:, 4] = jw
         feats[:, 5] = np.clip(state.now - state.idle_since[res], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
-        feats[:, 6] = op / (N_OPS - 1)
+        feats[:, 6] = op / max(K - 1, 1)
         slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R)}
         idle_ok = self.allow_idle and bool(np.any(state.running >= 0))
         return Candidates(tasks, res, feats, slots, allow_unassigned=idle_ok)
@@ -343,7 +486,8 @@ class AssemblySpec(HybridSpec):
             shape0 = path.scaling.default_shape()
             dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
             dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)] for seg in path.segments])
-            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key)
+            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, label=key,
+                        latent_offset=r * self.slice if self.per_workcell else 0)
             self._blocks[key] = blk
         return blk
 
@@ -354,12 +498,80 @@ class AssemblySpec(HybridSpec):
 # ------------------------------------------------------------------------------------------------
 # environment
 # ------------------------------------------------------------------------------------------------
+ELEVATOR_RE = re.compile(r"^assembly/elevator-([0-9]+)$")
+
+
+def rollout_statistics(data: dict[str, Any], episodes: int, seed: int = 0) -> dict[str, Any]:
+    """Normalisation statistics of a scenario dict from random feasible rollouts: the ``random``
+    policy (uniform latent through the projection), seeds ``seed .. seed + episodes - 1``."""
+    from cps_lirl.envs.assembly_scenario import parse_scenario
+
+    env = AssemblyEnv(parse_scenario({k: v for k, v in data.items() if k != "normalisation"}))
+    space = env.action_space
+    ms, es = [], []
+    for ep in range(seed, seed + episodes):
+        rng = np.random.default_rng(ep)
+        env.reset(seed=ep)
+        done = False
+        while not done:
+            _, _, term, trunc, info = env.step(rng.uniform(space.low, space.high))
+            done = term or trunc
+        m = info["episode_metrics"]
+        if m["violations"] != 0 or m["completed"] != 1.0:
+            raise RuntimeError(f"random rollout {ep} of {data.get('name')}: {m['violations']} violations, "
+                               f"completed {m['completed']}")
+        ms.append(m["makespan"])
+        es.append(m["energy"])
+    ddof = 1 if episodes > 1 else 0
+    return {"makespan_mean": float(np.mean(ms)), "makespan_std": max(float(np.std(ms, ddof=ddof)), 1e-9),
+            "energy_mean": float(np.mean(es)), "energy_std": max(float(np.std(es, ddof=ddof)), 1e-9),
+            "episodes": int(episodes), "seed": int(seed), "policy": "random"}
+
+
+def elevator_episodes(jobs: int) -> int:
+    """Random rollouts behind the statistics of a generated ``elevator-<N>`` (fewer for big orders)."""
+    return int(min(100, max(10, 1000 // max(jobs, 1))))
+
+
+@functools.lru_cache(maxsize=8)
+def elevator_scenario(jobs: int) -> AssemblyScenario:
+    """``assembly/elevator-<jobs>``: the pilot's line definition (``elevator-pilot.json``) with ``jobs``
+    workpieces. A shipped file of that name wins; otherwise the normalisation statistics are computed
+    here from :func:`elevator_episodes` random feasible rollouts (recorded in the scenario)."""
+    import json
+
+    from cps_lirl.envs.assembly_scenario import parse_scenario
+
+    if not isinstance(jobs, int) or jobs < 1:
+        raise ConfigError("scenario assembly/elevator-<N>", "N", f"is {jobs!r}", "an integer >= 1 (or 'pilot')")
+    name = f"assembly/elevator-{jobs}"
+    try:
+        return load_scenario(scenario_file(name))
+    except UserError:
+        pass
+    pilot = json.loads(scenario_file("assembly/elevator-pilot").read_text())
+    if jobs == pilot["jobs"]:
+        return load_scenario(scenario_file("assembly/elevator-pilot"))
+    data = {k: v for k, v in pilot.items() if k != "normalisation"}
+    data.update(name=name, jobs=jobs,
+                description=str(pilot.get("description", "")).replace(f"{pilot['jobs']} workpieces", f"{jobs} workpieces"))
+    n = elevator_episodes(jobs)
+    t0 = time.perf_counter()
+    data["normalisation"] = rollout_statistics(data, n)
+    log.info("%s: generated from elevator-pilot, normalisation from %d random rollouts in %.1f s", name, n,
+             time.perf_counter() - t0)
+    return parse_scenario(data, where=name)
+
+
 def resolve_scenario(scenario: str | Path | AssemblyScenario) -> AssemblyScenario:
     if isinstance(scenario, AssemblyScenario):
         return scenario
     p = Path(str(scenario))
     if p.suffix == ".json" and p.exists():
         return load_scenario(p)
+    m = ELEVATOR_RE.match(str(scenario))
+    if m:
+        return elevator_scenario(int(m.group(1)))
     return load_scenario(scenario_file(str(scenario)))
 
 
@@ -392,7 +604,8 @@ class AssemblyEnv(gym.Env):
         self.projector = Projector(self.spec_logic, backend=qp_backend)
         J, R = self.sc.jobs, self.sc.n_workcells
         self.J, self.R = J, R
-        self.max_steps = int(max_steps) if max_steps else 20 * J * N_OPS
+        self.K = K = self.sc.n_ops
+        self.max_steps = int(max_steps) if max_steps else 20 * J * K
         norm = self.sc.normalisation
         if norm is None:  # un-normalised scenario (e.g. while computing the statistics)
             self.norm = (0.0, 1.0, 0.0, 1.0)
@@ -406,9 +619,9 @@ class AssemblyEnv(gym.Env):
             "cell_available": spaces.Box(0.0, 1.0, (R,), np.float32),
             "progress": spaces.Box(0.0, 1.0, (1,), np.float32),
         })
-        dim = self.spec_logic.latent_dim if projection == "lirl" else 2 + N_CONTINUOUS
+        dim = self.spec_logic.latent_dim if projection == "lirl" else 2 + self.spec_logic.n_continuous
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
-        self._eligible = np.zeros((N_OPS, R), dtype=bool)
+        self._eligible = np.zeros((K, R), dtype=bool)
         for r, c in enumerate(self.sc.workcells):
             self._eligible[list(c.eligible_ops), r] = True
         self.state: AssemblyState | None = None
@@ -425,10 +638,10 @@ class AssemblyEnv(gym.Env):
         ts = self.spec_logic.t_scale
         job_busy = np.clip((s.job_ready - s.now) / ts, 0.0, 10.0)
         return {
-            "job_progress": (np.minimum(s.job_next, N_OPS) / N_OPS).astype(np.float32),
+            "job_progress": (np.minimum(s.job_next, self.K) / self.K).astype(np.float32),
             "job_busy": job_busy.astype(np.float32),
             "cell_busy": np.clip((s.free_at - s.now) / ts, 0.0, 10.0).astype(np.float32),
-            "cell_pose": (s.pose / N_OPS).astype(np.float32),
+            "cell_pose": (s.pose / self.K).astype(np.float32),
             "cell_available": s.available.astype(np.float32),
             "progress": np.array([s.started.mean()], dtype=np.float32),
         }
@@ -470,6 +683,8 @@ class AssemblyEnv(gym.Env):
             done = busy & (s.free_at <= t_next)
             for r in np.flatnonzero(done):
                 task = s.running[r]
+                if s.reserved is not None and task % self.K == self.K - 1:
+                    s.reserved[r] = -1  # the workpiece leaves the workcell with its last operation
                 s.finished[task] = True
                 s.running[r] = -1
                 s.load[r] = 0
@@ -490,7 +705,7 @@ class AssemblyEnv(gym.Env):
         self._ops_energy -= rec["energy"] - rec["energy"] * min(elapsed / d, 1.0)
         self._dwell_energy -= rec["energy_dwell"] - rec["dwell_power"] * max(elapsed - d, 0.0)
         rec.update({"interrupted": True, "end": s.now, "energy_partial": partial})
-        op, job = task % N_OPS, task // N_OPS
+        op, job = task % self.K, task // self.K
         s.started[task] = False
         s.running[r] = -1
         s.load[r] = 0
@@ -523,17 +738,18 @@ class AssemblyEnv(gym.Env):
     # -- gym API -----------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        J, R = self.J, self.R
-        T = J * N_OPS
+        J, R, K = self.J, self.R, self.K
+        T = J * K
         tasks = np.arange(T)
         self.state = AssemblyState(
             now=0.0,
             load=np.zeros(R, dtype=np.int64), capacity=np.ones(R, dtype=np.int64),
-            available=np.ones(R, dtype=bool), task_type=tasks % N_OPS, eligible=self._eligible,
-            pred=np.where(tasks % N_OPS == 0, -1, tasks - 1), finished=np.zeros(T, dtype=bool),
+            available=np.ones(R, dtype=bool), task_type=tasks % K, eligible=self._eligible,
+            pred=np.where(tasks % K == 0, -1, tasks - 1), finished=np.zeros(T, dtype=bool),
             started=np.zeros(T, dtype=bool), pose=np.zeros(R, dtype=np.int64), free_at=np.zeros(R),
             idle_since=np.zeros(R), running=np.full(R, -1, dtype=np.int64), job_next=np.zeros(J, dtype=np.int64),
-            job_ready=np.zeros(J),
+            job_ready=np.zeros(J), bound=np.full(T, -1, dtype=np.int64), reserved=np.full(R, -1, dtype=np.int64),
+            task_group=tasks // K,
         )
         self.records = []
         self._fail_at = np.full(R, np.inf)
@@ -560,7 +776,7 @@ class AssemblyEnv(gym.Env):
         e_ops = 0.0
         for (task, r), x in zip(pairs, xs):
             task, r = int(task), int(r)
-            op, job = task % N_OPS, task // N_OPS
+            op, job = task % self.K, task // self.K
             pose = int(s.pose[r])
             path = self.spec_logic.path(r, pose, op)
             x = np.asarray(x, dtype=np.float64)
@@ -580,6 +796,8 @@ class AssemblyEnv(gym.Env):
             self.records.append({"job": job, "op": op, "robot": r, "start": start, "end": end, "energy": energy,
                                  "x": x.copy(), "pose_from": pose, "motion_duration": d, "dwell": dwell,
                                  "dwell_power": dwell_w, "energy_dwell": dwell_w * dwell, "interrupted": False})
+            if isinstance(path, CellMotion):
+                self.records[-1]["energy_parts"] = path.energy_parts(x)
             self._dwell_energy += dwell_w * dwell
             self._dwell_time += dwell
             e_ops += dwell_w * dwell
@@ -590,6 +808,9 @@ class AssemblyEnv(gym.Env):
             s.pose[r] = op + 1
             s.job_next[job] = op + 1
             s.job_ready[job] = end
+            if self.spec_logic.same_workcell:
+                s.bound[job * self.K:(job + 1) * self.K] = r
+                s.reserved[r] = job
             e_ops += energy
         return e_ops
 
@@ -599,8 +820,9 @@ class AssemblyEnv(gym.Env):
         a = np.clip(np.nan_to_num(np.asarray(a, dtype=np.float64), nan=0.0), -1.0, 1.0)
         job = min(int((a[0] + 1.0) / 2.0 * self.J), self.J - 1)
         r = min(int((a[1] + 1.0) / 2.0 * self.R), self.R - 1)
+        K = self.K
         op = int(s.job_next[job])
-        task = job * N_OPS + min(op, N_OPS - 1) if op < N_OPS else job * N_OPS + N_OPS - 1
+        task = job * K + min(op, K - 1) if op < K else job * K + K - 1
         path = self.spec_logic.path(r, int(s.pose[r]), int(s.task_type[task]))
         lb, ub = path.bounds()
         x = lb + 0.5 * (a[2:2 + len(lb)] + 1.0) * (ub - lb)
@@ -661,9 +883,23 @@ class AssemblyEnv(gym.Env):
         mc, sc_, me, se = self.norm
         return -(self.alpha * (makespan - mc) / sc_ + (1 - self.alpha) * (energy - me) / se)
 
+    def utilisation(self) -> np.ndarray:
+        """Per workcell: time it ran operations (an interrupted one until its breakdown) / makespan."""
+        busy = np.zeros(self.R)
+        for rec in self.records:
+            busy[rec["robot"]] += rec["end"] - rec["start"]
+        makespan = self._makespan_so_far()
+        return busy / makespan if makespan > 0 else busy
+
     def episode_metrics(self) -> dict[str, float]:
         s = self.state
         makespan = self._makespan_so_far()
+        extra: dict[str, float] = {f"utilisation_{r}": float(u) for r, u in enumerate(self.utilisation())}
+        if self.sc.multi_arm:  # completed operations' parts (the machine's and the waiting arms' energy)
+            parts = [rec["energy_parts"] for rec in self.records if "energy_parts" in rec and not rec["interrupted"]]
+            extra["energy_machine"] = float(sum(p["machine"] for p in parts))
+            extra["energy_arms_wait"] = float(sum(p["wait"] for p in parts))
+            extra["energy_robots"] = float(self._energy - extra["energy_machine"])
         return {
             "makespan": makespan,
             "energy": self._energy,
@@ -681,7 +917,7 @@ class AssemblyEnv(gym.Env):
             "noise": self.time_noise,
             "noise_dwell_time": self._dwell_time,
             "breakdown_p": self.breakdown_p,
-        }
+        } | extra
 
     def export_record(self, directory: str | Path, samples: int = 25) -> list[Path]:
         """Write ``schedule.json`` and ``robot.json`` for the most recent episode (atomically)."""
@@ -693,26 +929,26 @@ class AssemblyEnv(gym.Env):
         for rec in self.records:
             path = self.spec_logic.path(rec["robot"], rec["pose_from"], rec["op"])
             x = rec["x"]
-            smp = path.samples(x, n=max(samples, 25))
-            ops.append({
+            op = {
                 "job": rec["job"], "op": rec["op"], "op_name": self.sc.operations[rec["op"]].name,
                 "robot": rec["robot"], "start": rec["start"], "end": rec["end"], "duration": rec["end"] - rec["start"],
                 "energy": rec.get("energy_partial", rec["energy"] + rec.get("energy_dwell", 0.0)),
                 "motion_duration": rec.get("motion_duration", rec["end"] - rec["start"]),
                 "dwell": rec.get("dwell", 0.0), "interrupted": bool(rec.get("interrupted", False)),
-                "payload_kg": path.payload_kg,
-                "q_start": path.q_start.tolist(), "q_goal": path.q_goal.tolist(),
-                "q_pick": path.q_pick.tolist(),
-                "trajectory": {
-                    "type": "two straight joint-space segments (approach unloaded, transfer loaded), each with a "
-                            "clamped uniform cubic B-spline time scaling s(t/T) from rest to rest",
-                    "segments": [{"name": name, "q_from": seg.q_start.tolist(), "q_to": seg.q_goal.tolist(),
-                                  "payload_kg": seg.payload_kg, "T": float(xs[0]), "shape": xs[1:].tolist(),
-                                  "sigma": seg.scaling.full(xs[1:]).tolist(), "knots": seg.scaling.knots.tolist()}
-                                 for name, seg, xs in zip(("approach", "transfer"), path.segments, path.split(x))],
-                },
-                "samples": {"t": (rec["start"] + smp["t"]).tolist(), "q": smp["q"].tolist(), "qd": smp["qd"].tolist()},
-            })
+            }
+            if isinstance(path, CellMotion):
+                cell = self.sc.workcells[rec["robot"]]
+                d_arms = path.arm_durations(x)
+                t_machine = rec["start"] + float(np.max(d_arms))
+                op["arms"] = [{"arm": a, "model": cell.all_arms[a].robot, "motion_duration": float(d_arms[a]),
+                               "energy_motion": float(m.energy(xa)), **_motion_export(m, xa, rec["start"], samples)}
+                              for a, (m, xa) in enumerate(zip(path.motions, path.per_arm(x)))]
+                op["machine"] = {"start": t_machine, "end": t_machine + path.machine_s, "duration": path.machine_s,
+                                 "power_w": path.machine_w, "energy": path.machine_w * path.machine_s}
+                op["energy_parts"] = dict(rec["energy_parts"])
+            else:
+                op.update(_motion_export(path, x, rec["start"], samples))
+            ops.append(op)
         m = self.episode_metrics()
         schedule = {"scenario": self.scenario_name, "alpha": self.alpha, "makespan": m["makespan"],
                     "energy": m["energy"], "energy_ops": m["energy_ops"], "energy_holding": m["energy_holding"],
@@ -720,19 +956,45 @@ class AssemblyEnv(gym.Env):
                     "operations": ops}
         robots = []
         for r, cell in enumerate(self.sc.workcells):
-            arm = self.spec_logic.path(r, 0, 0).arm
-            robots.append({"robot": r, "model": cell.robot, "urdf": str(arm.urdf_path), "urdf_file": arm.urdf_path.name,
-                           "joint_names": list(arm.joint_names),
-                           "velocity_limits": arm.velocity_limits.tolist(), "velocity_scale": cell.velocity_scale,
-                           "acceleration_limits": arm.accel_limits.tolist(), "home": list(cell.home)})
+            path0 = self.spec_logic.path(r, 0, cell.eligible_ops[0])
+            arms = [m.arm for m in path0.motions] if isinstance(path0, CellMotion) else [path0.arm]
+            entries = [{"model": a.robot, "urdf": str(arm.urdf_path), "urdf_file": arm.urdf_path.name,
+                        "joint_names": list(arm.joint_names), "velocity_limits": arm.velocity_limits.tolist(),
+                        "velocity_scale": a.velocity_scale, "acceleration_limits": arm.accel_limits.tolist(),
+                        "home": list(a.home)} for a, arm in zip(cell.all_arms, arms)]
+            entry = {"robot": r, **entries[0]}
+            if isinstance(path0, CellMotion):  # a multi-arm cell: every arm; entry 0's fields are arm 0's
+                entry.update(name=cell.name, arms=[{"arm": i, **e} for i, e in enumerate(entries)],
+                             machine_power_w=cell.machine_power_w)
+            robots.append(entry)
         p1 = atomic_write_json(directory / "schedule.json", schedule)
         p2 = atomic_write_json(directory / "robot.json", {"units": {"velocity": "rad/s", "acceleration": "rad/s^2"},
                                                           "workcells": robots})
         return [p1, p2]
 
 
+def _motion_export(path: OperationMotion, x: np.ndarray, start: float, samples: int) -> dict[str, Any]:
+    """One arm's motion in ``schedule.json``: poses, both segments' parameters, samples in time."""
+    smp = path.samples(x, n=max(samples, 25))
+    return {
+        "payload_kg": path.payload_kg,
+        "q_start": path.q_start.tolist(), "q_goal": path.q_goal.tolist(),
+        "q_pick": path.q_pick.tolist(),
+        "trajectory": {
+            "type": "two straight joint-space segments (approach unloaded, transfer loaded), each with a "
+                    "clamped uniform cubic B-spline time scaling s(t/T) from rest to rest",
+            "segments": [{"name": name, "q_from": seg.q_start.tolist(), "q_to": seg.q_goal.tolist(),
+                          "payload_kg": seg.payload_kg, "T": float(xs[0]), "shape": xs[1:].tolist(),
+                          "sigma": seg.scaling.full(xs[1:]).tolist(), "knots": seg.scaling.knots.tolist()}
+                         for name, seg, xs in zip(("approach", "transfer"), path.segments, path.split(x))],
+        },
+        "samples": {"t": (start + smp["t"]).tolist(), "q": smp["q"].tolist(), "qd": smp["qd"].tolist()},
+    }
+
+
 def scenario_summary(env: AssemblyEnv) -> dict[str, Any]:
     return {"name": env.scenario_name, "jobs": env.J, "workcells": env.R, "alpha": env.alpha}
 
 
-__all__ = ["AssemblyEnv", "AssemblySpec", "AssemblyState", "TrajectoryLimits"]
+__all__ = ["AssemblyEnv", "AssemblySpec", "AssemblyState", "CellMotion", "OperationMotion", "TrajectoryLimits",
+           "elevator_scenario", "rollout_statistics"]

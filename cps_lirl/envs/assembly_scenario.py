@@ -17,6 +17,24 @@ A scenario is a JSON file under ``scenarios/assembly/``::
     }
 
 Every workcell may run every operation unless ``eligible_ops`` says otherwise.
+
+Generalisations (the elevator door-header lines use them; the reducer files use none):
+
+* ``"operations_per_job"`` (1..20, default :data:`N_OPS` = 5, the reducer's) says how many
+  operations each job has; ``operations`` must list exactly that many, in process order;
+* a workcell with several arms lists them: ``"arms": [{"robot", "home", "velocity_scale"}, ...]``
+  (instead of the single-arm ``robot``/``home``/``velocity_scale``), and then every operation
+  eligible on it lists one motion per arm: ``"arms": [{"pick", "goal", "payload_kg"}, ...]``
+  (instead of ``pick``/``goal``/``payload_kg``);
+* an operation may end with a machine step: ``"machine_s"`` seconds (default 0) during which the
+  workcell's machine draws ``"machine_power_w"`` (a workcell field, default 0 W);
+* ``"routing": "same_workcell"`` binds a job to the workcell its first operation runs on (all of a
+  workpiece's operations run on one line), and that workcell takes no other job until the job's
+  last operation has finished (the workpiece sits in its fixture); the default ``"free"`` lets
+  every operation go anywhere;
+* ``"latent": "per_workcell"`` gives each workcell its own slice of the latent's continuous part
+  (so operations assigned at the same decision point can get different speeds); the default
+  ``"shared"`` decodes every assigned operation from the same entries.
 """
 
 from __future__ import annotations
@@ -30,8 +48,29 @@ import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 
-N_OPS = 5
+N_OPS = 5  #: operations per job of the reducer scenario files
+MAX_OPS = 20
 ROBOTS = ("ur3", "ur5", "ur10")
+ROUTINGS = ("free", "same_workcell")
+LATENTS = ("shared", "per_workcell")
+
+
+@dataclass(frozen=True)
+class ArmMotion:
+    """One arm's part of an operation: approach ``pick`` unloaded, carry ``payload_kg`` to ``goal``."""
+
+    pick: tuple[float, ...]
+    goal: tuple[float, ...]
+    payload_kg: float
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One arm of a workcell."""
+
+    robot: str
+    home: tuple[float, ...]
+    velocity_scale: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -42,6 +81,12 @@ class OperationType:
     pick: tuple[float, ...]
     goal: tuple[float, ...]
     payload_kg: float
+    arms: tuple[ArmMotion, ...] = ()  #: one motion per arm of the workcell (first = pick/goal/payload_kg)
+    machine_s: float = 0.0  #: machine step after the arms' motions [s]
+
+    @property
+    def motions(self) -> tuple[ArmMotion, ...]:
+        return self.arms or (ArmMotion(self.pick, self.goal, self.payload_kg),)
 
 
 @dataclass(frozen=True)
@@ -50,6 +95,17 @@ class Workcell:
     home: tuple[float, ...]
     eligible_ops: tuple[int, ...]
     velocity_scale: float = 1.0
+    arms: tuple[Arm, ...] = ()  #: every arm of the cell (first = robot/home/velocity_scale)
+    machine_power_w: float = 0.0  #: machine power during an operation's machine step [W]
+    name: str = ""
+
+    @property
+    def all_arms(self) -> tuple[Arm, ...]:
+        return self.arms or (Arm(self.robot, self.home, self.velocity_scale),)
+
+    @property
+    def n_arms(self) -> int:
+        return len(self.all_arms)
 
 
 @dataclass(frozen=True)
@@ -76,10 +132,22 @@ class AssemblyScenario:
     normalisation: Normalisation | None
     path: Path | None = None
     raw: dict[str, Any] = field(default_factory=dict)
+    routing: str = "free"
+    latent: str = "shared"
 
     @property
     def n_workcells(self) -> int:
         return len(self.workcells)
+
+    @property
+    def n_ops(self) -> int:
+        """Operations per job."""
+        return len(self.operations)
+
+    @property
+    def multi_arm(self) -> bool:
+        """Whether any workcell has more than one arm or any operation a machine step."""
+        return any(c.n_arms > 1 for c in self.workcells) or any(o.machine_s > 0 for o in self.operations)
 
 
 def _vec(where: str, name: str, value: Any, n: int = 6) -> tuple[float, ...]:
@@ -113,17 +181,38 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
     jobs = data["jobs"]
     if not isinstance(jobs, int) or isinstance(jobs, bool) or not (1 <= jobs <= 10_000):
         raise ConfigError(where, "jobs", f"is {jobs!r}", "an integer in [1, 10000]")
+    n_ops = data.get("operations_per_job", N_OPS)
+    if not isinstance(n_ops, int) or isinstance(n_ops, bool) or not (1 <= n_ops <= MAX_OPS):
+        raise ConfigError(where, "operations_per_job", f"is {n_ops!r}", f"an integer in [1, {MAX_OPS}]")
     ops_raw = data["operations"]
-    if not isinstance(ops_raw, list) or len(ops_raw) != N_OPS:
+    if not isinstance(ops_raw, list) or len(ops_raw) != n_ops:
         raise ConfigError(where, "operations", f"has {len(ops_raw) if isinstance(ops_raw, list) else 'no'} entries",
-                          f"a list of exactly {N_OPS} operations")
+                          f"a list of exactly {n_ops} operations (operations_per_job, default {N_OPS})")
     ops = []
     for i, o in enumerate(ops_raw):
         w = f"{where}: operations[{i}]"
         if not isinstance(o, dict):
-            raise ConfigError(w, "<entry>", "is not an object", "an object with name, pick, goal, payload_kg")
-        ops.append(OperationType(str(o.get("name", f"op{i}")), _vec(w, "pick", o.get("pick")), _vec(w, "goal", o.get("goal")),
-                                 _num(w, "payload_kg", o.get("payload_kg", 0.0), 0.0, 50.0, "a mass in kg")))
+            raise ConfigError(w, "<entry>", "is not an object", "an object with name, pick, goal, payload_kg (or arms)")
+        machine_s = _num(w, "machine_s", o.get("machine_s", 0.0), 0.0, 3600.0, "a duration in s")
+        if "arms" in o:
+            arms_raw = o["arms"]
+            if not isinstance(arms_raw, list) or not (1 <= len(arms_raw) <= 8):
+                raise ConfigError(w, "arms", f"is {arms_raw!r}", "a list of 1..8 arm motions {pick, goal, payload_kg}")
+            motions = []
+            for a_i, a in enumerate(arms_raw):
+                wa = f"{w}: arms[{a_i}]"
+                if not isinstance(a, dict):
+                    raise ConfigError(wa, "<entry>", "is not an object", "an object with pick, goal, payload_kg")
+                motions.append(ArmMotion(_vec(wa, "pick", a.get("pick")), _vec(wa, "goal", a.get("goal")),
+                                         _num(wa, "payload_kg", a.get("payload_kg", 0.0), 0.0, 50.0, "a mass in kg")))
+            m0 = motions[0]
+            ops.append(OperationType(str(o.get("name", f"op{i}")), m0.pick, m0.goal, m0.payload_kg,
+                                     tuple(motions) if len(motions) > 1 else (), machine_s))
+        else:
+            ops.append(OperationType(str(o.get("name", f"op{i}")), _vec(w, "pick", o.get("pick")),
+                                     _vec(w, "goal", o.get("goal")),
+                                     _num(w, "payload_kg", o.get("payload_kg", 0.0), 0.0, 50.0, "a mass in kg"),
+                                     (), machine_s))
     wc_raw = data["workcells"]
     if not isinstance(wc_raw, list) or not (1 <= len(wc_raw) <= 64):
         raise ConfigError(where, "workcells", "is not a list of 1..64 workcells", "a non-empty list")
@@ -131,16 +220,39 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
     for i, c in enumerate(wc_raw):
         w = f"{where}: workcells[{i}]"
         if not isinstance(c, dict):
-            raise ConfigError(w, "<entry>", "is not an object", "an object with robot, home")
-        robot = c.get("robot", "ur5")
-        if robot not in ROBOTS:
-            raise ConfigError(w, "robot", f"is {robot!r}", ROBOTS)
-        elig = c.get("eligible_ops", list(range(N_OPS)))
-        if not isinstance(elig, list) or not all(isinstance(k, int) and 0 <= k < N_OPS for k in elig) or not elig:
-            raise ConfigError(w, "eligible_ops", f"is {elig!r}", f"a non-empty list of operation indices 0..{N_OPS - 1}")
-        cells.append(Workcell(robot, _vec(w, "home", c.get("home")), tuple(sorted(set(elig))),
-                              _num(w, "velocity_scale", c.get("velocity_scale", 1.0), 0.05, 1.0, "a factor")))
-    for k in range(N_OPS):
+            raise ConfigError(w, "<entry>", "is not an object", "an object with robot, home (or arms)")
+        if "arms" in c:
+            arms_raw = c["arms"]
+            if not isinstance(arms_raw, list) or not (1 <= len(arms_raw) <= 8):
+                raise ConfigError(w, "arms", f"is {arms_raw!r}", "a list of 1..8 arms {robot, home, velocity_scale}")
+            arms = []
+            for a_i, a in enumerate(arms_raw):
+                wa = f"{w}: arms[{a_i}]"
+                if not isinstance(a, dict):
+                    raise ConfigError(wa, "<entry>", "is not an object", "an object with robot, home")
+                robot = a.get("robot", "ur5")
+                if robot not in ROBOTS:
+                    raise ConfigError(wa, "robot", f"is {robot!r}", ROBOTS)
+                arms.append(Arm(robot, _vec(wa, "home", a.get("home")),
+                                _num(wa, "velocity_scale", a.get("velocity_scale", 1.0), 0.05, 1.0, "a factor")))
+        else:
+            robot = c.get("robot", "ur5")
+            if robot not in ROBOTS:
+                raise ConfigError(w, "robot", f"is {robot!r}", ROBOTS)
+            arms = [Arm(robot, _vec(w, "home", c.get("home")),
+                        _num(w, "velocity_scale", c.get("velocity_scale", 1.0), 0.05, 1.0, "a factor"))]
+        elig = c.get("eligible_ops", list(range(n_ops)))
+        if not isinstance(elig, list) or not all(isinstance(k, int) and 0 <= k < n_ops for k in elig) or not elig:
+            raise ConfigError(w, "eligible_ops", f"is {elig!r}", f"a non-empty list of operation indices 0..{n_ops - 1}")
+        for k in elig:
+            if len(ops[k].motions) != len(arms):
+                raise ConfigError(w, "arms", f"has {len(arms)} arm(s) but operations[{k}] ({ops[k].name}) gives "
+                                  f"{len(ops[k].motions)} arm motion(s)", "one motion per arm of every eligible workcell")
+        power = _num(w, "machine_power_w", c.get("machine_power_w", 0.0), 0.0, 1e6, "a power in W")
+        a0 = arms[0]
+        cells.append(Workcell(a0.robot, a0.home, tuple(sorted(set(elig))), a0.velocity_scale,
+                              tuple(arms) if len(arms) > 1 else (), power, str(c.get("name", ""))))
+    for k in range(n_ops):
         if not any(k in c.eligible_ops for c in cells):
             raise ConfigError(where, "workcells", f"leave operation {k} ({ops[k].name}) without an eligible workcell",
                               "every operation eligible on at least one workcell")
@@ -156,6 +268,12 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
     if not isinstance(motor, dict):
         raise ConfigError(where, "motor", "is not an object", "an object with copper_coeff, standby_w")
     alpha = check_alpha(data.get("alpha", 0.5), where)
+    routing = data.get("routing", "free")
+    if routing not in ROUTINGS:
+        raise ConfigError(where, "routing", f"is {routing!r}", ROUTINGS)
+    latent = data.get("latent", "shared")
+    if latent not in LATENTS:
+        raise ConfigError(where, "latent", f"is {latent!r}", LATENTS)
     norm = None
     if "normalisation" in data and data["normalisation"] is not None:
         n = data["normalisation"]
@@ -167,7 +285,8 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
                              _num(w, "energy_mean", n.get("energy_mean"), 0.0),
                              _num(w, "energy_std", n.get("energy_std"), 1e-9),
                              int(n.get("episodes", 0)), int(n.get("seed", 0)), str(n.get("policy", "random")))
-    return AssemblyScenario(str(data["name"]), jobs, ops, cells, acc_t, ratio, motor, alpha, norm, raw=data)
+    return AssemblyScenario(str(data["name"]), jobs, ops, cells, acc_t, ratio, motor, alpha, norm, raw=data,
+                            routing=routing, latent=latent)
 
 
 def load_scenario(path: str | Path) -> AssemblyScenario:
