@@ -8,6 +8,7 @@ Unknown or duplicate names raise with the list of known ones.
 from __future__ import annotations
 
 import importlib
+import re
 from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -88,9 +89,18 @@ class ScenarioRegistry(Registry):
     FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.envs.assembly:AssemblyEnv"),
                     ({"chargers", "grid"}, "evgrid", "cps_lirl.envs.evgrid:EVGridEnv"))
 
+    #: ``assembly/elevator-<N>``: the elevator door-header lines with an order of N workpieces
+    ELEVATOR = re.compile(r"^assembly/elevator-([0-9]+)$")
+
     def entry(self, name: str) -> Entry:
         if name in self._entries:
             return self._entries[name]
+        m = self.ELEVATOR.match(name)
+        if m:
+            if int(m.group(1)) < 1:
+                raise UserError(f"scenario {name!r}: the order needs at least 1 workpiece (assembly/elevator-<N>, N >= 1)")
+            return Entry(name, "cps_lirl.envs.assembly:AssemblyEnv", {"scenario": name},
+                         f"elevator door-header lines, {int(m.group(1))} workpieces (from elevator-pilot)", "assembly")
         path = Path(name)
         if path.suffix == ".json" and path.is_file():
             import json
@@ -108,7 +118,7 @@ class ScenarioRegistry(Registry):
         return super().entry(name)
 
     def __contains__(self, name: str) -> bool:
-        return name in self._entries
+        return name in self._entries or bool(self.ELEVATOR.match(name))
 
 
 SCENARIOS = ScenarioRegistry("scenario")
@@ -119,6 +129,10 @@ POLICIES = Registry("policy")
 for _name in ("J10R3", "J20R3", "J50R5", "J100R5"):
     SCENARIOS.register(f"assembly/{_name}", "cps_lirl.envs.assembly:AssemblyEnv", scenario=f"assembly/{_name}",
                        domain="assembly", description=f"robotic reducer assembly {_name}")
+SCENARIOS.register("assembly/elevator-pilot", "cps_lirl.envs.assembly:AssemblyEnv", scenario="assembly/elevator-pilot",
+                   domain="assembly", description="elevator door-header lines, 5-workpiece pilot order (2 lines x 2 UR10)")
+SCENARIOS.register("assembly/elevator-20", "cps_lirl.envs.assembly:AssemblyEnv", scenario="assembly/elevator-20",
+                   domain="assembly", description="elevator door-header lines, 20 workpieces; any assembly/elevator-<N>")
 SCENARIOS.register("evgrid/default", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/default", domain="evgrid",
                    description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
 SCENARIOS.register("evgrid/large", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/large", domain="evgrid",
@@ -171,6 +185,8 @@ POLICIES.register("cpsat-ref", "cps_lirl.planners.assembly:CPSatRefPolicy", doma
                   description="CP-SAT over allocation, sequencing and 8+ trajectory modes; weighted objective, bound, gap")
 POLICIES.register("dispatch", "cps_lirl.planners.assembly:DispatchPolicy", domain="assembly",
                   description="non-delay FIFO dispatching at energy-optimal trajectories")
+POLICIES.register("line0-first", "cps_lirl.planners.assembly:LineFirstPolicy", domain="assembly",
+                  description="elevator plant rule: fill line 0 first, fixed nominal speed (--policy-opt speed=...)")
 
 
 def scenario_names(domain: str | None = None) -> list[str]:
