@@ -104,17 +104,17 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
         raise ConfigError("planner", "objective", f"is {objective!r}", ("makespan", "weighted"))
     if setup not in SETUPS:
         raise ConfigError("planner", "setup", f"is {setup!r}", SETUPS)
-    J, R = env.J, env.R
-    T = J * N_OPS
+    J, R, K = env.J, env.R, env.K
+    T = J * K
     if setup == "auto":
         setup = "exact" if T <= exact_max_tasks else "max"
     M = table.n_modes
-    P = N_OPS + 1
+    P = K + 1
     unit = float(time_unit)
     Dint = np.ceil(table.duration / unit - 1e-9).astype(np.int64)  # (R, P, K, M), rounded up
     Eint = np.round(table.energy / ENERGY_UNIT).astype(np.int64)
     elig = table.eligible
-    task_op = np.arange(T) % N_OPS
+    task_op = np.arange(T) % K
     # horizon: every operation in series at its slowest
     H = int(sum(Dint[:, :, k, :][elig[:, k]].max() for k in task_op)) + 1
     m = cp.CpModel()
@@ -147,6 +147,9 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
         m.add(C >= e[t])
         if k > 0:
             m.add(s[t] >= e[t - 1])
+            if env.spec_logic.same_workcell:  # routing: a workpiece stays on its first operation's workcell
+                for r in np.flatnonzero(elig[:, k]):
+                    m.add(pres[t, int(r)] == pres[t - k, int(r)])
     idle_terms: list[tuple[float, Any]] = []  # (holding W per time unit, var)
     for r in range(R):
         tasks_r = [t for t in range(T) if (t, r) in pres]
@@ -179,6 +182,10 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
                 V["b"][t, r] = b
                 idle_terms.append((-float(table.hold_w[r].mean()), b))
         m.add_no_overlap(ivs)
+        if env.spec_logic.same_workcell:  # the workcell holds one workpiece from its first op to its last
+            m.add_no_overlap([m.new_optional_interval_var(s[j * K], m.new_int_var(0, H, f"w{j}_{r}"), e[j * K + K - 1],
+                                                          pres[j * K, r], f"job{j}_{r}")
+                              for j in range(J) if (j * K, r) in pres])
         if setup == "max" and objective == "weighted":
             idle_terms.append((float(table.hold_w[r].mean()), C))
         if setup == "exact":
@@ -211,7 +218,7 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
                     idle_terms.append((float(table.hold_w[r, task_op[t] + 1]), gap))
             for i in tasks_r:
                 for j in tasks_r:
-                    if i == j or (i // N_OPS == j // N_OPS and j < i):  # a job's later op never precedes
+                    if i == j or (i // K == j // K and j < i):  # a job's later op never precedes
                         continue
                     a = m.new_bool_var(f"a{i}_{j}_{r}")
                     arcs.append((node[i], node[j], a))
@@ -225,12 +232,12 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
     wC, wE, const = _weights(env, env.alpha)
     # a complete hint: the best earliest-finish-time list schedule on the model's own durations, over
     # a few mode choices (grid: all time-optimal, all energy-optimal, a per-operation cost proxy)
-    hint_modes = [np.zeros((R, P, N_OPS), dtype=int)]
+    hint_modes = [np.zeros((R, P, K), dtype=int)]
     if M > 1:
         proxy = wC * table.duration / R + wE * table.energy
-        hint_modes += [np.full((R, P, N_OPS), M - 3, dtype=int), np.argmin(proxy, axis=-1)]
+        hint_modes += [np.full((R, P, K), M - 3, dtype=int), np.argmin(proxy, axis=-1)]
     D_model = Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape)
-    hints = [_eft_schedule(J, R, elig, D_model, hm) for hm in hint_modes]
+    hints = [_eft_schedule(J, R, elig, D_model, hm, env.spec_logic.same_workcell) for hm in hint_modes]
     hints += [_semi_active(J, R, p, mm, D_model) for p, mm in warm_starts]
     hint_obj = [_hint_objective(h, objective, table, Eint, Emean, setup, unit, wC, wE) for h in hints]
     g = hints[int(np.argmin(hint_obj))]
@@ -276,8 +283,8 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
     # a valid bound of the model even when the search has none yet: every duration and energy at its minimum
     Dm = Dint if setup == "exact" else np.broadcast_to(Dmax[:, None], Dint.shape)
     Em = Eint if setup == "exact" else np.broadcast_to(Emean[:, None], Eint.shape)
-    dmin = np.array([Dm[elig[:, k]][:, :, k, :].min() for k in range(N_OPS)])
-    emin = np.array([Em[elig[:, k]][:, :, k, :].min() for k in range(N_OPS)])
+    dmin = np.array([Dm[elig[:, k]][:, :, k, :].min() for k in range(K)])
+    emin = np.array([Em[elig[:, k]][:, :, k, :].min() for k in range(K)])
     c_lb = max(float(dmin.sum()), np.ceil(J * dmin.sum() / R))
     lb = c_lb * unit if objective == "makespan" else wC * unit * c_lb + wE * ENERGY_UNIT * J * float(emin.sum())
     bound_source = "solver" if bound >= lb else "analytic"
@@ -306,7 +313,7 @@ def _hint_objective(g: dict[str, Any], objective: str, table: ModeTable, Eint: n
     C = int(end.max())
     if objective == "makespan":
         return C * unit
-    k = np.arange(len(start)) % N_OPS
+    k = np.arange(len(start)) % Eint.shape[2]
     E = Eint[cell, prev, k, md] if setup == "exact" else Emean[cell, k, md]
     hold = 0.0
     for r, seq in enumerate(g["seqs"]):
@@ -324,14 +331,15 @@ def _hint_objective(g: dict[str, Any], objective: str, table: ModeTable, Eint: n
 def _semi_active(J: int, R: int, plan: Plan, mode: int, D: np.ndarray) -> dict[str, Any]:
     """A hint from another plan's sequences, every operation at ``mode``, each started as early as its
     workcell and its job allow (in the plan's order of starts, so the result is feasible)."""
-    T = J * N_OPS
+    K = D.shape[2]
+    T = J * K
     free, pose = np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64)
     ready = np.zeros(J, dtype=np.int64)
     start, dur, prev = (np.zeros(T, dtype=np.int64) for _ in range(3))
     cell = np.asarray(plan.cell, dtype=np.int64).copy()
     seqs: list[list[int]] = [[] for _ in range(R)]
-    for t in sorted(range(T), key=lambda t: (plan.start[t], t % N_OPS, t)):
-        r, j, k = int(cell[t]), t // N_OPS, t % N_OPS
+    for t in sorted(range(T), key=lambda t: (plan.start[t], t % K, t)):
+        r, j, k = int(cell[t]), t // K, t % K
         d = int(D[r, pose[r], k, mode])
         st = max(int(free[r]), int(ready[j]))
         start[t], dur[t], prev[t] = st, d, pose[r]
@@ -341,9 +349,13 @@ def _semi_active(J: int, R: int, plan: Plan, mode: int, D: np.ndarray) -> dict[s
             "seqs": seqs}
 
 
-def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np.ndarray) -> dict[str, Any]:
-    """Greedy earliest-finish-time list schedule (integer times) used as the solver's hint."""
-    T = J * N_OPS
+def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np.ndarray,
+                  same_workcell: bool = False) -> dict[str, Any]:
+    """Greedy earliest-finish-time list schedule (integer times) used as the solver's hint
+    (``same_workcell``: a job stays on its first workcell, which holds it until its last operation)."""
+    K = D.shape[2]
+    T = J * K
+    bound, holds = np.full(J, -1, dtype=np.int64), np.full(R, -1, dtype=np.int64)
     free, pose = np.zeros(R, dtype=np.int64), np.zeros(R, dtype=np.int64)
     nxt, ready = np.zeros(J, dtype=np.int64), np.zeros(J, dtype=np.int64)
     start, cell, mode, prev = (np.zeros(T, dtype=np.int64) for _ in range(4))
@@ -351,9 +363,11 @@ def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np
     seqs: list[list[int]] = [[] for _ in range(R)]
     for _ in range(T):
         best = None
-        for j in np.flatnonzero(nxt < N_OPS):
+        for j in np.flatnonzero(nxt < K):
             k = int(nxt[j])
             for r in np.flatnonzero(elig[:, k]):
+                if same_workcell and (bound[j] not in (-1, r) or holds[r] not in (-1, j)):
+                    continue
                 mm = int(hint_mode[r, pose[r], k])
                 d = int(D[r, pose[r], k, mm])
                 st = max(int(free[r]), int(ready[j]))
@@ -361,7 +375,9 @@ def _eft_schedule(J: int, R: int, elig: np.ndarray, D: np.ndarray, hint_mode: np
                 if best is None or key < best[0]:
                     best = (key, int(j), int(r), mm, d, st)
         _, j, r, mm, d, st = best
-        t = j * N_OPS + int(nxt[j])
+        t = j * K + int(nxt[j])
+        if same_workcell:
+            bound[j], holds[r] = r, (j if nxt[j] < K - 1 else -1)
         start[t], dur[t], cell[t], mode[t], prev[t] = st, d, r, mm, pose[r]
         seqs[r].append(t)
         free[r], ready[j], pose[r] = st + d, st + d, nxt[j] + 1
@@ -381,7 +397,7 @@ def _add_hint(m: Any, g: dict[str, Any], V: dict[str, dict[Any, Any]], s: list, 
         for a, b in zip(seq, seq[1:]):
             nxt_start[a] = b
     for t in range(len(start)):
-        k = t % N_OPS
+        k = t % Dint.shape[2]
         m.add_hint(s[t], int(start[t]))
         m.add_hint(e[t], int(end[t]))
         m.add_hint(dur[t], int(d[t]))
@@ -492,7 +508,7 @@ class PlanPolicy(Policy):
             for b in blocks:
                 r, pose, op = b.label
                 t = nxt[r]
-                mode = int(plan.mode[t]) if t >= 0 and t % N_OPS == op else 0
+                mode = int(plan.mode[t]) if t >= 0 and t % env.K == op else 0
                 out.append(table.x[r, pose, op, mode].copy())
             return out
 
@@ -501,16 +517,16 @@ class PlanPolicy(Policy):
     def episode_info(self) -> dict[str, Any]:
         """Planner metrics for the evaluation (merged into the episode's metrics)."""
         info = dict(self.plan.info) if self.plan is not None else {}
-        info["planner/deviations"] = float(plan_deviations(self.plan, self._env.records))
+        info["planner/deviations"] = float(plan_deviations(self.plan, self._env.records, self._env.K))
         return info
 
 
-def plan_deviations(plan: Plan, records: list[dict[str, Any]]) -> int:
+def plan_deviations(plan: Plan, records: list[dict[str, Any]], ops_per_job: int = N_OPS) -> int:
     """Executed operations whose workcell or position in the workcell's sequence differs from the plan."""
     pos = {t: (r, i) for r, seq in enumerate(plan.sequences) for i, (t, _) in enumerate(seq)}
     count, seen = 0, [0] * len(plan.sequences)
     for rec in sorted(records, key=lambda q: (q["start"], q["robot"])):
-        t, r = rec["job"] * N_OPS + rec["op"], rec["robot"]
+        t, r = rec["job"] * ops_per_job + rec["op"], rec["robot"]
         if pos.get(t) != (r, seen[r]):
             count += 1
         seen[r] += 1
@@ -560,7 +576,7 @@ class CPSatRefPolicy(PlanPolicy):
             for kind, mode in (("time", 0), ("energy", self.n_modes - 3)):
                 tab = mode_table(env.spec_logic, kind, self.n_modes, self.use_cache)
                 p = solve_schedule(env, tab, "makespan", each, self.setup, self.exact_max_tasks, self.time_unit,
-                                   self.workers, seed, time.perf_counter() + each + 1.0 + env.J * N_OPS / 500)
+                                   self.workers, seed, time.perf_counter() + each + 1.0 + env.J * env.K / 500)
                 warm.append((p, mode))
                 infos[f"planner/warm_{kind}_status"] = p.info["planner/status"]
         plan = solve_schedule(env, self.table, self.objective, self.time_limit, self.setup, self.exact_max_tasks,
@@ -587,10 +603,10 @@ class DispatchPolicy(Policy):
     def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
         state = env.decision_state()
         cands = env.spec_logic.candidates(state)
-        job = cands.tasks // N_OPS
+        job = cands.tasks // env.K
         wait = state.now - state.job_ready[job]
         ts = max(env.spec_logic.t_scale, 1e-9)
-        fast = env.spec_logic.t_min[cands.resources, state.pose[cands.resources], cands.tasks % N_OPS] / ts
+        fast = np.nan_to_num(env.spec_logic.t_min[cands.resources, state.pose[cands.resources], cands.tasks % env.K]) / ts
         scores = 1.0 + wait / ts - 1e-3 * job / max(env.J, 1) - 1e-4 * fast
         table = self.table
 
@@ -603,5 +619,69 @@ class DispatchPolicy(Policy):
         return {"planner/modes_s": float(self.table.build_s) if self.table is not None else 0.0}
 
 
-__all__ = ["CPSatRefPolicy", "DispatchPolicy", "EnergyOptPolicy", "Plan", "PlanPolicy", "TimeOptPolicy",
+SPEEDS = ("nominal", "energy", "time")
+
+
+class LineFirstPolicy(Policy):
+    """The elevator plant's rule-based dispatcher: fill line 0 first.
+
+    Non-delay, no solver. Whenever lines (workcells) are idle: a line that holds a workpiece continues
+    it (its next operation); a free line takes the lowest-numbered waiting workpiece, and when
+    several lines are free at once the lowest-numbered workpiece goes to the lowest-numbered line
+    (so line 0 is never left idle while work waits, line 1 gets work only when line 0 is busy or
+    taken). Trajectories at a fixed program speed, not optimised (``speed``):
+
+    * ``"nominal"`` (default): every arm segment at the middle of its feasible duration range,
+      ``T = T_min + 0.5 (T_max - T_min)`` (the same ``mu`` the robustness experiment uses), with the
+      default (symmetric) time-scaling shape: a taught program at a moderate speed override;
+    * ``"energy"`` / ``"time"``: every segment at its energy-optimal / time-optimal parameters.
+
+    The preferred point goes through the projection like every other method's (it is feasible
+    already for the default shape; the QP returns it unchanged).
+    """
+
+    def __init__(self, speed: str = "nominal", use_cache: bool = True, time_limit: float | None = None) -> None:
+        if speed not in SPEEDS:
+            raise ConfigError("policy line0-first", "speed", f"is {speed!r}", SPEEDS)
+        self.speed, self.use_cache = speed, use_cache
+        self.table: ModeTable | None = None
+        self._spec: Any = None
+
+    def reset(self, env: Any, seed: int | None = None) -> None:
+        super().reset(env, seed)
+        if self.speed != "nominal" and self._spec is not env.spec_logic:
+            self.table = mode_table(env.spec_logic, self.speed, use_cache=self.use_cache)
+        self._spec = env.spec_logic
+
+    def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
+        state = env.decision_state()
+        spec = env.spec_logic
+        cands = spec.candidates(state)
+        K, R, J = spec.K, env.R, max(env.J, 1)
+        job = cands.tasks // K
+        r = cands.resources
+        started = state.job_next[job] > 0  # a workpiece in progress (bound to its line) first
+        # a lone workpiece goes to the lowest free line (-0.1 r / R); for several, the sum of
+        # -job * (R - r) is largest when low jobs go to low lines (rearrangement inequality)
+        scores = 2.0 + 1.0 * started - 0.1 * r / R - 0.1 * job * (R - r) / (J * R + 1.0)
+
+        def continuous(blocks: list[Any]) -> list[np.ndarray]:
+            out = []
+            for b in blocks:
+                rr, pose, op = b.label
+                if self.table is not None:
+                    out.append(self.table.x[rr, pose, op, 0].copy())
+                    continue
+                path = spec.path(rr, pose, op)
+                out.append(np.concatenate([np.r_[seg.T_min + 0.5 * (seg.T_max - seg.T_min), seg.scaling.default_shape()]
+                                           for seg in path.segments]))
+            return out
+
+        return Preference(scores=scores, continuous=continuous)
+
+    def episode_info(self) -> dict[str, Any]:
+        return {"planner/modes_s": float(self.table.build_s) if self.table is not None else 0.0}
+
+
+__all__ = ["CPSatRefPolicy", "DispatchPolicy", "LineFirstPolicy", "EnergyOptPolicy", "Plan", "PlanPolicy", "TimeOptPolicy",
            "solve_schedule"]

@@ -5,7 +5,10 @@ the motion :meth:`AssemblySpec.path(r, p, k) <cps_lirl.envs.assembly.AssemblySpe
 approach segment (depends on ``p``: the schedulers' sequence-dependent setup) and a transfer
 segment. A *mode* fixes both segments' parameters ``(T, shape)``; mode tables give, per
 ``(r, p, k, m)``, the decision ``x`` (10 numbers), the duration ``T_a + T_t`` [s] and the energy [J]
-computed by the same :class:`~cps_lirl.physics.robot.PathDynamics` the env executes.
+computed by the same :class:`~cps_lirl.physics.robot.PathDynamics` the env executes. In a multi-arm
+workcell (:class:`~cps_lirl.envs.assembly.CellMotion`) a mode sets every arm's segments to mode ``m``
+(10 numbers per arm), and duration and energy are the cell operation's (slowest arm plus machine
+step; motions, waiting arms, machine).
 
 Kinds of table:
 
@@ -35,8 +38,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-
-from cps_lirl.envs.assembly_scenario import N_OPS
 
 log = logging.getLogger(__name__)
 
@@ -114,10 +115,10 @@ _MEMO: dict[tuple[int, str, int], tuple[Any, np.ndarray]] = {}
 
 @dataclass
 class ModeTable:
-    """Per ``(r, p, k, m)``: decision ``x`` (10), duration [s], energy [J]; ``eligible (R, N_OPS)``."""
+    """Per ``(r, p, k, m)``: decision ``x`` (10 per arm), duration [s], energy [J]; ``eligible (R, K)``."""
 
     kind: str
-    x: np.ndarray  # (R, P, K, M, 10)
+    x: np.ndarray  # (R, P, K, M, 10 * arms)
     duration: np.ndarray  # (R, P, K, M)
     energy: np.ndarray  # (R, P, K, M)
     eligible: np.ndarray  # (R, K) bool
@@ -132,22 +133,25 @@ class ModeTable:
 def mode_table(spec: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> ModeTable:
     """The mode table of an :class:`~cps_lirl.envs.assembly.AssemblySpec`."""
     t0 = time.perf_counter()
-    R, P = spec.sc.n_workcells, N_OPS + 1
+    K = spec.K
+    R, P = spec.sc.n_workcells, K + 1
     M = n_modes if kind == "grid" else 1
-    X = np.zeros((R, P, N_OPS, M, 10))
-    D = np.zeros((R, P, N_OPS, M))
-    E = np.zeros((R, P, N_OPS, M))
-    elig = np.zeros((R, N_OPS), dtype=bool)
+    X = np.zeros((R, P, K, M, spec.slice))
+    D = np.zeros((R, P, K, M))
+    E = np.zeros((R, P, K, M))
+    elig = np.zeros((R, K), dtype=bool)
     for r, cell in enumerate(spec.sc.workcells):
         elig[r, list(cell.eligible_ops)] = True
         for p in range(P):
-            for k in range(N_OPS):
+            for k in range(K):
+                if not elig[r, k] and spec.sc.multi_arm:  # no motion of that shape on this cell
+                    continue
                 path = spec.path(r, p, k)
-                xa = segment_modes(path.approach, kind, n_modes, use_cache)
-                xt = segment_modes(path.transfer, kind, n_modes, use_cache)
+                # every segment (approach and transfer of each arm) at its mode m
+                seg_x = [segment_modes(seg, kind, n_modes, use_cache) for seg in path.segments]
                 for m in range(M):
-                    x = np.r_[xa[m], xt[m]]
-                    X[r, p, k, m] = x
+                    x = np.concatenate([xs[m] for xs in seg_x])
+                    X[r, p, k, m, :len(x)] = x
                     D[r, p, k, m] = path.duration(x)
                     E[r, p, k, m] = path.energy(x)
     dt = time.perf_counter() - t0
