@@ -530,7 +530,7 @@ def rollout_statistics(data: dict[str, Any], episodes: int, seed: int = 0) -> di
 
 def elevator_episodes(jobs: int) -> int:
     """Random rollouts behind the statistics of a generated ``elevator-<N>`` (fewer for big orders)."""
-    return int(min(100, max(10, 1000 // max(jobs, 1))))
+    return int(max(10, min(50, 200 // max(jobs, 1))))
 
 
 @functools.lru_cache(maxsize=8)
