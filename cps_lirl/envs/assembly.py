@@ -1,4 +1,6 @@
-"""Robotic reducer assembly (R^2AMS): jobs x robot workcells, five operations per reducer.
+"""Robotic assembly: jobs x robot workcells; the reducer line (R^2AMS, five operations per reducer,
+one arm per workcell) and the elevator door-header lines (three operations per workpiece, two arms
+and a machine per workcell).
 
 Description:
     ``jobs`` reducers each need five operations in order (place bottom shell, small gear
@@ -11,22 +13,53 @@ Description:
     (duration and B-spline time-scaling shape of each segment). Between decision points the line
     runs event to event; idle workcells hold their pose and draw holding power.
 
+    The number of operations per job ``K`` comes from the scenario file (``operations_per_job``,
+    5 for the reducer). Task ``t = job * K + op``.
+
+Multi-arm workcells (the elevator door-header lines, ``assembly/elevator-pilot``, ``elevator-<N>``):
+    Paper (field study): two parallel lines, each one hanging-plate workcell with two industrial
+    robots and one assembly machine; the scheduler assigns workpieces to lines and orchestrates the
+    three operations O1 tension-spring-bracket assembly, O2 door-lock assembly, O3 hanging-plate
+    transfer. Our model:
+
+    * *routing* (``"routing": "same_workcell"``): a workpiece runs all three operations on the line
+      its O1 was assigned to (the paper assigns *workpieces* to lines), and a line holds one
+      workpiece at a time, from its O1 until its O3 has finished (it sits in the machine's
+      fixture). Declared as the :class:`~cps_lirl.logic.constraints.Binding` constraint
+      (``routing`` in ``info["violations"]``), read by the projection and the checker alike;
+    * *operation* (:class:`CellMotion`): both arms (UR10, the same Pinocchio/URDF dynamics as the
+      reducer's arms) start together, each with its own approach + transfer motion from where it
+      stands; when the slower one has arrived the machine runs its step (``machine_s``: 10, 14, 3 s);
+      the operation ends then: ``duration = max(d_arm0, d_arm1) + machine_s``. Energy = both arms'
+      motion energies + each arm's holding power at its goal while it waits (for the other arm, then
+      for the machine) + ``machine_power_w * machine_s`` (500 W); between operations both arms of
+      an idle line draw holding power. ``info["episode_metrics"]`` splits ``energy_machine``,
+      ``energy_arms_wait`` and ``energy_robots`` (everything but the machine);
+    * *continuous action*: 10 trajectory numbers per arm (20 per operation); ``"latent":
+      "per_workcell"`` gives each line its own 20 latent entries, so two lines started at the same
+      decision point can run at different speeds (latent dimension 7 + 2 x 20 = 47).
+
+    The trajectories of both arms are checked (rows and, with ``physical_check``, dense samples) like
+    a single arm's. Per-workcell utilisation ``utilisation_<r>`` = time the workcell ran operations /
+    makespan (every assembly scenario reports it).
+
 Hybrid action (lirl mode):
-    latent ``z in [-1, 1]^17``: 7 weights over per-(operation, workcell) features (see
+    latent ``z in [-1, 1]^17`` (reducer): 7 weights over per-(operation, workcell) features (see
     :meth:`AssemblySpec.candidates`) and 10 continuous entries decoded into each assigned
     operation's duration ranges ``[T_min, T_max]`` and shape ranges, then projected onto the
     trajectory polytope (joint velocity and acceleration limits along the whole trajectory).
+    Multi-arm cells: 10 continuous entries per arm, per workcell with ``"latent": "per_workcell"``.
 
 Raw mode (``projection="raw"``):
-    ``a in [-1, 1]^12``: ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
+    ``a in [-1, 1]^(2 + n_continuous)`` (12 for the reducer): ``a[0]`` picks a job, ``a[1]`` a workcell, ``a[2:]`` the trajectory
     parameters over their box (no polytope). Discretely infeasible actions are rejected (nothing
     happens, the violation is counted); kinematically infeasible trajectories are executed and
     counted.
 
 Observation (``Dict``):
-    ``job_progress`` (J,) operations done / 5; ``job_busy`` (J,) time until the job's running
+    ``job_progress`` (J,) operations started / K; ``job_busy`` (J,) time until the job's running
     operation ends / time scale (clipped to 10); ``cell_busy`` (R,) time until each workcell is free
-    / time scale; ``cell_pose`` (R,) index of the pose the arm stands at / 5; ``cell_available`` (R,)
+    / time scale; ``cell_pose`` (R,) index of the pose the arm(s) stand at / K; ``cell_available`` (R,)
     1 if the workcell is up; ``progress`` (1,) fraction of all operations started.
 
 Reward:
@@ -49,7 +82,7 @@ Arguments:
         the spline knots) against the URDF velocity and the scenario's acceleration limits, on top
         of the declared rows (default off in training for speed; the tests and
         ``cps-lirl evaluate --export`` verify exported schedules densely).
-    max_steps: step cap (default ``20 * jobs * 5``).
+    max_steps: step cap (default ``20 * jobs * K``).
     allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
         (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
         the next event). Off by default: decisions are non-delay. Never when nothing is running.
@@ -369,7 +402,8 @@ class AssemblySpec(HybridSpec):
     """The assembly logic: capacity, precedence, eligibility, availability (and routing, when the
     scenario binds jobs to workcells); trajectory polytopes.
 
-    ``n_continuous`` is 10 per arm of the largest workcell (10 for the single-arm reducer cells).
+    ``n_continuous`` is 10 per arm of the largest workcell (10 for the single-arm reducer cells), times
+    the number of workcells with ``"latent": "per_workcell"``.
     """
 
     n_features = N_FEATURES
@@ -920,7 +954,18 @@ class AssemblyEnv(gym.Env):
         } | extra
 
     def export_record(self, directory: str | Path, samples: int = 25) -> list[Path]:
-        """Write ``schedule.json`` and ``robot.json`` for the most recent episode (atomically)."""
+        """Write ``schedule.json`` and ``robot.json`` for the most recent episode (atomically).
+
+        Each operation has ``job, op, op_name, robot`` (the workcell), ``start, end, duration, energy``
+        and, for a single-arm workcell, the arm's motion (``q_start, q_pick, q_goal, payload_kg``,
+        ``trajectory`` with both segments' parameters, ``samples`` of ``t, q, qd``). In a multi-arm
+        workcell the motions are under ``arms`` (one entry per arm, with ``arm``, ``model``,
+        ``motion_duration`` and ``energy_motion`` beside the same fields), followed by ``machine``
+        (``start`` = when the slower arm arrived, ``end`` = the operation's end, ``power_w``, ``energy``)
+        and ``energy_parts`` (``arms``, ``wait``, ``machine``; they sum to ``energy``). ``robot.json``
+        lists per workcell the arm's URDF, joint limits and home; a multi-arm workcell also lists them
+        per arm under ``arms``, so every sampled trajectory can be checked against its arm's URDF.
+        """
         from cps_lirl.experiments.io import atomic_write_json
 
         directory = Path(directory)
