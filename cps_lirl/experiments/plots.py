@@ -21,7 +21,8 @@ def _pyplot():
 
 
 def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) -> Path:
-    """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T)."""
+    """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T);
+    in a multi-arm workcell each arm's motion (without the machine step and the waiting)."""
     from cps_lirl.envs.assembly import AssemblySpec, resolve_scenario
     from cps_lirl.experiments.io import atomic_write_bytes
 
@@ -34,10 +35,13 @@ def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) 
     for k, op in enumerate(sc.operations):
         pose = k  # the arm stands at the previous operation's goal (home for the first)
         path = spec.path(0, pose, k)
-        Ts, E = path.energy_curve(points)
-        ax.plot(Ts, E, marker=".", label=f"{k}: {op.name} ({op.payload_kg:g} kg)")
-        i = int(np.argmin(E))
-        ax.plot(Ts[i], E[i], "k*", ms=9)
+        motions = getattr(path, "motions", (path,))  # a multi-arm workcell: one curve per arm's motion
+        for a, motion in enumerate(motions):
+            Ts, E = motion.energy_curve(points)
+            arm = f", arm {a}" if len(motions) > 1 else ""
+            ax.plot(Ts, E, marker=".", label=f"{k}: {op.name}{arm} ({op.motions[a].payload_kg:g} kg)")
+            i = int(np.argmin(E))
+            ax.plot(Ts[i], E[i], "k*", ms=9)
     ax.set_xlabel("operation duration T [s]")
     ax.set_ylabel("electrical energy [J]")
     ax.set_title(f"{sc.name}: energy vs duration (workcell 0, {sc.workcells[0].robot}); * = minimum")
