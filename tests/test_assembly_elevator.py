@@ -48,6 +48,8 @@ def test_env_api_and_spaces():
     # 7 scoring weights + per line (2 arms x 10 trajectory numbers)
     assert env.action_space.shape == (7 + 2 * 20,)
     assert isinstance(env.spec_logic.path(0, 0, 0), CellMotion)
+    # each line reads its own 20 latent entries (different speeds on lines started together)
+    assert [env.spec_logic.block(r, 0, 0).latent_offset for r in (0, 1)] == [0, 20]
     assert "routing" in env.checker.names
 
 

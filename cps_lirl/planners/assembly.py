@@ -34,6 +34,13 @@ stays idle (semi-active execution; never later than the plan when durations are 
 forces a decision that the plan does not contain (only possible when nothing is running) the
 preference falls back to the plan's order and ``planner/deviations`` counts it.
 
+Routing. In scenarios with ``"routing": "same_workcell"`` (the elevator door-header lines) every
+operation of a job runs on the workcell of its first (equal presence literals), and a workcell holds
+one job from its first operation's start to its last one's end (an optional job interval per
+workcell in a no-overlap); the hints respect the same rules. Multi-arm workcells need nothing else:
+their mode tables give the operation's duration and energy (slowest arm + machine step).
+``line0-first`` (:class:`LineFirstPolicy`) is the elevator plant's rule.
+
 Time limit (``time_limit`` seconds, default 60) bounds the planning once the trajectory modes are
 known: model building and the solve (``planner/plan_s``); the solver gets what is left. The mode
 tables come first (``planner/modes_s``): one trajectory optimisation per motion segment, cached on
