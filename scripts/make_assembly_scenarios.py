@@ -18,10 +18,8 @@ import argparse
 import logging
 from pathlib import Path
 
-import numpy as np
 
-from cps_lirl.envs.assembly import AssemblyEnv
-from cps_lirl.envs.assembly_scenario import parse_scenario
+from cps_lirl.envs.assembly import rollout_statistics
 from cps_lirl.experiments.io import atomic_write_json
 
 HOME = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]
@@ -63,23 +61,7 @@ def layout(name: str) -> dict:
 
 
 def statistics(data: dict, episodes: int) -> dict:
-    env = AssemblyEnv(parse_scenario(data), trajectory_decode="box")
-    space = env.action_space
-    ms, es = [], []
-    for seed in range(episodes):
-        rng = np.random.default_rng(seed)
-        env.reset(seed=seed)
-        done = False
-        while not done:
-            _, _, term, trunc, info = env.step(rng.uniform(space.low, space.high))
-            done = term or trunc
-        m = info["episode_metrics"]
-        assert m["violations"] == 0
-        ms.append(m["makespan"])
-        es.append(m["energy"])
-    return {"makespan_mean": float(np.mean(ms)), "makespan_std": float(np.std(ms, ddof=1)),
-            "energy_mean": float(np.mean(es)), "energy_std": float(np.std(es, ddof=1)),
-            "episodes": episodes, "seed": 0, "policy": "random"}
+    return rollout_statistics(data, episodes)
 
 
 def main() -> None:
