@@ -18,6 +18,9 @@ from scipy.optimize import linear_sum_assignment
 
 from cps_lirl.logic.spec import Candidates
 
+#: up to this many feasible pairs :func:`assign` runs its plain-Python path first
+SMALL = 64
+
 
 def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.ndarray:
     """Indices (into ``cands``) of the chosen pairs.
@@ -31,29 +34,46 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
         ``(k,)`` int array of chosen candidate indices, feasible by construction.
     """
     idx = np.flatnonzero(feasible)
-    if idx.size == 0:
-        return idx
-    tasks = cands.tasks[idx]
-    res = cands.resources[idx]
-    # columns: one per free slot of each resource that appears among the feasible pairs
-    slots = np.array([max(int(cands.slots.get(int(r), 0)), 0) for r in np.unique(res)], dtype=np.int64)
-    res_ids = np.unique(res)
-    keep = slots[np.searchsorted(res_ids, res)] > 0
-    if not keep.any():
+    if idx.size == 0 or not cands.slots:
         return np.zeros(0, dtype=np.int64)
-    idx, tasks, res = idx[keep], tasks[keep], res[keep]
+    if idx.size <= SMALL:
+        fast = _assign_small(cands, idx, scores)
+        if fast is not None:
+            return fast
+    res = cands.resources[idx]
+    # free slots of every pair's resource, from a dense table over the resource ids (resources absent
+    # from ``slots`` have none; negative counts count as none)
+    n_map = len(cands.slots)
+    keys = np.fromiter(cands.slots.keys(), np.int64, n_map)
+    vals = np.maximum(np.fromiter(cands.slots.values(), np.int64, n_map), 0)  # truncates like int()
+    lo = min(int(min(cands.slots)), 0)
+    size = int(max(cands.slots)) - lo + 2  # the last entry stays 0: every resource outside the table
+    free = np.zeros(size, dtype=np.int64)
+    free[keys - lo] = vals
+    r_pos = np.minimum(np.maximum(res - lo, -1), size - 1)
+    keep = free[r_pos] > 0
+    if not keep.all():
+        if not keep.any():
+            return np.zeros(0, dtype=np.int64)
+        idx, res, r_pos = idx[keep], res[keep], r_pos[keep]
+    tasks = cands.tasks[idx]
+    s = np.asarray(scores, dtype=np.float64)[idx]
+    if not cands.allow_unassigned:
+        used = np.zeros(free.shape[0], dtype=bool)
+        used[r_pos] = True
+        if int(free[used].sum()) == 1:
+            # one free slot: the best feasible pair; ties go to the lowest index, as linear_sum_assignment's
+            return idx[[int(np.argmax(s))]]
+    fast = _row_maxima_fit(tasks, r_pos, s, free, cands.allow_unassigned)
+    if fast is not None:
+        return np.sort(idx[fast])
+    # the full assignment: columns are the free slots of every resource among the feasible pairs
+    res_ids = np.unique(res)
+    slots = free[res_ids - lo]
     n_cols = int(slots.sum())
-    if n_cols == 1 and not cands.allow_unassigned:
-        # one free slot: the best feasible pair; ties go to the lowest index, as linear_sum_assignment's
-        s1 = np.asarray(scores, dtype=np.float64)[idx]
-        return idx[[int(np.argmax(s1))]]
     col_start = np.concatenate([[0], np.cumsum(slots)])[:-1]
     task_ids, row_of = np.unique(tasks, return_inverse=True)
     n_rows = len(task_ids)
-    s = np.asarray(scores, dtype=np.float64)[idx]
-    fast = _row_maxima_fit(tasks, res, s, res_ids, slots, cands.allow_unassigned)
-    if fast is not None:
-        return np.sort(idx[fast])
     big = 1.0 + 4.0 * (float(np.sum(np.abs(s))) + 1.0)
     cost = np.full((n_rows, n_cols), big)
     owner = np.full((n_rows, n_cols), -1, dtype=np.int64)
@@ -76,25 +96,90 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     return np.sort(chosen[keep])
 
 
-def _row_maxima_fit(tasks: np.ndarray, res: np.ndarray, s: np.ndarray, res_ids: np.ndarray, slots: np.ndarray,
-                       allow_unassigned: bool) -> np.ndarray | None:
+def _assign_small(cands: Candidates, idx: np.ndarray, scores: np.ndarray) -> np.ndarray | None:
+    """:func:`assign` for a few feasible pairs, in plain Python (numpy's per-call cost dominates there).
+
+    The same decisions as the array path: pairs onto resources without a free slot are dropped; without
+    ``allow_unassigned`` a single free slot takes the best pair (lowest index on a tie); otherwise the
+    row-maxima shortcut of :func:`_row_maxima_fit` (tasks in increasing order, each its best pair, ties to
+    the lowest resource, only where a slot is left).  Returns None where the full assignment must run.
+    """
+    slots = cands.slots
+    il = idx.tolist()
+    tl = cands.tasks[idx].tolist()
+    rl = cands.resources[idx].tolist()
+    sl = np.asarray(scores, dtype=np.float64)[idx].tolist()
+    left: dict[int, int] = {}
+    keep: list[int] = []
+    for k, r in enumerate(rl):
+        n = left.get(r)
+        if n is None:
+            n = left[r] = max(int(slots.get(r, 0)), 0)
+        if n > 0:
+            keep.append(k)
+    if not keep:
+        return np.zeros(0, dtype=np.int64)
+    allow = cands.allow_unassigned
+    n_slots = sum(n for n in left.values() if n > 0)  # free slots of the resources among the kept pairs
+    if not allow and n_slots == 1:
+        best_k = keep[0]
+        for k in keep:
+            if sl[k] > sl[best_k]:
+                best_k = k
+        return np.array([il[best_k]], dtype=np.int64)
+    # each task's best score and its pairs at that score, in increasing resource order
+    best: dict[int, float] = {}
+    at_best: dict[int, list[tuple[int, int]]] = {}
+    for k in keep:
+        t, sc = tl[k], sl[k]
+        b = best.get(t)
+        if b is None or sc > b:
+            best[t] = sc
+            at_best[t] = [(rl[k], k)]
+        elif sc == b:
+            at_best[t].append((rl[k], k))
+    if not allow and len(best) > n_slots:
+        return None
+    chosen: list[int] = []
+    need = 0
+    for t in sorted(best):
+        if allow and not best[t] > 0.0:
+            continue
+        need += 1
+        for r, k in sorted(at_best[t]):
+            if left[r] > 0:
+                left[r] -= 1
+                chosen.append(il[k])
+                break
+    if len(chosen) < need:
+        return None
+    chosen.sort()
+    return np.array(chosen, dtype=np.int64)
+
+
+def _row_maxima_fit(tasks: np.ndarray, r_pos: np.ndarray, s: np.ndarray, free: np.ndarray,
+                    allow_unassigned: bool) -> np.ndarray | None:
     """Exact shortcut: every task gets one of its best options, when those fit the free slots together.
 
     A task's options are its pairs (and, with ``allow_unassigned``, staying at score 0, preferred on a
     tie). The sum of the row maxima bounds every assignment's score, so an assignment that gives every
     task a row maximum is optimal (and of maximum cardinality without ``allow_unassigned``: every task
     is assigned). Tied best pairs (identical resources) are filled greedily, lowest resource first.
+    ``r_pos`` is each pair's position in ``free`` (free slots per resource, ordered like the resource ids).
     Returns local pair indices, or None when the shortcut does not apply (then the full assignment runs).
     """
-    if not allow_unassigned and len(np.unique(tasks)) > int(slots.sum()):
-        return None  # more tasks than free slots: not every task can have its best option
-    o = np.lexsort((res, -s, tasks))
+    o = np.lexsort((r_pos, -s, tasks))
     ts, ss = tasks[o], s[o]
     n = len(o)
     first_task = np.empty(n, dtype=bool)
     first_task[0] = True
     np.not_equal(ts[1:], ts[:-1], out=first_task[1:])
     start = np.flatnonzero(first_task)
+    if not allow_unassigned:
+        used = np.zeros(free.shape[0], dtype=bool)
+        used[r_pos] = True
+        if len(start) > int(free[used].sum()):
+            return None  # more tasks than free slots: not every task can have its best option
     task_no = np.cumsum(first_task)
     best = ss[start][task_no - 1]
     is_best = ss == best  # the pairs achieving their task's maximum
@@ -104,15 +189,13 @@ def _row_maxima_fit(tasks: np.ndarray, res: np.ndarray, s: np.ndarray, res_ids: 
     if need == 0:
         return np.zeros(0, dtype=np.int64)
     k_best = np.flatnonzero(is_best)
-    task_of = task_no[k_best]
-    r_of = np.searchsorted(res_ids, res[o[k_best]])
-    free = slots.tolist()
+    left = free.tolist()
     chosen: list[int] = []
     done = -1
-    for k, t, r in zip(k_best.tolist(), task_of.tolist(), r_of.tolist()):
-        if t == done or free[r] <= 0:
+    for k, t, r in zip(k_best.tolist(), task_no[k_best].tolist(), r_pos[o[k_best]].tolist()):
+        if t == done or left[r] <= 0:
             continue
-        free[r] -= 1
+        left[r] -= 1
         chosen.append(int(o[k]))
         done = t
     if len(chosen) < need:
