@@ -107,12 +107,16 @@ class EVState:
 
 def cars_after(state: EVState, pairs: np.ndarray) -> np.ndarray:
     """Car plugged into each charger once ``pairs`` are executed (pairs onto busy chargers are ignored)."""
-    car = state.car_at.copy()
-    R = len(car)
-    for c, r in np.asarray(pairs, dtype=np.int64).reshape(-1, 2):
-        if 0 <= r < R and car[r] < 0 and 0 <= c < len(state.waiting) and state.waiting[c] and c not in car:
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    if pairs.shape[0] == 0:
+        return state.car_at.copy()
+    car = state.car_at.tolist()  # plain Python for the few pairs of a step
+    R, T = len(car), len(state.waiting)
+    waiting = state.waiting
+    for c, r in pairs.tolist():
+        if 0 <= r < R and car[r] < 0 and 0 <= c < T and waiting[c] and c not in car:
             car[r] = c
-    return car
+    return np.array(car, dtype=state.car_at.dtype)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -548,6 +552,7 @@ class EVSpec(HybridSpec):
         self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
         self._p_lim_max = float(np.max(grid.p_limit_kw))
+        self._set_cache: dict[bytes, tuple] = {}  # block_for's arrays per set of connected chargers
         self._check_cache: tuple[Any, GridCheck] | None = None
 
     # -- features ---------------------------------------------------------------------------------------
@@ -596,22 +601,30 @@ class EVSpec(HybridSpec):
         if n == 0:
             return None
         cars = car[cols]
+        # what depends only on the set of connected chargers (changes on plug-in / departure only)
+        key = cols.tobytes()
+        per_set = self._set_cache.get(key)
+        if per_set is None:
+            price = self.info.sell_price[cols]
+            per_set = (self.grid.A_cols(cols), self.grid.p_limit_kw[cols], price, np.maximum(price, 1e-9))
+            self._set_cache[key] = per_set
+            if len(self._set_cache) > 256:
+                self._set_cache.pop(next(iter(self._set_cache)))
+        A, p_lim, price, price_div = per_set
         rem = state.energy_rem[cars]
-        ub = np.maximum(np.minimum(self.grid.p_limit_kw[cols], np.minimum(state.max_power[cars], rem / state.dt_h)), 0.0)
+        ub = np.maximum(np.minimum(p_lim, np.minimum(state.max_power[cars], rem / state.dt_h)), 0.0)
         ub_full = np.zeros(len(car))
         ub_full[cols] = ub
-        A = self.grid.A_cols(cols)
         b = self.grid.rhs(state.t, ub_full)
         Au = A @ ub
         pos = Au > 0
-        tau = 0.5 * min(1.0, float(np.min(b[pos] / Au[pos]))) if pos.any() else 0.5
+        tau = 0.5 * min(1.0, float((b[pos] / Au[pos]).min())) if pos.any() else 0.5
         info = self.info
         phi = np.empty((n, N_CONTINUOUS))
         phi[:, 0] = 1.0
         lax = (state.departure[cars] - state.t) * state.dt_h - rem / np.maximum(ub, 1e-9)
         phi[:, 1] = 1.0 - 2.0 * lax / info.laxity_scale_h
-        price = info.sell_price[cols]
-        phi[:, 2] = 2.0 * (price - state.tariff) / np.maximum(price, 1e-9) - 1.0
+        phi[:, 2] = 2.0 * (price - state.tariff) / price_div - 1.0
         phi[:, 3] = 2.0 * rem / np.maximum(state.energy_req[cars], 1e-9) - 1.0
         np.minimum(np.maximum(phi, -1.0, out=phi), 1.0, out=phi)
 

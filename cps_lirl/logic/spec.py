@@ -109,9 +109,10 @@ class Block:
             self.decode_hi = self.ub
         if self.A.shape[0] != self.b.shape[0]:
             raise ValueError("Block: A and b have different row counts")
-        if not (np.all(np.isfinite(self.lb)) and np.all(np.isfinite(self.ub))):
+        # method forms (``a.all()``) on purpose: a block is built every step, the np.all wrappers cost more
+        if not (np.isfinite(self.lb).all() and np.isfinite(self.ub).all()):
             raise ValueError("Block: bounds must be finite")
-        if np.any(self.lb > self.ub):
+        if (self.lb > self.ub).any():
             raise ValueError("Block: lb > ub")
 
     @property
@@ -121,9 +122,9 @@ class Block:
     def residual(self, x: np.ndarray) -> float:
         """Largest violation of any row or bound at ``x`` (0 when feasible)."""
         x = np.asarray(x, dtype=np.float64)
-        r = max(float(np.max(self.lb - x, initial=0.0)), float(np.max(x - self.ub, initial=0.0)))
+        r = float(np.maximum(self.lb - x, x - self.ub).max(initial=0.0))
         if self.A.shape[0]:
-            r = max(r, float(np.max(self.A @ x - self.b, initial=0.0)))
+            r = max(r, float((self.A @ x - self.b).max(initial=0.0)))
         return r
 
 

@@ -23,7 +23,10 @@ def sanitize_latent(z: np.ndarray, dim: int) -> np.ndarray:
     z = np.asarray(z, dtype=np.float64).reshape(-1)
     if z.shape[0] != dim:
         raise ValueError(f"latent has {z.shape[0]} entries, the projection expects {dim}")
-    return np.clip(np.nan_to_num(z, nan=0.0, posinf=1.0, neginf=-1.0), -1.0, 1.0)
+    out = np.minimum(np.maximum(z, -1.0), 1.0)  # +-inf -> +-1; NaN stays NaN
+    if np.isnan(out @ out):
+        out[np.isnan(out)] = 0.0
+    return out
 
 
 def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
@@ -128,7 +131,9 @@ class Projector:
         else:
             scores = cands.features @ w
         chosen = assign(cands, feasible, scores)
-        pairs = np.stack([cands.tasks[chosen], cands.resources[chosen]], axis=1)
+        pairs = np.empty((len(chosen), 2), dtype=np.int64)
+        pairs[:, 0] = cands.tasks[chosen]
+        pairs[:, 1] = cands.resources[chosen]
         blocks = spec.blocks(state, pairs) if len(chosen) else []
         if preference is not None and preference.continuous is not None and blocks:
             vs = preference.continuous(blocks)
