@@ -5,7 +5,12 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 
 1. if ``v`` is already feasible it is its own projection (exact, no solve);
 2. a pure box is projected in closed form (clip);
-3. otherwise (a) up to ``warm_iter`` active-set corrections are tried from the rows ``v`` violates;
+3. box plus rows: a dual active-set method over the rows only (:func:`box_dual_projection`): the box is
+   kept implicit, ``x(lambda) = clip(v - A^T lambda, lb, ub)``, and the multipliers of the working rows
+   solve one small linear system per iteration; the result is accepted only when it passes an exact
+   KKT certificate (``lambda >= 0``, rows feasible to 1e-12, complementarity to rounding), so it is
+   the projection (``status="exact"``, ``solver_status="dual"``); otherwise
+4. (a) up to ``warm_iter`` active-set corrections are tried from the rows ``v`` violates;
    when they reach the KKT conditions the result is exact and no solver is called; else (b) the QP is solved to a loose tolerance (default 1e-3: it only has to find the active
    set), then *finished exactly*: starting from the solver's active set, the equality-constrained
    projection is solved in closed form and the set corrected (a row with a negative multiplier
@@ -13,7 +18,7 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
    multipliers non-negative -- so the result is the exact projection to rounding
    (``status="exact"``); measured with ``scripts/bench_assembly.py``, the loose tolerance plus
    the finish is faster than a tight solve and agrees with SLSQP at ftol 1e-12 to ~1e-12;
-4. if the finished point still violates a row by any amount (rounding), it is pulled along the
+5. if the finished point still violates a row by any amount (rounding), it is pulled along the
    segment towards the block's strictly feasible ``anchor`` just far enough to satisfy every row;
    a move of more than 1e-9 is reported as ``status="pulled"`` (distance in ``pull``).
 """
@@ -22,7 +27,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Hashable
+from typing import Callable, Hashable
 
 import numpy as np
 import scipy.sparse as sp
@@ -164,10 +169,13 @@ class QPProjector:
             (0: always call the solver). Small QPs whose violated rows are (nearly) the active set
             -- most of the assembly and EV blocks -- are then solved exactly without the solver
             (``solver_status == ""``); the rest go to OSQP/PIQP and the finish.
+        dual_iter: iterations of the dual active-set method over the rows (:func:`box_dual_projection`)
+            tried first on every block with rows (0: skip it); when it does not certify its result the
+            warm try / solver path above runs.
     """
 
     def __init__(self, backend: str = "osqp", eps: float = 1e-3, active_tol: float = 1e-6, max_iter: int = 10000,
-                 finish_iter: int = 25, warm_iter: int = 6) -> None:
+                 finish_iter: int = 25, warm_iter: int = 6, dual_iter: int = 12) -> None:
         if backend not in BACKENDS:
             raise ValueError(f"qp backend {backend!r} is not one of {list(BACKENDS)}")
         self.backend = backend
@@ -176,6 +184,7 @@ class QPProjector:
         self.max_iter = max_iter
         self.finish_iter = finish_iter
         self.warm_iter = warm_iter
+        self.dual_iter = dual_iter
         self._solvers: dict[Hashable, object] = {}
 
     def _solver(self, block: Block):
@@ -190,51 +199,168 @@ class QPProjector:
     def project(self, block: Block, v: np.ndarray) -> QPResult:
         t0 = time.perf_counter()
         v = np.asarray(v, dtype=np.float64).reshape(-1)
-        if v.shape[0] != block.n:
-            raise ValueError(f"project: v has {v.shape[0]} entries, block has {block.n}")
-        v = np.where(np.isfinite(v), v, block.anchor)
-        m = block.A.shape[0]
-        # 1. already feasible, 2. box only: exact in closed form
-        inside_box = np.all(v >= block.lb) and np.all(v <= block.ub)
-        if inside_box and (m == 0 or np.all(block.A @ v <= block.b)):
-            return QPResult(v.copy(), "interior", "", block.residual(v), np.zeros(0, dtype=np.int64), 0.0,
+        lb, ub, A, b = block.lb, block.ub, block.A, block.b
+        n, m = lb.shape[0], b.shape[0]
+        if v.shape[0] != n:
+            raise ValueError(f"project: v has {v.shape[0]} entries, block has {n}")
+        if not np.isfinite(v @ v):  # a NaN or inf entry (or a huge one: then np.where changes nothing)
+            v = np.where(np.isfinite(v), v, block.anchor)
+        # 1. already feasible (its residual is then 0), 2. box only: exact in closed form
+        inside_box = bool((v >= lb).all()) and bool((v <= ub).all())
+        if inside_box and (m == 0 or bool((A @ v <= b).all())):
+            return QPResult(v.copy(), "interior", "", 0.0, np.zeros(0, dtype=np.int64), 0.0,
                             time.perf_counter() - t0)
         if m == 0:
-            x = np.clip(v, block.lb, block.ub)
-            G, h = stacked(block)
-            active = np.flatnonzero(np.abs(G @ x - h) <= 0.0)
-            return QPResult(x, "box", "", block.residual(x), active, 0.0, time.perf_counter() - t0)
-        G, h = stacked(block)
-        r0 = G @ v - h
-        ok = False
-        if self.warm_iter > 0:
-            # 3a. a few active-set corrections from the rows v violates: exact when they converge
-            x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(r0 > 0.0), self.warm_iter)
-            solver_status = ""
+            x = np.minimum(np.maximum(v, lb), ub)
+            active = np.flatnonzero(np.concatenate([x - ub, lb - x]) >= 0.0)
+            return QPResult(x, "box", "", 0.0, active, 0.0, time.perf_counter() - t0)
+        # 3. box + rows: the dual active-set method over the rows, accepted only on an exact KKT certificate
+        x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter) if self.dual_iter > 0 else (v, np.inf, False)
+        solver_status = "dual"
         if not ok:
-            x_solver, solver_status = self._solver(block).solve(block, v)
-            if x_solver is None:
+            x, viol, ok, solver_status = self._project_stacked(block, v)
+            if x is None:
                 x = block.anchor.copy()
                 return QPResult(x, "anchor", solver_status, block.residual(x), np.zeros(0, dtype=np.int64),
                                 float(np.linalg.norm(x - v)), time.perf_counter() - t0)
-            # 3b. exact finish: start from the solver's active set and correct it (drop a row whose
-            #     multiplier is negative, add the most violated row) until the KKT conditions hold
+        status = "exact" if ok else "solver"
+        # 5. pull towards the strictly feasible anchor if any row is still violated (by rounding
+        #    after an exact finish: the move is then ~1e-16 and the status stays "exact")
+        #    The block's own residual decides (``A @ x`` and the stacked ``G @ x`` may round differently).
+        pull = 0.0
+        residual = block.residual(x)
+        if viol > 0.0 or residual > 0.0:
+            # the dual path's x lies in the box (a clip): its rows alone set the step (the check is full)
+            G, h = (A, b) if solver_status == "dual" else stacked(block)
+            x, pull = pull_to_anchor(G, h, x, block.anchor, block.residual)
+            residual = block.residual(x)
+            if pull > 1e-9:  # more than rounding
+                status = "pulled"
+        tol = self.active_tol
+        active = np.flatnonzero(np.concatenate([A @ x - b, x - ub, lb - x]) >= -tol)
+        return QPResult(x, status, solver_status, residual, active, pull, time.perf_counter() - t0)
+
+    def _project_stacked(self, block: Block, v: np.ndarray) -> tuple[np.ndarray | None, float, bool, str]:
+        """Step 4: warm active-set try on the stacked rows, else the solver and the exact finish."""
+        G, h = stacked(block)
+        ok = False
+        x, viol, solver_status = v, np.inf, ""
+        if self.warm_iter > 0:
+            # 4a. a few active-set corrections from the rows v violates: exact when they converge
+            x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(G @ v - h > 0.0), self.warm_iter)
+        if not ok:
+            x_solver, solver_status = self._solver(block).solve(block, v)
+            if x_solver is None:
+                return None, np.inf, False, solver_status
+            # 4b. exact finish: the dual method from the solver's active rows, else the stacked finish
+            #     from its active set (drop a row whose multiplier is negative, add the most violated
+            #     row) until the KKT conditions hold
+            m = block.A.shape[0]
             slack = G @ x_solver - h
+            if self.dual_iter > 0:
+                x, viol, ok = box_dual_projection(v, block.A, block.b, block.lb, block.ub, self.dual_iter,
+                                                  np.flatnonzero(slack[:m] >= -self.active_tol), x_solver)
+                if ok:
+                    return x, viol, ok, solver_status
+
             x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(slack >= -self.active_tol), self.finish_iter)
             if not ok:
                 viol_s = _max_violation(G, h, x_solver)
                 if viol_s < viol:
                     x, viol = x_solver, viol_s
-        status = "exact" if ok else "solver"
-        active = np.flatnonzero(G @ x - h >= -self.active_tol)
-        # 4. pull towards the strictly feasible anchor if any row is still violated (by rounding
-        #    after an exact finish: the move is then ~1e-16 and the status stays "exact")
-        pull = 0.0
-        if viol > 0.0:
-            x, pull = pull_to_anchor(G, h, x, block.anchor)
-            if pull > 1e-9:  # more than rounding
-                status = "pulled"
-        return QPResult(x, status, solver_status, block.residual(x), active, pull, time.perf_counter() - t0)
+        return x, viol, ok, solver_status
+
+
+def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
+                        max_iter: int = 12, working: np.ndarray | None = None,
+                        x_start: np.ndarray | None = None) -> tuple[np.ndarray, float, bool]:
+    """Exact projection of ``v`` onto ``{x : A x <= b, lb <= x <= ub}`` by an active-set method on the rows' dual.
+
+    The box stays implicit: for multipliers ``lambda >= 0`` of the rows the minimiser of the Lagrangian
+    over the box is ``x(lambda) = clip(v - A^T lambda, lb, ub)``.  A working set ``W`` of rows, held as
+    equalities, and the set ``F`` of variables inside the box (closed: a variable at a kink counts as
+    free) give one small linear system per iteration, ``(A_WF A_WF^T) lambda_W = A_W z - b_W`` with
+    ``z = v`` on ``F`` and ``x`` elsewhere; then ``F`` is updated from ``v - A_W^T lambda_W`` until it is
+    consistent, a row with a negative multiplier leaves ``W``, else the most violated row (in distance,
+    ``r_i / ||A_i||``) joins.  ``W`` starts from the most violated row of the box projection, or from
+    ``working`` (with ``F`` from ``x_start``: a solver's estimate).
+
+    The result is accepted only on the KKT certificate of the strictly convex QP: ``x`` *is*
+    ``clip(v - A^T lambda)`` (stationarity, with box multipliers ``>= 0`` by construction), ``lambda >= 0``,
+    every row feasible to 1e-12 and every row with ``lambda_i > 0`` tight to rounding
+    (``|r_i| <= 1e-12 (|A_i| |x| + |b_i|)``).  Returns ``(x, max row violation, certified)``; when not
+    certified the caller falls back to another method.
+    """
+    x = np.minimum(np.maximum(v, lb), ub)
+    r = A @ x - b
+    m = b.shape[0]
+    if working is None and not (r > 0.0).any():  # the box projection meets every row: they are inactive
+        return x, float(r.max()) if m else -np.inf, True
+    norm = np.sqrt(np.einsum("ij,ij->i", A, A))
+    inv = np.divide(1.0, norm, out=np.zeros(m), where=norm > 0.0)
+    if working is not None and len(working):
+        W = [int(i) for i in working]
+        xs = x if x_start is None else x_start
+        free = (xs > lb) & (xs < ub)
+    else:
+        W = [int(np.argmax(r * inv))]
+        free = (v >= lb) & (v <= ub)
+    viol = np.inf
+    y = v
+    last: tuple | None = None
+    for _ in range(max_iter):
+        Wa = np.array(W)
+        AW = A[Wa]
+        AWF = AW * free
+        M = AWF @ AW.T
+        stuck = M.diagonal() <= 0.0
+        if stuck.any():
+            # a working row without a free variable would never move: free the clipped variables that its
+            # growing multiplier moves back into the box (Newton then assumes them free; the next
+            # iteration clips them again where needed)
+            S = AW[stuck]
+            inward = (((S > 0.0) & (y > ub)) | ((S < 0.0) & (y < lb))).any(0)
+            free = free | (inward if inward.any() else (S != 0.0).any(0))
+            AWF = AW * free
+            M = AWF @ AW.T
+        rhs = AW @ np.where(free, v, x) - b[Wa]
+        if len(W) == 1:
+            d = float(M[0, 0])
+            lw = rhs / d if d > 0.0 else np.zeros(1)
+        else:
+            try:
+                lw = np.linalg.solve(M, rhs)
+            except np.linalg.LinAlgError:  # dependent working rows (duplicates, parallel rows)
+                lw = np.linalg.lstsq(M, rhs, rcond=None)[0]
+        y = v - AW.T @ lw
+        x = np.minimum(np.maximum(y, lb), ub)
+        r = A @ x - b
+        viol = float(r.max())
+        if not np.isfinite(viol):
+            break
+        lw_min = float(lw.min())
+        if viol <= 1e-12 and lw_min >= 0.0:
+            tol = 1e-12 * (np.abs(AW) @ np.abs(x) + np.abs(b[Wa]))
+            if not ((r[Wa] < -tol) & (lw > 0.0)).any():
+                return x, viol, True
+        new_free = (y >= lb) & (y <= ub)
+        if (new_free != free).any():  # the box part of the active set first
+            seen = (tuple(W), lw.tobytes())
+            if seen == last:  # the same step again (an overshoot the free-set update cannot fix)
+                break
+            last = seen
+            free = new_free
+            continue
+        if lw_min < 0.0:  # a row that pulls the wrong way leaves
+            W.pop(int(np.argmin(lw)))
+            if not W:
+                W = [int(np.argmax(r * inv))]
+            continue
+        k = int(np.argmax(r * inv))  # the most violated row joins
+        if k in W:  # numerically dependent rows: give up, the caller falls back
+            break
+        W.append(k)
+    return x, viol, False
 
 
 def active_set_finish(v: np.ndarray, G: np.ndarray, h: np.ndarray, active: np.ndarray,
@@ -265,11 +391,14 @@ def active_set_finish(v: np.ndarray, G: np.ndarray, h: np.ndarray, active: np.nd
     return x, float(np.max(G @ x - h)), False
 
 
-def pull_to_anchor(G: np.ndarray, h: np.ndarray, x: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray, float]:
+def pull_to_anchor(G: np.ndarray, h: np.ndarray, x: np.ndarray, anchor: np.ndarray,
+                   residual: Callable[[np.ndarray], float] | None = None) -> tuple[np.ndarray, float]:
     """Largest step from ``anchor`` towards ``x`` that keeps every row of ``G y <= h``.
 
     ``anchor`` must be strictly feasible; the returned point is then feasible in floating point
-    (checked, with the step shrunk geometrically on a rounding miss).
+    (checked, with the step shrunk geometrically on a rounding miss): ``max(G y - h) <= 0`` and, when
+    given, ``residual(y) <= 0`` (e.g. :meth:`Block.residual`, whose ``A @ y`` may round differently
+    from the stacked product).
     """
     d = x - anchor
     Gd = G @ d
@@ -281,7 +410,7 @@ def pull_to_anchor(G: np.ndarray, h: np.ndarray, x: np.ndarray, anchor: np.ndarr
     t = min(1.0, float(np.min(ratios)))
     y = anchor + t * d
     shrink = 1e-12
-    while np.max(G @ y - h) > 0.0:
+    while np.max(G @ y - h) > 0.0 or (residual is not None and residual(y) > 0.0):
         if shrink >= 1.0:
             y = anchor.copy()
             break

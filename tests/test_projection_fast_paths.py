@@ -1,0 +1,180 @@
+"""The fast paths of the projection: the dual active-set QP over box + rows, and the small assignment.
+
+Each is checked against hand-worked cases and against independent references: quadprog (Goldfarb-Idnani,
+exact) and the benchmarks' SLSQP reference for the QP, the array path (the full assignment with
+``linear_sum_assignment`` behind it) for the assignment.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import quadprog
+
+import cps_lirl.projection.discrete as discrete
+from cps_lirl.logic import Block, Candidates
+from cps_lirl.projection import QPProjector
+from cps_lirl.projection.qp import box_dual_projection
+from cps_lirl.projection.reference import slsqp_projection
+
+
+def exact(blk: Block, v: np.ndarray) -> np.ndarray:
+    """Independent exact projection (quadprog solves min 1/2 x'x - v'x s.t. C'x >= d)."""
+    n = blk.n
+    C = np.vstack([-blk.A, np.eye(n), -np.eye(n)]).T
+    d = np.concatenate([-blk.b, blk.lb, -blk.ub])
+    return quadprog.solve_qp(np.eye(n), v, C, d, 0)[0]
+
+
+def unit_box_block(A, b) -> Block:
+    A = np.atleast_2d(np.asarray(A, dtype=float))
+    return Block("hand", np.zeros(2), np.ones(2), A, np.asarray(b, dtype=float), np.array([0.1, 0.1]))
+
+
+# ---------------------------------------------------------------------------------------------------
+# the dual QP path, by hand: box [0, 1]^2 and the row x1 + 2 x2 <= 1
+# ---------------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("v, x, why", [
+    # both free: x = v - lam (1, 2) on the row: 3 - 5 lam = 1, lam = 2/5
+    ((1.0, 1.0), (0.6, 0.2), "interior of the box, on the row"),
+    # x1 at its upper bound, x2 = 0.5 - 2 lam on the row: lam = 1/4, x2 = 0 -- the row is active at the
+    # box corner (1, 0); the multipliers are not unique (any lam in [1/4, 1])
+    ((2.0, 0.5), (1.0, 0.0), "row active at a box corner"),
+    # far outside: the corner (1, 0) is closest along (1, 1) (multipliers lam in [5e5, 1e6 - 1])
+    ((1e6, 1e6), (1.0, 0.0), "far outside, towards +inf"),
+    # the box projection (1, 0) already meets the row (with equality): the rows are inactive
+    ((1e6, -1e6), (1.0, 0.0), "box projection meets the row"),
+])
+def test_dual_path_hand_worked(v, x, why):
+    blk = unit_box_block([1.0, 2.0], [1.0])
+    r = QPProjector().project(blk, np.array(v))
+    assert np.allclose(r.x, x, atol=1e-12, rtol=0), why
+    assert r.status == "exact" and r.solver_status == "dual", (why, r.status, r.solver_status)
+    assert r.residual <= 0.0
+    assert np.allclose(exact(blk, np.array(v)), x, atol=1e-9)
+
+
+def test_dual_path_duplicate_rows():
+    v = np.array([1.0, 1.0])
+    # the same row twice: the same answer as once
+    r = QPProjector().project(unit_box_block([[1.0, 2.0], [1.0, 2.0]], [1.0, 1.0]), v)
+    assert np.allclose(r.x, [0.6, 0.2], atol=1e-12) and r.status == "exact" and r.residual <= 0
+    # a parallel, tighter copy decides: x1 + 2 x2 <= 0.8 gives lam = 0.44, x = (0.56, 0.12)
+    r = QPProjector().project(unit_box_block([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.6]), v)
+    assert np.allclose(r.x, [0.56, 0.12], atol=1e-12) and r.status == "exact" and r.residual <= 0
+
+
+def test_box_dual_projection_certifies_only_kkt_points():
+    blk = unit_box_block([1.0, 2.0], [1.0])
+    v = np.array([1.0, 1.0])
+    x, viol, ok = box_dual_projection(v, blk.A, blk.b, blk.lb, blk.ub, max_iter=1)
+    assert ok and np.allclose(x, [0.6, 0.2], atol=1e-12) and viol <= 1e-12
+    # zero iterations allowed: nothing is certified unless the box projection already meets the rows
+    x, viol, ok = box_dual_projection(v, blk.A, blk.b, blk.lb, blk.ub, max_iter=0)
+    assert not ok
+
+
+def random_block(rng, kind: str) -> tuple[Block, np.ndarray]:
+    n = int(rng.integers(1, 12))
+    m = int(rng.integers(1, 8))
+    if kind == "grid":  # like the EV rows: non-negative, a box [0, ub], v inside the box or above it
+        A = np.abs(rng.normal(size=(m, n))) * (rng.random((m, n)) < 0.8)
+        lb, ub = np.zeros(n), rng.uniform(0.1, 2.0, n)
+        anchor = 0.05 * ub
+        b = A @ anchor + rng.uniform(0.01, 1.0, m) * (A @ ub + 1e-3)
+        v = ub * rng.uniform(-0.2, 1.5, n)
+    else:
+        A = rng.normal(size=(m, n))
+        lb, ub = -rng.uniform(0, 2, n), rng.uniform(0, 2, n)
+        anchor = (lb + ub) / 2
+        b = A @ anchor + rng.uniform(0.05, 1.0, m)
+        v = rng.normal(size=n) * (100.0 if kind == "far" else 3.0)
+    if m > 1 and kind in ("dup", "grid") and rng.random() < 0.5:
+        A[1] = A[0] * rng.choice([1.0, 2.0])  # a duplicate or parallel row
+        b[1] = b[0] * rng.choice([1.0, 2.0, 0.9])
+        b[1] = max(b[1], A[1] @ anchor + 1e-3)
+    if kind == "corner":  # the first row passes through the box corner that maximises it
+        b[0] = A[0] @ np.where(A[0] > 0, ub, lb)
+    return Block("rand", lb, ub, A, b, anchor), v
+
+
+@pytest.mark.parametrize("kind", ["grid", "general", "far", "dup", "corner"])
+def test_projection_on_random_instances_matches_exact_reference(kind):
+    rng = np.random.default_rng({"grid": 0, "general": 1, "far": 2, "dup": 3, "corner": 4}[kind])
+    qp = QPProjector()
+    n_dual = n_exact = 0
+    trials = 300
+    for _ in range(trials):
+        blk, v = random_block(rng, kind)
+        r = qp.project(blk, v)
+        assert blk.residual(r.x) <= 0.0 and r.residual <= 0.0  # never infeasible, not even by rounding
+        ref = exact(blk, v)
+        scale = 1.0 + float(np.max(np.abs(v)))
+        if r.status == "exact":
+            n_exact += 1
+            assert np.max(np.abs(r.x - ref)) <= 1e-9 * scale, (kind, r.solver_status)
+        if r.solver_status == "dual":
+            n_dual += 1
+        # the dual method alone: whatever it certifies is the projection
+        x, _, ok = box_dual_projection(v, blk.A, blk.b, blk.lb, blk.ub)
+        if ok:
+            assert np.max(np.abs(x - ref)) <= 1e-9 * scale
+    # v a hundred times outside a dense polytope: the solution is a vertex with many active rows and
+    # bounds; the dual path certifies a quarter, the solver's path most of the rest (the others are
+    # pulled: feasible, not exact -- the fallback's known limit)
+    assert n_exact >= (0.6 if kind == "far" else 0.9) * trials
+    if kind == "grid":
+        assert n_dual >= 0.85 * trials  # the EV-shaped instances take the fast path
+
+
+def test_evgrid_blocks_match_slsqp_and_exact_reference():
+    from cps_lirl.envs.evgrid import EVGridEnv
+    from cps_lirl.projection.projector import decode_block, sanitize_latent
+
+    env = EVGridEnv("evgrid/large", horizon=288)
+    spec = env.spec_logic
+    rng = np.random.default_rng(5)
+    env.reset(seed=5)
+    active = 0
+    for _ in range(400):
+        z = rng.uniform(-1, 1, env.action_space.shape)
+        _, _, term, trunc, info = env.step(z)
+        assert info["cost"] == 0
+        res = env.last_projection
+        zc = sanitize_latent(z, spec.latent_dim)[spec.n_features:]
+        for blk, q in zip(res.action.blocks, res.qp):
+            if q.status == "interior":
+                continue
+            active += 1
+            v = decode_block(blk, zc)
+            assert np.max(np.abs(q.x - exact(blk, v))) <= 1e-8
+            if active <= 20:
+                x_ref, ok, _ = slsqp_projection(blk, v)
+                assert ok and np.max(np.abs(q.x - x_ref)) <= 1e-6
+        if term or trunc:
+            env.reset(seed=6)
+    assert active >= 30
+
+
+# ---------------------------------------------------------------------------------------------------
+# the small assignment path against the array path
+# ---------------------------------------------------------------------------------------------------
+def test_small_assignment_path_equals_the_array_path(monkeypatch):
+    rng = np.random.default_rng(7)
+    cases = []
+    for trial in range(3000):
+        T, R = int(rng.integers(1, 6)), int(rng.integers(1, 7))
+        tasks, res = np.repeat(np.arange(T), R), np.tile(np.arange(R), T)
+        if trial % 3 == 0:
+            perm = rng.permutation(len(tasks))
+            tasks, res = tasks[perm], res[perm]
+        if trial % 5 == 0:
+            res = res + int(rng.integers(-2, 3))  # resources outside the slot table
+        slots = {int(r): int(rng.integers(-1, 3)) for r in range(-1, R + 1) if rng.random() < 0.7}
+        cands = Candidates(tasks, res, np.zeros((len(tasks), 1)), slots, allow_unassigned=bool(trial % 2))
+        feas = rng.random(len(tasks)) < 0.7
+        scores = rng.integers(-2, 3, len(tasks)).astype(float) if trial % 4 else rng.normal(size=len(tasks))
+        cases.append((cands, feas, scores, discrete.assign(cands, feas, scores)))
+    monkeypatch.setattr(discrete, "SMALL", 0)
+    for cands, feas, scores, small in cases:
+        assert np.array_equal(discrete.assign(cands, feas, scores), small)
