@@ -102,7 +102,7 @@ def random_block(rng, kind: str) -> tuple[Block, np.ndarray]:
 def test_projection_on_random_instances_matches_exact_reference(kind):
     rng = np.random.default_rng({"grid": 0, "general": 1, "far": 2, "dup": 3, "corner": 4}[kind])
     qp = QPProjector()
-    n_dual = n_exact = 0
+    n_dual = n_exact = n_eligible = 0
     trials = 300
     for _ in range(trials):
         blk, v = random_block(rng, kind)
@@ -113,8 +113,9 @@ def test_projection_on_random_instances_matches_exact_reference(kind):
         if r.status == "exact":
             n_exact += 1
             assert np.max(np.abs(r.x - ref)) <= 1e-9 * scale, (kind, r.solver_status)
-        if r.solver_status == "dual":
-            n_dual += 1
+        if blk.A.shape[0] <= 2 * blk.n and r.status != "interior":  # where the dual path goes first
+            n_eligible += 1
+            n_dual += r.solver_status == "dual"
         # the dual method alone: whatever it certifies is the projection
         x, _, ok = box_dual_projection(v, blk.A, blk.b, blk.lb, blk.ub)
         if ok:
@@ -124,7 +125,7 @@ def test_projection_on_random_instances_matches_exact_reference(kind):
     # pulled: feasible, not exact -- the fallback's known limit)
     assert n_exact >= (0.6 if kind == "far" else 0.9) * trials
     if kind == "grid":
-        assert n_dual >= 0.85 * trials  # the EV-shaped instances take the fast path
+        assert n_dual >= 0.9 * n_eligible  # the EV-shaped instances take the fast path
 
 
 def test_evgrid_blocks_match_slsqp_and_exact_reference():

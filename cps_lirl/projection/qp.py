@@ -5,14 +5,14 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 
 1. if ``v`` is already feasible it is its own projection (exact, no solve);
 2. a pure box is projected in closed form (clip);
-3. box plus rows: a dual active-set method over the rows only (:func:`box_dual_projection`): the box is
+3. box plus a few rows (``m <= 2 n``): a dual active-set method over the rows only (:func:`box_dual_projection`): the box is
    kept implicit, ``x(lambda) = clip(v - A^T lambda, lb, ub)``, and the multipliers of the working rows
    solve one small linear system per iteration; the result is accepted only when it passes an exact
    KKT certificate (``lambda >= 0``, rows feasible to 1e-12, complementarity to rounding), so it is
    the projection (``status="exact"``, ``solver_status="dual"``); otherwise
 4. (a) up to ``warm_iter`` active-set corrections are tried from the rows ``v`` violates;
    when they reach the KKT conditions the result is exact and no solver is called; else (b) the QP is solved to a loose tolerance (default 1e-3: it only has to find the active
-   set), then *finished exactly*: starting from the solver's active set, the equality-constrained
+   set), then *finished exactly*: the dual method of step 3 from the solver's active rows, else, starting from the solver's active set, the equality-constrained
    projection is solved in closed form and the set corrected (a row with a negative multiplier
    leaves, the most violated row joins) until the KKT conditions hold -- primal feasible to 1e-12,
    multipliers non-negative -- so the result is the exact projection to rounding
@@ -169,9 +169,10 @@ class QPProjector:
             (0: always call the solver). Small QPs whose violated rows are (nearly) the active set
             -- most of the assembly and EV blocks -- are then solved exactly without the solver
             (``solver_status == ""``); the rest go to OSQP/PIQP and the finish.
-        dual_iter: iterations of the dual active-set method over the rows (:func:`box_dual_projection`)
-            tried first on every block with rows (0: skip it); when it does not certify its result the
-            warm try / solver path above runs.
+        dual_iter: iterations of the dual active-set method over the rows (:func:`box_dual_projection`),
+            tried first on blocks with at most twice as many rows as variables and as the first exact
+            finish after the solver (0: never); when it does not certify its result the warm try /
+            solver path above runs.
     """
 
     def __init__(self, backend: str = "osqp", eps: float = 1e-3, active_tol: float = 1e-6, max_iter: int = 10000,
@@ -214,11 +215,16 @@ class QPProjector:
             x = np.minimum(np.maximum(v, lb), ub)
             active = np.flatnonzero(np.concatenate([x - ub, lb - x]) >= 0.0)
             return QPResult(x, "box", "", 0.0, active, 0.0, time.perf_counter() - t0)
-        # 3. box + rows: the dual active-set method over the rows, accepted only on an exact KKT certificate
-        x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter) if self.dual_iter > 0 else (v, np.inf, False)
+        # 3. box + a few rows (m <= 2 n): the dual active-set method over the rows, accepted only on an
+        #    exact KKT certificate; with many rows (the assembly blocks: 44 rows over 10 variables) the
+        #    stacked warm try of step 4 usually converges at once, so it goes first
+        ok = False
+        if self.dual_iter > 0 and m <= 2 * n:
+            x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter)
         solver_status = "dual"
+        G = h = None
         if not ok:
-            x, viol, ok, solver_status = self._project_stacked(block, v)
+            x, viol, ok, solver_status, G, h = self._project_stacked(block, v)
             if x is None:
                 x = block.anchor.copy()
                 return QPResult(x, "anchor", solver_status, block.residual(x), np.zeros(0, dtype=np.int64),
@@ -231,17 +237,23 @@ class QPProjector:
         residual = block.residual(x)
         if viol > 0.0 or residual > 0.0:
             # the dual path's x lies in the box (a clip): its rows alone set the step (the check is full)
-            G, h = (A, b) if solver_status == "dual" else stacked(block)
-            x, pull = pull_to_anchor(G, h, x, block.anchor, block.residual)
-            residual = block.residual(x)
+            Gp, hp = (A, b) if G is None else (G, h)
+            x, pull = pull_to_anchor(Gp, hp, x, block.anchor, block.residual)
+            residual = 0.0  # pull_to_anchor checked block.residual(x) <= 0
             if pull > 1e-9:  # more than rounding
                 status = "pulled"
         tol = self.active_tol
-        active = np.flatnonzero(np.concatenate([A @ x - b, x - ub, lb - x]) >= -tol)
+        if G is None:
+            active = np.flatnonzero(np.concatenate([A @ x - b, x - ub, lb - x]) >= -tol)
+        else:
+            active = np.flatnonzero(G @ x - h >= -tol)
         return QPResult(x, status, solver_status, residual, active, pull, time.perf_counter() - t0)
 
-    def _project_stacked(self, block: Block, v: np.ndarray) -> tuple[np.ndarray | None, float, bool, str]:
-        """Step 4: warm active-set try on the stacked rows, else the solver and the exact finish."""
+    def _project_stacked(self, block: Block, v: np.ndarray):
+        """Step 4: warm active-set try on the stacked rows, else the solver and the exact finish.
+
+        Returns ``(x or None, max violation, exact, solver status, G, h)`` (the stacked system, reused).
+        """
         G, h = stacked(block)
         ok = False
         x, viol, solver_status = v, np.inf, ""
@@ -251,7 +263,7 @@ class QPProjector:
         if not ok:
             x_solver, solver_status = self._solver(block).solve(block, v)
             if x_solver is None:
-                return None, np.inf, False, solver_status
+                return None, np.inf, False, solver_status, G, h
             # 4b. exact finish: the dual method from the solver's active rows, else the stacked finish
             #     from its active set (drop a row whose multiplier is negative, add the most violated
             #     row) until the KKT conditions hold
@@ -261,14 +273,14 @@ class QPProjector:
                 x, viol, ok = box_dual_projection(v, block.A, block.b, block.lb, block.ub, self.dual_iter,
                                                   np.flatnonzero(slack[:m] >= -self.active_tol), x_solver)
                 if ok:
-                    return x, viol, ok, solver_status
+                    return x, viol, ok, solver_status, G, h
 
             x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(slack >= -self.active_tol), self.finish_iter)
             if not ok:
                 viol_s = _max_violation(G, h, x_solver)
                 if viol_s < viol:
                     x, viol = x_solver, viol_s
-        return x, viol, ok, solver_status
+        return x, viol, ok, solver_status, G, h
 
 
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
@@ -413,6 +425,8 @@ def pull_to_anchor(G: np.ndarray, h: np.ndarray, x: np.ndarray, anchor: np.ndarr
     while np.max(G @ y - h) > 0.0 or (residual is not None and residual(y) > 0.0):
         if shrink >= 1.0:
             y = anchor.copy()
+            if residual is not None and residual(y) > 0.0:
+                raise ValueError("pull_to_anchor: the anchor is not strictly feasible")
             break
         t *= 1.0 - shrink
         shrink *= 10.0
