@@ -552,7 +552,7 @@ class EVSpec(HybridSpec):
         self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
         self._p_lim_max = float(np.max(grid.p_limit_kw))
-        self._set_cache: dict[bytes, tuple] = {}  # block_for's arrays per set of connected chargers
+        self._set_cache: dict[bytes, list] = {}  # block_for's arrays per set of connected chargers
         self._check_cache: tuple[Any, GridCheck] | None = None
 
     # -- features ---------------------------------------------------------------------------------------
@@ -606,11 +606,14 @@ class EVSpec(HybridSpec):
         per_set = self._set_cache.get(key)
         if per_set is None:
             price = self.info.sell_price[cols]
-            per_set = (self.grid.A_cols(cols), self.grid.p_limit_kw[cols], price, np.maximum(price, 1e-9))
+            per_set = [self.grid.A_cols(cols), self.grid.p_limit_kw[cols], price, np.maximum(price, 1e-9), None, None]
             self._set_cache[key] = per_set
             if len(self._set_cache) > 256:
                 self._set_cache.pop(next(iter(self._set_cache)))
-        A, p_lim, price, price_div = per_set
+        A, p_lim, price, price_div, tariff, margin = per_set
+        if tariff != state.tariff:  # the price-margin feature changes with the tariff period only
+            margin = 2.0 * (price - state.tariff) / price_div - 1.0
+            per_set[4], per_set[5] = state.tariff, margin
         rem = state.energy_rem[cars]
         ub = np.maximum(np.minimum(p_lim, np.minimum(state.max_power[cars], rem / state.dt_h)), 0.0)
         ub_full = np.zeros(len(car))
@@ -624,7 +627,7 @@ class EVSpec(HybridSpec):
         phi[:, 0] = 1.0
         lax = (state.departure[cars] - state.t) * state.dt_h - rem / np.maximum(ub, 1e-9)
         phi[:, 1] = 1.0 - 2.0 * lax / info.laxity_scale_h
-        phi[:, 2] = 2.0 * (price - state.tariff) / price_div - 1.0
+        phi[:, 2] = margin
         phi[:, 3] = 2.0 * rem / np.maximum(state.energy_req[cars], 1e-9) - 1.0
         np.minimum(np.maximum(phi, -1.0, out=phi), 1.0, out=phi)
 

@@ -63,6 +63,13 @@ class Candidates:
         return len(self.tasks)
 
 
+def _vector(a: Any) -> np.ndarray:
+    """``a`` as a 1-D float64 array (as is when it already is one: blocks are built every step)."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1:
+        return a
+    return np.asarray(a, dtype=np.float64).reshape(-1)
+
+
 @dataclass
 class Block:
     """A group of continuous variables opened by a discrete choice, with its feasible polytope.
@@ -97,12 +104,15 @@ class Block:
     label: Any = None
 
     def __post_init__(self) -> None:
-        self.lb = np.asarray(self.lb, dtype=np.float64).reshape(-1)
-        self.ub = np.asarray(self.ub, dtype=np.float64).reshape(-1)
+        self.lb = _vector(self.lb)
+        self.ub = _vector(self.ub)
         n = self.lb.shape[0]
-        self.A = np.asarray(self.A, dtype=np.float64).reshape(-1, n)
-        self.b = np.asarray(self.b, dtype=np.float64).reshape(-1)
-        self.anchor = np.asarray(self.anchor, dtype=np.float64).reshape(-1)
+        A = self.A
+        if not (type(A) is np.ndarray and A.dtype == np.float64 and A.ndim == 2 and A.shape[1] == n):
+            A = np.asarray(A, dtype=np.float64).reshape(-1, n)
+        self.A = A
+        self.b = _vector(self.b)
+        self.anchor = _vector(self.anchor)
         if self.decode_lo is None:
             self.decode_lo = self.lb
         if self.decode_hi is None:
