@@ -109,35 +109,33 @@ def _assign_small(cands: Candidates, idx: np.ndarray, scores: np.ndarray) -> np.
     tl = cands.tasks[idx].tolist()
     rl = cands.resources[idx].tolist()
     sl = np.asarray(scores, dtype=np.float64)[idx].tolist()
+    allow = cands.allow_unassigned
     left: dict[int, int] = {}
-    keep: list[int] = []
+    # one pass: drop pairs onto resources without a free slot; keep each task's best score and its pairs
+    # at that score (in candidate order; sorted by resource below); and the overall best pair
+    best: dict[int, float] = {}
+    at_best: dict[int, list[tuple[int, int]]] = {}
+    top = -1
     for k, r in enumerate(rl):
         n = left.get(r)
         if n is None:
             n = left[r] = max(int(slots.get(r, 0)), 0)
-        if n > 0:
-            keep.append(k)
-    if not keep:
-        return np.zeros(0, dtype=np.int64)
-    allow = cands.allow_unassigned
-    n_slots = sum(n for n in left.values() if n > 0)  # free slots of the resources among the kept pairs
-    if not allow and n_slots == 1:
-        best_k = keep[0]
-        for k in keep:
-            if sl[k] > sl[best_k]:
-                best_k = k
-        return np.array([il[best_k]], dtype=np.int64)
-    # each task's best score and its pairs at that score, in increasing resource order
-    best: dict[int, float] = {}
-    at_best: dict[int, list[tuple[int, int]]] = {}
-    for k in keep:
+        if n <= 0:
+            continue
+        if top < 0 or sl[k] > sl[top]:
+            top = k
         t, sc = tl[k], sl[k]
         b = best.get(t)
         if b is None or sc > b:
             best[t] = sc
-            at_best[t] = [(rl[k], k)]
+            at_best[t] = [(r, k)]
         elif sc == b:
-            at_best[t].append((rl[k], k))
+            at_best[t].append((r, k))
+    if top < 0:
+        return np.zeros(0, dtype=np.int64)
+    n_slots = sum(n for n in left.values() if n > 0)  # free slots of the resources among the kept pairs
+    if not allow and n_slots == 1:
+        return np.array([il[top]], dtype=np.int64)
     if not allow and len(best) > n_slots:
         return None
     chosen: list[int] = []
