@@ -63,6 +63,13 @@ class Candidates:
         return len(self.tasks)
 
 
+def _vector(a: Any) -> np.ndarray:
+    """``a`` as a 1-D float64 array (as is when it already is one: blocks are built every step)."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1:
+        return a
+    return np.asarray(a, dtype=np.float64).reshape(-1)
+
+
 @dataclass
 class Block:
     """A group of continuous variables opened by a discrete choice, with its feasible polytope.
@@ -100,21 +107,25 @@ class Block:
     latent_offset: int = 0
 
     def __post_init__(self) -> None:
-        self.lb = np.asarray(self.lb, dtype=np.float64).reshape(-1)
-        self.ub = np.asarray(self.ub, dtype=np.float64).reshape(-1)
+        self.lb = _vector(self.lb)
+        self.ub = _vector(self.ub)
         n = self.lb.shape[0]
-        self.A = np.asarray(self.A, dtype=np.float64).reshape(-1, n)
-        self.b = np.asarray(self.b, dtype=np.float64).reshape(-1)
-        self.anchor = np.asarray(self.anchor, dtype=np.float64).reshape(-1)
+        A = self.A
+        if not (type(A) is np.ndarray and A.dtype == np.float64 and A.ndim == 2 and A.shape[1] == n):
+            A = np.asarray(A, dtype=np.float64).reshape(-1, n)
+        self.A = A
+        self.b = _vector(self.b)
+        self.anchor = _vector(self.anchor)
         if self.decode_lo is None:
             self.decode_lo = self.lb
         if self.decode_hi is None:
             self.decode_hi = self.ub
         if self.A.shape[0] != self.b.shape[0]:
             raise ValueError("Block: A and b have different row counts")
-        if not (np.all(np.isfinite(self.lb)) and np.all(np.isfinite(self.ub))):
+        # method forms (``a.all()``) on purpose: a block is built every step, the np.all wrappers cost more
+        if not (np.isfinite(self.lb).all() and np.isfinite(self.ub).all()):
             raise ValueError("Block: bounds must be finite")
-        if np.any(self.lb > self.ub):
+        if (self.lb > self.ub).any():
             raise ValueError("Block: lb > ub")
 
     @property
@@ -124,9 +135,9 @@ class Block:
     def residual(self, x: np.ndarray) -> float:
         """Largest violation of any row or bound at ``x`` (0 when feasible)."""
         x = np.asarray(x, dtype=np.float64)
-        r = max(float(np.max(self.lb - x, initial=0.0)), float(np.max(x - self.ub, initial=0.0)))
+        r = float(np.maximum(self.lb - x, x - self.ub).max(initial=0.0))
         if self.A.shape[0]:
-            r = max(r, float(np.max(self.A @ x - self.b, initial=0.0)))
+            r = max(r, float((self.A @ x - self.b).max(initial=0.0)))
         return r
 
 
