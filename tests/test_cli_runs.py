@@ -13,13 +13,13 @@ import numpy as np
 import pytest
 
 from cps_lirl.cli import main
-from cps_lirl.experiments.run import RunConfig, train
+from cps_lirl.experiments.run import RunConfig, evaluate, train
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def rows(run_dir: Path) -> list[dict[str, str]]:
-    with open(run_dir / "episodes.csv", newline="") as f:
+def rows(run_dir: Path, name: str = "episodes.csv") -> list[dict[str, str]]:
+    with open(run_dir / name, newline="") as f:
         return list(csv.DictReader(f))
 
 
@@ -64,6 +64,25 @@ def test_training_is_deterministic_and_resume_continues_exactly(tmp_path, agent)
     cfg_saved = json.loads((resumed / "config.json").read_text())
     assert cfg_saved["run"]["scenario"] == "assembly/J10R3" and cfg_saved["run"]["alpha"] == 0.5
     assert all(float(r["violations"]) == 0 for r in rows(resumed))
+
+
+def test_selection_keeps_the_best_greedy_checkpoint_and_resumes_exactly(tmp_path):
+    cfg = lambda n: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=n, seed=1, alpha=0.5,  # noqa: E731
+                              checkpoint_every=2, select_every=2, agent_options={"learning_starts": 40, "batch_size": 32})
+    straight = train(cfg(6), tmp_path / "a", progress=False)
+    scores = [(int(r["episodes_done"]), float(r["score"])) for r in rows(straight, "selection.csv")]
+    assert [e for e, _ in scores] == [2, 4, 6]
+    best = json.loads((straight / "best.json").read_text())
+    assert best["score"] == max(sc for _, sc in scores)
+    assert best["episodes_done"] == min(e for e, sc in scores if sc == best["score"])
+    # the plant is deterministic: evaluating best.pt on any seed reproduces its selection score
+    res = evaluate(str(straight), episodes=1).summary()["mean"]
+    assert res["return"] == pytest.approx(best["score"], abs=1e-9)
+    first = train(cfg(4), tmp_path / "b", progress=False)
+    resumed = train(cfg(6), tmp_path / "b", resume=True, progress=False)
+    assert (resumed / "selection.csv").read_text() == (straight / "selection.csv").read_text()
+    assert json.loads((resumed / "best.json").read_text()) == best
+    assert learning_columns(rows(resumed)) == learning_columns(rows(straight))
 
 
 def test_ppo_trains_without_violations(tmp_path):

@@ -63,6 +63,15 @@ class RunConfig:
     """Environments collecting episodes at once, each in its own process (1: this process, as before).
     Episodes ``ep .. ep + num_envs - 1`` run in lockstep for the same agent; their transitions reach it
     in env order, so a fixed seed and ``num_envs`` give the same run."""
+    select_every: int = 0
+    """Episodes between greedy selection rollouts (0: off). Every ``select_every`` episodes the greedy
+    policy runs ``select_episodes`` episodes (seeds ``SELECT_SEED + i``, apart from the training and
+    evaluation seeds); the checkpoint with the best mean return is kept as ``best.pt`` (its score in
+    ``best.json``, every score in ``selection.csv``) and :func:`evaluate` uses it instead of
+    ``final.pt``. Selection never touches the agent's random state, so the training itself is the
+    same with or without it."""
+    select_episodes: int = 1
+    """Greedy episodes per selection rollout (1 suffices for a deterministic plant)."""
     torch_threads: int = 1
     """CPU threads of torch. The networks are small: one thread is as fast on an idle machine and
     several times faster on a busy one (measured: a 60-128-64-17 MLP update took 1-4 ms with one
@@ -99,6 +108,9 @@ def configure_torch(threads: int) -> None:
     if threads < 1:
         raise ConfigError("train", "torch_threads", f"is {threads}", "a positive integer")
     torch.set_num_threads(int(threads))
+
+
+SELECT_SEED = 5_000
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -369,6 +381,9 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         raise ConfigError("train", "episodes", f"is {cfg.episodes}", "a positive integer")
     if cfg.num_envs < 1:
         raise ConfigError("train", "num_envs", f"is {cfg.num_envs}", "a positive integer")
+    if cfg.select_every < 0 or cfg.select_episodes < 1:
+        raise ConfigError("train", "select_every/select_episodes", f"are {cfg.select_every}/{cfg.select_episodes}",
+                          "select_every >= 0 (0: off), select_episodes >= 1")
     run_dir: Path | None = find_resumable(out, cfg) if resume else None
     start = 0
     if run_dir is not None:
@@ -405,11 +420,14 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             hook.remember(agent, t)
         agent.observe(t, stream)
 
+    select = _Selector(run_dir, cfg, start)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
     if cfg.num_envs == 1:
         for ep in bar:
             m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
             _log_episode(elog, bar, agent, ep, m)
+            if cfg.select_every and (ep + 1) % cfg.select_every == 0:
+                select(env, agent, ep + 1)
             if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
                 save_checkpoint(run_dir, agent, ep + 1)
     else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
@@ -425,12 +443,56 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
                 if hasattr(bar, "update"):
                     bar.update(len(eps))
                 done = eps[-1] + 1
+                if cfg.select_every and done // cfg.select_every > first // cfg.select_every:
+                    select(None, agent, done)  # in its own env in this process (the training env is closed)
                 if done // cfg.checkpoint_every > first // cfg.checkpoint_every or done == cfg.episodes:
                     save_checkpoint(run_dir, agent, done)
         if hasattr(bar, "close"):
             bar.close()
     agent.save(run_dir / "final.pt")
     return run_dir
+
+
+class _Selector:
+    """Greedy selection rollouts during training (``RunConfig.select_every``); keeps ``best.pt``."""
+
+    def __init__(self, run_dir: Path, cfg: RunConfig, start: int) -> None:
+        self.run_dir, self.cfg = run_dir, cfg
+        self._env: Any = None
+        self.best = -np.inf
+        info = run_dir / "best.json"
+        if start > 0 and info.is_file():
+            data = json.loads(info.read_text())
+            if int(data["episodes_done"]) <= start:
+                self.best = float(data["score"])
+        self.csv = run_dir / "selection.csv"
+        if start == 0 or not self.csv.is_file():
+            self._write([])
+        else:  # resumed: drop scores logged after the checkpoint we resume from
+            kept = [r for r in iter_rows(self.csv) if int(r["episodes_done"]) <= start]
+            self._write([(int(r["episodes_done"]), float(r["score"])) for r in kept])
+
+    def _write(self, rows: list[tuple[int, float]]) -> None:
+        atomic_write_text(self.csv, "episodes_done,score\n" + "".join(f"{e},{sc!r}\n" for e, sc in rows))
+
+    def __call__(self, env: Any, agent: Agent, episodes_done: int) -> float:
+        """Score the greedy policy in ``env`` (None: an env of this selector's own)."""
+        if env is None:
+            if self._env is None:
+                self._env = build_env(self.cfg.scenario, self.cfg.alpha, **self.cfg.env_options)
+            env = self._env
+        greedy = lambda o, _a: agent.act(o, explore=False)  # noqa: E731
+        rets = [run_episode(env, greedy, SELECT_SEED + i)["charts/episodic_return"]
+                for i in range(self.cfg.select_episodes)]
+        score = float(np.mean(rets))
+        rows = [(int(r["episodes_done"]), float(r["score"])) for r in iter_rows(self.csv)]
+        self._write(rows + [(episodes_done, score)])
+        if score > self.best:
+            self.best = score
+            agent.save(self.run_dir / "best.pt")
+            atomic_write_json(self.run_dir / "best.json", {"episodes_done": episodes_done, "score": score,
+                                                           "select_episodes": self.cfg.select_episodes})
+        return score
 
 
 def _log_episode(elog: EpisodeLog, bar: Any, agent: Agent, ep: int, m: dict[str, float]) -> None:
@@ -563,7 +625,9 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
         env = build_env(cfg.scenario, cfg.alpha if alpha is None else alpha, **{**cfg.env_options, **env_options})
         agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
         ck = src / "final.pt"
-        if not ck.is_file():
+        if cfg.select_every and (src / "best.pt").is_file():
+            ck = src / "best.pt"
+        elif not ck.is_file():
             latest = latest_checkpoint(src)
             if latest is None:
                 raise UserError(f"{src} has no final.pt and no checkpoint to evaluate")
