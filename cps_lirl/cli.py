@@ -129,7 +129,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     cfg = SweepConfig(scales=_csv(args.scales, str, "--scales"), alphas=_csv(args.alphas, float, "--alphas"),
                       methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=args.episodes,
-                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"))
+                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"), select_every=args.select_every)
     if args.summarise_only:
         summarise(Path(args.out), cfg)
     else:
@@ -236,6 +236,8 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--episodes", type=int, default=100, help="training episodes per learner cell")
     sa.add_argument("--time-limit", type=float, default=60.0, help="planner time limit [s]")
     sa.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    sa.add_argument("--select-every", type=int, default=0, metavar="N",
+                    help="learners: evaluate the best greedy checkpoint scored every N episodes (0: the final one)")
     sa.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
     sa.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
     sa.add_argument("--no-progress", action="store_true")

@@ -65,6 +65,9 @@ class SweepConfig:
     """Planner time limit [s] (whole planning call)."""
     agent_options: dict[str, Any] | None = None
     """Agent config overrides for the learners."""
+    select_every: int = 0
+    """Learners: every ``select_every`` training episodes the greedy policy is scored and the cell
+    evaluates the best checkpoint (``RunConfig.select_every``; 0: the final policy)."""
 
 
 def _alpha_tag(a: float) -> str:
@@ -107,7 +110,7 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
     env_opts = {"physical_check": True}
     if method in AGENTS:
         rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.episodes, seed=seed, alpha=alpha,
-                       agent_options=dict(cfg.agent_options or {}))
+                       agent_options=dict(cfg.agent_options or {}), select_every=cfg.select_every)
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
         res = evaluate(str(run_dir), episodes=1, export=export, env_options=env_opts)
         source = str(run_dir)
