@@ -34,7 +34,7 @@ def day(env, policy, seed: int) -> dict[str, float]:
 def test_check_env(mode):
     env = make("evgrid/default", projection=mode, horizon=120)
     check_env(env, skip_render_check=True)
-    assert env.action_space.shape == ((11,) if mode == "lirl" else (env.Q + env.R,))
+    assert env.action_space.shape == ((12,) if mode == "lirl" else (env.Q + env.R,))
 
 
 def test_same_seed_same_day():
@@ -321,7 +321,36 @@ def test_greedy_points_are_their_own_projection():
     assert statuses == {"interior"}
 
 
+def test_offline_optimal_hand_worked_day(tmp_path):
+    """One 50 kW DC charger, no base load, tariff 0.30 except 0.10 in 01:00-02:00, selling price 0.60.
+
+    One car, 00:00-02:00, 20 kWh, 50 kW. By hand: the best is to plug it in at once and deliver all 20 kWh
+    in the cheap hour (12 steps x 50 kW x 5 min = 50 kWh of room), revenue 20 (0.60 - 0.10) = 10.0;
+    EDF charges at once, 20 (0.60 - 0.30) = 6.0. No integrality gap: the LP bound is the same 10.0.
+    """
+    st = one_charger_station(tariff={"price_per_kwh_by_hour": [0.3, 0.1] + [0.3] * 22},
+                             base_load={"kw_by_hour": [0.0] * 24, "power_factor": 1.0, "bus_share": {"lv": 1.0}})
+    st["grid"]["transformer"]["kva"] = 100.0
+    path = tmp_path / "tou.json"
+    path.write_text(json.dumps(st))
+    ses = write_sessions(tmp_path / "s.csv", [{"session_id": "a", "arrival": 0, "departure": 120, "energy_kwh": 20,
+                                               "max_power_kw": 50, "connector": "ccs"}])
+    pol = POLICIES.build("offline-optimal", time_limit=10)
+    m = day(EVGridEnv(path, sessions=ses, horizon=36), pol, 0)
+    plan = pol.plan
+    assert plan.plug == {0: (0, 0)}
+    assert m["violations"] == 0
+    assert m["revenue"] == pytest.approx(10.0, abs=1e-6)
+    assert plan.objective_revenue == pytest.approx(10.0, abs=1e-6)
+    assert plan.bound_revenue == pytest.approx(10.0, abs=2e-3)  # + the start bonus
+    assert all(p == pytest.approx(0.0, abs=1e-9) for (c, t), p in plan.power.items() if t < 12)
+    edf = day(EVGridEnv(path, sessions=ses, horizon=36), POLICIES.build("edf"), 0)
+    assert edf["revenue"] == pytest.approx(6.0, abs=1e-6)
+
+
 def test_offline_optimal_is_feasible_and_bounds_its_plan(tmp_path):
+    """Six cars, two 50 kW chargers behind an 80 kVA transformer: the plug-in schedule matters and the
+    simulator's margins (they read the connected cars) differ from the relaxed model's."""
     st = one_charger_station()
     st["chargers"].append({"id": "DC2", "bus": "lv", "kind": "DC", "connectors": ["ccs"], "max_power_kw": 50.0,
                            "max_current_a": 80.0, "power_factor": 1.0})
@@ -332,17 +361,24 @@ def test_offline_optimal_is_feasible_and_bounds_its_plan(tmp_path):
              "max_power_kw": 50, "connector": "ccs"} for k in range(6)]
     ses = write_sessions(tmp_path / "s.csv", rows)
     env = EVGridEnv(path, sessions=ses, horizon=48)
-    pol = POLICIES.build("offline-optimal")
+    pol = POLICIES.build("offline-optimal", time_limit=10)
     m = day(env, pol, 0)
     assert m["violations"] == 0
     plan = pol.plan
-    assert plan.status.startswith("Optimization terminated successfully")
-    # energy of the plan cannot exceed what was requested, nor the transformer's capacity over the horizon
+    # integral: each served car has one plug-in (group, step) inside its waiting window
+    for c, (g, t) in plan.plug.items():
+        assert 0 <= t - env.state.arrival[c] < env.station.max_wait_steps
     planned_kwh = sum(plan.power.values()) * 5 / 60
     assert planned_kwh <= sum(r["energy_kwh"] for r in rows) + 1e-6
     assert planned_kwh <= 80.0 * 48 * 5 / 60
-    # the model is a relaxation of the simulator: its LP value bounds the replay and EDF alike
-    assert m["energy_delivered_kwh"] > 0
-    assert m["revenue"] <= plan.bound_revenue * (1 + 1e-9)
+    # the plan fits the simulator's rows, so its replay earns exactly the plan's revenue
+    assert m["revenue"] == pytest.approx(plan.objective_revenue, rel=1e-7, abs=1e-7)
+    assert m["energy_delivered_kwh"] == pytest.approx(planned_kwh, rel=1e-7)
+    # the relaxed model bounds every controller; the plan starts from EDF's day, so it is not worse
+    assert plan.lp_bound_revenue >= plan.bound_revenue - 1e-9 >= m["revenue"] - 1e-9
+    assert 0.0 <= plan.gap < 1.0
     edf = day(EVGridEnv(path, sessions=ses, horizon=48), POLICIES.build("edf"), 0)
     assert edf["revenue"] <= plan.bound_revenue * (1 + 1e-9)
+    assert m["revenue"] >= edf["revenue"] - 1e-6
+    info = pol.episode_info()
+    assert info["offline/plan_revenue"] == pytest.approx(plan.objective_revenue)
