@@ -14,10 +14,12 @@ Description:
     decided (no car plugged in and no feasible plug-in) are simulated without asking the agent.
 
 Hybrid action (lirl mode):
-    latent ``z in [-1, 1]^11``: 7 weights over per-(car, charger) features (a pair is plugged in
-    where its score is positive) and 4 weights over per-car features decoded into preliminary
+    latent ``z in [-1, 1]^12``: 7 weights over per-(car, charger) features (a pair is plugged in
+    where its score is positive) and 5 weights over per-car features decoded into preliminary
     set-points (see :class:`~cps_lirl.logic.evgrid.EVSpec`); the latent size does not depend on the
-    station. A :class:`~cps_lirl.projection.Preference` (baselines) is projected the same way.
+    station. ``z`` is a correction to the spec's default latent (``z = 0``: plug every waiting car
+    into its best-matching charger, full power, earliest departure first), added before the
+    projection. A :class:`~cps_lirl.projection.Preference` (baselines) is projected the same way.
 
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^(Q + R)`` (Q queue slots, R chargers): ``a[q]`` picks the charger of the q-th
@@ -590,6 +592,7 @@ class EVGridEnv(gym.Env):
                             max_wait_steps=st.max_wait_steps)
         self.spec_logic = EVSpec(st.grid, info)
         self.checker = Checker(self.spec_logic)
+        self.qp_backend = qp_backend
         self.projector = Projector(self.spec_logic, backend=qp_backend)
         self.p_limit = st.grid.p_limit_kw
         self.observation_space = spaces.Dict({
@@ -685,6 +688,9 @@ class EVGridEnv(gym.Env):
         else:
             ses = sample_sessions(st, self.np_random, self.arrival_scale)
         self.sessions = ses
+        # a fresh projector per day: its QP solvers warm-start from their last solution, so a day then
+        # depends on its seed alone, not on the days before
+        self.projector = Projector(self.spec_logic, backend=self.qp_backend)
         a, d = ses.steps(st.step_minutes)
         T, R = len(ses), self.R
         self.state = EVState(
@@ -716,6 +722,8 @@ class EVGridEnv(gym.Env):
         t0 = time.perf_counter()
         s = self.state
         cands, feas = self._cands
+        if z is not None:
+            z = self.spec_logic.effective_latent(z)
         res = self.projector.project(s, z, cands, feas, preference=pref)
         if not res.action.blocks:
             blocks = self.spec_logic.blocks(s, res.action.pairs)
@@ -723,8 +731,8 @@ class EVGridEnv(gym.Env):
                 if pref is not None and pref.continuous is not None:
                     vs = pref.continuous(blocks)
                 else:
-                    zz = sanitize_latent(np.zeros(self.spec_logic.latent_dim) if z is None else z,
-                                         self.spec_logic.latent_dim)
+                    zz = sanitize_latent(self.spec_logic.effective_latent(np.zeros(self.spec_logic.latent_dim))
+                                         if z is None else z, self.spec_logic.latent_dim)
                     vs = [decode_block(b, zz[self.spec_logic.n_features:]) for b in blocks]
                 qps = [self.projector.qp.project(b, v) for b, v in zip(blocks, vs)]
                 res = ProjectionResult(HybridAction(res.action.pairs, [q.x for q in qps], blocks), res.chosen, "ok",

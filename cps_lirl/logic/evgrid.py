@@ -73,7 +73,7 @@ SAFETY_PU = 1e-6
 REL_TOL = 1e-7
 
 N_FEATURES = 7
-N_CONTINUOUS = 4
+N_CONTINUOUS = 5
 
 
 # ------------------------------------------------------------------------------------------------
@@ -532,14 +532,30 @@ class EVSpec(HybridSpec):
     urgency (``1 - 2 laxity / laxity_scale``, clipped), ``5`` energy requested / energy scale,
     ``6`` the charger's unused power beyond what the car accepts / the largest limit.
 
-    Continuous latent (4 entries ``w``), decoded per connected car ``i`` into the preliminary
-    set-point ``v_i = ub_i * clip(0.5 + phi_i . w, 0, 1)`` with ``phi_i = (1, urgency, margin,
-    remaining)``: urgency as above, ``margin = 2 (price_i - tariff) / price_i - 1`` and
-    ``remaining = 2 E_rem / E_req - 1``; so the latent size does not depend on the station size.
+    Continuous latent (5 entries ``w``), decoded per connected car ``i`` into the preliminary
+    set-point ``v_i = clip(ub_i + K P (phi_i . w), 0, ub_i + K P)`` (``P`` the station's largest
+    charger limit, ``K`` = :attr:`PRIORITY_GAIN`) with ``phi_i = (1, urgency, margin, remaining,
+    departure rank)``: urgency as above, ``margin = 2 (price_i - tariff) / price_i - 1``,
+    ``remaining = 2 E_rem / E_req - 1`` and the departure rank among the connected cars (``1`` the
+    earliest, ``0`` the latest, ties share their mean; ``1`` for a single car); so the latent size does not depend on the
+    station size. ``v`` may exceed ``ub``: where a grid row binds, the Euclidean projection cuts every
+    car on it by the same amount (``x_i = min(ub_i, v_i - lambda a_i)``), so an overshoot ``v_i - ub_i``
+    is a priority -- a car whose overshoot is larger by more than another's ``ub`` is served first.
+
+    The latent is a correction to a default (:attr:`LATENT_PRIOR`, applied by
+    :meth:`effective_latent` before the projection): ``z = 0`` plugs every waiting car into the
+    best-matching compatible charger (bias, charger power, acceptance delivered, little unused
+    power) and asks every connected car for full power with earliest departure first. The policy
+    learns state-dependent corrections; every latent, corrected or not, goes through the same
+    projection, so feasibility does not depend on the prior.
     """
 
     n_features = N_FEATURES
     n_continuous = N_CONTINUOUS
+    #: latent added to the policy's before projecting (discrete weights, then continuous)
+    LATENT_PRIOR = np.array([0.5, 0.0, 0.3, 0.5, 0.0, 0.0, -0.5,  0.0, 0.0, 0.0, 0.0, 0.5])
+    #: overshoot of the preliminary set-point per unit of ``phi . w``, in units of the largest charger limit
+    PRIORITY_GAIN = 4.0
 
     def __init__(self, grid: GridModel, info: StationLogic) -> None:
         self.grid = grid
@@ -549,6 +565,12 @@ class EVSpec(HybridSpec):
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
         self._p_lim_max = float(np.max(grid.p_limit_kw))
         self._check_cache: tuple[Any, GridCheck] | None = None
+
+    def effective_latent(self, z: np.ndarray) -> np.ndarray:
+        """The latent the projection decodes: ``clip(LATENT_PRIOR + z, -1, 1)`` (``z`` sanitised first)."""
+        from cps_lirl.projection.projector import sanitize_latent
+
+        return np.clip(self.LATENT_PRIOR + sanitize_latent(z, self.latent_dim), -1.0, 1.0)
 
     # -- features ---------------------------------------------------------------------------------------
     def urgency(self, state: EVState, cars: np.ndarray, p_cap: np.ndarray) -> np.ndarray:
@@ -613,11 +635,22 @@ class EVSpec(HybridSpec):
         price = info.sell_price[cols]
         phi[:, 2] = 2.0 * (price - state.tariff) / np.maximum(price, 1e-9) - 1.0
         phi[:, 3] = 2.0 * rem / np.maximum(state.energy_req[cars], 1e-9) - 1.0
+        if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
+            dep = state.departure[cars].astype(np.float64)
+            order = np.argsort(dep, kind="stable")
+            rank = np.empty(n)
+            rank[order] = np.arange(n, dtype=np.float64)
+            _, inv = np.unique(dep, return_inverse=True)
+            rank = (np.bincount(inv, rank) / np.bincount(inv))[inv]
+            phi[:, 4] = 1.0 - rank / (n - 1)
+        else:
+            phi[:, 4] = 1.0
         np.minimum(np.maximum(phi, -1.0, out=phi), 1.0, out=phi)
+        gain = self.PRIORITY_GAIN * self._p_lim_max
 
-        def decoder(z_c: np.ndarray, _phi=phi, _ub=ub) -> np.ndarray:
+        def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
             w = np.asarray(z_c, dtype=np.float64)[:N_CONTINUOUS]
-            return _ub * np.minimum(np.maximum(0.5 + _phi @ w, 0.0), 1.0)
+            return np.minimum(np.maximum(_ub + _g * (_phi @ w), 0.0), _ub + _g)
 
         return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
                      label={"chargers": cols, "cars": cars})
