@@ -46,6 +46,17 @@ def mlp(sizes: list[int], act: type[nn.Module] = nn.ReLU, out_act: type[nn.Modul
     return nn.Sequential(*layers)
 
 
+def init_output_layer(net: nn.Sequential, scale: float) -> None:
+    """Final linear layer drawn from ``U(-scale, scale)`` (weights and bias), as in the DDPG paper (3e-3):
+    the policy starts near a zero latent, i.e. near the domain's default action. ``scale <= 0``: untouched."""
+    if scale <= 0:
+        return
+    last = [m for m in net.modules() if isinstance(m, nn.Linear)][-1]
+    with torch.no_grad():
+        last.weight.uniform_(-scale, scale)
+        last.bias.uniform_(-scale, scale)
+
+
 class ReplayBuffer:
     """Fixed-size FIFO replay buffer over flat observations and latents (saved with checkpoints)."""
 

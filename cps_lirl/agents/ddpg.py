@@ -22,7 +22,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, ReplayBuffer, Transition, config_from_options, mlp
+from cps_lirl.agents.base import Agent, ReplayBuffer, Transition, config_from_options, init_output_layer, mlp
 
 
 @dataclass
@@ -61,6 +61,9 @@ class DDPGConfig:
     """``latent`` (Q(s, z)) or ``projected`` (Q(s, executed action in latent coordinates))."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this before learning."""
+    actor_out_init: float = 0.0
+    """If > 0, the actor's final layer starts in ``U(-actor_out_init, actor_out_init)`` (the DDPG paper: 3e-3),
+    so the first policy proposes latents near 0 (the domain's default); 0 keeps PyTorch's default."""
 
 
 class Actor(nn.Module):
@@ -97,6 +100,7 @@ class DDPGAgent(Agent):
         torch.manual_seed(seed)
         c = self.cfg
         self.actor = Actor(obs_dim, act_dim, c.actor_hidden).to(self.device)
+        init_output_layer(self.actor.net, c.actor_out_init)
         self.actor_t = Actor(obs_dim, act_dim, c.actor_hidden).to(self.device)
         self.critic = Critic(obs_dim, act_dim, c).to(self.device)
         self.critic_t = Critic(obs_dim, act_dim, c).to(self.device)

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, Transition, config_from_options, mlp
+from cps_lirl.agents.base import Agent, Transition, config_from_options, init_output_layer, mlp
 
 
 @dataclass
@@ -49,6 +49,9 @@ class PPOConfig:
     """Gradient clipping."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this before learning."""
+    mean_out_init: float = 0.0
+    """If > 0, the mean network's final layer starts in ``U(-mean_out_init, mean_out_init)`` (a near-zero
+    initial mean latent, the domain's default); 0 keeps PyTorch's default."""
 
 
 class PPOAgent(Agent):
@@ -59,6 +62,7 @@ class PPOAgent(Agent):
         self.cfg = c = config_from_options(PPOConfig, options, "agent lirl-ppo")
         torch.manual_seed(seed)
         self.mu = mlp([obs_dim, *c.hidden, act_dim], act=nn.Tanh).to(self.device)
+        init_output_layer(self.mu, c.mean_out_init)
         self.log_std = nn.Parameter(torch.full((act_dim,), c.init_log_std, device=self.device))
         self.v = mlp([obs_dim, *c.hidden, 1], act=nn.Tanh).to(self.device)
         self.opt = torch.optim.Adam([*self.mu.parameters(), self.log_std, *self.v.parameters()], lr=c.lr)
