@@ -382,3 +382,33 @@ def test_offline_optimal_is_feasible_and_bounds_its_plan(tmp_path):
     assert m["revenue"] >= edf["revenue"] - 1e-6
     info = pol.episode_info()
     assert info["offline/plan_revenue"] == pytest.approx(plan.objective_revenue)
+
+
+def test_default_latent_serves_the_earliest_departure_first(tmp_path):
+    """Two 50 kW cars behind an 80 kVA transformer with 20 kW base load: the row binds (about 57 kW left).
+
+    ``z = 0`` is the spec's default: both cars plugged in, full-power wishes with an overshoot for the
+    earlier departure (``v = ub + K P 0.5 rank``), so the projection (``x_i = min(ub_i, v_i - lambda)``)
+    gives the car leaving first its full 50 kW and the other the rest.
+    """
+    st = one_charger_station()
+    st["chargers"].append({"id": "DC2", "bus": "lv", "kind": "DC", "connectors": ["ccs"], "max_power_kw": 50.0,
+                           "max_current_a": 80.0, "power_factor": 1.0})
+    st["grid"]["transformer"]["kva"] = 80.0
+    path = tmp_path / "two.json"
+    path.write_text(json.dumps(st))
+    rows = [{"session_id": "late", "arrival": 0, "departure": 120, "energy_kwh": 40, "max_power_kw": 50,
+             "connector": "ccs"},
+            {"session_id": "early", "arrival": 0, "departure": 40, "energy_kwh": 30, "max_power_kw": 50,
+             "connector": "ccs"}]
+    env = EVGridEnv(path, sessions=write_sessions(tmp_path / "s.csv", rows), horizon=12)
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.zeros(env.action_space.shape, np.float32))
+    assert info["cost"] == 0
+    res = env.last_projection
+    blk, x = res.action.blocks[0], res.action.x[0]
+    power = {env.sessions.ids[c]: float(p) for c, p in zip(blk.label["cars"], x)}
+    assert set(power) == {"late", "early"}
+    assert power["early"] == pytest.approx(50.0, rel=1e-6)
+    assert 0.0 < power["late"] < 10.0
+    assert power["early"] + power["late"] == pytest.approx(float(np.min(blk.b / blk.A.max(axis=1))), rel=1e-3)
