@@ -571,8 +571,8 @@ def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, policy: Policy) -> np.ndar
 def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> OfflinePlan:
     """The perfect-knowledge optimum of the env's current day (call after ``reset``), see the module docstring.
 
-    ``time_limit`` [s] bounds the MILP solves (the restricted model gets 30% of it, the full model the rest);
-    the LPs (bound, power re-optimisation) come on top.
+    ``time_limit`` [s] bounds the MILP solves (``RESTRICTED_SHARE`` of it for the restricted model, the rest
+    shared by the LNS windows); the LPs (bound, power re-optimisation) come on top.
     """
     import scipy.sparse as sp
 
@@ -645,7 +645,7 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         car_of_col[j], arr_of_col[j] = c, int(e.state.arrival[c])
     windows = list(range(0, H, LNS_STRIDE))
     per = (1.0 - RESTRICTED_SHARE) * time_limit / max(len(windows), 1)
-    improved, n_ok = 0, 0
+    improved = 0
     for w in windows:
         free = is_int & (arr_of_col >= w) & (arr_of_col < w + LNS_WINDOW)
         if not free.any():
@@ -655,8 +655,8 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         fix = is_int & ~free
         lb[fix] = ub[fix] = np.round(x[fix])
         sub = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb)
-        n_ok += int(sub.x is not None)
-        log.debug("LNS window %d: %d free, %s %.3f (dual %.3f)", w, int(free.sum()), sub.status, revenue_of(sub.x), -sub.dual_bound)
+        log.debug("offline-optimal: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
+                  int(free.sum()), sub.status, revenue_of(sub.x), -sub.dual_bound)
         if sub.x is not None and revenue_of(sub.x) > revenue_of(x) + 1e-6:
             x = sub.x
             improved += 1
