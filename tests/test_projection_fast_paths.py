@@ -142,7 +142,7 @@ def test_evgrid_blocks_match_slsqp_and_exact_reference():
         _, _, term, trunc, info = env.step(z)
         assert info["cost"] == 0
         res = env.last_projection
-        zc = sanitize_latent(z, spec.latent_dim)[spec.n_features:]
+        zc = sanitize_latent(spec.effective_latent(z), spec.latent_dim)[spec.n_features:]
         for blk, q in zip(res.action.blocks, res.qp):
             if q.status == "interior":
                 continue
