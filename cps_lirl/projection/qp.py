@@ -277,10 +277,30 @@ class QPProjector:
 
             x, viol, ok = active_set_finish(v, G, h, np.flatnonzero(slack >= -self.active_tol), self.finish_iter)
             if not ok:
+                # 4c. Goldfarb-Idnani's dual active-set method (quadprog), exact for this strictly convex
+                #     QP; reached where v lies far outside (e.g. a priority request far above the bounds)
+                x_gi = goldfarb_idnani(v, G, h)
+                if x_gi is not None:
+                    viol_gi = _max_violation(G, h, x_gi)
+                    if viol_gi <= 1e-9 * (1.0 + float(np.max(np.abs(h)))):
+                        return x_gi, viol_gi, True, solver_status, G, h
                 viol_s = _max_violation(G, h, x_solver)
                 if viol_s < viol:
                     x, viol = x_solver, viol_s
         return x, viol, ok, solver_status, G, h
+
+
+def goldfarb_idnani(v: np.ndarray, G: np.ndarray, h: np.ndarray) -> np.ndarray | None:
+    """``argmin ||x - v||^2 s.t. G x <= h`` by quadprog (None if it is not installed or reports failure)."""
+    try:
+        import quadprog
+    except ImportError:  # pragma: no cover - quadprog is a dependency; keep the projection usable without it
+        return None
+    try:
+        return np.asarray(quadprog.solve_qp(np.eye(v.shape[0]), np.asarray(v, dtype=np.float64),
+                                            -np.ascontiguousarray(G.T), -np.asarray(h, dtype=np.float64), 0)[0])
+    except ValueError:  # "constraints are inconsistent" / "matrix G is not positive definite"
+        return None
 
 
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
