@@ -44,6 +44,7 @@ import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
+from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.registry import AGENTS, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -444,11 +445,7 @@ def _figure(s: dict[str, Any]) -> bytes:
     ax.set_title(f"{s['scenario']}, alpha {s['alpha']}: mean ± std over seeds")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    return buf.getvalue()
+    return png_bytes(fig)
 
 
 __all__ = ["CurvesConfig", "SummaryParams", "curve_statistics", "episodes_to_fraction", "run_cell", "run_curves",

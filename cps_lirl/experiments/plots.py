@@ -20,6 +20,19 @@ def _pyplot():
     return plt
 
 
+def png_bytes(fig) -> bytes:
+    """A finished figure as PNG bytes (tight layout, 120 dpi); the figure is closed."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
+    plt.close(fig)
+    return buf.getvalue()
+
+
 def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) -> Path:
     """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T);
     in a multi-arm workcell each arm's motion (without the machine step and the waiting)."""
@@ -48,11 +61,5 @@ def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) 
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     out = out or Path(f"energy-curve_{sc.name.replace('/', '-')}.png")
-    import io
-
-    buf = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    atomic_write_bytes(out, buf.getvalue())
+    atomic_write_bytes(out, png_bytes(fig))
     return out

@@ -42,6 +42,7 @@ import numpy as np
 
 from cps_lirl.errors import ConfigError, check_alpha
 from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.registry import AGENTS
 
 log = logging.getLogger(__name__)
@@ -312,11 +313,7 @@ def _figure(values: dict[tuple[str, str], dict[str, list[float]]], order: list[s
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(f"assembly/{scale}: trained perturbed (training) vs trained clean (generalisation)")
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    return buf.getvalue()
+    return png_bytes(fig)
 
 
 __all__ = ["RobustnessConfig", "coverage", "distribution", "levels", "run_cell", "run_robustness", "summarise"]

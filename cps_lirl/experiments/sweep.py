@@ -40,6 +40,7 @@ import numpy as np
 
 from cps_lirl.errors import ConfigError, check_alpha
 from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -265,11 +266,7 @@ def _figure(rows: list[dict[str, Any]]) -> bytes:
         ax.set_ylabel("normalised objective (higher is better)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    return buf.getvalue()
+    return png_bytes(fig)
 
 
 __all__ = ["SweepConfig", "cell_name", "run_cell", "run_sweep", "summarise", "weighted_cost"]
