@@ -219,10 +219,20 @@ class QPProjector:
         #    exact KKT certificate; with many rows (the assembly blocks: 44 rows over 10 variables) the
         #    stacked warm try of step 4 usually converges at once, so it goes first
         ok = False
-        if self.dual_iter > 0 and m <= 2 * n:
-            x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter)
         solver_status = "dual"
         G = h = None
+        if self.dual_iter > 0 and m <= 2 * n:
+            x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter)
+            if not ok:
+                # 3b. where the dual method does not certify (v far outside, e.g. priority requests far
+                #     above the bounds): Goldfarb-Idnani on the stacked rows, exact and cheaper than
+                #     OSQP plus a finish at these sizes
+                G, h = stacked(block)
+                x_gi = goldfarb_idnani(v, G, h)
+                if x_gi is not None:
+                    viol = _max_violation(G, h, x_gi)
+                    if viol <= 1e-9 * (1.0 + float(np.max(np.abs(h)))):
+                        x, ok, solver_status = x_gi, True, "goldfarb-idnani"
         if not ok:
             x, viol, ok, solver_status, G, h = self._project_stacked(block, v)
             if x is None:
