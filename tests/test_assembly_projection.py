@@ -92,3 +92,22 @@ def test_raw_random_shows_violations():
             break
     assert total["precedence"] + total["capacity"] > 0
     assert total["kinematics"] > 0  # trajectories over their box break velocity/acceleration limits
+
+
+@pytest.mark.parametrize("decode", ["pareto", "tradeoff"])
+def test_pareto_decoding_ends_are_the_time_and_energy_optima(decode):
+    """z_c = -1 executes every segment time-optimally, +1 energy-optimally (both feasible: no projection
+    move), and the executed energies order as the physics says (time-optimal costs at least as much)."""
+    env = AssemblyEnv("assembly/J10R3", trajectory_decode=decode)
+    spec = env.spec_logic
+    for end in (-1.0, 1.0):
+        env.reset(seed=0)
+        z = np.r_[np.zeros(spec.n_features), np.full(spec.n_continuous, end)]
+        _, _, _, _, info = env.step(z)
+        res = env.last_projection
+        assert info["cost"] == 0 and len(res.action.pairs)
+        for (task, r), x, blk in zip(res.action.pairs, res.action.x, res.action.blocks):
+            path = spec.path(int(r), int(blk.label[1]), int(blk.label[2]))
+            want = np.concatenate([s.time_optimal() if end < 0 else s.energy_optimal() for s in path.segments])
+            assert np.max(np.abs(x - want)) <= 1e-6, (end, x, want)
+            assert path.energy(path.time_optimal()) >= path.energy(path.energy_optimal()) - 1e-9
