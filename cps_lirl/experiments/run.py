@@ -466,6 +466,8 @@ class _Selector:
             if int(data["episodes_done"]) <= start:
                 self.best = float(data["score"])
         self.csv = run_dir / "selection.csv"
+        if not cfg.select_every:
+            return  # selection off: no files
         if start == 0 or not self.csv.is_file():
             self._write([])
         else:  # resumed: drop scores logged after the checkpoint we resume from
