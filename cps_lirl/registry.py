@@ -193,6 +193,8 @@ AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", description="score-f
 # --- policies (no learning) ------------------------------------------------------------------
 POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
                   description="uniform random latent through the projection (feasible)")
+POLICIES.register("zero-latent", "cps_lirl.agents.policies:ZeroLatentPolicy",
+                  description="the latent 0 through the projection: the domain's default decision")
 POLICIES.register("raw-random", "cps_lirl.agents.policies:RawRandomPolicy",
                   description="uniform random raw actions, unprojected; violations counted")
 POLICIES.register("uncontrolled", "cps_lirl.planners.evgrid:UncontrolledPolicy", domain="evgrid",

@@ -162,3 +162,17 @@ def test_a_scenario_file_path_works_and_a_malformed_one_names_the_field(tmp_path
     assert main(["evaluate", str(bad), "--policy", "random", "--episodes", "1"]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "payload_kg" in err and "allowed" in err
+
+
+def test_zero_latent_policy_is_the_latent_zero_through_the_projection():
+    from cps_lirl.envs.assembly import AssemblyEnv
+
+    res = evaluate("assembly/J10R3", policy="zero-latent", episodes=1, seed=7, alpha=0.5).summary()["mean"]
+    env = AssemblyEnv("assembly/J10R3", alpha=0.5)
+    env.reset(seed=7)
+    done = False
+    while not done:
+        _, _, term, trunc, info = env.step(np.zeros(env.action_space.shape, np.float32))
+        done = term or trunc
+    m = info["episode_metrics"]
+    assert res["violations"] == 0 and res["objective"] == pytest.approx(m["objective"], abs=1e-12)

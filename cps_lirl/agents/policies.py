@@ -37,6 +37,16 @@ class RandomLatentPolicy(Policy):
         return self.rng.uniform(space.low, space.high).astype(space.dtype)
 
 
+class ZeroLatentPolicy(Policy):
+    """The latent 0 at every decision, through the projection: the domain's default decision (what an
+    untrained policy whose output starts at 0 does; in evgrid an EDF-like default, in assembly the
+    middle of every decode range)."""
+
+    def act(self, env: Any, obs: Any, agent: Any = None) -> np.ndarray:
+        space = env.action_space(agent) if agent is not None else env.action_space
+        return np.zeros(space.shape, dtype=space.dtype)
+
+
 class RawRandomPolicy(RandomLatentPolicy):
     """Uniform random *raw* actions, executed unprojected (or rejected) with violations counted.
 
