@@ -5,11 +5,14 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 
 1. if ``v`` is already feasible it is its own projection (exact, no solve);
 2. a pure box is projected in closed form (clip);
-3. box plus a few rows (``m <= 2 n``): a dual active-set method over the rows only (:func:`box_dual_projection`): the box is
+3. box plus rows: a dual active-set method over the rows only (:func:`box_dual_projection`, a compiled
+   kernel, see :mod:`cps_lirl.projection._jit`): the box is
    kept implicit, ``x(lambda) = clip(v - A^T lambda, lb, ub)``, and the multipliers of the working rows
    solve one small linear system per iteration; the result is accepted only when it passes an exact
    KKT certificate (``lambda >= 0``, rows feasible to 1e-12, complementarity to rounding), so it is
-   the projection (``status="exact"``, ``solver_status="dual"``); otherwise
+   the projection (``status="exact"``, ``solver_status="dual"``); where it does not certify within
+   ``dual_iter`` iterations, Goldfarb-Idnani's dual method (quadprog) on the stacked rows
+   (``solver_status="goldfarb-idnani"``); otherwise
 4. (a) up to ``warm_iter`` active-set corrections are tried from the rows ``v`` violates;
    when they reach the KKT conditions the result is exact and no solver is called; else (b) the QP is solved to a loose tolerance (default 1e-3: it only has to find the active
    set), then *finished exactly*: the dual method of step 3 from the solver's active rows, else, starting from the solver's active set, the equality-constrained
@@ -33,6 +36,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from cps_lirl.logic.spec import Block
+from cps_lirl.projection._jit import njit
 
 BACKENDS = ("osqp", "piqp")
 
@@ -48,18 +52,29 @@ class QPResult:
             the anchor itself is returned).
         solver_status: the backend's own status string (``""`` when no solve was needed).
         residual: largest row/bound violation of ``x`` (<= 0 means feasible).
-        active: indices of active rows of the stacked system ``G x <= h`` (A rows, then ub, then lb).
         pull: distance moved by the anchor pull (0 when not pulled).
         solve_time_s: wall time of this projection.
+        block: the block projected onto (for :attr:`active`).
+        active_tol: a row within this of its bound counts as active.
     """
 
     x: np.ndarray
     status: str
     solver_status: str
     residual: float
-    active: np.ndarray
     pull: float
     solve_time_s: float
+    block: Block | None = None
+    active_tol: float = 1e-6
+
+    @property
+    def active(self) -> np.ndarray:
+        """Indices of the active rows of the stacked system ``G x <= h`` (A rows, then ub, then lb), computed
+        on demand (none for the ``anchor`` fallback)."""
+        if self.block is None or self.status == "anchor":
+            return np.zeros(0, dtype=np.int64)
+        G, h = stacked(self.block)
+        return np.flatnonzero(G @ self.x - h >= -self.active_tol)
 
 
 def stacked(block: Block) -> tuple[np.ndarray, np.ndarray]:
@@ -207,22 +222,23 @@ class QPProjector:
         if not np.isfinite(v @ v):  # a NaN or inf entry (or a huge one: then np.where changes nothing)
             v = np.where(np.isfinite(v), v, block.anchor)
         # 1. already feasible (its residual is then 0), 2. box only: exact in closed form
+        tol = self.active_tol
         inside_box = bool((v >= lb).all()) and bool((v <= ub).all())
         if inside_box and (m == 0 or bool((A @ v <= b).all())):
-            return QPResult(v.copy(), "interior", "", 0.0, np.zeros(0, dtype=np.int64), 0.0,
-                            time.perf_counter() - t0)
+            return QPResult(v.copy(), "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
         if m == 0:
             x = np.minimum(np.maximum(v, lb), ub)
-            active = np.flatnonzero(np.concatenate([x - ub, lb - x]) >= 0.0)
-            return QPResult(x, "box", "", 0.0, active, 0.0, time.perf_counter() - t0)
-        # 3. box + a few rows (m <= 2 n): the dual active-set method over the rows, accepted only on an
-        #    exact KKT certificate; with many rows (the assembly blocks: 44 rows over 10 variables) the
-        #    stacked warm try of step 4 usually converges at once, so it goes first
+            return QPResult(x, "box", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
+        # 3. the dual active-set method over the rows (compiled), accepted only on an exact KKT certificate
         ok = False
         solver_status = "dual"
         G = h = None
-        if self.dual_iter > 0 and m <= 2 * n:
+        if self.dual_iter > 0:
             x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter)
+            if ok and viol <= 0.0:
+                # x is a clip (in the box); the block's own row product decides, as in Block.residual
+                if float((A @ x - b).max()) <= 0.0:
+                    return QPResult(x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, tol)
             if not ok:
                 # 3b. where the dual method does not certify (v far outside, e.g. priority requests far
                 #     above the bounds): Goldfarb-Idnani on the stacked rows, exact and cheaper than
@@ -237,8 +253,8 @@ class QPProjector:
             x, viol, ok, solver_status, G, h = self._project_stacked(block, v)
             if x is None:
                 x = block.anchor.copy()
-                return QPResult(x, "anchor", solver_status, block.residual(x), np.zeros(0, dtype=np.int64),
-                                float(np.linalg.norm(x - v)), time.perf_counter() - t0)
+                return QPResult(x, "anchor", solver_status, block.residual(x), float(np.linalg.norm(x - v)),
+                                time.perf_counter() - t0, block, tol)
         status = "exact" if ok else "solver"
         # 5. pull towards the strictly feasible anchor if any row is still violated (by rounding
         #    after an exact finish: the move is then ~1e-16 and the status stays "exact")
@@ -252,12 +268,7 @@ class QPProjector:
             residual = 0.0  # pull_to_anchor checked block.residual(x) <= 0
             if pull > 1e-9:  # more than rounding
                 status = "pulled"
-        tol = self.active_tol
-        if G is None:
-            active = np.flatnonzero(np.concatenate([A @ x - b, x - ub, lb - x]) >= -tol)
-        else:
-            active = np.flatnonzero(G @ x - h >= -tol)
-        return QPResult(x, status, solver_status, residual, active, pull, time.perf_counter() - t0)
+        return QPResult(x, status, solver_status, residual, pull, time.perf_counter() - t0, block, tol)
 
     def _project_stacked(self, block: Block, v: np.ndarray):
         """Step 4: warm active-set try on the stacked rows, else the solver and the exact finish.
@@ -313,6 +324,140 @@ def goldfarb_idnani(v: np.ndarray, G: np.ndarray, h: np.ndarray) -> np.ndarray |
         return None
 
 
+@njit
+def _solve_small(M: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``M^-1 rhs`` for a small symmetric PSD ``M`` (Gaussian elimination with partial pivoting; least
+    squares when a pivot vanishes, i.e. dependent working rows)."""
+    k = rhs.shape[0]
+    a = M.copy()
+    y = rhs.copy()
+    scale = 0.0
+    for i in range(k):
+        scale = max(scale, abs(a[i, i]))
+    for c in range(k):
+        p = c
+        for i in range(c + 1, k):
+            if abs(a[i, c]) > abs(a[p, c]):
+                p = i
+        if abs(a[p, c]) <= 1e-13 * scale:
+            return np.linalg.lstsq(M, rhs)[0]
+        if p != c:
+            for j in range(k):
+                a[c, j], a[p, j] = a[p, j], a[c, j]
+            y[c], y[p] = y[p], y[c]
+        for i in range(c + 1, k):
+            f = a[i, c] / a[c, c]
+            if f != 0.0:
+                for j in range(c, k):
+                    a[i, j] -= f * a[c, j]
+                y[i] -= f * y[c]
+    out = np.empty(k)
+    for c in range(k - 1, -1, -1):
+        s = y[c]
+        for j in range(c + 1, k):
+            s -= a[c, j] * out[j]
+        out[c] = s / a[c, c]
+    return out
+
+
+@njit
+def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, max_iter: int,
+                     working: np.ndarray, x_start: np.ndarray) -> tuple[np.ndarray, float, bool]:
+    """The loop of :func:`box_dual_projection` (``working`` empty: start from the box projection;
+    ``x_start`` empty: the free set from ``v``)."""
+    m, n = A.shape
+    x = np.minimum(np.maximum(v, lb), ub)
+    if m == 0:
+        return x, -np.inf, True
+    r = A @ x - b
+    if working.shape[0] == 0 and r.max() <= 0.0:  # the box projection meets every row: they are inactive
+        return x, r.max(), True
+    inv = np.zeros(m)
+    for i in range(m):
+        s = 0.0
+        for j in range(n):
+            s += A[i, j] * A[i, j]
+        if s > 0.0:
+            inv[i] = 1.0 / np.sqrt(s)
+    W = np.empty(m, dtype=np.int64)  # the working rows, W[:k]
+    if working.shape[0] > 0:
+        k = working.shape[0]
+        W[:k] = working
+        xs = x if x_start.shape[0] == 0 else x_start
+        free = (xs > lb) & (xs < ub)
+    else:
+        k = 1
+        W[0] = np.argmax(r * inv)
+        free = (v >= lb) & (v <= ub)
+    viol = np.inf
+    y = v.copy()
+    last_W = np.empty(0, dtype=np.int64)
+    last_lw = np.empty(0)
+    for _ in range(max_iter):
+        AW = A[W[:k]]
+        fr = free.astype(np.float64)
+        M = (AW * fr) @ AW.T
+        stuck = np.diag(M) <= 0.0
+        if stuck.any():
+            # a working row without a free variable would never move: free the clipped variables that its
+            # growing multiplier moves back into the box (Newton then assumes them free; the next
+            # iteration clips them again where needed)
+            inward = np.zeros(n, dtype=np.bool_)
+            touch = np.zeros(n, dtype=np.bool_)
+            for i in range(k):
+                if not stuck[i]:
+                    continue
+                for j in range(n):
+                    a = AW[i, j]
+                    if (a > 0.0 and y[j] > ub[j]) or (a < 0.0 and y[j] < lb[j]):
+                        inward[j] = True
+                    if a != 0.0:
+                        touch[j] = True
+            free = free | (inward if inward.any() else touch)
+            fr = free.astype(np.float64)
+            M = (AW * fr) @ AW.T
+        rhs = AW @ np.where(free, v, x) - b[W[:k]]
+        if k == 1:
+            d = M[0, 0]
+            lw = rhs / d if d > 0.0 else np.zeros(1)
+        else:
+            lw = _solve_small(M, rhs)
+        y = v - AW.T @ lw
+        x = np.minimum(np.maximum(y, lb), ub)
+        r = A @ x - b
+        viol = r.max()
+        if not np.isfinite(viol):
+            break
+        lw_min = lw.min()
+        if viol <= 1e-12 and lw_min >= 0.0:
+            rW = r[W[:k]]
+            tol = 1e-12 * (np.abs(AW) @ np.abs(x) + np.abs(b[W[:k]]))
+            if not ((rW < -tol) & (lw > 0.0)).any():
+                return x, viol, True
+        new_free = (y >= lb) & (y <= ub)
+        if (new_free != free).any():  # the box part of the active set first
+            if last_W.shape[0] == k and (last_W == W[:k]).all() and (last_lw == lw).all():
+                break  # the same step again (an overshoot the free-set update cannot fix)
+            last_W = W[:k].copy()
+            last_lw = lw.copy()
+            free = new_free
+            continue
+        if lw_min < 0.0:  # a row that pulls the wrong way leaves
+            i = np.argmin(lw)
+            W[i:k - 1] = W[i + 1:k].copy()
+            k -= 1
+            if k == 0:
+                W[0] = np.argmax(r * inv)
+                k = 1
+            continue
+        j = np.argmax(r * inv)  # the most violated row joins
+        if (W[:k] == j).any() or k == m:  # numerically dependent rows: give up, the caller falls back
+            break
+        W[k] = j
+        k += 1
+    return x, viol, False
+
+
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
                         max_iter: int = 12, working: np.ndarray | None = None,
                         x_start: np.ndarray | None = None) -> tuple[np.ndarray, float, bool]:
@@ -333,76 +478,14 @@ def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndar
     (``|r_i| <= 1e-12 (|A_i| |x| + |b_i|)``).  Returns ``(x, max row violation, certified)``; when not
     certified the caller falls back to another method.
     """
-    x = np.minimum(np.maximum(v, lb), ub)
-    r = A @ x - b
-    m = b.shape[0]
-    if working is None and not (r > 0.0).any():  # the box projection meets every row: they are inactive
-        return x, float(r.max()) if m else -np.inf, True
-    norm = np.sqrt(np.einsum("ij,ij->i", A, A))
-    inv = np.divide(1.0, norm, out=np.zeros(m), where=norm > 0.0)
-    if working is not None and len(working):
-        W = [int(i) for i in working]
-        xs = x if x_start is None else x_start
-        free = (xs > lb) & (xs < ub)
-    else:
-        W = [int(np.argmax(r * inv))]
-        free = (v >= lb) & (v <= ub)
-    viol = np.inf
-    y = v
-    last: tuple | None = None
-    for _ in range(max_iter):
-        Wa = np.array(W)
-        AW = A[Wa]
-        AWF = AW * free
-        M = AWF @ AW.T
-        stuck = M.diagonal() <= 0.0
-        if stuck.any():
-            # a working row without a free variable would never move: free the clipped variables that its
-            # growing multiplier moves back into the box (Newton then assumes them free; the next
-            # iteration clips them again where needed)
-            S = AW[stuck]
-            inward = (((S > 0.0) & (y > ub)) | ((S < 0.0) & (y < lb))).any(0)
-            free = free | (inward if inward.any() else (S != 0.0).any(0))
-            AWF = AW * free
-            M = AWF @ AW.T
-        rhs = AW @ np.where(free, v, x) - b[Wa]
-        if len(W) == 1:
-            d = float(M[0, 0])
-            lw = rhs / d if d > 0.0 else np.zeros(1)
-        else:
-            try:
-                lw = np.linalg.solve(M, rhs)
-            except np.linalg.LinAlgError:  # dependent working rows (duplicates, parallel rows)
-                lw = np.linalg.lstsq(M, rhs, rcond=None)[0]
-        y = v - AW.T @ lw
-        x = np.minimum(np.maximum(y, lb), ub)
-        r = A @ x - b
-        viol = float(r.max())
-        if not np.isfinite(viol):
-            break
-        lw_min = float(lw.min())
-        if viol <= 1e-12 and lw_min >= 0.0:
-            tol = 1e-12 * (np.abs(AW) @ np.abs(x) + np.abs(b[Wa]))
-            if not ((r[Wa] < -tol) & (lw > 0.0)).any():
-                return x, viol, True
-        new_free = (y >= lb) & (y <= ub)
-        if (new_free != free).any():  # the box part of the active set first
-            seen = (tuple(W), lw.tobytes())
-            if seen == last:  # the same step again (an overshoot the free-set update cannot fix)
-                break
-            last = seen
-            free = new_free
-            continue
-        if lw_min < 0.0:  # a row that pulls the wrong way leaves
-            W.pop(int(np.argmin(lw)))
-            if not W:
-                W = [int(np.argmax(r * inv))]
-            continue
-        k = int(np.argmax(r * inv))  # the most violated row joins
-        if k in W:  # numerically dependent rows: give up, the caller falls back
-            break
-        W.append(k)
-    return x, viol, False
+    v = np.ascontiguousarray(v, dtype=np.float64)
+    A = np.ascontiguousarray(A, dtype=np.float64)
+    w = np.empty(0, dtype=np.int64) if working is None else np.ascontiguousarray(working, dtype=np.int64)
+    xs = np.empty(0) if x_start is None or not len(w) else np.ascontiguousarray(x_start, dtype=np.float64)
+    x, viol, ok = _box_dual_kernel(v, A, np.ascontiguousarray(b, dtype=np.float64),
+                                   np.ascontiguousarray(lb, dtype=np.float64),
+                                   np.ascontiguousarray(ub, dtype=np.float64), int(max_iter), w, xs)
+    return x, float(viol), bool(ok)
 
 
 def active_set_finish(v: np.ndarray, G: np.ndarray, h: np.ndarray, active: np.ndarray,
