@@ -64,6 +64,8 @@ from cps_lirl.logic.spec import (
     HybridSpec,
 )
 from cps_lirl.physics.feeder import SQRT3, Feeder
+from cps_lirl.projection._jit import njit
+from cps_lirl.projection.projector import sanitize_latent
 
 #: widest arc (degrees) one facet of a linearised apparent-power disc may cover
 MAX_FACET_ARC_DEG = 15.0
@@ -160,6 +162,59 @@ class GridCheck:
     line_loading: np.ndarray  # (B,) |I| / ampacity per branch (nan where no limit)
     charger_current_a: np.ndarray  # (R,)
     counts: dict[str, int] = field(default_factory=dict)
+
+
+@njit
+def _margins_kernel(s_down: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray, v_lo: float,
+                    shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray) -> np.ndarray:
+    """:meth:`GridModel.margins` from ``s_down`` (|S| at or below every branch)."""
+    i = np.minimum(i_cap, (s_down + loss_cap_below) / v_lo)
+    i2 = i * i
+    return shrink * np.hypot(Mp @ i2, Mq @ i2)
+
+
+@njit
+def _block_numbers(t: int, dt_h: float, tariff_margin: np.ndarray, cars: np.ndarray, cols: np.ndarray,
+                   p_lim: np.ndarray, A: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
+                   energy_req: np.ndarray, departure: np.ndarray, laxity_scale_h: float, rhs_base_t: np.ndarray,
+                   base_abs_down_t: np.ndarray, K_ub: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray,
+                   v_lo: float, shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray):
+    """The numbers of :meth:`EVSpec.block_for`: ``(ub, b, tau, phi)`` for the connected chargers ``cols``
+    (compiled: it runs every step; the arguments after ``laxity_scale_h`` are :meth:`GridModel.rhs_terms`)."""
+    n = cols.shape[0]
+    rem = energy_rem[cars]
+    ub = np.maximum(np.minimum(p_lim, np.minimum(max_power[cars], rem / dt_h)), 0.0)
+    s_down = base_abs_down_t.copy()  # + K_ub @ ub over the connected chargers only
+    for c in range(n):
+        s_down += K_ub[:, cols[c]] * ub[c]
+    b = rhs_base_t - _margins_kernel(s_down, i_cap, loss_cap_below, v_lo, shrink, Mp, Mq)
+    Au = A @ ub
+    tau = 1.0
+    for k in range(Au.shape[0]):
+        if Au[k] > 0.0:
+            tau = min(tau, b[k] / Au[k])
+    tau *= 0.5
+    phi = np.empty((n, N_CONTINUOUS))
+    for c in range(n):
+        d = departure[cars[c]]
+        lax = (d - t) * dt_h - rem[c] / max(ub[c], 1e-9)
+        phi[c, 0] = 1.0
+        phi[c, 1] = 1.0 - 2.0 * lax / laxity_scale_h
+        phi[c, 2] = tariff_margin[c]
+        phi[c, 3] = 2.0 * rem[c] / max(energy_req[cars[c]], 1e-9) - 1.0
+        if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
+            less = 0
+            same = 0  # cars at the same departure step, this one included
+            for e in range(n):
+                de = departure[cars[e]]
+                if de < d:
+                    less += 1
+                elif de == d:
+                    same += 1
+            phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n - 1)
+        else:
+            phi[c, 4] = 1.0
+    return ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
 
 
 class GridModel:
@@ -317,9 +372,7 @@ class GridModel:
         (:meth:`margins_reference` evaluates it the long way; the tests compare the two).
         """
         s_down = self._base_abs_down[t] + self._K_ub @ ub_kw
-        i = np.minimum(self.i_cap, (s_down + self._loss_cap_below) / self.v_lo)
-        i2 = i * i
-        return self._shrink * np.hypot(self._Mp @ i2, self._Mq @ i2)
+        return _margins_kernel(s_down, self.i_cap, self._loss_cap_below, self.v_lo, self._shrink, self._Mp, self._Mq)
 
     def _compile_margins(self) -> None:
         f = self.feeder
@@ -366,6 +419,12 @@ class GridModel:
         out[self._is_line] = self._shrink[self._is_line] * self.v_lo * self.i_cap[li]
         out[self._is_volt] = self.v0 ** 2 - self.v_lo ** 2
         return out
+
+    def rhs_terms(self, t: int) -> tuple:
+        """What :meth:`rhs` reads at step ``t`` besides the bounds, in the argument order of the block kernel:
+        ``(rhs before margins, base |S| below every branch, K, current caps, loss bound below, v_lo, shrink, Mp, Mq)``."""
+        return (self._rhs_base[t], self._base_abs_down[t], self._K_ub, self.i_cap, self._loss_cap_below, self.v_lo,
+                self._shrink, self._Mp, self._Mq)
 
     def rhs(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
         """``b`` of the rows at step ``t`` with the chargers bounded by ``ub_kw`` (full charger vector)."""
@@ -573,9 +632,7 @@ class EVSpec(HybridSpec):
 
     def effective_latent(self, z: np.ndarray) -> np.ndarray:
         """The latent the projection decodes: ``clip(LATENT_PRIOR + z, -1, 1)`` (``z`` sanitised first)."""
-        from cps_lirl.projection.projector import sanitize_latent
-
-        return np.clip(self.LATENT_PRIOR + sanitize_latent(z, self.latent_dim), -1.0, 1.0)
+        return np.minimum(np.maximum(self.LATENT_PRIOR + sanitize_latent(z, self.latent_dim), -1.0), 1.0)
 
     # -- features ---------------------------------------------------------------------------------------
     def urgency(self, state: EVState, cars: np.ndarray, p_cap: np.ndarray) -> np.ndarray:
@@ -615,8 +672,8 @@ class EVSpec(HybridSpec):
     def block_for(self, state: EVState, car: np.ndarray) -> Block | None:
         """The power block of the chargers with a car (``car`` per charger), or None if none is plugged in.
 
-        Written with few numpy calls (it runs every step): the same bounds as :meth:`upper_bounds`, the
-        rows of :meth:`GridModel.rhs`, the features of the class docstring.
+        Its numbers come from one compiled kernel (it runs every step): the same bounds as
+        :meth:`upper_bounds`, the rows of :meth:`GridModel.rhs`, the features of the class docstring.
         """
         cols = np.flatnonzero(car >= 0)
         n = cols.size
@@ -636,32 +693,9 @@ class EVSpec(HybridSpec):
         if tariff != state.tariff:  # the price-margin feature changes with the tariff period only
             margin = 2.0 * (price - state.tariff) / price_div - 1.0
             per_set[4], per_set[5] = state.tariff, margin
-        rem = state.energy_rem[cars]
-        ub = np.maximum(np.minimum(p_lim, np.minimum(state.max_power[cars], rem / state.dt_h)), 0.0)
-        ub_full = np.zeros(len(car))
-        ub_full[cols] = ub
-        b = self.grid.rhs(state.t, ub_full)
-        Au = A @ ub
-        pos = Au > 0
-        tau = 0.5 * min(1.0, float((b[pos] / Au[pos]).min())) if pos.any() else 0.5
-        info = self.info
-        phi = np.empty((n, N_CONTINUOUS))
-        phi[:, 0] = 1.0
-        lax = (state.departure[cars] - state.t) * state.dt_h - rem / np.maximum(ub, 1e-9)
-        phi[:, 1] = 1.0 - 2.0 * lax / info.laxity_scale_h
-        phi[:, 2] = margin
-        phi[:, 3] = 2.0 * rem / np.maximum(state.energy_req[cars], 1e-9) - 1.0
-        if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
-            dep = state.departure[cars].astype(np.float64)
-            order = np.argsort(dep, kind="stable")
-            rank = np.empty(n)
-            rank[order] = np.arange(n, dtype=np.float64)
-            _, inv = np.unique(dep, return_inverse=True)
-            rank = (np.bincount(inv, rank) / np.bincount(inv))[inv]
-            phi[:, 4] = 1.0 - rank / (n - 1)
-        else:
-            phi[:, 4] = 1.0
-        np.minimum(np.maximum(phi, -1.0, out=phi), 1.0, out=phi)
+        ub, b, tau, phi = _block_numbers(
+            state.t, state.dt_h, margin, cars, cols, p_lim, A, state.energy_rem, state.max_power, state.energy_req,
+            state.departure, self.info.laxity_scale_h, *self.grid.rhs_terms(state.t))
         gain = self.PRIORITY_GAIN * self._p_lim_max
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
