@@ -669,7 +669,7 @@ class EVSpec(HybridSpec):
             return np.minimum(np.maximum(_ub + _g * (_phi @ w), 0.0), _ub + _g)
 
         return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
-                     label={"chargers": cols, "cars": cars})
+                     label={"chargers": cols, "cars": cars, "phi": phi})
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, cars_after(state, pairs))
