@@ -163,6 +163,10 @@ SCENARIOS.register("evgrid/default", "cps_lirl.envs.evgrid:EVGridEnv", scenario=
                    description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
 SCENARIOS.register("evgrid/large", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/large", domain="evgrid",
                    description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
+for _name in ("default", "large"):
+    SCENARIOS.register(f"evgrid/{_name}-parallel", "cps_lirl.envs.evgrid_pz:EVGridParallelEnv",
+                       scenario=f"evgrid/{_name}", domain="evgrid",
+                       description=f"evgrid/{_name}, one agent per charger (PettingZoo), one joint projection")
 for _name, _net, _rou, _desc in (
         ("grid3x5", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5.rou.xml", "SUMO 3x5 grid, 15 signals, ~3,000 veh/h"),
         ("grid3x5-heavy", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5-heavy.rou.xml", "SUMO 3x5 grid, ~4,000 veh/h"),

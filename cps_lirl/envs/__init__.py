@@ -1,1 +1,2 @@
-"""Environments: assembly, traffic (libsumo), evgrid. One contract for all (see DESIGN.md)."""
+"""Environments: assembly, traffic (libsumo), evgrid (Gymnasium, and a per-charger PettingZoo view in
+``evgrid_pz``). One contract for all (see DESIGN.md)."""
