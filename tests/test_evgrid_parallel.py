@@ -210,3 +210,16 @@ def test_bad_agent_names_and_actions_name_the_field():
         env.step(good)
     with pytest.raises(RuntimeError, match="call reset"):
         env.step(good)
+
+
+@pytest.mark.parametrize("name", ["edf", "llf", "equal-share", "uncontrolled", "offline-optimal"])
+def test_station_wide_controllers_refuse_the_per_charger_view(name):
+    from cps_lirl.errors import UserError
+    from cps_lirl.registry import POLICIES
+
+    env = make("evgrid/default-parallel", horizon=20)
+    obs, _ = env.reset(seed=0)
+    policy = POLICIES.build(name)
+    with pytest.raises(UserError, match="station-wide: they need the central env"):
+        policy.reset(env, seed=0)
+        policy.act(env, obs)

@@ -63,6 +63,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.agents.policies import Policy
+from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
 from cps_lirl.projection.projector import Preference
 
@@ -75,7 +76,16 @@ GREEDY_SHRINK = 1e-9
 
 
 def _env(env: Any) -> Any:
-    return env.unwrapped if hasattr(env, "unwrapped") else env
+    """The central :class:`~cps_lirl.envs.evgrid.EVGridEnv` these station-wide controllers read (a clear error
+    for anything else, e.g. the per-charger PettingZoo view)."""
+    from cps_lirl.envs.evgrid import EVGridEnv
+
+    e = env.unwrapped if hasattr(env, "unwrapped") else env
+    if not isinstance(e, EVGridEnv):
+        raise UserError(f"the EV controllers (edf, llf, equal-share, uncontrolled, offline-optimal) are station-wide: "
+                        f"they need the central env (evgrid/default, evgrid/large or a station file), not "
+                        f"{type(e).__name__}")
+    return e
 
 
 # ------------------------------------------------------------------------------------------------
