@@ -40,11 +40,14 @@ from cps_lirl.envs.evgrid import EVGridEnv
 from cps_lirl.projection.projector import decode_block, sanitize_latent
 from cps_lirl.projection.reference import slsqp_projection as slsqp
 
+from benchutil import warm_up
+
 
 def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     env = EVGridEnv(scenario)
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
+    warm_up(env, np.random.default_rng(seed + 1))
     env.reset(seed=seed)
     step_s, proj_us, qp_us, ref_us = [], [], [], []
     statuses: Counter = Counter()
