@@ -45,6 +45,7 @@ import numpy as np
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
+from cps_lirl.experiments.pool import run_cells
 from cps_lirl.registry import AGENTS, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -285,27 +286,8 @@ def run_curves(cfg: CurvesConfig, out: str | Path, params: SummaryParams | None 
             bar.update(1)
 
     try:
-        if cfg.jobs == 1 or len(todo) <= 1:
-            for c in todo:
-                if bar is not None:
-                    bar.set_postfix_str(cell_name(*c))
-                done(run_cell(out, cfg, *c, progress=progress))
-        else:
-            import multiprocessing as mp
-            from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
-
-            with ProcessPoolExecutor(max_workers=cfg.jobs, mp_context=mp.get_context("spawn")) as ex:
-                futs = [ex.submit(_cell_in_child, str(out), _meta(cfg), *c) for c in todo]
-                try:
-                    pending = set(futs)
-                    while pending:
-                        finished, pending = wait(pending, return_when=FIRST_EXCEPTION)
-                        for f in finished:
-                            done(f.result())  # a failed cell raises here; the others are cancelled
-                except BaseException:
-                    for f in futs:
-                        f.cancel()
-                    raise
+        run_cells(todo, cfg.jobs, lambda a, s: run_cell(out, cfg, a, s, progress=progress), _cell_in_child,
+                  (str(out), _meta(cfg)), done, bar, cell_name)
     finally:
         if bar is not None:
             bar.close()
