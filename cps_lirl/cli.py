@@ -124,12 +124,27 @@ def _csv(text: str, kind: type, flag: str) -> tuple:
         raise UserError(f"{flag} {text!r}: expected a comma-separated list of {kind.__name__}") from None
 
 
+def _episodes(text: str) -> int | dict[str, int]:
+    """``--episodes 200`` or ``--episodes 200,J100R5=30`` (a default and per-scale values)."""
+    out: dict[str, int] = {}
+    try:
+        for item in (v.strip() for v in text.split(",") if v.strip()):
+            key, eq, val = item.rpartition("=")
+            out[key if eq else "*"] = int(val)
+    except ValueError:
+        raise UserError(f"--episodes {text!r}: expected N or N,SCALE=N,... (positive integers)") from None
+    if not out:
+        raise UserError(f"--episodes {text!r}: expected N or N,SCALE=N,... (positive integers)")
+    return out["*"] if list(out) == ["*"] else out
+
+
 def cmd_sweep(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.sweep import SweepConfig, run_sweep, summarise
 
     cfg = SweepConfig(scales=_csv(args.scales, str, "--scales"), alphas=_csv(args.alphas, float, "--alphas"),
-                      methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=args.episodes,
-                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"), select_every=args.select_every)
+                      methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=_episodes(args.episodes),
+                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"), select_every=args.select_every,
+                      jobs=args.jobs, torch_threads=args.torch_threads)
     if args.summarise_only:
         summarise(Path(args.out), cfg)
     else:
@@ -233,11 +248,15 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--alphas", default="0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9")
     sa.add_argument("--methods", default="lirl-ddpg,energy-opt,time-opt,cpsat-ref", help="agents and policies")
     sa.add_argument("--seeds", type=int, default=3, help="seeds per learner (planners: one run)")
-    sa.add_argument("--episodes", type=int, default=100, help="training episodes per learner cell")
+    sa.add_argument("--episodes", default="100", metavar="N[,SCALE=N...]",
+                    help="training episodes per learner cell: one number, or a default and per-scale values "
+                         "(e.g. 200,J50R5=60,J100R5=30)")
     sa.add_argument("--time-limit", type=float, default=60.0, help="planner time limit [s]")
     sa.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     sa.add_argument("--select-every", type=int, default=0, metavar="N",
                     help="learners: evaluate the best greedy checkpoint scored every N episodes (0: the final one)")
+    sa.add_argument("--jobs", type=int, default=1, help="cells run at once, each in its own process")
+    sa.add_argument("--torch-threads", type=int, default=1, help="torch threads of each learner cell")
     sa.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
     sa.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
     sa.add_argument("--no-progress", action="store_true")

@@ -184,3 +184,73 @@ def test_alpha_sweep_is_resumable_and_tabulates(tmp_path):
             assert J_l == pytest.approx(weighted_cost(cell["metrics"], float(r["alpha"]), env.norm))
     assert (tmp_path / "objective_vs_alpha.png").stat().st_size > 1000
     assert "| J10R3 |" in (tmp_path / "results.md").read_text()
+
+
+def test_makespan_plan_is_reused_across_alpha_and_only_for_its_settings(tmp_path, exported):
+    """energy-opt's plan has no alpha: a plan file written at alpha 0.3 is executed again at 0.7 (same
+    schedule, the objective re-weighted); other settings solve anew; alpha-dependent planners refuse it."""
+    from cps_lirl.errors import ConfigError
+
+    plan = tmp_path / "plan.json"
+    runs = {}
+    for alpha in (0.3, 0.7):
+        d = tmp_path / f"a{alpha}"
+        res = evaluate("assembly/J10R3", policy="energy-opt", episodes=1, alpha=alpha, export=d,
+                       env_options={"physical_check": True}, policy_options={"time_limit": 6.0, "plan_file": str(plan)})
+        runs[alpha] = (res.episodes[0], json.loads((d / "schedule.json").read_text()))
+    (m3, s3), (m7, s7) = runs[0.3], runs[0.7]
+    assert "planner/reused" not in m3 and m7["planner/reused"] == 1.0
+    assert m3["violations"] == m7["violations"] == 0
+    assert [(o["job"], o["op"], o["robot"], o["start"]) for o in s3["operations"]] == \
+        [(o["job"], o["op"], o["robot"], o["start"]) for o in s7["operations"]]
+    assert m3["makespan"] == m7["makespan"] and m3["energy"] == m7["energy"]
+    assert m3["objective"] != m7["objective"]
+    stamp = plan.stat().st_mtime_ns
+    res = evaluate("assembly/J10R3", policy="energy-opt", episodes=1, alpha=0.5,
+                   policy_options={"time_limit": 5.0, "plan_file": str(plan)})  # another time limit: solved
+    assert "planner/reused" not in res.episodes[0] and plan.stat().st_mtime_ns != stamp
+    with pytest.raises(ConfigError, match="plan_file"):
+        POLICIES.build("cpsat-ref", plan_file=str(plan))
+
+
+def test_alpha_sweep_options_are_validated():
+    from cps_lirl.cli import _episodes
+    from cps_lirl.errors import ConfigError, UserError
+    from cps_lirl.experiments.sweep import SweepConfig, _cells, _order, validate
+
+    cfg = SweepConfig(scales=("J10R3", "J20R3"), alphas=(0.3, 0.7), episodes={"*": 50, "J20R3": 20})
+    assert (cfg.episodes_for("J10R3"), cfg.episodes_for("J20R3")) == (50, 20)
+    assert _episodes("200") == 200 and _episodes("200,J100R5=30") == {"*": 200, "J100R5": 30}
+    with pytest.raises(UserError, match="--episodes"):
+        _episodes("200,J100R5=many")
+    for bad, field in ((dict(episodes={"J99R9": 5, "*": 1}), "episodes"), (dict(episodes={"J10R3": 5}), "episodes"),
+                       (dict(episodes=0), "episodes"), (dict(jobs=0), "jobs"), (dict(torch_threads=1.5), "torch_threads")):
+        with pytest.raises(ConfigError, match=field):
+            validate(SweepConfig(**{"scales": ("J10R3", "J20R3"), **bad}))
+    order = _order(_cells(cfg))
+    # each scale's alpha-free planners come first (once), so their plans exist before the other alphas run
+    assert [(c[0], c[2]) for c in order[:4]] == [("J10R3", "energy-opt"), ("J10R3", "time-opt"),
+                                                ("J20R3", "energy-opt"), ("J20R3", "time-opt")]
+    assert sorted(order) == sorted(_cells(cfg))
+
+
+def test_alpha_sweep_in_two_processes_matches_one(tmp_path):
+    """``jobs=2`` runs the cells in worker processes: the same cell files as one process (deterministic
+    methods), every exported schedule checked, and the reused plan file written."""
+    from cps_lirl.experiments.sweep import SweepConfig, run_sweep
+
+    rows = {}
+    for jobs in (1, 2):
+        cfg = SweepConfig(scales=("J10R3",), alphas=(0.3, 0.7), methods=("dispatch", "energy-opt"), seeds=1,
+                          time_limit=3.0, jobs=jobs)
+        out = tmp_path / f"j{jobs}"
+        run_sweep(cfg, out, progress=False)
+        assert (out / "plans" / "J10R3__energy-opt.json").is_file()
+        cells = {p.name: json.loads(p.read_text()) for p in (out / "cells").glob("*.json")}
+        assert len(cells) == 4 and all(c["metrics"]["violations"] == 0 for c in cells.values())
+        for c in cells.values():
+            check_schedule(json.loads(open(c["export"]).read()), 10, 3)
+        rows[jobs] = cells
+    for name, c in rows[1].items():
+        if "dispatch" in name:
+            assert rows[2][name]["metrics"]["objective"] == c["metrics"]["objective"]

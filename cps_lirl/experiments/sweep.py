@@ -38,9 +38,10 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from cps_lirl.errors import ConfigError, check_alpha
+from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
+from cps_lirl.experiments.pool import run_cells
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -60,8 +61,9 @@ class SweepConfig:
     """Agents (trained) and policies (planned)."""
     seeds: int = 3
     """Seeds per learner cell (planners run once, seed 0)."""
-    episodes: int = 100
-    """Training episodes of each learner cell."""
+    episodes: int | dict[str, int] = 100
+    """Training episodes of each learner cell: one number, or per scale (``{"J10R3": 200, "J100R5": 30}``;
+    a ``"*"`` entry is the default for the scales not named)."""
     time_limit: float = 60.0
     """Planner time limit [s] (whole planning call)."""
     agent_options: dict[str, Any] | None = None
@@ -69,6 +71,21 @@ class SweepConfig:
     select_every: int = 0
     """Learners: every ``select_every`` training episodes the greedy policy is scored and the cell
     evaluates the best checkpoint (``RunConfig.select_every``; 0: the final policy)."""
+    jobs: int = 1
+    """Cells run at once, each in its own process (``--jobs 2`` on 2 cores)."""
+    torch_threads: int = 1
+    """torch threads of each learner cell."""
+
+    def episodes_for(self, scale: str) -> int:
+        """Training episodes of a learner cell at ``scale``."""
+        if isinstance(self.episodes, dict):
+            return int(self.episodes[scale] if scale in self.episodes else self.episodes["*"])
+        return int(self.episodes)
+
+
+#: planners whose plan does not depend on alpha (their model minimises the makespan): planned once per
+#: scale and reused at every alpha (``plan_file`` of :class:`~cps_lirl.planners.assembly.PlanPolicy`)
+ALPHA_FREE = ("energy-opt", "time-opt")
 
 
 def _alpha_tag(a: float) -> str:
@@ -89,6 +106,21 @@ def _cells(cfg: SweepConfig) -> list[tuple[str, float, str, int]]:
     return out
 
 
+def _order(cells: list[tuple[str, float, str, int]]) -> list[tuple[str, float, str, int]]:
+    """Run order: each scale's first cell of an alpha-free planner first (its plan is then reused by the
+    other alphas, also when cells run in parallel), the rest as listed."""
+    first: set[tuple[str, str]] = set()
+    head, tail = [], []
+    for c in cells:
+        scale, _, method, _ = c
+        if method in ALPHA_FREE and (scale, method) not in first:
+            first.add((scale, method))
+            head.append(c)
+        else:
+            tail.append(c)
+    return head + tail
+
+
 def validate(cfg: SweepConfig) -> None:
     for s in cfg.scales:
         SCENARIOS.entry(f"assembly/{s}")
@@ -97,8 +129,25 @@ def validate(cfg: SweepConfig) -> None:
     for m in cfg.methods:
         if m not in AGENTS and m not in POLICIES:
             raise ConfigError("sweep", "methods", f"has {m!r}", AGENTS.names() + POLICIES.names("assembly"))
-    if cfg.seeds < 1 or cfg.episodes < 1 or not cfg.time_limit > 0:
-        raise ConfigError("sweep", "seeds/episodes/time_limit", "has a non-positive value", "positive numbers")
+    if cfg.seeds < 1 or not cfg.time_limit > 0:
+        raise ConfigError("sweep", "seeds/time_limit", "has a non-positive value", "positive numbers")
+    if isinstance(cfg.episodes, dict):
+        unknown = sorted(set(cfg.episodes) - set(cfg.scales) - {"*"})
+        if unknown:
+            raise ConfigError("sweep", "episodes", f"names {unknown}, not among the scales",
+                              list(cfg.scales) + ["*"])
+        missing = [s for s in cfg.scales if s not in cfg.episodes and "*" not in cfg.episodes]
+        if missing:
+            raise ConfigError("sweep", "episodes", f"has no value for {missing}", "a number per scale, or a default")
+        values = list(cfg.episodes.values())
+    else:
+        values = [cfg.episodes]
+    if any(not isinstance(v, int) or isinstance(v, bool) or v < 1 for v in values):
+        raise ConfigError("sweep", "episodes", f"is {cfg.episodes}", "positive integers")
+    for name in ("jobs", "torch_threads"):
+        v = getattr(cfg, name)
+        if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+            raise ConfigError("sweep", name, f"is {v!r}", "a positive integer")
 
 
 def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str, seed: int) -> dict[str, Any]:
@@ -110,21 +159,40 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
     t0 = time.perf_counter()
     env_opts = {"physical_check": True}
     if method in AGENTS:
-        rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.episodes, seed=seed, alpha=alpha,
-                       agent_options=dict(cfg.agent_options or {}), select_every=cfg.select_every)
+        rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.episodes_for(scale), seed=seed, alpha=alpha,
+                       agent_options=dict(cfg.agent_options or {}), select_every=cfg.select_every,
+                       torch_threads=cfg.torch_threads)
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
         res = evaluate(str(run_dir), episodes=1, export=export, env_options=env_opts)
         source = str(run_dir)
     else:
+        opts: dict[str, Any] = {"time_limit": cfg.time_limit}
+        if method in ALPHA_FREE:
+            opts["plan_file"] = str(out / "plans" / f"{scale}__{method}.json")
         res = evaluate(scenario, policy=method, episodes=1, alpha=alpha, export=export, env_options=env_opts,
-                       policy_options={"time_limit": cfg.time_limit})
+                       policy_options=opts)
         source = scenario
     m = res.episodes[0]
     row = {"scale": scale, "alpha": alpha, "method": method, "seed": seed, "source": source,
+           "episodes": cfg.episodes_for(scale) if method in AGENTS else None,
            "wall_s": time.perf_counter() - t0, "export": str(export / "schedule.json"),
            "metrics": {k: v for k, v in m.items()}}
     atomic_write_json(out / "cells" / f"{name}.json", row)
     return row
+
+
+def _meta(cfg: SweepConfig) -> dict[str, Any]:
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()}
+
+
+def _cell_in_child(out: str, meta: dict[str, Any], scale: str, alpha: float, method: str, seed: int) -> dict[str, Any]:
+    """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    cfg = SweepConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in meta.items()})
+    try:
+        return run_cell(Path(out), cfg, scale, alpha, method, seed)
+    except UserError as e:
+        raise UserError(str(e)) from None  # ConfigError's own __init__ does not survive pickling
 
 
 def run_sweep(cfg: SweepConfig, out: str | Path, progress: bool = True) -> Path:
@@ -132,23 +200,31 @@ def run_sweep(cfg: SweepConfig, out: str | Path, progress: bool = True) -> Path:
     validate(cfg)
     out = Path(out)
     (out / "cells").mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out / "sweep.json", {k: (list(v) if isinstance(v, tuple) else v)
-                                           for k, v in cfg.__dict__.items()})
+    atomic_write_json(out / "sweep.json", _meta(cfg))
     cells = _cells(cfg)
-    todo = [c for c in cells if not (out / "cells" / f"{cell_name(*c)}.json").is_file()]
-    log.info("alpha sweep: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
-    it: Any = todo
+    todo = _order([c for c in cells if not (out / "cells" / f"{cell_name(*c)}.json").is_file()])
+    log.info("alpha sweep: %d cells, %d done, %d to run (%d at once)", len(cells), len(cells) - len(todo), len(todo),
+             min(cfg.jobs, max(len(todo), 1)))
+    bar: Any = None
     if progress:
         from tqdm.auto import tqdm
 
-        it = tqdm(todo, desc="alpha sweep", unit="cell", dynamic_ncols=True)
-    for c in it:
-        if hasattr(it, "set_postfix_str"):
-            it.set_postfix_str(cell_name(*c))
-        row = run_cell(out, cfg, *c)
+        bar = tqdm(total=len(todo), desc="alpha sweep", unit="cell", dynamic_ncols=True)
+
+    def done(row: dict[str, Any]) -> None:
         m = row["metrics"]
-        log.info("%s: makespan %.2f s, energy %.1f J, objective %.4f, violations %d (%.0f s)", cell_name(*c),
-                 m["makespan"], m["energy"], m["objective"], int(m["violations"]), row["wall_s"])
+        log.info("%s: makespan %.2f s, energy %.1f J, objective %.4f, violations %d (%.0f s)",
+                 cell_name(row["scale"], row["alpha"], row["method"], row["seed"]), m["makespan"], m["energy"],
+                 m["objective"], int(m["violations"]), row["wall_s"])
+        if bar is not None:
+            bar.update(1)
+
+    try:
+        run_cells(todo, cfg.jobs, lambda *c: run_cell(out, cfg, *c), _cell_in_child, (str(out), _meta(cfg)), done,
+                  bar, cell_name)
+    finally:
+        if bar is not None:
+            bar.close()
     summarise(out, cfg)
     return out
 

@@ -48,13 +48,22 @@ disk, so about 40 s for J10R3 on a cold cache and well under a second afterwards
 is the whole call. ``planner/status`` is ``OPTIMAL`` or
 ``FEASIBLE`` (stopped at the limit, with ``planner/gap`` > 0). Times are on a grid of ``time_unit``
 seconds (default 0.01 s).
+
+``plan_file`` (energy-opt and time-opt only: their model minimises the makespan and has no alpha): the
+plan is read from that JSON file when it was made for the same scenario, trajectory modes, planner
+settings and seed, else solved and written there (atomically), so an alpha sweep plans each scale
+once (``planner/reused`` = 1 in the metrics of a reused plan; its ``planner/*_s`` times are the
+original solve's).
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
@@ -455,7 +464,11 @@ class PlanPolicy(Policy):
     objective = "makespan"
 
     def __init__(self, time_limit: float = 60.0, setup: str = "auto", exact_max_tasks: int = 100,
-                 time_unit: float = 0.01, workers: int = 2, n_modes: int = 8, use_cache: bool = True) -> None:
+                 time_unit: float = 0.01, workers: int = 2, n_modes: int = 8, use_cache: bool = True,
+                 plan_file: str | None = None) -> None:
+        if plan_file is not None and self.objective != "makespan":
+            raise ConfigError("planner", "plan_file", f"is set for a planner whose plan depends on alpha "
+                              f"(objective {self.objective!r})", "only the makespan planners (energy-opt, time-opt)")
         if not (time_limit > 0):
             raise ConfigError("planner", "time_limit", f"is {time_limit}", "a positive number of seconds")
         if setup not in SETUPS:
@@ -464,6 +477,7 @@ class PlanPolicy(Policy):
             raise ConfigError("planner", "n_modes", f"is {n_modes}", "an integer >= 8")
         self.time_limit, self.setup, self.exact_max_tasks = float(time_limit), setup, int(exact_max_tasks)
         self.time_unit, self.workers, self.n_modes, self.use_cache = float(time_unit), int(workers), int(n_modes), use_cache
+        self.plan_file = None if plan_file is None else Path(plan_file)
         self.plan: Plan | None = None
         self.table: ModeTable | None = None
         self._key: tuple | None = None
@@ -476,15 +490,51 @@ class PlanPolicy(Policy):
             self.table = mode_table(env.spec_logic, self.kind, self.n_modes, self.use_cache)
             self._prepare(env)
             t1 = time.perf_counter()  # the limit starts once the trajectories are known
-            self.plan = self._solve(env, t1 + self.time_limit, seed or 0)
-            self.plan.info["planner/modes_s"] = self.table.build_s
-            self.plan.info["planner/plan_s"] = time.perf_counter() - t1
-            self.plan.info["planner/wall_s"] = time.perf_counter() - t0
+            self.plan = self._load_plan(env, seed or 0)
+            if self.plan is None:
+                self.plan = self._solve(env, t1 + self.time_limit, seed or 0)
+                self.plan.info["planner/modes_s"] = self.table.build_s
+                self.plan.info["planner/plan_s"] = time.perf_counter() - t1
+                self.plan.info["planner/wall_s"] = time.perf_counter() - t0
+                self._save_plan(env, seed or 0)
             self._key = key
         self._env = env
 
     def _prepare(self, env: Any) -> None:
         """Other mode tables the solve needs, built before the time limit starts (memoised)."""
+
+    # -- reuse of an alpha-independent plan (``plan_file``) -------------------------------------------
+    def _plan_key(self, env: Any, seed: int) -> dict[str, Any]:
+        """What the plan depends on: the scenario and its trajectory modes, the planner and its settings
+        (not alpha: the makespan planners' model has no alpha)."""
+        return {"scenario": env.scenario_name, "jobs": env.J, "workcells": env.R, "planner": type(self).__name__,
+                "modes": hashlib.sha256(np.ascontiguousarray(self.table.x).tobytes()).hexdigest(),
+                "time_limit": self.time_limit, "setup": self.setup, "exact_max_tasks": self.exact_max_tasks,
+                "time_unit": self.time_unit, "workers": self.workers, "n_modes": self.n_modes, "seed": seed}
+
+    def _load_plan(self, env: Any, seed: int) -> Plan | None:
+        """The plan in ``plan_file`` when it was made for this key (else None: solve)."""
+        if self.plan_file is None or not self.plan_file.is_file():
+            return None
+        data = json.loads(self.plan_file.read_text())
+        if data.get("key") != self._plan_key(env, seed):
+            log.info("plan file %s was made for other settings: solving", self.plan_file)
+            return None
+        p = data["plan"]
+        info = {**p["info"], "planner/reused": 1.0}
+        return Plan([[(int(t), int(m)) for t, m in seq] for seq in p["sequences"]], np.asarray(p["start"], dtype=float),
+                    np.asarray(p["end"], dtype=float), np.asarray(p["cell"], dtype=np.int64),
+                    np.asarray(p["mode"], dtype=np.int64), info)
+
+    def _save_plan(self, env: Any, seed: int) -> None:
+        if self.plan_file is None:
+            return
+        from cps_lirl.experiments.io import atomic_write_json
+
+        p = self.plan
+        atomic_write_json(self.plan_file, {"key": self._plan_key(env, seed), "plan": {
+            "sequences": p.sequences, "start": p.start.tolist(), "end": p.end.tolist(), "cell": p.cell.tolist(),
+            "mode": p.mode.tolist(), "info": {k: v for k, v in p.info.items() if k != "planner/reused"}}})
 
     def _solve(self, env: Any, deadline: float, seed: int) -> Plan:
         return solve_schedule(env, self.table, self.objective, self.time_limit, self.setup, self.exact_max_tasks,
