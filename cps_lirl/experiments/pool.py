@@ -22,14 +22,14 @@ def run_cells(todo: Sequence[tuple], jobs: int, here: Callable[..., dict[str, An
             done(here(*c))
         return
     import multiprocessing as mp
-    from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as ex:
         futs = [ex.submit(child, *child_args, *c) for c in todo]
         try:
             pending = set(futs)
             while pending:
-                finished, pending = wait(pending, return_when=FIRST_EXCEPTION)
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)  # report each cell as it ends
                 for f in finished:
                     done(f.result())  # a failed cell raises here; the others are cancelled
         except BaseException:
