@@ -1,34 +1,71 @@
-"""What a *constant* latent can reach on a deterministic assembly scenario (a diagnostic, not a method).
+"""What a *constant* latent can reach on a scenario (a diagnostic, not a method).
 
 Usage::
 
     python scripts/latent_ceiling.py assembly/J10R3 [--alpha 0.5] [--iters 15] [--pop 24] [--env-opt k=v ...]
+    python scripts/latent_ceiling.py evgrid/default --train-seeds 0-4 --eval-seeds 10000-10004 [--init-std 0.3]
 
 The cross-entropy method searches one latent ``z`` that the env projects at every decision point (the
-same ``z`` all episode, so the policy ignores the state). Its best objective is a lower bound on what
-the latent parametrisation (features, decoding, projection) can express; if a learner stays below it,
-the learner, not the parametrisation, is what falls short. Prints one JSON object: the best objective
-found, its makespan and energy, and the objective after each iteration. Every episode is projected,
-so every executed action is feasible (violations are reported and must be 0).
+same ``z`` all episode, so the policy ignores the state). The objective of ``z`` is the mean over the
+``--train-seeds`` episodes of the domain's measure (assembly: ``objective``, higher is better, one
+deterministic episode with seed 0; evgrid: the day's ``revenue``). Its best objective is a lower
+bound on what the latent parametrisation (features, decoding, projection) can express; if a learner
+stays below it, the learner, not the parametrisation, is what falls short. Where the episodes differ
+by seed (evgrid days), the search sees only the training seeds; ``--eval-seeds`` then reports the best
+latent and ``z = 0`` (the domain's default) on held-out seeds, which the search never saw. Prints one
+JSON object: the best objective found, its domain measures, the objective after each iteration and
+the held-out means. Every episode is projected, so every executed action is feasible (violations are
+reported and must be 0).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 import numpy as np
 
-from cps_lirl.envs.assembly import AssemblyEnv
+from cps_lirl.errors import UserError
+from cps_lirl.experiments.run import build_env
+from cps_lirl.registry import SCENARIOS
+
+#: per domain: the episode metric maximised, and the metrics reported for the best latent
+MEASURES = {
+    "assembly": ("objective", ("makespan", "energy")),
+    "evgrid": ("revenue", ("success_rate", "energy_fraction")),
+}
 
 
-def episode(env: AssemblyEnv, z: np.ndarray) -> dict[str, float]:
-    env.reset(seed=0)
+def seed_list(text: str) -> list[int]:
+    """``"0-4"`` or ``"0,3,7"`` (or a mix) -> the seeds."""
+    out: list[int] = []
+    for part in text.split(","):
+        lo, sep, hi = part.strip().partition("-")
+        try:
+            out.extend(range(int(lo), int(hi) + 1) if sep else [int(lo)])
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r}: seeds are 'A-B' or 'A,B,C' (integers)") from None
+    if not out:
+        raise argparse.ArgumentTypeError(f"{text!r}: no seeds")
+    return out
+
+
+def episode(env: Any, z: np.ndarray, seed: int) -> dict[str, float]:
+    env.reset(seed=seed)
     done = False
     while not done:
         _, _, term, trunc, info = env.step(z)
         done = term or trunc
     return info["episode_metrics"]
+
+
+def mean_metrics(env: Any, z: np.ndarray, seeds: list[int]) -> dict[str, float]:
+    """Every episode metric of ``z`` averaged over ``seeds`` (violations summed)."""
+    ms = [episode(env, z, s) for s in seeds]
+    out = {k: float(np.mean([m[k] for m in ms])) for k in ms[0] if isinstance(ms[0][k], (int, float))}
+    out["violations"] = float(sum(m["violations"] for m in ms))
+    return out
 
 
 def main() -> None:
@@ -38,23 +75,35 @@ def main() -> None:
     ap.add_argument("--iters", type=int, default=15)
     ap.add_argument("--pop", type=int, default=24)
     ap.add_argument("--elite", type=int, default=6)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--init-std", type=float, default=0.6, help="initial spread of the search around z = 0")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the search")
+    ap.add_argument("--train-seeds", type=seed_list, default=[0], metavar="SEEDS",
+                    help="episode seeds of the objective, e.g. 0-4 (default 0)")
+    ap.add_argument("--eval-seeds", type=seed_list, default=None, metavar="SEEDS",
+                    help="held-out episode seeds to report the best latent and z = 0 on, e.g. 10000-10004")
     ap.add_argument("--env-opt", action="append", default=[], metavar="KEY=VALUE")
     args = ap.parse_args()
+    domain = SCENARIOS.entry(args.scenario).domain
+    if domain not in MEASURES:
+        raise UserError(f"latent_ceiling: scenario {args.scenario!r} is of domain {domain!r}; "
+                        f"known: {', '.join(sorted(MEASURES))}")
+    metric, reported = MEASURES[domain]
     opts = {}
     for kv in args.env_opt:
         k, _, v = kv.partition("=")
         opts[k] = v
-    env = AssemblyEnv(args.scenario, alpha=args.alpha, **opts)
+    env = build_env(args.scenario, args.alpha, **opts)
     dim = env.action_space.shape[0]
     rng = np.random.default_rng(args.seed)
-    mu, sd = np.zeros(dim), np.full(dim, 0.6)
+    if not args.init_std > 0:
+        ap.error(f"--init-std is {args.init_std}; give a positive number")
+    mu, sd = np.zeros(dim), np.full(dim, args.init_std)
     best: tuple[float, np.ndarray, dict[str, float]] = (-np.inf, mu, {})
     history, violations = [], 0
     for _ in range(args.iters):
         Z = np.clip(mu + sd * rng.standard_normal((args.pop, dim)), -1.0, 1.0)
-        ms = [episode(env, z) for z in Z]
-        objs = np.array([m["objective"] for m in ms])
+        ms = [mean_metrics(env, z, args.train_seeds) for z in Z]
+        objs = np.array([m[metric] for m in ms])
         violations += int(sum(m["violations"] for m in ms))
         k = int(np.argmax(objs))
         if objs[k] > best[0]:
@@ -63,10 +112,20 @@ def main() -> None:
         mu, sd = elite.mean(0), elite.std(0) + 0.03
         history.append(round(float(objs.max()), 4))
     m = best[2]
-    print(json.dumps({"scenario": args.scenario, "alpha": env.alpha, "episodes": args.iters * args.pop,
-                      "best_objective": best[0], "makespan": m["makespan"], "energy": m["energy"],
-                      "violations": violations, "best_latent": [round(float(x), 4) for x in best[1]],
-                      "best_per_iteration": history}, indent=1))
+    out: dict[str, Any] = {"scenario": args.scenario, "alpha": getattr(env, "alpha", None),
+                           "episodes": args.iters * args.pop * len(args.train_seeds), "best_objective": best[0]}
+    out.update({k: m[k] for k in reported})
+    out.update({"violations": violations, "best_latent": [round(float(x), 4) for x in best[1]],
+                "best_per_iteration": history})
+    if args.eval_seeds is not None:  # z = 0 on the training seeds, both latents on the held-out ones
+        zero = np.zeros(dim)
+        keys = (metric, *reported, "violations")
+        held = {"best": mean_metrics(env, best[1], args.eval_seeds), "zero": mean_metrics(env, zero, args.eval_seeds)}
+        out.update({"objective": metric, "train_seeds": args.train_seeds,
+                    "zero_latent_objective": mean_metrics(env, zero, args.train_seeds)[metric],
+                    "eval_seeds": args.eval_seeds,
+                    "eval": {name: {k: v[k] for k in keys} for name, v in held.items()}})
+    print(json.dumps(out, indent=1))
 
 
 if __name__ == "__main__":
