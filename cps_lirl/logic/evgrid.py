@@ -547,17 +547,21 @@ class EVSpec(HybridSpec):
     is a priority -- a car whose overshoot is larger by more than another's ``ub`` is served first.
 
     The latent is a correction to a default (:attr:`LATENT_PRIOR`, applied by
-    :meth:`effective_latent` before the projection): ``z = 0`` plugs every waiting car into the
-    best-matching compatible charger (bias, charger power, acceptance delivered, little unused
-    power) and asks every connected car for full power with earliest departure first. The policy
-    learns state-dependent corrections; every latent, corrected or not, goes through the same
-    projection, so feasibility does not depend on the prior.
+    :meth:`effective_latent` before the projection): ``z = 0`` plugs a waiting car into a compatible
+    charger where the pair scores above 0 (large charger power, acceptance delivered, waited long;
+    unused power, urgency and a large request count against it) and asks every connected car for
+    more than full power, earliest departure first. The prior is the best constant latent that
+    ``scripts/latent_ceiling.py evgrid/default --train-seeds 0-11 --init-std 0.3 --iters 10 --pop 16
+    --elite 4`` found (training days only; rounded), searched around the hand-set default
+    ``(0.5, 0, 0.3, 0.5, 0, 0, -0.5, 0, 0, 0, 0, 0.5)`` (best-matching charger, full power, earliest
+    departure first). The policy learns state-dependent corrections; every latent, corrected or
+    not, goes through the same projection, so feasibility does not depend on the prior.
     """
 
     n_features = N_FEATURES
     n_continuous = N_CONTINUOUS
-    #: latent added to the policy's before projecting (discrete weights, then continuous)
-    LATENT_PRIOR = np.array([0.5, 0.0, 0.3, 0.5, 0.0, 0.0, -0.5,  0.0, 0.0, 0.0, 0.0, 0.5])
+    #: latent added to the policy's before projecting (discrete weights, then continuous); see the class docstring
+    LATENT_PRIOR = np.array([0.03, 0.36, 1.0, 0.37, -0.27, -0.24, -1.0,  0.47, -0.06, -0.13, -0.1, 0.5])
     #: overshoot of the preliminary set-point per unit of ``phi . w``, in units of the largest charger limit
     PRIORITY_GAIN = 4.0
 
