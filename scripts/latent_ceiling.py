@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.cli import _kv
 from cps_lirl.errors import UserError
 from cps_lirl.experiments.run import build_env
 from cps_lirl.registry import SCENARIOS
@@ -88,11 +89,7 @@ def main() -> None:
         raise UserError(f"latent_ceiling: scenario {args.scenario!r} is of domain {domain!r}; "
                         f"known: {', '.join(sorted(MEASURES))}")
     metric, reported = MEASURES[domain]
-    opts = {}
-    for kv in args.env_opt:
-        k, _, v = kv.partition("=")
-        opts[k] = v
-    env = build_env(args.scenario, args.alpha, **opts)
+    env = build_env(args.scenario, args.alpha, **_kv(args.env_opt, "--env-opt"))  # values as the CLI reads them
     dim = env.action_space.shape[0]
     rng = np.random.default_rng(args.seed)
     if not args.init_std > 0:
