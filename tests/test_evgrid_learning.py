@@ -1,4 +1,4 @@
-"""The EV diagnostics learning depends on: the constant-latent search on training days, held-out days."""
+"""What EV learning depends on: the constant-latent search on training days, held-out days, selection of the start."""
 
 from __future__ import annotations
 
@@ -45,3 +45,36 @@ def test_latent_ceiling_assembly_output_is_unchanged_without_held_out_days():
 def test_latent_ceiling_bad_options_fail_clearly(args, message):
     run = ceiling("evgrid/default", *args)
     assert run.returncode == 2 and message in run.stderr
+
+
+def _select_cfg(**kw):
+    from cps_lirl.experiments.run import RunConfig
+
+    base = dict(scenario="evgrid/default", agent="lirl-ppo", episodes=2, seed=0, env_options={"horizon": 48},
+                agent_options={"rollout_steps": 32, "minibatch_size": 16, "mean_out_init": 0.003},
+                select_every=2, select_episodes=1)
+    return RunConfig(**{**base, **kw})
+
+
+def test_select_initial_scores_the_untrained_policy_first(tmp_path):
+    from cps_lirl.experiments.run import iter_rows, train
+
+    run = train(_select_cfg(select_initial=True), tmp_path, progress=False)
+    scores = [(int(r["episodes_done"]), float(r["score"])) for r in iter_rows(run / "selection.csv")]
+    assert [e for e, _ in scores] == [0, 2]
+    best = json.loads((run / "best.json").read_text())
+    assert best["score"] == max(sc for _, sc in scores) >= scores[0][1]
+    plain = train(_select_cfg(), tmp_path / "plain", progress=False)
+    assert [int(r["episodes_done"]) for r in iter_rows(plain / "selection.csv")] == [2]
+    # scoring the start does not change the training
+    assert [r["revenue"] for r in iter_rows(run / "episodes.csv")] == [r["revenue"] for r in
+                                                                        iter_rows(plain / "episodes.csv")]
+
+
+@pytest.mark.parametrize("kw", [{"select_initial": True, "select_every": 0}, {"select_initial": "yes"}])
+def test_select_initial_bad_values_fail_clearly(tmp_path, kw):
+    from cps_lirl.errors import ConfigError
+    from cps_lirl.experiments.run import train
+
+    with pytest.raises(ConfigError, match="select_initial"):
+        train(_select_cfg(**kw), tmp_path, progress=False)

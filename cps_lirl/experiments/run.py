@@ -72,6 +72,10 @@ class RunConfig:
     same with or without it."""
     select_episodes: int = 1
     """Greedy episodes per selection rollout (1 suffices for a deterministic plant)."""
+    select_initial: bool = False
+    """Also score the untrained policy (``episodes_done`` 0) before the first episode, so that
+    ``best.pt`` is never worse than the start on the selection episodes; where it stays the best,
+    evaluation uses the untrained policy. Needs ``select_every > 0``."""
     torch_threads: int = 1
     """CPU threads of torch. The networks are small: one thread is as fast on an idle machine and
     several times faster on a busy one (measured: a 60-128-64-17 MLP update took 1-4 ms with one
@@ -384,6 +388,9 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if cfg.select_every < 0 or cfg.select_episodes < 1:
         raise ConfigError("train", "select_every/select_episodes", f"are {cfg.select_every}/{cfg.select_episodes}",
                           "select_every >= 0 (0: off), select_episodes >= 1")
+    if not isinstance(cfg.select_initial, bool) or (cfg.select_initial and not cfg.select_every):
+        raise ConfigError("train", "select_initial", f"is {cfg.select_initial!r} with select_every {cfg.select_every}",
+                          "True or False; True needs select_every > 0")
     run_dir: Path | None = find_resumable(out, cfg) if resume else None
     start = 0
     if run_dir is not None:
@@ -421,6 +428,8 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         agent.observe(t, stream)
 
     select = _Selector(run_dir, cfg, start)
+    if cfg.select_initial and start == 0:
+        select(env, agent, 0)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
     if cfg.num_envs == 1:
         for ep in bar:
