@@ -80,7 +80,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                     env_options=_env_opts(args), agent_options=_kv(args.set, "--set"),
                     checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
-                    num_envs=args.num_envs, select_every=args.select_every, select_episodes=args.select_episodes)
+                    num_envs=args.num_envs, select_every=args.select_every, select_episodes=args.select_episodes,
+                    select_initial=args.select_initial)
     run_dir = train(cfg, out=args.out, resume=args.resume, progress=not args.no_progress)
     print(f"run directory: {run_dir}")
     if args.eval_episodes > 0:
@@ -211,6 +212,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--select-every", type=int, default=0, metavar="N",
                    help="every N episodes score the greedy policy; evaluate uses the best (best.pt); 0: off")
     t.add_argument("--select-episodes", type=int, default=1, metavar="K", help="greedy episodes per selection score")
+    t.add_argument("--select-initial", action="store_true",
+                   help="with --select-every: also score the untrained policy (best.pt is never worse than the start)")
     t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
     t.add_argument("--device", default="auto")
     t.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch (small networks: 1 is fastest)")

@@ -37,9 +37,11 @@ def learning_columns(rs: list[dict[str, str]]) -> list[tuple]:
     (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--set", "no_such_option=3"],
      "no_such_option"),
     (["evaluate", "assembly/J10R3", "--policy", "random", "--episodes", "1", "--time-limit", "5"], "time_limit"),
+    (["train", "evgrid/default", "--agent", "lirl-ppo", "--episodes", "1", "--select-initial"], "select_initial"),
+    (["sweep", "alpha", "--scales", "J10R3", "--episodes", "100,J99R9=5"], "episodes"),
 ])
 def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle, tmp_path, capsys):
-    code = main(argv + (["--out", str(tmp_path)] if argv[0] == "train" else []))
+    code = main(argv + (["--out", str(tmp_path)] if argv[0] in ("train", "sweep") else []))
     err = capsys.readouterr().err.strip()
     assert code == 2
     assert len(err.splitlines()) == 1 and needle in err, err
