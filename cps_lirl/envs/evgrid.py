@@ -17,9 +17,10 @@ Hybrid action (lirl mode):
     latent ``z in [-1, 1]^12``: 7 weights over per-(car, charger) features (a pair is plugged in
     where its score is positive) and 5 weights over per-car features decoded into preliminary
     set-points (see :class:`~cps_lirl.logic.evgrid.EVSpec`); the latent size does not depend on the
-    station. ``z`` is a correction to the spec's default latent (``z = 0``: plug every waiting car
-    into its best-matching charger, full power, earliest departure first), added before the
-    projection. A :class:`~cps_lirl.projection.Preference` (baselines) is projected the same way.
+    station. ``z`` is a correction to the spec's default latent ``EVSpec.LATENT_PRIOR`` (``z = 0``:
+    plug a waiting car into a charger where the pair scores above 0 -- large charger power, acceptance
+    delivered, waited long -- and ask every connected car for more than full power, earliest departure
+    first; a constant latent fitted on training days, see the spec), added before the projection. A :class:`~cps_lirl.projection.Preference` (baselines) is projected the same way.
 
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^(Q + R)`` (Q queue slots, R chargers): ``a[q]`` picks the charger of the q-th
