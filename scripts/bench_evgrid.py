@@ -37,7 +37,7 @@ from collections import Counter
 import numpy as np
 
 from cps_lirl.envs.evgrid import EVGridEnv
-from cps_lirl.projection.projector import decode_block, sanitize_latent
+from cps_lirl.projection.projector import decode_block
 from cps_lirl.projection.reference import slsqp_projection as slsqp
 
 from benchutil import warm_up
@@ -65,7 +65,7 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
             qp_us.append(q.solve_time_s * 1e6)
             statuses[q.status] += 1
         if len(blocks) < n_ref and res.action.blocks:
-            z_c = sanitize_latent(z, spec.latent_dim)[spec.n_features:]
+            z_c = spec.effective_latent(z)[spec.n_features:]  # what the env decoded: the prior plus z
             # the rest of this step's projection (assignment, rows, margins) is shared with the reference
             rest_s = res.solve_time_s - sum(q.solve_time_s for q in res.qp)
             blocks.extend((b, decode_block(b, z_c), q.x, q.status, q.solve_time_s, rest_s)
