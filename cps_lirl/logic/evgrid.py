@@ -47,7 +47,6 @@ sweep for hostile latents and for LP vertices that push single rows to their bou
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -174,14 +173,19 @@ def _margins_kernel(s_down: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.nd
 
 
 @njit
-def _block_numbers(t: int, dt_h: float, tariff_margin: np.ndarray, cars: np.ndarray, cols: np.ndarray,
-                   p_lim: np.ndarray, A: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
+def _block_numbers(t: int, dt_h: float, tariff: float, cars: np.ndarray, cols: np.ndarray, p_limit_kw: np.ndarray,
+                   sell_price: np.ndarray, A_full: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
                    energy_req: np.ndarray, departure: np.ndarray, laxity_scale_h: float, rhs_base_t: np.ndarray,
                    base_abs_down_t: np.ndarray, K_ub: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray,
                    v_lo: float, shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray):
-    """The numbers of :meth:`EVSpec.block_for`: ``(ub, b, tau, phi)`` for the connected chargers ``cols``
+    """The numbers of :meth:`EVSpec.block_for`: ``(A, ub, b, tau, phi)`` for the connected chargers ``cols``
     (compiled: it runs every step; the arguments after ``laxity_scale_h`` are :meth:`GridModel.rhs_terms`)."""
     n = cols.shape[0]
+    m = A_full.shape[0]
+    A = np.empty((m, n))
+    for c in range(n):
+        A[:, c] = A_full[:, cols[c]]
+    p_lim = p_limit_kw[cols]
     rem = energy_rem[cars]
     ub = np.maximum(np.minimum(p_lim, np.minimum(max_power[cars], rem / dt_h)), 0.0)
     s_down = base_abs_down_t.copy()  # + K_ub @ ub over the connected chargers only
@@ -200,7 +204,8 @@ def _block_numbers(t: int, dt_h: float, tariff_margin: np.ndarray, cars: np.ndar
         lax = (d - t) * dt_h - rem[c] / max(ub[c], 1e-9)
         phi[c, 0] = 1.0
         phi[c, 1] = 1.0 - 2.0 * lax / laxity_scale_h
-        phi[c, 2] = tariff_margin[c]
+        price = sell_price[cols[c]]
+        phi[c, 2] = 2.0 * (price - tariff) / max(price, 1e-9) - 1.0  # the sale's margin over the tariff
         phi[c, 3] = 2.0 * rem[c] / max(energy_req[cars[c]], 1e-9) - 1.0
         if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
             less = 0
@@ -214,7 +219,7 @@ def _block_numbers(t: int, dt_h: float, tariff_margin: np.ndarray, cars: np.ndar
             phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n - 1)
         else:
             phi[c, 4] = 1.0
-    return ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
+    return A, ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
 
 
 class GridModel:
@@ -334,24 +339,10 @@ class GridModel:
         self._base_row = base_row
         self._rhs_base = self.rhs_static()[None, :] - base_row - self.safety  # (steps, m)
         self._compile_margins()
-        self._A_cache: OrderedDict[bytes, np.ndarray] = OrderedDict()
 
     @property
     def steps(self) -> int:
         return self.base_p.shape[0]
-
-    def A_cols(self, cols: np.ndarray) -> np.ndarray:
-        """The rows restricted to the given chargers (cached, so unchanged sets keep one array object)."""
-        key = np.asarray(cols, dtype=np.int64).tobytes()
-        A = self._A_cache.get(key)
-        if A is None:
-            A = np.ascontiguousarray(self.A_full[:, cols])
-            self._A_cache[key] = A
-            if len(self._A_cache) > 256:
-                self._A_cache.popitem(last=False)
-        else:
-            self._A_cache.move_to_end(key)
-        return A
 
     def current_bounds(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
         """Upper bound on every branch current [pu] when the chargers draw at most ``ub_kw``."""
@@ -631,7 +622,6 @@ class EVSpec(HybridSpec):
         self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
         self._p_lim_max = float(np.max(grid.p_limit_kw))
-        self._set_cache: dict[bytes, list] = {}  # block_for's arrays per set of connected chargers
         self._check_cache: tuple[Any, GridCheck] | None = None
 
     def effective_latent(self, z: np.ndarray) -> np.ndarray:
@@ -684,22 +674,11 @@ class EVSpec(HybridSpec):
         if n == 0:
             return None
         cars = car[cols]
-        # what depends only on the set of connected chargers (changes on plug-in / departure only)
-        key = cols.tobytes()
-        per_set = self._set_cache.get(key)
-        if per_set is None:
-            price = self.info.sell_price[cols]
-            per_set = [self.grid.A_cols(cols), self.grid.p_limit_kw[cols], price, np.maximum(price, 1e-9), None, None]
-            self._set_cache[key] = per_set
-            if len(self._set_cache) > 256:
-                self._set_cache.pop(next(iter(self._set_cache)))
-        A, p_lim, price, price_div, tariff, margin = per_set
-        if tariff != state.tariff:  # the price-margin feature changes with the tariff period only
-            margin = 2.0 * (price - state.tariff) / price_div - 1.0
-            per_set[4], per_set[5] = state.tariff, margin
-        ub, b, tau, phi = _block_numbers(
-            state.t, state.dt_h, margin, cars, cols, p_lim, A, state.energy_rem, state.max_power, state.energy_req,
-            state.departure, self.info.laxity_scale_h, *self.grid.rhs_terms(state.t))
+        g = self.grid
+        A, ub, b, tau, phi = _block_numbers(
+            state.t, state.dt_h, state.tariff, cars, cols, g.p_limit_kw, self.info.sell_price, g.A_full,
+            state.energy_rem, state.max_power, state.energy_req, state.departure, self.info.laxity_scale_h,
+            *g.rhs_terms(state.t))
         gain = self.PRIORITY_GAIN * self._p_lim_max
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
