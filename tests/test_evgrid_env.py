@@ -412,3 +412,20 @@ def test_default_latent_serves_the_earliest_departure_first(tmp_path):
     assert power["early"] == pytest.approx(50.0, rel=1e-6)
     assert 0.0 < power["late"] < 10.0
     assert power["early"] + power["late"] == pytest.approx(float(np.min(blk.b / blk.A.max(axis=1))), rel=1e-3)
+
+
+def test_a_day_does_not_depend_on_the_days_before():
+    """The projection is exact, so an env that has run other days first replays a day to the last digit."""
+    def day(env, seed):
+        env.reset(seed=seed)
+        z = np.zeros(env.action_space.shape, dtype=np.float32)
+        while True:
+            _, _, term, trunc, info = env.step(z)
+            if term or trunc:
+                return info["episode_metrics"]
+
+    fresh = EVGridEnv("evgrid/default")
+    used = EVGridEnv("evgrid/default")
+    for s in range(6):
+        day(used, s)
+    assert day(used, 10000) == day(fresh, 10000)
