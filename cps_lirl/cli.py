@@ -81,7 +81,8 @@ def cmd_train(args: argparse.Namespace) -> int:
                     env_options=_env_opts(args), agent_options=_kv(args.set, "--set"),
                     checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
                     num_envs=args.num_envs, select_every=args.select_every, select_episodes=args.select_episodes,
-                    select_initial=args.select_initial)
+                    select_initial=args.select_initial, init_search=args.init_search,
+                    init_search_pop=args.init_search_pop)
     run_dir = train(cfg, out=args.out, resume=args.resume, progress=not args.no_progress)
     print(f"run directory: {run_dir}")
     if args.eval_episodes > 0:
@@ -125,7 +126,7 @@ def _csv(text: str, kind: type, flag: str) -> tuple:
         raise UserError(f"{flag} {text!r}: expected a comma-separated list of {kind.__name__}") from None
 
 
-def _episodes(text: str) -> int | dict[str, int]:
+def _episodes(text: str, flag: str = "--episodes") -> int | dict[str, int]:
     """``--episodes 200`` or ``--episodes 200,J100R5=30`` (a default and per-scale values)."""
     out: dict[str, int] = {}
     try:
@@ -133,9 +134,9 @@ def _episodes(text: str) -> int | dict[str, int]:
             key, eq, val = item.rpartition("=")
             out[key if eq else "*"] = int(val)
     except ValueError:
-        raise UserError(f"--episodes {text!r}: expected N or N,SCALE=N,... (positive integers)") from None
+        raise UserError(f"{flag} {text!r}: expected N or N,SCALE=N,... (integers)") from None
     if not out:
-        raise UserError(f"--episodes {text!r}: expected N or N,SCALE=N,... (positive integers)")
+        raise UserError(f"{flag} {text!r}: expected N or N,SCALE=N,... (integers)")
     return out["*"] if list(out) == ["*"] else out
 
 
@@ -145,7 +146,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     cfg = SweepConfig(scales=_csv(args.scales, str, "--scales"), alphas=_csv(args.alphas, float, "--alphas"),
                       methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=_episodes(args.episodes),
                       time_limit=args.time_limit, agent_options=_kv(args.set, "--set"), select_every=args.select_every,
-                      jobs=args.jobs, torch_threads=args.torch_threads)
+                      jobs=args.jobs, torch_threads=args.torch_threads,
+                      init_search=_episodes(args.init_search, "--init-search"))
     if args.summarise_only:
         summarise(Path(args.out), cfg)
     else:
@@ -214,6 +216,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--select-episodes", type=int, default=1, metavar="K", help="greedy episodes per selection score")
     t.add_argument("--select-initial", action="store_true",
                    help="with --select-every: also score the untrained policy (best.pt is never worse than the start)")
+    t.add_argument("--init-search", type=int, default=0, metavar="N",
+                   help="first search N episodes for the best constant latent and start the policy there (0: off)")
+    t.add_argument("--init-search-pop", type=int, default=16, metavar="P", help="population per search iteration")
     t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
     t.add_argument("--device", default="auto")
     t.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch (small networks: 1 is fastest)")
@@ -258,6 +263,8 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     sa.add_argument("--select-every", type=int, default=0, metavar="N",
                     help="learners: evaluate the best greedy checkpoint scored every N episodes (0: the final one)")
+    sa.add_argument("--init-search", default="0", metavar="N[,SCALE=N...]",
+                    help="learners: search episodes for a constant-latent start, as --episodes (0: off)")
     sa.add_argument("--jobs", type=int, default=1, help="cells run at once, each in its own process")
     sa.add_argument("--torch-threads", type=int, default=1, help="torch threads of each learner cell")
     sa.add_argument("--out", required=True, help="sweep directory (rerun to resume)")

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.agents.search import cem_search
 from cps_lirl.cli import _kv
 from cps_lirl.errors import UserError
 from cps_lirl.experiments.run import build_env
@@ -94,20 +95,10 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
     if not args.init_std > 0:
         ap.error(f"--init-std is {args.init_std}; give a positive number")
-    mu, sd = np.zeros(dim), np.full(dim, args.init_std)
-    best: tuple[float, np.ndarray, dict[str, float]] = (-np.inf, mu, {})
-    history, violations = [], 0
-    for _ in range(args.iters):
-        Z = np.clip(mu + sd * rng.standard_normal((args.pop, dim)), -1.0, 1.0)
-        ms = [mean_metrics(env, z, args.train_seeds) for z in Z]
-        objs = np.array([m[metric] for m in ms])
-        violations += int(sum(m["violations"] for m in ms))
-        k = int(np.argmax(objs))
-        if objs[k] > best[0]:
-            best = (float(objs[k]), Z[k], ms[k])
-        elite = Z[np.argsort(objs)[-args.elite:]]
-        mu, sd = elite.mean(0), elite.std(0) + 0.03
-        history.append(round(float(objs.max()), 4))
+    res = cem_search(lambda z, _s: mean_metrics(env, z, args.train_seeds), dim, args.iters, args.pop, args.elite,
+                     args.init_std, key=metric, seeds_of=lambda _i: [0], rng=rng)
+    best = (res.score, res.latent, res.metrics)
+    history, violations = [round(h, 4) for h in res.history], int(res.violations)
     m = best[2]
     out: dict[str, Any] = {"scenario": args.scenario, "alpha": getattr(env, "alpha", None),
                            "episodes": args.iters * args.pop * len(args.train_seeds), "best_objective": best[0]}

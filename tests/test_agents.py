@@ -28,7 +28,7 @@ def test_ou_noise_has_unit_stationary_std_and_is_correlated():
 
 
 def test_episode_noise_is_held_for_an_episode_then_redrawn():
-    agent = DDPGAgent(obs_dim=3, act_dim=4, seed=0, noise_type="episode", learning_starts=10**9)
+    agent = DDPGAgent(obs_dim=3, act_dim=4, seed=0, noise_type="episode", learning_starts=1000, buffer_size=1000)
     obs = np.zeros(3, np.float32)
     first = agent._draw_noise().copy()
     assert np.array_equal(agent._draw_noise(), first)

@@ -46,6 +46,19 @@ def mlp(sizes: list[int], act: type[nn.Module] = nn.ReLU, out_act: type[nn.Modul
     return nn.Sequential(*layers)
 
 
+#: largest |latent| a tanh output layer is set to start at (atanh(0.995) ~ 3: still off the flat end)
+START_LIMIT = 0.995
+
+
+def start_output_layer(net: nn.Sequential, bias: np.ndarray, shrink: float = 1e-3) -> None:
+    """Final linear layer's bias set to ``bias`` and its weights scaled by ``shrink`` (no random draw): the
+    network then outputs about ``bias`` in every state and keeps a gradient in every weight."""
+    last = [m for m in net.modules() if isinstance(m, nn.Linear)][-1]
+    with torch.no_grad():
+        last.weight.mul_(float(shrink))
+        last.bias.copy_(torch.as_tensor(np.asarray(bias, dtype=np.float32), device=last.bias.device))
+
+
 def init_output_layer(net: nn.Sequential, scale: float) -> None:
     """Final linear layer drawn from ``U(-scale, scale)`` (weights and bias), as in the DDPG paper (3e-3):
     the policy starts near a zero latent, i.e. near the domain's default action. ``scale <= 0``: untouched."""
@@ -153,6 +166,18 @@ class Agent(abc.ABC):
 
     def config_dict(self) -> dict[str, Any]:
         return asdict(self.cfg)  # type: ignore[attr-defined]
+
+    def start_at(self, latent: np.ndarray) -> None:
+        """Make the untrained policy propose (about) the constant ``latent`` in every state
+        (``RunConfig.init_search``); agents that cannot say so."""
+        from cps_lirl.errors import ConfigError
+
+        raise ConfigError("train", "init_search", f"is set for agent {self.name!r}, which cannot start from a latent",
+                          "0 for this agent, or an agent with a start: lirl-ddpg, lirl-td3, lirl-ppo")
+
+    def prefill(self, transitions: list[Transition]) -> None:
+        """Experience gathered before training (the search's episodes). Off-policy agents keep it in their
+        replay buffer; on-policy agents learn only from their own policy's episodes and ignore it."""
 
     def save(self, path: str | Path) -> None:
         from cps_lirl.experiments.io import atomic_write_bytes

@@ -22,7 +22,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, ReplayBuffer, Transition, config_from_options, init_output_layer, mlp
+from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, config_from_options, init_output_layer,
+                                  mlp, start_output_layer)
 
 
 @dataclass
@@ -129,6 +130,9 @@ class DDPGAgent(Agent):
             raise ConfigError(f"agent {self.name}", "noise_type", f"is {self.cfg.noise_type!r}", NOISE_TYPES)
         if int(self.cfg.policy_delay) < 1:
             raise ConfigError(f"agent {self.name}", "policy_delay", f"is {self.cfg.policy_delay!r}", "an integer >= 1")
+        if int(self.cfg.buffer_size) < int(self.cfg.learning_starts):
+            raise ConfigError(f"agent {self.name}", "buffer_size", f"is {self.cfg.buffer_size} < learning_starts "
+                              f"{self.cfg.learning_starts} (it would never learn)", "an integer >= learning_starts")
         torch.manual_seed(seed)
         c = self.cfg
         self.actor = Actor(obs_dim, act_dim, c.actor_hidden).to(self.device)
@@ -163,7 +167,7 @@ class DDPGAgent(Agent):
         o = torch.as_tensor(np.asarray(obs, np.float32), device=self.device).unsqueeze(0)
         z = self.actor(o)[0].cpu().numpy()
         if explore:
-            if self.steps < self.cfg.learning_starts:
+            if len(self.buffer) < self.cfg.learning_starts:  # (a prefilled buffer skips the random phase)
                 return self.rng.uniform(-1.0, 1.0, self.act_dim).astype(np.float32)
             z = z + self.noise_std() * self._draw_noise()
         return np.clip(z, -1.0, 1.0).astype(np.float32)
@@ -240,6 +244,18 @@ class DDPGAgent(Agent):
                     pt.mul_(1 - c.tau).add_(c.tau * p)
         self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
+
+    def start_at(self, latent: np.ndarray) -> None:
+        """The actor (and its target) start at the constant ``latent``: final bias ``atanh(latent)`` (clipped to
+        ``START_LIMIT``), final weights scaled down."""
+        z = np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -START_LIMIT, START_LIMIT)
+        start_output_layer(self.actor.net, np.arctanh(z))
+        self.actor_t.load_state_dict(self.actor.state_dict())
+
+    def prefill(self, transitions: list[Transition]) -> None:
+        """Into the replay buffer (rewards scaled as in :meth:`observe`); no update, no step counted."""
+        for t in transitions:
+            self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
 
     def _nets(self) -> tuple[str, ...]:
         twin = ("critic2", "critic2_t") if self.critic2 is not None else ()

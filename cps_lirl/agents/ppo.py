@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, Transition, config_from_options, init_output_layer, mlp
+from cps_lirl.agents.base import Agent, Transition, config_from_options, init_output_layer, mlp, start_output_layer
 
 
 @dataclass
@@ -154,6 +154,10 @@ class PPOAgent(Agent):
                 losses = {"losses/policy": pg.item(), "losses/value": vloss.item(), "losses/entropy": ent.item()}
         self.last_losses = losses
         return losses
+
+    def start_at(self, latent: np.ndarray) -> None:
+        """The mean network starts at the constant ``latent`` (final bias; final weights scaled down)."""
+        start_output_layer(self.mu, np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -1.0, 1.0))
 
     def state_dict(self) -> dict[str, Any]:
         return {"mu": self.mu.state_dict(), "v": self.v.state_dict(), "log_std": self.log_std.detach().clone(),

@@ -7,6 +7,7 @@ A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
   ``losses/`` keys);
 * ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes and ``checkpoints/latest.json``
   pointing at the newest; ``final.pt`` when training ends;
+* ``search.json`` with ``init_search``: the search for the start (its best latent, score, history);
 * ``evaluation.json`` after ``evaluate``.
 
 Everything is written atomically. ``train(..., resume=True)`` continues from the latest checkpoint:
@@ -30,6 +31,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from cps_lirl.agents.base import Agent, Transition
+from cps_lirl.agents.search import check_search
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.io import atomic_write_json, atomic_write_text
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
@@ -76,6 +78,18 @@ class RunConfig:
     """Also score the untrained policy (``episodes_done`` 0) before the first episode, so that
     ``best.pt`` is never worse than the start on the selection episodes; where it stays the best,
     evaluation uses the untrained policy. Needs ``select_every > 0``."""
+    init_search: int = 0
+    """Episodes of a cross-entropy search for the best *constant* latent before training (0: off), in
+    iterations of ``init_search_pop`` episodes (rounded down); see :mod:`cps_lirl.agents.search`. The agent
+    then starts at the latent found (``Agent.start_at``) and learns state-dependent corrections; the
+    search's transitions fill an off-policy agent's replay buffer (``Agent.prefill``); ``search.json``
+    records the search. With ``select_every`` the started policy is scored before the first episode
+    (as ``select_initial``), so ``best.pt`` is never worse than the search's latent on the selection
+    episodes. The search's episodes come on top of ``episodes``."""
+    init_search_pop: int = 16
+    """Population of each search iteration (the elite is its best quarter)."""
+    init_search_std: float = 0.5
+    """Initial per-entry std of the search around the zero latent (the domain's default)."""
     torch_threads: int = 1
     """CPU threads of torch. The networks are small: one thread is as fast on an idle machine and
     several times faster on a busy one (measured: a 60-128-64-17 MLP update took 1-4 ms with one
@@ -391,6 +405,11 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if not isinstance(cfg.select_initial, bool) or (cfg.select_initial and not cfg.select_every):
         raise ConfigError("train", "select_initial", f"is {cfg.select_initial!r} with select_every {cfg.select_every}",
                           "True or False; True needs select_every > 0")
+    if not isinstance(cfg.init_search, int) or cfg.init_search < 0:
+        raise ConfigError("train", "init_search", f"is {cfg.init_search!r}", "an integer >= 0 (0: off)")
+    if cfg.init_search:
+        check_search(cfg.init_search, cfg.init_search_pop, max(cfg.init_search_pop // 4, 1), cfg.init_search_std,
+                     "train: init_search")
     run_dir: Path | None = find_resumable(out, cfg) if resume else None
     start = 0
     if run_dir is not None:
@@ -427,8 +446,10 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             hook.remember(agent, t)
         agent.observe(t, stream)
 
+    if cfg.init_search and start == 0:
+        _search_start(cfg, env, agent, run_dir, progress)
     select = _Selector(run_dir, cfg, start)
-    if cfg.select_initial and start == 0:
+    if (cfg.select_initial or cfg.init_search) and cfg.select_every and start == 0:
         select(env, agent, 0)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
     if cfg.num_envs == 1:
@@ -460,6 +481,39 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             bar.close()
     agent.save(run_dir / "final.pt")
     return run_dir
+
+
+#: episode index of the search's first iteration in :func:`episode_seed` (apart from training episodes)
+SEARCH_EPISODE = 900_000
+
+
+def _search_start(cfg: RunConfig, env: Any, agent: Agent, run_dir: Path, progress: bool) -> None:
+    """``RunConfig.init_search``: CEM over constant latents, then the agent starts at the best one."""
+    from cps_lirl.agents.search import cem_search
+
+    seen: list[Transition] = []
+    pop = cfg.init_search_pop
+    iters = cfg.init_search // pop
+    bar = _progress(range(iters * pop), progress, f"search a start for {cfg.agent} on {cfg.scenario}", 0, iters * pop)
+    tick = getattr(bar, "update", None)
+
+    def score(z: np.ndarray, seed: int) -> dict[str, float]:
+        z32 = z.astype(np.float32)
+        m = run_episode(env, lambda _o, _a: z32, seed, lambda t, _s: seen.append(t))
+        if tick is not None:
+            tick(1)
+        return m
+
+    res = cem_search(score, agent.act_dim, iters, pop, max(pop // 4, 1), cfg.init_search_std, seed=cfg.seed,
+                     seeds_of=lambda i: [episode_seed(cfg.seed, SEARCH_EPISODE + i)])
+    if hasattr(bar, "close"):
+        bar.close()
+    agent.start_at(res.latent)
+    agent.prefill(seen)
+    atomic_write_json(run_dir / "search.json", {"method": "cem", "pop": pop, "elite": max(pop // 4, 1),
+                                                "init_std": cfg.init_search_std, **res.summary()})
+    log.info("init_search: %d episodes, best constant latent scores %.4f (violations %d)", res.episodes, res.score,
+             int(res.violations))
 
 
 class _Selector:

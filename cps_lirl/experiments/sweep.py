@@ -76,11 +76,40 @@ class SweepConfig:
     torch_threads: int = 1
     """torch threads of each learner cell."""
 
+    init_search: int | dict[str, int] = 0
+    """Learners: episodes of the search for a constant-latent start before training
+    (``RunConfig.init_search``; 0: off); one number, or per scale as ``episodes``."""
+
     def episodes_for(self, scale: str) -> int:
         """Training episodes of a learner cell at ``scale``."""
-        if isinstance(self.episodes, dict):
-            return int(self.episodes[scale] if scale in self.episodes else self.episodes["*"])
-        return int(self.episodes)
+        return _per_scale(self.episodes, scale)
+
+    def init_search_for(self, scale: str) -> int:
+        """Search episodes of a learner cell at ``scale``."""
+        return _per_scale(self.init_search, scale)
+
+
+def _per_scale(value: int | dict[str, int], scale: str) -> int:
+    if isinstance(value, dict):
+        return int(value[scale] if scale in value else value["*"])
+    return int(value)
+
+
+def _check_per_scale(cfg: SweepConfig, name: str, least: int) -> None:
+    """A per-scale setting names only the sweep's scales, covers all of them, and holds integers >= ``least``."""
+    value = getattr(cfg, name)
+    if isinstance(value, dict):
+        unknown = sorted(set(value) - set(cfg.scales) - {"*"})
+        if unknown:
+            raise ConfigError("sweep", name, f"names {unknown}, not among the scales", list(cfg.scales) + ["*"])
+        missing = [s for s in cfg.scales if s not in value and "*" not in value]
+        if missing:
+            raise ConfigError("sweep", name, f"has no value for {missing}", "a number per scale, or a default")
+        values = list(value.values())
+    else:
+        values = [value]
+    if any(not isinstance(v, int) or isinstance(v, bool) or v < least for v in values):
+        raise ConfigError("sweep", name, f"is {value}", "positive integers" if least else "integers >= 0")
 
 
 #: planners whose plan does not depend on alpha (their model minimises the makespan): planned once per
@@ -131,19 +160,8 @@ def validate(cfg: SweepConfig) -> None:
             raise ConfigError("sweep", "methods", f"has {m!r}", AGENTS.names() + POLICIES.names("assembly"))
     if cfg.seeds < 1 or not cfg.time_limit > 0:
         raise ConfigError("sweep", "seeds/time_limit", "has a non-positive value", "positive numbers")
-    if isinstance(cfg.episodes, dict):
-        unknown = sorted(set(cfg.episodes) - set(cfg.scales) - {"*"})
-        if unknown:
-            raise ConfigError("sweep", "episodes", f"names {unknown}, not among the scales",
-                              list(cfg.scales) + ["*"])
-        missing = [s for s in cfg.scales if s not in cfg.episodes and "*" not in cfg.episodes]
-        if missing:
-            raise ConfigError("sweep", "episodes", f"has no value for {missing}", "a number per scale, or a default")
-        values = list(cfg.episodes.values())
-    else:
-        values = [cfg.episodes]
-    if any(not isinstance(v, int) or isinstance(v, bool) or v < 1 for v in values):
-        raise ConfigError("sweep", "episodes", f"is {cfg.episodes}", "positive integers")
+    _check_per_scale(cfg, "episodes", 1)
+    _check_per_scale(cfg, "init_search", 0)
     for name in ("jobs", "torch_threads"):
         v = getattr(cfg, name)
         if not isinstance(v, int) or isinstance(v, bool) or v < 1:
@@ -161,7 +179,7 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
     if method in AGENTS:
         rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.episodes_for(scale), seed=seed, alpha=alpha,
                        agent_options=dict(cfg.agent_options or {}), select_every=cfg.select_every,
-                       torch_threads=cfg.torch_threads)
+                       torch_threads=cfg.torch_threads, init_search=cfg.init_search_for(scale))
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
         res = evaluate(str(run_dir), episodes=1, export=export, env_options=env_opts)
         source = str(run_dir)
@@ -175,6 +193,7 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
     m = res.episodes[0]
     row = {"scale": scale, "alpha": alpha, "method": method, "seed": seed, "source": source,
            "episodes": cfg.episodes_for(scale) if method in AGENTS else None,
+           "search_episodes": cfg.init_search_for(scale) if method in AGENTS else None,
            "wall_s": time.perf_counter() - t0, "export": str(export / "schedule.json"),
            "metrics": {k: v for k, v in m.items()}}
     atomic_write_json(out / "cells" / f"{name}.json", row)
