@@ -179,3 +179,48 @@ def test_small_assignment_path_equals_the_array_path(monkeypatch):
     monkeypatch.setattr(discrete, "SMALL", 0)
     for cands, feas, scores, small in cases:
         assert np.array_equal(discrete.assign(cands, feas, scores), small)
+
+
+def test_compiled_latent_sanitiser_and_ev_decoder_equal_their_numpy_definitions():
+    from cps_lirl.logic.evgrid import N_CONTINUOUS, _decode_powers
+    from cps_lirl.projection.projector import sanitize_latent
+
+    rng = np.random.default_rng(4)
+    z = rng.normal(0, 2, 400)
+    z[rng.integers(0, 400, 40)] = np.nan
+    z[rng.integers(0, 400, 20)] = np.inf
+    z[rng.integers(0, 400, 20)] = -np.inf
+    z[rng.integers(0, 400, 10)] = 1e300
+    ref = np.clip(np.nan_to_num(z, nan=0.0, posinf=1.0, neginf=-1.0), -1.0, 1.0)
+    assert np.array_equal(sanitize_latent(z, 400), ref)
+    prior = rng.uniform(-1, 1, 400)
+    assert np.array_equal(sanitize_latent(z, 400, prior), np.clip(prior + ref, -1.0, 1.0))
+    with pytest.raises(ValueError, match="expects 3"):
+        sanitize_latent(z, 3)
+    phi, ub, w = rng.uniform(-1, 1, (7, N_CONTINUOUS)), rng.uniform(0, 50, 7), rng.uniform(-1, 1, N_CONTINUOUS + 2)
+    assert np.allclose(_decode_powers(phi, ub, 600.0, w),
+                       np.minimum(np.maximum(ub + 600.0 * (phi @ w[:N_CONTINUOUS]), 0.0), ub + 600.0), atol=1e-9)
+
+
+def test_evgrid_projects_the_connected_cars_powers_when_no_pair_is_chosen():
+    """``blocks_without_pairs``: with nobody waiting, the projector still opens and projects the power block."""
+    from cps_lirl.envs.evgrid import EVGridEnv
+
+    env = EVGridEnv("evgrid/default")
+    env.reset(seed=3)
+    rng = np.random.default_rng(0)
+    seen = 0
+    for _ in range(288):
+        before = env.state.car_at.copy()  # the state is advanced in place by the step
+        z = rng.uniform(-1, 1, env.action_space.shape)
+        _, _, term, trunc, _ = env.step(z)
+        res = env.last_projection
+        if res is not None and len(res.chosen) == 0 and np.any(before >= 0):
+            seen += 1
+            assert res.status == "ok" and len(res.action.blocks) == 1
+            blk = res.action.blocks[0]
+            assert np.array_equal(blk.label["chargers"], np.flatnonzero(before >= 0))
+            assert blk.residual(res.action.x[0]) <= 1e-9
+        if term or trunc:
+            break
+    assert seen > 20

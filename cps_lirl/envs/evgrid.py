@@ -99,7 +99,7 @@ from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.logic.evgrid import ChargerData, EVSpec, EVState, GridModel, StationLogic, cars_after, full_power
 from cps_lirl.logic.spec import Checker, HybridAction
 from cps_lirl.physics.feeder import Feeder
-from cps_lirl.projection.projector import Preference, ProjectionResult, Projector, decode_block, sanitize_latent
+from cps_lirl.projection.projector import Preference, ProjectionResult, Projector
 
 SLACK_BUS = "grid"
 KINDS = ("AC", "DC")
@@ -719,25 +719,13 @@ class EVGridEnv(gym.Env):
         return self._obs(), {"step": self.state.t}
 
     def _project(self, z: np.ndarray | None, pref: Preference | None) -> ProjectionResult:
-        """Core projection; the power block is projected too when no pair is chosen (the core returns none then)."""
+        """The projection of the policy's latent (the spec's default added) or of a controller's preference;
+        the power block is projected at every step with a connected car (``blocks_without_pairs``)."""
         t0 = time.perf_counter()
-        s = self.state
+        spec = self.spec_logic
         cands, feas = self._cands
-        if z is not None:
-            z = self.spec_logic.effective_latent(z)
-        res = self.projector.project(s, z, cands, feas, preference=pref)
-        if not res.action.blocks:
-            blocks = self.spec_logic.blocks(s, res.action.pairs)
-            if blocks:
-                if pref is not None and pref.continuous is not None:
-                    vs = pref.continuous(blocks)
-                else:
-                    zz = sanitize_latent(self.spec_logic.effective_latent(np.zeros(self.spec_logic.latent_dim))
-                                         if z is None else z, self.spec_logic.latent_dim)
-                    vs = [decode_block(b, zz[self.spec_logic.n_features:]) for b in blocks]
-                qps = [self.projector.qp.project(b, v) for b, v in zip(blocks, vs)]
-                res = ProjectionResult(HybridAction(res.action.pairs, [q.x for q in qps], blocks), res.chosen, "ok",
-                                       qps, max(q.residual for q in qps), 0.0, res.n_candidates, res.n_feasible)
+        z_eff = spec.effective_latent(np.zeros(spec.latent_dim) if z is None else z)
+        res = self.projector.project(self.state, z_eff, cands, feas, preference=pref)
         res.solve_time_s = time.perf_counter() - t0
         return res
 

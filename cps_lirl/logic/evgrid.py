@@ -222,6 +222,21 @@ def _block_numbers(t: int, dt_h: float, tariff: float, cars: np.ndarray, cols: n
     return A, ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
 
 
+@njit
+def _decode_powers(phi: np.ndarray, ub: np.ndarray, gain: float, z_c: np.ndarray) -> np.ndarray:
+    """The block's decoder (see :class:`EVSpec`): ``clip(ub + gain (phi . w), 0, ub + gain)``, ``w = z_c[:5]``."""
+    n = ub.shape[0]
+    v = np.empty(n)
+    for i in range(n):
+        s = 0.0
+        for j in range(N_CONTINUOUS):
+            s += phi[i, j] * z_c[j]
+        x = ub[i] + gain * s
+        hi = ub[i] + gain
+        v[i] = 0.0 if x < 0.0 else (hi if x > hi else x)
+    return v
+
+
 class GridModel:
     """Linear rows over the chargers' power set-points, their state-dependent right-hand sides, and the exact check.
 
@@ -610,6 +625,7 @@ class EVSpec(HybridSpec):
 
     n_features = N_FEATURES
     n_continuous = N_CONTINUOUS
+    blocks_without_pairs = True  # the connected cars' powers are projected at every step
     #: latent added to the policy's before projecting (discrete weights, then continuous); see the class docstring
     LATENT_PRIOR = np.array([0.03, 0.36, 1.0, 0.37, -0.27, -0.24, -1.0,  0.47, -0.06, -0.13, -0.1, 0.5])
     #: overshoot of the preliminary set-point per unit of ``phi . w``, in units of the largest charger limit
@@ -626,7 +642,7 @@ class EVSpec(HybridSpec):
 
     def effective_latent(self, z: np.ndarray) -> np.ndarray:
         """The latent the projection decodes: ``clip(LATENT_PRIOR + z, -1, 1)`` (``z`` sanitised first)."""
-        return np.minimum(np.maximum(self.LATENT_PRIOR + sanitize_latent(z, self.latent_dim), -1.0), 1.0)
+        return sanitize_latent(z, self.latent_dim, self.LATENT_PRIOR)
 
     # -- features ---------------------------------------------------------------------------------------
     def urgency(self, state: EVState, cars: np.ndarray, p_cap: np.ndarray) -> np.ndarray:
@@ -682,8 +698,7 @@ class EVSpec(HybridSpec):
         gain = self.PRIORITY_GAIN * self._p_lim_max
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
-            w = np.asarray(z_c, dtype=np.float64)[:N_CONTINUOUS]
-            return np.minimum(np.maximum(_ub + _g * (_phi @ w), 0.0), _ub + _g)
+            return _decode_powers(_phi, _ub, _g, np.asarray(z_c, dtype=np.float64))
 
         return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
                      label={"chargers": cols, "cars": cars, "phi": phi})

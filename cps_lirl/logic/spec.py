@@ -193,6 +193,9 @@ class HybridSpec(abc.ABC):
     continuous: Sequence[ContinuousConstraint] = ()
     n_features: int = 0
     n_continuous: int = 0
+    #: whether :meth:`blocks` may open blocks when no pair is chosen (e.g. the powers of cars already plugged in):
+    #: the projector then asks for them at every decision point, not only when a pair is chosen
+    blocks_without_pairs: bool = False
 
     @property
     def latent_dim(self) -> int:

@@ -14,19 +14,43 @@ from typing import Any, Callable
 import numpy as np
 
 from cps_lirl.logic.spec import Block, HybridAction, HybridSpec
+from cps_lirl.projection._jit import njit
 from cps_lirl.projection.discrete import assign
 from cps_lirl.projection.qp import QPProjector, QPResult
 
 
-def sanitize_latent(z: np.ndarray, dim: int) -> np.ndarray:
-    """Map any array to a finite latent in [-1, 1]^dim (NaN -> 0, +-inf -> +-1)."""
+@njit
+def _clip_latent(z: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """``clip(offset + sanitised z, -1, 1)`` in one pass, where the sanitised ``z`` is NaN -> 0 and otherwise
+    clipped into [-1, 1] (``offset`` empty: none)."""
+    n = z.shape[0]
+    out = np.empty(n)
+    has = offset.shape[0] == n
+    for i in range(n):
+        v = z[i]
+        if v != v:
+            v = 0.0
+        elif v > 1.0:
+            v = 1.0
+        elif v < -1.0:
+            v = -1.0
+        if has:
+            v += offset[i]
+            v = 1.0 if v > 1.0 else (-1.0 if v < -1.0 else v)
+        out[i] = v
+    return out
+
+
+_NO_OFFSET = np.zeros(0)
+
+
+def sanitize_latent(z: np.ndarray, dim: int, offset: np.ndarray | None = None) -> np.ndarray:
+    """Map any array to a finite latent in [-1, 1]^dim (NaN -> 0, +-inf -> +-1); with ``offset``
+    (a domain's default latent), ``clip(offset + sanitised z, -1, 1)``."""
     z = np.asarray(z, dtype=np.float64).reshape(-1)
     if z.shape[0] != dim:
         raise ValueError(f"latent has {z.shape[0]} entries, the projection expects {dim}")
-    out = np.minimum(np.maximum(z, -1.0), 1.0)  # +-inf -> +-1; NaN stays NaN
-    if np.isnan(out @ out):
-        out[np.isnan(out)] = 0.0
-    return out
+    return _clip_latent(z, _NO_OFFSET if offset is None else offset)
 
 
 def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
@@ -68,7 +92,7 @@ class ProjectionResult:
     Attributes:
         action: the executed hybrid action (chosen pairs, one continuous point per block).
         chosen: indices of the chosen pairs in the decision point's candidates.
-        status: ``ok``; ``empty`` when no feasible pair exists (nothing is executed).
+        status: ``ok``; ``empty`` when nothing is executed (no pair chosen and no block opened).
         qp: one :class:`QPResult` per block (solver status, residual, active set, time).
         residual: largest continuous violation over all blocks, from the blocks themselves.
         solve_time_s: wall time of the whole projection.
@@ -126,17 +150,21 @@ class Projector:
             feasible = spec.feasible_mask(state, cands)
         n_feasible = int(np.count_nonzero(feasible))
         if n_feasible == 0:
-            return ProjectionResult(HybridAction(np.zeros((0, 2))), np.zeros(0, dtype=np.int64), "empty",
-                                    solve_time_s=time.perf_counter() - t0, n_candidates=len(cands))
-        if preference is not None and preference.scores is not None:
-            scores = np.nan_to_num(np.asarray(preference.scores, dtype=np.float64), nan=0.0, posinf=1e6, neginf=-1e6)
+            if not spec.blocks_without_pairs:
+                return ProjectionResult(HybridAction(np.zeros((0, 2))), np.zeros(0, dtype=np.int64), "empty",
+                                        solve_time_s=time.perf_counter() - t0, n_candidates=len(cands))
+            chosen = np.zeros(0, dtype=np.int64)
         else:
-            scores = cands.features @ w
-        chosen = assign(cands, feasible, scores)
+            if preference is not None and preference.scores is not None:
+                scores = np.nan_to_num(np.asarray(preference.scores, dtype=np.float64), nan=0.0, posinf=1e6,
+                                       neginf=-1e6)
+            else:
+                scores = cands.features @ w
+            chosen = assign(cands, feasible, scores)
         pairs = np.empty((len(chosen), 2), dtype=np.int64)
         pairs[:, 0] = cands.tasks[chosen]
         pairs[:, 1] = cands.resources[chosen]
-        blocks = spec.blocks(state, pairs) if len(chosen) else []
+        blocks = spec.blocks(state, pairs) if len(chosen) or spec.blocks_without_pairs else []
         if preference is not None and preference.continuous is not None and blocks:
             vs = preference.continuous(blocks)
         else:
@@ -144,7 +172,7 @@ class Projector:
         qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
         action = HybridAction(pairs, [r.x for r in qps], blocks)
         residual = max((r.residual for r in qps), default=0.0)
-        status = "ok" if len(chosen) else "empty"
+        status = "ok" if len(chosen) or blocks else "empty"
         executed = z.copy()
         written: set[int] = set()
         if blocks and blocks[0].decoder is None:
