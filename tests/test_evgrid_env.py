@@ -429,3 +429,15 @@ def test_a_day_does_not_depend_on_the_days_before():
     for s in range(6):
         day(used, s)
     assert day(used, 10000) == day(fresh, 10000)
+
+
+def test_highs_banner_stays_off_standard_output():
+    """``evaluate --json`` prints JSON only: the banner of the first HiGHS in a process goes to stderr."""
+    import subprocess
+    import sys
+
+    code = ("from cps_lirl.planners._highs import quiet_highs\n"
+            "print('before'); h = quiet_highs(); h.run(); print('after')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout == "before\nafter\n"
+    assert "HiGHS" in out.stderr

@@ -65,6 +65,7 @@ import numpy as np
 from cps_lirl.agents.policies import Policy
 from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
+from cps_lirl.planners._highs import quiet_highs
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -465,8 +466,7 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
     if is_mip:
         lp.integrality_ = [highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
                            for v in integrality]
-    h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
+    h = quiet_highs()
     h.setOptionValue("time_limit", max(float(time_limit), 1.0))
     h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
     h.setOptionValue("random_seed", 0)
