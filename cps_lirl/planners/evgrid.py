@@ -45,6 +45,11 @@ the bounds of the cars connected *now* (more cars, less room). Hence two version
   with its plug-in schedule fixed (an LP), until it fits (worst-case margins as the last resort).
   The plan then lies inside the simulator's rows at every step: its replay earns its revenue exactly.
 
+The reported upper bound is the lower of that LP value and the *session bound*
+(:mod:`cps_lirl.planners.evgrid_bound`): column generation over each car's integral sessions (charger
+group, plug-in step, leaving step, powers), with only the charger counts and the grid rows coupling the
+cars. It removes the LP's fractional unplugging and is 1-2% tighter on ``evgrid/default``.
+
 A day of ``evgrid/default`` has ~6,000 binaries and a weak LP relaxation (fractional occupancy), which
 HiGHS does not close in minutes. The MILP is therefore solved from good starts: EDF's own day with
 re-optimised powers (an LP), and the *restricted* model in which a car stays until departure; the
@@ -66,6 +71,7 @@ from cps_lirl.agents.policies import Policy
 from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
 from cps_lirl.planners._highs import quiet_highs
+from cps_lirl.planners.evgrid_bound import session_bound
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -236,8 +242,10 @@ class OfflinePlan:
 
     ``plug`` maps a car to ``(charger group, step)`` of its plug-in; ``power`` maps ``(car, step)`` to kW.
     ``objective_revenue`` is the plan's revenue under the model (the replay reproduces it), ``bound_revenue``
-    an upper bound on the revenue of *any* controller on this day (the relaxed model's LP value, never
-    below the plan), ``lp_bound_revenue`` the LP value itself, ``gap`` the relative gap ``(bound - plan) / bound``.
+    an upper bound on the revenue of *any* controller on this day (the lower of the relaxed model's LP value
+    and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
+    ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.planners.evgrid_bound`
+    (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``.
     """
 
     plug: dict[int, tuple[int, int]]
@@ -252,6 +260,8 @@ class OfflinePlan:
     rounds: int
     charger_group: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     leave: dict[int, int] = field(default_factory=dict)  # car -> first step it no longer occupies a charger
+    session_bound_revenue: float = float("nan")
+    session_converged: bool = False
 
     @property
     def gap(self) -> float:
@@ -629,7 +639,11 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     lo_bound[mdl.queue_rows] = -np.inf
     lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs), time_limit, mip_rel_gap)
     lp_bound = -lp.objective if lp.x is not None else float("inf")
-    bound = lp_bound
+    # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
+    sb = session_bound(e, time_limit=time_limit)
+    bound = min(lp_bound, sb.bound)
+    log.debug("offline-optimal: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
+              "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
     # starts: EDF's day with re-optimised powers; the restricted model (no unplugging before departure)
     starts: list[tuple[str, np.ndarray]] = []
     x_edf = _warm_start(e, mdl, grp, EDFPolicy())
@@ -704,10 +718,10 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     bound = max(bound, revenue)  # a bound below a feasible plan would be solver rounding
     solve_s = time.perf_counter() - t0
     log.info("offline-optimal: %d cars, %d variables (%d binary), %s, %d round(s), %.1f s: plan revenue %.3f, "
-             "upper bound %.3f (LP %.3f)", len(mdl.cars), nv, int(mdl.integrality.sum()), status, rounds, solve_s,
-             revenue, bound, lp_bound)
+             "upper bound %.3f (LP %.3f, sessions %.3f)", len(mdl.cars), nv, int(mdl.integrality.sum()), status, rounds,
+             solve_s, revenue, bound, lp_bound, sb.bound)
     return OfflinePlan(plan[0], plan[1], revenue, bound, lp_bound, status, mip_gap, solve_s,
-                       int(mdl.integrality.sum()), rounds, grp, plan[2])
+                       int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged)
 
 
 class OfflineOptimalPolicy(Policy):
@@ -745,7 +759,8 @@ class OfflineOptimalPolicy(Policy):
         if p is None:
             return {}
         return {"offline/plan_revenue": p.objective_revenue, "offline/bound_revenue": p.bound_revenue,
-                "offline/lp_bound_revenue": p.lp_bound_revenue, "offline/gap": p.gap, "offline/solve_s": p.solve_s,
+                "offline/lp_bound_revenue": p.lp_bound_revenue, "offline/session_bound_revenue": p.session_bound_revenue,
+                "offline/gap": p.gap, "offline/solve_s": p.solve_s,
                 "offline/rounds": float(p.rounds)}
 
     def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:

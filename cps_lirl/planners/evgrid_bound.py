@@ -1,0 +1,278 @@
+"""A session-based upper bound on a day's EV-station revenue (Dantzig-Wolfe / Lagrangian).
+
+The compact offline model (:func:`cps_lirl.planners.evgrid.solve_offline`) is weak as an LP: a car
+may occupy a fraction of a charger, and a half-full car may free half of its charger
+(``E (o[t-1] - o[t]) <= e[t-1]``). This bound keeps each car's own rules integral and relaxes only
+what couples the cars:
+
+* a **session** of car ``c`` is a charger group ``g``, a plug-in step ``s`` within the car's waiting
+  window, a leaving step ``l`` (the departure, or earlier only when the car is full by then) and a
+  power profile on ``[s, l)`` (``0 <= p <= min(car max, charger limit)``, energy at most the request,
+  exactly the request when ``l`` is before the departure);
+* the rows that couple cars are the group's charger count (at most ``n_g`` sessions of ``g`` at a
+  step) and the LinDistFlow grid rows with the base load's margins (the widest the simulator ever
+  allows, as in the compact bound).
+
+For any multipliers ``lam >= 0`` on the charger counts and ``mu >= 0`` on the grid rows,
+
+    L(lam, mu) = sum_c max(0, max over sessions of c of [revenue - lam.occupancy - mu.(A p)])
+                 + sum lam n_g + sum mu rhs
+
+is an upper bound on the revenue of *any* controller of the day (weak duality; every simulator
+trajectory is a choice of at most one session per car that satisfies the coupling rows). The inner
+maximum is solved exactly per car (:func:`_best_session`: for a fixed ``(g, s, l)`` the powers are a
+continuous knapsack, filled greedily by margin). The multipliers come from column generation: a
+master LP over the sessions found so far (HiGHS), its duals price new sessions, and every round's
+``L`` is a valid bound; the reported bound is the lowest. At convergence it is the Dantzig-Wolfe bound,
+the LP over the convex hull of each car's sessions, never weaker than the compact LP.
+
+The queue-size rows are dropped (as in the compact bound): a policy that turns cars away is still a
+choice of sessions.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from cps_lirl.planners._highs import quiet_highs
+from cps_lirl.projection._jit import njit
+
+log = logging.getLogger(__name__)
+
+#: a session that ends before the departure must deliver the request to within this share of a step
+FULL_TOL = 1e-9
+
+
+@njit
+def _top_sum(buf: np.ndarray, n: int, q: float, clip: bool) -> float:
+    """Sum of the largest ``q`` entries of the descending ``buf[:n]`` (a fractional last one); only
+    positive entries when ``clip``."""
+    fq = int(math.floor(q + 1e-12))
+    tot = 0.0
+    k = 0
+    while k < fq and k < n:
+        v = buf[k]
+        if clip and v <= 0.0:
+            return tot
+        tot += v
+        k += 1
+    if k == fq and fq < n:
+        v = buf[fq]
+        if not (clip and v <= 0.0):
+            tot += (q - fq) * v
+    return tot
+
+
+@njit
+def _best_session(a: int, d: int, s_end: int, g_ok: np.ndarray, pm: np.ndarray, q: np.ndarray, marg: np.ndarray,
+                  lam: np.ndarray) -> tuple[float, int, int, int]:
+    """The best session of one car under the multipliers: ``(value, g, s, l)``, ``g = -1`` for none.
+
+    ``marg[g, t]`` is the value of one kW at step ``t`` on group ``g`` (revenue minus the grid rows'
+    multipliers), ``lam[g, t]`` the price of occupying a charger of ``g`` at ``t``, ``pm[g]`` the car's
+    power bound there and ``q[g] = E / (dt pm[g])`` the steps at full power that deliver the request.
+    """
+    best, bg, bs, bl = 0.0, -1, -1, -1
+    buf = np.empty(max(d - a, 1))
+    for g in range(g_ok.shape[0]):
+        if not g_ok[g]:
+            continue
+        for s in range(a, s_end):
+            n = 0
+            occ = 0.0
+            for l in range(s + 1, d + 1):
+                v = marg[g, l - 1]
+                k = n
+                while k > 0 and buf[k - 1] < v:  # insertion, descending
+                    buf[k] = buf[k - 1]
+                    k -= 1
+                buf[k] = v
+                n += 1
+                occ += lam[g, l - 1]
+                if l < d:
+                    if n + FULL_TOL < q[g]:
+                        continue  # cannot be full by l: it may not leave yet
+                    val = pm[g] * _top_sum(buf, n, q[g], False) - occ
+                else:
+                    val = pm[g] * _top_sum(buf, n, q[g], True) - occ
+                if val > best:
+                    best, bg, bs, bl = val, g, s, l
+    return best, bg, bs, bl
+
+
+@dataclass
+class _Day:
+    """The day's data the bound needs, per car and per charger group."""
+
+    arrival: np.ndarray  # (C,)
+    depart: np.ndarray  # (C,) min(departure, horizon)
+    s_end: np.ndarray  # (C,) first step the car can no longer be plugged in
+    energy: np.ndarray  # (C,) kWh requested
+    g_ok: np.ndarray  # (C, G) bool
+    pm: np.ndarray  # (C, G) kW
+    n_g: np.ndarray  # (G,)
+    value: np.ndarray  # (G, H) revenue of one kW for one step
+    A: np.ndarray  # (m, G) kW of grid row per kW of the group
+    rhs: np.ndarray  # (H, m) kW
+    dt: float
+
+
+def _day(e) -> _Day:  # noqa: ANN001 - the EVGridEnv
+    from cps_lirl.planners.evgrid import charger_groups
+
+    st, s = e.station, e.state
+    grid = st.grid
+    H, W, dt = e.horizon, st.max_wait_steps, st.dt_h
+    S = grid.feeder.s_base_kva
+    grp = charger_groups(e)
+    G = int(grp.max()) + 1
+    rep = np.array([int(np.flatnonzero(grp == g)[0]) for g in range(G)])
+    cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
+    C = len(cars)
+    arrival = np.array([int(s.arrival[c]) for c in cars], dtype=np.int64)
+    depart = np.array([int(min(s.departure[c], H)) for c in cars], dtype=np.int64)
+    g_ok = np.zeros((C, G), dtype=np.bool_)
+    pm = np.zeros((C, G))
+    energy = np.array([float(s.energy_req[c]) for c in cars])
+    for i, c in enumerate(cars):
+        for g in range(G):
+            if st.chargers[rep[g]].available and st.eligible[s.task_type[c], rep[g]]:
+                pm[i, g] = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
+                g_ok[i, g] = pm[i, g] > 0.0 and depart[i] > arrival[i]
+    value = (st.sell_price[rep][:, None] - st.tariff[:H][None, :]) * dt
+    rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S
+    return _Day(arrival, depart, np.minimum(arrival + W, depart), energy, g_ok, pm,
+                np.bincount(grp, minlength=G).astype(np.float64), value, grid.A_full[:, rep] * S, rhs, dt)
+
+
+@dataclass
+class SessionBound:
+    """What :func:`session_bound` found: the bound, the master LP's value and how it got there."""
+
+    bound: float  # the lowest L(lam, mu) over the rounds: an upper bound on any controller's revenue
+    master: float  # the last master LP's value (a lower estimate of the Dantzig-Wolfe bound)
+    rounds: int
+    columns: int
+    converged: bool  # no session priced out positive: bound == Dantzig-Wolfe bound (to tolerance)
+    solve_s: float
+    history: list[float]
+
+
+def _profile(d: _Day, i: int, g: int, s: int, l: int, marg: np.ndarray) -> np.ndarray:
+    """The powers [kW] on steps ``s..l-1`` of the session ``(g, s, l)`` of car ``i``: greedy by margin."""
+    steps = np.arange(s, l)
+    order = steps[np.argsort(-marg[g, s:l], kind="stable")]
+    q = d.energy[i] / (d.dt * d.pm[i, g])
+    p = np.zeros(l - s)
+    left = q
+    for t in order:
+        if left <= 0.0 or (l == d.depart[i] and marg[g, t] <= 0.0):
+            break
+        share = min(1.0, left)
+        p[t - s] = share * d.pm[i, g]
+        left -= share
+    return p
+
+
+def _master(n_rows: int, row_ub: np.ndarray):  # noqa: ANN202 - a highspy.Highs
+    """An empty master LP ``max v.x`` s.t. ``M x <= row_ub``, ``x >= 0``; columns are added per round, and
+    each solve starts from the last basis."""
+    import highspy
+
+    h = quiet_highs()
+    h.setOptionValue("threads", 1)
+    h.setOptionValue("random_seed", 0)
+    h.setOptionValue("presolve", "off")  # keep the basis between rounds
+    h.setOptionValue("solver", "simplex")
+    h.setOptionValue("simplex_strategy", 4)  # primal: a basis stays feasible when columns are added
+    inf = highspy.kHighsInf
+    h.addRows(n_rows, np.full(n_rows, -inf), np.asarray(row_ub, dtype=np.float64), 0, np.zeros(0, dtype=np.int32),
+              np.zeros(0, dtype=np.int32), np.zeros(0))
+    h.changeObjectiveSense(highspy.ObjSense.kMaximize)
+    return h
+
+
+def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float = 120.0) -> SessionBound:  # noqa: ANN001
+    """The session (Dantzig-Wolfe) upper bound on the revenue of the env's current day (after ``reset``).
+
+    Column generation for at most ``rounds`` rounds or ``time_limit`` seconds; the bound is valid
+    whenever it stops (``converged`` says whether it reached the Dantzig-Wolfe bound).
+    """
+    from cps_lirl.planners.evgrid import _env
+
+    t0 = time.perf_counter()
+    d = _day(_env(env))
+    C, G = d.g_ok.shape
+    H, m = d.rhs.shape
+    q = np.where(d.pm > 0, d.energy[:, None] / (d.dt * np.maximum(d.pm, 1e-300)), 0.0)
+    lam = np.zeros((G, H))
+    mu = np.zeros((H, m))
+    pi = np.zeros(C)
+    seen: set[tuple[int, int, int, int, bytes]] = set()
+    n_rows = C + G * H + H * m
+    h = _master(n_rows, np.concatenate([np.ones(C), np.repeat(d.n_g, H), d.rhs.reshape(-1)]))
+    best_bound = math.inf
+    history: list[float] = []
+    master = 0.0
+    converged = False
+    n_cols = 0
+    r = 0
+    for r in range(1, rounds + 1):
+        marg = d.value - (mu @ d.A).T  # (G, H)
+        total = float(np.sum(lam * d.n_g[:, None]) + np.sum(mu * d.rhs))
+        vals: list[float] = []
+        starts: list[int] = []
+        idx: list[np.ndarray] = []
+        coef: list[np.ndarray] = []
+        nnz = 0
+        for i in range(C):
+            val, g, s, l = _best_session(int(d.arrival[i]), int(d.depart[i]), int(d.s_end[i]), d.g_ok[i], d.pm[i],
+                                         q[i], marg, lam)
+            total += val
+            if g < 0 or val <= pi[i] + tol:
+                continue
+            p = _profile(d, i, g, s, l, marg)
+            key = (i, g, s, l, np.round(p, 9).tobytes())
+            if key in seen:
+                continue
+            seen.add(key)
+            steps = np.arange(s, l)
+            A_p = d.A[:, g][None, :] * p[:, None]  # (steps, m): the session's load on every grid row
+            nz = np.nonzero(A_p)
+            rows = np.concatenate([[i], C + g * H + steps, C + G * H + steps[nz[0]] * m + nz[1]])
+            order = np.argsort(rows, kind="stable")
+            starts.append(nnz)
+            idx.append(rows[order].astype(np.int32))
+            coef.append(np.concatenate([[1.0], np.ones(l - s), A_p[nz]])[order])
+            nnz += len(rows)
+            vals.append(float(np.dot(d.value[g, s:l], p)))
+        best_bound = min(best_bound, total)
+        history.append(total)
+        if not vals:
+            converged = True
+            break
+        if time.perf_counter() - t0 > time_limit:
+            break
+        k = len(vals)
+        h.addCols(k, np.asarray(vals), np.zeros(k), np.full(k, np.inf), nnz, np.asarray(starts, dtype=np.int32),
+                  np.concatenate(idx), np.concatenate(coef))
+        n_cols += k
+        h.run()
+        status = h.modelStatusToString(h.getModelStatus())
+        if status != "Optimal":
+            raise RuntimeError(f"session bound: master LP {status}")
+        master = float(h.getInfo().objective_function_value)
+        y = np.maximum(np.asarray(h.getSolution().row_dual), 0.0)  # duals of the <= rows of the maximisation
+        pi = y[:C]
+        lam = y[C:C + G * H].reshape(G, H)
+        mu = y[C + G * H:].reshape(H, m)
+        log.debug("session bound: round %d, %d columns, master %.3f, L %.3f", r, n_cols, master, total)
+    return SessionBound(best_bound, master, r, n_cols, converged, time.perf_counter() - t0, history)
+
+
+__all__ = ["SessionBound", "session_bound"]
