@@ -72,6 +72,10 @@ class DDPGConfig:
     preact_penalty: float = 0.0
     """Weight of the mean squared pre-tanh actor output in the actor loss: keeps the actor off the
     flat ends of tanh, where it saturates at the latent box's faces and stops learning."""
+    anchor_penalty: float = 0.0
+    """Weight of the mean squared distance of the actor's latent from its start (``start_at``; the zero
+    latent without one) in the actor loss: a trust region that keeps the policy near a searched start
+    unless the critic's gain outweighs the penalty."""
     twin_critic: bool = False
     """TD3's clipped double Q: two critics, the target uses the smaller."""
     policy_delay: int = 1
@@ -152,6 +156,7 @@ class DDPGAgent(Agent):
             critic_params += list(self.critic2.parameters())
         self.opt_c = torch.optim.Adam(critic_params, lr=c.critic_lr)
         self.n_updates = 0
+        self._anchor = torch.zeros(act_dim, device=self.device)  # the start (anchor_penalty), saved with checkpoints
         self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
         self._noise_fresh = True
         self.buffer = ReplayBuffer(obs_dim, act_dim, c.buffer_size)
@@ -226,12 +231,15 @@ class DDPGAgent(Agent):
                             "losses/actor": self.last_losses.get("losses/actor", float("nan"))}
         if self.n_updates % int(c.policy_delay):
             return self.last_losses
-        z, pre = self.actor.forward_pre(b.obs)
+        z_actor, pre = self.actor.forward_pre(b.obs)
+        z = z_actor
         if c.critic_input == "projected" and self.projection_hook is not None:
             z = self.projection_hook(z, b.index)
         loss_a = -self.critic(b.obs, z).mean()
         if c.preact_penalty > 0:
             loss_a = loss_a + c.preact_penalty * pre.pow(2).mean()
+        if c.anchor_penalty > 0:
+            loss_a = loss_a + c.anchor_penalty * (z_actor - self._anchor).pow(2).sum(-1).mean()
         self.opt_a.zero_grad()
         loss_a.backward()
         self.opt_a.step()
@@ -251,6 +259,7 @@ class DDPGAgent(Agent):
         z = np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -START_LIMIT, START_LIMIT)
         start_output_layer(self.actor.net, np.arctanh(z))
         self.actor_t.load_state_dict(self.actor.state_dict())
+        self._anchor = torch.as_tensor(z, dtype=torch.float32, device=self.device)
 
     def prefill(self, transitions: list[Transition]) -> None:
         """Into the replay buffer (rewards scaled as in :meth:`observe`); no update, no step counted."""
@@ -263,7 +272,8 @@ class DDPGAgent(Agent):
 
     def state_dict(self) -> dict[str, Any]:
         return {**{k: getattr(self, k).state_dict() for k in self._nets()}, "buffer": self.buffer.state(),
-                "n_updates": self.n_updates, "noise": self._noise.copy(), "noise_fresh": self._noise_fresh}
+                "n_updates": self.n_updates, "noise": self._noise.copy(), "noise_fresh": self._noise_fresh,
+                "anchor": self._anchor.cpu().numpy().copy()}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
@@ -272,6 +282,8 @@ class DDPGAgent(Agent):
         self.n_updates = int(st.get("n_updates", 0))
         self._noise = np.asarray(st.get("noise", np.zeros(self.act_dim)), dtype=np.float64)
         self._noise_fresh = bool(st.get("noise_fresh", True))
+        self._anchor = torch.as_tensor(np.asarray(st.get("anchor", np.zeros(self.act_dim)), dtype=np.float32),
+                                       device=self.device)
 
 
 class TD3Agent(DDPGAgent):
