@@ -74,6 +74,35 @@ def test_ddpg_prefill_fills_the_buffer_and_skips_the_random_phase():
     assert np.allclose(agent.act(o, explore=True), 0.5, atol=0.02)
 
 
+def _pull_away(anchor_penalty: float) -> tuple[DDPGAgent, np.ndarray]:
+    """One-step episodes whose reward is the latent's sum: the critic learns to push every entry to +1."""
+    from cps_lirl.agents.base import Transition
+
+    agent = DDPGAgent(obs_dim=2, act_dim=3, seed=0, learning_starts=64, batch_size=32, actor_lr=3e-3,
+                      anchor_penalty=anchor_penalty)
+    z0 = np.full(3, -0.5)
+    agent.start_at(z0)
+    rng = np.random.default_rng(0)
+    o = np.zeros(2, np.float32)
+    zs = rng.uniform(-1, 1, (256, 3)).astype(np.float32)
+    agent.prefill([Transition(o, z, float(z.sum()), o, True, False, 0.0) for z in zs])
+    for _ in range(200):
+        agent.update()
+    return agent, agent.act(o, explore=False) - z0
+
+
+def test_anchor_penalty_keeps_the_actor_near_its_start():
+    """Without the anchor the actor follows the critic far from the start; with it, the actor moves to where
+    the critic's slope (1 per entry) meets the penalty's (2 w d): about 1 / (2 w) = 0.05 for w = 10."""
+    _, free = _pull_away(0.0)
+    anchored, near = _pull_away(10.0)
+    assert np.all(free > 0.6), free
+    assert np.allclose(near, 0.05, atol=0.03), near
+    again = DDPGAgent(obs_dim=2, act_dim=3, seed=1, anchor_penalty=10.0)
+    again.load_state_dict(anchored.state_dict())  # a resumed run keeps its anchor
+    assert torch.allclose(again._anchor, torch.full((3,), -0.5))
+
+
 def test_ddpg_buffer_smaller_than_learning_starts_is_refused():
     with pytest.raises(ConfigError, match="buffer_size"):
         DDPGAgent(obs_dim=2, act_dim=3, buffer_size=10, learning_starts=20)
