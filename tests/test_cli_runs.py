@@ -119,6 +119,15 @@ def test_cli_train_then_evaluate_run_dir_with_export(tmp_path, capsys):
                     assert op1 == op0 + 1
     assert abs(max(o["end"] for o in ops) - summary["episodes"][0]["makespan"]) < 1e-6
     assert summary["exported"] and abs(sched["makespan"] - summary["episodes"][0]["makespan"]) < 1e-9
+    # evaluating again with other settings keeps the first record; evaluation.json is the latest
+    assert main(["evaluate", str(run_dir), "--episodes", "1", "--seed", "7", "--alpha", "0.9", "--json"]) == 0
+    second = json.loads(capsys.readouterr().out)
+    kept = json.loads((run_dir / "evaluations" / "seed10000_n2.json").read_text())
+    assert kept["episodes"] == summary["episodes"] and kept["settings"]["episodes"] == 2
+    again = json.loads((run_dir / "evaluations" / "seed7_n1_alpha0.9.json").read_text())
+    assert again["episodes"] == second["episodes"] and again["settings"] == {"seed": 7, "episodes": 1, "alpha": 0.9,
+                                                                             "env_options": {}}
+    assert json.loads((run_dir / "evaluation.json").read_text())["episodes"] == second["episodes"]
 
 
 def test_raw_random_shows_the_checker_can_fail(capsys):

@@ -8,7 +8,8 @@ A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
 * ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes and ``checkpoints/latest.json``
   pointing at the newest; ``final.pt`` when training ends;
 * ``search.json`` with ``init_search``: the search for the start (its best latent, score, history);
-* ``evaluation.json`` after ``evaluate``.
+* ``evaluation.json`` after ``evaluate`` (the latest), and ``evaluations/seed{S}_n{N}[...].json`` per
+  setting (seed, episodes, alpha, env options), so evaluating again with other settings loses nothing.
 
 Everything is written atomically. ``train(..., resume=True)`` continues from the latest checkpoint:
 episode seeds are a function of (seed, episode), the agent's networks, optimisers, replay buffer
@@ -658,14 +659,15 @@ class EvalResult:
     controller: str
     episodes: list[dict[str, float]]
     exported: list[str]
+    settings: dict[str, Any] = field(default_factory=dict)  # seed, episodes, alpha, env options of the evaluation
 
     def summary(self) -> dict[str, Any]:
         keys = [k for k in self.episodes[0] if isinstance(self.episodes[0][k], (int, float))]
         mean = {k: float(np.mean([e[k] for e in self.episodes])) for k in keys}
         std = {k: float(np.std([e[k] for e in self.episodes])) for k in keys}
         return {"source": self.source, "scenario": self.scenario, "controller": self.controller,
-                "n_episodes": len(self.episodes), "mean": mean, "std": std, "episodes": self.episodes,
-                "exported": self.exported}
+                "n_episodes": len(self.episodes), "settings": self.settings, "mean": mean, "std": std,
+                "episodes": self.episodes, "exported": self.exported}
 
 
 def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: int = 10_000, alpha: float | None = None,
@@ -718,12 +720,26 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
         if i == 0 and export is not None:
             target = env.unwrapped if hasattr(env, "unwrapped") else env
             exported = [str(p) for p in target.export_record(Path(export))]
-    res = EvalResult(str(source), scenario, controller, rows, exported)
+    res = EvalResult(str(source), scenario, controller, rows, exported,
+                     {"seed": int(seed), "episodes": int(episodes), "alpha": alpha, "env_options": env_options})
     if export is not None:
         atomic_write_json(Path(export) / "evaluation.json", res.summary())
     if policy is None:
+        # the latest evaluation, and one file per setting that is never overwritten by another setting
         atomic_write_json(src / "evaluation.json", res.summary())
+        atomic_write_json(src / "evaluations" / f"{evaluation_name(seed, episodes, alpha, env_options)}.json",
+                          res.summary())
     return res
+
+
+def evaluation_name(seed: int, episodes: int, alpha: float | None, env_options: dict[str, Any] | None) -> str:
+    """File stem of an evaluation's record under ``RUN/evaluations/``: its seed, episodes, alpha and env options."""
+    parts = [f"seed{int(seed)}", f"n{int(episodes)}"]
+    if alpha is not None:
+        parts.append(f"alpha{float(alpha):g}")
+    for k, v in sorted((env_options or {}).items()):
+        parts.append(f"{k}={v}")
+    return "_".join("".join(ch if ch.isalnum() or ch in "=.-" else "-" for ch in p) for p in parts)
 
 
 def iter_rows(path: Path) -> Iterator[dict[str, str]]:
