@@ -142,3 +142,23 @@ def test_kkt_gradient_gradcheck():
             # moving along an active row's normal does not move the projection
             g = torch.autograd.functional.jacobian(lambda vv: project_torch(vv, blk, qp), v)
             assert torch.linalg.matrix_rank(g).item() < 4
+
+
+def test_block_residual_is_the_largest_bound_or_row_violation():
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        n, m = int(rng.integers(1, 6)), int(rng.integers(0, 4))
+        lb = rng.uniform(-1, 0, n)
+        blk = Block("r", lb, lb + rng.uniform(0, 2, n), rng.normal(size=(m, n)), rng.normal(size=m), lb)
+        x = rng.normal(0, 2, n)
+        rows = (blk.A @ x - blk.b).max(initial=0.0)
+        expect = max(0.0, float(np.max(blk.lb - x)), float(np.max(x - blk.ub)), float(rows))
+        assert blk.residual(x) == pytest.approx(expect, abs=1e-12)
+    x = np.array([np.nan, 0.0])
+    assert np.isnan(halfplane_block().residual(x))
+    with pytest.raises(ValueError, match="x has 3 entries"):
+        halfplane_block().residual(np.zeros(3))
+    with pytest.raises(ValueError, match="finite"):
+        Block("b", np.array([0.0, -np.inf]), np.ones(2), np.zeros((0, 2)), np.zeros(0), np.zeros(2))
+    with pytest.raises(ValueError, match="lb > ub"):
+        Block("b", np.array([0.0, 2.0]), np.ones(2), np.zeros((0, 2)), np.zeros(0), np.zeros(2))

@@ -53,6 +53,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.logic.constraints import Availability, Capacity, Eligibility
+from cps_lirl._jit import njit
 from cps_lirl.logic.spec import (
     CHECK_TOL,
     Block,
@@ -61,9 +62,9 @@ from cps_lirl.logic.spec import (
     DiscreteConstraint,
     HybridAction,
     HybridSpec,
+    as_vector,
 )
 from cps_lirl.physics.feeder import SQRT3, Feeder
-from cps_lirl.projection._jit import njit
 from cps_lirl.projection.projector import sanitize_latent
 
 #: widest arc (degrees) one facet of a linearised apparent-power disc may cover
@@ -698,7 +699,7 @@ class EVSpec(HybridSpec):
         gain = self.PRIORITY_GAIN * self._p_lim_max
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
-            return _decode_powers(_phi, _ub, _g, np.asarray(z_c, dtype=np.float64))
+            return _decode_powers(_phi, _ub, _g, as_vector(z_c))
 
         return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
                      label={"chargers": cols, "cars": cars, "phi": phi})

@@ -25,6 +25,8 @@ from typing import Any, Callable, Hashable, Mapping, Sequence
 
 import numpy as np
 
+from cps_lirl._jit import njit
+
 #: Absolute tolerance the checker uses on every continuous inequality.
 CHECK_TOL = 1e-9
 
@@ -63,8 +65,9 @@ class Candidates:
         return len(self.tasks)
 
 
-def _vector(a: Any) -> np.ndarray:
-    """``a`` as a 1-D float64 array (as is when it already is one: blocks are built every step)."""
+def as_vector(a: Any) -> np.ndarray:
+    """``a`` as a 1-D float64 array (as is when it already is one: blocks are built and projected every step,
+    and a numpy call costs microseconds there)."""
     if type(a) is np.ndarray and a.dtype == np.float64 and a.ndim == 1:
         return a
     return np.asarray(a, dtype=np.float64).reshape(-1)
@@ -107,25 +110,25 @@ class Block:
     latent_offset: int = 0
 
     def __post_init__(self) -> None:
-        self.lb = _vector(self.lb)
-        self.ub = _vector(self.ub)
+        self.lb = as_vector(self.lb)
+        self.ub = as_vector(self.ub)
         n = self.lb.shape[0]
         A = self.A
         if not (type(A) is np.ndarray and A.dtype == np.float64 and A.ndim == 2 and A.shape[1] == n):
             A = np.asarray(A, dtype=np.float64).reshape(-1, n)
         self.A = A
-        self.b = _vector(self.b)
-        self.anchor = _vector(self.anchor)
+        self.b = as_vector(self.b)
+        self.anchor = as_vector(self.anchor)
         if self.decode_lo is None:
             self.decode_lo = self.lb
         if self.decode_hi is None:
             self.decode_hi = self.ub
         if self.A.shape[0] != self.b.shape[0]:
             raise ValueError("Block: A and b have different row counts")
-        # method forms (``a.all()``) on purpose: a block is built every step, the np.all wrappers cost more
-        if not (np.isfinite(self.lb).all() and np.isfinite(self.ub).all()):
+        bad = _bounds_error(self.lb, self.ub)  # compiled: a block is built every step
+        if bad == 1:
             raise ValueError("Block: bounds must be finite")
-        if (self.lb > self.ub).any():
+        if bad == 2:
             raise ValueError("Block: lb > ub")
 
     @property
@@ -133,12 +136,58 @@ class Block:
         return self.lb.shape[0]
 
     def residual(self, x: np.ndarray) -> float:
-        """Largest violation of any row or bound at ``x`` (0 when feasible)."""
-        x = np.asarray(x, dtype=np.float64)
-        r = float(np.maximum(self.lb - x, x - self.ub).max(initial=0.0))
-        if self.A.shape[0]:
-            r = max(r, float((self.A @ x - self.b).max(initial=0.0)))
-        return r
+        """Largest violation of any row or bound at ``x`` (0 when feasible).
+
+        The one definition of "feasible" the projection's exact paths and every status decide by: the rows
+        are evaluated by :func:`row_violation` (a fixed summation order), so a point the projection
+        accepted as exact has residual exactly 0 here.
+        """
+        x = np.asarray(x, dtype=np.float64).reshape(-1)
+        if x.shape[0] != self.lb.shape[0]:
+            raise ValueError(f"Block.residual: x has {x.shape[0]} entries, the block has {self.lb.shape[0]}")
+        return float(_residual(self.A, self.b, self.lb, self.ub, x))
+
+
+@njit
+def _bounds_error(lb: np.ndarray, ub: np.ndarray) -> int:
+    """0 when every bound is finite and ``lb <= ub``; 1 a bound is not finite; 2 some ``lb > ub``."""
+    for j in range(lb.shape[0]):
+        if not (np.isfinite(lb[j]) and np.isfinite(ub[j])):
+            return 1
+    for j in range(lb.shape[0]):
+        if lb[j] > ub[j]:
+            return 2
+    return 0
+
+
+@njit
+def row_violation(A: np.ndarray, b: np.ndarray, x: np.ndarray) -> float:
+    """``max(A x - b)`` (``-inf`` without rows), each row summed left to right: the row product
+    :meth:`Block.residual` and the projection's exact paths share, so they never disagree by rounding."""
+    r = -np.inf
+    for i in range(A.shape[0]):
+        s = 0.0
+        for j in range(A.shape[1]):
+            s += A[i, j] * x[j]
+        s -= b[i]
+        if s > r or s != s:
+            r = s
+    return r
+
+
+@njit
+def _residual(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x: np.ndarray) -> float:
+    """:meth:`Block.residual`: the largest of 0, ``lb - x``, ``x - ub`` and the rows' violation (NaN stays NaN)."""
+    r = 0.0
+    for j in range(x.shape[0]):
+        d = max(lb[j] - x[j], x[j] - ub[j])
+        if d > r or d != d:
+            r = d
+    if A.shape[0]:
+        rv = row_violation(A, b, x)
+        if rv > r or rv != rv:
+            r = rv
+    return r
 
 
 @dataclass
@@ -150,7 +199,9 @@ class HybridAction:
     blocks: list[Block] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        self.pairs = np.asarray(self.pairs, dtype=np.int64).reshape(-1, 2)
+        p = self.pairs
+        if not (type(p) is np.ndarray and p.dtype == np.int64 and p.ndim == 2 and p.shape[1] == 2):
+            self.pairs = np.asarray(p, dtype=np.int64).reshape(-1, 2)
 
 
 class DiscreteConstraint(abc.ABC):
@@ -193,6 +244,9 @@ class HybridSpec(abc.ABC):
     continuous: Sequence[ContinuousConstraint] = ()
     n_features: int = 0
     n_continuous: int = 0
+    #: a default latent added to every latent before it is projected (``clip(prior + z, -1, 1)``, see
+    #: :func:`~cps_lirl.projection.projector.sanitize_latent`); None: the latent is projected as given
+    latent_prior: np.ndarray | None = None
     #: whether :meth:`blocks` may open blocks when no pair is chosen (e.g. the powers of cars already plugged in):
     #: the projector then asks for them at every decision point, not only when a pair is chosen
     blocks_without_pairs: bool = False

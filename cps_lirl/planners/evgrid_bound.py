@@ -39,8 +39,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cps_lirl._jit import njit
 from cps_lirl.planners._highs import quiet_highs
-from cps_lirl.projection._jit import njit
 
 log = logging.getLogger(__name__)
 

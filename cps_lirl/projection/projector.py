@@ -13,8 +13,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from cps_lirl.logic.spec import Block, HybridAction, HybridSpec
-from cps_lirl.projection._jit import njit
+from cps_lirl._jit import njit
+from cps_lirl.logic.spec import Block, HybridAction, HybridSpec, as_vector
 from cps_lirl.projection.discrete import assign
 from cps_lirl.projection.qp import QPProjector, QPResult
 
@@ -42,12 +42,14 @@ def _clip_latent(z: np.ndarray, offset: np.ndarray) -> np.ndarray:
 
 
 _NO_OFFSET = np.zeros(0)
+_FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
 
 
 def sanitize_latent(z: np.ndarray, dim: int, offset: np.ndarray | None = None) -> np.ndarray:
     """Map any array to a finite latent in [-1, 1]^dim (NaN -> 0, +-inf -> +-1); with ``offset``
     (a domain's default latent), ``clip(offset + sanitised z, -1, 1)``."""
-    z = np.asarray(z, dtype=np.float64).reshape(-1)
+    if not (type(z) is np.ndarray and z.ndim == 1 and z.dtype in _FLOATS):  # the kernel takes both as they are
+        z = np.asarray(z, dtype=np.float64).reshape(-1)
     if z.shape[0] != dim:
         raise ValueError(f"latent has {z.shape[0]} entries, the projection expects {dim}")
     return _clip_latent(z, _NO_OFFSET if offset is None else offset)
@@ -56,7 +58,7 @@ def sanitize_latent(z: np.ndarray, dim: int, offset: np.ndarray | None = None) -
 def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
     """The preliminary continuous point ``v = f_c(z)`` of a block."""
     if block.decoder is not None:
-        return np.asarray(block.decoder(z_c), dtype=np.float64).reshape(-1)
+        return as_vector(block.decoder(z_c))
     n, off = block.n, block.latent_offset
     if z_c.shape[0] < off + n:
         raise ValueError(f"block needs {n} continuous latent entries from {off}, latent has {z_c.shape[0]}")
@@ -161,9 +163,12 @@ class Projector:
             else:
                 scores = cands.features @ w
             chosen = assign(cands, feasible, scores)
-        pairs = np.empty((len(chosen), 2), dtype=np.int64)
-        pairs[:, 0] = cands.tasks[chosen]
-        pairs[:, 1] = cands.resources[chosen]
+        if len(chosen):
+            pairs = np.empty((len(chosen), 2), dtype=np.int64)
+            pairs[:, 0] = cands.tasks[chosen]
+            pairs[:, 1] = cands.resources[chosen]
+        else:
+            pairs = np.zeros((0, 2), dtype=np.int64)
         blocks = spec.blocks(state, pairs) if len(chosen) or spec.blocks_without_pairs else []
         if preference is not None and preference.continuous is not None and blocks:
             vs = preference.continuous(blocks)
@@ -173,7 +178,7 @@ class Projector:
         action = HybridAction(pairs, [r.x for r in qps], blocks)
         residual = max((r.residual for r in qps), default=0.0)
         status = "ok" if len(chosen) or blocks else "empty"
-        executed = z.copy()
+        executed = z  # sanitize_latent's own array (w and z_c, its views, are not read below)
         written: set[int] = set()
         if blocks and blocks[0].decoder is None:
             for b, q in zip(blocks, qps):

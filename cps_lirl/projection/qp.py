@@ -6,7 +6,7 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 1. if ``v`` is already feasible it is its own projection (exact, no solve);
 2. a pure box is projected in closed form (clip);
 3. box plus rows: a dual active-set method over the rows only (:func:`box_dual_projection`, a compiled
-   kernel, see :mod:`cps_lirl.projection._jit`): the box is
+   kernel, see :mod:`cps_lirl._jit`): the box is
    kept implicit, ``x(lambda) = clip(v - A^T lambda, lb, ub)``, and the multipliers of the working rows
    solve one small linear system per iteration; the result is accepted only when it passes an exact
    KKT certificate (``lambda >= 0``, rows feasible to 1e-12, complementarity to rounding), so it is
@@ -35,8 +35,8 @@ from typing import Callable, Hashable
 import numpy as np
 import scipy.sparse as sp
 
-from cps_lirl.logic.spec import Block
-from cps_lirl.projection._jit import njit
+from cps_lirl._jit import njit
+from cps_lirl.logic.spec import Block, as_vector, row_violation
 
 BACKENDS = ("osqp", "piqp")
 
@@ -214,31 +214,27 @@ class QPProjector:
 
     def project(self, block: Block, v: np.ndarray) -> QPResult:
         t0 = time.perf_counter()
-        v = np.asarray(v, dtype=np.float64).reshape(-1)
+        v = as_vector(v)
         lb, ub, A, b = block.lb, block.ub, block.A, block.b
         n, m = lb.shape[0], b.shape[0]
         if v.shape[0] != n:
             raise ValueError(f"project: v has {v.shape[0]} entries, block has {n}")
-        if not np.isfinite(v @ v):  # a NaN or inf entry (or a huge one: then np.where changes nothing)
-            v = np.where(np.isfinite(v), v, block.anchor)
-        # 1. already feasible (its residual is then 0), 2. box only: exact in closed form
+        # 1. already feasible (its residual is then 0), 2. box only: exact in closed form, 3. the dual
+        #    active-set method over the rows, accepted only on an exact KKT certificate -- one compiled call
         tol = self.active_tol
-        inside_box = bool((v >= lb).all()) and bool((v <= ub).all())
-        if inside_box and (m == 0 or bool((A @ v <= b).all())):
-            return QPResult(v.copy(), "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
-        if m == 0:
-            x = np.minimum(np.maximum(v, lb), ub)
+        x, viol, ok, path = _first_paths(v, A, b, lb, ub, self.dual_iter)
+        if path == _NONFINITE:  # a NaN or inf entry: the anchor's there
+            v = np.where(np.isfinite(v), v, block.anchor)
+            x, viol, ok, path = _first_paths(v, A, b, lb, ub, self.dual_iter)
+        if path == _INTERIOR:
+            return QPResult(x, "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
+        if path == _BOX:
             return QPResult(x, "box", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
-        # 3. the dual active-set method over the rows (compiled), accepted only on an exact KKT certificate
-        ok = False
+        if path == _DUAL_EXACT:
+            return QPResult(x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, tol)
         solver_status = "dual"
         G = h = None
         if self.dual_iter > 0:
-            x, viol, ok = box_dual_projection(v, A, b, lb, ub, self.dual_iter)
-            if ok and viol <= 0.0:
-                # x is a clip (in the box); the block's own row product decides, as in Block.residual
-                if float((A @ x - b).max()) <= 0.0:
-                    return QPResult(x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, tol)
             if not ok:
                 # 3b. where the dual method does not certify (v far outside, e.g. priority requests far
                 #     above the bounds): Goldfarb-Idnani on the stacked rows, exact and cheaper than
@@ -456,6 +452,43 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
         W[k] = j
         k += 1
     return x, viol, False
+
+
+_INTERIOR, _BOX, _DUAL_EXACT, _DUAL_OTHER, _NONFINITE = 0, 1, 2, 3, 4
+
+
+@njit
+def _first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
+                 dual_iter: int) -> tuple[np.ndarray, float, bool, int]:
+    """Steps 1-3 of :meth:`QPProjector.project`: ``(x, max row violation, certified, path)``.
+
+    ``_NONFINITE``: ``v`` has a NaN or infinite entry (nothing else is done);
+    ``_INTERIOR``: ``v`` meets every bound and row (``x`` a copy); ``_BOX``: no rows, ``x`` the clip;
+    ``_DUAL_EXACT``: the dual method certified ``x`` and its rows hold as :meth:`Block.residual` evaluates
+    them (:func:`~cps_lirl.logic.spec.row_violation`); ``_DUAL_OTHER``: anything else (``certified`` says whether the
+    dual method certified; ``dual_iter`` 0: it did not run, ``x`` is ``v``).
+    """
+    m, n = A.shape
+    for j in range(n):
+        if not np.isfinite(v[j]):
+            return v, np.inf, False, _NONFINITE
+    inside = True
+    for j in range(n):
+        if not (v[j] >= lb[j] and v[j] <= ub[j]):
+            inside = False
+            break
+    if inside and m and not row_violation(A, b, v) <= 0.0:
+        inside = False
+    if inside:
+        return v.copy(), 0.0, True, _INTERIOR
+    if m == 0:
+        return np.minimum(np.maximum(v, lb), ub), 0.0, True, _BOX
+    if dual_iter <= 0:
+        return v.copy(), np.inf, False, _DUAL_OTHER
+    x, viol, ok = _box_dual_kernel(v, A, b, lb, ub, dual_iter, np.empty(0, dtype=np.int64), np.empty(0))
+    if ok and viol <= 0.0 and row_violation(A, b, x) <= 0.0:  # the block's own residual decides
+        return x, viol, ok, _DUAL_EXACT
+    return x, viol, ok, _DUAL_OTHER
 
 
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,

@@ -1,6 +1,6 @@
 """``njit`` from numba when it is installed, else the identity (the kernels are plain numpy-compatible Python).
 
-The projection's inner loops (:mod:`cps_lirl.projection.qp`) are written once, in the subset of Python
+The inner loops of the projection (:mod:`cps_lirl.projection.qp`), the logic and the planners are written once, in the subset of Python
 numba compiles; without numba the same functions run interpreted (correct, about 10x slower). Compiled
 kernels are cached on disk next to the module (``cache=True``), so only the first process on a machine
 pays the compile time (a few seconds).
