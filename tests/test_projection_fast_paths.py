@@ -158,9 +158,17 @@ def test_evgrid_blocks_match_slsqp_and_exact_reference():
 
 
 # ---------------------------------------------------------------------------------------------------
-# the small assignment path against the array path
+# the compiled best-options shortcut against the full assignment
 # ---------------------------------------------------------------------------------------------------
-def test_small_assignment_path_equals_the_array_path(monkeypatch):
+def _check_assignment(cands, feas, chosen):
+    """Only feasible pairs, each task at most once, no resource over its free slots."""
+    assert np.all(feas[chosen])
+    assert len(set(cands.tasks[chosen].tolist())) == len(chosen)
+    for r in set(cands.resources[chosen].tolist()):
+        assert int(np.sum(cands.resources[chosen] == r)) <= max(int(cands.slots.get(r, 0)), 0)
+
+
+def test_best_options_shortcut_is_as_good_as_the_full_assignment(monkeypatch):
     rng = np.random.default_rng(7)
     cases = []
     for trial in range(3000):
@@ -176,9 +184,23 @@ def test_small_assignment_path_equals_the_array_path(monkeypatch):
         feas = rng.random(len(tasks)) < 0.7
         scores = rng.integers(-2, 3, len(tasks)).astype(float) if trial % 4 else rng.normal(size=len(tasks))
         cases.append((cands, feas, scores, discrete.assign(cands, feas, scores)))
-    monkeypatch.setattr(discrete, "SMALL", 0)
-    for cands, feas, scores, small in cases:
-        assert np.array_equal(discrete.assign(cands, feas, scores), small)
+    monkeypatch.setattr(discrete, "SHORTCUT", False)
+    for cands, feas, scores, fast in cases:
+        full = discrete.assign(cands, feas, scores)
+        _check_assignment(cands, feas, fast)
+        _check_assignment(cands, feas, full)
+        assert scores[fast].sum() == pytest.approx(scores[full].sum(), abs=1e-9)
+        if not cands.allow_unassigned:
+            assert len(fast) == len(full)  # maximum cardinality first
+
+
+def test_best_options_ties_go_to_the_lowest_resource_and_index():
+    # two tasks with equal best scores on resources 2 and 0 (one slot each): each takes the lowest free one
+    cands = Candidates(tasks=[1, 1, 0, 0], resources=[2, 0, 2, 0], features=np.zeros((4, 1)), slots={0: 1, 2: 1})
+    assert discrete.assign(cands, np.ones(4, bool), np.array([1.0, 1.0, 1.0, 1.0])).tolist() == [0, 3]
+    # one free slot: the best pair, the lowest index on a tie
+    cands = Candidates(tasks=[0, 1, 2], resources=[0, 0, 0], features=np.zeros((3, 1)), slots={0: 1})
+    assert discrete.assign(cands, np.ones(3, bool), np.array([1.0, 2.0, 2.0])).tolist() == [1]
 
 
 def test_compiled_latent_sanitiser_and_ev_decoder_equal_their_numpy_definitions():

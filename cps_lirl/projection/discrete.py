@@ -9,6 +9,11 @@ together, never "first pair first".
 Without ``allow_unassigned`` the assignment has maximum cardinality first (every free slot that
 can be filled is filled: a non-delay decision), then maximum score.  With it, each task also has a
 zero-score "stay" option, so a pair is chosen only when its score is positive.
+
+Most decision points never need the full assignment: when every task can take one of its best
+options at once, that choice is optimal (the sum of the row maxima bounds every assignment). A compiled
+kernel (:func:`_best_options`) tries that first, in one pass over the feasible pairs; only where it
+does not apply is the cost matrix built and ``linear_sum_assignment`` run.
 """
 
 from __future__ import annotations
@@ -16,10 +21,11 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from cps_lirl.logic.spec import Candidates
+from cps_lirl._jit import njit
+from cps_lirl.logic.spec import Candidates, as_vector
 
-#: up to this many feasible pairs :func:`assign` runs its plain-Python path first
-SMALL = 64
+#: whether :func:`assign` tries the compiled best-options shortcut first (the tests switch it off to compare)
+SHORTCUT = True
 
 
 def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.ndarray:
@@ -36,18 +42,20 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     idx = np.flatnonzero(feasible)
     if idx.size == 0 or not cands.slots:
         return np.zeros(0, dtype=np.int64)
-    if idx.size <= SMALL:
-        fast = _assign_small(cands, idx, scores)
-        if fast is not None:
-            return fast
-    res = cands.resources[idx]
-    # free slots of every pair's resource, from a dense table over the resource ids (resources absent
-    # from ``slots`` have none; negative counts count as none)
     n_map = len(cands.slots)
     keys = np.fromiter(cands.slots.keys(), np.int64, n_map)
-    vals = np.maximum(np.fromiter(cands.slots.values(), np.int64, n_map), 0)  # truncates like int()
-    lo = min(int(min(cands.slots)), 0)
-    size = int(max(cands.slots)) - lo + 2  # the last entry stays 0: every resource outside the table
+    vals = np.fromiter(cands.slots.values(), np.int64, n_map)  # truncates like int()
+    if SHORTCUT:
+        chosen, done = _best_options(idx, cands.tasks, cands.resources, as_vector(scores), keys,
+                                     vals, bool(cands.allow_unassigned))
+        if done:
+            return chosen
+    # free slots of every pair's resource, from a dense table over the resource ids (resources absent
+    # from ``slots`` have none; negative counts count as none)
+    res = cands.resources[idx]
+    vals = np.maximum(vals, 0)
+    lo = min(int(keys.min()), 0)
+    size = int(keys.max()) - lo + 2  # the last entry stays 0: every resource outside the table
     free = np.zeros(size, dtype=np.int64)
     free[keys - lo] = vals
     r_pos = np.minimum(np.maximum(res - lo, -1), size - 1)
@@ -55,18 +63,9 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     if not keep.all():
         if not keep.any():
             return np.zeros(0, dtype=np.int64)
-        idx, res, r_pos = idx[keep], res[keep], r_pos[keep]
+        idx, res = idx[keep], res[keep]
     tasks = cands.tasks[idx]
     s = np.asarray(scores, dtype=np.float64)[idx]
-    if not cands.allow_unassigned:
-        used = np.zeros(free.shape[0], dtype=bool)
-        used[r_pos] = True
-        if int(free[used].sum()) == 1:
-            # one free slot: the best feasible pair; ties go to the lowest index, as linear_sum_assignment's
-            return idx[[int(np.argmax(s))]]
-    fast = _row_maxima_fit(tasks, r_pos, s, free, cands.allow_unassigned)
-    if fast is not None:
-        return np.sort(idx[fast])
     # the full assignment: columns are the free slots of every resource among the feasible pairs
     res_ids = np.unique(res)
     slots = free[res_ids - lo]
@@ -96,106 +95,96 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     return np.sort(chosen[keep])
 
 
-def _assign_small(cands: Candidates, idx: np.ndarray, scores: np.ndarray) -> np.ndarray | None:
-    """:func:`assign` for a few feasible pairs, in plain Python (numpy's per-call cost dominates there).
+@njit
+def _best_options(idx: np.ndarray, tasks: np.ndarray, resources: np.ndarray, scores: np.ndarray, keys: np.ndarray,
+                  vals: np.ndarray, allow_unassigned: bool) -> tuple[np.ndarray, bool]:
+    """The exact shortcut of :func:`assign`: ``(chosen candidate indices, True)``, or ``(_, False)`` where the
+    full assignment must run.
 
-    The same decisions as the array path: pairs onto resources without a free slot are dropped; without
-    ``allow_unassigned`` a single free slot takes the best pair (lowest index on a tie); otherwise the
-    row-maxima shortcut of :func:`_row_maxima_fit` (tasks in increasing order, each its best pair, ties to
-    the lowest resource, only where a slot is left).  Returns None where the full assignment must run.
+    Pairs onto a resource without a free slot (absent from ``keys``/``vals``, or a count <= 0) are
+    dropped. Without ``allow_unassigned`` a single free slot takes the best pair (the lowest index on a
+    tie, as ``linear_sum_assignment``). Otherwise every task, in increasing order, takes one of its best
+    pairs (ties to the lowest resource that still has a slot), and with ``allow_unassigned`` only a task
+    whose best score is positive (staying scores 0 and wins a tie). The result is optimal when every task
+    that should be served is served (the row maxima are then reached together); without
+    ``allow_unassigned`` more tasks than free slots, or a task left without a slot, returns False.
     """
-    slots = cands.slots
-    il = idx.tolist()
-    tl = cands.tasks[idx].tolist()
-    rl = cands.resources[idx].tolist()
-    sl = np.asarray(scores, dtype=np.float64)[idx].tolist()
-    allow = cands.allow_unassigned
-    left: dict[int, int] = {}
-    # one pass: drop pairs onto resources without a free slot; keep each task's best score and its pairs
-    # at that score (in candidate order; sorted by resource below); and the overall best pair
-    best: dict[int, float] = {}
-    at_best: dict[int, list[tuple[int, int]]] = {}
+    lo = 0
+    hi = 0
+    for i in range(keys.shape[0]):
+        lo = min(lo, keys[i])
+        hi = max(hi, keys[i])
+    size = hi - lo + 2  # the last entry stays 0: every resource outside the table
+    free = np.zeros(size, dtype=np.int64)
+    for i in range(keys.shape[0]):
+        free[keys[i] - lo] = max(vals[i], 0)
+    n = idx.shape[0]
+    kept = np.empty(n, dtype=np.int64)
+    pos = np.empty(n, dtype=np.int64)
+    used = np.zeros(size, dtype=np.bool_)
+    n_kept = 0
     top = -1
-    for k, r in enumerate(rl):
-        n = left.get(r)
-        if n is None:
-            n = left[r] = max(int(slots.get(r, 0)), 0)
-        if n <= 0:
+    for j in range(n):
+        k = idx[j]
+        p = resources[k] - lo
+        if p < 0 or p >= size:
+            p = size - 1
+        if free[p] <= 0:
             continue
-        if top < 0 or sl[k] > sl[top]:
+        kept[n_kept] = k
+        pos[n_kept] = p
+        n_kept += 1
+        used[p] = True
+        if top < 0 or scores[k] > scores[top]:
             top = k
-        t, sc = tl[k], sl[k]
-        b = best.get(t)
-        if b is None or sc > b:
-            best[t] = sc
-            at_best[t] = [(r, k)]
-        elif sc == b:
-            at_best[t].append((r, k))
-    if top < 0:
-        return np.zeros(0, dtype=np.int64)
-    n_slots = sum(n for n in left.values() if n > 0)  # free slots of the resources among the kept pairs
-    if not allow and n_slots == 1:
-        return np.array([il[top]], dtype=np.int64)
-    if not allow and len(best) > n_slots:
-        return None
-    chosen: list[int] = []
+    none = np.zeros(0, dtype=np.int64)
+    if n_kept == 0:
+        return none, True
+    n_slots = 0
+    for p in range(size):
+        if used[p]:
+            n_slots += free[p]
+    if not allow_unassigned and n_slots == 1:
+        out = np.empty(1, dtype=np.int64)
+        out[0] = top
+        return out, True
+    kept = kept[:n_kept]
+    pos = pos[:n_kept]
+    order = np.argsort(tasks[kept], kind="mergesort")
+    n_tasks = 0
+    for j in range(n_kept):
+        if j == 0 or tasks[kept[order[j]]] != tasks[kept[order[j - 1]]]:
+            n_tasks += 1
+    if not allow_unassigned and n_tasks > n_slots:
+        return none, False
+    chosen = np.empty(n_tasks, dtype=np.int64)
+    n_chosen = 0
     need = 0
-    for t in sorted(best):
-        if allow and not best[t] > 0.0:
+    j = 0
+    while j < n_kept:
+        t = tasks[kept[order[j]]]
+        e = j
+        best = scores[kept[order[j]]]
+        while e < n_kept and tasks[kept[order[e]]] == t:
+            best = max(best, scores[kept[order[e]]])
+            e += 1
+        if allow_unassigned and not best > 0.0:
+            j = e
             continue
         need += 1
-        for r, k in sorted(at_best[t]):
-            if left[r] > 0:
-                left[r] -= 1
-                chosen.append(il[k])
-                break
-    if len(chosen) < need:
-        return None
-    chosen.sort()
-    return np.array(chosen, dtype=np.int64)
-
-
-def _row_maxima_fit(tasks: np.ndarray, r_pos: np.ndarray, s: np.ndarray, free: np.ndarray,
-                    allow_unassigned: bool) -> np.ndarray | None:
-    """Exact shortcut: every task gets one of its best options, when those fit the free slots together.
-
-    A task's options are its pairs (and, with ``allow_unassigned``, staying at score 0, preferred on a
-    tie). The sum of the row maxima bounds every assignment's score, so an assignment that gives every
-    task a row maximum is optimal (and of maximum cardinality without ``allow_unassigned``: every task
-    is assigned). Tied best pairs (identical resources) are filled greedily, lowest resource first.
-    ``r_pos`` is each pair's position in ``free`` (free slots per resource, ordered like the resource ids).
-    Returns local pair indices, or None when the shortcut does not apply (then the full assignment runs).
-    """
-    o = np.lexsort((r_pos, -s, tasks))
-    ts, ss = tasks[o], s[o]
-    n = len(o)
-    first_task = np.empty(n, dtype=bool)
-    first_task[0] = True
-    np.not_equal(ts[1:], ts[:-1], out=first_task[1:])
-    start = np.flatnonzero(first_task)
-    if not allow_unassigned:
-        used = np.zeros(free.shape[0], dtype=bool)
-        used[r_pos] = True
-        if len(start) > int(free[used].sum()):
-            return None  # more tasks than free slots: not every task can have its best option
-    task_no = np.cumsum(first_task)
-    best = ss[start][task_no - 1]
-    is_best = ss == best  # the pairs achieving their task's maximum
-    if allow_unassigned:
-        is_best &= best > 0.0
-    need = int(np.count_nonzero(ss[start] > 0.0)) if allow_unassigned else len(start)
-    if need == 0:
-        return np.zeros(0, dtype=np.int64)
-    k_best = np.flatnonzero(is_best)
-    left = free.tolist()
-    chosen: list[int] = []
-    done = -1
-    for k, t, r in zip(k_best.tolist(), task_no[k_best].tolist(), r_pos[o[k_best]].tolist()):
-        if t == done or left[r] <= 0:
-            continue
-        left[r] -= 1
-        chosen.append(int(o[k]))
-        done = t
-    if len(chosen) < need:
-        return None
-    return np.asarray(chosen, dtype=np.int64)
+        pick = -1
+        for q in range(j, e):
+            u = order[q]
+            k = kept[u]
+            if scores[k] != best or free[pos[u]] <= 0:
+                continue
+            if pick < 0 or pos[u] < pos[pick] or (pos[u] == pos[pick] and k < kept[pick]):
+                pick = u
+        if pick >= 0:
+            free[pos[pick]] -= 1
+            chosen[n_chosen] = kept[pick]
+            n_chosen += 1
+        j = e
+    if n_chosen < need:
+        return none, False
+    return np.sort(chosen[:n_chosen]), True
