@@ -103,7 +103,7 @@ def test_lp_vertices_that_push_single_rows_to_their_bounds_are_safe():
         s = env.state
         if env.state.t % 20 or not np.any(s.car_at >= 0):
             continue
-        blk = env.spec_logic.block_for(s, s.car_at)
+        blk = env.spec_logic.block_for(s, np.zeros((0, 2), dtype=np.int64))  # the cars plugged in now
         for k in range(blk.A.shape[0]):
             lp = linprog(-blk.A[k], A_ub=blk.A, b_ub=blk.b, bounds=list(zip(blk.lb, blk.ub)), method="highs")
             assert lp.status == 0

@@ -722,10 +722,8 @@ class EVGridEnv(gym.Env):
         """The projection of the policy's latent (the spec's default added) or of a controller's preference;
         the power block is projected at every step with a connected car (``blocks_without_pairs``)."""
         t0 = time.perf_counter()
-        spec = self.spec_logic
         cands, feas = self._cands
-        z_eff = spec.effective_latent(np.zeros(spec.latent_dim) if z is None else z)
-        res = self.projector.project(self.state, z_eff, cands, feas, preference=pref)
+        res = self.projector.project(self.state, z, cands, feas, preference=pref)  # adds the spec's latent prior
         res.solve_time_s = time.perf_counter() - t0
         return res
 

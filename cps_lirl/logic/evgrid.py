@@ -110,15 +110,27 @@ class EVState:
 def cars_after(state: EVState, pairs: np.ndarray) -> np.ndarray:
     """Car plugged into each charger once ``pairs`` are executed (pairs onto busy chargers are ignored)."""
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
-    if pairs.shape[0] == 0:
-        return state.car_at.copy()
-    car = state.car_at.tolist()  # plain Python for the few pairs of a step
-    R, T = len(car), len(state.waiting)
-    waiting = state.waiting
-    for c, r in pairs.tolist():
-        if 0 <= r < R and car[r] < 0 and 0 <= c < T and waiting[c] and c not in car:
+    return _cars_after(state.car_at, state.waiting, pairs)
+
+
+@njit
+def _cars_after(car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+    """:func:`cars_after` (compiled; the block kernel calls it too): pair ``(c, r)`` plugs car ``c`` into
+    charger ``r`` when ``r`` is free, ``c`` is waiting and not plugged in elsewhere; in the pairs' order."""
+    car = car_at.copy()
+    R, T = car.shape[0], waiting.shape[0]
+    for k in range(pairs.shape[0]):
+        c, r = pairs[k, 0], pairs[k, 1]
+        if not (0 <= r < R and car[r] < 0 and 0 <= c < T and waiting[c]):
+            continue
+        plugged = False
+        for q in range(R):
+            if car[q] == c:
+                plugged = True
+                break
+        if not plugged:
             car[r] = c
-    return np.array(car, dtype=state.car_at.dtype)
+    return car
 
 
 # ------------------------------------------------------------------------------------------------
@@ -174,13 +186,18 @@ def _margins_kernel(s_down: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.nd
 
 
 @njit
-def _block_numbers(t: int, dt_h: float, tariff: float, cars: np.ndarray, cols: np.ndarray, p_limit_kw: np.ndarray,
+def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray,
+                   p_limit_kw: np.ndarray,
                    sell_price: np.ndarray, A_full: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
                    energy_req: np.ndarray, departure: np.ndarray, laxity_scale_h: float, rhs_base_t: np.ndarray,
                    base_abs_down_t: np.ndarray, K_ub: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray,
                    v_lo: float, shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray):
-    """The numbers of :meth:`EVSpec.block_for`: ``(A, ub, b, tau, phi)`` for the connected chargers ``cols``
-    (compiled: it runs every step; the arguments after ``laxity_scale_h`` are :meth:`GridModel.rhs_terms`)."""
+    """The numbers of :meth:`EVSpec.block_for`: ``(cols, cars, A, ub, b, tau, phi)`` for the chargers ``cols``
+    with a car once ``pairs`` are executed (:func:`cars_after`; ``cars`` the car at each). Compiled: it runs
+    every step; the arguments after ``laxity_scale_h`` are :meth:`GridModel.rhs_terms`."""
+    car = _cars_after(car_at, waiting, pairs)
+    cols = np.flatnonzero(car >= 0)
+    cars = car[cols]
     n = cols.shape[0]
     m = A_full.shape[0]
     A = np.empty((m, n))
@@ -220,7 +237,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, cars: np.ndarray, cols: n
             phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n - 1)
         else:
             phi[c, 4] = 1.0
-    return A, ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
+    return cols, cars, A, ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
 
 
 @njit
@@ -629,6 +646,7 @@ class EVSpec(HybridSpec):
     blocks_without_pairs = True  # the connected cars' powers are projected at every step
     #: latent added to the policy's before projecting (discrete weights, then continuous); see the class docstring
     LATENT_PRIOR = np.array([0.03, 0.36, 1.0, 0.37, -0.27, -0.24, -1.0,  0.47, -0.06, -0.13, -0.1, 0.5])
+    latent_prior = LATENT_PRIOR
     #: overshoot of the preliminary set-point per unit of ``phi . w``, in units of the largest charger limit
     PRIORITY_GAIN = 4.0
 
@@ -642,8 +660,9 @@ class EVSpec(HybridSpec):
         self._check_cache: tuple[Any, GridCheck] | None = None
 
     def effective_latent(self, z: np.ndarray) -> np.ndarray:
-        """The latent the projection decodes: ``clip(LATENT_PRIOR + z, -1, 1)`` (``z`` sanitised first)."""
-        return sanitize_latent(z, self.latent_dim, self.LATENT_PRIOR)
+        """The latent the projection decodes: ``clip(LATENT_PRIOR + z, -1, 1)`` (``z`` sanitised first), as
+        :meth:`Projector.project <cps_lirl.projection.projector.Projector.project>` adds :attr:`latent_prior`."""
+        return sanitize_latent(z, self.latent_dim, self.latent_prior)
 
     # -- features ---------------------------------------------------------------------------------------
     def urgency(self, state: EVState, cars: np.ndarray, p_cap: np.ndarray) -> np.ndarray:
@@ -680,22 +699,23 @@ class EVSpec(HybridSpec):
         ub = np.minimum(self.grid.p_limit_kw, np.minimum(state.max_power[c], state.energy_rem[c] / state.dt_h))
         return np.where(has, np.maximum(ub, 0.0), 0.0)
 
-    def block_for(self, state: EVState, car: np.ndarray) -> Block | None:
-        """The power block of the chargers with a car (``car`` per charger), or None if none is plugged in.
+    def block_for(self, state: EVState, pairs: np.ndarray) -> Block | None:
+        """The power block of the chargers with a car once ``pairs`` are executed (:func:`cars_after`), or None
+        if none is plugged in.
 
         Its numbers come from one compiled kernel (it runs every step): the same bounds as
         :meth:`upper_bounds`, the rows of :meth:`GridModel.rhs`, the features of the class docstring.
         """
-        cols = np.flatnonzero(car >= 0)
-        n = cols.size
-        if n == 0:
-            return None
-        cars = car[cols]
         g = self.grid
-        A, ub, b, tau, phi = _block_numbers(
-            state.t, state.dt_h, state.tariff, cars, cols, g.p_limit_kw, self.info.sell_price, g.A_full,
+        if not (type(pairs) is np.ndarray and pairs.dtype == np.int64 and pairs.ndim == 2):
+            pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+        cols, cars, A, ub, b, tau, phi = _block_numbers(
+            state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, g.p_limit_kw, self.info.sell_price, g.A_full,
             state.energy_rem, state.max_power, state.energy_req, state.departure, self.info.laxity_scale_h,
             *g.rhs_terms(state.t))
+        n = cols.shape[0]
+        if n == 0:
+            return None
         gain = self.PRIORITY_GAIN * self._p_lim_max
 
         def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
@@ -705,7 +725,7 @@ class EVSpec(HybridSpec):
                      label={"chargers": cols, "cars": cars, "phi": phi})
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
-        blk = self.block_for(state, cars_after(state, pairs))
+        blk = self.block_for(state, pairs)
         return [] if blk is None else [blk]
 
     # -- the exact check ----------------------------------------------------------------------------------

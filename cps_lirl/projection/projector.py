@@ -140,11 +140,14 @@ class Projector:
                 preference: Preference | None = None) -> ProjectionResult:
         """Project latent ``z`` (or a controller's ``preference``) onto the feasible hybrid actions.
 
+        ``z`` is the policy's latent: a spec's :attr:`~cps_lirl.logic.spec.HybridSpec.latent_prior` is added
+        here (``None``: the zero latent, i.e. the prior itself).
+
         ``cands`` / ``feasible`` may be passed when the caller has already built them for this state.
         """
         t0 = time.perf_counter()
         spec = self.spec
-        z = sanitize_latent(np.zeros(spec.latent_dim) if z is None else z, spec.latent_dim)
+        z = sanitize_latent(np.zeros(spec.latent_dim) if z is None else z, spec.latent_dim, spec.latent_prior)
         w, z_c = z[: spec.n_features], z[spec.n_features:]
         if cands is None:
             cands = spec.candidates(state)
