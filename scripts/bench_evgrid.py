@@ -12,8 +12,13 @@ Measured side by side in the same process, so that ratios hold on a noisy machin
 * ``reference_us_p50``: the naive reference projection on the first ``--reference`` steps that have a
   block: the same assignment and rows (their measured time), with the QP (same block, same decoded
   point ``v``) solved by ``scipy.optimize.minimize(method="SLSQP")`` from ``v`` instead of ours -- the
-  same unit as ``projection_us``; ``reference_speedup`` = its p50 / ours;
+  same unit as ``projection_us``; ``reference_speedup`` = its p50 / ours. SLSQP is timed in the loop,
+  right after the step whose block it solves, so that it runs under the same conditions as ours (the
+  step's simulation and check between two projections leave the caches cold: small numpy calls then
+  cost several times what they cost in a tight loop);
 * ``qp_us_p50_on_reference_steps`` / ``slsqp_us_p50``: the QP alone, ours and SLSQP, on those steps;
+* ``qp_us_p50_warm`` / ``slsqp_us_p50_warm``: the same QPs solved again after the loop, one after another
+  (warm caches), ours and SLSQP;
 * ``qp_us_p50_active`` / ``slsqp_us_p50_active``: the QP alone, ours and SLSQP, on the reference steps where the
   decoded point is outside the polytope (a real projection; elsewhere both only confirm feasibility);
 * ``reference_max_abs_diff`` (kW): largest distance between SLSQP's and our solution (a sanity check of
@@ -37,7 +42,7 @@ from collections import Counter
 import numpy as np
 
 from cps_lirl.envs.evgrid import EVGridEnv
-from cps_lirl.projection.projector import decode_block
+from cps_lirl.projection.projector import Projector, decode_block
 from cps_lirl.projection.reference import slsqp_projection as slsqp
 
 from benchutil import warm_up
@@ -50,6 +55,7 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     warm_up(env, np.random.default_rng(seed + 1))
     env.reset(seed=seed)
     step_s, proj_us, qp_us, ref_us = [], [], [], []
+    ref_active, ours_active, slsqp_us, ours_qp = [], [], [], []
     statuses: Counter = Counter()
     max_diff, ref_fail, days, blocks = 0.0, 0, 0, []
     while len(step_s) < steps:
@@ -64,27 +70,37 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
         for q in res.qp:
             qp_us.append(q.solve_time_s * 1e6)
             statuses[q.status] += 1
-        if len(blocks) < n_ref and res.action.blocks:
+        if len(ref_us) < n_ref and res.action.blocks:
             z_c = spec.effective_latent(z)[spec.n_features:]  # what the env decoded: the prior plus z
             # the rest of this step's projection (assignment, rows, margins) is shared with the reference
             rest_s = res.solve_time_s - sum(q.solve_time_s for q in res.qp)
-            blocks.extend((b, decode_block(b, z_c), q.x, q.status, q.solve_time_s, rest_s)
-                          for b, q in zip(res.action.blocks, res.qp))
+            ref_s = rest_s
+            for b, q in zip(res.action.blocks, res.qp):
+                v = decode_block(b, z_c)
+                x_ref, ok, dt = slsqp(b, v)  # outside env.step's timer, before the next step's projection
+                ref_s += dt
+                slsqp_us.append(dt * 1e6)
+                ours_qp.append(q.solve_time_s * 1e6)
+                if q.status != "interior":
+                    ref_active.append(dt * 1e6)
+                    ours_active.append(q.solve_time_s * 1e6)
+                ref_fail += not ok
+                if ok:
+                    max_diff = max(max_diff, float(np.max(np.abs(x_ref - q.x))))
+                blocks.append((b, v))
+            ref_us.append(ref_s * 1e6)
         if term or trunc:
             days += 1
             env.reset(seed=seed + days)
-    ref_active, ours_active, slsqp_us, ours_qp = [], [], [], []
-    for b, v, x, status, ours_s, rest_s in blocks[:n_ref]:  # after the timed loop: SLSQP does not disturb ours
-        x_ref, ok, dt = slsqp(b, v)
-        ref_us.append((rest_s + dt) * 1e6)
-        slsqp_us.append(dt * 1e6)
-        ours_qp.append(ours_s * 1e6)
-        if status != "interior":
-            ref_active.append(dt * 1e6)
-            ours_active.append(ours_s * 1e6)
-        ref_fail += not ok
-        if ok:
-            max_diff = max(max_diff, float(np.max(np.abs(x_ref - x))))
+    # the same QPs again, one after another (warm): ours on a fresh projector, then SLSQP
+    qp_warm = Projector(spec).qp
+    ours_warm, slsqp_warm = [], []
+    for b, v in blocks:
+        t0 = time.perf_counter()
+        qp_warm.project(b, v)
+        ours_warm.append((time.perf_counter() - t0) * 1e6)
+    for b, v in blocks:
+        slsqp_warm.append(slsqp(b, v)[2] * 1e6)
     n_qp = sum(statuses.values())
     p50 = float(np.percentile(proj_us, 50))
     ref50 = float(np.percentile(ref_us, 50)) if ref_us else float("nan")
@@ -97,6 +113,8 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
         "reference_us_p50": round(ref50, 1), "reference_speedup": round(ref50 / p50, 2),
         "qp_us_p50_on_reference_steps": round(float(np.percentile(ours_qp, 50)), 1) if ours_qp else None,
         "slsqp_us_p50": round(float(np.percentile(slsqp_us, 50)), 1) if slsqp_us else None,
+        "qp_us_p50_warm": round(float(np.percentile(ours_warm, 50)), 1) if ours_warm else None,
+        "slsqp_us_p50_warm": round(float(np.percentile(slsqp_warm, 50)), 1) if slsqp_warm else None,
         "reference_steps": len(ref_us), "reference_failures": ref_fail,
         "active_steps": len(ref_active),
         "qp_us_p50_active": round(float(np.percentile(ours_active, 50)), 1) if ours_active else None,
