@@ -778,8 +778,11 @@ class PathDynamics:
         return out
 
     # -- energy optimisation ------------------------------------------------------------------------
-    def _best_shape(self, T: float, z0: FloatArray, maxiter: int = 60) -> tuple[FloatArray, float]:
-        """Minimise energy over the shape at fixed duration T (SLSQP), starting from feasible z0."""
+    def best_shape(self, T: float, z0: FloatArray, maxiter: int = 60) -> tuple[FloatArray, float]:
+        """The least-energy shape at fixed duration ``T`` (SLSQP from the feasible ``z0``): ``(shape, energy)``.
+
+        Never worse than ``z0``; the planners' mode tables (:mod:`cps_lirl.planners.assembly_modes`) use it too.
+        """
         A, b = self.polytope()
         Az, bz = A[:, 1:], b - A[:, 0] * T
         cons = {"type": "ineq", "fun": lambda z: bz - Az @ z, "jac": lambda z: -Az}
@@ -813,7 +816,7 @@ class PathDynamics:
         E = np.empty(n)
         for i, T in enumerate(Ts):
             if optimise_shape:
-                z, E[i] = self._best_shape(float(T), z)
+                z, E[i] = self.best_shape(float(T), z)
             else:
                 E[i] = self.energy(np.r_[T, z])
         return Ts, E
@@ -831,7 +834,7 @@ class PathDynamics:
         shapes, energies = [], []
         z = self._x_topt[1:].copy()
         for T in Ts:
-            z, e = self._best_shape(float(T), z)
+            z, e = self.best_shape(float(T), z)
             shapes.append(z)
             energies.append(e)
         k = int(np.argmin(energies))
@@ -841,7 +844,7 @@ class PathDynamics:
 
         def inner(T: float) -> float:
             nonlocal best
-            zz, e = self._best_shape(T, z_lo)
+            zz, e = self.best_shape(T, z_lo)
             if e < best[0]:
                 best = (e, np.r_[T, zz])
             return e

@@ -67,12 +67,12 @@ def _grid(seg: Any, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
     xs = [x_t]
     z = x_t[1:].copy()
     for T in np.linspace(T_min, T_e, n_low + 2)[1:-1]:
-        z, _ = seg._best_shape(float(T), z)
+        z, _ = seg.best_shape(float(T), z)
         xs.append(np.r_[T, z])
     xs.append(x_e)
     z = x_e[1:].copy()
     for T in (0.5 * (T_e + T_max), T_max):
-        z, _ = seg._best_shape(float(T), z)
+        z, _ = seg.best_shape(float(T), z)
         xs.append(np.r_[T, z])
     X = np.array(xs)
     return X, np.array([seg.energy(x) for x in X])
