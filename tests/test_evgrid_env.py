@@ -432,12 +432,15 @@ def test_a_day_does_not_depend_on_the_days_before():
 
 
 def test_highs_banner_stays_off_standard_output():
-    """``evaluate --json`` prints JSON only: the banner of the first HiGHS in a process goes to stderr."""
+    """``evaluate --json`` prints JSON only: HiGHS's banner (printed by the first constructor up to highspy 1.15,
+    by ``run`` with the output on from 1.16) never reaches standard output."""
     import subprocess
     import sys
 
-    code = ("from cps_lirl.planners._highs import quiet_highs\n"
-            "print('before'); h = quiet_highs(); h.run(); print('after')")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout == "before\nafter\n"
-    assert "HiGHS" in out.stderr
+    def stdout_of(make: str) -> str:
+        code = f"print('before'); h = {make}; h.run(); print('after')"
+        return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+
+    # the control: a plain Highs prints its banner on standard output (so the check below can fail)
+    assert "HiGHS" in stdout_of("__import__('highspy').Highs()")
+    assert stdout_of("__import__('cps_lirl.planners._highs', fromlist=['x']).quiet_highs()") == "before\nafter\n"
