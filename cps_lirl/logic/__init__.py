@@ -10,10 +10,12 @@ from cps_lirl.logic.spec import (
     DiscreteConstraint,
     HybridAction,
     HybridSpec,
+    SlotTable,
     block_row_violations,
 )
 
 __all__ = [
     "CHECK_TOL", "Availability", "Block", "Candidates", "Capacity", "Checker", "ContinuousConstraint",
-    "DiscreteConstraint", "Eligibility", "HybridAction", "HybridSpec", "Precedence", "block_row_violations",
+    "DiscreteConstraint", "Eligibility", "HybridAction", "HybridSpec", "Precedence", "SlotTable",
+    "block_row_violations",
 ]

@@ -31,6 +31,38 @@ from cps_lirl._jit import njit
 CHECK_TOL = 1e-9
 
 
+class SlotTable(Mapping):
+    """Free slots per resource held as two int arrays: a read-only mapping ``resource -> free slots`` like a dict,
+    that the projection reads as arrays without converting (a spec builds it every step).
+
+    Args:
+        resources: ``(k,)`` distinct resource ids.
+        counts: ``(k,)`` free slots of each (truncated to int).
+    """
+
+    __slots__ = ("resources", "counts")
+
+    def __init__(self, resources: Any, counts: Any) -> None:
+        self.resources = np.asarray(resources, dtype=np.int64).reshape(-1)
+        self.counts = np.asarray(counts, dtype=np.int64).reshape(-1)
+        if self.resources.shape != self.counts.shape:
+            raise ValueError(f"SlotTable: {self.resources.shape[0]} resources but {self.counts.shape[0]} counts")
+        if np.unique(self.resources).shape[0] != self.resources.shape[0]:
+            raise ValueError("SlotTable: resources must be distinct")
+
+    def __getitem__(self, r: int) -> int:
+        hit = np.flatnonzero(self.resources == r)
+        if hit.size == 0:
+            raise KeyError(r)
+        return int(self.counts[hit[0]])
+
+    def __iter__(self):
+        return iter(self.resources.tolist())
+
+    def __len__(self) -> int:
+        return self.resources.shape[0]
+
+
 @dataclass
 class Candidates:
     """The discrete decision universe at one decision point.
@@ -42,7 +74,8 @@ class Candidates:
             a weight vector over these columns (score = features @ w).  Features should be scaled
             to roughly [-1, 1].
         slots: mapping resource index -> number of tasks it may still take at this decision point
-            (its free capacity); resources absent from the mapping take none.
+            (its free capacity); resources absent from the mapping take none. A dict, or a
+            :class:`SlotTable` (arrays, read without conversion).
         allow_unassigned: if True a task may stay unassigned; a pair is then chosen only if its
             score is positive (the assignment includes one zero-score "stay" option per task).
     """
@@ -95,6 +128,9 @@ class Block:
         label: who the block belongs to (e.g. the chosen pair), for records.
         latent_offset: where the block's slice starts in the latent's continuous part (default 0:
             every block reads the same leading entries; a spec with one slice per resource sets it).
+
+    A compiled builder that already guarantees what the constructor checks makes its blocks with
+    :meth:`from_kernel`.
     """
 
     pattern: Hashable
@@ -131,9 +167,37 @@ class Block:
         if bad == 2:
             raise ValueError("Block: lb > ub")
 
+    @classmethod
+    def from_kernel(cls, pattern: Hashable, lb: np.ndarray, ub: np.ndarray, A: np.ndarray, b: np.ndarray,
+                    anchor: np.ndarray, decoder: Callable[[np.ndarray], np.ndarray] | None = None,
+                    label: Any = None) -> "Block":
+        """A block from a compiled builder's arrays, without the constructor's conversions and checks (a block is
+        built every step, and they cost more than the kernel's arithmetic there).
+
+        The builder guarantees what ``__post_init__`` would establish: ``lb``, ``ub``, ``b``, ``anchor``
+        1-D float64, ``A`` 2-D float64 with ``n`` columns and ``b``'s row count, the bounds finite with
+        ``lb <= ub`` (:func:`_bounds_error` is 0); the decode box is ``lb``/``ub``.
+        """
+        blk = object.__new__(cls)
+        d = blk.__dict__
+        d["pattern"], d["lb"], d["ub"], d["A"], d["b"], d["anchor"] = pattern, lb, ub, A, b, anchor
+        d["decode_lo"], d["decode_hi"], d["decoder"], d["label"] = lb, ub, decoder, label
+        d["latent_offset"] = 0
+        return blk
+
     @property
     def n(self) -> int:
         return self.lb.shape[0]
+
+    def decode(self, z_c: np.ndarray) -> np.ndarray:
+        """The preliminary continuous point ``v = f_c(z)`` from the latent's continuous part: the
+        :attr:`decoder`'s, else the affine rescale of the block's slice into ``decode_lo``..``decode_hi``."""
+        if self.decoder is not None:
+            return as_vector(self.decoder(z_c))
+        n, off = self.lb.shape[0], self.latent_offset
+        if z_c.shape[0] < off + n:
+            raise ValueError(f"block needs {n} continuous latent entries from {off}, latent has {z_c.shape[0]}")
+        return self.decode_lo + 0.5 * (z_c[off:off + n] + 1.0) * (self.decode_hi - self.decode_lo)
 
     def residual(self, x: np.ndarray) -> float:
         """Largest violation of any row or bound at ``x`` (0 when feasible).
@@ -262,6 +326,12 @@ class HybridSpec(abc.ABC):
     @abc.abstractmethod
     def blocks(self, state: Any, pairs: np.ndarray) -> list[Block]:
         """The continuous blocks the chosen pairs open, with their polytopes."""
+
+    def decoded_blocks(self, state: Any, pairs: np.ndarray, z_c: np.ndarray) -> list[tuple[Block, np.ndarray]]:
+        """:meth:`blocks` with each block's preliminary point ``Block.decode(z_c)`` (what the projector projects).
+        A spec whose blocks come from a compiled kernel may compute both in the same call; the points must
+        equal ``Block.decode``'s."""
+        return [(b, b.decode(z_c)) for b in self.blocks(state, pairs)]
 
     def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:
         """AND of every discrete constraint's mask."""

@@ -22,10 +22,18 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from cps_lirl._jit import njit
-from cps_lirl.logic.spec import Candidates, as_vector
+from cps_lirl.logic.spec import Candidates, SlotTable, as_vector
 
 #: whether :func:`assign` tries the compiled best-options shortcut first (the tests switch it off to compare)
 SHORTCUT = True
+
+
+def slot_table(cands: Candidates) -> tuple[np.ndarray, np.ndarray]:
+    """The free slots of ``cands`` as two int arrays ``(resources, counts)`` (counts truncated like ``int()``)."""
+    if type(cands.slots) is SlotTable:
+        return cands.slots.resources, cands.slots.counts
+    n_map = len(cands.slots)
+    return (np.fromiter(cands.slots.keys(), np.int64, n_map), np.fromiter(cands.slots.values(), np.int64, n_map))
 
 
 def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.ndarray:
@@ -42,14 +50,22 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     idx = np.flatnonzero(feasible)
     if idx.size == 0 or not cands.slots:
         return np.zeros(0, dtype=np.int64)
-    n_map = len(cands.slots)
-    keys = np.fromiter(cands.slots.keys(), np.int64, n_map)
-    vals = np.fromiter(cands.slots.values(), np.int64, n_map)  # truncates like int()
+    keys, vals = slot_table(cands)
+    scores = as_vector(scores)
     if SHORTCUT:
-        chosen, done = _best_options(idx, cands.tasks, cands.resources, as_vector(scores), keys,
-                                     vals, bool(cands.allow_unassigned))
+        chosen, done = _best_options(idx, cands.tasks, cands.resources, scores, keys, vals,
+                                     bool(cands.allow_unassigned))
         if done:
             return chosen
+    return full_assignment(cands, idx, scores, keys, vals)
+
+
+def full_assignment(cands: Candidates, idx: np.ndarray, scores: np.ndarray, keys: np.ndarray,
+                    vals: np.ndarray) -> np.ndarray:
+    """The optimal assignment by ``linear_sum_assignment`` over the feasible pairs ``idx`` (:func:`assign`
+    without the shortcut; ``keys``/``vals`` from :func:`slot_table`)."""
+    if idx.size == 0 or keys.size == 0:
+        return np.zeros(0, dtype=np.int64)
     # free slots of every pair's resource, from a dense table over the resource ids (resources absent
     # from ``slots`` have none; negative counts count as none)
     res = cands.resources[idx]
@@ -93,6 +109,36 @@ def assign(cands: Candidates, feasible: np.ndarray, scores: np.ndarray) -> np.nd
     chosen = owner[rows, cols]
     keep = (chosen >= 0) & (cost[rows, cols] < big)
     return np.sort(chosen[keep])
+
+
+@njit
+def scored_choice(feasible: np.ndarray, tasks: np.ndarray, resources: np.ndarray, features: np.ndarray,
+                  w: np.ndarray, scores_in: np.ndarray, keys: np.ndarray, vals: np.ndarray, allow_unassigned: bool,
+                  shortcut: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
+    """The compiled front of an assignment from a latent: ``(idx, scores, chosen, done)``.
+
+    ``idx`` are the feasible pairs; ``scores`` is ``scores_in`` when it has one entry per pair, else
+    ``features @ w`` on the feasible pairs (0 elsewhere; each row summed left to right); ``chosen, done``
+    are :func:`_best_options` (``done`` False without ``shortcut``: then, as when the shortcut does not apply,
+    :func:`full_assignment` of ``idx`` and ``scores`` is the answer).
+    """
+    n = feasible.shape[0]
+    idx = np.flatnonzero(feasible)
+    if scores_in.shape[0] == n:
+        scores = scores_in
+    else:
+        scores = np.zeros(n)
+        for k in idx:
+            s = 0.0
+            for j in range(w.shape[0]):
+                s += features[k, j] * w[j]
+            scores[k] = s
+    if idx.shape[0] == 0 or keys.shape[0] == 0:
+        return idx, scores, np.zeros(0, dtype=np.int64), True
+    if not shortcut:
+        return idx, scores, np.zeros(0, dtype=np.int64), False
+    chosen, done = _best_options(idx, tasks, resources, scores, keys, vals, allow_unassigned)
+    return idx, scores, chosen, done
 
 
 @njit

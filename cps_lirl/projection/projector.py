@@ -15,7 +15,8 @@ import numpy as np
 
 from cps_lirl._jit import njit
 from cps_lirl.logic.spec import Block, HybridAction, HybridSpec, as_vector
-from cps_lirl.projection.discrete import assign
+from cps_lirl.projection import discrete
+from cps_lirl.projection.discrete import full_assignment, scored_choice, slot_table
 from cps_lirl.projection.qp import QPProjector, QPResult
 
 
@@ -42,7 +43,27 @@ def _clip_latent(z: np.ndarray, offset: np.ndarray) -> np.ndarray:
 
 
 _NO_OFFSET = np.zeros(0)
+_NO_SCORES = np.zeros(0)
 _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
+
+
+@njit
+def _latent_choice(z: np.ndarray, offset: np.ndarray, n_features: int, feasible: np.ndarray, tasks: np.ndarray,
+                   resources: np.ndarray, features: np.ndarray, scores_in: np.ndarray, keys: np.ndarray,
+                   vals: np.ndarray, allow_unassigned: bool, shortcut: bool):
+    """The projection's discrete front in one compiled call (it runs every step): the sanitised latent
+    (:func:`sanitize_latent`), then :func:`~cps_lirl.projection.discrete.scored_choice` with ``w`` its discrete
+    part. Returns ``(z, n_feasible, chosen, pairs, done)``; where not ``done``, the caller runs the full
+    assignment (``chosen`` and ``pairs`` are then empty)."""
+    zz = _clip_latent(z, offset)
+    idx, _, chosen, done = scored_choice(feasible, tasks, resources, features, zz[:n_features], scores_in,
+                                         keys, vals, allow_unassigned, shortcut)
+    k = chosen.shape[0]
+    pairs = np.empty((k, 2), dtype=np.int64)
+    for i in range(k):
+        pairs[i, 0] = tasks[chosen[i]]
+        pairs[i, 1] = resources[chosen[i]]
+    return zz, idx.shape[0], chosen, pairs, done
 
 
 def sanitize_latent(z: np.ndarray, dim: int, offset: np.ndarray | None = None) -> np.ndarray:
@@ -56,13 +77,8 @@ def sanitize_latent(z: np.ndarray, dim: int, offset: np.ndarray | None = None) -
 
 
 def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
-    """The preliminary continuous point ``v = f_c(z)`` of a block."""
-    if block.decoder is not None:
-        return as_vector(block.decoder(z_c))
-    n, off = block.n, block.latent_offset
-    if z_c.shape[0] < off + n:
-        raise ValueError(f"block needs {n} continuous latent entries from {off}, latent has {z_c.shape[0]}")
-    return block.decode_lo + 0.5 * (z_c[off:off + n] + 1.0) * (block.decode_hi - block.decode_lo)
+    """The preliminary continuous point ``v = f_c(z)`` of a block (:meth:`Block.decode`)."""
+    return block.decode(z_c)
 
 
 def encode_block(block: Block, x: np.ndarray) -> np.ndarray:
@@ -147,41 +163,55 @@ class Projector:
         """
         t0 = time.perf_counter()
         spec = self.spec
-        z = sanitize_latent(np.zeros(spec.latent_dim) if z is None else z, spec.latent_dim, spec.latent_prior)
-        w, z_c = z[: spec.n_features], z[spec.n_features:]
+        if z is None:
+            z = np.zeros(spec.latent_dim)
+        elif not (type(z) is np.ndarray and z.ndim == 1 and z.dtype.char in "fd"):  # the kernel takes both as they are
+            z = np.asarray(z, dtype=np.float64).reshape(-1)
+        if z.shape[0] != spec.latent_dim:
+            raise ValueError(f"latent has {z.shape[0]} entries, the projection expects {spec.latent_dim}")
         if cands is None:
             cands = spec.candidates(state)
         if feasible is None:
             feasible = spec.feasible_mask(state, cands)
-        n_feasible = int(np.count_nonzero(feasible))
-        if n_feasible == 0:
-            if not spec.blocks_without_pairs:
-                return ProjectionResult(HybridAction(np.zeros((0, 2))), np.zeros(0, dtype=np.int64), "empty",
-                                        solve_time_s=time.perf_counter() - t0, n_candidates=len(cands))
-            chosen = np.zeros(0, dtype=np.int64)
-        else:
-            if preference is not None and preference.scores is not None:
-                scores = np.nan_to_num(np.asarray(preference.scores, dtype=np.float64), nan=0.0, posinf=1e6,
-                                       neginf=-1e6)
-            else:
-                scores = cands.features @ w
-            chosen = assign(cands, feasible, scores)
-        if len(chosen):
+        scores_in = _NO_SCORES
+        if preference is not None and preference.scores is not None:
+            scores_in = np.nan_to_num(np.asarray(preference.scores, dtype=np.float64), nan=0.0, posinf=1e6,
+                                      neginf=-1e6).reshape(-1)
+            if scores_in.shape[0] != len(cands):
+                raise ValueError(f"preference has {scores_in.shape[0]} scores, the decision point {len(cands)} pairs")
+        keys, vals = slot_table(cands)
+        if not (type(feasible) is np.ndarray and feasible.dtype == np.bool_ and feasible.ndim == 1):
+            feasible = np.asarray(feasible, dtype=np.bool_).reshape(-1)
+        z, n_feasible, chosen, pairs, done = _latent_choice(
+            z, _NO_OFFSET if spec.latent_prior is None else spec.latent_prior, spec.n_features, feasible, cands.tasks,
+            cands.resources, cands.features, scores_in, keys, vals, bool(cands.allow_unassigned), discrete.SHORTCUT)
+        z_c = z[spec.n_features:]
+        if n_feasible == 0 and not spec.blocks_without_pairs:
+            return ProjectionResult(HybridAction(pairs), chosen, "empty", solve_time_s=time.perf_counter() - t0,
+                                    n_candidates=len(cands))
+        if not done:  # the shortcut does not apply (rare): the scores again, and the full assignment
+            idx, scores, _, _ = scored_choice(feasible, cands.tasks, cands.resources, cands.features,
+                                              z[:spec.n_features], scores_in, keys, vals, False, False)
+            chosen = full_assignment(cands, idx, scores, keys, vals)
             pairs = np.empty((len(chosen), 2), dtype=np.int64)
             pairs[:, 0] = cands.tasks[chosen]
             pairs[:, 1] = cands.resources[chosen]
-        else:
-            pairs = np.zeros((0, 2), dtype=np.int64)
-        blocks = spec.blocks(state, pairs) if len(chosen) or spec.blocks_without_pairs else []
-        if preference is not None and preference.continuous is not None and blocks:
-            vs = preference.continuous(blocks)
-        else:
-            vs = [decode_block(b, z_c) for b in blocks]
+        opens = len(chosen) or spec.blocks_without_pairs
+        if preference is not None and preference.continuous is not None:
+            blocks = spec.blocks(state, pairs) if opens else []
+            vs = preference.continuous(blocks) if blocks else []
+        else:  # the blocks and their decoded points (in one call where the spec computes both together)
+            pairs_v = spec.decoded_blocks(state, pairs, z_c) if opens else []
+            blocks = [b for b, _ in pairs_v]
+            vs = [v for _, v in pairs_v]
         qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
         action = HybridAction(pairs, [r.x for r in qps], blocks)
-        residual = max((r.residual for r in qps), default=0.0)
+        residual = 0.0  # the largest block residual (NaN stays NaN)
+        for r in qps:
+            if not r.residual <= residual:
+                residual = r.residual
         status = "ok" if len(chosen) or blocks else "empty"
-        executed = z  # sanitize_latent's own array (w and z_c, its views, are not read below)
+        executed = z  # the kernel's own sanitised array (z_c, its view, is not read below)
         written: set[int] = set()
         if blocks and blocks[0].decoder is None:
             for b, q in zip(blocks, qps):
