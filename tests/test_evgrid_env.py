@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import csv
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -113,6 +114,59 @@ def test_lp_vertices_that_push_single_rows_to_their_bounds_are_safe():
             assert sum(counts.values()) == 0, (s.t, grid.kind[k], counts)
             checked += 1
     assert checked > 20
+
+
+def test_compiled_block_equals_its_numpy_definition():
+    """The block kernel (packed constants, packed result, plain loops) against the definitions written with numpy:
+    ``upper_bounds``, ``GridModel.rhs``, the columns of ``A_full``, a strictly feasible anchor, the features."""
+    from cps_lirl.logic.evgrid import cars_after
+
+    env = make("evgrid/large")
+    spec, grid = env.spec_logic, env.station.grid
+    rng = np.random.default_rng(3)
+    env.reset(seed=3)
+    checked = 0
+    while env.state.t < 250:
+        s = env.state
+        waiting = np.flatnonzero(s.waiting)
+        free = np.flatnonzero(s.car_at < 0)
+        k = min(len(waiting), len(free))
+        pairs = np.stack([rng.permutation(waiting)[:k], rng.permutation(free)[:k]], axis=1).astype(np.int64)
+        blk = spec.block_for(s, pairs)
+        car = cars_after(s, pairs)
+        cols = np.flatnonzero(car >= 0)
+        if blk is None:
+            assert cols.size == 0
+        else:
+            ub_full = spec.upper_bounds(s, car)
+            assert blk.label["chargers"].tolist() == cols.tolist() and blk.label["cars"].tolist() == car[cols].tolist()
+            np.testing.assert_array_equal(blk.lb, 0.0)
+            np.testing.assert_allclose(blk.ub, ub_full[cols], rtol=0, atol=0)
+            np.testing.assert_array_equal(blk.A, grid.A_full[:, cols])
+            np.testing.assert_allclose(blk.b, grid.rhs(s.t, ub_full), rtol=1e-12, atol=1e-14)
+            assert blk.residual(blk.anchor) == 0.0 and np.all(blk.A @ blk.anchor < blk.b)
+            c = car[cols]
+            lax = (s.departure[c] - s.t) * s.dt_h - s.energy_rem[c] / np.maximum(blk.ub, 1e-9)
+            price = spec.info.sell_price[cols]
+            d = s.departure[c]
+            rank = (np.ones(len(c)) if len(c) == 1 else
+                    1.0 - ((d[None, :] < d[:, None]).sum(1) + 0.5 * ((d[None, :] == d[:, None]).sum(1) - 1)) / (len(c) - 1))
+            phi = np.clip(np.stack([np.ones(len(c)), 1.0 - 2.0 * lax / spec.info.laxity_scale_h,
+                                    2.0 * (price - s.tariff) / price - 1.0, 2.0 * s.energy_rem[c] / s.energy_req[c] - 1.0,
+                                    rank], axis=1), -1.0, 1.0)
+            np.testing.assert_allclose(blk.label["phi"], phi, rtol=1e-12, atol=1e-12)
+            # the decoded point from the same kernel call: the block's own decoder, bit for bit
+            z_c = rng.uniform(-1, 1, spec.n_continuous)
+            (blk2, v), = spec.decoded_blocks(s, pairs, z_c)
+            np.testing.assert_array_equal(blk2.b, blk.b)
+            np.testing.assert_array_equal(v, blk2.decode(z_c))
+            gain = spec.PRIORITY_GAIN * float(np.max(grid.p_limit_kw))
+            np.testing.assert_allclose(v, np.clip(blk.ub + gain * (phi @ z_c), 0.0, blk.ub + gain), rtol=1e-12, atol=1e-9)
+            checked += 1
+        env.step(rng.uniform(-1, 1, env.action_space.shape[0]))
+    assert checked > 100
+    with pytest.raises(IndexError, match="outside the day"):
+        spec.block_for(dataclasses.replace(env.state, t=grid.steps), np.zeros((0, 2), dtype=np.int64))
 
 
 def test_precompiled_margins_equal_the_long_way():

@@ -62,6 +62,8 @@ from cps_lirl.logic.spec import (
     DiscreteConstraint,
     HybridAction,
     HybridSpec,
+    SlotTable,
+    _bounds_error,
     as_vector,
 )
 from cps_lirl.physics.feeder import SQRT3, Feeder
@@ -179,52 +181,128 @@ class GridCheck:
 @njit
 def _margins_kernel(s_down: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray, v_lo: float,
                     shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray) -> np.ndarray:
-    """:meth:`GridModel.margins` from ``s_down`` (|S| at or below every branch)."""
-    i = np.minimum(i_cap, (s_down + loss_cap_below) / v_lo)
-    i2 = i * i
-    return shrink * np.hypot(Mp @ i2, Mq @ i2)
+    """:meth:`GridModel.margins` from ``s_down`` (|S| at or below every branch): ``shrink * hypot(Mp i^2, Mq i^2)``
+    with ``i = min(i_cap, (s_down + loss_cap_below) / v_lo)``; plain loops (the matrices are a few dozen
+    entries a side, where a BLAS call costs more than its arithmetic)."""
+    B = s_down.shape[0]
+    i2 = np.empty(B)
+    for j in range(B):
+        i = min(i_cap[j], (s_down[j] + loss_cap_below[j]) / v_lo)
+        i2[j] = i * i
+    m = Mp.shape[0]
+    out = np.empty(m)
+    for k in range(m):
+        p = 0.0
+        q = 0.0
+        for j in range(B):
+            p += Mp[k, j] * i2[j]
+            q += Mq[k, j] * i2[j]
+        out[k] = shrink[k] * np.hypot(p, q)
+    return out
+
+
+def pack_block_static(p_limit_kw: np.ndarray, sell_price: np.ndarray, A_full: np.ndarray, K_ub: np.ndarray,
+                      i_cap: np.ndarray, loss_cap_below: np.ndarray, shrink: np.ndarray, Mp: np.ndarray,
+                      Mq: np.ndarray) -> np.ndarray:
+    """The block kernel's constant arrays (``R`` chargers, ``m`` rows, ``B`` branches: ``(R,) (R,) (m, R) (B, R)
+    (B,) (B,) (m,) (m, B) (m, B)``) in one float64 buffer, row-major, in this order (:func:`_unpack_static`)."""
+    return np.concatenate([np.asarray(a, dtype=np.float64).ravel() for a in
+                           (p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq)])
+
+
+@njit
+def _unpack_static(static: np.ndarray, R: int, m: int, B: int):
+    """Views of :func:`pack_block_static`'s buffer."""
+    o = 0
+    p_limit_kw = static[o:o + R]
+    o += R
+    sell_price = static[o:o + R]
+    o += R
+    A_full = static[o:o + m * R].reshape((m, R))
+    o += m * R
+    K_ub = static[o:o + B * R].reshape((B, R))
+    o += B * R
+    i_cap = static[o:o + B]
+    o += B
+    loss_cap_below = static[o:o + B]
+    o += B
+    shrink = static[o:o + m]
+    o += m
+    Mp = static[o:o + m * B].reshape((m, B))
+    o += m * B
+    Mq = static[o:o + m * B].reshape((m, B))
+    return p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq
 
 
 @njit
 def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray,
-                   p_limit_kw: np.ndarray,
-                   sell_price: np.ndarray, A_full: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
-                   energy_req: np.ndarray, departure: np.ndarray, laxity_scale_h: float, rhs_base_t: np.ndarray,
-                   base_abs_down_t: np.ndarray, K_ub: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.ndarray,
-                   v_lo: float, shrink: np.ndarray, Mp: np.ndarray, Mq: np.ndarray):
-    """The numbers of :meth:`EVSpec.block_for`: ``(cols, cars, A, ub, b, tau, phi)`` for the chargers ``cols``
-    with a car once ``pairs`` are executed (:func:`cars_after`; ``cars`` the car at each). Compiled: it runs
-    every step; the arguments after ``laxity_scale_h`` are :meth:`GridModel.rhs_terms`."""
+                   energy_rem: np.ndarray, max_power: np.ndarray, energy_req: np.ndarray, departure: np.ndarray,
+                   rhs_base: np.ndarray, base_abs_down: np.ndarray, static: np.ndarray, m: int, B: int, v_lo: float,
+                   laxity_scale_h: float, z_c: np.ndarray, gain: float):
+    """The numbers of :meth:`EVSpec.block_for` for the ``n`` chargers with a car once ``pairs`` are executed
+    (:func:`cars_after`), packed (every returned array costs a microsecond to hand back):
+    ``(ints, floats, bad)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the car at each),
+    ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n)``
+    (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``, unused
+    with ``z_c`` empty) and ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
+    and ``lb <= ub``).
+
+    Compiled: it runs every step, where unboxing each array argument costs about a microsecond too, so the
+    station's constant arrays come packed in ``static`` (:func:`pack_block_static`); ``rhs_base`` and
+    ``base_abs_down`` are :class:`GridModel`'s ``(steps, m)`` / ``(steps, B)`` tables, read at row ``t``.
+    """
+    R = car_at.shape[0]
+    p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq = _unpack_static(static, R, m, B)
+    rhs_base_t, base_abs_down_t = rhs_base[t], base_abs_down[t]
     car = _cars_after(car_at, waiting, pairs)
-    cols = np.flatnonzero(car >= 0)
-    cars = car[cols]
-    n = cols.shape[0]
-    m = A_full.shape[0]
-    A = np.empty((m, n))
-    for c in range(n):
-        A[:, c] = A_full[:, cols[c]]
-    p_lim = p_limit_kw[cols]
-    rem = energy_rem[cars]
-    ub = np.maximum(np.minimum(p_lim, np.minimum(max_power[cars], rem / dt_h)), 0.0)
+    n = 0
+    for r in range(R):
+        n += car[r] >= 0
+    ints = np.empty((2, n), dtype=np.int64)
+    out = np.empty(4 * n + m + m * n + n * N_CONTINUOUS)
+    lb, ub, anchor = out[:n], out[n:2 * n], out[2 * n:3 * n]
+    b = out[3 * n:3 * n + m]
+    A = out[3 * n + m:3 * n + m + m * n].reshape((m, n))
+    phi = out[3 * n + m + m * n:3 * n + m + m * n + n * N_CONTINUOUS].reshape((n, N_CONTINUOUS))
+    v = out[3 * n + m + m * n + n * N_CONTINUOUS:]
+    c = 0
+    for r in range(R):
+        if car[r] >= 0:
+            ints[0, c] = r
+            ints[1, c] = car[r]
+            lb[c] = 0.0
+            ub[c] = max(min(p_limit_kw[r], min(max_power[car[r]], energy_rem[car[r]] / dt_h)), 0.0)
+            c += 1
+    cols, cars = ints[0], ints[1]
+    for k in range(m):
+        for c in range(n):
+            A[k, c] = A_full[k, cols[c]]
     s_down = base_abs_down_t.copy()  # + K_ub @ ub over the connected chargers only
-    for c in range(n):
-        s_down += K_ub[:, cols[c]] * ub[c]
-    b = rhs_base_t - _margins_kernel(s_down, i_cap, loss_cap_below, v_lo, shrink, Mp, Mq)
-    Au = A @ ub
-    tau = 1.0
-    for k in range(Au.shape[0]):
-        if Au[k] > 0.0:
-            tau = min(tau, b[k] / Au[k])
+    for j in range(B):
+        for c in range(n):
+            s_down[j] += K_ub[j, cols[c]] * ub[c]
+    margin = _margins_kernel(s_down, i_cap, loss_cap_below, v_lo, shrink, Mp, Mq)
+    for k in range(m):
+        b[k] = rhs_base_t[k] - margin[k]
+    tau = 1.0  # the anchor tau ub with tau half the largest step from 0 towards ub that the rows allow
+    for k in range(m):
+        au = 0.0  # (A ub)_k
+        for c in range(n):
+            au += A[k, c] * ub[c]
+        if au > 0.0:
+            tau = min(tau, b[k] / au)
     tau *= 0.5
-    phi = np.empty((n, N_CONTINUOUS))
+    for c in range(n):
+        anchor[c] = tau * ub[c]
     for c in range(n):
         d = departure[cars[c]]
-        lax = (d - t) * dt_h - rem[c] / max(ub[c], 1e-9)
+        rem = energy_rem[cars[c]]
+        lax = (d - t) * dt_h - rem / max(ub[c], 1e-9)
         phi[c, 0] = 1.0
         phi[c, 1] = 1.0 - 2.0 * lax / laxity_scale_h
         price = sell_price[cols[c]]
         phi[c, 2] = 2.0 * (price - tariff) / max(price, 1e-9) - 1.0  # the sale's margin over the tariff
-        phi[c, 3] = 2.0 * rem[c] / max(energy_req[cars[c]], 1e-9) - 1.0
+        phi[c, 3] = 2.0 * rem / max(energy_req[cars[c]], 1e-9) - 1.0
         if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
             less = 0
             same = 0  # cars at the same departure step, this one included
@@ -237,7 +315,13 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
             phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n - 1)
         else:
             phi[c, 4] = 1.0
-    return cols, cars, A, ub, b, tau, np.minimum(np.maximum(phi, -1.0), 1.0)
+        for j in range(N_CONTINUOUS):
+            phi[c, j] = min(max(phi[c, j], -1.0), 1.0)
+    if z_c.shape[0] >= N_CONTINUOUS:
+        v[:] = _decode_powers(phi, ub, gain, z_c)
+    else:
+        v[:] = 0.0
+    return ints, out, _bounds_error(lb, ub)
 
 
 @njit
@@ -444,11 +528,14 @@ class GridModel:
         out[self._is_volt] = self.v0 ** 2 - self.v_lo ** 2
         return out
 
-    def rhs_terms(self, t: int) -> tuple:
-        """What :meth:`rhs` reads at step ``t`` besides the bounds, in the argument order of the block kernel:
-        ``(rhs before margins, base |S| below every branch, K, current caps, loss bound below, v_lo, shrink, Mp, Mq)``."""
-        return (self._rhs_base[t], self._base_abs_down[t], self._K_ub, self.i_cap, self._loss_cap_below, self.v_lo,
-                self._shrink, self._Mp, self._Mq)
+    def block_tables(self, sell_price: np.ndarray) -> tuple:
+        """What the block kernel reads besides the state: ``(rhs before margins (steps, m), base |S| below every
+        branch (steps, B), the packed constants (:func:`pack_block_static`, with the chargers' ``sell_price``),
+        m, B, v_lo)``."""
+        static = pack_block_static(self.p_limit_kw, sell_price, self.A_full, self._K_ub, self.i_cap,
+                                   self._loss_cap_below, self._shrink, self._Mp, self._Mq)
+        return (np.ascontiguousarray(self._rhs_base), np.ascontiguousarray(self._base_abs_down), static, self.m,
+                self._K_ub.shape[0], self.v_lo)
 
     def rhs(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
         """``b`` of the rows at step ``t`` with the chargers bounded by ``ub_kw`` (full charger vector)."""
@@ -609,6 +696,9 @@ class StationLogic:
     max_wait_steps: int
 
 
+_NO_LATENT = np.zeros(0)
+
+
 class EVSpec(HybridSpec):
     """EV-station logic: assignment of waiting cars to chargers; one QP block over all set-points.
 
@@ -657,6 +747,8 @@ class EVSpec(HybridSpec):
         self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
         self._p_lim_max = float(np.max(grid.p_limit_kw))
+        self._gain = self.PRIORITY_GAIN * self._p_lim_max
+        self._tables = grid.block_tables(info.sell_price)  # the block kernel's constant arguments
         self._check_cache: tuple[Any, GridCheck] | None = None
 
     def effective_latent(self, z: np.ndarray) -> np.ndarray:
@@ -688,7 +780,8 @@ class EVSpec(HybridSpec):
         feats[:, 4] = self.urgency(state, tasks, rate)
         feats[:, 5] = np.clip(state.energy_req[tasks] / self.info.energy_scale_kwh, 0.0, 1.0)
         feats[:, 6] = np.maximum(p_lim - car_max, 0.0) / self._p_lim_max
-        slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R) if state.available[r]}
+        free = np.flatnonzero(state.available)
+        slots = SlotTable(free, state.capacity[free] - state.load[free])
         return Candidates(tasks, res, feats, slots, allow_unassigned=True)
 
     # -- the continuous block -----------------------------------------------------------------------------
@@ -706,27 +799,48 @@ class EVSpec(HybridSpec):
         Its numbers come from one compiled kernel (it runs every step): the same bounds as
         :meth:`upper_bounds`, the rows of :meth:`GridModel.rhs`, the features of the class docstring.
         """
-        g = self.grid
+        return self._block(state, pairs, _NO_LATENT)[0]
+
+    def _block(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray) -> tuple[Block | None, np.ndarray | None]:
+        """:meth:`block_for` and the block's decoded point at ``z_c`` (None with ``z_c`` empty), from one kernel call."""
         if not (type(pairs) is np.ndarray and pairs.dtype == np.int64 and pairs.ndim == 2):
             pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
-        cols, cars, A, ub, b, tau, phi = _block_numbers(
-            state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, g.p_limit_kw, self.info.sell_price, g.A_full,
-            state.energy_rem, state.max_power, state.energy_req, state.departure, self.info.laxity_scale_h,
-            *g.rhs_terms(state.t))
-        n = cols.shape[0]
+        rhs_base, base_abs_down, static, m, B, v_lo = self._tables
+        if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
+            raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
+        ints, floats, bad = _block_numbers(
+            state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, state.energy_rem, state.max_power,
+            state.energy_req, state.departure, rhs_base, base_abs_down, static, m, B, v_lo, self.info.laxity_scale_h,
+            z_c, self._gain)
+        n = ints.shape[1]
         if n == 0:
-            return None
-        gain = self.PRIORITY_GAIN * self._p_lim_max
+            return None, None
+        if bad:
+            raise ValueError(f"EV block at step {state.t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
+        o = 3 * n + m
+        p = o + m * n + n * N_CONTINUOUS
+        ub, phi = floats[n:2 * n], floats[o + m * n:p].reshape(n, N_CONTINUOUS)
+        gain = self._gain
 
-        def decoder(z_c: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
-            return _decode_powers(_phi, _ub, _g, as_vector(z_c))
+        def decoder(z: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
+            return _decode_powers(_phi, _ub, _g, as_vector(z))
 
-        return Block(("evgrid", n), np.zeros(n), ub, A, b, tau * ub, decoder=decoder,
-                     label={"chargers": cols, "cars": cars, "phi": phi})
+        # views of the packed numbers (see _block_numbers)
+        blk = Block.from_kernel(("evgrid", n), floats[:n], ub, floats[o:o + m * n].reshape(m, n), floats[3 * n:o],
+                                floats[2 * n:3 * n], decoder, {"chargers": ints[0], "cars": ints[1], "phi": phi})
+        return blk, (floats[p:] if z_c.shape[0] else None)
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)
         return [] if blk is None else [blk]
+
+    def decoded_blocks(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray) -> list[tuple[Block, np.ndarray]]:
+        """:meth:`blocks` with the decoded point, computed in the same kernel call (equal to ``Block.decode``)."""
+        z_c = as_vector(z_c)
+        if z_c.shape[0] < N_CONTINUOUS:
+            raise ValueError(f"EV block needs {N_CONTINUOUS} continuous latent entries, latent has {z_c.shape[0]}")
+        blk, v = self._block(state, pairs, z_c)
+        return [] if blk is None else [(blk, v)]
 
     # -- the exact check ----------------------------------------------------------------------------------
     def grid_check(self, state: EVState, p_kw: np.ndarray) -> GridCheck:
