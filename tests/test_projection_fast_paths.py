@@ -12,7 +12,7 @@ import pytest
 import quadprog
 
 import cps_lirl.projection.discrete as discrete
-from cps_lirl.logic import Block, Candidates
+from cps_lirl.logic import Block, Candidates, HybridSpec, SlotTable
 from cps_lirl.projection import QPProjector
 from cps_lirl.projection.qp import box_dual_projection
 from cps_lirl.projection.reference import slsqp_projection
@@ -246,3 +246,63 @@ def test_evgrid_projects_the_connected_cars_powers_when_no_pair_is_chosen():
         if term or trunc:
             break
     assert seen > 20
+
+
+class _NoBlocks(HybridSpec):
+    """A spec with only a discrete part, for the projector's discrete front."""
+
+    n_continuous = 0
+
+    def __init__(self, n_features: int, prior=None) -> None:
+        self.n_features = n_features
+        self.latent_prior = prior
+
+    def candidates(self, state):  # pragma: no cover - the tests pass candidates
+        raise NotImplementedError
+
+    def blocks(self, state, pairs):
+        return []
+
+
+def test_projector_discrete_front_equals_the_assignment_of_its_definition():
+    """The compiled front (sanitise + prior, scores on the feasible pairs, shortcut or full assignment) against
+    ``assign`` of ``features @ w`` with ``w`` from :func:`sanitize_latent`; dict and SlotTable slots alike."""
+    from cps_lirl.projection.projector import Projector, sanitize_latent
+
+    rng = np.random.default_rng(11)
+    n_full = 0
+    for trial in range(1500):
+        T, R, F = int(rng.integers(1, 6)), int(rng.integers(1, 7)), int(rng.integers(1, 4))
+        tasks, res = np.repeat(np.arange(T), R), np.tile(np.arange(R), T)
+        slots = {int(r): int(rng.integers(-1, 3)) for r in range(R) if rng.random() < 0.8}
+        if trial % 2:
+            slots = SlotTable(list(slots), list(slots.values()))
+        cands = Candidates(tasks, res, rng.normal(size=(len(tasks), F)), slots, allow_unassigned=bool(trial % 3 == 0))
+        feas = rng.random(len(tasks)) < 0.7
+        prior = rng.uniform(-1, 1, F) if trial % 4 == 0 else None
+        z = rng.normal(0, 1.5, F)
+        z[rng.random(F) < 0.1] = np.nan
+        w = sanitize_latent(z, F, prior)
+        want = discrete.assign(cands, feas, cands.features @ w)
+        res_ = Projector(_NoBlocks(F, prior)).project(None, z, cands, feas)
+        _check_assignment(cands, feas, res_.chosen)
+        assert np.array_equal(res_.executed_latent if res_.status == "ok" else w, w)
+        s = cands.features @ w
+        assert s[res_.chosen].sum() == pytest.approx(s[want].sum(), abs=1e-9)
+        assert len(res_.chosen) == len(want)
+        assert np.array_equal(res_.action.pairs, np.stack([tasks[res_.chosen], res[res_.chosen]], axis=1))
+        assert res_.n_feasible == int(feas.sum())
+        n_full += not discrete._best_options(np.flatnonzero(feas), cands.tasks, cands.resources, s,
+                                             *discrete.slot_table(cands), cands.allow_unassigned)[1]
+    assert n_full >= 20  # the full assignment behind the shortcut is exercised too
+
+
+def test_slot_table_is_a_mapping_and_rejects_bad_input():
+    t = SlotTable([3, 0, 5], [1, 2.7, 0])
+    assert dict(t) == {3: 1, 0: 2, 5: 0} and len(t) == 3 and t[0] == 2 and 4 not in t
+    with pytest.raises(KeyError):
+        t[4]
+    with pytest.raises(ValueError, match="2 resources but 3 counts"):
+        SlotTable([0, 1], [1, 1, 1])
+    with pytest.raises(ValueError, match="distinct"):
+        SlotTable([1, 1], [1, 1])
