@@ -8,15 +8,20 @@ Measured side by side in the same process, so that ratios hold on a noisy machin
 * ``projection_us_p50`` / ``_p99``: wall time of the whole projection ``Pi_s`` per decision step
   (assignment of waiting cars + the power QP over every connected car with its exact finish), from
   the env's own timer;
-* ``qp_us_p50``: the power QP alone (ours), per step that has one;
+* ``qp_us_p50``: the power QP (ours) per step that has one, from its own timer: where the EV block kernel
+  has already run the QP's first paths (interior, box, certified dual) in the same compiled call, this is
+  only what follows them (``qp_us_p50_on_reference_steps`` times the whole QP on its own);
 * ``reference_us_p50``: the naive reference projection on the first ``--reference`` steps that have a
   block: the same assignment and rows (their measured time), with the QP (same block, same decoded
   point ``v``) solved by ``scipy.optimize.minimize(method="SLSQP")`` from ``v`` instead of ours -- the
-  same unit as ``projection_us``; ``reference_speedup`` = its p50 / ours. SLSQP is timed in the loop,
+  same unit as ``projection_us`` (the shared part is our projection less our QP's own timer, so it keeps
+  the first paths' arithmetic that runs inside the block kernel: a few microseconds against SLSQP's
+  milliseconds); ``reference_speedup`` = its p50 / ours. SLSQP is timed in the loop,
   right after the step whose block it solves, so that it runs under the same conditions as ours (the
   step's simulation and check between two projections leave the caches cold: small numpy calls then
   cost several times what they cost in a tight loop);
-* ``qp_us_p50_on_reference_steps`` / ``slsqp_us_p50``: the QP alone, ours and SLSQP, on those steps;
+* ``qp_us_p50_on_reference_steps`` / ``slsqp_us_p50``: the whole QP alone (ours: ``QPProjector.project`` from
+  ``v``, first paths included, timed right before SLSQP) and SLSQP, on those steps;
 * ``qp_us_p50_warm`` / ``slsqp_us_p50_warm``: the same QPs solved again after the loop, one after another
   (warm caches), ours and SLSQP;
 * ``qp_us_p50_active`` / ``slsqp_us_p50_active``: the QP alone, ours and SLSQP, on the reference steps where the
@@ -53,6 +58,7 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
     warm_up(env, np.random.default_rng(seed + 1))
+    qp_alone = Projector(spec).qp
     env.reset(seed=seed)
     step_s, proj_us, qp_us, ref_us = [], [], [], []
     ref_active, ours_active, slsqp_us, ours_qp = [], [], [], []
@@ -77,13 +83,16 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
             ref_s = rest_s
             for b, q in zip(res.action.blocks, res.qp):
                 v = decode_block(b, z_c)
+                t_q = time.perf_counter()
+                qp_alone.project(b, v)  # the whole QP on its own, in the loop like SLSQP
+                ours_s = time.perf_counter() - t_q
                 x_ref, ok, dt = slsqp(b, v)  # outside env.step's timer, before the next step's projection
                 ref_s += dt
                 slsqp_us.append(dt * 1e6)
-                ours_qp.append(q.solve_time_s * 1e6)
+                ours_qp.append(ours_s * 1e6)
                 if q.status != "interior":
                     ref_active.append(dt * 1e6)
-                    ours_active.append(q.solve_time_s * 1e6)
+                    ours_active.append(ours_s * 1e6)
                 ref_fail += not ok
                 if ok:
                     max_diff = max(max_diff, float(np.max(np.abs(x_ref - q.x))))

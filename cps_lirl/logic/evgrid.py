@@ -68,6 +68,7 @@ from cps_lirl.logic.spec import (
 )
 from cps_lirl.physics.feeder import SQRT3, Feeder
 from cps_lirl.projection.projector import sanitize_latent
+from cps_lirl.projection.qp import first_paths
 
 #: widest arc (degrees) one facet of a linearised apparent-power disc may cover
 MAX_FACET_ARC_DEG = 15.0
@@ -238,13 +239,14 @@ def _unpack_static(static: np.ndarray, R: int, m: int, B: int):
 def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray,
                    energy_rem: np.ndarray, max_power: np.ndarray, energy_req: np.ndarray, departure: np.ndarray,
                    rhs_base: np.ndarray, base_abs_down: np.ndarray, static: np.ndarray, m: int, B: int, v_lo: float,
-                   laxity_scale_h: float, z_c: np.ndarray, gain: float):
+                   laxity_scale_h: float, z_c: np.ndarray, gain: float, dual_iter: int):
     """The numbers of :meth:`EVSpec.block_for` for the ``n`` chargers with a car once ``pairs`` are executed
     (:func:`cars_after`), packed (every returned array costs a microsecond to hand back):
     ``(ints, floats, bad)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the car at each),
-    ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n)``
-    (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``, unused
-    with ``z_c`` empty) and ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
+    ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n),
+    x (n)`` (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``,
+    unused with ``z_c`` empty; ``x, viol, ok, path`` are the QP's :func:`~cps_lirl.projection.qp.first_paths`
+    at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else ``path`` is -1), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
     and ``lb <= ub``).
 
     Compiled: it runs every step, where unboxing each array argument costs about a microsecond too, so the
@@ -259,12 +261,13 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     for r in range(R):
         n += car[r] >= 0
     ints = np.empty((2, n), dtype=np.int64)
-    out = np.empty(4 * n + m + m * n + n * N_CONTINUOUS)
+    out = np.empty(5 * n + m + m * n + n * N_CONTINUOUS)
     lb, ub, anchor = out[:n], out[n:2 * n], out[2 * n:3 * n]
     b = out[3 * n:3 * n + m]
     A = out[3 * n + m:3 * n + m + m * n].reshape((m, n))
     phi = out[3 * n + m + m * n:3 * n + m + m * n + n * N_CONTINUOUS].reshape((n, N_CONTINUOUS))
-    v = out[3 * n + m + m * n + n * N_CONTINUOUS:]
+    v = out[3 * n + m + m * n + n * N_CONTINUOUS:4 * n + m + m * n + n * N_CONTINUOUS]
+    x = out[4 * n + m + m * n + n * N_CONTINUOUS:]
     c = 0
     for r in range(R):
         if car[r] >= 0:
@@ -317,11 +320,18 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
             phi[c, 4] = 1.0
         for j in range(N_CONTINUOUS):
             phi[c, j] = min(max(phi[c, j], -1.0), 1.0)
+    bad = _bounds_error(lb, ub)
+    viol, ok, path = np.inf, False, -1
     if z_c.shape[0] >= N_CONTINUOUS:
         v[:] = _decode_powers(phi, ub, gain, z_c)
+        if dual_iter > 0 and bad == 0 and n > 0:
+            xf, viol, ok, path = first_paths(v, A, b, lb, ub, dual_iter)
+            x[:] = xf
     else:
         v[:] = 0.0
-    return ints, out, _bounds_error(lb, ub)
+    if path < 0:
+        x[:] = v
+    return ints, out, bad, viol, ok, path
 
 
 @njit
@@ -799,22 +809,24 @@ class EVSpec(HybridSpec):
         Its numbers come from one compiled kernel (it runs every step): the same bounds as
         :meth:`upper_bounds`, the rows of :meth:`GridModel.rhs`, the features of the class docstring.
         """
-        return self._block(state, pairs, _NO_LATENT)[0]
+        return self._block(state, pairs, _NO_LATENT, 0)[0]
 
-    def _block(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray) -> tuple[Block | None, np.ndarray | None]:
-        """:meth:`block_for` and the block's decoded point at ``z_c`` (None with ``z_c`` empty), from one kernel call."""
+    def _block(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray,
+               dual_iter: int) -> tuple[Block | None, np.ndarray | None, tuple | None]:
+        """:meth:`block_for`, the block's decoded point at ``z_c`` (None with ``z_c`` empty) and the QP's first
+        paths at it (None unless ``dual_iter`` > 0), from one kernel call."""
         if not (type(pairs) is np.ndarray and pairs.dtype == np.int64 and pairs.ndim == 2):
             pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
         rhs_base, base_abs_down, static, m, B, v_lo = self._tables
         if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
             raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
-        ints, floats, bad = _block_numbers(
+        ints, floats, bad, viol, ok, path = _block_numbers(
             state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, state.energy_rem, state.max_power,
             state.energy_req, state.departure, rhs_base, base_abs_down, static, m, B, v_lo, self.info.laxity_scale_h,
-            z_c, self._gain)
+            z_c, self._gain, dual_iter)
         n = ints.shape[1]
         if n == 0:
-            return None, None
+            return None, None, None
         if bad:
             raise ValueError(f"EV block at step {state.t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
         o = 3 * n + m
@@ -828,19 +840,23 @@ class EVSpec(HybridSpec):
         # views of the packed numbers (see _block_numbers)
         blk = Block.from_kernel(("evgrid", n), floats[:n], ub, floats[o:o + m * n].reshape(m, n), floats[3 * n:o],
                                 floats[2 * n:3 * n], decoder, {"chargers": ints[0], "cars": ints[1], "phi": phi})
-        return blk, (floats[p:] if z_c.shape[0] else None)
+        if not z_c.shape[0]:
+            return blk, None, None
+        return blk, floats[p:p + n], (None if path < 0 else (floats[p + n:], float(viol), bool(ok), int(path)))
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)
         return [] if blk is None else [blk]
 
-    def decoded_blocks(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray) -> list[tuple[Block, np.ndarray]]:
-        """:meth:`blocks` with the decoded point, computed in the same kernel call (equal to ``Block.decode``)."""
+    def decoded_blocks(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray,
+                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, tuple | None]]:
+        """:meth:`blocks` with the decoded point (equal to ``Block.decode``) and, with ``dual_iter`` > 0, the QP's
+        first paths, computed in the same kernel call."""
         z_c = as_vector(z_c)
         if z_c.shape[0] < N_CONTINUOUS:
             raise ValueError(f"EV block needs {N_CONTINUOUS} continuous latent entries, latent has {z_c.shape[0]}")
-        blk, v = self._block(state, pairs, z_c)
-        return [] if blk is None else [(blk, v)]
+        blk, v, first = self._block(state, pairs, z_c, int(dual_iter))
+        return [] if blk is None else [(blk, v, first)]
 
     # -- the exact check ----------------------------------------------------------------------------------
     def grid_check(self, state: EVState, p_kw: np.ndarray) -> GridCheck:

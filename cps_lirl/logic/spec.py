@@ -327,11 +327,16 @@ class HybridSpec(abc.ABC):
     def blocks(self, state: Any, pairs: np.ndarray) -> list[Block]:
         """The continuous blocks the chosen pairs open, with their polytopes."""
 
-    def decoded_blocks(self, state: Any, pairs: np.ndarray, z_c: np.ndarray) -> list[tuple[Block, np.ndarray]]:
-        """:meth:`blocks` with each block's preliminary point ``Block.decode(z_c)`` (what the projector projects).
-        A spec whose blocks come from a compiled kernel may compute both in the same call; the points must
-        equal ``Block.decode``'s."""
-        return [(b, b.decode(z_c)) for b in self.blocks(state, pairs)]
+    def decoded_blocks(self, state: Any, pairs: np.ndarray, z_c: np.ndarray,
+                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, tuple | None]]:
+        """:meth:`blocks` with each block's preliminary point ``Block.decode(z_c)`` (what the projector projects)
+        and ``first``, None here.
+
+        A spec whose blocks come from a compiled kernel may compute the points in the same call (they must
+        equal ``Block.decode``'s) and, with ``dual_iter`` > 0, also the QP's first paths on them:
+        ``first`` is then :func:`~cps_lirl.projection.qp.first_paths` ``(v, A, b, lb, ub, dual_iter)``, which
+        the projector hands to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
+        return [(b, b.decode(z_c), None) for b in self.blocks(state, pairs)]
 
     def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:
         """AND of every discrete constraint's mask."""

@@ -200,11 +200,11 @@ class Projector:
         if preference is not None and preference.continuous is not None:
             blocks = spec.blocks(state, pairs) if opens else []
             vs = preference.continuous(blocks) if blocks else []
-        else:  # the blocks and their decoded points (in one call where the spec computes both together)
-            pairs_v = spec.decoded_blocks(state, pairs, z_c) if opens else []
-            blocks = [b for b, _ in pairs_v]
-            vs = [v for _, v in pairs_v]
-        qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
+            qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
+        else:  # the blocks, their decoded points and perhaps the QP's first paths (one call where the spec can)
+            decoded = spec.decoded_blocks(state, pairs, z_c, self.qp.dual_iter) if opens else []
+            blocks = [d[0] for d in decoded]
+            qps = [self.qp.project(b, v, first) for b, v, first in decoded]
         action = HybridAction(pairs, [r.x for r in qps], blocks)
         residual = 0.0  # the largest block residual (NaN stays NaN)
         for r in qps:

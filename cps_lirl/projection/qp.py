@@ -212,7 +212,13 @@ class QPProjector:
             self._solvers[key] = s
         return s
 
-    def project(self, block: Block, v: np.ndarray) -> QPResult:
+    def project(self, block: Block, v: np.ndarray, first: tuple | None = None) -> QPResult:
+        """Project ``v`` onto ``block`` (the numbered steps below).
+
+        ``first``: the result ``(x, viol, ok, path)`` of :func:`first_paths` at ``(v, block, self.dual_iter)``
+        where the caller's compiled kernel has already run them (a spec's block builder, one compiled call
+        fewer per step); their time is then the caller's, not in ``solve_time_s``.
+        """
         t0 = time.perf_counter()
         v = as_vector(v)
         lb, ub, A, b = block.lb, block.ub, block.A, block.b
@@ -222,10 +228,10 @@ class QPProjector:
         # 1. already feasible (its residual is then 0), 2. box only: exact in closed form, 3. the dual
         #    active-set method over the rows, accepted only on an exact KKT certificate -- one compiled call
         tol = self.active_tol
-        x, viol, ok, path = _first_paths(v, A, b, lb, ub, self.dual_iter)
+        x, viol, ok, path = first_paths(v, A, b, lb, ub, self.dual_iter) if first is None else first
         if path == _NONFINITE:  # a NaN or inf entry: the anchor's there
             v = np.where(np.isfinite(v), v, block.anchor)
-            x, viol, ok, path = _first_paths(v, A, b, lb, ub, self.dual_iter)
+            x, viol, ok, path = first_paths(v, A, b, lb, ub, self.dual_iter)
         if path == _INTERIOR:
             return QPResult(x, "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
         if path == _BOX:
@@ -458,9 +464,10 @@ _INTERIOR, _BOX, _DUAL_EXACT, _DUAL_OTHER, _NONFINITE = 0, 1, 2, 3, 4
 
 
 @njit
-def _first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
+def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
                  dual_iter: int) -> tuple[np.ndarray, float, bool, int]:
-    """Steps 1-3 of :meth:`QPProjector.project`: ``(x, max row violation, certified, path)``.
+    """Steps 1-3 of :meth:`QPProjector.project`: ``(x, max row violation, certified, path)`` (compiled; a spec's
+    block kernel may call it on its own numbers and hand the result to ``project``).
 
     ``_NONFINITE``: ``v`` has a NaN or infinite entry (nothing else is done);
     ``_INTERIOR``: ``v`` meets every bound and row (``x`` a copy); ``_BOX``: no rows, ``x`` the clip;
