@@ -74,6 +74,45 @@ def test_box_dual_projection_certifies_only_kkt_points():
     assert not ok
 
 
+def test_dual_path_damped_where_newton_cycles():
+    """Box [0, 2] x [0, 1] x [0, 3], the row 2 x1 + x2 + 3 x3 <= 4, v = (4, 11, 1) far above the box.
+
+    By hand: x(lam) = (clip(4 - 2 lam, 0, 2), clip(11 - lam, 0, 1), clip(1 - 3 lam, 0, 3)); on the row
+    2 (4 - 2 lam) + 1 + 0 = 4 gives lam = 5/4 and x = (1.5, 1, 0) (x1 free, x2 at its upper bound, x3 at 0).
+    Newton's step from the free set of v ({x3}) lands at lam = 4/9, where no variable is free; undamped, the
+    free set then cycled and the method gave up. The line search on the dual reaches the certificate."""
+    A, b = np.array([[2.0, 1.0, 3.0]]), np.array([4.0])
+    lb, ub = np.zeros(3), np.array([2.0, 1.0, 3.0])
+    v = np.array([4.0, 11.0, 1.0])
+    x, viol, ok = box_dual_projection(v, A, b, lb, ub)
+    assert ok and np.allclose(x, [1.5, 1.0, 0.0], atol=1e-12, rtol=0) and viol <= 1e-12
+    blk = Block("hand", lb, ub, A, b, np.array([0.1, 0.1, 0.1]))
+    r = QPProjector().project(blk, v)
+    assert (r.status, r.solver_status) == ("exact", "dual") and r.residual <= 0.0
+    assert np.allclose(exact(blk, v), [1.5, 1.0, 0.0], atol=1e-9)
+
+
+def test_dual_path_certifies_most_requests_far_above_the_box():
+    """EV-shaped blocks (non-negative rows, box [0, ub]) with every request above its bound, about half of them
+    a hundred times the bound: the damped dual method certifies at least 45% of them (54% measured; 8% before
+    the line search, every other block fell back to Goldfarb-Idnani), each the exact projection."""
+    rng = np.random.default_rng(7)
+    trials, certified = 400, 0
+    for _ in range(trials):
+        n, m = int(rng.integers(3, 30)), int(rng.integers(1, 6))
+        A = np.abs(rng.normal(size=(m, n))) * (rng.random((m, n)) < 0.8)
+        lb, ub = np.zeros(n), rng.uniform(0.1, 2.0, n)
+        anchor = 0.05 * ub
+        b = A @ anchor + rng.uniform(0.01, 0.5, m) * (A @ ub + 1e-3)
+        v = ub + rng.uniform(0, 1, n) * rng.choice([1.0, 100.0], n)
+        x, viol, ok = box_dual_projection(v, A, b, lb, ub)
+        if ok:
+            certified += 1
+            ref = exact(Block("rand", lb, ub, A, b, anchor), v)
+            assert np.max(np.abs(x - ref)) <= 1e-9 * (1.0 + np.max(np.abs(v)))
+    assert certified >= 0.45 * trials, certified
+
+
 def random_block(rng, kind: str) -> tuple[Block, np.ndarray]:
     n = int(rng.integers(1, 12))
     m = int(rng.integers(1, 8))

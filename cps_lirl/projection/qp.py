@@ -363,6 +363,52 @@ def _solve_small(M: np.ndarray, rhs: np.ndarray) -> np.ndarray:
 
 
 @njit
+def _dual_slope(y0: np.ndarray, c: np.ndarray, lb: np.ndarray, ub: np.ndarray, cb: float, t: float) -> float:
+    """``c . clip(y0 - t c, lb, ub) - cb``: the slope of the dual along a multiplier step (non-increasing in ``t``)."""
+    s = -cb
+    for j in range(y0.shape[0]):
+        s += c[j] * min(max(y0[j] - t * c[j], lb[j]), ub[j])
+    return s
+
+
+@njit
+def _dual_line_step(y0: np.ndarray, c: np.ndarray, lb: np.ndarray, ub: np.ndarray, cb: float) -> float:
+    """The exact line search of :func:`box_dual_projection`: the ``t`` in [0, 1] that maximises the (concave,
+    piecewise quadratic) dual along a multiplier step ``d``, i.e. the root of :func:`_dual_slope` with
+    ``y0 = v - A_W^T lambda``, ``c = A_W^T d``, ``cb = d . b_W`` (1 where the slope stays positive).
+
+    The slope is piecewise linear between the breakpoints where a variable meets a bound, so the root is
+    found exactly: the breakpoints in order, then linear interpolation on the segment where it changes sign.
+    """
+    n = y0.shape[0]
+    g0 = _dual_slope(y0, c, lb, ub, cb, 0.0)
+    if not g0 > 0.0:
+        return 0.0
+    g1 = _dual_slope(y0, c, lb, ub, cb, 1.0)
+    if not g1 < 0.0:
+        return 1.0
+    bp = np.empty(2 * n + 1)
+    nb = 0
+    for j in range(n):
+        if c[j] != 0.0:
+            for bound in (lb[j], ub[j]):
+                t = (y0[j] - bound) / c[j]
+                if 0.0 < t < 1.0:
+                    bp[nb] = t
+                    nb += 1
+    bp[nb] = 1.0
+    bs = np.sort(bp[:nb + 1])
+    ta, ga = 0.0, g0
+    for i in range(nb + 1):
+        tb = bs[i]
+        gb = _dual_slope(y0, c, lb, ub, cb, tb)
+        if gb <= 0.0:
+            return tb if ga == gb else ta + (tb - ta) * ga / (ga - gb)  # the slope is linear on [ta, tb]
+        ta, ga = tb, gb
+    return 1.0
+
+
+@njit
 def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, max_iter: int,
                      working: np.ndarray, x_start: np.ndarray) -> tuple[np.ndarray, float, bool]:
     """The loop of :func:`box_dual_projection` (``working`` empty: start from the box projection;
@@ -395,6 +441,7 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
     y = v.copy()
     last_W = np.empty(0, dtype=np.int64)
     last_lw = np.empty(0)
+    lam = np.empty(0)  # the multipliers of W[:k] at the current point (empty: none yet)
     for _ in range(max_iter):
         AW = A[W[:k]]
         fr = free.astype(np.float64)
@@ -424,6 +471,9 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
             lw = rhs / d if d > 0.0 else np.zeros(1)
         else:
             lw = _solve_small(M, rhs)
+        if lam.shape[0] == k:  # damped: the dual's maximum on the segment to the Newton point
+            d_lam = lw - lam
+            lw = lam + _dual_line_step(v - AW.T @ lam, AW.T @ d_lam, lb, ub, d_lam @ b[W[:k]]) * d_lam
         y = v - AW.T @ lw
         x = np.minimum(np.maximum(y, lb), ub)
         r = A @ x - b
@@ -443,19 +493,23 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
             last_W = W[:k].copy()
             last_lw = lw.copy()
             free = new_free
+            lam = lw
             continue
         if lw_min < 0.0:  # a row that pulls the wrong way leaves
             i = np.argmin(lw)
             W[i:k - 1] = W[i + 1:k].copy()
+            lam = np.concatenate((lw[:i], lw[i + 1:]))
             k -= 1
             if k == 0:
                 W[0] = np.argmax(r * inv)
                 k = 1
+                lam = np.zeros(1)
             continue
         j = np.argmax(r * inv)  # the most violated row joins
         if (W[:k] == j).any() or k == m:  # numerically dependent rows: give up, the caller falls back
             break
         W[k] = j
+        lam = np.concatenate((lw, np.zeros(1)))
         k += 1
     return x, viol, False
 
@@ -511,6 +565,12 @@ def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndar
     consistent, a row with a negative multiplier leaves ``W``, else the most violated row (in distance,
     ``r_i / ||A_i||``) joins.  ``W`` starts from the most violated row of the box projection, or from
     ``working`` (with ``F`` from ``x_start``: a solver's estimate).
+
+    That system is a (semismooth) Newton step on the dual restricted to ``W``.  From the second iteration
+    on, the step is damped by an exact line search (:func:`_dual_line_step`): the new multipliers maximise
+    the dual on the segment from the current ones to Newton's.  Undamped, the free set can cycle where
+    ``v`` lies far outside the box (an EV priority request far above the chargers' bounds), and every such
+    block fell back to Goldfarb-Idnani. The hand-worked case is in ``tests/test_projection_fast_paths.py``.
 
     The result is accepted only on the KKT certificate of the strictly convex QP: ``x`` *is*
     ``clip(v - A^T lambda)`` (stationarity, with box multipliers ``>= 0`` by construction), ``lambda >= 0``,
