@@ -165,7 +165,7 @@ def test_compiled_block_equals_its_numpy_definition():
             np.testing.assert_array_equal(v, blk2.decode(z_c))
             # and the QP's first paths in the same call: what first_paths and project give on their own
             (blk3, v3, first), = spec.decoded_blocks(s, pairs, z_c, dual_iter=qp.dual_iter)
-            want = first_paths(v3, blk3.A, blk3.b, blk3.lb, blk3.ub, qp.dual_iter)
+            want = first_paths(v3, blk3.A, blk3.b, blk3.lb, blk3.ub, blk3.anchor, qp.dual_iter)
             assert none is None and first[1:] == want[1:] and np.array_equal(first[0], want[0])
             alone, fused = qp.project(blk3, v3), qp.project(blk3, v3, first)
             assert (alone.status, alone.solver_status) == (fused.status, fused.solver_status)
@@ -175,7 +175,7 @@ def test_compiled_block_equals_its_numpy_definition():
             np.testing.assert_allclose(v, np.clip(blk.ub + gain * (phi @ z_c), 0.0, blk.ub + gain), rtol=1e-12, atol=1e-9)
             checked += 1
         env.step(rng.uniform(-1, 1, env.action_space.shape[0]))
-    assert checked > 100 and len(paths) >= 2  # interior and the certified dual at least
+    assert checked > 100 and {0, 2} <= paths  # interior and the certified dual at least
     with pytest.raises(IndexError, match="outside the day"):
         spec.block_for(dataclasses.replace(env.state, t=grid.steps), np.zeros((0, 2), dtype=np.int64))
 

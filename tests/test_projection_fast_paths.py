@@ -113,6 +113,35 @@ def test_dual_path_certifies_most_requests_far_above_the_box():
     assert certified >= 0.45 * trials, certified
 
 
+def test_compiled_anchor_pull_is_the_python_pull():
+    """``anchor_pull`` (step 5 inside ``first_paths``) against ``pull_to_anchor`` with ``Block.residual``: the same
+    point to rounding, a residual of exactly 0, the anchor itself where x is the anchor; and it declines (the
+    Python path raises) where the anchor is not strictly inside the rows."""
+    from cps_lirl.projection.qp import anchor_pull, pull_to_anchor
+
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        n, m = int(rng.integers(1, 20)), int(rng.integers(1, 8))
+        A = np.abs(rng.normal(size=(m, n)))
+        lb, ub = np.zeros(n), rng.uniform(0.1, 2.0, n)
+        anchor = 0.05 * ub
+        b = A @ anchor + rng.uniform(0.01, 1.0, m)
+        blk = Block("rand", lb, ub, A, b, anchor)
+        x = ub * rng.uniform(0, 1, n)  # in the box; the rows may fail by any amount
+        y, dist, done = anchor_pull(A, b, lb, ub, x, anchor)
+        want, want_dist = pull_to_anchor(A, b, x, anchor, blk.residual)
+        assert done and blk.residual(y) == 0.0
+        np.testing.assert_allclose(y, want, rtol=0, atol=1e-12)
+        assert abs(dist - want_dist) <= 1e-12 and abs(dist - np.linalg.norm(y - x)) <= 1e-12
+    y, dist, done = anchor_pull(A, b, lb, ub, anchor.copy(), anchor)
+    assert done and dist == 0.0 and np.array_equal(y, anchor)
+    b_tight = A @ anchor  # the anchor on every row: not strictly inside
+    _, _, done = anchor_pull(A, b_tight, lb, ub, ub.copy(), anchor)
+    assert not done
+    with pytest.raises(ValueError, match="not strictly feasible"):
+        pull_to_anchor(A, b_tight, ub.copy(), anchor, None)
+
+
 def random_block(rng, kind: str) -> tuple[Block, np.ndarray]:
     n = int(rng.integers(1, 12))
     m = int(rng.integers(1, 8))

@@ -245,7 +245,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     ``(ints, floats, bad)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the car at each),
     ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n),
     x (n)`` (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``,
-    unused with ``z_c`` empty; ``x, viol, ok, path`` are the QP's :func:`~cps_lirl.projection.qp.first_paths`
+    unused with ``z_c`` empty; ``x, viol, ok, path, pull`` are the QP's :func:`~cps_lirl.projection.qp.first_paths`
     at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else ``path`` is -1), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
     and ``lb <= ub``).
 
@@ -321,17 +321,17 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
         for j in range(N_CONTINUOUS):
             phi[c, j] = min(max(phi[c, j], -1.0), 1.0)
     bad = _bounds_error(lb, ub)
-    viol, ok, path = np.inf, False, -1
+    viol, ok, path, pull = np.inf, False, -1, 0.0
     if z_c.shape[0] >= N_CONTINUOUS:
         v[:] = _decode_powers(phi, ub, gain, z_c)
         if dual_iter > 0 and bad == 0 and n > 0:
-            xf, viol, ok, path = first_paths(v, A, b, lb, ub, dual_iter)
+            xf, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, dual_iter)
             x[:] = xf
     else:
         v[:] = 0.0
     if path < 0:
         x[:] = v
-    return ints, out, bad, viol, ok, path
+    return ints, out, bad, viol, ok, path, pull
 
 
 @njit
@@ -820,7 +820,7 @@ class EVSpec(HybridSpec):
         rhs_base, base_abs_down, static, m, B, v_lo = self._tables
         if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
             raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
-        ints, floats, bad, viol, ok, path = _block_numbers(
+        ints, floats, bad, viol, ok, path, pull = _block_numbers(
             state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, state.energy_rem, state.max_power,
             state.energy_req, state.departure, rhs_base, base_abs_down, static, m, B, v_lo, self.info.laxity_scale_h,
             z_c, self._gain, dual_iter)
@@ -842,7 +842,7 @@ class EVSpec(HybridSpec):
                                 floats[2 * n:3 * n], decoder, {"chargers": ints[0], "cars": ints[1], "phi": phi})
         if not z_c.shape[0]:
             return blk, None, None
-        return blk, floats[p:p + n], (None if path < 0 else (floats[p + n:], float(viol), bool(ok), int(path)))
+        return blk, floats[p:p + n], (None if path < 0 else (floats[p + n:], float(viol), bool(ok), int(path), float(pull)))
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)

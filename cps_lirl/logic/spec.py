@@ -334,7 +334,7 @@ class HybridSpec(abc.ABC):
 
         A spec whose blocks come from a compiled kernel may compute the points in the same call (they must
         equal ``Block.decode``'s) and, with ``dual_iter`` > 0, also the QP's first paths on them:
-        ``first`` is then :func:`~cps_lirl.projection.qp.first_paths` ``(v, A, b, lb, ub, dual_iter)``, which
+        ``first`` is then :func:`~cps_lirl.projection.qp.first_paths` ``(v, A, b, lb, ub, anchor, dual_iter)``, which
         the projector hands to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
         return [(b, b.decode(z_c), None) for b in self.blocks(state, pairs)]
 

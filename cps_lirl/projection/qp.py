@@ -36,7 +36,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from cps_lirl._jit import njit
-from cps_lirl.logic.spec import Block, as_vector, row_violation
+from cps_lirl.logic.spec import Block, _residual, as_vector, row_violation
 
 BACKENDS = ("osqp", "piqp")
 
@@ -215,9 +215,9 @@ class QPProjector:
     def project(self, block: Block, v: np.ndarray, first: tuple | None = None) -> QPResult:
         """Project ``v`` onto ``block`` (the numbered steps below).
 
-        ``first``: the result ``(x, viol, ok, path)`` of :func:`first_paths` at ``(v, block, self.dual_iter)``
-        where the caller's compiled kernel has already run them (a spec's block builder, one compiled call
-        fewer per step); their time is then the caller's, not in ``solve_time_s``.
+        ``first``: the result ``(x, viol, ok, path, pull)`` of :func:`first_paths` at ``(v, block,
+        self.dual_iter)`` where the caller's compiled kernel has already run them (a spec's block builder, one
+        compiled call fewer per step); their time is then the caller's, not in ``solve_time_s``.
         """
         t0 = time.perf_counter()
         v = as_vector(v)
@@ -228,16 +228,20 @@ class QPProjector:
         # 1. already feasible (its residual is then 0), 2. box only: exact in closed form, 3. the dual
         #    active-set method over the rows, accepted only on an exact KKT certificate -- one compiled call
         tol = self.active_tol
-        x, viol, ok, path = first_paths(v, A, b, lb, ub, self.dual_iter) if first is None else first
+        anchor = block.anchor
+        x, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, self.dual_iter) if first is None else first
         if path == _NONFINITE:  # a NaN or inf entry: the anchor's there
-            v = np.where(np.isfinite(v), v, block.anchor)
-            x, viol, ok, path = first_paths(v, A, b, lb, ub, self.dual_iter)
+            v = np.where(np.isfinite(v), v, anchor)
+            x, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, self.dual_iter)
         if path == _INTERIOR:
             return QPResult(x, "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
         if path == _BOX:
             return QPResult(x, "box", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
         if path == _DUAL_EXACT:
             return QPResult(x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, tol)
+        if path == _DUAL_PULLED:  # step 5 done in the same call (a move of rounding size stays "exact")
+            return QPResult(x, "exact" if pull <= 1e-9 else "pulled", "dual", 0.0, pull, time.perf_counter() - t0,
+                            block, tol)
         solver_status = "dual"
         G = h = None
         if self.dual_iter > 0:
@@ -514,25 +518,72 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
     return x, viol, False
 
 
-_INTERIOR, _BOX, _DUAL_EXACT, _DUAL_OTHER, _NONFINITE = 0, 1, 2, 3, 4
+_INTERIOR, _BOX, _DUAL_EXACT, _DUAL_OTHER, _NONFINITE, _DUAL_PULLED = 0, 1, 2, 3, 4, 5
 
 
 @njit
-def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
-                 dual_iter: int) -> tuple[np.ndarray, float, bool, int]:
-    """Steps 1-3 of :meth:`QPProjector.project`: ``(x, max row violation, certified, path)`` (compiled; a spec's
-    block kernel may call it on its own numbers and hand the result to ``project``).
+def anchor_pull(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x: np.ndarray,
+                anchor: np.ndarray) -> tuple[np.ndarray, float, bool]:
+    """:func:`pull_to_anchor` ``(A, b, x, anchor, Block.residual)`` for a point ``x`` in the box, compiled:
+    ``(y, distance moved, done)``; ``done`` is False (and ``x`` returned) where the anchor does not hold every
+    row strictly, which the Python function reports as an error.
+
+    The step is the largest from the anchor towards ``x`` that keeps every row; it shrinks geometrically while
+    :meth:`Block.residual` (its compiled definition, the bounds included) is above 0 at the result.
+    """
+    m, n = A.shape
+    t = 1.0
+    for i in range(m):
+        s_anchor = 0.0
+        s_step = 0.0
+        for j in range(n):
+            s_anchor += A[i, j] * anchor[j]
+            s_step += A[i, j] * (x[j] - anchor[j])
+        slack = b[i] - s_anchor
+        if not slack > 0.0:
+            return x, 0.0, False
+        if s_step > 0.0 and slack / s_step < t:
+            t = slack / s_step
+    y = np.empty(n)
+    shrink = 1e-12
+    while True:
+        for j in range(n):
+            y[j] = anchor[j] + t * (x[j] - anchor[j])
+        if _residual(A, b, lb, ub, y) <= 0.0:
+            break
+        if shrink >= 1.0:
+            y[:] = anchor
+            if _residual(A, b, lb, ub, y) > 0.0:
+                return x, 0.0, False
+            break
+        t *= 1.0 - shrink
+        shrink *= 10.0
+    d = 0.0
+    for j in range(n):
+        d += (y[j] - x[j]) ** 2
+    return y, np.sqrt(d), True
+
+
+@njit
+def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, anchor: np.ndarray,
+                dual_iter: int) -> tuple[np.ndarray, float, bool, int, float]:
+    """Steps 1-3 of :meth:`QPProjector.project` (and step 5 after step 3): ``(x, max row violation, certified,
+    path, pull)`` (compiled; a spec's block kernel may call it on its own numbers and hand the result to
+    ``project``).
 
     ``_NONFINITE``: ``v`` has a NaN or infinite entry (nothing else is done);
     ``_INTERIOR``: ``v`` meets every bound and row (``x`` a copy); ``_BOX``: no rows, ``x`` the clip;
     ``_DUAL_EXACT``: the dual method certified ``x`` and its rows hold as :meth:`Block.residual` evaluates
-    them (:func:`~cps_lirl.logic.spec.row_violation`); ``_DUAL_OTHER``: anything else (``certified`` says whether the
-    dual method certified; ``dual_iter`` 0: it did not run, ``x`` is ``v``).
+    them (:func:`~cps_lirl.logic.spec.row_violation`); ``_DUAL_PULLED``: it certified a point whose rows
+    miss by rounding (the certificate allows 1e-12), and ``x`` is that point pulled towards ``anchor``
+    (:func:`anchor_pull`, ``pull`` the distance; its residual is 0); ``_DUAL_OTHER``: anything else
+    (``certified`` says whether the dual method certified; ``dual_iter`` 0: it did not run, ``x`` is ``v``).
+    ``pull`` is 0 except on ``_DUAL_PULLED``.
     """
     m, n = A.shape
     for j in range(n):
         if not np.isfinite(v[j]):
-            return v, np.inf, False, _NONFINITE
+            return v, np.inf, False, _NONFINITE, 0.0
     inside = True
     for j in range(n):
         if not (v[j] >= lb[j] and v[j] <= ub[j]):
@@ -541,15 +592,19 @@ def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub:
     if inside and m and not row_violation(A, b, v) <= 0.0:
         inside = False
     if inside:
-        return v.copy(), 0.0, True, _INTERIOR
+        return v.copy(), 0.0, True, _INTERIOR, 0.0
     if m == 0:
-        return np.minimum(np.maximum(v, lb), ub), 0.0, True, _BOX
+        return np.minimum(np.maximum(v, lb), ub), 0.0, True, _BOX, 0.0
     if dual_iter <= 0:
-        return v.copy(), np.inf, False, _DUAL_OTHER
+        return v.copy(), np.inf, False, _DUAL_OTHER, 0.0
     x, viol, ok = _box_dual_kernel(v, A, b, lb, ub, dual_iter, np.empty(0, dtype=np.int64), np.empty(0))
     if ok and viol <= 0.0 and row_violation(A, b, x) <= 0.0:  # the block's own residual decides
-        return x, viol, ok, _DUAL_EXACT
-    return x, viol, ok, _DUAL_OTHER
+        return x, viol, ok, _DUAL_EXACT, 0.0
+    if ok:  # x is in the box (a clip) and certified: only rounding in the rows is left (step 5)
+        y, pull, done = anchor_pull(A, b, lb, ub, x, anchor)
+        if done:
+            return y, viol, ok, _DUAL_PULLED, pull
+    return x, viol, ok, _DUAL_OTHER, 0.0
 
 
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
