@@ -450,6 +450,9 @@ class AssemblySpec(HybridSpec):
                     self.e_fast[r, p, k] = path.energy(path.time_optimal())
         self.t_scale = float(np.nanmean(self.t_min))
         self.e_scale = float(np.nanmean(self.e_fast))
+        # features 2 and 3 of every (workcell, pose, op), read by candidates() at each decision point
+        self._feat_time = -np.nan_to_num(self.t_min) / self.t_scale
+        self._feat_energy = -np.nan_to_num(self.e_fast) / self.e_scale
         if not scenario.multi_arm:
             self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
                                      for p in range(K + 1)] for r in range(R)])
@@ -507,8 +510,8 @@ class AssemblySpec(HybridSpec):
         feats[:, 0] = 1.0
         feats[:, 1] = (K - op) / K
         # an ineligible pair (NaN: no motion) is masked by the eligibility constraint anyway
-        feats[:, 2] = -np.nan_to_num(self.t_min[res, pose, op]) / self.t_scale
-        feats[:, 3] = -np.nan_to_num(self.e_fast[res, pose, op]) / self.e_scale
+        feats[:, 2] = self._feat_time[res, pose, op]
+        feats[:, 3] = self._feat_energy[res, pose, op]
         jw = np.clip(state.now - state.job_ready[tasks // K], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
         feats[:, 4] = jw
         feats[:, 5] = np.clip(state.now - state.idle_since[res], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
@@ -717,6 +720,8 @@ class AssemblyEnv(gym.Env):
     def _has_decision(self) -> bool:
         """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""
         s = self.state
+        if not np.any(s.available & (s.load < s.capacity)):  # no workcell could take a task (capacity, availability)
+            return False
         cands = self.spec_logic.candidates(s)
         feas = self.spec_logic.feasible_mask(s, cands)
         self._cands = (cands, feas)
