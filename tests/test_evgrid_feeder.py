@@ -91,3 +91,49 @@ def test_bad_topology():
         Feeder([-1, 2, 1], [0, 0.1, 0.1], [0, 0.1, 0.1], [1, 1, 1], 0.4)
     with pytest.raises(ValueError, match=">= 0"):
         Feeder([-1, 0], [0, -0.1], [0, 0.1], [1, 1], 0.4)
+
+
+def matrix_sweep(f: Feeder, p, q, v0: float = 1.0, tol: float = 1e-12, max_iter: int = 100):
+    """The sweep in its matrix form (the definition the compiled kernel sums along the tree)."""
+    s = (np.asarray(p, dtype=float) + 1j * np.asarray(q, dtype=float)).copy()
+    s[0] = 0.0
+    v = np.full(s.shape, complex(v0))
+    for it in range(1, max_iter + 1):
+        i_br = np.conj(s / v) @ f.path
+        i_br[0] = 0.0
+        v_new = v0 - (i_br * f.z) @ f.path.T
+        v_new[0] = v0
+        dv = float(np.max(np.abs(v_new - v)))
+        v = v_new
+        if dv < tol:
+            return v, i_br, it, True
+    return v, i_br, max_iter, False
+
+
+def test_compiled_sweep_equals_the_matrix_form():
+    """On random radial feeders (and the large station's) with loads up to near voltage collapse: the same voltages
+    and currents to 1e-12, the same iteration count to one, the same convergence verdict."""
+    from cps_lirl.envs.evgrid import load_station
+    from cps_lirl.paths import scenario_file
+
+    rng = np.random.default_rng(5)
+    feeders = [load_station(scenario_file("evgrid/large")).grid.feeder]
+    for _ in range(30):
+        B = int(rng.integers(2, 25))
+        parent = np.r_[-1, [int(rng.integers(0, j)) for j in range(1, B)]]
+        feeders.append(Feeder(parent, np.r_[0, rng.uniform(1e-4, 0.02, B - 1)], np.r_[0, rng.uniform(1e-4, 0.02, B - 1)],
+                              np.full(B, np.inf), 0.4, 1000.0))
+    checked = 0
+    for f in feeders:
+        for scale in (0.01, 0.3, 1.0):
+            p = rng.uniform(0, scale, f.n_bus)
+            q = 0.3 * p
+            res = f.sweep(p, q)
+            v, i_br, it, ok = matrix_sweep(f, p, q)
+            assert res.converged == ok
+            if ok:
+                np.testing.assert_allclose(res.v, v, rtol=0, atol=1e-12)
+                np.testing.assert_allclose(res.i_branch, i_br, rtol=1e-12, atol=1e-12)
+                assert abs(res.iterations - it) <= 1
+                checked += 1
+    assert checked > 60

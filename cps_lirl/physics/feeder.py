@@ -1,4 +1,5 @@
-"""Radial distribution feeder power flow in plain numpy (balanced three-phase, per-phase equivalent).
+"""Radial distribution feeder power flow in numpy (balanced three-phase, per-phase equivalent; the sweep's
+iterations compiled).
 
 Two models of the same network:
 
@@ -27,6 +28,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from cps_lirl._jit import njit
 
 SQRT3 = float(np.sqrt(3.0))
 
@@ -141,32 +144,23 @@ class Feeder:
 
         Backward: load currents ``conj(s / v)``, branch currents = sums over the subtree.  Forward:
         ``v = v0 - path @ (z * i_branch)``.  Iterates until the largest voltage change is below ``tol``.
+        The iterations run in a compiled kernel along the tree (:func:`_sweep_kernel`, one case at a time:
+        the checker runs it every step); a batch converges when every case does.
         """
         p = np.asarray(p, dtype=np.float64)
         q = np.asarray(q, dtype=np.float64)
-        s = p + 1j * q
-        batch = s.ndim == 2
-        s2 = s if batch else s[None, :]
-        s2 = s2.copy()
-        s2[:, 0] = 0.0  # the slack bus carries no load of its own
-        v = np.full(s2.shape, complex(v0))
-        pathT = self.path.T
-        converged = False
-        it = 0
-        i_br = np.zeros_like(v)
-        for it in range(1, max_iter + 1):
-            i_load = np.conj(s2 / v)
-            i_br = i_load @ self.path  # i_br[:, l] = sum of loads at or below l
-            i_br[:, 0] = 0.0
-            v_new = v0 - (i_br * self.z) @ pathT
-            v_new[:, 0] = v0
-            dv = float(np.max(np.abs(v_new - v)))
-            v = v_new
-            if not np.all(np.isfinite(v)):
-                break
-            if dv < tol:
-                converged = True
-                break
+        batch = p.ndim == 2
+        p2 = np.ascontiguousarray(p if batch else p[None, :])
+        q2 = np.ascontiguousarray(np.broadcast_to(q if batch else q[None, :], p2.shape))
+        if p2.shape[1] != self.n_bus:
+            raise ValueError(f"Feeder.sweep: loads have {p2.shape[1]} buses, the feeder {self.n_bus}")
+        v = np.empty(p2.shape, dtype=np.complex128)
+        i_br = np.empty(p2.shape, dtype=np.complex128)
+        it, converged = 0, True
+        for k in range(p2.shape[0]):
+            v[k], i_br[k], it_k, ok_k = _sweep_kernel(p2[k], q2[k], float(v0), float(tol), int(max_iter),
+                                                       self.order, self.parent, self.z)
+            it, converged = max(it, it_k), converged and ok_k
         # sending-end power of branch l = v_parent * conj(i_l)
         par = np.where(self.parent < 0, 0, self.parent)
         s_send = v[:, par] * np.conj(i_br)
@@ -200,6 +194,51 @@ class Feeder:
         du = self.path @ per_branch
         return {"du": du, "dp_down": dp_down, "dq_down": dq_down, "dp_total": np.array(lp.sum()),
                 "dq_total": np.array(lq.sum())}
+
+
+@njit
+def _sweep_kernel(p: np.ndarray, q: np.ndarray, v0: float, tol: float, max_iter: int, order: np.ndarray,
+                  parent: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, int, bool]:
+    """The iterations of :meth:`Feeder.sweep` for one case along the tree (``order``: parents before children):
+    backward, each branch current is its bus's load current plus its children's branch currents; forward,
+    ``v_j = v_parent - z_j i_j`` (the matrix form's ``v0 - path @ (z * i)``, summed along the path).
+    Returns ``(v, i_branch, iterations, converged)``."""
+    B = p.shape[0]
+    s = np.empty(B, dtype=np.complex128)
+    for j in range(B):
+        s[j] = complex(p[j], q[j])
+    s[0] = 0.0  # the slack bus carries no load of its own
+    v = np.full(B, complex(v0, 0.0))
+    v_new = np.empty(B, dtype=np.complex128)
+    i_br = np.zeros(B, dtype=np.complex128)
+    converged = False
+    it = 0
+    for it in range(1, max_iter + 1):
+        for j in range(B):
+            i_br[j] = np.conj(s[j] / v[j])
+        for k in range(B - 1, 0, -1):  # children before parents
+            j = order[k]
+            i_br[parent[j]] += i_br[j]
+        i_br[0] = 0.0
+        v_new[0] = v0
+        for k in range(1, B):
+            j = order[k]
+            v_new[j] = v_new[parent[j]] - z[j] * i_br[j]
+        dv = 0.0
+        finite = True
+        for j in range(B):
+            d = abs(v_new[j] - v[j])
+            if d > dv or d != d:
+                dv = d
+            v[j] = v_new[j]
+            if not (np.isfinite(v[j].real) and np.isfinite(v[j].imag)):
+                finite = False
+        if not finite:
+            break
+        if dv < tol:
+            converged = True
+            break
+    return v, i_br, it, converged
 
 
 __all__ = ["SQRT3", "Feeder", "FlowResult"]
