@@ -47,7 +47,8 @@ class SlotTable(Mapping):
         self.counts = np.asarray(counts, dtype=np.int64).reshape(-1)
         if self.resources.shape != self.counts.shape:
             raise ValueError(f"SlotTable: {self.resources.shape[0]} resources but {self.counts.shape[0]} counts")
-        if np.unique(self.resources).shape[0] != self.resources.shape[0]:
+        r = self.resources
+        if not (r[1:] > r[:-1]).all() and np.unique(r).shape[0] != r.shape[0]:  # increasing ids are distinct
             raise ValueError("SlotTable: resources must be distinct")
 
     def __getitem__(self, r: int) -> int:
