@@ -180,6 +180,28 @@ def test_compiled_block_equals_its_numpy_definition():
         spec.block_for(dataclasses.replace(env.state, t=grid.steps), np.zeros((0, 2), dtype=np.int64))
 
 
+def test_compiled_candidates_equal_their_numpy_definition():
+    """``EVSpec.candidates`` (one compiled call) against ``candidates_reference`` bit for bit: pairs, features,
+    free slots, on every step of a day with random actions (queues of every length, chargers coming free)."""
+    env = make("evgrid/large")
+    spec = env.spec_logic
+    rng = np.random.default_rng(4)
+    env.reset(seed=4)
+    sizes = set()
+    while True:
+        s = env.state
+        got, want = spec.candidates(s), spec.candidates_reference(s)
+        np.testing.assert_array_equal(got.tasks, want.tasks)
+        np.testing.assert_array_equal(got.resources, want.resources)
+        np.testing.assert_array_equal(got.features, want.features)
+        assert dict(got.slots) == dict(want.slots) and got.allow_unassigned == want.allow_unassigned
+        sizes.add(len(got))
+        _, _, term, trunc, _ = env.step(rng.uniform(-1, 1, env.action_space.shape[0]))
+        if term or trunc:
+            break
+    assert 0 in sizes and len(sizes) > 5
+
+
 def test_precompiled_margins_equal_the_long_way():
     grid = load_station(scenario_file("evgrid/large")).grid
     rng = np.random.default_rng(0)

@@ -335,6 +335,56 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
 
 
 @njit
+def _candidate_numbers(waiting: np.ndarray, t: int, dt_h: float, arrival: np.ndarray, departure: np.ndarray,
+                       energy_rem: np.ndarray, energy_req: np.ndarray, max_power: np.ndarray, available: np.ndarray,
+                       capacity: np.ndarray, load: np.ndarray, p_limit_kw: np.ndarray, p_lim_max: float,
+                       max_wait: int, laxity_scale_h: float, energy_scale_kwh: float):
+    """The arrays of :meth:`EVSpec.candidates`: ``(tasks, resources, features, free chargers, their free
+    slots)``, each feature computed as :meth:`EVSpec.candidates_reference` does."""
+    T, R = waiting.shape[0], p_limit_kw.shape[0]
+    nw = 0
+    for c in range(T):
+        nw += waiting[c]
+    tasks = np.empty(nw * R, dtype=np.int64)
+    res = np.empty(nw * R, dtype=np.int64)
+    feats = np.empty((nw * R, N_FEATURES))
+    k = 0
+    for c in range(T):
+        if not waiting[c]:
+            continue
+        car_max = max_power[c]
+        wait = min(max((t - arrival[c]) / max_wait, 0.0), 1.0)
+        left_h = (departure[c] - t) * dt_h
+        req = min(max(energy_req[c] / energy_scale_kwh, 0.0), 1.0)
+        for r in range(R):
+            p_lim = p_limit_kw[r]
+            rate = min(p_lim, car_max)
+            tasks[k] = c
+            res[k] = r
+            feats[k, 0] = 1.0
+            feats[k, 1] = wait
+            feats[k, 2] = p_lim / p_lim_max
+            feats[k, 3] = rate / max(car_max, 1e-9)
+            lax = left_h - energy_rem[c] / max(rate, 1e-9)
+            feats[k, 4] = min(max(1.0 - 2.0 * lax / laxity_scale_h, -1.0), 1.0)
+            feats[k, 5] = req
+            feats[k, 6] = max(p_lim - car_max, 0.0) / p_lim_max
+            k += 1
+    nf = 0
+    for r in range(R):
+        nf += available[r]
+    free = np.empty(nf, dtype=np.int64)
+    slots = np.empty(nf, dtype=np.int64)
+    j = 0
+    for r in range(R):
+        if available[r]:
+            free[j] = r
+            slots[j] = capacity[r] - load[r]
+            j += 1
+    return tasks, res, feats, free, slots
+
+
+@njit
 def _decode_powers(phi: np.ndarray, ub: np.ndarray, gain: float, z_c: np.ndarray) -> np.ndarray:
     """The block's decoder (see :class:`EVSpec`): ``clip(ub + gain (phi . w), 0, ub + gain)``, ``w = z_c[:5]``."""
     n = ub.shape[0]
@@ -775,6 +825,16 @@ class EVSpec(HybridSpec):
         return np.clip(1.0 - 2.0 * lax / self.info.laxity_scale_h, -1.0, 1.0)
 
     def candidates(self, state: EVState) -> Candidates:
+        """Every waiting car on every charger, with the features of the class docstring (one compiled call:
+        it runs every step; :meth:`candidates_reference` is the definition, equal bit for bit)."""
+        tasks, res, feats, free, slots = _candidate_numbers(
+            state.waiting, state.t, state.dt_h, state.arrival, state.departure, state.energy_rem, state.energy_req,
+            state.max_power, state.available, state.capacity, state.load, self.grid.p_limit_kw, self._p_lim_max,
+            max(self.info.max_wait_steps, 1), self.info.laxity_scale_h, self.info.energy_scale_kwh)
+        return Candidates(tasks, res, feats, SlotTable(free, slots), allow_unassigned=True)
+
+    def candidates_reference(self, state: EVState) -> Candidates:
+        """:meth:`candidates` written with numpy."""
         cars = np.flatnonzero(state.waiting)
         R = len(state.car_at)
         tasks = np.repeat(cars, R)
