@@ -45,3 +45,29 @@ def test_td3_defaults_and_option_errors():
         DDPGAgent(obs_dim=3, act_dim=2, seed=0, noise_type="pink")
     with pytest.raises(ConfigError, match="policy_delay"):
         TD3Agent(obs_dim=3, act_dim=2, seed=0, policy_delay=0)
+
+
+def test_fused_adam_and_one_call_polyak_average_agree_with_their_definitions():
+    import torch
+
+    from cps_lirl.agents.base import adam, soft_update
+
+    torch.manual_seed(0)
+    net, tgt = torch.nn.Linear(5, 3), torch.nn.Linear(5, 3)
+    before = [p.detach().clone() for p in tgt.parameters()]
+    soft_update([(net, tgt)], 0.25)
+    for p, q, b in zip(net.parameters(), tgt.parameters(), before):
+        assert torch.allclose(q, 0.75 * b + 0.25 * p, atol=1e-7)
+    # fused on CPU, and its steps are Adam's (the per-tensor loop) to float32 rounding
+    a, b = torch.nn.Linear(4, 2), torch.nn.Linear(4, 2)
+    b.load_state_dict(a.state_dict())
+    opt_a, opt_b = adam(a.parameters(), 1e-2), torch.optim.Adam(b.parameters(), lr=1e-2, foreach=False)
+    assert opt_a.param_groups[0]["fused"] is True
+    x = torch.randn(16, 4)
+    for _ in range(20):
+        for net_, opt in ((a, opt_a), (b, opt_b)):
+            opt.zero_grad()
+            net_(x).pow(2).sum().backward()
+            opt.step()
+    for p, q in zip(a.parameters(), b.parameters()):
+        assert torch.allclose(p, q, atol=1e-6)

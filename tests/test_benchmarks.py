@@ -25,3 +25,11 @@ def test_assembly_reference_solves_the_same_qp():
 
     out = bench("J10R3", 60, 10, 0)
     assert out["reference_max_abs_diff"] < 1e-3
+
+
+def test_agent_benchmark_compares_the_same_update():
+    from bench_agents import bench
+
+    out = bench("J10R3", updates=20)
+    assert out["obs_dim"] == 30 and out["update_ms_p50"] > 0 and out["reference_ms_p50"] > 0
+    assert out["max_param_diff_10"] < 1e-6  # the same DDPG update, rounded differently

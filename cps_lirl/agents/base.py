@@ -46,6 +46,25 @@ def mlp(sizes: list[int], act: type[nn.Module] = nn.ReLU, out_act: type[nn.Modul
     return nn.Sequential(*layers)
 
 
+def adam(params: Any, lr: float) -> torch.optim.Adam:
+    """Adam with the fused implementation where every parameter allows it (floating point, on CPU or CUDA).
+
+    One kernel updates all parameters; the per-tensor loop it replaces was a third of a DDPG update at the
+    paper's network sizes (``scripts/bench_agents.py``). The two agree to float32 rounding.
+    """
+    params = list(params)
+    fused = all(p.is_floating_point() and p.device.type in ("cpu", "cuda") for p in params)
+    return torch.optim.Adam(params, lr=lr, fused=fused or None)
+
+
+@torch.no_grad()
+def soft_update(pairs: list[tuple[nn.Module, nn.Module]], tau: float) -> None:
+    """Polyak averaging ``target <- (1 - tau) target + tau net`` of every ``(net, target)`` pair, in one call."""
+    tgt = [p for _, target in pairs for p in target.parameters()]
+    src = [p for net, _ in pairs for p in net.parameters()]
+    torch._foreach_lerp_(tgt, src, float(tau))
+
+
 #: largest |latent| a tanh output layer is set to start at (atanh(0.995) ~ 3: still off the flat end)
 START_LIMIT = 0.995
 

@@ -22,8 +22,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, config_from_options, init_output_layer,
-                                  mlp, start_output_layer)
+from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
+                                  init_output_layer, mlp, soft_update, start_output_layer)
 
 
 @dataclass
@@ -146,7 +146,8 @@ class DDPGAgent(Agent):
         self.critic_t = Critic(obs_dim, act_dim, c).to(self.device)
         self.actor_t.load_state_dict(self.actor.state_dict())
         self.critic_t.load_state_dict(self.critic.state_dict())
-        self.opt_a = torch.optim.Adam(self.actor.parameters(), lr=c.actor_lr)
+        self._actor_params = list(self.actor.parameters())
+        self.opt_a = adam(self._actor_params, c.actor_lr)
         critic_params = list(self.critic.parameters())
         self.critic2 = self.critic2_t = None
         if c.twin_critic:
@@ -154,7 +155,7 @@ class DDPGAgent(Agent):
             self.critic2_t = Critic(obs_dim, act_dim, c).to(self.device)
             self.critic2_t.load_state_dict(self.critic2.state_dict())
             critic_params += list(self.critic2.parameters())
-        self.opt_c = torch.optim.Adam(critic_params, lr=c.critic_lr)
+        self.opt_c = adam(critic_params, c.critic_lr)
         self.n_updates = 0
         self._anchor = torch.zeros(act_dim, device=self.device)  # the start (anchor_penalty), saved with checkpoints
         self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
@@ -241,15 +242,12 @@ class DDPGAgent(Agent):
         if c.anchor_penalty > 0:
             loss_a = loss_a + c.anchor_penalty * (z_actor - self._anchor).pow(2).sum(-1).mean()
         self.opt_a.zero_grad()
-        loss_a.backward()
+        loss_a.backward(inputs=self._actor_params)  # the critic's weight gradients are not needed here
         self.opt_a.step()
         pairs = [(self.actor, self.actor_t), (self.critic, self.critic_t)]
         if self.critic2 is not None:
             pairs.append((self.critic2, self.critic2_t))
-        with torch.no_grad():
-            for net, tgt in pairs:
-                for p, pt in zip(net.parameters(), tgt.parameters()):
-                    pt.mul_(1 - c.tau).add_(c.tau * p)
+        soft_update(pairs, c.tau)
         self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
 

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, Transition, config_from_options, init_output_layer, mlp, start_output_layer
+from cps_lirl.agents.base import Agent, Transition, adam, config_from_options, init_output_layer, mlp, start_output_layer
 
 
 @dataclass
@@ -65,7 +65,7 @@ class PPOAgent(Agent):
         init_output_layer(self.mu, c.mean_out_init)
         self.log_std = nn.Parameter(torch.full((act_dim,), c.init_log_std, device=self.device))
         self.v = mlp([obs_dim, *c.hidden, 1], act=nn.Tanh).to(self.device)
-        self.opt = torch.optim.Adam([*self.mu.parameters(), self.log_std, *self.v.parameters()], lr=c.lr)
+        self.opt = adam([*self.mu.parameters(), self.log_std, *self.v.parameters()], c.lr)
         self.gen = torch.Generator(device="cpu").manual_seed(seed)
         self._streams: dict[Any, list[Transition]] = defaultdict(list)
         self._ready: list[list[Transition]] = []
