@@ -664,6 +664,15 @@ class _PowerConstraint(ContinuousConstraint):
             return np.zeros(R)
         return np.asarray(action.x[0], dtype=np.float64).reshape(-1)
 
+    def per_car(self, state: EVState, action: HybridAction) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(p, has, car)``: the set-points, which chargers hold a car once the action's plug-ins are made, and
+        that car's index (0 where none); None when ``p`` is not one entry per charger."""
+        p = self.power(state, action)
+        if p.shape != state.car_at.shape:
+            return None
+        car = cars_after(state, action.pairs)
+        return p, car >= 0, np.maximum(car, 0)
+
 
 class CarPower(_PowerConstraint):
     """A car draws at most its own maximum power; an empty charger draws nothing; no negative power."""
@@ -671,12 +680,11 @@ class CarPower(_PowerConstraint):
     name = "car_power"
 
     def violations(self, state: EVState, action: HybridAction) -> int:
-        p = self.power(state, action)
-        if p.shape != state.car_at.shape:
+        pc = self.per_car(state, action)
+        if pc is None:
             return 1
-        car = cars_after(state, action.pairs)
-        has = car >= 0
-        lim = np.where(has, state.max_power[np.maximum(car, 0)], 0.0)
+        p, has, car = pc
+        lim = np.where(has, state.max_power[car], 0.0)
         bad = ~np.isfinite(p) | (p < -CHECK_TOL) | (p > lim * (1 + REL_TOL) + CHECK_TOL)
         return int(np.sum(bad))
 
@@ -687,12 +695,11 @@ class CarEnergy(_PowerConstraint):
     name = "car_energy"
 
     def violations(self, state: EVState, action: HybridAction) -> int:
-        p = self.power(state, action)
-        if p.shape != state.car_at.shape:
+        pc = self.per_car(state, action)
+        if pc is None:
             return 1
-        car = cars_after(state, action.pairs)
-        has = car >= 0
-        rem = np.where(has, state.energy_rem[np.maximum(car, 0)], 0.0)
+        p, has, car = pc
+        rem = np.where(has, state.energy_rem[car], 0.0)
         e = np.where(np.isfinite(p), p, np.inf) * state.dt_h
         return int(np.sum(has & (e > rem * (1 + REL_TOL) + CHECK_TOL)))
 
