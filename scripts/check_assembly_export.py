@@ -104,6 +104,9 @@ def check_motion(arms: Arms, entry: dict, mo: dict, start: float, dense: int, fa
     model0, _ = arms.model(entry, 0.0)
     lo, hi = np.array(model0.lowerPositionLimit), np.array(model0.upperPositionLimit)
     vmax = np.array(model0.velocityLimit) * float(entry["velocity_scale"])
+    if "urdf_velocity_limits" in entry and not np.allclose(model0.velocityLimit, entry["urdf_velocity_limits"],
+                                                            rtol=1e-12, atol=1e-12):
+        fail.append(f"{where}: urdf_velocity_limits {entry['urdf_velocity_limits']} are not the URDF's")
     if not np.allclose(vmax, entry["velocity_limits"], rtol=1e-12, atol=1e-12):
         fail.append(f"{where}: velocity_limits {entry['velocity_limits']} are not the URDF's times velocity_scale")
     amax = np.array(entry["acceleration_limits"], dtype=float)

@@ -124,7 +124,7 @@ def test_dispatcher_fills_line_0_first_and_exports_a_checkable_schedule(tmp_path
     ops = sched["operations"]
     assert sorted({o["job"] for o in ops if o["robot"] == 0}) == [0, 2, 4]
     assert sorted({o["job"] for o in ops if o["robot"] == 1}) == [1, 3]
-    vmax = {(w["robot"], a["arm"]): np.array(a["velocity_limits"]) * a["velocity_scale"]
+    vmax = {(w["robot"], a["arm"]): np.array(a["urdf_velocity_limits"]) * a["velocity_scale"]
             for w in robot["workcells"] for a in w["arms"]}
     assert robot["workcells"][0]["arms"][1]["urdf_file"] == "ur10_robot.urdf"
     last_q: dict[tuple[int, int], list] = {}

@@ -102,6 +102,8 @@ def test_export_schedule_format(tmp_path):
     robot = json.loads((tmp_path / "robot.json").read_text())
     assert sched["scenario"] == "assembly/J10R3" and len(sched["operations"]) == 50
     vmax = {w["robot"]: np.array(w["velocity_limits"]) for w in robot["workcells"]}
+    for w in robot["workcells"]:  # the limits the trajectories respect: the URDF's times the arm's speed factor
+        assert np.allclose(vmax[w["robot"]], np.array(w["urdf_velocity_limits"]) * w["velocity_scale"], rtol=1e-12)
     for op in sched["operations"]:
         for k in ("job", "op", "robot", "start", "end", "duration", "energy", "q_start", "q_goal", "trajectory", "samples"):
             assert k in op

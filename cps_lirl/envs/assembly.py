@@ -1002,7 +1002,8 @@ class AssemblyEnv(gym.Env):
         ``motion_duration`` and ``energy_motion`` beside the same fields), followed by ``machine``
         (``start`` = when the slower arm arrived, ``end`` = the operation's end, ``power_w``, ``energy``)
         and ``energy_parts`` (``arms``, ``wait``, ``machine``; they sum to ``energy``). ``robot.json``
-        lists per workcell the arm's URDF, joint limits and home; a multi-arm workcell also lists them
+        lists per workcell the arm's URDF, joint limits (``velocity_limits``: the URDF's ``urdf_velocity_limits``
+        times ``velocity_scale``, what the trajectories respect) and home; a multi-arm workcell also lists them
         per arm under ``arms``, so every sampled trajectory can be checked against its arm's URDF.
         """
         from cps_lirl.experiments.io import atomic_write_json
@@ -1044,6 +1045,7 @@ class AssemblyEnv(gym.Env):
             arms = [m.arm for m in path0.motions] if isinstance(path0, CellMotion) else [path0.arm]
             entries = [{"model": a.robot, "urdf": str(arm.urdf_path), "urdf_file": arm.urdf_path.name,
                         "joint_names": list(arm.joint_names), "velocity_limits": arm.velocity_limits.tolist(),
+                        "urdf_velocity_limits": np.asarray(arm.model.velocityLimit, dtype=float).tolist(),
                         "velocity_scale": a.velocity_scale, "acceleration_limits": arm.accel_limits.tolist(),
                         "home": list(a.home)} for a, arm in zip(cell.all_arms, arms)]
             entry = {"robot": r, **entries[0]}
@@ -1052,8 +1054,11 @@ class AssemblyEnv(gym.Env):
                              machine_power_w=cell.machine_power_w)
             robots.append(entry)
         p1 = atomic_write_json(directory / "schedule.json", schedule)
-        p2 = atomic_write_json(directory / "robot.json", {"units": {"velocity": "rad/s", "acceleration": "rad/s^2"},
-                                                          "workcells": robots})
+        p2 = atomic_write_json(directory / "robot.json", {
+            "units": {"velocity": "rad/s", "acceleration": "rad/s^2"},
+            "limits": "velocity_limits = urdf_velocity_limits * velocity_scale and acceleration_limits bound every "
+                      "trajectory; joint positions stay within the URDF's limits",
+            "workcells": robots})
         return [p1, p2]
 
 
