@@ -112,8 +112,8 @@ class ScenarioRegistry(Registry):
     """
 
     #: keys that identify a domain's scenario file -> the env that reads it
-    FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.envs.assembly:AssemblyEnv"),
-                    ({"chargers", "grid"}, "evgrid", "cps_lirl.envs.evgrid:EVGridEnv"))
+    FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.domains.assembly.env:AssemblyEnv"),
+                    ({"chargers", "grid"}, "evgrid", "cps_lirl.domains.evgrid.env:EVGridEnv"))
 
     #: ``assembly/elevator-<N>``: the elevator door-header lines with an order of N workpieces
     ELEVATOR = re.compile(r"^assembly/elevator-([0-9]+)$")
@@ -125,7 +125,7 @@ class ScenarioRegistry(Registry):
         if m:
             if int(m.group(1)) < 1:
                 raise UserError(f"scenario {name!r}: the order needs at least 1 workpiece (assembly/elevator-<N>, N >= 1)")
-            return Entry(name, "cps_lirl.envs.assembly:AssemblyEnv", {"scenario": name},
+            return Entry(name, "cps_lirl.domains.assembly.env:AssemblyEnv", {"scenario": name},
                          f"elevator door-header lines, {int(m.group(1))} workpieces (from elevator-pilot)", "assembly")
         path = Path(name)
         if path.suffix == ".json" and path.is_file():
@@ -153,39 +153,39 @@ POLICIES = Registry("policy")
 
 # --- scenarios -------------------------------------------------------------------------------
 for _name in ("J10R3", "J20R3", "J50R5", "J100R5"):
-    SCENARIOS.register(f"assembly/{_name}", "cps_lirl.envs.assembly:AssemblyEnv", scenario=f"assembly/{_name}",
+    SCENARIOS.register(f"assembly/{_name}", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario=f"assembly/{_name}",
                        domain="assembly", description=f"robotic reducer assembly {_name}")
-SCENARIOS.register("assembly/elevator-pilot", "cps_lirl.envs.assembly:AssemblyEnv", scenario="assembly/elevator-pilot",
+SCENARIOS.register("assembly/elevator-pilot", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario="assembly/elevator-pilot",
                    domain="assembly", description="elevator door-header lines, 5-workpiece pilot order (2 lines x 2 UR10)")
-SCENARIOS.register("assembly/elevator-20", "cps_lirl.envs.assembly:AssemblyEnv", scenario="assembly/elevator-20",
+SCENARIOS.register("assembly/elevator-20", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario="assembly/elevator-20",
                    domain="assembly", description="elevator door-header lines, 20 workpieces; any assembly/elevator-<N>")
-SCENARIOS.register("evgrid/default", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/default", domain="evgrid",
+SCENARIOS.register("evgrid/default", "cps_lirl.domains.evgrid.env:EVGridEnv", scenario="evgrid/default", domain="evgrid",
                    description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
-SCENARIOS.register("evgrid/large", "cps_lirl.envs.evgrid:EVGridEnv", scenario="evgrid/large", domain="evgrid",
+SCENARIOS.register("evgrid/large", "cps_lirl.domains.evgrid.env:EVGridEnv", scenario="evgrid/large", domain="evgrid",
                    description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
 for _name in ("default", "large"):
-    SCENARIOS.register(f"evgrid/{_name}-parallel", "cps_lirl.envs.evgrid_pz:EVGridParallelEnv",
+    SCENARIOS.register(f"evgrid/{_name}-parallel", "cps_lirl.domains.evgrid.parallel:EVGridParallelEnv",
                        scenario=f"evgrid/{_name}", domain="evgrid",
                        description=f"evgrid/{_name}, one agent per charger (PettingZoo), one joint projection")
 for _name, _net, _rou, _desc in (
         ("grid3x5", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5.rou.xml", "SUMO 3x5 grid, 15 signals, ~3,000 veh/h"),
         ("grid3x5-heavy", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5-heavy.rou.xml", "SUMO 3x5 grid, ~4,000 veh/h"),
         ("spider", "spider/spider.net.xml", "spider/spider.rou.xml", "SUMO spider network, 11 signals, ~2,000 veh/h")):
-    SCENARIOS.register(f"traffic/{_name}", "cps_lirl.envs.traffic:make_traffic", net=f"sumo/{_net}",
+    SCENARIOS.register(f"traffic/{_name}", "cps_lirl.domains.traffic.env:make_traffic", net=f"sumo/{_net}",
                        routes=f"sumo/{_rou}", scenario_name=f"traffic/{_name}", domain="traffic",
                        description=f"{_desc} (libsumo, PettingZoo)")
-SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.envs.traffic:make_traffic", net="sumo/grid3x5/grid3x5.net.xml",
+SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.domains.traffic.env:make_traffic", net="sumo/grid3x5/grid3x5.net.xml",
                    routes="sumo/grid3x5/grid3x5.rou.xml", scenario_name="traffic/grid3x5-central", central=True,
                    domain="traffic", description="SUMO 3x5 grid, single-agent Gymnasium view (joint action)")
-SCENARIOS.register("traffic", "cps_lirl.envs.traffic:make_traffic", scenario_name="traffic", domain="traffic",
+SCENARIOS.register("traffic", "cps_lirl.domains.traffic.env:make_traffic", scenario_name="traffic", domain="traffic",
                    description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml")
-POLICIES.register("fixed-time", "cps_lirl.planners.traffic:FixedTimePolicy", domain="traffic",
+POLICIES.register("fixed-time", "cps_lirl.domains.traffic.controllers:FixedTimePolicy", domain="traffic",
                   description="SUMO's own fixed-time program (raw, no override)")
-POLICIES.register("actuated", "cps_lirl.planners.traffic:ActuatedPolicy", domain="traffic",
+POLICIES.register("actuated", "cps_lirl.domains.traffic.controllers:ActuatedPolicy", domain="traffic",
                   description="SUMO's actuated program from <net>.actuated.add.xml (raw)")
-POLICIES.register("max-pressure", "cps_lirl.planners.traffic:MaxPressurePolicy", domain="traffic",
+POLICIES.register("max-pressure", "cps_lirl.domains.traffic.controllers:MaxPressurePolicy", domain="traffic",
                   description="max-pressure phase, min-green steps (projected)")
-POLICIES.register("greedy", "cps_lirl.planners.traffic:GreedyPolicy", domain="traffic",
+POLICIES.register("greedy", "cps_lirl.domains.traffic.controllers:GreedyPolicy", domain="traffic",
                   description="longest queue served, min-green steps (projected)")
 
 # --- agents ----------------------------------------------------------------------------------
@@ -201,25 +201,25 @@ POLICIES.register("zero-latent", "cps_lirl.agents.policies:ZeroLatentPolicy",
                   description="the latent 0 through the projection: the domain's default decision")
 POLICIES.register("raw-random", "cps_lirl.agents.policies:RawRandomPolicy",
                   description="uniform random raw actions, unprojected; violations counted")
-POLICIES.register("uncontrolled", "cps_lirl.planners.evgrid:UncontrolledPolicy", domain="evgrid",
+POLICIES.register("uncontrolled", "cps_lirl.domains.evgrid.controllers:UncontrolledPolicy", domain="evgrid",
                   description="first come, maximum power, executed raw (shows what the limits prevent)")
-POLICIES.register("equal-share", "cps_lirl.planners.evgrid:EqualSharePolicy", domain="evgrid",
+POLICIES.register("equal-share", "cps_lirl.domains.evgrid.controllers:EqualSharePolicy", domain="evgrid",
                   description="plug in every car that fits, max-min fair power (projected)")
-POLICIES.register("edf", "cps_lirl.planners.evgrid:EDFPolicy", domain="evgrid",
+POLICIES.register("edf", "cps_lirl.domains.evgrid.controllers:EDFPolicy", domain="evgrid",
                   description="earliest departure first (projected)")
-POLICIES.register("llf", "cps_lirl.planners.evgrid:LLFPolicy", domain="evgrid",
+POLICIES.register("llf", "cps_lirl.domains.evgrid.controllers:LLFPolicy", domain="evgrid",
                   description="least laxity first (projected)")
-POLICIES.register("offline-optimal", "cps_lirl.planners.evgrid:OfflineOptimalPolicy", domain="evgrid",
+POLICIES.register("offline-optimal", "cps_lirl.domains.evgrid.controllers:OfflineOptimalPolicy", domain="evgrid",
                   description="perfect knowledge of the day: MILP over the horizon (HiGHS), replayed")
-POLICIES.register("energy-opt", "cps_lirl.planners.assembly:EnergyOptPolicy", domain="assembly",
+POLICIES.register("energy-opt", "cps_lirl.domains.assembly.planners:EnergyOptPolicy", domain="assembly",
                   description="hierarchical: energy-optimal trajectories, then CP-SAT makespan schedule")
-POLICIES.register("time-opt", "cps_lirl.planners.assembly:TimeOptPolicy", domain="assembly",
+POLICIES.register("time-opt", "cps_lirl.domains.assembly.planners:TimeOptPolicy", domain="assembly",
                   description="hierarchical: time-optimal trajectories, then CP-SAT makespan schedule")
-POLICIES.register("cpsat-ref", "cps_lirl.planners.assembly:CPSatRefPolicy", domain="assembly",
+POLICIES.register("cpsat-ref", "cps_lirl.domains.assembly.planners:CPSatRefPolicy", domain="assembly",
                   description="CP-SAT over allocation, sequencing and 8+ trajectory modes; weighted objective, bound, gap")
-POLICIES.register("dispatch", "cps_lirl.planners.assembly:DispatchPolicy", domain="assembly",
+POLICIES.register("dispatch", "cps_lirl.domains.assembly.planners:DispatchPolicy", domain="assembly",
                   description="non-delay FIFO dispatching at energy-optimal trajectories")
-POLICIES.register("line0-first", "cps_lirl.planners.assembly:LineFirstPolicy", domain="assembly",
+POLICIES.register("line0-first", "cps_lirl.domains.assembly.planners:LineFirstPolicy", domain="assembly",
                   description="elevator plant rule: fill line 0 first, fixed nominal speed (--policy-opt speed=...)")
 
 

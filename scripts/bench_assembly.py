@@ -32,7 +32,7 @@ from collections import Counter
 
 import numpy as np
 
-from cps_lirl.envs.assembly import AssemblyEnv
+from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.projection.projector import decode_block, sanitize_latent
 from cps_lirl.projection.reference import slsqp_projection as slsqp
 

@@ -46,7 +46,7 @@ from collections import Counter
 
 import numpy as np
 
-from cps_lirl.envs.evgrid import EVGridEnv
+from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.projection.projector import Projector, decode_block
 from cps_lirl.projection.reference import slsqp_projection as slsqp
 

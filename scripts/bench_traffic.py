@@ -82,7 +82,7 @@ def main() -> None:
     import tempfile
 
     from cps_lirl.registry import SCENARIOS
-    from cps_lirl.envs.traffic import _resolve
+    from cps_lirl.domains.traffic.env import _resolve
 
     kw = SCENARIOS.entry(args.scenario).kwargs
     net, routes = str(_resolve(kw["net"])), str(_resolve(kw["routes"]))

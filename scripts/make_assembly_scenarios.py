@@ -19,8 +19,8 @@ import logging
 from pathlib import Path
 
 
-from cps_lirl.envs.assembly import rollout_statistics
-from cps_lirl.experiments.io import atomic_write_json
+from cps_lirl.domains.assembly.env import rollout_statistics
+from cps_lirl.io import atomic_write_json
 
 HOME = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]
 # Each operation fetches its part at "pick" (approach, unloaded) and brings it to "goal" (transfer,

@@ -8,13 +8,13 @@ Writes ``scenarios/assembly/elevator-pilot.json`` (the 5-workpiece pilot order) 
 ``scenarios/assembly/elevator-<N>.json`` for every other ``--jobs`` entry. The line definition
 (below) is the pilot's; a larger order is the same line with more workpieces. The registry also
 accepts ``assembly/elevator-<N>`` for any N >= 1 without a file: it builds it from the pilot file the
-same way (:func:`cps_lirl.envs.assembly.elevator_scenario`), with statistics from fewer rollouts.
+same way (:func:`cps_lirl.domains.assembly.env.elevator_scenario`), with statistics from fewer rollouts.
 
 The plant (paper, field study): two parallel lines; each line has one hanging-plate workcell with
 two industrial robots and one assembly machine; every workpiece needs O1 (tension-spring-bracket
 assembly), O2 (door-lock assembly), O3 (hanging-plate transfer), in order, all on the line it was
 assigned to (``"routing": "same_workcell"``). Our model of one operation (see
-:class:`cps_lirl.envs.assembly.CellMotion`): both arms (UR10 from example-robot-data, mounted facing
+:class:`cps_lirl.domains.assembly.env.CellMotion`): both arms (UR10 from example-robot-data, mounted facing
 each other across the machine's fixture, so arm B's base angles mirror arm A's) make their own
 motion from where they stand: an unloaded approach to their part's pick pose, a loaded transfer to
 its place pose at the fixture; then the machine works for ``machine_s`` seconds (pressing the
@@ -31,7 +31,7 @@ out below.
 
 The normalisation statistics (mean and standard deviation of makespan [s] and energy [J]) come from
 random feasible rollouts: the ``random`` policy (uniform latent through the projection) with seeds
-``0..episodes-1`` (:func:`cps_lirl.envs.assembly.rollout_statistics`, the same procedure as
+``0..episodes-1`` (:func:`cps_lirl.domains.assembly.env.rollout_statistics`, the same procedure as
 ``scripts/make_assembly_scenarios.py``).
 """
 
@@ -41,8 +41,8 @@ import argparse
 import logging
 from pathlib import Path
 
-from cps_lirl.envs.assembly import rollout_statistics
-from cps_lirl.experiments.io import atomic_write_json
+from cps_lirl.domains.assembly.env import rollout_statistics
+from cps_lirl.io import atomic_write_json
 
 HOME_A = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]
 HOME_B = [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]

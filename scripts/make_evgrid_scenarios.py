@@ -27,7 +27,7 @@ import argparse
 import logging
 from pathlib import Path
 
-from cps_lirl.experiments.io import atomic_write_json
+from cps_lirl.io import atomic_write_json
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "scenarios" / "evgrid"
@@ -142,7 +142,7 @@ def main() -> None:
         path = atomic_write_json(OUT / f"{name}.json", make())
         logging.info("wrote %s", path.relative_to(ROOT))
         if args.check:
-            from cps_lirl.envs.evgrid import load_station
+            from cps_lirl.domains.evgrid.env import load_station
 
             st = load_station(path)
             g = st.grid

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from cps_lirl.envs.assembly import AssemblyEnv, CellMotion, elevator_episodes, elevator_scenario
-from cps_lirl.envs.assembly_scenario import parse_scenario
+from cps_lirl.domains.assembly.env import AssemblyEnv, CellMotion, elevator_episodes, elevator_scenario
+from cps_lirl.domains.assembly.scenario import parse_scenario
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.experiments.run import evaluate
 from cps_lirl.paths import scenario_file
-from cps_lirl.planners.assembly import LineFirstPolicy
+from cps_lirl.domains.assembly.planners import LineFirstPolicy
 from cps_lirl.registry import SCENARIOS, make
 
 PILOT = "assembly/elevator-pilot"

@@ -10,8 +10,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import cps_lirl
-from cps_lirl.envs.assembly import AssemblyEnv
-from cps_lirl.envs.assembly_scenario import load_scenario, parse_scenario
+from cps_lirl.domains.assembly.env import AssemblyEnv
+from cps_lirl.domains.assembly.scenario import load_scenario, parse_scenario
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.paths import scenario_file
 from cps_lirl.registry import register_gymnasium, scenario_names

@@ -8,12 +8,12 @@ import json
 import numpy as np
 import pytest
 
-from cps_lirl.envs.assembly import AssemblyEnv
-from cps_lirl.envs.assembly_scenario import N_OPS, parse_scenario
+from cps_lirl.domains.assembly.env import AssemblyEnv
+from cps_lirl.domains.assembly.scenario import N_OPS, parse_scenario
 from cps_lirl.experiments.run import evaluate
 from cps_lirl.paths import scenario_file
-from cps_lirl.planners.assembly import CPSatRefPolicy, TimeOptPolicy, solve_schedule
-from cps_lirl.planners.assembly_modes import mode_table
+from cps_lirl.domains.assembly.planners import CPSatRefPolicy, TimeOptPolicy, solve_schedule
+from cps_lirl.domains.assembly.modes import mode_table
 from cps_lirl.registry import POLICIES
 
 PLANNERS = ("energy-opt", "time-opt", "cpsat-ref", "dispatch")

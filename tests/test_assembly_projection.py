@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from cps_lirl.envs.assembly import AssemblyEnv
+from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.projection.projector import decode_block, sanitize_latent
 
 SCALES = ["assembly/J10R3", "assembly/J20R3", "assembly/J50R5", "assembly/J100R5"]

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cps_lirl.envs.assembly import AssemblyEnv
-from cps_lirl.envs.assembly_scenario import N_OPS
+from cps_lirl.domains.assembly.env import AssemblyEnv
+from cps_lirl.domains.assembly.scenario import N_OPS
 from cps_lirl.errors import ConfigError
 from cps_lirl.experiments.robustness import coverage, distribution
 

@@ -176,7 +176,7 @@ def test_a_scenario_file_path_works_and_a_malformed_one_names_the_field(tmp_path
 
 
 def test_zero_latent_policy_is_the_latent_zero_through_the_projection():
-    from cps_lirl.envs.assembly import AssemblyEnv
+    from cps_lirl.domains.assembly.env import AssemblyEnv
 
     res = evaluate("assembly/J10R3", policy="zero-latent", episodes=1, seed=7, alpha=0.5).summary()["mean"]
     env = AssemblyEnv("assembly/J10R3", alpha=0.5)

@@ -16,7 +16,7 @@ from gymnasium.utils.env_checker import check_env
 from scipy.optimize import linprog
 
 from cps_lirl.cli import main
-from cps_lirl.envs.evgrid import EVGridEnv, load_station, parse_station, read_sessions
+from cps_lirl.domains.evgrid.env import EVGridEnv, load_station, parse_station, read_sessions
 from cps_lirl.errors import ConfigError
 from cps_lirl.experiments.run import run_episode
 from cps_lirl.paths import scenario_file
@@ -119,7 +119,7 @@ def test_lp_vertices_that_push_single_rows_to_their_bounds_are_safe():
 def test_compiled_block_equals_its_numpy_definition():
     """The block kernel (packed constants, packed result, plain loops) against the definitions written with numpy:
     ``upper_bounds``, ``GridModel.rhs``, the columns of ``A_full``, a strictly feasible anchor, the features."""
-    from cps_lirl.logic.evgrid import cars_after
+    from cps_lirl.domains.evgrid.spec import cars_after
     from cps_lirl.projection.qp import QPProjector, first_paths
 
     env = make("evgrid/large")
@@ -530,4 +530,4 @@ def test_highs_banner_stays_off_standard_output():
 
     # the control: a plain Highs prints its banner on standard output (so the check below can fail)
     assert "HiGHS" in stdout_of("__import__('highspy').Highs()")
-    assert stdout_of("__import__('cps_lirl.planners._highs', fromlist=['x']).quiet_highs()") == "before\nafter\n"
+    assert stdout_of("__import__('cps_lirl.domains.evgrid._highs', fromlist=['x']).quiet_highs()") == "before\nafter\n"

@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cps_lirl.envs.evgrid import EVGridEnv
-from cps_lirl.envs.evgrid_pz import EVGridParallelEnv
+from cps_lirl.domains.evgrid.env import EVGridEnv
+from cps_lirl.domains.evgrid.parallel import EVGridParallelEnv
 from cps_lirl.errors import ConfigError
-from cps_lirl.logic.evgrid import EVSpec
+from cps_lirl.domains.evgrid.spec import EVSpec
 from cps_lirl.projection.projector import Preference
 from cps_lirl.registry import make
 

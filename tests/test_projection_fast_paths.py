@@ -197,7 +197,7 @@ def test_projection_on_random_instances_matches_exact_reference(kind):
 
 
 def test_evgrid_blocks_match_slsqp_and_exact_reference():
-    from cps_lirl.envs.evgrid import EVGridEnv
+    from cps_lirl.domains.evgrid.env import EVGridEnv
     from cps_lirl.projection.projector import decode_block, sanitize_latent
 
     env = EVGridEnv("evgrid/large", horizon=288)
@@ -272,7 +272,7 @@ def test_best_options_ties_go_to_the_lowest_resource_and_index():
 
 
 def test_compiled_latent_sanitiser_and_ev_decoder_equal_their_numpy_definitions():
-    from cps_lirl.logic.evgrid import N_CONTINUOUS, _decode_powers
+    from cps_lirl.domains.evgrid.spec import N_CONTINUOUS, _decode_powers
     from cps_lirl.projection.projector import sanitize_latent
 
     rng = np.random.default_rng(4)
@@ -294,7 +294,7 @@ def test_compiled_latent_sanitiser_and_ev_decoder_equal_their_numpy_definitions(
 
 def test_evgrid_projects_the_connected_cars_powers_when_no_pair_is_chosen():
     """``blocks_without_pairs``: with nobody waiting, the projector still opens and projects the power block."""
-    from cps_lirl.envs.evgrid import EVGridEnv
+    from cps_lirl.domains.evgrid.env import EVGridEnv
 
     env = EVGridEnv("evgrid/default")
     env.reset(seed=3)

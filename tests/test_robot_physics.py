@@ -1,4 +1,4 @@
-"""Tests of the UR5 trajectory physics (cps_lirl.physics.robot)."""
+"""Tests of the UR5 trajectory physics (cps_lirl.domains.assembly.robot)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from scipy.interpolate import BSpline  # noqa: E402
 
-from cps_lirl.physics.robot import (  # noqa: E402
+from cps_lirl.domains.assembly.robot import (  # noqa: E402
     ArmModel,
     MotorModel,
     PathDynamics,

@@ -12,7 +12,7 @@ import pytest
 
 pytest.importorskip("libsumo")
 
-from cps_lirl.envs.subproc import SubprocEnvError, SubprocEnvs  # noqa: E402
+from cps_lirl.experiments.subproc import SubprocEnvError, SubprocEnvs  # noqa: E402
 from cps_lirl.experiments.run import RunConfig, build_env, run_episode, run_episodes, train  # noqa: E402
 
 SCEN = "traffic/grid3x5"

@@ -11,9 +11,9 @@ import pytest
 
 pytest.importorskip("libsumo")
 
-from cps_lirl.envs.traffic import TrafficEnv, make_traffic  # noqa: E402
-from cps_lirl.logic.traffic import PhaseTable, SignalMonitor, SignalRules  # noqa: E402
-from cps_lirl.physics.sumo_net import SumoInputError, read_network  # noqa: E402
+from cps_lirl.domains.traffic.env import TrafficEnv, make_traffic  # noqa: E402
+from cps_lirl.domains.traffic.spec import PhaseTable, SignalMonitor, SignalRules  # noqa: E402
+from cps_lirl.domains.traffic.network import SumoInputError, read_network  # noqa: E402
 
 NET = "sumo/grid3x5/grid3x5.net.xml"
 ROU = "sumo/grid3x5/grid3x5.rou.xml"
@@ -153,7 +153,7 @@ def test_bad_input_before_sumo_starts(tmp_path):
 def test_sumo_error_mid_run_ends_the_run_with_a_message(monkeypatch):
     import libsumo
 
-    from cps_lirl.envs.traffic import SumoRunError
+    from cps_lirl.domains.traffic.env import SumoRunError
 
     env = make_traffic(NET, ROU, horizon=60)
     try:

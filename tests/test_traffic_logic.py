@@ -10,8 +10,8 @@ import pytest
 pytest.importorskip("sumolib")
 
 from cps_lirl.logic.spec import Checker  # noqa: E402
-from cps_lirl.logic.traffic import PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec  # noqa: E402
-from cps_lirl.physics.sumo_net import SumoInputError, read_network  # noqa: E402
+from cps_lirl.domains.traffic.spec import PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec  # noqa: E402
+from cps_lirl.domains.traffic.network import SumoInputError, read_network  # noqa: E402
 from cps_lirl.projection.projector import Projector  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,7 +50,7 @@ def test_sumo_programs_show_no_violation(table, spider_table):
 
 
 def test_monitor_counts_each_rule(table):
-    from cps_lirl.physics.sumo_net import transition
+    from cps_lirl.domains.traffic.network import transition
 
     g0, g1, g2, g3 = table.inter.greens
     ((y02, _),) = transition(g0, g2, 3, 0)
@@ -86,7 +86,7 @@ def test_monitor_counts_each_rule(table):
 def test_monitor_all_red_on_spider(spider_table):
     tab = spider_table
     a, b = tab.inter.greens[0], tab.inter.greens[-1]
-    from cps_lirl.physics.sumo_net import transition
+    from cps_lirl.domains.traffic.network import transition
 
     good = transition(a, b, tab.yellow_s, tab.allred_s)
     assert [d for _, d in good] == [3, 2]

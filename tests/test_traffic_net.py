@@ -9,7 +9,7 @@ import pytest
 
 pytest.importorskip("sumolib")
 
-from cps_lirl.physics.sumo_net import (  # noqa: E402
+from cps_lirl.domains.traffic.network import (  # noqa: E402
     SumoInputError, candidate_phases, check_routes, classify, green_of, read_network, transition, YELLOW,
 )
 

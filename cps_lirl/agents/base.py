@@ -199,7 +199,7 @@ class Agent(abc.ABC):
         replay buffer; on-policy agents learn only from their own policy's episodes and ignore it."""
 
     def save(self, path: str | Path) -> None:
-        from cps_lirl.experiments.io import atomic_write_bytes
+        from cps_lirl.io import atomic_write_bytes
         import io
 
         buf = io.BytesIO()

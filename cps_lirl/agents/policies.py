@@ -4,7 +4,7 @@ A *policy* is anything with ``reset(env, seed)`` and ``act(env, obs, agent=None)
 ``agent`` the PettingZoo agent id in multi-agent envs, else None); ``act`` returns what the
 environment's ``step`` takes: a latent (projected), a raw action (for a raw-mode env), or a
 :class:`~cps_lirl.projection.Preference` (a baseline's wish, projected so it stays legal).
-Domain baselines (dispatching rules, max-pressure, EDF, ...) live in :mod:`cps_lirl.planners` and
+Domain baselines (dispatching rules, max-pressure, EDF, ...) live in the domain packages (:mod:`cps_lirl.domains`) and
 follow the same contract.  A policy that needs the env built in a particular mode says so in
 ``env_options`` (e.g. ``{"projection": "raw"}``).
 """

@@ -43,7 +43,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
+from cps_lirl.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.experiments.pool import run_cells
 from cps_lirl.registry import AGENTS, SCENARIOS

@@ -4,7 +4,7 @@
 --episodes-train 100 --eval-episodes 30 --out DIR``
 
 Perturbations are the env options ``time_noise`` (process-time noise, sigma = s * mu) and
-``breakdown_p`` (workcell breakdowns per operation start); see :class:`~cps_lirl.envs.assembly.AssemblyEnv`.
+``breakdown_p`` (workcell breakdowns per operation start); see :class:`~cps_lirl.domains.assembly.env.AssemblyEnv`.
 A *level* is one of them at one value (``noise0.3``, ``fail0.05``); ``clean`` is neither.
 
 * Training: per seed, the agent is trained clean once, and once per level on the perturbed env
@@ -41,7 +41,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from cps_lirl.errors import ConfigError, check_alpha
-from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.registry import AGENTS
 
@@ -191,7 +191,7 @@ def _cost(e: dict[str, float], alpha: float, norm: tuple[float, float, float, fl
 
 def summarise(out: str | Path) -> list[dict[str, Any]]:
     """Write ``results.csv``, ``results.md`` and ``distributions.png`` from ``cells/``."""
-    from cps_lirl.envs.assembly import resolve_scenario
+    from cps_lirl.domains.assembly.env import resolve_scenario
     from cps_lirl.experiments.sweep import _norm
 
     out = Path(out)

@@ -34,7 +34,7 @@ import numpy as np
 from cps_lirl.agents.base import Agent, Transition
 from cps_lirl.agents.search import check_search
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.io import atomic_write_json, atomic_write_text
+from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -201,7 +201,7 @@ def run_episode(env: Any, act: Any, seed: int, observe: Any = None) -> dict[str,
 
 
 def run_episodes(envs: Any, act: Any, seeds: list[int], observe: Any = None) -> list[dict[str, float]]:
-    """One episode per seed on subprocess envs (:class:`~cps_lirl.envs.subproc.SubprocEnvs`), in lockstep.
+    """One episode per seed on subprocess envs (:class:`~cps_lirl.experiments.subproc.SubprocEnvs`), in lockstep.
 
     Every child steps at once; the parent answers them in env order (its transitions, then its next
     actions), so the result depends only on the seeds and the agent. ``observe`` gets stream
@@ -462,7 +462,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
                 save_checkpoint(run_dir, agent, ep + 1)
     else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
-        from cps_lirl.envs.subproc import SubprocEnvs
+        from cps_lirl.experiments.subproc import SubprocEnvs
 
         env.close()
         with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:

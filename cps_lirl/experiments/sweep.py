@@ -39,7 +39,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.experiments.pool import run_cells
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
@@ -113,7 +113,7 @@ def _check_per_scale(cfg: SweepConfig, name: str, least: int) -> None:
 
 
 #: planners whose plan does not depend on alpha (their model minimises the makespan): planned once per
-#: scale and reused at every alpha (``plan_file`` of :class:`~cps_lirl.planners.assembly.PlanPolicy`)
+#: scale and reused at every alpha (``plan_file`` of :class:`~cps_lirl.domains.assembly.planners.PlanPolicy`)
 ALPHA_FREE = ("energy-opt", "time-opt")
 
 
@@ -258,7 +258,7 @@ def weighted_cost(m: dict[str, float], alpha: float, norm: tuple[float, float, f
 
 
 def _norm(scale: str) -> tuple[float, float, float, float]:
-    from cps_lirl.envs.assembly import resolve_scenario
+    from cps_lirl.domains.assembly.env import resolve_scenario
 
     n = resolve_scenario(f"assembly/{scale}").normalisation
     return (n.makespan_mean, n.makespan_std, n.energy_mean, n.energy_std)

@@ -781,7 +781,7 @@ class PathDynamics:
     def best_shape(self, T: float, z0: FloatArray, maxiter: int = 60) -> tuple[FloatArray, float]:
         """The least-energy shape at fixed duration ``T`` (SLSQP from the feasible ``z0``): ``(shape, energy)``.
 
-        Never worse than ``z0``; the planners' mode tables (:mod:`cps_lirl.planners.assembly_modes`) use it too.
+        Never worse than ``z0``; the planners' mode tables (:mod:`cps_lirl.domains.assembly.modes`) use it too.
         """
         A, b = self.polytope()
         Az, bz = A[:, 1:], b - A[:, 0] * T

@@ -6,9 +6,9 @@ Description:
     are plugged into compatible free chargers (several at once: a linear assignment) and every
     plugged-in car gets a power set-point. A car leaves when its requested energy is delivered or at
     its departure; a waiting car leaves unserved after ``max_wait_minutes`` (or at its departure).
-    The chargers hang on a radial feeder behind one transformer (:mod:`cps_lirl.physics.feeder`);
+    The chargers hang on a radial feeder behind one transformer (:mod:`cps_lirl.domains.evgrid.feeder`);
     the limits -- transformer kVA, charger current, cable ampacity, bus voltage band, the car's own
-    maximum power and remaining energy -- are declared in :mod:`cps_lirl.logic.evgrid`, enforced by
+    maximum power and remaining energy -- are declared in :mod:`cps_lirl.domains.evgrid.spec`, enforced by
     the projection (one QP over all set-points, LinDistFlow rows with a certified margin) and
     checked on the *nonlinear* power flow by the independent checker. Steps in which nothing can be
     decided (no car plugged in and no feasible plug-in) are simulated without asking the agent.
@@ -16,7 +16,7 @@ Description:
 Hybrid action (lirl mode):
     latent ``z in [-1, 1]^12``: 7 weights over per-(car, charger) features (a pair is plugged in
     where its score is positive) and 5 weights over per-car features decoded into preliminary
-    set-points (see :class:`~cps_lirl.logic.evgrid.EVSpec`); the latent size does not depend on the
+    set-points (see :class:`~cps_lirl.domains.evgrid.spec.EVSpec`); the latent size does not depend on the
     station. ``z`` is a correction to the spec's default latent ``EVSpec.LATENT_PRIOR`` (``z = 0``:
     plug a waiting car into a charger where the pair scores above 0 -- large charger power, acceptance
     delivered, waited long -- and ask every connected car for more than full power, earliest departure
@@ -96,9 +96,9 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.errors import ConfigError, UserError
-from cps_lirl.logic.evgrid import ChargerData, EVSpec, EVState, GridModel, StationLogic, cars_after, full_power
+from cps_lirl.domains.evgrid.spec import ChargerData, EVSpec, EVState, GridModel, StationLogic, cars_after, full_power
 from cps_lirl.logic.spec import Checker, HybridAction
-from cps_lirl.physics.feeder import Feeder
+from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.projection.projector import Preference, ProjectionResult, Projector
 
 SLACK_BUS = "grid"
@@ -216,7 +216,7 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
         raise ConfigError(where, "<root>", "is not a JSON object")
     for key in ("name", "grid", "chargers", "base_load", "tariff", "selling_price_per_kwh", "connectors", "arrivals"):
         if key not in data:
-            raise ConfigError(where, key, "is missing", "see cps_lirl/envs/evgrid.py")
+            raise ConfigError(where, key, "is missing", "see cps_lirl/domains/evgrid/env.py")
     name = str(data["name"])
     tm = data.get("time", {}) or {}
     step_minutes = _num(where, "time.step_minutes", tm.get("step_minutes", 5), lo=0.0, hi=60.0, lo_open=True)
@@ -915,7 +915,7 @@ class EVGridEnv(gym.Env):
             "lines": [{"from": ln["from"], "to": ln["to"], "ampacity_a": ln["ampacity_a"]} for ln in st.lines],
             "nominal_voltage_kv": st.feeder.v_base_kv,
             "notes": ("limits checked on the nonlinear backward/forward sweep; the projection uses LinDistFlow rows "
-                      "with margins from a bound on the dropped loss terms (cps_lirl/logic/evgrid.py); "
+                      "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/spec.py); "
                       "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor)"),
         }
 
@@ -923,7 +923,7 @@ class EVGridEnv(gym.Env):
         """Write ``charging.csv``, ``feeder.csv``, ``limits.json``, ``metrics.json``, ``sessions.csv`` and the
         station file of the most recent episode. Everything is rendered first, then each file is written
         atomically (temp file + ``os.replace``)."""
-        from cps_lirl.experiments.io import atomic_write_bytes
+        from cps_lirl.io import atomic_write_bytes
 
         if self.state is None:
             raise UserError("export_record: no episode has been run")

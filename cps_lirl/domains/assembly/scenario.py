@@ -177,7 +177,7 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
         raise ConfigError(where, "<root>", "is not a JSON object", "an object with jobs, operations, workcells")
     for key in ("name", "jobs", "operations", "workcells"):
         if key not in data:
-            raise ConfigError(where, key, "is missing", "see cps_lirl/envs/assembly_scenario.py")
+            raise ConfigError(where, key, "is missing", "see cps_lirl/domains/assembly/scenario.py")
     jobs = data["jobs"]
     if not isinstance(jobs, int) or isinstance(jobs, bool) or not (1 <= jobs <= 10_000):
         raise ConfigError(where, "jobs", f"is {jobs!r}", "an integer in [1, 10000]")

@@ -1,6 +1,6 @@
 """A session-based upper bound on a day's EV-station revenue (Dantzig-Wolfe / Lagrangian).
 
-The compact offline model (:func:`cps_lirl.planners.evgrid.solve_offline`) is weak as an LP: a car
+The compact offline model (:func:`cps_lirl.domains.evgrid.controllers.solve_offline`) is weak as an LP: a car
 may occupy a fraction of a charger, and a half-full car may free half of its charger
 (``E (o[t-1] - o[t]) <= e[t-1]``). This bound keeps each car's own rules integral and relaxes only
 what couples the cars:
@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cps_lirl._jit import njit
-from cps_lirl.planners._highs import quiet_highs
+from cps_lirl.domains.evgrid._highs import quiet_highs
 
 log = logging.getLogger(__name__)
 
@@ -123,7 +123,7 @@ class _Day:
 
 
 def _day(e) -> _Day:  # noqa: ANN001 - the EVGridEnv
-    from cps_lirl.planners.evgrid import charger_groups
+    from cps_lirl.domains.evgrid.controllers import charger_groups
 
     st, s = e.station, e.state
     grid = st.grid
@@ -203,7 +203,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     Column generation for at most ``rounds`` rounds or ``time_limit`` seconds; the bound is valid
     whenever it stops (``converged`` says whether it reached the Dantzig-Wolfe bound).
     """
-    from cps_lirl.planners.evgrid import _env
+    from cps_lirl.domains.evgrid.controllers import _env
 
     t0 = time.perf_counter()
     d = _day(_env(env))

@@ -3,7 +3,7 @@
 Declared once here, read by the projector (masks, the green-time block) and by the checkers:
 
 * ``conflict``: no two conflicting links green at once.  The foe / yield relation comes from the
-  network (:mod:`cps_lirl.physics.sumo_net`); candidate phases include compositions (pairwise
+  network (:mod:`cps_lirl.domains.traffic.network`); candidate phases include compositions (pairwise
   unions of program greens) that do conflict, and the mask removes them.
 * ``yellow`` / ``all_red``: every link that loses green shows yellow for at least the network's
   yellow time (never shorter than ``SignalRules.yellow_s``), then red for the network's all-red
@@ -37,7 +37,7 @@ import numpy as np
 from cps_lirl.logic.spec import (
     Block, Candidates, ContinuousConstraint, DiscreteConstraint, HybridAction, HybridSpec,
 )
-from cps_lirl.physics.sumo_net import (
+from cps_lirl.domains.traffic.network import (
     MAJOR, MINOR, YELLOW, Intersection, SumoInputError, candidate_phases, classify, conflict_matrix, green_of,
 )
 

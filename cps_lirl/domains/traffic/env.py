@@ -8,11 +8,11 @@ Description:
     which some intersection's green ends (agents not at a decision point this step have their action
     ignored; ``info[agent]["decision"]`` says which ones decided).
     Phases, controlled links and the foe relation are read from the network file
-    (:mod:`cps_lirl.physics.sumo_net`); the rules are :mod:`cps_lirl.logic.traffic`.
+    (:mod:`cps_lirl.domains.traffic.network`); the rules are :mod:`cps_lirl.domains.traffic.spec`.
 
 Hybrid action (lirl mode, per agent):
     latent ``z in [-1, 1]^7``: 6 weights over each candidate phase's features
-    (:data:`cps_lirl.logic.traffic.FEATURES`) choose the phase (constrained argmax: conflicting
+    (:data:`cps_lirl.domains.traffic.spec.FEATURES`) choose the phase (constrained argmax: conflicting
     phases, an over-long keep and phases that would starve a movement past ``max_red`` are masked),
     ``z[6]`` is decoded into ``[min_green, max_green]``, projected onto the phase's green-time
     interval ``[lb, ub]`` (grid-compatible, ``ub`` bounded by max green and the max-red schedule) and
@@ -42,7 +42,7 @@ Episode end:
 Metrics (RESCO conventions, ``info[agent]["episode_metrics"]`` at the end): ``delay`` (mean
 tripinfo timeLoss + departDelay of arrived vehicles), ``trip_time``, ``waiting_time``, ``queue``
 (halting vehicles per intersection, sampled every 10 s), ``throughput`` (arrived veh/h),
-``violations`` (counted by the :class:`~cps_lirl.logic.traffic.SignalMonitor` from the states
+``violations`` (counted by the :class:`~cps_lirl.domains.traffic.spec.SignalMonitor` from the states
 SUMO shows every second) and one ``violations/<rule>`` per rule.
 
 Arguments:
@@ -75,8 +75,8 @@ from pettingzoo import ParallelEnv
 
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.logic.spec import Checker, HybridAction
-from cps_lirl.logic.traffic import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
-from cps_lirl.physics.sumo_net import SumoInputError, check_routes, green_of, read_network, transition
+from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
+from cps_lirl.domains.traffic.network import SumoInputError, check_routes, green_of, read_network, transition
 from cps_lirl.projection.projector import Preference, Projector
 
 SIGNALS = ("agent", "fixed-time", "actuated")
@@ -510,7 +510,7 @@ class TrafficEnv(ParallelEnv):
     # -- record ------------------------------------------------------------------------------------------
     def export_record(self, directory: str | Path) -> list[Path]:
         """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json`` and the network."""
-        from cps_lirl.experiments.io import atomic_write_json, atomic_write_text
+        from cps_lirl.io import atomic_write_json, atomic_write_text
 
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)

@@ -16,14 +16,14 @@ Continuous (one block over the power set-points of every connected car, in kW, g
 
 How the grid limits become linear rows, and the margin that makes them safe under the exact flow
 ----------------------------------------------------------------------------------------------------
-The projection uses LinDistFlow (:class:`~cps_lirl.physics.feeder.Feeder`); the checker solves the
+The projection uses LinDistFlow (:class:`~cps_lirl.domains.evgrid.feeder.Feeder`); the checker solves the
 nonlinear backward/forward sweep.  LinDistFlow drops the losses, and every term it drops *lowers*
 voltages and *raises* flows, so each row carries a margin computed from bounds on the branch currents
 (``i_max`` per branch = the smaller of the branch's own limit and ``(sum(|S| of what hangs below) + the
 losses strictly below with every branch at its limit) / v_lo`` with the set-points at their upper bounds):
 
 * voltage, bus ``j``: ``U_lin_j - du_j >= v_lo^2`` with ``du`` from
-  :meth:`~cps_lirl.physics.feeder.Feeder.linearisation_error_bound` (``2 (r dP + x dQ)`` of the losses
+  :meth:`~cps_lirl.domains.evgrid.feeder.Feeder.linearisation_error_bound` (``2 (r dP + x dQ)`` of the losses
   below each branch on the path, plus ``|z|^2 i_max^2``).  Only leaf buses need a row: with loads only,
   a child's linear voltage and margin are never better than its parent's.  The upper band needs no row:
   the exact voltage is below the linear one, which is below the slack's.
@@ -66,7 +66,7 @@ from cps_lirl.logic.spec import (
     _bounds_error,
     as_vector,
 )
-from cps_lirl.physics.feeder import SQRT3, Feeder
+from cps_lirl.domains.evgrid.feeder import SQRT3, Feeder
 from cps_lirl.projection.projector import sanitize_latent
 from cps_lirl.projection.qp import first_paths
 
@@ -535,7 +535,7 @@ class GridModel:
     def margins(self, t: int, ub_kw: np.ndarray) -> np.ndarray:
         """Per-row margin (pu, in row units) that makes the linear rows safe for the exact flow.
 
-        The bound of :meth:`~cps_lirl.physics.feeder.Feeder.linearisation_error_bound` is linear in the
+        The bound of :meth:`~cps_lirl.domains.evgrid.feeder.Feeder.linearisation_error_bound` is linear in the
         squared current bounds, so it is precompiled into two matrices: ``shrink * hypot(Mp i^2, Mq i^2)``
         (:meth:`margins_reference` evaluates it the long way; the tests compare the two).
         """

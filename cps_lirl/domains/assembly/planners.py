@@ -7,7 +7,7 @@ candidate pairs, the planned trajectory for each assigned operation), which the 
 the independent checker grades, so their metrics come from the same simulator as LIRL's.
 
 * ``energy-opt`` / ``time-opt`` (hierarchical): every operation's trajectory is fixed first to its
-  energy-optimal (time-optimal) parameters (:mod:`cps_lirl.planners.assembly_modes`), then a CP-SAT
+  energy-optimal (time-optimal) parameters (:mod:`cps_lirl.domains.assembly.modes`), then a CP-SAT
   model allocates and sequences the operations minimising the makespan.
 * ``cpsat-ref``: one CP-SAT model over allocation, sequencing and ``n_modes`` (default 8) trajectory
   modes per operation, minimising the alpha-weighted normalised objective
@@ -69,9 +69,9 @@ from typing import Any, Sequence
 import numpy as np
 
 from cps_lirl.agents.policies import Policy
-from cps_lirl.envs.assembly_scenario import N_OPS
+from cps_lirl.domains.assembly.scenario import N_OPS
 from cps_lirl.errors import ConfigError
-from cps_lirl.planners.assembly_modes import ModeTable, mode_table
+from cps_lirl.domains.assembly.modes import ModeTable, mode_table
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -105,7 +105,7 @@ def solve_schedule(env: Any, table: ModeTable, objective: str = "makespan", time
     """Allocate and sequence every operation (and choose its mode) with CP-SAT.
 
     Args:
-        env: the (unwrapped) :class:`~cps_lirl.envs.assembly.AssemblyEnv` (scenario, alpha, norm).
+        env: the (unwrapped) :class:`~cps_lirl.domains.assembly.env.AssemblyEnv` (scenario, alpha, norm).
         table: trajectory modes (one mode for the hierarchical schedulers).
         objective: ``"makespan"`` or ``"weighted"`` (the env's alpha-weighted normalised objective).
         time_limit: solver limit [s] (``deadline``, a ``perf_counter`` time, caps it further).
@@ -529,7 +529,7 @@ class PlanPolicy(Policy):
     def _save_plan(self, env: Any, seed: int) -> None:
         if self.plan_file is None:
             return
-        from cps_lirl.experiments.io import atomic_write_json
+        from cps_lirl.io import atomic_write_json
 
         p = self.plan
         atomic_write_json(self.plan_file, {"key": self._plan_key(env, seed), "plan": {

@@ -1,7 +1,7 @@
 """The EV station as a PettingZoo ``ParallelEnv``: one agent per charger, one joint projection.
 
 Description:
-    A view of :class:`~cps_lirl.envs.evgrid.EVGridEnv` (it wraps one and adds no simulation of its
+    A view of :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` (it wraps one and adds no simulation of its
     own): the same station, day, sessions, decision steps, limits, checker and export. Agents are
     ``charger_<id>`` for every charger of the station file, in its order (``possible_agents`` is
     fixed; an out-of-service charger is an agent whose charger never takes a car). Every agent acts
@@ -11,7 +11,7 @@ Action (per agent):
     ``z in [-1, 1]^12``, the central latent's meaning applied to this charger only: the 7 discrete
     weights score the candidate pairs (waiting car, this charger), the 5 continuous weights decode
     the preliminary set-point of the car plugged into this charger (see
-    :class:`~cps_lirl.logic.evgrid.EVSpec`); each is added to ``EVSpec.LATENT_PRIOR`` first, as in
+    :class:`~cps_lirl.domains.evgrid.spec.EVSpec`); each is added to ``EVSpec.LATENT_PRIOR`` first, as in
     the central env. The joint action becomes one :class:`~cps_lirl.projection.Preference` and
     goes through the station's single projection: one assignment over every pair and one QP over
     every set-point, so the rows the chargers share (transformer, cables, voltages) keep the
@@ -40,7 +40,7 @@ Info (per agent):
     step); at the end ``episode_metrics``.
 
 Arguments:
-    as :class:`~cps_lirl.envs.evgrid.EVGridEnv` (``scenario``, ``qp_backend``, ``horizon``,
+    as :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` (``scenario``, ``qp_backend``, ``horizon``,
     ``sessions``, ``arrival_scale``); the view is projected only (``projection="lirl"``).
 """
 
@@ -53,9 +53,9 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from cps_lirl.envs.evgrid import EVGridEnv, Station
+from cps_lirl.domains.evgrid.env import EVGridEnv, Station
 from cps_lirl.errors import ConfigError
-from cps_lirl.logic.evgrid import N_FEATURES, EVState, full_power
+from cps_lirl.domains.evgrid.spec import N_FEATURES, EVState, full_power
 from cps_lirl.logic.spec import Block
 from cps_lirl.projection.projector import Preference, sanitize_latent
 

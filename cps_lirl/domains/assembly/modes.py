@@ -1,12 +1,12 @@
 """Trajectory modes of the assembly operations, from the physics, for the schedulers.
 
 An operation on workcell ``r`` whose arm stands at pose ``p`` (0 home, ``k + 1`` goal of op ``k``) is
-the motion :meth:`AssemblySpec.path(r, p, k) <cps_lirl.envs.assembly.AssemblySpec.path>`: an
+the motion :meth:`AssemblySpec.path(r, p, k) <cps_lirl.domains.assembly.env.AssemblySpec.path>`: an
 approach segment (depends on ``p``: the schedulers' sequence-dependent setup) and a transfer
 segment. A *mode* fixes both segments' parameters ``(T, shape)``; mode tables give, per
 ``(r, p, k, m)``, the decision ``x`` (10 numbers), the duration ``T_a + T_t`` [s] and the energy [J]
-computed by the same :class:`~cps_lirl.physics.robot.PathDynamics` the env executes. In a multi-arm
-workcell (:class:`~cps_lirl.envs.assembly.CellMotion`) a mode sets every arm's segments to mode ``m``
+computed by the same :class:`~cps_lirl.domains.assembly.robot.PathDynamics` the env executes. In a multi-arm
+workcell (:class:`~cps_lirl.domains.assembly.env.CellMotion`) a mode sets every arm's segments to mode ``m``
 (10 numbers per arm), and duration and energy are the cell operation's (slowest arm plus machine
 step; motions, waiting arms, machine).
 
@@ -102,7 +102,7 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True)
     if X is None:
         X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes)[0]
         if use_cache:
-            from cps_lirl.experiments.io import atomic_write_json
+            from cps_lirl.io import atomic_write_json
 
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write_json(path, {"kind": kind, "n_modes": n, "x": X.tolist()})
@@ -131,7 +131,7 @@ class ModeTable:
 
 
 def mode_table(spec: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> ModeTable:
-    """The mode table of an :class:`~cps_lirl.envs.assembly.AssemblySpec`."""
+    """The mode table of an :class:`~cps_lirl.domains.assembly.env.AssemblySpec`."""
     t0 = time.perf_counter()
     K = spec.K
     R, P = spec.sc.n_workcells, K + 1

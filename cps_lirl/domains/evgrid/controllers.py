@@ -46,7 +46,7 @@ the bounds of the cars connected *now* (more cars, less room). Hence two version
   The plan then lies inside the simulator's rows at every step: its replay earns its revenue exactly.
 
 The reported upper bound is the lower of that LP value and the *session bound*
-(:mod:`cps_lirl.planners.evgrid_bound`): column generation over each car's integral sessions (charger
+(:mod:`cps_lirl.domains.evgrid.bounds`): column generation over each car's integral sessions (charger
 group, plug-in step, leaving step, powers), with only the charger counts and the grid rows coupling the
 cars. It removes the LP's fractional unplugging and is 1-2% tighter on ``evgrid/default``.
 
@@ -70,8 +70,8 @@ import numpy as np
 from cps_lirl.agents.policies import Policy
 from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
-from cps_lirl.planners._highs import quiet_highs
-from cps_lirl.planners.evgrid_bound import session_bound
+from cps_lirl.domains.evgrid._highs import quiet_highs
+from cps_lirl.domains.evgrid.bounds import session_bound
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -83,9 +83,9 @@ GREEDY_SHRINK = 1e-9
 
 
 def _env(env: Any) -> Any:
-    """The central :class:`~cps_lirl.envs.evgrid.EVGridEnv` these station-wide controllers read (a clear error
+    """The central :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` these station-wide controllers read (a clear error
     for anything else, e.g. the per-charger PettingZoo view)."""
-    from cps_lirl.envs.evgrid import EVGridEnv
+    from cps_lirl.domains.evgrid.env import EVGridEnv
 
     e = env.unwrapped if hasattr(env, "unwrapped") else env
     if not isinstance(e, EVGridEnv):
@@ -244,7 +244,7 @@ class OfflinePlan:
     ``objective_revenue`` is the plan's revenue under the model (the replay reproduces it), ``bound_revenue``
     an upper bound on the revenue of *any* controller on this day (the lower of the relaxed model's LP value
     and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
-    ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.planners.evgrid_bound`
+    ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.domains.evgrid.bounds`
     (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``.
     """
 
@@ -550,7 +550,7 @@ EMPTY_KWH = 1e-6
 
 def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, policy: Policy) -> np.ndarray | None:
     """``policy``'s day on a fresh copy of the simulator, written as a point of the model (a MIP start)."""
-    from cps_lirl.envs.evgrid import EVGridEnv
+    from cps_lirl.domains.evgrid.env import EVGridEnv
 
     sim = EVGridEnv(e.station, horizon=e.horizon)
     obs, _ = sim.reset(seed=0, options={"sessions": e.sessions})

@@ -130,7 +130,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.envs.assembly_scenario import AssemblyScenario, load_scenario
+from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario
 from cps_lirl.logic.constraints import Availability, Binding, Capacity, Eligibility, Precedence
 from cps_lirl.logic.spec import (
     Block,
@@ -157,7 +157,7 @@ N_CONTINUOUS = 10
 # ------------------------------------------------------------------------------------------------
 @functools.lru_cache(maxsize=32)
 def _arm(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple) -> Any:
-    from cps_lirl.physics.robot import ArmModel, MotorModel
+    from cps_lirl.domains.assembly.robot import ArmModel, MotorModel
 
     motor = MotorModel(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in motor_items}) if motor_items else MotorModel()
     return ArmModel(robot, accel_limits=np.asarray(accel), motor=motor, velocity_scale=vscale)
@@ -166,7 +166,7 @@ def _arm(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple
 @functools.lru_cache(maxsize=4096)
 def _path(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple, q0: tuple, q1: tuple,
           payload: float, ratio: float) -> Any:
-    from cps_lirl.physics.robot import PathDynamics
+    from cps_lirl.domains.assembly.robot import PathDynamics
 
     return PathDynamics(_arm(robot, accel, vscale, motor_items), np.asarray(q0), np.asarray(q1), payload,
                         duration_ratio=ratio)
@@ -181,7 +181,7 @@ class OperationMotion:
     pick pose, then a loaded *transfer* from the pick pose to the operation's goal pose.
 
     Decision ``x = (T_a, shape_a, T_t, shape_t)`` (2 x 5 numbers; see
-    :class:`~cps_lirl.physics.robot.PathDynamics`). The segments are independent, so the polytope is
+    :class:`~cps_lirl.domains.assembly.robot.PathDynamics`). The segments are independent, so the polytope is
     block diagonal, the time- and energy-optimal decisions are those of each segment, and the
     duration is ``T_a + T_t``. The arm is at rest between segments (both time scalings start and
     end at rest), so the whole motion is continuous in position and velocity.
@@ -379,7 +379,7 @@ class AssemblyState:
 class TrajectoryLimits(ContinuousConstraint):
     """Joint velocity (URDF) and acceleration (scenario) limits along each executed trajectory.
 
-    Declared as the trajectory polytope of :class:`~cps_lirl.physics.robot.PathDynamics` (rows
+    Declared as the trajectory polytope of :class:`~cps_lirl.domains.assembly.robot.PathDynamics` (rows
     that bound the whole continuous trajectory). The checker rebuilds each path from the state,
     counts violated rows and bounds, and (``physical=True``) also samples the trajectory densely
     against the limits, independently of the rows.
@@ -531,7 +531,7 @@ class AssemblySpec(HybridSpec):
             lb, ub = path.bounds()
             decoder = None
             if self.trajectory_decode in ("pareto", "tradeoff"):
-                from cps_lirl.planners.assembly_modes import segment_modes  # the disk-cached optima
+                from cps_lirl.domains.assembly.modes import segment_modes  # the disk-cached optima
 
                 # z = -1: each segment time-optimal; z = +1: energy-optimal (per entry, so a latent
                 # with all entries equal interpolates between the two optima)
@@ -572,7 +572,7 @@ def rollout_statistics(data: dict[str, Any], episodes: int, seed: int = 0) -> di
     policy (uniform latent through the projection, trajectories decoded over the whole box,
     ``trajectory_decode="box"``, so the scale does not depend on how a method decodes its latent),
     seeds ``seed .. seed + episodes - 1``."""
-    from cps_lirl.envs.assembly_scenario import parse_scenario
+    from cps_lirl.domains.assembly.scenario import parse_scenario
 
     env = AssemblyEnv(parse_scenario({k: v for k, v in data.items() if k != "normalisation"}), trajectory_decode="box")
     space = env.action_space
@@ -608,7 +608,7 @@ def elevator_scenario(jobs: int) -> AssemblyScenario:
     here from :func:`elevator_episodes` random feasible rollouts (recorded in the scenario)."""
     import json
 
-    from cps_lirl.envs.assembly_scenario import parse_scenario
+    from cps_lirl.domains.assembly.scenario import parse_scenario
 
     if not isinstance(jobs, int) or jobs < 1:
         raise ConfigError("scenario assembly/elevator-<N>", "N", f"is {jobs!r}", "an integer >= 1 (or 'pilot')")
@@ -1006,7 +1006,7 @@ class AssemblyEnv(gym.Env):
         times ``velocity_scale``, what the trajectories respect) and home; a multi-arm workcell also lists them
         per arm under ``arms``, so every sampled trajectory can be checked against its arm's URDF.
         """
-        from cps_lirl.experiments.io import atomic_write_json
+        from cps_lirl.io import atomic_write_json
 
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)

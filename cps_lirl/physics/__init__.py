@@ -1,1 +1,0 @@
-"""Physical models: robot arm dynamics, feeder power flow, SUMO network helpers."""
