@@ -135,14 +135,14 @@ from cps_lirl.logic.constraints import Availability, Binding, Capacity, Eligibil
 from cps_lirl.logic.spec import (
     Block,
     Candidates,
-    Checker,
     ContinuousConstraint,
     HybridAction,
     HybridSpec,
     block_row_violations,
 )
 from cps_lirl.paths import scenario_file
-from cps_lirl.projection.projector import Preference, Projector, sanitize_latent
+from cps_lirl.domains.base import ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
+from cps_lirl.projection.projector import sanitize_latent
 
 log = logging.getLogger(__name__)
 
@@ -643,7 +643,7 @@ def resolve_scenario(scenario: str | Path | AssemblyScenario) -> AssemblyScenari
     return load_scenario(scenario_file(str(scenario)))
 
 
-class AssemblyEnv(gym.Env):
+class AssemblyEnv(ProjectedEnv, gym.Env):
     __doc__ = __doc__
     metadata = {"render_modes": []}
 
@@ -652,8 +652,7 @@ class AssemblyEnv(gym.Env):
                  max_steps: int | None = None, allow_idle: bool = False, time_noise: float = 0.0,
                  breakdown_p: float = 0.0, max_breakdowns: int = 10, trajectory_decode: str = "pareto") -> None:
         super().__init__()
-        if projection not in ("lirl", "raw"):
-            raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        check_projection_mode(projection)
         if trajectory_decode not in TRAJECTORY_DECODES:
             raise ConfigError("env", "trajectory_decode", f"is {trajectory_decode!r}", TRAJECTORY_DECODES)
         if not (np.isfinite(time_noise) and 0.0 <= float(time_noise) <= 10.0):
@@ -667,12 +666,10 @@ class AssemblyEnv(gym.Env):
         self.sc = resolve_scenario(scenario)
         self.scenario_name = self.sc.name
         self.alpha = check_alpha(self.sc.alpha if alpha is None else alpha, "env")
-        self.mode = projection
-        self.spec_logic = AssemblySpec(self.sc, physical_check=physical_check)
-        self.spec_logic.allow_idle = bool(allow_idle)
-        self.spec_logic.trajectory_decode = trajectory_decode
-        self.checker = Checker(self.spec_logic)
-        self.projector = Projector(self.spec_logic, backend=qp_backend)
+        spec = AssemblySpec(self.sc, physical_check=physical_check)
+        spec.allow_idle = bool(allow_idle)
+        spec.trajectory_decode = trajectory_decode
+        self._init_projection(spec, projection, qp_backend)
         J, R = self.sc.jobs, self.sc.n_workcells
         self.J, self.R = J, R
         self.K = K = self.sc.n_ops
@@ -697,7 +694,6 @@ class AssemblyEnv(gym.Env):
             self._eligible[list(c.eligible_ops), r] = True
         self.state: AssemblyState | None = None
         self.records: list[dict[str, Any]] = []
-        self.last_projection = None
 
     # -- helpers -----------------------------------------------------------------------------------
     def decision_state(self) -> AssemblyState:
@@ -838,8 +834,7 @@ class AssemblyEnv(gym.Env):
         self._energy = self._advance()
         self._hold_energy = self._energy
         self._steps = 0
-        self._violations = 0
-        self._rejected = 0
+        self.ledger = ViolationLedger()
         self._return = 0.0
         self._last_c = self._makespan_so_far()
         return self._obs(), {"decision_time": self.state.now}
@@ -906,15 +901,10 @@ class AssemblyEnv(gym.Env):
         s = self.state
         self._steps += 1
         info: dict[str, Any] = {}
-        if self.mode == "lirl" or isinstance(action, Preference):
-            pref = action if isinstance(action, Preference) else None
-            z = None if pref is not None else action
-            cands, feas = self._cands
-            res = self.projector.project(s, z, cands, feas, preference=pref)
+        if self.projects(action):
+            res = self.project(s, action, *self._cands)
             pairs, xs = res.action.pairs, res.action.x
-            self.last_projection = res  # full result (blocks, solve times) for tools; info stays deterministic
-            info["projection"] = {"status": res.status, "residual": res.residual,
-                                  "qp_status": [q.status for q in res.qp]}
+            info["projection"] = projection_info(res)
             info["executed_latent"] = res.executed_latent
             violations = self.checker.violations(s, res.action)
             executed = True
@@ -924,9 +914,8 @@ class AssemblyEnv(gym.Env):
             discrete_bad = sum(v for k, v in violations.items() if k != "kinematics")
             executed = discrete_bad == 0
             if not executed:
-                self._rejected += 1
-        cost = int(sum(violations.values()))
-        self._violations += cost
+                self.ledger.rejected += 1
+        cost = self.ledger.add(violations)
         dwell0 = self._dwell_energy
         e_step = self._execute(pairs, xs) if executed else 0.0
         self._ops_energy += e_step - (self._dwell_energy - dwell0)
@@ -981,8 +970,8 @@ class AssemblyEnv(gym.Env):
             "energy_dwell": self._dwell_energy,
             "objective": self.objective(makespan, self._energy),
             "return": self._return,
-            "violations": float(self._violations),
-            "rejected": float(self._rejected),
+            "violations": float(self.ledger.total),
+            "rejected": float(self.ledger.rejected),
             "steps": float(self._steps),
             "completed": float(s.finished.all()),
             "breakdowns": float(self._breakdowns),

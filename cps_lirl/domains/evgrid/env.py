@@ -97,9 +97,10 @@ from gymnasium import spaces
 
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.domains.evgrid.spec import ChargerData, EVSpec, EVState, GridModel, StationLogic, cars_after, full_power
-from cps_lirl.logic.spec import Checker, HybridAction
+from cps_lirl.domains.base import ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.domains.evgrid.feeder import Feeder
-from cps_lirl.projection.projector import Preference, ProjectionResult, Projector
+from cps_lirl.logic.spec import HybridAction
+from cps_lirl.projection.projector import ProjectionResult, Projector
 
 SLACK_BUS = "grid"
 KINDS = ("AC", "DC")
@@ -567,7 +568,7 @@ def read_sessions(path: str | Path, station: Station) -> Sessions:
 # ------------------------------------------------------------------------------------------------
 # environment
 # ------------------------------------------------------------------------------------------------
-class EVGridEnv(gym.Env):
+class EVGridEnv(ProjectedEnv, gym.Env):
     __doc__ = __doc__
     metadata = {"render_modes": []}
 
@@ -575,11 +576,9 @@ class EVGridEnv(gym.Env):
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0) -> None:
         super().__init__()
-        if projection not in ("lirl", "raw"):
-            raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        check_projection_mode(projection)
         self.station = st = resolve_station(scenario)
         self.scenario_name = st.name
-        self.mode = projection
         self.horizon = st.steps if horizon is None else int(_int("env", "horizon", horizon, 1, st.steps))
         self.arrival_scale = _num("env", "arrival_scale", arrival_scale, lo=0.0)
         self._sessions_path = Path(sessions) if sessions is not None else None
@@ -591,10 +590,8 @@ class EVGridEnv(gym.Env):
         self.e_scale = e_scale
         info = StationLogic(st.sell_price, float(np.max(st.tariff)), e_scale, laxity_scale_h=2.0,
                             max_wait_steps=st.max_wait_steps)
-        self.spec_logic = EVSpec(st.grid, info)
-        self.checker = Checker(self.spec_logic)
+        self._init_projection(EVSpec(st.grid, info), projection, qp_backend)
         self.qp_backend = qp_backend
-        self.projector = Projector(self.spec_logic, backend=qp_backend)
         self.p_limit = st.grid.p_limit_kw
         self.observation_space = spaces.Dict({
             "chargers": spaces.Box(0.0, 1.0, (R, 5), np.float32),
@@ -607,7 +604,6 @@ class EVGridEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self.state: EVState | None = None
         self.sessions: Sessions | None = None
-        self.last_projection: ProjectionResult | None = None
 
     # -- helpers -----------------------------------------------------------------------------------------
     def decision_state(self) -> EVState:
@@ -708,9 +704,9 @@ class EVGridEnv(gym.Env):
         self._last_p = np.zeros(R)
         self._last_grid = (0.0, 1.0, 0.0)
         self._m = {"revenue": 0.0, "sales": 0.0, "energy_cost": 0.0, "energy_kwh": 0.0, "occupied": 0.0,
-                   "violations": 0, "viol_steps": 0, "steps": 0, "decisions": 0, "rejected": 0, "return": 0.0,
+                   "violations": 0, "viol_steps": 0, "steps": 0, "decisions": 0, "return": 0.0,
                    "peak_tr": 0.0, "v_min": np.inf, "line_max": 0.0, "completed": 0}
-        self._viol_by_name: dict[str, int] = {n: 0 for n in self.checker.names}
+        self.ledger = ViolationLedger({n: 0 for n in self.checker.names})
         self._rec_charging: list[tuple] = []
         self._rec_feeder: list[tuple] = []
         self.proj_times: list[float] = []
@@ -718,12 +714,11 @@ class EVGridEnv(gym.Env):
         self._skip()
         return self._obs(), {"step": self.state.t}
 
-    def _project(self, z: np.ndarray | None, pref: Preference | None) -> ProjectionResult:
+    def _project(self, action: Any) -> ProjectionResult:
         """The projection of the policy's latent (the spec's default added) or of a controller's preference;
         the power block is projected at every step with a connected car (``blocks_without_pairs``)."""
         t0 = time.perf_counter()
-        cands, feas = self._cands
-        res = self.projector.project(self.state, z, cands, feas, preference=pref)  # adds the spec's latent prior
+        res = self.project(self.state, action, *self._cands)  # adds the spec's latent prior
         res.solve_time_s = time.perf_counter() - t0
         return res
 
@@ -755,15 +750,13 @@ class EVGridEnv(gym.Env):
         s, st = self.state, self.station
         info: dict[str, Any] = {}
         if s.t >= self.horizon:  # a day without any decision
-            return self._finish(0.0, {"cost": 0, "violations": dict(self._viol_by_name)})
-        if self.mode == "lirl" or isinstance(action, Preference):
-            pref = action if isinstance(action, Preference) else None
-            res = self._project(None if pref is not None else action, pref)
+            return self._finish(0.0, {"cost": 0, "violations": dict(self.ledger.by_name)})
+        if self.projects(action):
+            res = self._project(action)
             pairs = res.action.pairs
             p = full_power(res.action.blocks[0], res.action.x[0], self.R) if res.action.blocks else np.zeros(self.R)
             # timings stay off info (deterministic); the full result is on last_projection
-            info["projection"] = {"status": res.status, "residual": res.residual, "qp_status": [q.status for q in res.qp]}
-            self.last_projection = res
+            info["projection"] = projection_info(res)
             self.proj_times.append(res.solve_time_s)
             executed_pairs = pairs
         else:
@@ -772,7 +765,7 @@ class EVGridEnv(gym.Env):
             # discretely infeasible plug-ins are rejected (the car keeps waiting); counted below
             ok = np.array([self._pair_ok(c, r, pairs[:k]) for k, (c, r) in enumerate(pairs)], dtype=bool)
             executed_pairs = pairs[ok] if len(pairs) else pairs
-            self._m["rejected"] += int(np.sum(~ok))
+            self.ledger.rejected += int(np.sum(~ok))
             car = cars_after(s, executed_pairs)
             has = car >= 0
             cc = np.maximum(car, 0)
@@ -780,10 +773,8 @@ class EVGridEnv(gym.Env):
             p = np.where(has, np.minimum(p_cmd, np.minimum(s.max_power[cc], s.energy_rem[cc] / s.dt_h)), 0.0)
         action_exec = HybridAction(pairs, [p])
         violations = self.checker.violations(s, action_exec)
-        cost = int(sum(violations.values()))
+        cost = self.ledger.add(violations)
         reward = self._execute(executed_pairs, p, cost)
-        for k, v in violations.items():
-            self._viol_by_name[k] += v
         info.update({"cost": cost, "violations": violations, "revenue": reward, "power_kw": float(p.sum())})
         self._advance()
         self._skip()
@@ -893,13 +884,13 @@ class EVGridEnv(gym.Env):
             "success_rate": served / arrivals if arrivals else 1.0,
             "completed": float(m["completed"]), "balked": float(self._balked),
             "violations": float(m["violations"]), "violation_rate": m["viol_steps"] / steps,
-            "rejected": float(m["rejected"]),
+            "rejected": float(self.ledger.rejected),
             "peak_transformer_loading": m["peak_tr"],
             "min_voltage_pu": m["v_min"] if np.isfinite(m["v_min"]) else 1.0,
             "max_line_loading": m["line_max"], "return": m["return"], "decisions": float(m["decisions"]),
             "steps": float(m["steps"]),
         }
-        for k, v in self._viol_by_name.items():
+        for k, v in self.ledger.by_name.items():
             out[f"violations/{k}"] = float(v)
         return {k: float(v) for k, v in out.items()}
 

@@ -73,11 +73,11 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from cps_lirl.errors import ConfigError, UserError
-from cps_lirl.logic.spec import Checker, HybridAction
-from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
+from cps_lirl.domains.base import ProjectedEnv, check_projection_mode
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, green_of, read_network, transition
-from cps_lirl.projection.projector import Preference, Projector
+from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
+from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.logic.spec import HybridAction
 
 SIGNALS = ("agent", "fixed-time", "actuated")
 REWARD_SCALE = 1.0 / 1000.0
@@ -103,7 +103,7 @@ def _net_edges(path: Path) -> set[str]:
     return {e.get("id") for e in root.iter("edge") if e.get("function") != "internal"}
 
 
-class TrafficEnv(ParallelEnv):
+class TrafficEnv(ProjectedEnv, ParallelEnv):
     __doc__ = __doc__
     metadata = {"render_modes": [], "name": "cps_lirl_traffic_v0"}
 
@@ -112,8 +112,7 @@ class TrafficEnv(ParallelEnv):
                  signals: str = "agent", min_green: float = 5.0, max_green: float = 60.0, max_red: float = 120.0,
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
                  decision_s: int = 5, scenario_name: str = "traffic") -> None:
-        if projection not in ("lirl", "raw"):
-            raise ConfigError("env", "projection", f"is {projection!r}", ("lirl", "raw"))
+        check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
         if net is None or routes is None:
@@ -141,14 +140,11 @@ class TrafficEnv(ParallelEnv):
                 raise SumoInputError(f"actuated programs file {add} not found (give additional=PATH)")
             self.additional = add.resolve()
         self.horizon = horizon
-        self.mode = projection
         self.signals = signals
         self.decision_s = int(decision_s)
         self.scenario_name = scenario_name
         self.tables = [PhaseTable(it, self.rules) for it in self.network.intersections]
-        self.spec_logic = TrafficSpec(self.rules)
-        self.checker = Checker(self.spec_logic)
-        self.projector = Projector(self.spec_logic, backend=qp_backend)
+        self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
         self.possible_agents = list(self.network.tls_ids)
         self.agents: list[str] = []
@@ -189,7 +185,6 @@ class TrafficEnv(ParallelEnv):
         self.np_random = np.random.default_rng()
         self.signal_log: list[tuple[int, list[str]]] = []
         self.last_metrics: dict[str, float] = {}
-        self.last_projection: dict[str, Any] = {}
         self.now = 0
 
     # -- PettingZoo ---------------------------------------------------------------------------------
@@ -369,7 +364,7 @@ class TrafficEnv(ParallelEnv):
         self.monitor.reset(0.0)
         self._viol_seen = 0
         self.last_metrics = {}
-        self.last_projection = {}
+        self.last_projection = None
         if self.signals == "agent":
             for i, tid in enumerate(self.possible_agents):
                 self._ls.trafficlight.setRedYellowGreenState(tid, "r" * self.tables[i].n)
@@ -382,16 +377,13 @@ class TrafficEnv(ParallelEnv):
         tab = self.tables[i]
         s = self.decision_state(agent)
         info: dict[str, Any] = {"decision": True}
-        if self.mode == "lirl" or isinstance(action, Preference):
-            pref = action if isinstance(action, Preference) else None
-            z = None if pref is not None else action
-            res = self.projector.project(s, z, preference=pref)
+        if self.projects(action):
+            res = self.project(s, action)  # last_projection: the last signal's decision
             if res.status != "ok":  # cannot happen by the max-red invariant; keep the rules anyway
                 raise RuntimeError(f"traffic light {agent}: empty feasible phase set at t={self.now}")
             p = int(res.action.pairs[0, 0])
             d = self.spec_logic.snap(s, p, float(res.action.x[0][0]))
             yellow = None
-            self.last_projection[agent] = res
             info["executed_latent"] = res.executed_latent
             act = HybridAction(res.action.pairs, [np.array([float(d)])], res.action.blocks)
         else:
@@ -473,6 +465,10 @@ class TrafficEnv(ParallelEnv):
         if done:
             self.agents = []
         return obs, rew, term, trunc, infos
+
+    def episode_metrics(self) -> dict[str, float]:
+        """The metrics of the last finished episode (SUMO's trip data is read when the episode ends)."""
+        return dict(self.last_metrics)
 
     def _finish(self) -> dict[str, float]:
         self._stop()
