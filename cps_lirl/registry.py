@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 
-from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.errors import ConfigError, UserError, check_alpha
 
 
 class UnknownNameError(UserError):
@@ -47,20 +47,27 @@ class Entry:
     kwargs: dict[str, Any] = field(default_factory=dict)
     description: str = ""
     domain: str = ""
+    options: str | type | None = None
+    """The options dataclass (``"module:Class"``, lazily): what ``--set``/``--env-opt``/``--policy-opt`` take."""
 
 
 class Registry:
-    """Name -> lazily imported factory."""
+    """Name -> lazily imported factory, and the dataclass of its options.
 
-    def __init__(self, kind: str) -> None:
+    ``checks_at_build``: :meth:`build` checks its keyword arguments against the options class (policies);
+    an agent's constructor takes more than its options and checks its config itself.
+    """
+
+    def __init__(self, kind: str, checks_at_build: bool = True) -> None:
         self.kind = kind
+        self.checks_at_build = checks_at_build
         self._entries: dict[str, Entry] = {}
 
     def register(self, name: str, target: str | Callable[..., Any], *, description: str = "", domain: str = "",
-                 **kwargs: Any) -> None:
+                 options: str | type | None = None, **kwargs: Any) -> None:
         if name in self._entries:
             raise ValueError(f"duplicate {self.kind} {name!r}; already registered: {', '.join(self.names())}")
-        self._entries[name] = Entry(name, target, kwargs, description, domain)
+        self._entries[name] = Entry(name, target, kwargs, description, domain, options)
 
     def names(self, domain: str | None = None) -> list[str]:
         return sorted(n for n, e in self._entries.items() if domain is None or e.domain == domain)
@@ -74,14 +81,35 @@ class Registry:
     def __contains__(self, name: str) -> bool:
         return name in self._entries
 
-    def check_options(self, name: str, options: dict[str, Any]) -> None:
+    def options_class(self, name: str) -> type | None:
+        """The dataclass of ``name``'s options (None: it declares none)."""
+        e = self.entry(name)
+        return None if e.options is None else load_entry(e.options)
+
+    def parse(self, name: str, options: dict[str, Any], *, internal: bool = False) -> dict[str, Any]:
+        """``options`` typed and checked against ``name``'s options class (:func:`cps_lirl.options.parse_options`),
+        building nothing; one-line ConfigError for a bad value or an unknown key. Without a class, the keys
+        are checked against the factory's signature. ``internal``: the caller may also set the fields that
+        a person sets another way (the scenario, ``alpha``)."""
+        cls = self.options_class(name)
+        if cls is None:
+            _check_options(self.kind, name, load_entry(self.entry(name).target), options)
+            return dict(options)
+        from cps_lirl.options import parse_options
+
+        return parse_options(cls, options, f"{self.kind} {name!r}", internal=internal)
+
+    def check_options(self, name: str, options: dict[str, Any]) -> dict[str, Any]:
         """Raise the one-line error :meth:`build` would for an option ``name`` does not take, building nothing."""
-        _check_options(self.kind, name, load_entry(self.entry(name).target), options)
+        return self.parse(name, options)
 
     def build(self, name: str, **overrides: Any) -> Any:
         e = self.entry(name)
         factory = load_entry(e.target)
-        _check_options(self.kind, name, factory, overrides)
+        if self.checks_at_build:
+            overrides = self.parse(name, overrides, internal=True)
+        else:
+            _check_options(self.kind, name, factory, overrides)
         return factory(**{**e.kwargs, **overrides})
 
 
@@ -104,6 +132,13 @@ def _check_options(kind: str, name: str, factory: Callable[..., Any], options: d
                               takes if takes else "none")
 
 
+#: the options dataclasses of the envs (``--env-opt``), one beside each env
+ASSEMBLY_OPTIONS = "cps_lirl.domains.assembly.options:AssemblyEnvOptions"
+EVGRID_OPTIONS = "cps_lirl.domains.evgrid.options:EVGridEnvOptions"
+EVGRID_PARALLEL_OPTIONS = "cps_lirl.domains.evgrid.options:EVGridParallelEnvOptions"
+TRAFFIC_OPTIONS = "cps_lirl.domains.traffic.options:TrafficEnvOptions"
+
+
 class ScenarioRegistry(Registry):
     """Scenarios by name, or by the path of a scenario file (its domain read from its contents).
 
@@ -112,8 +147,8 @@ class ScenarioRegistry(Registry):
     """
 
     #: keys that identify a domain's scenario file -> the env that reads it
-    FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.domains.assembly.env:AssemblyEnv"),
-                    ({"chargers", "grid"}, "evgrid", "cps_lirl.domains.evgrid.env:EVGridEnv"))
+    FILE_DOMAINS = (({"operations", "workcells"}, "assembly", "cps_lirl.domains.assembly.env:AssemblyEnv", ASSEMBLY_OPTIONS),
+                    ({"chargers", "grid"}, "evgrid", "cps_lirl.domains.evgrid.env:EVGridEnv", EVGRID_OPTIONS))
 
     #: ``assembly/elevator-<N>``: the elevator door-header lines with an order of N workpieces
     ELEVATOR = re.compile(r"^assembly/elevator-([0-9]+)$")
@@ -126,7 +161,8 @@ class ScenarioRegistry(Registry):
             if int(m.group(1)) < 1:
                 raise UserError(f"scenario {name!r}: the order needs at least 1 workpiece (assembly/elevator-<N>, N >= 1)")
             return Entry(name, "cps_lirl.domains.assembly.env:AssemblyEnv", {"scenario": name},
-                         f"elevator door-header lines, {int(m.group(1))} workpieces (from elevator-pilot)", "assembly")
+                         f"elevator door-header lines, {int(m.group(1))} workpieces (from elevator-pilot)", "assembly",
+                         ASSEMBLY_OPTIONS)
         path = Path(name)
         if path.suffix == ".json" and path.is_file():
             import json
@@ -136,9 +172,9 @@ class ScenarioRegistry(Registry):
             except (OSError, json.JSONDecodeError) as e:
                 raise UserError(f"scenario file {path}: not valid JSON ({e})") from None
             keys = set(data) if isinstance(data, dict) else set()
-            for need, domain, target in self.FILE_DOMAINS:
+            for need, domain, target, options in self.FILE_DOMAINS:
                 if need <= keys:
-                    return Entry(str(path), target, {"scenario": str(path)}, f"{domain} scenario file", domain)
+                    return Entry(str(path), target, {"scenario": str(path)}, f"{domain} scenario file", domain, options)
             raise UserError(f"scenario file {path}: cannot tell its domain; an assembly file has the keys "
                             f"'operations' and 'workcells', an evgrid station file 'chargers' and 'grid'")
         return super().entry(name)
@@ -148,51 +184,59 @@ class ScenarioRegistry(Registry):
 
 
 SCENARIOS = ScenarioRegistry("scenario")
-AGENTS = Registry("agent")
+AGENTS = Registry("agent", checks_at_build=False)
 POLICIES = Registry("policy")
 
 # --- scenarios -------------------------------------------------------------------------------
 for _name in ("J10R3", "J20R3", "J50R5", "J100R5"):
     SCENARIOS.register(f"assembly/{_name}", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario=f"assembly/{_name}",
-                       domain="assembly", description=f"robotic reducer assembly {_name}")
+                       domain="assembly", options=ASSEMBLY_OPTIONS, description=f"robotic reducer assembly {_name}")
 SCENARIOS.register("assembly/elevator-pilot", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario="assembly/elevator-pilot",
-                   domain="assembly", description="elevator door-header lines, 5-workpiece pilot order (2 lines x 2 UR10)")
+                   domain="assembly", options=ASSEMBLY_OPTIONS,
+                   description="elevator door-header lines, 5-workpiece pilot order (2 lines x 2 UR10)")
 SCENARIOS.register("assembly/elevator-20", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario="assembly/elevator-20",
-                   domain="assembly", description="elevator door-header lines, 20 workpieces; any assembly/elevator-<N>")
+                   domain="assembly", options=ASSEMBLY_OPTIONS,
+                   description="elevator door-header lines, 20 workpieces; any assembly/elevator-<N>")
 SCENARIOS.register("evgrid/default", "cps_lirl.domains.evgrid.env:EVGridEnv", scenario="evgrid/default", domain="evgrid",
-                   description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
+                   options=EVGRID_OPTIONS, description="EV station, 10 chargers on a 315 kVA feeder (LinDistFlow projection, exact check)")
 SCENARIOS.register("evgrid/large", "cps_lirl.domains.evgrid.env:EVGridEnv", scenario="evgrid/large", domain="evgrid",
-                   description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
+                   options=EVGRID_OPTIONS, description="EV station, 32 chargers on an 800 kVA feeder (LinDistFlow projection, exact check)")
 for _name in ("default", "large"):
     SCENARIOS.register(f"evgrid/{_name}-parallel", "cps_lirl.domains.evgrid.parallel:EVGridParallelEnv",
-                       scenario=f"evgrid/{_name}", domain="evgrid",
+                       scenario=f"evgrid/{_name}", domain="evgrid", options=EVGRID_PARALLEL_OPTIONS,
                        description=f"evgrid/{_name}, one agent per charger (PettingZoo), one joint projection")
 for _name, _net, _rou, _desc in (
         ("grid3x5", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5.rou.xml", "SUMO 3x5 grid, 15 signals, ~3,000 veh/h"),
         ("grid3x5-heavy", "grid3x5/grid3x5.net.xml", "grid3x5/grid3x5-heavy.rou.xml", "SUMO 3x5 grid, ~4,000 veh/h"),
         ("spider", "spider/spider.net.xml", "spider/spider.rou.xml", "SUMO spider network, 11 signals, ~2,000 veh/h")):
     SCENARIOS.register(f"traffic/{_name}", "cps_lirl.domains.traffic.env:make_traffic", net=f"sumo/{_net}",
-                       routes=f"sumo/{_rou}", scenario_name=f"traffic/{_name}", domain="traffic",
+                       routes=f"sumo/{_rou}", scenario_name=f"traffic/{_name}", domain="traffic", options=TRAFFIC_OPTIONS,
                        description=f"{_desc} (libsumo, PettingZoo)")
 SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.domains.traffic.env:make_traffic", net="sumo/grid3x5/grid3x5.net.xml",
                    routes="sumo/grid3x5/grid3x5.rou.xml", scenario_name="traffic/grid3x5-central", central=True,
-                   domain="traffic", description="SUMO 3x5 grid, single-agent Gymnasium view (joint action)")
+                   domain="traffic", options=TRAFFIC_OPTIONS,
+                   description="SUMO 3x5 grid, single-agent Gymnasium view (joint action)")
 SCENARIOS.register("traffic", "cps_lirl.domains.traffic.env:make_traffic", scenario_name="traffic", domain="traffic",
+                   options=TRAFFIC_OPTIONS,
                    description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml")
 POLICIES.register("fixed-time", "cps_lirl.domains.traffic.controllers:FixedTimePolicy", domain="traffic",
                   description="SUMO's own fixed-time program (raw, no override)")
 POLICIES.register("actuated", "cps_lirl.domains.traffic.controllers:ActuatedPolicy", domain="traffic",
                   description="SUMO's actuated program from <net>.actuated.add.xml (raw)")
 POLICIES.register("max-pressure", "cps_lirl.domains.traffic.controllers:MaxPressurePolicy", domain="traffic",
+                  options="cps_lirl.domains.traffic.options:ScorePolicyOptions",
                   description="max-pressure phase, min-green steps (projected)")
 POLICIES.register("greedy", "cps_lirl.domains.traffic.controllers:GreedyPolicy", domain="traffic",
+                  options="cps_lirl.domains.traffic.options:ScorePolicyOptions",
                   description="longest queue served, min-green steps (projected)")
 
 # --- agents ----------------------------------------------------------------------------------
-AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", description="DDPG on the latent, projection in the loop")
-AGENTS.register("lirl-td3", "cps_lirl.agents.ddpg:TD3Agent",
+AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", options="cps_lirl.agents.ddpg:DDPGConfig",
+                description="DDPG on the latent, projection in the loop")
+AGENTS.register("lirl-td3", "cps_lirl.agents.ddpg:TD3Agent", options="cps_lirl.agents.ddpg:DDPGConfig",
                 description="TD3 on the latent (twin critics, delayed actor, target smoothing), projection in the loop")
-AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", description="score-function policy gradient on the latent")
+AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", options="cps_lirl.agents.ppo:PPOConfig",
+                description="score-function policy gradient on the latent")
 
 # --- policies (no learning) ------------------------------------------------------------------
 POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
@@ -210,16 +254,22 @@ POLICIES.register("edf", "cps_lirl.domains.evgrid.controllers:EDFPolicy", domain
 POLICIES.register("llf", "cps_lirl.domains.evgrid.controllers:LLFPolicy", domain="evgrid",
                   description="least laxity first (projected)")
 POLICIES.register("offline-optimal", "cps_lirl.domains.evgrid.controllers:OfflineOptimalPolicy", domain="evgrid",
+                  options="cps_lirl.domains.evgrid.options:OfflineOptimalOptions",
                   description="perfect knowledge of the day: MILP over the horizon (HiGHS), replayed")
 POLICIES.register("energy-opt", "cps_lirl.domains.assembly.planners:EnergyOptPolicy", domain="assembly",
+                  options="cps_lirl.domains.assembly.options:PlanPolicyOptions",
                   description="hierarchical: energy-optimal trajectories, then CP-SAT makespan schedule")
 POLICIES.register("time-opt", "cps_lirl.domains.assembly.planners:TimeOptPolicy", domain="assembly",
+                  options="cps_lirl.domains.assembly.options:PlanPolicyOptions",
                   description="hierarchical: time-optimal trajectories, then CP-SAT makespan schedule")
 POLICIES.register("cpsat-ref", "cps_lirl.domains.assembly.planners:CPSatRefPolicy", domain="assembly",
+                  options="cps_lirl.domains.assembly.options:CPSatRefOptions",
                   description="CP-SAT over allocation, sequencing and 8+ trajectory modes; weighted objective, bound, gap")
 POLICIES.register("dispatch", "cps_lirl.domains.assembly.planners:DispatchPolicy", domain="assembly",
+                  options="cps_lirl.domains.assembly.options:DispatchOptions",
                   description="non-delay FIFO dispatching at energy-optimal trajectories")
 POLICIES.register("line0-first", "cps_lirl.domains.assembly.planners:LineFirstPolicy", domain="assembly",
+                  options="cps_lirl.domains.assembly.options:LineFirstOptions",
                   description="elevator plant rule: fill line 0 first, fixed nominal speed (--policy-opt speed=...)")
 
 
@@ -227,10 +277,29 @@ def scenario_names(domain: str | None = None) -> list[str]:
     return SCENARIOS.names(domain)
 
 
+def check_policy_domain(policy: str, scenario: str) -> None:
+    """A policy of another domain than the scenario's is a one-line error naming both domains and the
+    policies that fit (a policy without a domain, like ``random``, fits every scenario)."""
+    pol, sc = POLICIES.entry(policy), SCENARIOS.entry(scenario)
+    if pol.domain and sc.domain and pol.domain != sc.domain:
+        fit = [n for n in POLICIES.names() if POLICIES.entry(n).domain in ("", sc.domain)]
+        raise ConfigError("evaluate", "policy", f"is {policy!r}, a {pol.domain} policy, but scenario {scenario!r} "
+                          f"is {sc.domain}", fit)
+
+
 def make(name: str, **options: Any) -> Any:
-    """The environment of a scenario by name (Gymnasium ``Env`` or PettingZoo ``ParallelEnv``)."""
+    """The environment of a scenario by name (Gymnasium ``Env`` or PettingZoo ``ParallelEnv``); the options are
+    checked against the scenario's options class first (one-line ConfigError, nothing built)."""
     e = SCENARIOS.entry(name)
-    return load_entry(e.target)(**{**e.kwargs, **options})
+    return load_entry(e.target)(**{**e.kwargs, **SCENARIOS.parse(name, options, internal=True)})
+
+
+def make_env(scenario: str, alpha: float | None = None, **options: Any) -> Any:
+    """The environment of a scenario for a run: :func:`make` with the run's trade-off weight ``alpha``
+    (``None``: the scenario's own) checked and passed on where given. Torch-free, so subprocess envs use it."""
+    if alpha is not None:
+        options["alpha"] = check_alpha(alpha)
+    return make(scenario, **options)
 
 
 def register_gymnasium() -> None:

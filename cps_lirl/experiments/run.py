@@ -35,7 +35,8 @@ from cps_lirl.agents.base import Agent, Transition
 from cps_lirl.agents.search import check_search
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_json, atomic_write_text
-from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
+from cps_lirl.domains.base import is_multiagent
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, make_env
 
 log = logging.getLogger(__name__)
 
@@ -136,21 +137,7 @@ def episode_seed(seed: int, episode: int) -> int:
     return int(seed) * 1_000_003 + int(episode)
 
 
-def is_multiagent(env: Any) -> bool:
-    return hasattr(env, "possible_agents") and callable(getattr(env, "observation_space", None))
-
-
-def env_options_for(scenario: str, alpha: float | None, extra: dict[str, Any]) -> dict[str, Any]:
-    opts = dict(extra)
-    if alpha is not None:
-        opts["alpha"] = check_alpha(alpha)
-    return opts
-
-
-def build_env(scenario: str, alpha: float | None = None, **extra: Any) -> Any:
-    from cps_lirl.registry import make
-
-    return make(scenario, **env_options_for(scenario, alpha, extra))  # unknown: lists the scenarios
+build_env = make_env  # the env of a run (unknown scenario names list the known ones)
 
 
 class Flattener:
@@ -355,9 +342,13 @@ class EpisodeLog:
 # ------------------------------------------------------------------------------------------------
 # train
 # ------------------------------------------------------------------------------------------------
-def run_name(cfg: RunConfig) -> str:
-    t = _dt.datetime.now().strftime("%Y%m%d-%H%M%S-%f")
-    return f"{cfg.scenario.replace('/', '-')}__{cfg.agent}__{cfg.seed}__{t}"
+def run_name(cfg: RunConfig, time: str | None = None) -> str:
+    """``{scenario}__{agent}__{seed}__{time}``; a scenario given by the path of its file is named by the file's
+    stem (``station__lirl-ppo__0__...``), and a name never starts with ``-`` (it would read as a flag)."""
+    t = _dt.datetime.now().strftime("%Y%m%d-%H%M%S-%f") if time is None else time
+    scenario = Path(cfg.scenario).stem if cfg.scenario.endswith(".json") else cfg.scenario.replace("/", "-")
+    scenario = "".join(ch if ch.isalnum() or ch in "-_.=" else "-" for ch in scenario).lstrip("-.") or "scenario"
+    return f"{scenario}__{cfg.agent}__{cfg.seed}__{t}"
 
 
 def is_run_dir(path: Path) -> bool:
@@ -368,23 +359,48 @@ def load_run_config(run_dir: Path) -> RunConfig:
     if not is_run_dir(run_dir):
         raise UserError(f"{run_dir} is not a run directory (no config.json and checkpoints/); "
                         "give a directory written by 'cps-lirl train'")
-    data = json.loads((run_dir / "config.json").read_text())["run"]
-    return RunConfig(**data)
+    from cps_lirl.experiments.rundir import check_scenario
+
+    path = run_dir / "config.json"
+    try:
+        data = json.loads(path.read_text())
+        cfg = RunConfig(**data["run"])
+    except (OSError, ValueError) as e:
+        raise UserError(f"{path}: not a readable run config ({e})") from None
+    except (KeyError, TypeError) as e:
+        raise UserError(f"{path}: field 'run' is not a run config ({type(e).__name__}: {e})") from None
+    check_scenario(path, cfg.scenario, cfg.env_options, data.get("scenario_hash"))
+    return cfg
+
+
+def write_run_config(run_dir: Path, cfg: RunConfig, agent: Agent) -> Path:
+    """``config.json``: the run config, the agent's config, the code version and the scenario's file hashes."""
+    from cps_lirl.experiments.rundir import scenario_hash
+
+    return atomic_write_json(run_dir / "config.json", {"run": asdict(cfg), "agent_config": agent.config_dict(),
+                                                       "code": code_version(),
+                                                       "scenario_hash": scenario_hash(cfg.scenario, cfg.env_options)})
 
 
 def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
     ptr = run_dir / "checkpoints" / "latest.json"
     if not ptr.is_file():
         return None
-    d = json.loads(ptr.read_text())
-    return int(d["episodes_done"]), run_dir / "checkpoints" / d["file"]
+    try:
+        d = json.loads(ptr.read_text())
+        done, name = int(d["episodes_done"]), str(d["file"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise UserError(f"{ptr}: not a checkpoint pointer ({type(e).__name__}: {e})") from None
+    if Path(name).name != name or not name.endswith(".pt"):
+        raise UserError(f"{ptr}: field 'file' is {name!r}, not the name of a .pt file in checkpoints/")
+    return done, run_dir / "checkpoints" / name
 
 
 def find_resumable(out: Path, cfg: RunConfig) -> Path | None:
     """The newest run under ``out`` with the same scenario, agent and seed (or ``out`` itself)."""
     if is_run_dir(out):
         return out
-    prefix = f"{cfg.scenario.replace('/', '-')}__{cfg.agent}__{cfg.seed}__"
+    prefix = run_name(cfg, time="")
     cands = sorted(p for p in out.glob(prefix + "*") if is_run_dir(p))
     return cands[-1] if cands else None
 
@@ -432,8 +448,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     else:
         run_dir = out / run_name(cfg)
         (run_dir / "checkpoints").mkdir(parents=True, exist_ok=False)
-    atomic_write_json(run_dir / "config.json", {"run": asdict(cfg), "agent_config": agent.config_dict(),
-                                                "code": code_version()})
+    write_run_config(run_dir, cfg, agent)
     elog = EpisodeLog(run_dir / "episodes.csv", run_dir / "tb")
     elog.truncate(start)
     hook = _projection_hook(agent, env)
@@ -443,7 +458,8 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     act = lambda o, _a: agent.act(o, explore=True)  # noqa: E731
 
     def observe(t: Transition, stream: Any) -> None:
-        if hook is not None:
+        if hook is not None:  # the transition's step is the env's last (the loops observe right after it)
+            hook.capture(env)
             hook.remember(agent, t)
         agent.observe(t, stream)
 
@@ -599,6 +615,12 @@ class _ProjectedHook:
         self.qp = QPProjector()
         self.pending: Any = None
 
+    def capture(self, env: Any) -> None:
+        """The executed block of the env's last projection (``last_projection``, the env contract)."""
+        res = getattr(getattr(env, "unwrapped", env), "last_projection", None)
+        blocks = res.action.blocks if res is not None else []
+        self.pending = blocks[0] if blocks else None
+
     def remember(self, agent: Any, t: Transition) -> None:
         self.blocks[agent.buffer.ptr] = self.pending
         self.pending = None
@@ -634,18 +656,6 @@ def _projection_hook(agent: Agent, env: Any) -> _ProjectedHook | None:
         raise ConfigError("agent", "critic_input", "is 'projected' but the env exposes no spec_logic", ("latent",))
     hook = _ProjectedHook(spec.n_features, agent.buffer.size)  # type: ignore[attr-defined]
     agent.projection_hook = hook  # type: ignore[attr-defined]
-    orig_step = env.step
-
-    raw = getattr(env, "unwrapped", env)
-
-    def step(action: Any):  # capture the executed block for the replay slot
-        out = orig_step(action)
-        res = getattr(raw, "last_projection", None)
-        blocks = res.action.blocks if res is not None else []
-        hook.pending = blocks[0] if blocks else None
-        return out
-
-    env.step = step
     return hook
 
 

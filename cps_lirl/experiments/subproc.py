@@ -23,7 +23,9 @@ import signal
 import traceback
 from typing import Any
 
+from cps_lirl.domains.base import is_multiagent
 from cps_lirl.errors import UserError
+from cps_lirl.registry import make_env
 
 
 class SubprocEnvError(UserError):
@@ -34,12 +36,8 @@ def _worker(conn: Any, scenario: str, alpha: float | None, options: dict[str, An
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and closes us
     env = None
     try:
-        from cps_lirl.errors import check_alpha
-        from cps_lirl.registry import make
-
-        # as cps_lirl.experiments.run.build_env / is_multiagent, without importing torch here
-        env = make(scenario, **options, **({} if alpha is None else {"alpha": check_alpha(alpha)}))
-        if hasattr(env, "possible_agents") and callable(getattr(env, "observation_space", None)):
+        env = make_env(scenario, alpha, **options)
+        if is_multiagent(env):
             meta = {"multiagent": True, "possible_agents": list(env.possible_agents),
                     "observation_space": {a: env.observation_space(a) for a in env.possible_agents},
                     "action_space": {a: env.action_space(a) for a in env.possible_agents}}
@@ -115,7 +113,7 @@ class RemoteEnv:
 
 
 class SubprocEnvs:
-    """``n`` copies of ``scenario`` (built with ``build_env(scenario, alpha, **options)``) in child processes.
+    """``n`` copies of ``scenario`` (built with :func:`cps_lirl.registry.make_env`) in child processes.
 
     Args:
         scenario: registered scenario name.
