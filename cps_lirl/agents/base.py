@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import abc
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -135,20 +135,11 @@ class ReplayBuffer:
 
 
 def config_from_options(cls: type, options: dict[str, Any], where: str) -> Any:
-    """Build a config dataclass from CLI/JSON options; unknown keys raise naming the allowed ones."""
-    from cps_lirl.errors import ConfigError
+    """Build a config dataclass from CLI/JSON options, each checked against its field (:mod:`cps_lirl.options`):
+    a bad type, a value out of range, NaN or an unknown key is a one-line ConfigError."""
+    from cps_lirl.options import validate
 
-    names = {f.name: f for f in fields(cls)}
-    unknown = sorted(set(options) - set(names))
-    if unknown:
-        raise ConfigError(where, unknown[0], "is not an option", sorted(names))
-    kwargs = {}
-    for k, v in options.items():
-        default = getattr(cls, k, None)
-        if isinstance(default, tuple) and isinstance(v, list):
-            v = tuple(v)
-        kwargs[k] = v
-    return cls(**kwargs)
+    return validate(cls, options, where)
 
 
 class Agent(abc.ABC):

@@ -24,68 +24,69 @@ from torch import nn
 
 from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
+from cps_lirl.options import option
 
 
 @dataclass
 class DDPGConfig:
-    actor_hidden: tuple[int, ...] = (128, 64)
+    actor_hidden: tuple[int, ...] = option((128, 64), low=1)
     """Actor hidden layer widths."""
-    critic_state: int = 64
+    critic_state: int = option(64, low=1)
     """Width of the critic's state branch."""
-    critic_action: int = 64
+    critic_action: int = option(64, low=1)
     """Width of the critic's action branch."""
-    critic_merge: int = 32
+    critic_merge: int = option(32, low=1)
     """Width of the critic's merged layer."""
-    actor_lr: float = 5e-4
+    actor_lr: float = option(5e-4, low=0, low_open=True)
     """Actor learning rate."""
-    critic_lr: float = 1e-3
+    critic_lr: float = option(1e-3, low=0, low_open=True)
     """Critic learning rate."""
-    gamma: float = 0.98
+    gamma: float = option(0.98, low=0, high=1)
     """Discount factor."""
-    tau: float = 0.005
+    tau: float = option(0.005, low=0, high=1, low_open=True)
     """Polyak factor of the target networks."""
-    batch_size: int = 128
+    batch_size: int = option(128, low=1)
     """Minibatch size."""
-    buffer_size: int = 100_000
+    buffer_size: int = option(100_000, low=1)
     """Replay buffer capacity (transitions)."""
-    learning_starts: int = 500
+    learning_starts: int = option(500, low=0)
     """Transitions collected before the first update."""
-    updates_per_step: int = 1
+    updates_per_step: int = option(1, low=0)
     """Gradient steps (actor and critic) per environment step once learning has started."""
-    noise_std: float = 0.3
+    noise_std: float = option(0.3, low=0)
     """Initial std of the Gaussian exploration noise on the latent."""
-    noise_final: float = 0.05
+    noise_final: float = option(0.05, low=0)
     """Final noise std."""
-    noise_decay_steps: int = 5000
+    noise_decay_steps: int = option(5000, low=0)
     """Steps over which the noise decays linearly."""
-    noise_type: str = "gaussian"
+    noise_type: str = option("gaussian", choices=("gaussian", "ou", "episode"))
     """Exploration noise: ``gaussian`` (independent each step), ``ou`` (Ornstein-Uhlenbeck,
     ``theta = ou_theta``, stationary std ``noise_std``; the original DDPG paper's) or ``episode``
     (one draw held for a whole episode, then redrawn: temporally consistent exploration, as
     parameter-space noise)."""
-    ou_theta: float = 0.15
+    ou_theta: float = option(0.15, low=0, high=1)
     """Mean reversion of the OU noise per step."""
-    critic_input: str = "latent"
+    critic_input: str = option("latent", choices=("latent", "projected"))
     """``latent`` (Q(s, z)) or ``projected`` (Q(s, executed action in latent coordinates))."""
-    reward_scale: float = 1.0
+    reward_scale: float = option(1.0, low=0, low_open=True)
     """Rewards are multiplied by this before learning."""
-    preact_penalty: float = 0.0
+    preact_penalty: float = option(0.0, low=0)
     """Weight of the mean squared pre-tanh actor output in the actor loss: keeps the actor off the
     flat ends of tanh, where it saturates at the latent box's faces and stops learning."""
-    anchor_penalty: float = 0.0
+    anchor_penalty: float = option(0.0, low=0)
     """Weight of the mean squared distance of the actor's latent from its start (``start_at``; the zero
     latent without one) in the actor loss: a trust region that keeps the policy near a searched start
     unless the critic's gain outweighs the penalty."""
-    twin_critic: bool = False
+    twin_critic: bool = option(False)
     """TD3's clipped double Q: two critics, the target uses the smaller."""
-    policy_delay: int = 1
+    policy_delay: int = option(1, low=1)
     """Actor and target updates once every ``policy_delay`` critic updates (TD3: 2)."""
-    target_noise: float = 0.0
+    target_noise: float = option(0.0, low=0)
     """TD3's target policy smoothing: std of the Gaussian noise on the target action (latent units)."""
-    target_noise_clip: float = 0.5
+    target_noise_clip: float = option(0.5, low=0)
     """Clip of the target policy smoothing noise."""
 
-    actor_out_init: float = 0.0
+    actor_out_init: float = option(0.0, low=0)
     """If > 0, the actor's final layer starts in ``U(-actor_out_init, actor_out_init)`` (the DDPG paper: 3e-3),
     so the first policy proposes latents near 0 (the domain's default); 0 keeps PyTorch's default."""
 

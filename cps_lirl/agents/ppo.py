@@ -19,37 +19,38 @@ import torch
 from torch import nn
 
 from cps_lirl.agents.base import Agent, Transition, adam, config_from_options, init_output_layer, mlp, start_output_layer
+from cps_lirl.options import option
 
 
 @dataclass
 class PPOConfig:
-    hidden: tuple[int, ...] = (128, 64)
+    hidden: tuple[int, ...] = option((128, 64), low=1)
     """Hidden widths of the policy and value networks."""
-    lr: float = 3e-4
+    lr: float = option(3e-4, low=0, low_open=True)
     """Adam learning rate (policy and value)."""
-    gamma: float = 0.98
+    gamma: float = option(0.98, low=0, high=1)
     """Discount factor."""
-    gae_lambda: float = 0.95
+    gae_lambda: float = option(0.95, low=0, high=1)
     """GAE lambda."""
-    rollout_steps: int = 512
+    rollout_steps: int = option(512, low=1)
     """Transitions (over all streams) per policy update."""
-    epochs: int = 10
+    epochs: int = option(10, low=1)
     """Optimisation epochs per rollout."""
-    minibatch_size: int = 128
+    minibatch_size: int = option(128, low=1)
     """Minibatch size."""
-    clip: float = 0.2
+    clip: float = option(0.2, low=0)
     """PPO clip range (0: plain score-function gradient, one step per rollout)."""
-    ent_coef: float = 0.0
+    ent_coef: float = option(0.0, low=0)
     """Entropy bonus."""
-    vf_coef: float = 0.5
+    vf_coef: float = option(0.5, low=0)
     """Value loss weight."""
-    init_log_std: float = -0.5
+    init_log_std: float = option(-0.5, low=-20, high=2)
     """Initial log standard deviation of the latent policy."""
-    max_grad_norm: float = 0.5
+    max_grad_norm: float = option(0.5, low=0, low_open=True)
     """Gradient clipping."""
-    reward_scale: float = 1.0
+    reward_scale: float = option(1.0, low=0, low_open=True)
     """Rewards are multiplied by this before learning."""
-    mean_out_init: float = 0.0
+    mean_out_init: float = option(0.0, low=0)
     """If > 0, the mean network's final layer starts in ``U(-mean_out_init, mean_out_init)`` (a near-zero
     initial mean latent, the domain's default); 0 keeps PyTorch's default."""
 
