@@ -1,0 +1,57 @@
+"""Options of the EV station envs (``--env-opt``) and of the offline-optimal policy (``--policy-opt``).
+
+One dataclass per constructor, field for field (``tests/test_options.py`` keeps the names equal to the
+constructor's parameters); :mod:`cps_lirl.options` checks type, range and allowed values before anything
+is built. Bounds that depend on the station (``horizon`` at most its steps per day) stay the env's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from cps_lirl.options import option
+
+#: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
+QP_BACKENDS = ("osqp", "piqp")
+
+
+@dataclass
+class EVGridEnvOptions:
+    """:class:`~cps_lirl.domains.evgrid.env.EVGridEnv`'s keyword arguments."""
+
+    scenario: Any = option("evgrid/default", set_by="the SCENARIO argument")
+    """``evgrid/default``, ``evgrid/large`` or the path of a station file."""
+    projection: str = option("lirl", choices=("lirl", "raw"))
+    """``lirl``: latents projected onto the feasible set; ``raw``: raw actions executed or rejected, counted."""
+    qp_backend: str = option("osqp", choices=QP_BACKENDS)
+    """QP solver of the projection's continuous part."""
+    horizon: int | None = option(None, low=1)
+    """Steps per episode, at most the station's (none: the station's, a day)."""
+    sessions: str | None = option(None)
+    """Path of a session CSV replayed instead of sampled arrivals."""
+    arrival_scale: float = option(1.0, low=0)
+    """Multiplies the arrival rate."""
+
+
+@dataclass
+class EVGridParallelEnvOptions(EVGridEnvOptions):
+    """:class:`~cps_lirl.domains.evgrid.parallel.EVGridParallelEnv`'s keyword arguments (projected only)."""
+
+    projection: str = option("lirl", choices=("lirl",))
+    """The per-charger view is projected only (the raw mode is the central env's)."""
+
+
+@dataclass
+class OfflineOptimalOptions:
+    """``offline-optimal``: the day's MILP (HiGHS)."""
+
+    time_limit: float = option(60.0, low=0, low_open=True)
+    """HiGHS time limit [s] per day (also ``--time-limit``)."""
+    mip_rel_gap: float = option(1e-3, low=0)
+    """Relative MIP gap at which HiGHS stops."""
+    max_rounds: int = option(5, low=1)
+    """Margin-tightening rounds before falling back to the worst-case margins."""
+
+
+__all__ = ["EVGridEnvOptions", "EVGridParallelEnvOptions", "OfflineOptimalOptions"]

@@ -1,0 +1,66 @@
+"""Options of the traffic env (``--env-opt``, ``--net``, ``--routes``, ``--horizon``) and of the
+score-based signal policies (``--policy-opt``).
+
+One dataclass per constructor, field for field (``tests/test_options.py`` keeps the names equal to the
+parameters of :func:`~cps_lirl.domains.traffic.env.make_traffic` and ``TrafficEnv``); :mod:`cps_lirl.options`
+checks type, range and allowed values before anything is built. Rules that relate two fields
+(``min_green <= max_green``) stay the env's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cps_lirl.options import option
+
+#: the env's ``signals`` values (``cps_lirl.domains.traffic.env.SIGNALS``)
+SIGNALS = ("agent", "fixed-time", "actuated")
+#: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
+QP_BACKENDS = ("osqp", "piqp")
+
+
+@dataclass
+class TrafficEnvOptions:
+    """``make_traffic``'s keyword arguments (and through it ``TrafficEnv``'s)."""
+
+    net: str | None = option(None)
+    """SUMO network ``.net.xml`` (also ``--net``)."""
+    routes: str | None = option(None)
+    """SUMO routes ``.rou.xml`` (also ``--routes``)."""
+    additional: str | None = option(None)
+    """Actuated programs (``signals=actuated``; default ``<net stem>.actuated.add.xml``)."""
+    central: bool = option(False, set_by="the scenario name (traffic/grid3x5-central)")
+    """The single-agent Gymnasium view (joint action) instead of one agent per signal."""
+    horizon: float = option(3600.0, low=1)
+    """Episode length in simulated seconds (also ``--horizon``)."""
+    projection: str = option("lirl", choices=("lirl", "raw"))
+    """``lirl``: latents projected onto the feasible set; ``raw``: raw actions executed or rejected, counted."""
+    signals: str = option("agent", choices=SIGNALS)
+    """Who sets the signals: the agent, SUMO's fixed-time or its actuated programs."""
+    min_green: float = option(5.0, low=0, low_open=True)
+    """Minimum green [s]."""
+    max_green: float = option(60.0, low=0, low_open=True)
+    """Maximum green [s]."""
+    max_red: float = option(120.0, low=0, low_open=True)
+    """Longest red [s] of any movement."""
+    yellow: float | None = option(None, low=3)
+    """Yellow time [s] (none: the network's)."""
+    allred: float | None = option(None, low=0)
+    """All-red time [s] (none: the network's)."""
+    qp_backend: str = option("osqp", choices=QP_BACKENDS)
+    """QP solver of the projection's continuous part."""
+    decision_s: int = option(5, low=1)
+    """Decision period [s]."""
+    scenario_name: str = option("traffic", set_by="the SCENARIO argument")
+    """The scenario's name in results."""
+
+
+@dataclass
+class ScorePolicyOptions:
+    """``max-pressure`` and ``greedy``: the phase they pick is served for a fixed green."""
+
+    green_s: float | None = option(None, low=0, low_open=True)
+    """Green time [s] of the phase picked (none: the minimum green)."""
+
+
+__all__ = ["ScorePolicyOptions", "TrafficEnvOptions"]
