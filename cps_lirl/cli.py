@@ -44,14 +44,59 @@ def _fmt_metrics(mean: dict[str, float], keys: Sequence[str]) -> str:
 HEADLINE = ("makespan", "energy", "objective", "delay", "throughput", "revenue", "success_rate", "violations")
 
 
+#: the flag that sets each kind's options
+OPTION_FLAGS = {"scenarios": "--env-opt", "agents": "--set", "policies": "--policy-opt"}
+
+
 def cmd_list(args: argparse.Namespace) -> int:
-    from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
+    from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, load_entry
 
     reg = {"scenarios": SCENARIOS, "agents": AGENTS, "policies": POLICIES}[args.command]
+    if args.options is not None:
+        return _print_options(args.command, reg, args.options, load_entry)
     for name in reg.names():
         e = reg.entry(name)
         print(f"{name:28s} {e.description}")
     return 0
+
+
+def _print_options(command: str, reg: Any, name: str, load_entry: Any) -> int:
+    """``cps-lirl agents --options NAME``: each option with its type, default, allowed values and help."""
+    from cps_lirl.options import format_options
+
+    e = reg.entry(name)
+    target = load_entry(e.target)
+    defaults = dict(e.kwargs) if command == "scenarios" else dict(getattr(target, "defaults", {}) or {})
+    domain = f" [{e.domain}]" if e.domain else ""
+    print(f"{name}{domain}: {e.description}")
+    print(f"options ({OPTION_FLAGS[command]} KEY=VALUE):")
+    print(format_options(reg.options_class(name), defaults))
+    env_opts = getattr(target, "env_options", None) if command == "policies" else None
+    if env_opts:
+        print("builds the env with " + ", ".join(f"{k}={v}" for k, v in env_opts.items()))
+    return 0
+
+
+def _checked_env_opts(scenario: str, opts: dict[str, Any], alpha: float | None) -> dict[str, Any]:
+    """``--env-opt`` (and ``--alpha``) typed and checked against the scenario's options class, before anything
+    is built or written."""
+    from cps_lirl.registry import SCENARIOS
+
+    opts = SCENARIOS.parse(scenario, opts)
+    if alpha is not None:
+        cls = SCENARIOS.options_class(scenario)
+        if cls is not None and "alpha" not in cls.__dataclass_fields__:
+            raise UserError(f"--alpha {alpha}: scenario {scenario!r} has no trade-off weight alpha "
+                            "(the assembly scenarios have one)")
+        SCENARIOS.parse(scenario, {"alpha": alpha}, internal=True)
+    return opts
+
+
+def _checked_agent_opts(agent: str, opts: dict[str, Any]) -> dict[str, Any]:
+    """``--set`` typed and checked against the agent's config dataclass."""
+    from cps_lirl.registry import AGENTS
+
+    return AGENTS.parse(agent, opts)
 
 
 def _env_opts(args: argparse.Namespace) -> dict[str, Any]:
@@ -77,8 +122,10 @@ def _traffic_args(p: argparse.ArgumentParser) -> None:
 def cmd_train(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.run import RunConfig, evaluate, train
 
+    env_options = _checked_env_opts(args.scenario, _env_opts(args), args.alpha)
+    agent_options = _checked_agent_opts(args.agent, _kv(args.set, "--set"))
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
-                    env_options=_env_opts(args), agent_options=_kv(args.set, "--set"),
+                    env_options=env_options, agent_options=agent_options,
                     checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
                     num_envs=args.num_envs, select_every=args.select_every, select_episodes=args.select_episodes,
                     select_initial=args.select_initial, init_search=args.init_search,
@@ -96,11 +143,22 @@ def cmd_train(args: argparse.Namespace) -> int:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.run import evaluate
 
+    from cps_lirl.registry import POLICIES, SCENARIOS, check_policy_domain
+
     popts = _kv(args.policy_opt, "--policy-opt")
     if args.time_limit is not None:
         popts["time_limit"] = args.time_limit
+    env_options = _env_opts(args)
+    if args.policy is not None:  # checked before anything is built or written
+        check_policy_domain(args.policy, args.source)
+        popts = POLICIES.parse(args.policy, popts)
+        env_options = _checked_env_opts(args.source, env_options, args.alpha)
+    elif args.source not in SCENARIOS:
+        from cps_lirl.experiments.run import load_run_config
+
+        env_options = _checked_env_opts(load_run_config(Path(args.source)).scenario, env_options, args.alpha)
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
-                   export=args.export, env_options=_env_opts(args), policy_options=popts)
+                   export=args.export, env_options=env_options, policy_options=popts)
     s = res.summary()
     if args.json:
         print(json.dumps(s, indent=1))
@@ -108,6 +166,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
+    return 0
+
+
+def cmd_upgrade_checkpoint(args: argparse.Namespace) -> int:
+    """Rewrite format-1 checkpoints in the current format; they are read without running code either way."""
+    from cps_lirl.agents.checkpoint import upgrade_checkpoint
+
+    files: list[Path] = []
+    for p in map(Path, args.paths):
+        files += sorted([*p.glob("*.pt"), *p.glob("checkpoints/*.pt")]) if p.is_dir() else [p]
+    if not files:
+        raise UserError(f"upgrade-checkpoint {' '.join(args.paths)}: no .pt files")
+    for f in files:
+        print(f"{f}: {'upgraded' if upgrade_checkpoint(f) else 'already current'}")
     return 0
 
 
@@ -197,6 +269,8 @@ def build_parser() -> argparse.ArgumentParser:
     for name, help_ in (("scenarios", "list scenarios"), ("agents", "list learning agents"),
                         ("policies", "list non-learning policies and baselines")):
         sp = sub.add_parser(name, help=help_)
+        sp.add_argument("--options", default=None, metavar="NAME",
+                        help=f"list NAME's options ({OPTION_FLAGS[name]} KEY=VALUE) with type, default, range and help")
         sp.set_defaults(func=cmd_list)
 
     t = sub.add_parser("train", help="train an agent on a scenario")
@@ -240,6 +314,10 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
     _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
+
+    u = sub.add_parser("upgrade-checkpoint", help="rewrite checkpoints of an older cps-lirl in the current format")
+    u.add_argument("paths", nargs="+", metavar="FILE_OR_RUN_DIR", help="a .pt file, or a run directory (all its .pt files)")
+    u.set_defaults(func=cmd_upgrade_checkpoint)
 
     pl = sub.add_parser("plot", help="figures")
     psub = pl.add_subparsers(dest="figure", required=True)
