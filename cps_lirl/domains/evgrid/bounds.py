@@ -41,6 +41,7 @@ import numpy as np
 
 from cps_lirl._jit import njit
 from cps_lirl.domains.evgrid._highs import quiet_highs
+from cps_lirl.domains.evgrid.groups import central_env, charger_groups
 
 log = logging.getLogger(__name__)
 
@@ -123,8 +124,6 @@ class _Day:
 
 
 def _day(e) -> _Day:  # noqa: ANN001 - the EVGridEnv
-    from cps_lirl.domains.evgrid.controllers import charger_groups
-
     st, s = e.station, e.state
     grid = st.grid
     H, W, dt = e.horizon, st.max_wait_steps, st.dt_h
@@ -203,10 +202,8 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     Column generation for at most ``rounds`` rounds or ``time_limit`` seconds; the bound is valid
     whenever it stops (``converged`` says whether it reached the Dantzig-Wolfe bound).
     """
-    from cps_lirl.domains.evgrid.controllers import _env
-
     t0 = time.perf_counter()
-    d = _day(_env(env))
+    d = _day(central_env(env))
     C, G = d.g_ok.shape
     H, m = d.rhs.shape
     q = np.where(d.pm > 0, d.energy[:, None] / (d.dt * np.maximum(d.pm, 1e-300)), 0.0)

@@ -72,6 +72,8 @@ from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
 from cps_lirl.domains.evgrid._highs import quiet_highs
 from cps_lirl.domains.evgrid.bounds import session_bound
+from cps_lirl.domains.evgrid.groups import central_env as _env
+from cps_lirl.domains.evgrid.groups import charger_groups
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -80,19 +82,6 @@ log = logging.getLogger(__name__)
 START_BONUS = 1e-3
 #: relative shrink of greedy points, so rounding never pushes them past a row
 GREEDY_SHRINK = 1e-9
-
-
-def _env(env: Any) -> Any:
-    """The central :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` these station-wide controllers read (a clear error
-    for anything else, e.g. the per-charger PettingZoo view)."""
-    from cps_lirl.domains.evgrid.env import EVGridEnv
-
-    e = env.unwrapped if hasattr(env, "unwrapped") else env
-    if not isinstance(e, EVGridEnv):
-        raise UserError(f"the EV controllers (edf, llf, equal-share, uncontrolled, offline-optimal) are station-wide: "
-                        f"they need the central env (evgrid/default, evgrid/large or a station file), not "
-                        f"{type(e).__name__}")
-    return e
 
 
 # ------------------------------------------------------------------------------------------------
@@ -267,17 +256,6 @@ class OfflinePlan:
     def gap(self) -> float:
         b = self.bound_revenue
         return float((b - self.objective_revenue) / abs(b)) if b and np.isfinite(b) else float("nan")
-
-
-def charger_groups(env: Any) -> np.ndarray:
-    """Group index of every charger: identical bus, power factor, limit, connectors and price."""
-    st = env.station
-    keys: dict[tuple, int] = {}
-    out = np.zeros(env.R, dtype=np.int64)
-    for r, c in enumerate(st.chargers):
-        k = (c.bus, c.power_factor, round(float(env.p_limit[r]), 9), c.connectors, float(st.sell_price[r]), c.available)
-        out[r] = keys.setdefault(k, len(keys))
-    return out
 
 
 @dataclass
