@@ -68,7 +68,6 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.agents.policies import Policy
-from cps_lirl.errors import UserError
 from cps_lirl.logic.spec import Block
 from cps_lirl.domains.evgrid._highs import quiet_highs
 from cps_lirl.domains.evgrid.bounds import session_bound
