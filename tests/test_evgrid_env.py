@@ -120,12 +120,12 @@ def test_compiled_block_equals_its_numpy_definition():
     """The block kernel (packed constants, packed result, plain loops) against the definitions written with numpy:
     ``upper_bounds``, ``GridModel.rhs``, the columns of ``A_full``, a strictly feasible anchor, the features."""
     from cps_lirl.domains.evgrid.spec import cars_after
-    from cps_lirl.projection.qp import QPProjector, first_paths
+    from cps_lirl.projection.qp import FirstPaths, QPPath, QPProjector, first_paths
 
     env = make("evgrid/large")
     spec, grid = env.spec_logic, env.station.grid
     qp = QPProjector()
-    paths: set[int] = set()
+    paths: set[QPPath] = set()
     rng = np.random.default_rng(3)
     env.reset(seed=3)
     checked = 0
@@ -166,16 +166,19 @@ def test_compiled_block_equals_its_numpy_definition():
             # and the QP's first paths in the same call: what first_paths and project give on their own
             (blk3, v3, first), = spec.decoded_blocks(s, pairs, z_c, dual_iter=qp.dual_iter)
             want = first_paths(v3, blk3.A, blk3.b, blk3.lb, blk3.ub, blk3.anchor, qp.dual_iter)
-            assert none is None and first[1:] == want[1:] and np.array_equal(first[0], want[0])
+            assert none is None and isinstance(first, FirstPaths) and type(first.path) is QPPath
+            assert (first.viol, first.certified, first.path, first.pull) == (want.viol, want.certified, want.path,
+                                                                             want.pull)
+            np.testing.assert_array_equal(first.x, want.x)
             alone, fused = qp.project(blk3, v3), qp.project(blk3, v3, first)
             assert (alone.status, alone.solver_status) == (fused.status, fused.solver_status)
             np.testing.assert_array_equal(alone.x, fused.x)
-            paths.add(int(first[3]))
+            paths.add(first.path)
             gain = spec.PRIORITY_GAIN * float(np.max(grid.p_limit_kw))
             np.testing.assert_allclose(v, np.clip(blk.ub + gain * (phi @ z_c), 0.0, blk.ub + gain), rtol=1e-12, atol=1e-9)
             checked += 1
         env.step(rng.uniform(-1, 1, env.action_space.shape[0]))
-    assert checked > 100 and {0, 2} <= paths  # interior and the certified dual at least
+    assert checked > 100 and {QPPath.INTERIOR, QPPath.DUAL_EXACT} <= paths  # interior and the certified dual at least
     with pytest.raises(IndexError, match="outside the day"):
         spec.block_for(dataclasses.replace(env.state, t=grid.steps), np.zeros((0, 2), dtype=np.int64))
 

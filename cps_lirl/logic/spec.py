@@ -21,11 +21,14 @@ from __future__ import annotations
 
 import abc
 from dataclasses import dataclass, field
-from typing import Any, Callable, Hashable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Hashable, Mapping, Sequence
 
 import numpy as np
 
 from cps_lirl._jit import njit
+
+if TYPE_CHECKING:  # the projection imports this module
+    from cps_lirl.projection.qp import FirstPaths
 
 #: Absolute tolerance the checker uses on every continuous inequality.
 CHECK_TOL = 1e-9
@@ -329,14 +332,16 @@ class HybridSpec(abc.ABC):
         """The continuous blocks the chosen pairs open, with their polytopes."""
 
     def decoded_blocks(self, state: Any, pairs: np.ndarray, z_c: np.ndarray,
-                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, tuple | None]]:
+                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, FirstPaths | None]]:
         """:meth:`blocks` with each block's preliminary point ``Block.decode(z_c)`` (what the projector projects)
         and ``first``, None here.
 
         A spec whose blocks come from a compiled kernel may compute the points in the same call (they must
-        equal ``Block.decode``'s) and, with ``dual_iter`` > 0, also the QP's first paths on them:
-        ``first`` is then :func:`~cps_lirl.projection.qp.first_paths` ``(v, A, b, lb, ub, anchor, dual_iter)``, which
-        the projector hands to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
+        equal ``Block.decode``'s) and, with ``dual_iter`` > 0, also the QP's first paths on them: ``first`` is
+        then the :class:`~cps_lirl.projection.qp.FirstPaths` that :func:`~cps_lirl.projection.qp.first_paths`
+        ``(v, A, b, lb, ub, anchor, dual_iter)`` gives (its kernel, :func:`~cps_lirl.projection.qp.first_paths_kernel`,
+        called from the spec's, and the numbers named by ``FirstPaths.from_kernel``), which the projector hands
+        to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
         return [(b, b.decode(z_c), None) for b in self.blocks(state, pairs)]
 
     def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:

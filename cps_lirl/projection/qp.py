@@ -28,9 +28,10 @@ Ax)``, warm start, solve).  The solver's tolerance never reaches the executed ac
 
 from __future__ import annotations
 
+import enum
 import time
 from dataclasses import dataclass
-from typing import Callable, Hashable
+from typing import Callable, Hashable, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -39,6 +40,54 @@ from cps_lirl._jit import njit
 from cps_lirl.logic.spec import Block, _residual, as_vector, row_violation
 
 BACKENDS = ("osqp", "piqp")
+
+
+class QPPath(enum.IntEnum):
+    """Which path :func:`first_paths` took: steps 1-3 of :meth:`QPProjector.project`, and step 5 after step 3.
+
+    The values are the integer codes the compiled kernels return (numba hands back tuples of plain numbers);
+    Python compares against the members.
+    """
+
+    INTERIOR = 0  #: ``v`` meets every bound and row; ``x`` is a copy of it
+    BOX = 1  #: no rows: ``x`` is the clip into the box
+    DUAL_EXACT = 2  #: the dual method certified ``x``, and its rows hold as :meth:`Block.residual` evaluates them
+    DUAL_OTHER = 3  #: anything else: the projection goes on past step 3
+    NONFINITE = 4  #: ``v`` has a NaN or infinite entry (nothing else was done)
+    DUAL_PULLED = 5  #: the dual method certified a point whose rows miss by rounding; ``x`` is it pulled to the anchor
+
+
+# the codes as the compiled kernels read them (numba freezes module-level ints at compile time)
+_INTERIOR, _BOX, _DUAL_EXACT = int(QPPath.INTERIOR), int(QPPath.BOX), int(QPPath.DUAL_EXACT)
+_DUAL_OTHER, _NONFINITE, _DUAL_PULLED = int(QPPath.DUAL_OTHER), int(QPPath.NONFINITE), int(QPPath.DUAL_PULLED)
+_PATH_OF = {int(p): p for p in QPPath}
+
+
+class FirstPaths(NamedTuple):
+    """The result of :func:`first_paths`: steps 1-3 of :meth:`QPProjector.project` (and step 5 after step 3).
+
+    Attributes:
+        x: the point the path gives (``v``, or a copy, on ``NONFINITE`` and on ``DUAL_OTHER`` when the dual method
+            did not run).
+        viol: the largest row violation of ``x`` as the dual method measured it (0 on ``INTERIOR`` and ``BOX``,
+            inf where it did not run).
+        certified: whether ``x`` is exact: ``v`` inside, the clip, or the dual method's KKT certificate (on
+            ``DUAL_OTHER`` it says whether the dual method certified a point the block's rows reject).
+        path: which path (:class:`QPPath`).
+        pull: the distance the anchor pull moved ``x`` (0 except on ``DUAL_PULLED``).
+    """
+
+    x: np.ndarray
+    viol: float
+    certified: bool
+    path: QPPath
+    pull: float
+
+    @classmethod
+    def from_kernel(cls, x: np.ndarray, viol: float, certified: bool, path: int, pull: float) -> "FirstPaths":
+        """The numbers of :func:`first_paths_kernel` (or of a kernel that calls it), the path code as its
+        :class:`QPPath` (an unknown code raises ``KeyError``)."""
+        return cls(x, float(viol), bool(certified), _PATH_OF[path], float(pull))
 
 
 @dataclass
@@ -212,12 +261,12 @@ class QPProjector:
             self._solvers[key] = s
         return s
 
-    def project(self, block: Block, v: np.ndarray, first: tuple | None = None) -> QPResult:
+    def project(self, block: Block, v: np.ndarray, first: FirstPaths | None = None) -> QPResult:
         """Project ``v`` onto ``block`` (the numbered steps below).
 
-        ``first``: the result ``(x, viol, ok, path, pull)`` of :func:`first_paths` at ``(v, block,
-        self.dual_iter)`` where the caller's compiled kernel has already run them (a spec's block builder, one
-        compiled call fewer per step); their time is then the caller's, not in ``solve_time_s``.
+        ``first``: the result of :func:`first_paths` at ``(v, block, self.dual_iter)`` where the caller's compiled
+        kernel has already run them (a spec's block builder, one compiled call fewer per step); their time is
+        then the caller's, not in ``solve_time_s``.
         """
         t0 = time.perf_counter()
         v = as_vector(v)
@@ -229,19 +278,23 @@ class QPProjector:
         #    active-set method over the rows, accepted only on an exact KKT certificate -- one compiled call
         tol = self.active_tol
         anchor = block.anchor
-        x, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, self.dual_iter) if first is None else first
-        if path == _NONFINITE:  # a NaN or inf entry: the anchor's there
+        if first is None:
+            first = first_paths(v, A, b, lb, ub, anchor, self.dual_iter)
+        if first.path == QPPath.NONFINITE:  # a NaN or inf entry: the anchor's there
             v = np.where(np.isfinite(v), v, anchor)
-            x, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, self.dual_iter)
-        if path == _INTERIOR:
+            first = first_paths(v, A, b, lb, ub, anchor, self.dual_iter)
+        path, x = first.path, first.x
+        if path == QPPath.INTERIOR:
             return QPResult(x, "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
-        if path == _BOX:
+        if path == QPPath.BOX:
             return QPResult(x, "box", "", 0.0, 0.0, time.perf_counter() - t0, block, tol)
-        if path == _DUAL_EXACT:
+        if path == QPPath.DUAL_EXACT:
             return QPResult(x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, tol)
-        if path == _DUAL_PULLED:  # step 5 done in the same call (a move of rounding size stays "exact")
+        if path == QPPath.DUAL_PULLED:  # step 5 done in the same call (a move of rounding size stays "exact")
+            pull = first.pull
             return QPResult(x, "exact" if pull <= 1e-9 else "pulled", "dual", 0.0, pull, time.perf_counter() - t0,
                             block, tol)
+        viol, ok = first.viol, first.certified
         solver_status = "dual"
         G = h = None
         if self.dual_iter > 0:
@@ -518,9 +571,6 @@ def _box_dual_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray
     return x, viol, False
 
 
-_INTERIOR, _BOX, _DUAL_EXACT, _DUAL_OTHER, _NONFINITE, _DUAL_PULLED = 0, 1, 2, 3, 4, 5
-
-
 @njit
 def anchor_pull(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x: np.ndarray,
                 anchor: np.ndarray) -> tuple[np.ndarray, float, bool]:
@@ -565,20 +615,20 @@ def anchor_pull(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x:
 
 
 @njit
-def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, anchor: np.ndarray,
-                dual_iter: int) -> tuple[np.ndarray, float, bool, int, float]:
-    """Steps 1-3 of :meth:`QPProjector.project` (and step 5 after step 3): ``(x, max row violation, certified,
-    path, pull)`` (compiled; a spec's block kernel may call it on its own numbers and hand the result to
-    ``project``).
+def first_paths_kernel(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,
+                       anchor: np.ndarray, dual_iter: int) -> tuple[np.ndarray, float, bool, int, float]:
+    """:func:`first_paths` compiled, its result as the plain tuple ``(x, viol, certified, path code, pull)`` (the
+    fields of :class:`FirstPaths`, the code a :class:`QPPath` value): a spec's block kernel calls it on its own
+    numbers and hands the result, named by :meth:`FirstPaths.from_kernel`, to ``project``.
 
-    ``_NONFINITE``: ``v`` has a NaN or infinite entry (nothing else is done);
-    ``_INTERIOR``: ``v`` meets every bound and row (``x`` a copy); ``_BOX``: no rows, ``x`` the clip;
-    ``_DUAL_EXACT``: the dual method certified ``x`` and its rows hold as :meth:`Block.residual` evaluates
-    them (:func:`~cps_lirl.logic.spec.row_violation`); ``_DUAL_PULLED``: it certified a point whose rows
+    ``NONFINITE``: ``v`` has a NaN or infinite entry (nothing else is done);
+    ``INTERIOR``: ``v`` meets every bound and row (``x`` a copy); ``BOX``: no rows, ``x`` the clip;
+    ``DUAL_EXACT``: the dual method certified ``x`` and its rows hold as :meth:`Block.residual` evaluates
+    them (:func:`~cps_lirl.logic.spec.row_violation`); ``DUAL_PULLED``: it certified a point whose rows
     miss by rounding (the certificate allows 1e-12), and ``x`` is that point pulled towards ``anchor``
-    (:func:`anchor_pull`, ``pull`` the distance; its residual is 0); ``_DUAL_OTHER``: anything else
+    (:func:`anchor_pull`, ``pull`` the distance; its residual is 0); ``DUAL_OTHER``: anything else
     (``certified`` says whether the dual method certified; ``dual_iter`` 0: it did not run, ``x`` is ``v``).
-    ``pull`` is 0 except on ``_DUAL_PULLED``.
+    ``pull`` is 0 except on ``DUAL_PULLED``.
     """
     m, n = A.shape
     for j in range(n):
@@ -605,6 +655,16 @@ def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub:
         if done:
             return y, viol, ok, _DUAL_PULLED, pull
     return x, viol, ok, _DUAL_OTHER, 0.0
+
+
+def first_paths(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, anchor: np.ndarray,
+                dual_iter: int) -> FirstPaths:
+    """Steps 1-3 of :meth:`QPProjector.project` (and step 5 after step 3) in one compiled call
+    (:func:`first_paths_kernel`, which says what each :class:`QPPath` means here), the result named.
+
+    The arrays are taken as they are (1-D / 2-D float64, as a :class:`Block` holds them).
+    """
+    return FirstPaths.from_kernel(*first_paths_kernel(v, A, b, lb, ub, anchor, dual_iter))
 
 
 def box_dual_projection(v: np.ndarray, A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray,

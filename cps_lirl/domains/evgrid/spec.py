@@ -68,7 +68,7 @@ from cps_lirl.logic.spec import (
 )
 from cps_lirl.domains.evgrid.feeder import SQRT3, Feeder
 from cps_lirl.projection.projector import sanitize_latent
-from cps_lirl.projection.qp import first_paths
+from cps_lirl.projection.qp import FirstPaths, first_paths_kernel
 
 #: widest arc (degrees) one facet of a linearised apparent-power disc may cover
 MAX_FACET_ARC_DEG = 15.0
@@ -245,7 +245,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     ``(ints, floats, bad)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the car at each),
     ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n),
     x (n)`` (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``,
-    unused with ``z_c`` empty; ``x, viol, ok, path, pull`` are the QP's :func:`~cps_lirl.projection.qp.first_paths`
+    unused with ``z_c`` empty; ``x, viol, ok, path, pull`` are the QP's :func:`~cps_lirl.projection.qp.first_paths_kernel`
     at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else ``path`` is -1), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
     and ``lb <= ub``).
 
@@ -325,7 +325,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     if z_c.shape[0] >= N_CONTINUOUS:
         v[:] = _decode_powers(phi, ub, gain, z_c)
         if dual_iter > 0 and bad == 0 and n > 0:
-            xf, viol, ok, path, pull = first_paths(v, A, b, lb, ub, anchor, dual_iter)
+            xf, viol, ok, path, pull = first_paths_kernel(v, A, b, lb, ub, anchor, dual_iter)
             x[:] = xf
     else:
         v[:] = 0.0
@@ -879,7 +879,7 @@ class EVSpec(HybridSpec):
         return self._block(state, pairs, _NO_LATENT, 0)[0]
 
     def _block(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray,
-               dual_iter: int) -> tuple[Block | None, np.ndarray | None, tuple | None]:
+               dual_iter: int) -> tuple[Block | None, np.ndarray | None, FirstPaths | None]:
         """:meth:`block_for`, the block's decoded point at ``z_c`` (None with ``z_c`` empty) and the QP's first
         paths at it (None unless ``dual_iter`` > 0), from one kernel call."""
         if not (type(pairs) is np.ndarray and pairs.dtype == np.int64 and pairs.ndim == 2):
@@ -909,14 +909,15 @@ class EVSpec(HybridSpec):
                                 floats[2 * n:3 * n], decoder, {"chargers": ints[0], "cars": ints[1], "phi": phi})
         if not z_c.shape[0]:
             return blk, None, None
-        return blk, floats[p:p + n], (None if path < 0 else (floats[p + n:], float(viol), bool(ok), int(path), float(pull)))
+        first = None if path < 0 else FirstPaths.from_kernel(floats[p + n:], viol, ok, path, pull)
+        return blk, floats[p:p + n], first
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)
         return [] if blk is None else [blk]
 
     def decoded_blocks(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray,
-                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, tuple | None]]:
+                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, FirstPaths | None]]:
         """:meth:`blocks` with the decoded point (equal to ``Block.decode``) and, with ``dual_iter`` > 0, the QP's
         first paths, computed in the same kernel call."""
         z_c = as_vector(z_c)
