@@ -1,18 +1,29 @@
-"""Atomic writes: a result file is either the old one or the complete new one, never half-written."""
+"""Atomic writes: a result file is either the old one or the complete new one, never half-written.
+
+The temporary file is created with mode 0666 less the user's umask (as ``open(path, "w")`` would), not
+``mkstemp``'s 0600, so a file renamed into place is as readable as any other file the user writes.
+"""
 
 from __future__ import annotations
 
 import csv
 import json
 import os
-import tempfile
+import secrets
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 
 def _tmp_near(path: Path) -> tuple[int, str]:
+    """A new temporary file beside ``path``, opened for writing, mode 0666 less the umask (the kernel applies it)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    return tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    for _ in range(100):
+        tmp = str(path.parent / f".{path.name}.{secrets.token_hex(6)}.tmp")
+        try:
+            return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0), 0o666), tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(f"no free temporary name beside {path}")
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
