@@ -122,15 +122,18 @@ class ReplayBuffer:
                            f(self.executed), idx)
 
     def state(self) -> dict[str, Any]:
+        """The filled rows as tensors (copies), plus the write pointer: data a checkpoint can hold."""
         n = len(self)
-        return {"obs": self.obs[:n], "next_obs": self.next_obs[:n], "latent": self.latent[:n],
-                "executed": self.executed[:n], "reward": self.reward[:n], "done": self.done[:n],
-                "ptr": self.ptr, "full": self.full}
+        rows = {k: torch.from_numpy(getattr(self, k)[:n].copy())
+                for k in ("obs", "next_obs", "latent", "executed", "reward", "done")}
+        return {**rows, "ptr": self.ptr, "full": self.full}
 
     def load(self, st: dict[str, Any]) -> None:
+        from cps_lirl.agents.checkpoint import as_numpy
+
         n = len(st["reward"])
         for k in ("obs", "next_obs", "latent", "executed", "reward", "done"):
-            getattr(self, k)[:n] = np.asarray(st[k])
+            getattr(self, k)[:n] = as_numpy(st[k])
         self.ptr, self.full = int(st["ptr"]), bool(st["full"])
 
 
@@ -190,16 +193,31 @@ class Agent(abc.ABC):
         replay buffer; on-policy agents learn only from their own policy's episodes and ignore it."""
 
     def save(self, path: str | Path) -> None:
-        from cps_lirl.io import atomic_write_bytes
+        """A checkpoint of data only (see :mod:`cps_lirl.agents.checkpoint` for its fields), written atomically."""
         import io
+        import json
+
+        from cps_lirl.agents.checkpoint import FORMAT, encode_rng
+        from cps_lirl.io import atomic_write_bytes
 
         buf = io.BytesIO()
-        torch.save({"agent": self.name, "state": self.state_dict(), "rng": self.rng.bit_generator.state,
-                    "steps": self.steps}, buf)
+        torch.save({"format": FORMAT, "agent": self.name, "config": json.dumps(self.config_dict(), default=str),
+                    "rng": encode_rng(self.rng), "steps": int(self.steps), "state": self.state_dict()}, buf)
         atomic_write_bytes(path, buf.getvalue())
 
     def load(self, path: str | Path) -> None:
-        ck = torch.load(path, map_location=self.device, weights_only=False)
-        self.load_state_dict(ck["state"])
-        self.rng.bit_generator.state = ck["rng"]
-        self.steps = int(ck["steps"])
+        """Read a checkpoint without running code; a file that is not this agent's is a one-line ``UserError``."""
+        from cps_lirl.agents.checkpoint import check_optimisers, decode_rng, read_checkpoint
+        from cps_lirl.errors import UserError
+
+        path = Path(path)
+        ck = read_checkpoint(path, self)  # refuses code, other agents, other shapes
+        try:
+            self.load_state_dict(ck["state"])
+            self.steps = int(ck["steps"])
+        except (KeyError, TypeError, ValueError, RuntimeError, IndexError) as e:
+            first = (str(e).strip().splitlines() or [type(e).__name__])[0]
+            raise UserError(f"{path}: field 'state' does not fit the agent of this run ({type(e).__name__}: "
+                            f"{first})") from None
+        check_optimisers(path, self)
+        decode_rng(path, self.rng, ck["rng"])

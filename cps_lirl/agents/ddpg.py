@@ -24,6 +24,7 @@ from torch import nn
 
 from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
+from cps_lirl.agents.checkpoint import as_numpy
 from cps_lirl.options import option
 
 
@@ -271,17 +272,17 @@ class DDPGAgent(Agent):
 
     def state_dict(self) -> dict[str, Any]:
         return {**{k: getattr(self, k).state_dict() for k in self._nets()}, "buffer": self.buffer.state(),
-                "n_updates": self.n_updates, "noise": self._noise.copy(), "noise_fresh": self._noise_fresh,
-                "anchor": self._anchor.cpu().numpy().copy()}
+                "n_updates": self.n_updates, "noise": torch.from_numpy(np.array(self._noise, np.float64)),
+                "noise_fresh": self._noise_fresh, "anchor": self._anchor.detach().cpu().clone()}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
             getattr(self, k).load_state_dict(st[k])
         self.buffer.load(st["buffer"])
         self.n_updates = int(st.get("n_updates", 0))
-        self._noise = np.asarray(st.get("noise", np.zeros(self.act_dim)), dtype=np.float64)
+        self._noise = as_numpy(st.get("noise", np.zeros(self.act_dim)), np.float64)
         self._noise_fresh = bool(st.get("noise_fresh", True))
-        self._anchor = torch.as_tensor(np.asarray(st.get("anchor", np.zeros(self.act_dim)), dtype=np.float32),
+        self._anchor = torch.as_tensor(as_numpy(st.get("anchor", np.zeros(self.act_dim)), np.float32),
                                        device=self.device)
 
 

@@ -10,6 +10,7 @@ traffic light, say) keep separate trajectories.
 
 from __future__ import annotations
 
+import json
 from collections import defaultdict
 from dataclasses import dataclass
 from typing import Any
@@ -20,6 +21,7 @@ from torch import nn
 
 from cps_lirl.agents.base import Agent, Transition, adam, config_from_options, init_output_layer, mlp, start_output_layer
 from cps_lirl.options import option
+from cps_lirl.agents.checkpoint import as_numpy
 
 
 @dataclass
@@ -163,16 +165,71 @@ class PPOAgent(Agent):
     def state_dict(self) -> dict[str, Any]:
         return {"mu": self.mu.state_dict(), "v": self.v.state_dict(), "log_std": self.log_std.detach().clone(),
                 "opt": self.opt.state_dict(), "gen": self.gen.get_state(),
-                "pending": {"streams": dict(self._streams), "ready": self._ready, "n": self._n}}
+                "pending": encode_pending(dict(self._streams), self._ready, self._n, self.obs_dim, self.act_dim)}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         self.mu.load_state_dict(st["mu"])
         self.v.load_state_dict(st["v"])
         with torch.no_grad():
-            self.log_std.copy_(st["log_std"])
+            self.log_std.copy_(torch.as_tensor(st["log_std"]))
         self.opt.load_state_dict(st["opt"])
-        self.gen.set_state(st["gen"])
-        p = st["pending"]
-        self._streams = defaultdict(list, {k: [Transition(*t) for t in v] for k, v in p["streams"].items()})
-        self._ready = [[Transition(*t) for t in traj] for traj in p["ready"]]
-        self._n = int(p["n"])
+        self.gen.set_state(torch.as_tensor(st["gen"]).cpu())
+        streams, self._ready, self._n = decode_pending(st["pending"])
+        self._streams = defaultdict(list, streams)
+
+
+#: per-transition fields of pending trajectories in a checkpoint (stacked over every transition)
+_ROWS = ("obs", "latent", "next_obs", "executed")
+
+
+def _key_out(key: Any) -> str:
+    return json.dumps(key)
+
+
+def _key_in(text: str) -> Any:
+    def tup(x: Any) -> Any:
+        return tuple(tup(v) for v in x) if isinstance(x, list) else x
+    return tup(json.loads(text))
+
+
+def encode_pending(streams: dict[Any, list[Transition]], ready: list[list[Transition]], n: int, obs_dim: int,
+                   act_dim: int) -> dict[str, Any]:
+    """Trajectories not yet learned from, as tensors: every transition's fields stacked (``ready`` ones first,
+    then one per stream, in order), their ``lengths``, and the streams' ids as JSON text."""
+    trajs = [*ready, *streams.values()]
+    flat = [t for traj in trajs for t in traj]
+    dims = {"obs": obs_dim, "next_obs": obs_dim, "latent": act_dim, "executed": act_dim}
+    out: dict[str, Any] = {"n": int(n), "n_ready": len(ready), "keys": [_key_out(k) for k in streams],
+                           "lengths": torch.tensor([len(traj) for traj in trajs], dtype=torch.int64)}
+    for k in _ROWS:
+        if not flat:
+            out[k] = torch.zeros((0, dims[k]), dtype=torch.float32)
+            continue
+        rows = [getattr(t, k) if getattr(t, k) is not None else np.zeros(dims[k], np.float32) for t in flat]
+        out[k] = torch.from_numpy(np.stack([np.asarray(r) for r in rows]))
+    out["has_executed"] = torch.tensor([t.executed is not None for t in flat], dtype=torch.bool)
+    out["reward"] = torch.tensor([float(t.reward) for t in flat], dtype=torch.float64)
+    out["cost"] = torch.tensor([float(t.cost) for t in flat], dtype=torch.float64)
+    out["terminated"] = torch.tensor([bool(t.terminated) for t in flat], dtype=torch.bool)
+    out["truncated"] = torch.tensor([bool(t.truncated) for t in flat], dtype=torch.bool)
+    return out
+
+
+def decode_pending(p: dict[str, Any]) -> tuple[dict[Any, list[Transition]], list[list[Transition]], int]:
+    """``(streams, ready, n)`` of :func:`encode_pending` (a format-1 dict of ``Transition`` lists passes)."""
+    if "streams" in p:  # format 1, read with Transition allowed
+        return ({k: [Transition(*t) for t in v] for k, v in p["streams"].items()},
+                [[Transition(*t) for t in traj] for traj in p["ready"]], int(p["n"]))
+    cols = {k: as_numpy(p[k]) for k in (*_ROWS, "has_executed", "reward", "cost", "terminated", "truncated")}
+    trajs, i = [], 0
+    for length in as_numpy(p["lengths"]).tolist():
+        trajs.append([Transition(cols["obs"][j], cols["latent"][j], float(cols["reward"][j]), cols["next_obs"][j],
+                                 bool(cols["terminated"][j]), bool(cols["truncated"][j]), float(cols["cost"][j]),
+                                 cols["executed"][j] if cols["has_executed"][j] else None)
+                      for j in range(i, i + int(length))])
+        i += int(length)
+    n_ready = int(p["n_ready"])
+    keys = [_key_in(k) for k in p["keys"]]
+    if len(keys) != len(trajs) - n_ready:
+        raise ValueError(f"pending: {len(keys)} stream ids for {len(trajs) - n_ready} open trajectories")
+    return dict(zip(keys, trajs[n_ready:])), trajs[:n_ready], int(p["n"])
