@@ -1,0 +1,118 @@
+"""A run directory is checked before use: its config against the scenario files it was trained on.
+
+``config.json`` records ``scenario_hash``: the sha256 of every file that defines the run's scenario (the
+scenario file of an assembly line or an EV station; SUMO's net, route and additional files of a traffic
+scenario; the pilot file a generated ``assembly/elevator-<N>`` is made from) and one hash over them all.
+:func:`check_scenario` recomputes it when a run is evaluated or resumed: a file that changed since
+training is one line naming the run's ``config.json``, the field and the file. A run written before
+this check has no hash: it is used with a logged warning.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+from pathlib import Path
+from typing import Any
+
+from cps_lirl.errors import UserError
+
+log = logging.getLogger(__name__)
+
+#: keyword options of a scenario's env that name the files defining it
+TRAFFIC_FILES = ("net", "routes", "additional")
+
+
+def _traffic_path(p: str | Path) -> Path:
+    """Where the traffic env reads ``p`` (as ``cps_lirl.domains.traffic.env``: as given if it exists, else
+    under ``scenarios/``)."""
+    from cps_lirl.paths import scenarios_dir
+
+    p = Path(p)
+    return p if p.is_absolute() or p.exists() else scenarios_dir() / p
+
+
+def _scenario_path(name: str) -> Path | None:
+    """The JSON file an assembly or evgrid env reads for scenario ``name`` (a path, a shipped file, or the
+    elevator pilot a generated ``assembly/elevator-<N>`` is made from)."""
+    from cps_lirl.paths import scenarios_dir
+    from cps_lirl.registry import ScenarioRegistry
+
+    p = Path(name)
+    if p.suffix == ".json" and p.is_file():
+        return p
+    shipped = scenarios_dir() / f"{name}.json"
+    if shipped.is_file():
+        return shipped
+    if ScenarioRegistry.ELEVATOR.match(name):
+        return scenarios_dir() / "assembly" / "elevator-pilot.json"
+    return None
+
+
+def scenario_files(scenario: str, env_options: dict[str, Any] | None = None) -> dict[str, Path]:
+    """The files that define ``scenario`` built with ``env_options``, by role (``scenario``, ``net``, ...)."""
+    from cps_lirl.registry import SCENARIOS
+
+    e = SCENARIOS.entry(scenario)
+    kw = {**e.kwargs, **(env_options or {})}
+    files: dict[str, Path] = {}
+    for role in TRAFFIC_FILES:
+        if kw.get(role):
+            files[role] = _traffic_path(kw[role])
+    sc = kw.get("scenario")
+    if isinstance(sc, (str, Path)):
+        p = _scenario_path(str(sc))
+        if p is not None:
+            files["scenario"] = p
+    return files
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _shown(path: Path) -> str:
+    from cps_lirl.paths import scenarios_dir
+
+    try:
+        return str(Path("scenarios") / path.resolve().relative_to(scenarios_dir().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def scenario_hash(scenario: str, env_options: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``{"sha256": one hash over every file, "files": {role: {"path", "sha256"}}}`` of a scenario (files that
+    do not exist are left out: the env names them when it is built)."""
+    files = {role: {"path": _shown(p), "sha256": _sha256(p)}
+             for role, p in sorted(scenario_files(scenario, env_options).items()) if p.is_file()}
+    total = hashlib.sha256("".join(f"{role}={f['sha256']}\n" for role, f in files.items()).encode()).hexdigest()
+    return {"sha256": total, "files": files}
+
+
+def check_scenario(config_path: Path, scenario: str, env_options: dict[str, Any], saved: Any) -> None:
+    """The scenario files of a run are those it was trained on (``saved``: config.json's ``scenario_hash``)."""
+    if saved is None:
+        log.warning("%s: no scenario_hash (a run from before scenario hashes); the scenario files are not checked",
+                    config_path)
+        return
+    if not isinstance(saved, dict) or not isinstance(saved.get("files"), dict):
+        raise UserError(f"{config_path}: field 'scenario_hash' is {saved!r}, not a record of sha256 hashes")
+    now = scenario_hash(scenario, env_options)
+    if now["sha256"] == saved.get("sha256"):
+        return
+    for role in sorted(set(now["files"]) | set(saved["files"])):
+        a, b = saved["files"].get(role), now["files"].get(role)
+        if a is None or b is None or a.get("sha256") != b.get("sha256"):
+            was = f"sha256 {str(a.get('sha256'))[:12]} ({a.get('path')})" if isinstance(a, dict) else "no such file"
+            is_ = f"sha256 {b['sha256'][:12]} ({b['path']})" if b is not None else "no such file now"
+            raise UserError(f"{config_path}: field 'scenario_hash.files.{role}' does not match scenario {scenario!r}: "
+                            f"trained on {was}, now {is_} (the scenario changed since training; restore it or "
+                            "train again)")
+    raise UserError(f"{config_path}: field 'scenario_hash.sha256' does not match scenario {scenario!r}")
+
+
+__all__ = ["check_scenario", "scenario_files", "scenario_hash"]
