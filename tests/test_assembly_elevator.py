@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from cps_lirl.domains.assembly.env import AssemblyEnv, CellMotion, elevator_episodes, elevator_scenario
+from cps_lirl.domains.assembly.env import AssemblyEnv, elevator_episodes, elevator_scenario
+from cps_lirl.domains.assembly.motion import CellMotion
 from cps_lirl.domains.assembly.scenario import parse_scenario
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.experiments.run import evaluate

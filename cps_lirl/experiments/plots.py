@@ -36,7 +36,8 @@ def png_bytes(fig) -> bytes:
 def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) -> Path:
     """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T);
     in a multi-arm workcell each arm's motion (without the machine step and the waiting)."""
-    from cps_lirl.domains.assembly.env import AssemblySpec, resolve_scenario
+    from cps_lirl.domains.assembly.env import resolve_scenario
+    from cps_lirl.domains.assembly.spec import AssemblySpec
     from cps_lirl.io import atomic_write_bytes
 
     if not scenario.startswith("assembly/") and not scenario.endswith(".json"):

@@ -118,10 +118,10 @@ Arguments:
 from __future__ import annotations
 
 import functools
+import json
 import logging
 import re
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -129,436 +129,16 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario
-from cps_lirl.logic.constraints import Availability, Binding, Capacity, Eligibility, Precedence
-from cps_lirl.logic.spec import (
-    Block,
-    Candidates,
-    ContinuousConstraint,
-    HybridAction,
-    HybridSpec,
-    block_row_violations,
-)
-from cps_lirl.paths import scenario_file
+from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
+from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario, parse_scenario
+from cps_lirl.domains.assembly.spec import TRAJECTORY_DECODES, AssemblySpec, AssemblyState, TrajectoryLimits
 from cps_lirl.domains.base import ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
-from cps_lirl.projection.projector import sanitize_latent
+from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.io import atomic_write_json
+from cps_lirl.logic.spec import HybridAction
+from cps_lirl.paths import scenario_file
 
 log = logging.getLogger(__name__)
-
-SHAPE_DECODE_HALF_WIDTH = 0.15
-TRAJECTORY_DECODES = ("pareto", "tradeoff", "box")
-N_FEATURES = 7
-N_CONTINUOUS = 10
-
-
-# ------------------------------------------------------------------------------------------------
-# physics cache: one PathDynamics per (arm, start pose, goal pose, payload)
-# ------------------------------------------------------------------------------------------------
-@functools.lru_cache(maxsize=32)
-def _arm(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple) -> Any:
-    from cps_lirl.domains.assembly.robot import ArmModel, MotorModel
-
-    motor = MotorModel(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in motor_items}) if motor_items else MotorModel()
-    return ArmModel(robot, accel_limits=np.asarray(accel), motor=motor, velocity_scale=vscale)
-
-
-@functools.lru_cache(maxsize=4096)
-def _path(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple, q0: tuple, q1: tuple,
-          payload: float, ratio: float) -> Any:
-    from cps_lirl.domains.assembly.robot import PathDynamics
-
-    return PathDynamics(_arm(robot, accel, vscale, motor_items), np.asarray(q0), np.asarray(q1), payload,
-                        duration_ratio=ratio)
-
-
-def _motor_items(motor: dict[str, Any]) -> tuple:
-    return tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in motor.items()))
-
-
-class OperationMotion:
-    """One operation's arm motion: an unloaded *approach* from where the arm stands to the part's
-    pick pose, then a loaded *transfer* from the pick pose to the operation's goal pose.
-
-    Decision ``x = (T_a, shape_a, T_t, shape_t)`` (2 x 5 numbers; see
-    :class:`~cps_lirl.domains.assembly.robot.PathDynamics`). The segments are independent, so the polytope is
-    block diagonal, the time- and energy-optimal decisions are those of each segment, and the
-    duration is ``T_a + T_t``. The arm is at rest between segments (both time scalings start and
-    end at rest), so the whole motion is continuous in position and velocity.
-    """
-
-    def __init__(self, approach: Any, transfer: Any) -> None:
-        self.segments = (approach, transfer)
-        self.approach, self.transfer = approach, transfer
-        self.arm = transfer.arm
-        self.scaling = transfer.scaling
-        self.seg_dim = approach.dim
-        self.dim = 2 * self.seg_dim
-        self.payload_kg = transfer.payload_kg
-        self.q_start, self.q_pick, self.q_goal = approach.q_start, transfer.q_start, transfer.q_goal
-        self.T_min = approach.T_min + transfer.T_min
-        self.T_max = approach.T_max + transfer.T_max
-        A1, b1 = approach.polytope()
-        A2, b2 = transfer.polytope()
-        self._A = np.block([[A1, np.zeros((A1.shape[0], A2.shape[1]))], [np.zeros((A2.shape[0], A1.shape[1])), A2]])
-        self._b = np.r_[b1, b2]
-        (l1, u1), (l2, u2) = approach.bounds(), transfer.bounds()
-        self._lb, self._ub = np.r_[l1, l2], np.r_[u1, u2]
-
-    def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        x = np.asarray(x, dtype=np.float64)
-        return x[: self.seg_dim], x[self.seg_dim:]
-
-    def duration(self, x: np.ndarray) -> float:
-        xa, xt = self.split(x)
-        return float(xa[0] + xt[0])
-
-    def polytope(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._A, self._b
-
-    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._lb, self._ub
-
-    def anchor(self) -> np.ndarray:
-        return np.r_[self.approach.anchor(), self.transfer.anchor()]
-
-    def time_optimal(self) -> np.ndarray:
-        return np.r_[self.approach.time_optimal(), self.transfer.time_optimal()]
-
-    def energy_optimal(self) -> np.ndarray:
-        return np.r_[self.approach.energy_optimal(), self.transfer.energy_optimal()]
-
-    def energy(self, x: np.ndarray) -> float:
-        xa, xt = self.split(x)
-        return float(self.approach.energy(xa) + self.transfer.energy(xt))
-
-    def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
-        xa, xt = self.split(x)
-        ca, ct = self.approach.check(xa, n=n), self.transfer.check(xt, n=n)
-        return {"vel_ratio": max(ca["vel_ratio"], ct["vel_ratio"]), "acc_ratio": max(ca["acc_ratio"], ct["acc_ratio"]),
-                "pos_ok": bool(ca["pos_ok"] and ct["pos_ok"]), "ok": bool(ca["ok"] and ct["ok"])}
-
-    def samples(self, x: np.ndarray, n: int = 25) -> dict[str, np.ndarray]:
-        """Samples of the whole motion in time from 0 to its duration (both ends, the junction twice)."""
-        xa, xt = self.split(x)
-        na = max(2, n // 2 + 1)
-        sa, st = self.approach.samples(xa, n=na), self.transfer.samples(xt, n=max(2, n - na + 1))
-        return {"t": np.r_[sa["t"], xa[0] + st["t"]], "q": np.vstack([sa["q"], st["q"]]),
-                "qd": np.vstack([sa["qd"], st["qd"]]), "qdd": np.vstack([sa["qdd"], st["qdd"]])}
-
-    def energy_curve(self, n: int = 25) -> tuple[np.ndarray, np.ndarray]:
-        """Energy vs total duration: the approach at its energy optimum, the transfer's curve on top."""
-        xa = self.approach.energy_optimal()
-        Ts, E = self.transfer.energy_curve(n)
-        return Ts + xa[0], E + self.approach.energy(xa)
-
-
-class CellMotion:
-    """One operation of a multi-arm workcell: every arm makes its own :class:`OperationMotion`
-    (approach unloaded, transfer loaded, from where that arm stands), all starting together; then
-    the workcell's machine runs its step of ``machine_s`` seconds. The operation ends when the last
-    arm has arrived and the machine step is done::
-
-        duration(x) = max_i d_i(x_i) + machine_s
-
-    Decision ``x``: the arms' decisions one after the other (``10 * n_arms`` numbers); the polytope
-    is block diagonal (each arm's own joint limits). Energy [J]: every arm's motion energy, plus
-    each arm's holding power at its goal while it waits (for the slower arm, then for the machine
-    step), plus ``machine_power_w * machine_s``; so an arm that needlessly races the other, or a
-    slow arm that keeps the other waiting, costs energy. The arms move in disjoint workspaces of
-    the cell (the scenario's poses), so they are not coupled kinematically.
-    """
-
-    def __init__(self, motions: list[OperationMotion], machine_s: float, machine_w: float,
-                 hold_goal_w: list[float]) -> None:
-        self.motions = tuple(motions)
-        self.n_arms = len(self.motions)
-        self.machine_s, self.machine_w = float(machine_s), float(machine_w)
-        self.hold_goal_w = np.asarray(hold_goal_w, dtype=np.float64)
-        self.segments = tuple(seg for m in self.motions for seg in m.segments)
-        self.arm = self.motions[0].arm
-        self.scaling = self.motions[0].scaling
-        self.seg_dim = self.motions[0].seg_dim
-        self.arm_dim = self.motions[0].dim
-        self.dim = sum(m.dim for m in self.motions)
-        self.payload_kg = self.motions[0].payload_kg
-        self.q_start, self.q_pick, self.q_goal = self.motions[0].q_start, self.motions[0].q_pick, self.motions[0].q_goal
-        self.T_min = max(m.T_min for m in self.motions) + self.machine_s
-        self.T_max = max(m.T_max for m in self.motions) + self.machine_s
-        As = [m.polytope() for m in self.motions]
-        n_rows = sum(A.shape[0] for A, _ in As)
-        A = np.zeros((n_rows, self.dim))
-        i = j = 0
-        for Ai, _ in As:
-            A[i:i + Ai.shape[0], j:j + Ai.shape[1]] = Ai
-            i, j = i + Ai.shape[0], j + Ai.shape[1]
-        self._A, self._b = A, np.concatenate([b for _, b in As])
-        self._lb = np.concatenate([m.bounds()[0] for m in self.motions])
-        self._ub = np.concatenate([m.bounds()[1] for m in self.motions])
-
-    def per_arm(self, x: np.ndarray) -> list[np.ndarray]:
-        x = np.asarray(x, dtype=np.float64)
-        out, j = [], 0
-        for m in self.motions:
-            out.append(x[j:j + m.dim])
-            j += m.dim
-        return out
-
-    def split(self, x: np.ndarray) -> list[np.ndarray]:
-        """Every segment's decision (arm 0 approach, arm 0 transfer, arm 1 approach, ...)."""
-        return [p for m, xi in zip(self.motions, self.per_arm(x)) for p in m.split(xi)]
-
-    def arm_durations(self, x: np.ndarray) -> np.ndarray:
-        return np.array([m.duration(xi) for m, xi in zip(self.motions, self.per_arm(x))])
-
-    def duration(self, x: np.ndarray) -> float:
-        return float(np.max(self.arm_durations(x)) + self.machine_s)
-
-    def polytope(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._A, self._b
-
-    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        return self._lb, self._ub
-
-    def anchor(self) -> np.ndarray:
-        return np.concatenate([m.anchor() for m in self.motions])
-
-    def time_optimal(self) -> np.ndarray:
-        return np.concatenate([m.time_optimal() for m in self.motions])
-
-    def energy_optimal(self) -> np.ndarray:
-        """Each arm's motion at its own energy optimum (the waiting terms are not optimised)."""
-        return np.concatenate([m.energy_optimal() for m in self.motions])
-
-    def energy_parts(self, x: np.ndarray) -> dict[str, float]:
-        """``arms`` (motions), ``wait`` (arms holding at their goals), ``machine`` [J]."""
-        xs = self.per_arm(x)
-        d = np.array([m.duration(xi) for m, xi in zip(self.motions, xs)])
-        total = float(np.max(d) + self.machine_s)
-        return {"arms": float(sum(m.energy(xi) for m, xi in zip(self.motions, xs))),
-                "wait": float(np.sum(self.hold_goal_w * (total - d))),
-                "machine": self.machine_w * self.machine_s}
-
-    def energy(self, x: np.ndarray) -> float:
-        p = self.energy_parts(x)
-        return p["arms"] + p["wait"] + p["machine"]
-
-    def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
-        cs = [m.check(xi, n=n) for m, xi in zip(self.motions, self.per_arm(x))]
-        return {"vel_ratio": max(c["vel_ratio"] for c in cs), "acc_ratio": max(c["acc_ratio"] for c in cs),
-                "pos_ok": all(c["pos_ok"] for c in cs), "ok": all(c["ok"] for c in cs)}
-
-
-# ------------------------------------------------------------------------------------------------
-# state
-# ------------------------------------------------------------------------------------------------
-@dataclass
-class AssemblyState:
-    """The plant at a decision point; the arrays the declared constraints read (see logic.constraints)."""
-
-    now: float
-    load: np.ndarray  # (R,) int
-    capacity: np.ndarray  # (R,) int
-    available: np.ndarray  # (R,) bool
-    task_type: np.ndarray  # (T,) int, op index
-    eligible: np.ndarray  # (K, R) bool, K operations per job
-    pred: np.ndarray  # (T,) int
-    finished: np.ndarray  # (T,) bool
-    started: np.ndarray  # (T,) bool
-    pose: np.ndarray  # (R,) int: 0 home, k + 1 goal of op k
-    free_at: np.ndarray  # (R,) float
-    idle_since: np.ndarray  # (R,) float
-    running: np.ndarray  # (R,) int task or -1
-    job_next: np.ndarray  # (J,) int, next op not started
-    job_ready: np.ndarray  # (J,) float, time the job's last started op ends
-    bound: np.ndarray | None = None  # (T,) int: workcell a task must run on (-1 any); routing "same_workcell"
-    reserved: np.ndarray | None = None  # (R,) int: job whose workpiece the workcell holds (-1 none); ditto
-    task_group: np.ndarray | None = None  # (T,) int: job of each task
-
-
-class TrajectoryLimits(ContinuousConstraint):
-    """Joint velocity (URDF) and acceleration (scenario) limits along each executed trajectory.
-
-    Declared as the trajectory polytope of :class:`~cps_lirl.domains.assembly.robot.PathDynamics` (rows
-    that bound the whole continuous trajectory). The checker rebuilds each path from the state,
-    counts violated rows and bounds, and (``physical=True``) also samples the trajectory densely
-    against the limits, independently of the rows.
-    """
-
-    name = "kinematics"
-
-    def __init__(self, spec: "AssemblySpec", physical: bool = True) -> None:
-        self.spec = spec
-        self.physical = physical
-
-    def violations(self, state: AssemblyState, action: HybridAction) -> int:
-        count = 0
-        for (task, res), x in zip(action.pairs, action.x):
-            if not (0 <= task < len(state.task_type) and 0 <= res < len(state.load)):
-                count += 1
-                continue
-            pose, op = int(state.pose[res]), int(state.task_type[task])
-            path = self.spec.path(int(res), pose, op)
-            count += block_row_violations([self.spec.block(int(res), pose, op)], [x])
-            if self.physical and np.all(np.isfinite(x)) and min(seg[0] for seg in path.split(x)) > 0:
-                chk = path.check(x, n=200)
-                count += int(chk["vel_ratio"] > 1 + 1e-9) + int(chk["acc_ratio"] > 1 + 1e-9)
-        return count
-
-
-class AssemblySpec(HybridSpec):
-    """The assembly logic: capacity, precedence, eligibility, availability (and routing, when the
-    scenario binds jobs to workcells); trajectory polytopes.
-
-    ``n_continuous`` is 10 per arm of the largest workcell (10 for the single-arm reducer cells), times
-    the number of workcells with ``"latent": "per_workcell"``.
-    """
-
-    n_features = N_FEATURES
-    n_continuous = N_CONTINUOUS
-
-    def __init__(self, scenario: AssemblyScenario, physical_check: bool = True) -> None:
-        self.sc = scenario
-        self.allow_idle = False
-        self.trajectory_decode = "pareto"
-        self.K = K = scenario.n_ops
-        self.same_workcell = scenario.routing == "same_workcell"
-        self.discrete = (Capacity(), Precedence(), Eligibility(), Availability())
-        if self.same_workcell:
-            self.discrete += (Binding(),)
-        self.continuous = (TrajectoryLimits(self, physical=physical_check),)
-        self.n_arms = max(c.n_arms for c in scenario.workcells)
-        self.slice = N_CONTINUOUS * self.n_arms  # latent entries of one workcell's operation
-        self.per_workcell = scenario.latent == "per_workcell"
-        self.n_continuous = self.slice * (scenario.n_workcells if self.per_workcell else 1)
-        R = scenario.n_workcells
-        self._motor = _motor_items(scenario.motor)
-        # poses: 0 = each cell's home, k + 1 = goal of op k
-        self._paths: dict[tuple[int, int, int], Any] = {}
-        self._blocks: dict[tuple[int, int, int], Block] = {}
-        self.t_min = np.zeros((R, K + 1, K))
-        self.e_fast = np.zeros((R, K + 1, K))
-        for r in range(R):
-            for p in range(K + 1):
-                for k in range(K):
-                    if k not in scenario.workcells[r].eligible_ops and scenario.multi_arm:
-                        self.t_min[r, p, k] = np.nan
-                        self.e_fast[r, p, k] = np.nan
-                        continue
-                    path = self.path(r, p, k)
-                    self.t_min[r, p, k] = path.T_min
-                    self.e_fast[r, p, k] = path.energy(path.time_optimal())
-        self.t_scale = float(np.nanmean(self.t_min))
-        self.e_scale = float(np.nanmean(self.e_fast))
-        # features 2 and 3 of every (workcell, pose, op), read by candidates() at each decision point
-        self._feat_time = -np.nan_to_num(self.t_min) / self.t_scale
-        self._feat_energy = -np.nan_to_num(self.e_fast) / self.e_scale
-        if not scenario.multi_arm:
-            self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
-                                     for p in range(K + 1)] for r in range(R)])
-        else:  # every arm of the cell holds at its pose
-            self.hold_w = np.array([[sum(self.hold_arm_w(r, a, p) for a in range(scenario.workcells[r].n_arms))
-                                     for p in range(K + 1)] for r in range(R)])
-
-    def pose_q(self, r: int, p: int, arm: int = 0) -> np.ndarray:
-        """Joint configuration of arm ``arm`` of workcell ``r`` at pose ``p`` (0 home, k + 1 goal of op k)."""
-        if p == 0:
-            return np.asarray(self.sc.workcells[r].all_arms[arm].home)
-        return np.asarray(self.sc.operations[p - 1].motions[arm].goal)
-
-    def hold_arm_w(self, r: int, arm: int, p: int) -> float:
-        """Holding power [W] of arm ``arm`` of workcell ``r`` at pose ``p`` (unloaded)."""
-        a = self.sc.workcells[r].all_arms[arm]
-        return float(_arm(a.robot, self.sc.accel_limits, a.velocity_scale, self._motor).holding_power(
-            self.pose_q(r, p, arm), 0.0))
-
-    def path(self, r: int, pose: int, op: int) -> OperationMotion | CellMotion:
-        """The motion of operation ``op`` on workcell ``r`` whose arms stand at ``pose`` (cached):
-        an :class:`OperationMotion` for a single-arm cell without machine step, else a :class:`CellMotion`."""
-        key = (r, pose, op)
-        path = self._paths.get(key)
-        if path is None:
-            cell = self.sc.workcells[r]
-            o = self.sc.operations[op]
-            motions = []
-            for a, (arm, mo) in enumerate(zip(cell.all_arms, o.motions)):
-                args = (arm.robot, self.sc.accel_limits, arm.velocity_scale, self._motor)
-                approach = _path(*args, tuple(self.pose_q(r, pose, a)), mo.pick, 0.0, self.sc.duration_ratio)
-                transfer = _path(*args, mo.pick, mo.goal, mo.payload_kg, self.sc.duration_ratio)
-                motions.append(OperationMotion(approach, transfer))
-            if len(motions) == 1 and o.machine_s == 0.0:
-                path = motions[0]
-            else:
-                path = CellMotion(motions, o.machine_s, cell.machine_power_w,
-                                  [self.hold_arm_w(r, a, op + 1) for a in range(len(motions))])
-            self._paths[key] = path
-        return path
-
-    # -- discrete universe -----------------------------------------------------------------------
-    def candidates(self, state: AssemblyState) -> Candidates:
-        K = self.K
-        jobs = np.flatnonzero(state.job_next < K)
-        R = len(state.load)
-        # the universe: each unfinished job's next operation on every workcell with a free slot
-        # (a busy workcell could never be feasible; the constraints still decide the rest)
-        free = np.flatnonzero(state.load < state.capacity)
-        tasks = np.repeat(jobs * K + state.job_next[jobs], len(free))
-        res = np.tile(free, len(jobs))
-        op = tasks % K
-        pose = state.pose[res]
-        feats = np.empty((len(tasks), N_FEATURES))
-        feats[:, 0] = 1.0
-        feats[:, 1] = (K - op) / K
-        # an ineligible pair (NaN: no motion) is masked by the eligibility constraint anyway
-        feats[:, 2] = self._feat_time[res, pose, op]
-        feats[:, 3] = self._feat_energy[res, pose, op]
-        jw = np.clip(state.now - state.job_ready[tasks // K], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
-        feats[:, 4] = jw
-        feats[:, 5] = np.clip(state.now - state.idle_since[res], 0.0, 5 * self.t_scale) / (5 * self.t_scale)
-        feats[:, 6] = op / max(K - 1, 1)
-        slots = {int(r): int(state.capacity[r] - state.load[r]) for r in range(R)}
-        idle_ok = self.allow_idle and bool(np.any(state.running >= 0))
-        return Candidates(tasks, res, feats, slots, allow_unassigned=idle_ok)
-
-    # -- continuous blocks -----------------------------------------------------------------------
-    def block(self, r: int, pose: int, op: int) -> Block:
-        """The trajectory polytope of op ``op`` on workcell ``r`` standing at ``pose`` (cached)."""
-        key = (r, pose, op)
-        blk = self._blocks.get(key)
-        if blk is None:
-            path = self.path(r, pose, op)
-            A, b = path.polytope()
-            lb, ub = path.bounds()
-            decoder = None
-            if self.trajectory_decode in ("pareto", "tradeoff"):
-                from cps_lirl.domains.assembly.modes import segment_modes  # the disk-cached optima
-
-                # z = -1: each segment time-optimal; z = +1: energy-optimal (per entry, so a latent
-                # with all entries equal interpolates between the two optima)
-                dlo = np.concatenate([segment_modes(seg, "time")[0] for seg in path.segments])
-                dhi = np.concatenate([segment_modes(seg, "energy")[0] for seg in path.segments])
-                if self.trajectory_decode == "tradeoff":
-                    # one entry per segment (its first) moves all its parameters along the segment
-                    # between its two optima; the segment's other entries are unused
-                    d = path.segments[0].dim
-                    off = r * self.slice if self.per_workcell else 0
-                    lead = off + np.repeat(np.arange(0, len(path.segments) * d, d), d)
-
-                    def decoder(z_c: np.ndarray, _lo=dlo, _hi=dhi, _lead=lead) -> np.ndarray:
-                        return _lo + 0.5 * (np.asarray(z_c, dtype=np.float64)[_lead] + 1.0) * (_hi - _lo)
-            else:
-                shape0 = path.scaling.default_shape()
-                dlo = np.concatenate([np.r_[seg.T_min, np.clip(shape0 - SHAPE_DECODE_HALF_WIDTH, 0, 1)]
-                                      for seg in path.segments])
-                dhi = np.concatenate([np.r_[seg.T_max, np.clip(shape0 + SHAPE_DECODE_HALF_WIDTH, 0, 1)]
-                                      for seg in path.segments])
-            blk = Block(("traj",) + key, lb, ub, A, b, path.anchor(), dlo, dhi, decoder=decoder, label=key,
-                        latent_offset=r * self.slice if self.per_workcell else 0)
-            self._blocks[key] = blk
-        return blk
-
-    def blocks(self, state: AssemblyState, pairs: np.ndarray) -> list[Block]:
-        return [self.block(int(r), int(state.pose[r]), int(state.task_type[task])) for task, r in pairs]
 
 
 # ------------------------------------------------------------------------------------------------
@@ -572,8 +152,6 @@ def rollout_statistics(data: dict[str, Any], episodes: int, seed: int = 0) -> di
     policy (uniform latent through the projection, trajectories decoded over the whole box,
     ``trajectory_decode="box"``, so the scale does not depend on how a method decodes its latent),
     seeds ``seed .. seed + episodes - 1``."""
-    from cps_lirl.domains.assembly.scenario import parse_scenario
-
     env = AssemblyEnv(parse_scenario({k: v for k, v in data.items() if k != "normalisation"}), trajectory_decode="box")
     space = env.action_space
     ms, es = [], []
@@ -606,10 +184,6 @@ def elevator_scenario(jobs: int) -> AssemblyScenario:
     """``assembly/elevator-<jobs>``: the pilot's line definition (``elevator-pilot.json``) with ``jobs``
     workpieces. A shipped file of that name wins; otherwise the normalisation statistics are computed
     here from :func:`elevator_episodes` random feasible rollouts (recorded in the scenario)."""
-    import json
-
-    from cps_lirl.domains.assembly.scenario import parse_scenario
-
     if not isinstance(jobs, int) or jobs < 1:
         raise ConfigError("scenario assembly/elevator-<N>", "N", f"is {jobs!r}", "an integer >= 1 (or 'pilot')")
     name = f"assembly/elevator-{jobs}"
@@ -995,8 +569,6 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         times ``velocity_scale``, what the trajectories respect) and home; a multi-arm workcell also lists them
         per arm under ``arms``, so every sampled trajectory can be checked against its arm's URDF.
         """
-        from cps_lirl.io import atomic_write_json
-
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         ops = []
