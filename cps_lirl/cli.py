@@ -214,10 +214,16 @@ def _episodes(text: str, flag: str = "--episodes") -> int | dict[str, int]:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.sweep import SweepConfig, run_sweep, summarise
+    from cps_lirl.registry import AGENTS
 
+    methods = _csv(args.methods, str, "--methods")
+    agent_options = _kv(args.set, "--set")
+    for m in methods:
+        if m in AGENTS:
+            agent_options = _checked_agent_opts(m, agent_options)
     cfg = SweepConfig(scales=_csv(args.scales, str, "--scales"), alphas=_csv(args.alphas, float, "--alphas"),
-                      methods=_csv(args.methods, str, "--methods"), seeds=args.seeds, episodes=_episodes(args.episodes),
-                      time_limit=args.time_limit, agent_options=_kv(args.set, "--set"), select_every=args.select_every,
+                      methods=methods, seeds=args.seeds, episodes=_episodes(args.episodes),
+                      time_limit=args.time_limit, agent_options=agent_options, select_every=args.select_every,
                       jobs=args.jobs, torch_threads=args.torch_threads,
                       init_search=_episodes(args.init_search, "--init-search"))
     if args.summarise_only:
@@ -235,7 +241,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     cfg = RobustnessConfig(scale=args.scale, noise=_csv(args.noise, float, "--noise"),
                            breakdown=_csv(args.breakdown, float, "--breakdown"), episodes_train=args.episodes_train,
                            eval_episodes=args.eval_episodes, alpha=args.alpha, agent=args.agent, seeds=args.seeds,
-                           agent_options=_kv(args.set, "--set"))
+                           agent_options=_checked_agent_opts(args.agent, _kv(args.set, "--set")))
     if args.summarise_only:
         summarise(Path(args.out))
     else:
