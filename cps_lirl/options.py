@@ -352,7 +352,8 @@ def format_options(cls: type | None, defaults: dict[str, Any] | None = None, fla
         return "  (no options)"
     lines = []
     for o in describe(cls, defaults):
-        default = "none" if o.default is None else o.default
+        default = ("none" if o.default is None else ",".join(str(x) for x in o.default)
+                   if isinstance(o.default, (tuple, list)) else o.default)
         how = f"set by {o.set_by}" if o.set_by else o.allowed
         lines.append(f"  {o.name} ({o.type}, default {default}): {how}")
         if o.help:
