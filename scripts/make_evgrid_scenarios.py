@@ -142,7 +142,7 @@ def main() -> None:
         path = atomic_write_json(OUT / f"{name}.json", make())
         logging.info("wrote %s", path.relative_to(ROOT))
         if args.check:
-            from cps_lirl.domains.evgrid.env import load_station
+            from cps_lirl.domains.evgrid.station import load_station
 
             st = load_station(path)
             g = st.grid

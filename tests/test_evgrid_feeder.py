@@ -113,7 +113,7 @@ def matrix_sweep(f: Feeder, p, q, v0: float = 1.0, tol: float = 1e-12, max_iter:
 def test_compiled_sweep_equals_the_matrix_form():
     """On random radial feeders (and the large station's) with loads up to near voltage collapse: the same voltages
     and currents to 1e-12, the same iteration count to one, the same convergence verdict."""
-    from cps_lirl.domains.evgrid.env import load_station
+    from cps_lirl.domains.evgrid.station import load_station
     from cps_lirl.paths import scenario_file
 
     rng = np.random.default_rng(5)

@@ -53,7 +53,8 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from cps_lirl.domains.evgrid.env import EVGridEnv, Station
+from cps_lirl.domains.evgrid.env import EVGridEnv
+from cps_lirl.domains.evgrid.station import Station
 from cps_lirl.errors import ConfigError
 from cps_lirl.domains.evgrid.spec import N_FEATURES, EVState, full_power
 from cps_lirl.logic.spec import Block

@@ -1,0 +1,481 @@
+"""The station file and the charging sessions: chargers, fleet classes, tariff, the grid it sits on (validated
+field by field, one-line errors naming the field), and the day's sessions (sampled from the fleet classes or
+read from a CSV file)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from dataclasses import dataclass, field
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cps_lirl.domains.evgrid.feeder import Feeder
+from cps_lirl.domains.evgrid.spec import ChargerData, GridModel
+from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.paths import scenario_file
+
+SLACK_BUS = "grid"
+KINDS = ("AC", "DC")
+SESSION_COLUMNS = ("arrival", "departure", "energy_kwh", "max_power_kw", "connector")
+EMPTY_CAR_KWH = 1e-6  # a car with less than this still to go has finished
+
+
+# ------------------------------------------------------------------------------------------------
+# station file
+# ------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Charger:
+    id: str
+    bus: str
+    kind: str
+    connectors: tuple[str, ...]
+    max_power_kw: float
+    max_current_a: float
+    power_factor: float
+    available: bool = True
+
+
+@dataclass(frozen=True)
+class FleetClass:
+    name: str
+    share: float
+    connector: str
+    max_power_kw: tuple[float, ...]
+    energy_kwh: tuple[float, float]
+    dwell_hours: tuple[float, float]
+
+
+@dataclass
+class Station:
+    """A parsed, validated station file (see the module docstring for the format)."""
+
+    name: str
+    step_minutes: float
+    steps: int
+    bus_names: list[str]
+    feeder: Feeder
+    transformer_kva: float
+    transformer_bus: int
+    v0: float
+    v_band: tuple[float, float]
+    chargers: list[Charger]
+    base_p_kw: np.ndarray  # (steps, B)
+    base_q_kvar: np.ndarray  # (steps, B)
+    tariff: np.ndarray  # (steps,)
+    sell_price: np.ndarray  # (R,)
+    connector_types: list[str]
+    eligible: np.ndarray  # (n_types, R)
+    rate_per_hour: np.ndarray  # (24,)
+    max_wait_steps: int
+    queue_size: int
+    fleet: list[FleetClass]
+    grid: GridModel
+    lines: list[dict[str, Any]]
+    path: Path | None = None
+    raw: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_chargers(self) -> int:
+        return len(self.chargers)
+
+    @property
+    def dt_h(self) -> float:
+        return self.step_minutes / 60.0
+
+
+def _num(where: str, name: str, value: Any, lo: float | None = None, hi: float | None = None,
+         lo_open: bool = False) -> float:
+    try:
+        if isinstance(value, bool):
+            raise TypeError
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ConfigError(where, name, f"is {value!r}, not a number") from None
+    bad = not math.isfinite(v) or (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi)
+    if bad:
+        lo_s = "-inf" if lo is None else f"{lo:g}"
+        hi_s = "inf" if hi is None else f"{hi:g}"
+        raise ConfigError(where, name, f"is {v:g}", f"a number in {'(' if lo_open else '['}{lo_s}, {hi_s}]")
+    return v
+
+
+def _int(where: str, name: str, value: Any, lo: int, hi: int) -> int:
+    if not isinstance(value, int) or isinstance(value, bool) or not (lo <= value <= hi):
+        raise ConfigError(where, name, f"is {value!r}", f"an integer in [{lo}, {hi}]")
+    return int(value)
+
+
+def _obj(where: str, name: str, value: Any) -> dict[str, Any]:
+    if not isinstance(value, dict):
+        raise ConfigError(where, name, "is missing or not an object")
+    return value
+
+
+def _profile(where: str, name: str, value: Any, steps: int, step_minutes: float, lo: float = 0.0) -> np.ndarray:
+    """24 hourly values (or one per step) -> one value per step."""
+    if not isinstance(value, list) or len(value) not in (24, steps):
+        raise ConfigError(where, name, f"has {len(value) if isinstance(value, list) else 'no'} entries",
+                          f"a list of 24 hourly values or {steps} per-step values")
+    arr = np.array([_num(where, f"{name}[{i}]", v, lo=lo) for i, v in enumerate(value)])
+    if len(arr) == steps:
+        return arr
+    hours = (np.arange(steps) * step_minutes / 60.0).astype(np.int64) % 24
+    return arr[hours]
+
+
+def parse_station(data: Any, where: str = "station", path: Path | None = None) -> Station:
+    """Validate a station dict; raises :class:`ConfigError` naming the first bad field."""
+    if not isinstance(data, dict):
+        raise ConfigError(where, "<root>", "is not a JSON object")
+    for key in ("name", "grid", "chargers", "base_load", "tariff", "selling_price_per_kwh", "connectors", "arrivals"):
+        if key not in data:
+            raise ConfigError(where, key, "is missing", "see cps_lirl/domains/evgrid/env.py")
+    name = str(data["name"])
+    tm = data.get("time", {}) or {}
+    step_minutes = _num(where, "time.step_minutes", tm.get("step_minutes", 5), lo=0.0, hi=60.0, lo_open=True)
+    steps = _int(where, "time.steps", tm.get("steps", 288), 1, 100_000)
+    # -- grid --------------------------------------------------------------------------------------
+    g = _obj(where, "grid", data["grid"])
+    v_kv = _num(where, "grid.voltage_kv", g.get("voltage_kv"), lo=0.0, lo_open=True)
+    base_kva = _num(where, "grid.base_kva", g.get("base_kva", 1000.0), lo=0.0, lo_open=True)
+    v0 = _num(where, "grid.slack_voltage_pu", g.get("slack_voltage_pu", 1.0), lo=0.5, hi=1.5)
+    band = g.get("voltage_band_pu", [0.95, 1.05])
+    if not isinstance(band, list) or len(band) != 2:
+        raise ConfigError(where, "grid.voltage_band_pu", f"is {band!r}", "[low, high]")
+    v_lo = _num(where, "grid.voltage_band_pu[0]", band[0], lo=0.5, hi=1.0)
+    v_hi = _num(where, "grid.voltage_band_pu[1]", band[1], lo=1.0, hi=1.5)
+    if not (v_lo < v0 <= v_hi):
+        raise ConfigError(where, "grid.slack_voltage_pu", f"is {v0:g}", f"a value in ({v_lo:g}, {v_hi:g}]")
+    tr = _obj(where, "grid.transformer", g.get("transformer"))
+    kva = _num(where, "grid.transformer.kva", tr.get("kva"), lo=0.0, lo_open=True)
+    uk = _num(where, "grid.transformer.uk_percent", tr.get("uk_percent"), lo=0.0, hi=50.0, lo_open=True)
+    rk = _num(where, "grid.transformer.r_percent", tr.get("r_percent", 0.0), lo=0.0, hi=uk)
+    lv_bus = str(tr.get("lv_bus", "lv"))
+    z_t = uk / 100.0 * v_kv ** 2 / (kva / 1000.0)
+    r_t = rk / 100.0 * v_kv ** 2 / (kva / 1000.0)
+    x_t = math.sqrt(max(z_t ** 2 - r_t ** 2, 0.0))
+    bus_names = [SLACK_BUS, lv_bus]
+    parent_of = {lv_bus: SLACK_BUS}
+    r_of, x_of, amp_of = {lv_bus: r_t}, {lv_bus: x_t}, {lv_bus: math.inf}
+    lines_raw = g.get("lines", [])
+    if not isinstance(lines_raw, list):
+        raise ConfigError(where, "grid.lines", "is not a list")
+    lines = []
+    for i, ln in enumerate(lines_raw):
+        w = f"{where}: grid.lines[{i}]"
+        ln = _obj(w, "<entry>", ln)
+        a, b = str(ln.get("from", "")), str(ln.get("to", ""))
+        if a not in parent_of and a != lv_bus:
+            raise ConfigError(w, "from", f"is {a!r}, a bus not fed yet (list lines from the transformer outwards)",
+                              sorted(parent_of))
+        if b in parent_of or b == SLACK_BUS or not b:
+            raise ConfigError(w, "to", f"is {b!r}, already fed or reserved (the feeder must be radial)")
+        r = _num(w, "r_ohm", ln.get("r_ohm"), lo=0.0)
+        x = _num(w, "x_ohm", ln.get("x_ohm"), lo=0.0)
+        amp = _num(w, "ampacity_a", ln.get("ampacity_a"), lo=0.0, lo_open=True)
+        parent_of[b] = a
+        r_of[b], x_of[b], amp_of[b] = r, x, amp
+        bus_names.append(b)
+        lines.append({"from": a, "to": b, "r_ohm": r, "x_ohm": x, "ampacity_a": amp})
+    idx = {n: k for k, n in enumerate(bus_names)}
+    parent = [-1] + [idx[parent_of[n]] for n in bus_names[1:]]
+    feeder = Feeder(parent, [0.0] + [r_of[n] for n in bus_names[1:]], [0.0] + [x_of[n] for n in bus_names[1:]],
+                    [math.inf] + [amp_of[n] for n in bus_names[1:]], v_base_kv=v_kv, s_base_kva=base_kva,
+                    names=bus_names)
+    # -- connectors and chargers --------------------------------------------------------------------
+    conn = _obj(where, "connectors", data["connectors"])
+    connector_types = sorted(conn)
+    if not connector_types:
+        raise ConfigError(where, "connectors", "is empty", "car inlet -> list of charger connectors")
+    charger_connectors: set[str] = set()
+    for k in connector_types:
+        if not isinstance(conn[k], list) or not conn[k]:
+            raise ConfigError(where, f"connectors.{k}", "is not a non-empty list of charger connectors")
+        charger_connectors.update(str(c) for c in conn[k])
+    ch_raw = data["chargers"]
+    if not isinstance(ch_raw, list) or not ch_raw:
+        raise ConfigError(where, "chargers", "is empty or not a list")
+    chargers: list[Charger] = []
+    seen: set[str] = set()
+    for i, c in enumerate(ch_raw):
+        w = f"{where}: chargers[{i}]"
+        c = _obj(w, "<entry>", c)
+        cid = str(c.get("id", f"C{i}"))
+        if cid in seen:
+            raise ConfigError(w, "id", f"is {cid!r}, used twice")
+        seen.add(cid)
+        bus = str(c.get("bus", ""))
+        if bus not in idx or bus == SLACK_BUS:
+            raise ConfigError(w, "bus", f"is {bus!r}", bus_names[1:])
+        kind = str(c.get("kind", ""))
+        if kind not in KINDS:
+            raise ConfigError(w, "kind", f"is {kind!r}", KINDS)
+        cons = c.get("connectors")
+        if not isinstance(cons, list) or not cons or any(str(x) not in charger_connectors for x in cons):
+            raise ConfigError(w, "connectors", f"is {cons!r}", sorted(charger_connectors))
+        chargers.append(Charger(
+            cid, bus, kind, tuple(str(x) for x in cons),
+            _num(w, "max_power_kw", c.get("max_power_kw"), lo=0.0, lo_open=True),
+            _num(w, "max_current_a", c.get("max_current_a"), lo=0.0, lo_open=True),
+            _num(w, "power_factor", c.get("power_factor", 1.0), lo=0.5, hi=1.0),
+            bool(c.get("available", True)),
+        ))
+    R = len(chargers)
+    eligible = np.zeros((len(connector_types), R), dtype=bool)
+    for k, ct in enumerate(connector_types):
+        ok = set(str(x) for x in conn[ct])
+        for r, ch in enumerate(chargers):
+            eligible[k, r] = bool(ok.intersection(ch.connectors))
+    # -- base load, tariff, prices ----------------------------------------------------------------------
+    bl = _obj(where, "base_load", data["base_load"])
+    base_kw = _profile(where, "base_load.kw_by_hour", bl.get("kw_by_hour"), steps, step_minutes)
+    base_pf = _num(where, "base_load.power_factor", bl.get("power_factor", 1.0), lo=0.3, hi=1.0)
+    share = _obj(where, "base_load.bus_share", bl.get("bus_share", {lv_bus: 1.0}))
+    B = len(bus_names)
+    share_vec = np.zeros(B)
+    for bname, sv in share.items():
+        if bname not in idx or bname == SLACK_BUS:
+            raise ConfigError(where, f"base_load.bus_share.{bname}", "names an unknown bus", bus_names[1:])
+        share_vec[idx[bname]] = _num(where, f"base_load.bus_share.{bname}", sv, lo=0.0)
+    if not math.isclose(float(share_vec.sum()), 1.0, rel_tol=1e-6):
+        raise ConfigError(where, "base_load.bus_share", f"sums to {share_vec.sum():g}", "shares summing to 1")
+    base_p = base_kw[:, None] * share_vec[None, :]
+    base_q = base_p * math.tan(math.acos(base_pf))
+    tf = _obj(where, "tariff", data["tariff"])
+    tariff = _profile(where, "tariff.price_per_kwh_by_hour", tf.get("price_per_kwh_by_hour"), steps, step_minutes)
+    sp = data["selling_price_per_kwh"]
+    if isinstance(sp, dict):
+        prices = {}
+        for k in KINDS:
+            if any(ch.kind == k for ch in chargers):
+                if k not in sp:
+                    raise ConfigError(where, f"selling_price_per_kwh.{k}", "is missing", "a price per charger kind")
+                prices[k] = _num(where, f"selling_price_per_kwh.{k}", sp[k], lo=0.0)
+        sell = np.array([prices[ch.kind] for ch in chargers])
+    else:
+        sell = np.full(R, _num(where, "selling_price_per_kwh", sp, lo=0.0))
+    # -- arrivals ---------------------------------------------------------------------------------------
+    ar = _obj(where, "arrivals", data["arrivals"])
+    rate = _profile(where, "arrivals.rate_per_hour", ar.get("rate_per_hour"), 24, 60.0)
+    max_wait_min = _num(where, "arrivals.max_wait_minutes", ar.get("max_wait_minutes", 15), lo=0.0)
+    max_wait_steps = max(1, int(round(max_wait_min / step_minutes)))
+    queue_size = _int(where, "arrivals.queue_size", ar.get("queue_size", R), 1, 10_000)
+    fleet = []
+    fl_raw = ar.get("fleet", [])
+    if not isinstance(fl_raw, list) or not fl_raw:
+        raise ConfigError(where, "arrivals.fleet", "is empty or not a list", "a list of vehicle classes")
+    for i, fc in enumerate(fl_raw):
+        w = f"{where}: arrivals.fleet[{i}]"
+        fc = _obj(w, "<entry>", fc)
+        cn = str(fc.get("connector", ""))
+        if cn not in conn:
+            raise ConfigError(w, "connector", f"is {cn!r}", connector_types)
+        mp = fc.get("max_power_kw")
+        mp = mp if isinstance(mp, list) else [mp]
+        mps = tuple(_num(w, f"max_power_kw[{k}]", v, lo=0.0, lo_open=True) for k, v in enumerate(mp))
+        def _range(key: str) -> tuple[float, float]:
+            v = fc.get(key)
+            if not isinstance(v, list) or len(v) != 2:
+                raise ConfigError(w, key, f"is {v!r}", "[low, high]")
+            lo_ = _num(w, f"{key}[0]", v[0], lo=0.0, lo_open=True)
+            hi_ = _num(w, f"{key}[1]", v[1], lo=lo_)
+            return lo_, hi_
+        fleet.append(FleetClass(str(fc.get("name", f"class{i}")), _num(w, "share", fc.get("share"), lo=0.0),
+                                cn, mps, _range("energy_kwh"), _range("dwell_hours")))
+    if sum(f.share for f in fleet) <= 0:
+        raise ConfigError(where, "arrivals.fleet", "has no class with a positive share")
+    # -- the grid model and what it can carry -------------------------------------------------------------
+    chd = ChargerData(np.array([idx[c.bus] for c in chargers]), np.array([c.power_factor for c in chargers]),
+                      np.array([c.max_power_kw for c in chargers]), np.array([c.max_current_a for c in chargers]))
+    grid = GridModel(feeder, chd, idx[lv_bus], kva, v0, (v_lo, v_hi), base_p, base_q)
+    _check_capacity(where, grid, chargers, bus_names, step_minutes)
+    return Station(name, step_minutes, steps, bus_names, feeder, kva, idx[lv_bus], v0, (v_lo, v_hi), chargers, base_p,
+                   base_q, tariff, sell, connector_types, eligible, rate, max_wait_steps, queue_size, fleet, grid,
+                   lines, path, data)
+
+
+def _row_name(grid: GridModel, k: int, bus_names: list[str]) -> str:
+    kind = grid.kind[k]
+    if kind[0] == "transformer":
+        return f"the transformer ({grid.kva:g} kVA)"
+    if kind[0] == "line":
+        l = kind[1]
+        amp = grid.feeder.ampacity_a[l]
+        return f"line {bus_names[grid.feeder.parent[l]]}-{bus_names[l]} ({amp:g} A)"
+    return f"the voltage band at bus {bus_names[kind[1]]} (>= {grid.v_lo:g} pu)"
+
+
+def _check_capacity(where: str, grid: GridModel, chargers: list[Charger], bus_names: list[str], step_minutes: float) -> None:
+    """The base load alone must fit everywhere; every charger alone must reach its limit somewhere in the day."""
+    R = len(chargers)
+    worst = grid.p_limit_kw.copy()
+    for t in range(grid.steps):
+        b = grid.rhs(t, worst)
+        if np.any(b <= 0):
+            k = int(np.argmin(b))
+            hour = t * step_minutes / 60.0
+            raise ConfigError(where, "base_load", f"at {hour:05.2f} h leaves no room on {_row_name(grid, k, bus_names)} "
+                              "once the linearisation margins for every charger at full power are kept")
+    for i, ch in enumerate(chargers):
+        ub = np.zeros(R)
+        ub[i] = grid.p_limit_kw[i]
+        best = 0.0
+        binding = 0
+        for t in range(grid.steps):
+            b = grid.rhs(t, ub)
+            a = grid.A_full[:, i]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.where(a > 0, b / a, np.inf)
+            k = int(np.argmin(ratio))
+            cap = float(ratio[k])
+            if cap > best:
+                best, binding = cap, k
+        if best < grid.p_limit_kw[i] * (1 - 1e-9):
+            raise ConfigError(f"{where}: chargers[{i}] ({ch.id})", "max_power_kw",
+                              f"is {ch.max_power_kw:g} kW but the feeder can never carry more than {best:.1f} kW at "
+                              f"bus {ch.bus}, even alone ({_row_name(grid, binding, bus_names)} binds)",
+                              f"at most {best:.1f} kW, or a stronger feeder")
+
+
+def load_station(path: str | Path) -> Station:
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise UserError(f"station file {path} not found") from None
+    except json.JSONDecodeError as e:
+        raise UserError(f"{path}: not valid JSON ({e})") from None
+    return parse_station(data, where=str(path), path=path)
+
+
+def resolve_station(scenario: str | Path | Station) -> Station:
+    if isinstance(scenario, Station):
+        return scenario
+    p = Path(str(scenario))
+    if p.suffix == ".json" and p.exists():
+        return load_station(p)
+    return load_station(scenario_file(str(scenario)))
+
+
+# ------------------------------------------------------------------------------------------------
+# sessions (arrivals)
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class Sessions:
+    """The cars of one day, sorted by arrival. Times in minutes from the start of the day."""
+
+    ids: list[str]
+    arrival_min: np.ndarray
+    departure_min: np.ndarray
+    energy_kwh: np.ndarray
+    max_power_kw: np.ndarray
+    connector: np.ndarray  # index into the station's connector types
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def steps(self, step_minutes: float) -> tuple[np.ndarray, np.ndarray]:
+        a = np.floor(self.arrival_min / step_minutes).astype(np.int64)
+        d = np.maximum(a + 1, np.floor(self.departure_min / step_minutes).astype(np.int64))
+        return a, d
+
+    def to_csv(self, connector_types: list[str]) -> str:
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(("session_id",) + SESSION_COLUMNS)
+        for k in range(len(self)):
+            w.writerow((self.ids[k], f"{self.arrival_min[k]:.3f}", f"{self.departure_min[k]:.3f}",
+                        f"{self.energy_kwh[k]:.6f}", f"{self.max_power_kw[k]:.6f}", connector_types[self.connector[k]]))
+        return buf.getvalue()
+
+
+def sample_sessions(station: Station, rng: np.random.Generator, scale: float = 1.0) -> Sessions:
+    """A seeded non-homogeneous Poisson day: per step ``Poisson(rate(hour) * dt)`` arrivals, uniform within the step."""
+    sm = station.step_minutes
+    hours = (np.arange(station.steps) * sm / 60.0).astype(np.int64) % 24
+    lam = station.rate_per_hour[hours] * sm / 60.0 * scale
+    counts = rng.poisson(lam)
+    n = int(counts.sum())
+    t0 = np.repeat(np.arange(station.steps), counts)
+    arrival = (t0 + rng.uniform(0.0, 1.0, n)) * sm
+    shares = np.array([f.share for f in station.fleet], dtype=np.float64)
+    cls = rng.choice(len(station.fleet), size=n, p=shares / shares.sum())
+    dep = np.empty(n)
+    energy = np.empty(n)
+    pmax = np.empty(n)
+    conn = np.empty(n, dtype=np.int64)
+    ctype = {c: k for k, c in enumerate(station.connector_types)}
+    for k in range(n):
+        fc = station.fleet[cls[k]]
+        pmax[k] = fc.max_power_kw[int(rng.integers(len(fc.max_power_kw)))]
+        dwell = rng.uniform(*fc.dwell_hours)
+        dep[k] = arrival[k] + dwell * 60.0
+        # what the car could take in its dwell at its own maximum (a request it could never get is capped)
+        energy[k] = min(rng.uniform(*fc.energy_kwh), 0.9 * pmax[k] * dwell)
+        conn[k] = ctype[fc.connector]
+    order = np.argsort(arrival, kind="stable")
+    return Sessions([f"EV{k:04d}" for k in range(n)], arrival[order], dep[order], energy[order], pmax[order], conn[order])
+
+
+def _parse_time(value: str, origin: list[datetime | None]) -> float:
+    """Minutes from the start of the day: a number of minutes, or an ISO date-time (day of the first row)."""
+    v = value.strip()
+    try:
+        return float(v)
+    except ValueError:
+        pass
+    dt = datetime.fromisoformat(v.replace("Z", "+00:00"))
+    if origin[0] is None:
+        origin[0] = dt.replace(hour=0, minute=0, second=0, microsecond=0)
+    return (dt - origin[0]).total_seconds() / 60.0
+
+
+def read_sessions(path: str | Path, station: Station) -> Sessions:
+    """A session log in ACN-Data style: one row per car.
+
+    Columns: ``arrival``, ``departure`` (minutes from the start of the day, or ISO date-times, the day
+    being that of the first row), ``energy_kwh`` (requested), ``max_power_kw``, ``connector`` (one of
+    the station's car inlets); optional ``session_id``. Errors name the column or the row.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise UserError(f"session file {path} not found") from None
+    reader = csv.DictReader(io.StringIO(text))
+    cols = [c.strip() for c in (reader.fieldnames or [])]
+    missing = [c for c in SESSION_COLUMNS if c not in cols]
+    if missing:
+        raise ConfigError(str(path), ",".join(missing), "is missing (column)", ", ".join(SESSION_COLUMNS) + " [, session_id]")
+    ids, arr, dep, en, pm, cn = [], [], [], [], [], []
+    origin: list[datetime | None] = [None]
+    ctype = {c: k for k, c in enumerate(station.connector_types)}
+    for i, row in enumerate(reader, start=2):  # row 1 is the header
+        row = {k.strip(): (v or "").strip() for k, v in row.items() if k is not None}
+        sid = row.get("session_id") or f"row{i}"
+        w = f"{path}: row {i} (session {sid})"
+        try:
+            a = _parse_time(row["arrival"], origin)
+            d = _parse_time(row["departure"], origin)
+        except ValueError:
+            raise ConfigError(w, "arrival/departure", f"is {row['arrival']!r}/{row['departure']!r}",
+                              "minutes from the start of the day or ISO date-times") from None
+        if not (math.isfinite(a) and math.isfinite(d)) or a < 0:
+            raise ConfigError(w, "arrival", f"is {a:g} min", "a time on or after the start of the day")
+        if d <= a:
+            raise ConfigError(w, "departure", f"({row['departure']}) is not after arrival ({row['arrival']})")
+        e = _num(w, "energy_kwh", row["energy_kwh"], lo=0.0, lo_open=True)
+        p = _num(w, "max_power_kw", row["max_power_kw"], lo=0.0, lo_open=True)
+        c = row["connector"]
+        if c not in ctype:
+            raise ConfigError(w, "connector", f"is {c!r}", station.connector_types)
+        ids.append(sid), arr.append(a), dep.append(d), en.append(e), pm.append(p), cn.append(ctype[c])
+    order = np.argsort(np.asarray(arr, dtype=np.float64), kind="stable")
+    return Sessions([ids[k] for k in order], np.asarray(arr)[order], np.asarray(dep)[order], np.asarray(en)[order],
+                    np.asarray(pm)[order], np.asarray(cn, dtype=np.int64)[order])
