@@ -132,9 +132,12 @@ class ReplayBuffer:
         from cps_lirl.agents.checkpoint import as_numpy
 
         n = len(st["reward"])
+        ptr, full = int(st["ptr"]), bool(st["full"])
+        if n > self.size or not 0 <= ptr < self.size or n != (self.size if full else ptr):
+            raise ValueError(f"replay buffer of {n} rows, ptr {ptr}, full {full} does not fit a buffer of {self.size}")
         for k in ("obs", "next_obs", "latent", "executed", "reward", "done"):
             getattr(self, k)[:n] = as_numpy(st[k])
-        self.ptr, self.full = int(st["ptr"]), bool(st["full"])
+        self.ptr, self.full = ptr, full
 
 
 def config_from_options(cls: type, options: dict[str, Any], where: str) -> Any:

@@ -108,7 +108,7 @@ def check_scenario(config_path: Path, scenario: str, env_options: dict[str, Any]
         a, b = saved["files"].get(role), now["files"].get(role)
         if a is None or b is None or a.get("sha256") != b.get("sha256"):
             was = f"sha256 {str(a.get('sha256'))[:12]} ({a.get('path')})" if isinstance(a, dict) else "no such file"
-            is_ = f"sha256 {b['sha256'][:12]} ({b['path']})" if b is not None else "no such file now"
+            is_ = f"sha256 {b['sha256'][:12]} ({b['path']})" if b is not None else "no such file"
             raise UserError(f"{config_path}: field 'scenario_hash.files.{role}' does not match scenario {scenario!r}: "
                             f"trained on {was}, now {is_} (the scenario changed since training; restore it or "
                             "train again)")
