@@ -16,8 +16,7 @@ from gymnasium.utils.env_checker import check_env
 from scipy.optimize import linprog
 
 from cps_lirl.cli import main
-from cps_lirl.domains.evgrid.env import EVGridEnv
-from cps_lirl.domains.evgrid.station import load_station, parse_station, read_sessions
+from cps_lirl.domains.evgrid.env import EVGridEnv, load_station, parse_station, read_sessions
 from cps_lirl.errors import ConfigError
 from cps_lirl.experiments.run import run_episode
 from cps_lirl.paths import scenario_file
@@ -182,6 +181,22 @@ def test_compiled_block_equals_its_numpy_definition():
     assert checked > 100 and {QPPath.INTERIOR, QPPath.DUAL_EXACT} <= paths  # interior and the certified dual at least
     with pytest.raises(IndexError, match="outside the day"):
         spec.block_for(dataclasses.replace(env.state, t=grid.steps), np.zeros((0, 2), dtype=np.int64))
+
+
+def test_block_buffer_layout_is_one_definition():
+    """The views of the block kernel's float buffer (``_unpack_block``, compiled in the kernel, plain Python in
+    ``EVSpec._block``) cover it in order, without gaps or overlaps, and ``_block_buffer_size`` is their sum."""
+    from cps_lirl.domains.evgrid.spec import N_CONTINUOUS, _block_buffer_size, _unpack_block, _unpack_block_py
+
+    for n, m in ((1, 0), (1, 3), (4, 1), (14, 40)):
+        size = _block_buffer_size(n, m)
+        buf = np.arange(size, dtype=np.float64)
+        parts = _unpack_block(buf, n, m)
+        shapes = [(n,), (n,), (n,), (m,), (m, n), (n, N_CONTINUOUS), (n,), (n,)]
+        assert [p.shape for p in parts] == shapes
+        assert np.array_equal(np.concatenate([p.ravel() for p in parts]), buf)
+        for p, q in zip(parts, _unpack_block_py(buf, n, m)):
+            assert (q.size == 0 or np.shares_memory(q, buf)) and np.array_equal(p, q)
 
 
 def test_compiled_candidates_equal_their_numpy_definition():

@@ -236,18 +236,57 @@ def _unpack_static(static: np.ndarray, R: int, m: int, B: int):
 
 
 @njit
+def _block_buffer_size(n: int, m: int) -> int:
+    """Entries of :func:`_block_numbers`' float buffer for ``n`` chargers with a car and ``m`` rows (the parts of
+    :func:`_unpack_block`)."""
+    return 5 * n + m + m * n + n * N_CONTINUOUS
+
+
+@njit
+def _unpack_block(out: np.ndarray, n: int, m: int):
+    """Views of :func:`_block_numbers`' float buffer, the one definition of its layout (the kernel fills them,
+    :meth:`EVSpec._block` reads them): ``lb, ub, anchor`` (``n`` each), ``b`` (``m``), ``A`` (``m x n``, row-major),
+    ``phi`` (``n x 5``), ``v, x`` (``n`` each), in this order."""
+    o = 0
+    lb = out[o:o + n]
+    o += n
+    ub = out[o:o + n]
+    o += n
+    anchor = out[o:o + n]
+    o += n
+    b = out[o:o + m]
+    o += m
+    A = out[o:o + m * n].reshape((m, n))
+    o += m * n
+    phi = out[o:o + n * N_CONTINUOUS].reshape((n, N_CONTINUOUS))
+    o += n * N_CONTINUOUS
+    v = out[o:o + n]
+    o += n
+    x = out[o:o + n]
+    return lb, ub, anchor, b, A, phi, v, x
+
+
+#: :func:`_unpack_block` as plain Python, for the views on the Python side (a compiled call costs more than the slices)
+_unpack_block_py = getattr(_unpack_block, "py_func", _unpack_block)
+
+#: the path code :func:`_block_numbers` returns where it did not run the QP's first paths (no :class:`~cps_lirl.projection.qp.QPPath`)
+_FIRST_PATHS_NOT_RUN = -1
+
+
+@njit
 def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray,
                    energy_rem: np.ndarray, max_power: np.ndarray, energy_req: np.ndarray, departure: np.ndarray,
                    rhs_base: np.ndarray, base_abs_down: np.ndarray, static: np.ndarray, m: int, B: int, v_lo: float,
                    laxity_scale_h: float, z_c: np.ndarray, gain: float, dual_iter: int):
     """The numbers of :meth:`EVSpec.block_for` for the ``n`` chargers with a car once ``pairs`` are executed
     (:func:`cars_after`), packed (every returned array costs a microsecond to hand back):
-    ``(ints, floats, bad)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the car at each),
-    ``floats`` the concatenation of ``lb, ub, anchor (n each), b (m), A (m x n, row-major), phi (n x 5), v (n),
-    x (n)`` (views of it make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``,
-    unused with ``z_c`` empty; ``x, viol, ok, path, pull`` are the QP's :func:`~cps_lirl.projection.qp.first_paths_kernel`
-    at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else ``path`` is -1), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0: finite
-    and ``lb <= ub``).
+    ``(ints, floats, bad, viol, ok, path, pull)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the
+    car at each), ``floats`` the buffer of :func:`_unpack_block` (``lb, ub, anchor, b, A, phi, v, x``; views of it
+    make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``, unused with ``z_c``
+    empty; ``x, viol, ok, path, pull`` are the QP's first paths
+    (:func:`~cps_lirl.projection.qp.first_paths_kernel`) at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else
+    ``path`` is ``_FIRST_PATHS_NOT_RUN``), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0:
+    finite and ``lb <= ub``).
 
     Compiled: it runs every step, where unboxing each array argument costs about a microsecond too, so the
     station's constant arrays come packed in ``static`` (:func:`pack_block_static`); ``rhs_base`` and
@@ -261,13 +300,8 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     for r in range(R):
         n += car[r] >= 0
     ints = np.empty((2, n), dtype=np.int64)
-    out = np.empty(5 * n + m + m * n + n * N_CONTINUOUS)
-    lb, ub, anchor = out[:n], out[n:2 * n], out[2 * n:3 * n]
-    b = out[3 * n:3 * n + m]
-    A = out[3 * n + m:3 * n + m + m * n].reshape((m, n))
-    phi = out[3 * n + m + m * n:3 * n + m + m * n + n * N_CONTINUOUS].reshape((n, N_CONTINUOUS))
-    v = out[3 * n + m + m * n + n * N_CONTINUOUS:4 * n + m + m * n + n * N_CONTINUOUS]
-    x = out[4 * n + m + m * n + n * N_CONTINUOUS:]
+    out = np.empty(_block_buffer_size(n, m))
+    lb, ub, anchor, b, A, phi, v, x = _unpack_block(out, n, m)
     c = 0
     for r in range(R):
         if car[r] >= 0:
@@ -321,7 +355,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
         for j in range(N_CONTINUOUS):
             phi[c, j] = min(max(phi[c, j], -1.0), 1.0)
     bad = _bounds_error(lb, ub)
-    viol, ok, path, pull = np.inf, False, -1, 0.0
+    viol, ok, path, pull = np.inf, False, _FIRST_PATHS_NOT_RUN, 0.0
     if z_c.shape[0] >= N_CONTINUOUS:
         v[:] = _decode_powers(phi, ub, gain, z_c)
         if dual_iter > 0 and bad == 0 and n > 0:
@@ -329,7 +363,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
             x[:] = xf
     else:
         v[:] = 0.0
-    if path < 0:
+    if path == _FIRST_PATHS_NOT_RUN:
         x[:] = v
     return ints, out, bad, viol, ok, path, pull
 
@@ -896,21 +930,19 @@ class EVSpec(HybridSpec):
             return None, None, None
         if bad:
             raise ValueError(f"EV block at step {state.t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
-        o = 3 * n + m
-        p = o + m * n + n * N_CONTINUOUS
-        ub, phi = floats[n:2 * n], floats[o + m * n:p].reshape(n, N_CONTINUOUS)
+        lb, ub, anchor, b, A, phi, v, x = _unpack_block_py(floats, n, m)
         gain = self._gain
 
         def decoder(z: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
             return _decode_powers(_phi, _ub, _g, as_vector(z))
 
         # views of the packed numbers (see _block_numbers)
-        blk = Block.from_kernel(("evgrid", n), floats[:n], ub, floats[o:o + m * n].reshape(m, n), floats[3 * n:o],
-                                floats[2 * n:3 * n], decoder, {"chargers": ints[0], "cars": ints[1], "phi": phi})
+        blk = Block.from_kernel(("evgrid", n), lb, ub, A, b, anchor, decoder,
+                                {"chargers": ints[0], "cars": ints[1], "phi": phi})
         if not z_c.shape[0]:
             return blk, None, None
-        first = None if path < 0 else FirstPaths.from_kernel(floats[p + n:], viol, ok, path, pull)
-        return blk, floats[p:p + n], first
+        first = None if path == _FIRST_PATHS_NOT_RUN else FirstPaths.from_kernel(x, viol, ok, path, pull)
+        return blk, v, first
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)
