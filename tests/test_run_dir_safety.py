@@ -267,3 +267,18 @@ def test_run_files_and_exports_are_group_readable_under_umask_022(run_copy, tmp_
     assert len(files) >= 6
     for f in files:
         assert os.stat(f).st_mode & 0o777 == 0o644, f
+
+
+def test_the_scenario_hash_covers_the_files_that_define_each_kind_of_scenario():
+    from cps_lirl.experiments.rundir import scenario_hash
+
+    roles = lambda name, opts=None: {r: f["path"] for r, f in scenario_hash(name, opts)["files"].items()}  # noqa: E731
+    assert roles("assembly/J10R3") == {"scenario": "scenarios/assembly/J10R3.json"}
+    assert roles("assembly/elevator-7") == {"scenario": "scenarios/assembly/elevator-pilot.json"}  # generated from it
+    assert roles("evgrid/default-parallel") == {"scenario": "scenarios/evgrid/default.json"}
+    spider = {"net": "scenarios/sumo/spider/spider.net.xml", "routes": "scenarios/sumo/spider/spider.rou.xml"}
+    assert roles("traffic/spider") == spider
+    by_path = {"net": "sumo/spider/spider.net.xml", "routes": "sumo/spider/spider.rou.xml"}
+    assert roles("traffic", by_path) == spider
+    assert scenario_hash("traffic", by_path)["sha256"] == scenario_hash("traffic/spider")["sha256"]
+    assert scenario_hash("traffic/grid3x5")["sha256"] != scenario_hash("traffic/grid3x5-heavy")["sha256"]

@@ -2,11 +2,13 @@
 
 A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
 
-* ``config.json``: the resolved :class:`RunConfig` plus the code version;
+* ``config.json``: the resolved :class:`RunConfig` plus the code version and the sha256 of the files
+  that define the scenario (checked on evaluate and resume, :mod:`cps_lirl.experiments.rundir`);
 * ``episodes.csv``: one row per training episode (domain metrics, ``charts/``, ``cost/`` and
   ``losses/`` keys);
 * ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes and ``checkpoints/latest.json``
-  pointing at the newest; ``final.pt`` when training ends;
+  pointing at the newest; ``final.pt`` when training ends (data only: tensors, numbers, strings, lists
+  and dicts, read without running code, :mod:`cps_lirl.agents.checkpoint`);
 * ``search.json`` with ``init_search``: the search for the start (its best latent, score, history);
 * ``evaluation.json`` after ``evaluate`` (the latest), and ``evaluations/seed{S}_n{N}[...].json`` per
   setting (seed, episodes, alpha, env options), so evaluating again with other settings loses nothing.
