@@ -354,10 +354,10 @@ def format_options(cls: type | None, defaults: dict[str, Any] | None = None, fla
     for o in describe(cls, defaults):
         default = ("none" if o.default is None else ",".join(str(x) for x in o.default)
                    if isinstance(o.default, (tuple, list)) else o.default)
-        how = f"set by {o.set_by}" if o.set_by else o.allowed
+        how = o.allowed if not o.set_by else f"set by {o.set_by}" + (f" ({o.allowed})" if o.type != "any" else "")
         lines.append(f"  {o.name} ({o.type}, default {default}): {how}")
         if o.help:
-            lines.append(f"      {o.help}")
+            lines.append("      " + o.help.replace("``", ""))  # reST literals read as plain text on a terminal
     return "\n".join(lines) if lines else "  (no options)"
 
 
