@@ -74,7 +74,8 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from cps_lirl.domains.base import ProjectedEnv, check_projection_mode
-from cps_lirl.domains.traffic.network import SumoInputError, check_routes, green_of, read_network, transition
+from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network
+from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.logic.spec import HybridAction
@@ -165,6 +166,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
         self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
         self.app_flat = np.concatenate(self.app_ix)  # every intersection's approach lanes, one after another
+        self.traffic_signals = [TrafficSignal(tid, tab, app, inc, out) for tid, tab, app, inc, out in
+                                zip(self.possible_agents, self.tables, self.app_ix, self.in_ix, self.out_ix)]
         self._app_pad = np.full((len(self.app_ix), self.L), -1, dtype=np.int64)
         for i, ix in enumerate(self.app_ix):
             self._app_pad[i, : len(ix)] = ix
@@ -265,11 +268,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                 t = self.now
                 if agent and t >= self._next_set:
                     nxt = np.inf
-                    for i, sched in enumerate(self._sched):
-                        while sched and sched[0][0] <= t:
-                            tl.setRedYellowGreenState(ids[i], sched.pop(0)[1])
-                        if sched:
-                            nxt = min(nxt, sched[0][0])
+                    for sig in self.traffic_signals:
+                        for st in sig.pop_due(t):
+                            tl.setRedYellowGreenState(sig.tls_id, st)
+                        nxt = min(nxt, sig.next_change())
                     self._next_set = nxt
                 states = list(map(get_state, ids))
                 end = t + 1
@@ -299,17 +301,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     def decision_state(self, agent: str | None = None) -> SignalState:
         """The :class:`SignalState` of ``agent`` (default: the first agent) now."""
         i = self._idx[agent if agent is not None else self.possible_agents[0]]
-        tab = self.tables[i]
-        cur = self._cur[i]
-        green_now = tab.green[cur] if cur >= 0 else np.zeros(tab.n, bool)
-        elapsed = float(self.now - self._green_start[i]) if cur >= 0 else 0.0
-        halt, cnt = self._lanes
-        return SignalState(tab, float(self.now), cur, elapsed, self._red_since[i].copy(), green_now.copy(),
-                           halt[self.in_ix[i]], cnt[self.in_ix[i]], cnt[self.out_ix[i]])
+        return self.traffic_signals[i].state(self.now, *self._lanes)
 
     def at_decision(self, agent: str) -> bool:
-        i = self._idx[agent]
-        return self.signals == "agent" and self._green_end[i] <= self.now
+        return self.signals == "agent" and self.traffic_signals[self._idx[agent]].due(self.now)
 
     def _all_obs(self) -> dict[str, dict[str, np.ndarray]]:
         halt, cnt = self._lanes
@@ -324,15 +319,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         ra = np.zeros((n, self.N), np.float32)
         if self.signals == "agent":
             now, max_green, max_red = self.now, self.rules.max_green, self.rules.max_red
-            for i, tab in enumerate(self.tables):
-                cur = self._cur[i]
-                if cur >= 0:
-                    ph[i, cur] = 1.0
-                    el[i, 0] = min(max((now - self._green_start[i]) / max_green, 0.0), 1.0)
-                    wait = np.where(tab.green[cur], 0.0, now - self._red_since[i])
-                else:
-                    wait = now - self._red_since[i]
-                ra[i, : tab.n] = np.clip(wait / max_red, 0.0, 1.0)
+            for i, sig in enumerate(self.traffic_signals):
+                if sig.current >= 0:
+                    ph[i, sig.current] = 1.0
+                el[i, 0], ra[i, : sig.table.n] = sig.timers(now, max_green, max_red)
         elif self.signal_log:
             for i, tab in enumerate(self.tables):
                 st = self.signal_log[-1][1][i]
@@ -347,15 +337,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             self.np_random = np.random.default_rng(seed)
         self._stop()
         self._start(int(self.np_random.integers(0, 2**31 - 1)))
-        n = len(self.possible_agents)
         self.agents = list(self.possible_agents)
         self.now = 0
         self.sim_wall_s = 0.0  # wall seconds inside SUMO's simulationStep this episode (benchmarks)
-        self._cur = [-1] * n
-        self._green_start = [0] * n
-        self._green_end = [0] * n
-        self._red_since = [np.zeros(t.n) for t in self.tables]
-        self._sched: list[list[tuple[int, str]]] = [[] for _ in range(n)]
+        for sig in self.traffic_signals:
+            sig.reset()
         self._next_set = 0
         self._queue_samples: list[float] = []
         self._return = 0.0
@@ -402,30 +388,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         return info
 
     def _apply(self, i: int, p: int, d: int, yellow: int | None) -> None:
-        tab, now = self.tables[i], self.now
-        cur = self._cur[i]
-        if cur == p:
-            self._green_end[i] = now + d
-            return
-        if cur >= 0:
-            y = tab.yellow_s if yellow is None else yellow
-            ar = tab.allred_s if yellow is None else 0
-            steps = [(st, s) for st, s in transition(tab.phases[cur], tab.phases[p], y, ar) if s > 0]
-            lost = tab.green[cur] & ~tab.green[p]
-            self._red_since[i][lost] = now
-        else:
-            steps = []
-        t = now
-        sched = []
-        for st, secs in steps:
-            sched.append((t, st))
-            t += secs
-        sched.append((t, tab.phases[p]))
-        self._sched[i] = sched
-        self._next_set = min(self._next_set, now)
-        self._cur[i] = p
-        self._green_start[i] = t
-        self._green_end[i] = t + d
+        if self.traffic_signals[i].apply(self.now, p, d, yellow):
+            self._next_set = min(self._next_set, self.now)
 
     def step(self, actions: dict[str, Any]):
         if not self.agents:
@@ -434,11 +398,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         t0 = self.now
         if self.signals == "agent":
             for i, a in enumerate(self.possible_agents):
-                if self._green_end[i] <= self.now:
+                if self.traffic_signals[i].due(self.now):
                     if a not in actions:
                         raise ValueError(f"agent {a} is at a decision point and got no action")
                     infos[a] = self._decide(i, a, actions[a])
-            until = min(min(self._green_end), self.horizon)
+            until = min(min(sig.green_end for sig in self.traffic_signals), self.horizon)
         else:
             until = min(self.now + self.decision_s, self.horizon)
         self._advance(max(until, self.now + 1))
