@@ -27,6 +27,8 @@ CASES = (
     ("evgrid-default", "evgrid/default", {"horizon": 96}, "lirl", 10_000),
     ("evgrid-default-raw", "evgrid/default", {"horizon": 48}, "raw", 10_000),
     ("traffic-grid3x5", "traffic/grid3x5", {"horizon": 300}, "lirl", 10_000),
+    ("traffic-grid3x5-raw", "traffic/grid3x5", {"horizon": 600}, "raw", 10_000),
+    ("traffic-spider", "traffic/spider", {"horizon": 600}, "lirl", 10_000),
 )
 
 
