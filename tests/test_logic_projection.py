@@ -144,6 +144,23 @@ def test_kkt_gradient_gradcheck():
             assert torch.linalg.matrix_rank(g).item() < 4
 
 
+def test_compiled_row_violation_sums_each_row_left_to_right():
+    """``row_violation`` (the row product of ``Block.residual`` and the QP's exact paths) against its numpy
+    definition bit for bit: each row's products accumulated left to right (``np.cumsum``), minus ``b``, the
+    largest of them (NaN propagates, ``-inf`` without rows)."""
+    from cps_lirl.logic.spec import row_violation
+
+    rng = np.random.default_rng(5)
+    for trial in range(500):
+        n, m = int(rng.integers(1, 30)), int(rng.integers(0, 12))
+        A, b, x = rng.normal(size=(m, n)), rng.normal(size=m), rng.normal(0, 1e3, n) * rng.choice([1e-8, 1.0, 1e8], n)
+        if trial % 10 == 0:
+            x[int(rng.integers(0, n))] = np.nan
+        want = float(np.max(np.cumsum(A * x, axis=1)[:, -1] - b)) if m else -np.inf
+        got = row_violation(A, b, x)
+        assert got == want or (np.isnan(got) and np.isnan(want)), (trial, got, want)
+
+
 def test_block_residual_is_the_largest_bound_or_row_violation():
     rng = np.random.default_rng(3)
     for _ in range(200):

@@ -142,6 +142,123 @@ def test_compiled_anchor_pull_is_the_python_pull():
         pull_to_anchor(A, b_tight, ub.copy(), anchor, None)
 
 
+def test_compiled_small_solve_is_numpy_solve_or_least_squares():
+    """``_solve_small`` (the dual method's working-row system) against ``np.linalg.solve`` on symmetric positive
+    definite systems; where a working row repeats (``M`` singular, a pivot vanishes) a least-squares solution, which
+    solves the consistent system to rounding (numba's ``lstsq`` keeps every singular value, numpy's default cuts
+    the tiny ones, so the two pick different solutions)."""
+    from cps_lirl.projection.qp import _solve_small
+
+    rng = np.random.default_rng(12)
+    for _ in range(300):
+        k = int(rng.integers(1, 8))
+        G = rng.normal(size=(k, k + int(rng.integers(0, 4))))
+        M, rhs = G @ G.T, rng.normal(size=k)
+        np.testing.assert_allclose(_solve_small(M, rhs), np.linalg.solve(M, rhs), rtol=1e-8, atol=1e-10)
+    for _ in range(100):
+        k = int(rng.integers(2, 7))
+        AW = rng.normal(size=(k, k + 2))
+        AW[int(rng.integers(1, k))] = AW[0]  # a working row twice: M = AW AW^T is singular
+        M = AW @ AW.T
+        rhs = M @ rng.normal(size=k)  # in M's range: least squares solves it
+        x = _solve_small(M, rhs)
+        assert np.all(np.isfinite(x)) and np.max(np.abs(M @ x - rhs)) <= 1e-9 * (1.0 + np.max(np.abs(M)) * np.max(np.abs(x)))
+
+
+def _dual_slope_reference(y0, c, lb, ub, cb, t):
+    """The slope of the dual along a multiplier step, written with numpy: ``c . clip(y0 - t c, lb, ub) - cb``."""
+    return float(c @ np.clip(y0 - t * c, lb, ub) - cb)
+
+
+def test_compiled_dual_line_search_is_the_root_of_the_numpy_slope():
+    """``_dual_slope`` against its numpy definition, and ``_dual_line_step`` maximises the concave dual on [0, 1]: its
+    slope (non-increasing in ``t``) is zero there, or non-positive at 0, or non-negative at 1 (to rounding; where
+    the slope is flat at zero any point of the flat part is a maximum)."""
+    from cps_lirl.projection.qp import _dual_line_step, _dual_slope
+
+    rng = np.random.default_rng(13)
+    inside = 0
+    for _ in range(500):
+        n = int(rng.integers(1, 12))
+        lb = -rng.uniform(0, 2, n)
+        ub = rng.uniform(0, 2, n)
+        y0, c = rng.normal(0, 2, n), rng.normal(size=n) * (rng.random(n) < 0.8)
+        cb = _dual_slope_reference(y0, c, lb, ub, 0.0, rng.uniform(-0.5, 1.5))  # a root near [0, 1] or past it
+        scale = 1.0 + float(np.abs(c) @ np.maximum(np.abs(lb), np.abs(ub))) + abs(cb)
+        for t in (0.0, 0.3, 1.0, float(rng.uniform())):
+            assert abs(_dual_slope(y0, c, lb, ub, cb, t) - _dual_slope_reference(y0, c, lb, ub, cb, t)) <= 1e-12 * scale
+        t = _dual_line_step(y0, c, lb, ub, cb)
+        tol = 1e-9 * scale
+        g0, g1 = _dual_slope_reference(y0, c, lb, ub, cb, 0.0), _dual_slope_reference(y0, c, lb, ub, cb, 1.0)
+        assert 0.0 <= t <= 1.0
+        if g0 > tol:
+            assert t > 0.0
+        if g1 < -tol:
+            assert t < 1.0
+        if t == 0.0:
+            assert g0 <= tol
+        elif t == 1.0:
+            assert g1 >= -tol
+        else:
+            inside += 1
+            assert abs(_dual_slope_reference(y0, c, lb, ub, cb, t)) <= tol
+    assert inside >= 100
+
+
+def _first_paths_reference(blk: Block, v: np.ndarray, dual_iter: int):
+    """Steps 1-3 (and 5 after 3) written with numpy and the Python projection functions:
+    ``(x, viol, certified, path, pull)``."""
+    from cps_lirl.projection.qp import QPPath, pull_to_anchor
+
+    if not np.all(np.isfinite(v)):
+        return v, np.inf, False, QPPath.NONFINITE, 0.0
+    if blk.residual(v) <= 0.0:
+        return v, 0.0, True, QPPath.INTERIOR, 0.0
+    if blk.A.shape[0] == 0:
+        return np.clip(v, blk.lb, blk.ub), 0.0, True, QPPath.BOX, 0.0
+    if dual_iter <= 0:
+        return v, np.inf, False, QPPath.DUAL_OTHER, 0.0
+    x, viol, ok = box_dual_projection(v, blk.A, blk.b, blk.lb, blk.ub, dual_iter)
+    if ok and viol <= 0.0 and blk.residual(x) <= 0.0:
+        return x, viol, ok, QPPath.DUAL_EXACT, 0.0
+    if ok:
+        y, pull = pull_to_anchor(blk.A, blk.b, x, blk.anchor, blk.residual)
+        return y, viol, ok, QPPath.DUAL_PULLED, pull
+    return x, viol, ok, QPPath.DUAL_OTHER, 0.0
+
+
+def test_compiled_first_paths_equal_their_numpy_definition():
+    """``first_paths`` (one compiled call) against ``_first_paths_reference`` on random blocks and hostile points
+    (inside, NaN and inf entries, no rows, the dual method off): a named result with the same path, violation,
+    certificate and point (the pulled point and its distance to rounding)."""
+    from cps_lirl.projection.qp import FirstPaths, QPPath, first_paths
+
+    rng = np.random.default_rng(14)
+    seen: set[QPPath] = set()
+    for trial in range(1500):
+        blk, v = random_block(rng, ("grid", "general", "far", "dup", "corner")[trial % 5])
+        if trial % 7 == 0:  # a point inside
+            v = blk.anchor + 0.5 * (rng.uniform(blk.lb, blk.ub) - blk.anchor)
+        if trial % 11 == 0:
+            v = v.copy()
+            v[int(rng.integers(0, blk.n))] = (np.nan, np.inf, -np.inf)[trial % 3]
+        if trial % 13 == 0:  # no rows
+            blk = Block("box", blk.lb, blk.ub, np.zeros((0, blk.n)), np.zeros(0), blk.anchor)
+        dual_iter = 0 if trial % 17 == 0 else 12
+        got = first_paths(v, blk.A, blk.b, blk.lb, blk.ub, blk.anchor, dual_iter)
+        x, viol, certified, path, pull = _first_paths_reference(blk, v, dual_iter)
+        assert isinstance(got, FirstPaths) and got.path is path, (trial, got.path, path)
+        assert (got.viol, got.certified) == (viol, certified), (trial, path)
+        seen.add(path)
+        if path == QPPath.DUAL_PULLED:  # the two pulls shrink their step apart: the same point to rounding
+            tol = 1e-10 * (1.0 + float(np.max(np.abs(x))))
+            np.testing.assert_allclose(got.x, x, rtol=0, atol=tol)
+            assert blk.residual(got.x) == 0.0 and abs(got.pull - pull) <= tol
+        else:
+            assert np.array_equal(got.x, x, equal_nan=True) and got.pull == 0.0
+    assert seen == set(QPPath), seen  # every path (the pulled one about a quarter of the time)
+
+
 def random_block(rng, kind: str) -> tuple[Block, np.ndarray]:
     n = int(rng.integers(1, 12))
     m = int(rng.integers(1, 8))
