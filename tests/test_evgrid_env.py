@@ -161,11 +161,13 @@ def test_compiled_block_equals_its_numpy_definition():
             np.testing.assert_allclose(blk.label["phi"], phi, rtol=1e-12, atol=1e-12)
             # the decoded point from the same kernel call: the block's own decoder, bit for bit
             z_c = rng.uniform(-1, 1, spec.n_continuous)
-            (blk2, v, none), = spec.decoded_blocks(s, pairs, z_c)
+            (d2,) = spec.decoded_blocks(s, pairs, z_c)
+            blk2, v, none = d2.block, d2.v, d2.first
             np.testing.assert_array_equal(blk2.b, blk.b)
             np.testing.assert_array_equal(v, blk2.decode(z_c))
             # and the QP's first paths in the same call: what first_paths and project give on their own
-            (blk3, v3, first), = spec.decoded_blocks(s, pairs, z_c, dual_iter=qp.dual_iter)
+            (d3,) = spec.decoded_blocks(s, pairs, z_c, dual_iter=qp.dual_iter)
+            blk3, v3, first = d3.block, d3.v, d3.first
             want = first_paths(v3, blk3.A, blk3.b, blk3.lb, blk3.ub, blk3.anchor, qp.dual_iter)
             assert none is None and isinstance(first, FirstPaths) and type(first.path) is QPPath
             assert (first.viol, first.certified, first.path, first.pull) == (want.viol, want.certified, want.path,

@@ -7,6 +7,7 @@ from cps_lirl.logic.spec import (
     Candidates,
     Checker,
     ContinuousConstraint,
+    DecodedBlock,
     DiscreteConstraint,
     HybridAction,
     HybridSpec,
@@ -16,6 +17,6 @@ from cps_lirl.logic.spec import (
 
 __all__ = [
     "CHECK_TOL", "Availability", "Block", "Candidates", "Capacity", "Checker", "ContinuousConstraint",
-    "DiscreteConstraint", "Eligibility", "HybridAction", "HybridSpec", "Precedence", "SlotTable",
+    "DecodedBlock", "DiscreteConstraint", "Eligibility", "HybridAction", "HybridSpec", "Precedence", "SlotTable",
     "block_row_violations",
 ]

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import abc
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Hashable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Hashable, Mapping, NamedTuple, Sequence
 
 import numpy as np
 
@@ -258,6 +258,21 @@ def _residual(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x: n
     return r
 
 
+class DecodedBlock(NamedTuple):
+    """One entry of :meth:`HybridSpec.decoded_blocks`: what the projector projects, and where.
+
+    Attributes:
+        block: the continuous block.
+        v: its preliminary point ``Block.decode(z_c)``.
+        first: the QP's first paths at ``v`` where the spec's kernel ran them
+            (:class:`~cps_lirl.projection.qp.FirstPaths`), else None.
+    """
+
+    block: Block
+    v: np.ndarray
+    first: FirstPaths | None = None
+
+
 @dataclass
 class HybridAction:
     """An executed hybrid action: chosen (task, resource) pairs and one vector per block."""
@@ -332,7 +347,7 @@ class HybridSpec(abc.ABC):
         """The continuous blocks the chosen pairs open, with their polytopes."""
 
     def decoded_blocks(self, state: Any, pairs: np.ndarray, z_c: np.ndarray,
-                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, FirstPaths | None]]:
+                       dual_iter: int = 0) -> list[DecodedBlock]:
         """:meth:`blocks` with each block's preliminary point ``Block.decode(z_c)`` (what the projector projects)
         and ``first``, None here.
 
@@ -342,7 +357,7 @@ class HybridSpec(abc.ABC):
         ``(v, A, b, lb, ub, anchor, dual_iter)`` gives (its kernel, :func:`~cps_lirl.projection.qp.first_paths_kernel`,
         called from the spec's, and the numbers named by ``FirstPaths.from_kernel``), which the projector hands
         to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
-        return [(b, b.decode(z_c), None) for b in self.blocks(state, pairs)]
+        return [DecodedBlock(b, b.decode(z_c)) for b in self.blocks(state, pairs)]
 
     def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:
         """AND of every discrete constraint's mask."""

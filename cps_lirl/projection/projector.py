@@ -203,8 +203,8 @@ class Projector:
             qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
         else:  # the blocks, their decoded points and perhaps the QP's first paths (one call where the spec can)
             decoded = spec.decoded_blocks(state, pairs, z_c, self.qp.dual_iter) if opens else []
-            blocks = [d[0] for d in decoded]
-            qps = [self.qp.project(b, v, first) for b, v, first in decoded]
+            blocks = [d.block for d in decoded]
+            qps = [self.qp.project(d.block, d.v, d.first) for d in decoded]
         action = HybridAction(pairs, [r.x for r in qps], blocks)
         residual = 0.0  # the largest block residual (NaN stays NaN)
         for r in qps:

@@ -59,6 +59,7 @@ from cps_lirl.logic.spec import (
     Block,
     Candidates,
     ContinuousConstraint,
+    DecodedBlock,
     DiscreteConstraint,
     HybridAction,
     HybridSpec,
@@ -949,14 +950,14 @@ class EVSpec(HybridSpec):
         return [] if blk is None else [blk]
 
     def decoded_blocks(self, state: EVState, pairs: np.ndarray, z_c: np.ndarray,
-                       dual_iter: int = 0) -> list[tuple[Block, np.ndarray, FirstPaths | None]]:
+                       dual_iter: int = 0) -> list[DecodedBlock]:
         """:meth:`blocks` with the decoded point (equal to ``Block.decode``) and, with ``dual_iter`` > 0, the QP's
         first paths, computed in the same kernel call."""
         z_c = as_vector(z_c)
         if z_c.shape[0] < N_CONTINUOUS:
             raise ValueError(f"EV block needs {N_CONTINUOUS} continuous latent entries, latent has {z_c.shape[0]}")
         blk, v, first = self._block(state, pairs, z_c, int(dual_iter))
-        return [] if blk is None else [(blk, v, first)]
+        return [] if blk is None else [DecodedBlock(blk, v, first)]
 
     # -- the exact check ----------------------------------------------------------------------------------
     def grid_check(self, state: EVState, p_kw: np.ndarray) -> GridCheck:
