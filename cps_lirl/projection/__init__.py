@@ -2,9 +2,9 @@
 
 from cps_lirl.projection.discrete import assign
 from cps_lirl.projection.projector import Preference, ProjectionResult, Projector, decode_block, encode_block, sanitize_latent
-from cps_lirl.projection.qp import BACKENDS, QPProjector, QPResult
+from cps_lirl.projection.qp import BACKENDS, FirstPaths, QPPath, QPProjector, QPResult
 
 __all__ = [
-    "BACKENDS", "Preference", "ProjectionResult", "Projector", "QPProjector", "QPResult", "assign", "decode_block",
-    "encode_block", "sanitize_latent",
+    "BACKENDS", "FirstPaths", "Preference", "ProjectionResult", "Projector", "QPPath", "QPProjector", "QPResult",
+    "assign", "decode_block", "encode_block", "sanitize_latent",
 ]
