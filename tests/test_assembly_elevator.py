@@ -63,13 +63,13 @@ def test_zero_violations_with_the_dense_checker(who):
     # every workpiece ran all three operations on one line, one workpiece per line at a time
     line = {}
     for rec in env.records:
-        assert line.setdefault(rec["job"], rec["robot"]) == rec["robot"]
+        assert line.setdefault(rec.job, rec.robot) == rec.robot
     for r in range(env.R):
         spans = {}
         for rec in env.records:
-            if rec["robot"] == r:
-                a, b = spans.get(rec["job"], (np.inf, -np.inf))
-                spans[rec["job"]] = (min(a, rec["start"]), max(b, rec["end"]))
+            if rec.robot == r:
+                a, b = spans.get(rec.job, (np.inf, -np.inf))
+                spans[rec.job] = (min(a, rec.start), max(b, rec.end))
         iv = sorted(spans.values())
         assert all(p[1] <= q[0] + TOL for p, q in zip(iv, iv[1:]))
 
@@ -96,12 +96,12 @@ def test_hand_worked_one_and_three_workpieces():
     spec = env.spec_logic
     d = _hand_durations(spec, 0, 0)
     assert cost == 0
-    assert [rec["robot"] for rec in env.records] == [0, 0, 0]  # a lone workpiece goes to line 0
-    assert [rec["end"] - rec["start"] for rec in env.records] == pytest.approx(d, abs=TOL)
+    assert [rec.robot for rec in env.records] == [0, 0, 0]  # a lone workpiece goes to line 0
+    assert [rec.end - rec.start for rec in env.records] == pytest.approx(d, abs=TOL)
     assert m["makespan"] == pytest.approx(sum(d), abs=TOL)
     assert m["utilisation_0"] == pytest.approx(1.0) and m["utilisation_1"] == 0.0
     # energy: the three operations (arm motions, arms waiting, machine) + line 1 holding at home
-    e_ops = sum(spec.path(0, p, k).energy(rec["x"]) for (p, k), rec in zip([(0, 0), (1, 1), (2, 2)], env.records))
+    e_ops = sum(spec.path(0, p, k).energy(rec.x) for (p, k), rec in zip([(0, 0), (1, 1), (2, 2)], env.records))
     assert m["energy"] == pytest.approx(e_ops + spec.hold_w[1, 0] * sum(d), rel=1e-9)
     assert m["energy_machine"] == pytest.approx(500.0 * (10 + 14 + 3))
 
@@ -110,7 +110,7 @@ def test_hand_worked_one_and_three_workpieces():
     first = sum(_hand_durations(spec, 0, 0))  # workpieces 0 and 1 at once, on lines 0 and 1
     second = sum(_hand_durations(spec, 0, 3))  # workpiece 2 on line 0, its arms at the O3 pose
     assert cost == 0
-    assert {rec["job"]: rec["robot"] for rec in env.records} == {0: 0, 1: 1, 2: 0}
+    assert {rec.job: rec.robot for rec in env.records} == {0: 0, 1: 1, 2: 0}
     assert m["makespan"] == pytest.approx(first + second, abs=TOL)
     assert m["utilisation_0"] == pytest.approx(1.0)
     assert m["utilisation_1"] == pytest.approx(first / (first + second), abs=TOL)

@@ -76,9 +76,9 @@ def test_normalisation_statistics_reproduce_within_tolerance():
 def test_schedule_is_consistent_and_deterministic():
     env = AssemblyEnv("assembly/J10R3")
     r1, i1 = rollout(env, 7)
-    recs1 = [(r["job"], r["op"], r["robot"], r["start"], r["end"]) for r in env.records]
+    recs1 = [(r.job, r.op, r.robot, r.start, r.end) for r in env.records]
     r2, i2 = rollout(env, 7)
-    assert r1 == r2 and recs1 == [(r["job"], r["op"], r["robot"], r["start"], r["end"]) for r in env.records]
+    assert r1 == r2 and recs1 == [(r.job, r.op, r.robot, r.start, r.end) for r in env.records]
     # precedence and capacity hold in the executed schedule itself
     end = {}
     by_robot: dict[int, list] = {}
@@ -161,4 +161,4 @@ def test_eligibility_from_scenario_file_is_respected():
     data["workcells"][2]["eligible_ops"] = [4]  # the slow cell only moves finished reducers
     env = AssemblyEnv(parse_scenario(data))
     rollout(env, 3)
-    assert all(r["op"] == 4 for r in env.records if r["robot"] == 2)
+    assert all(r.op == 4 for r in env.records if r.robot == 2)

@@ -41,22 +41,22 @@ def test_bad_options_raise(opts):
 def test_noise_is_a_nonnegative_dwell_with_holding_energy():
     env = AssemblyEnv("assembly/J10R3", time_noise=0.5)
     rewards, m, _ = rollout(env, 1)
-    dwell = np.array([r["dwell"] for r in env.records])
+    dwell = np.array([r.dwell for r in env.records])
     assert np.all(dwell >= 0) and np.count_nonzero(dwell) >= 0.3 * len(dwell)
     for rec in env.records:
-        path = env.spec_logic.path(rec["robot"], rec["pose_from"], rec["op"])
-        assert rec["motion_duration"] == pytest.approx(path.duration(rec["x"]))  # the trajectory is unchanged
-        assert rec["end"] - rec["start"] == pytest.approx(rec["motion_duration"] + rec["dwell"])
-        assert rec["energy"] == pytest.approx(path.energy(rec["x"]))
-        assert rec["energy_dwell"] == pytest.approx(env.spec_logic.hold_w[rec["robot"], rec["op"] + 1] * rec["dwell"])
+        path = env.spec_logic.path(rec.robot, rec.pose_from, rec.op)
+        assert rec.motion_duration == pytest.approx(path.duration(rec.x))  # the trajectory is unchanged
+        assert rec.end - rec.start == pytest.approx(rec.motion_duration + rec.dwell)
+        assert rec.energy == pytest.approx(path.energy(rec.x))
+        assert rec.energy_dwell == pytest.approx(env.spec_logic.hold_w[rec.robot, rec.op + 1] * rec.dwell)
     # the mean of the clipped draws: half-normal, 0.399 sigma (sigma = 0.5 mu), within sampling error
     mus = []
     for rec in env.records:
-        path = env.spec_logic.path(rec["robot"], rec["pose_from"], rec["op"])
+        path = env.spec_logic.path(rec.robot, rec.pose_from, rec.op)
         mus.append(path.T_min + 0.5 * (path.T_max - path.T_min))
     ratio = dwell / (0.5 * np.array(mus))
     assert ratio.mean() == pytest.approx(1 / np.sqrt(2 * np.pi), abs=0.15)
-    assert m["energy_dwell"] == pytest.approx(sum(r["energy_dwell"] for r in env.records))
+    assert m["energy_dwell"] == pytest.approx(sum(r.energy_dwell for r in env.records))
     assert m["energy"] == pytest.approx(m["energy_ops"] + m["energy_holding"] + m["energy_dwell"], rel=1e-12)
     assert sum(rewards) == pytest.approx(m["objective"], abs=1e-9)
     assert m["noise"] == 0.5 and m["violations"] == 0 and m["completed"] == 1
@@ -76,29 +76,29 @@ def check_breakdown_episode(env: AssemblyEnv, m: dict, infos: list[dict]) -> Non
     assert m["completed"] == 1
     assert m["breakdowns"] <= env.max_breakdowns
     recs = env.records
-    broken = [r for r in recs if r["interrupted"]]
+    broken = [r for r in recs if r.interrupted]
     assert len(broken) == m["breakdowns"]
     # every task finished exactly once, each interrupted attempt re-executed later
-    done = sorted(r["job"] * N_OPS + r["op"] for r in recs if not r["interrupted"])
+    done = sorted(r.job * N_OPS + r.op for r in recs if not r.interrupted)
     assert done == list(range(env.J * N_OPS))
     for b in broken:
-        again = [r for r in recs if not r["interrupted"] and (r["job"], r["op"]) == (b["job"], b["op"])]
-        assert again[0]["start"] >= b["end"] - 1e-12
-        assert b["start"] <= b["end"] < b["start"] + b["motion_duration"] + b["dwell"]
+        again = [r for r in recs if not r.interrupted and (r.job, r.op) == (b.job, b.op)]
+        assert again[0].start >= b.end - 1e-12
+        assert b.start <= b.end < b.start + b.motion_duration + b.dwell
         # nothing starts on the workcell while it is under repair
-        d = b["motion_duration"]
-        assert 1.5 * d - 1e-9 <= b["repair_until"] - b["end"] <= 3.0 * d + 1e-9
+        d = b.motion_duration
+        assert 1.5 * d - 1e-9 <= b.repair_until - b.end <= 3.0 * d + 1e-9
         for r in recs:
-            if r["robot"] == b["robot"] and r is not b:
-                assert not (b["end"] - 1e-12 < r["start"] < b["repair_until"] - 1e-12)
-    assert m["repair_time"] == pytest.approx(sum(b["repair_until"] - b["end"] for b in broken))
+            if r.robot == b.robot and r is not b:
+                assert not (b.end - 1e-12 < r.start < b.repair_until - 1e-12)
+    assert m["repair_time"] == pytest.approx(sum(b.repair_until - b.end for b in broken))
     # per workcell, operations never overlap
     for res in range(env.R):
-        rs = sorted((r["start"], r["end"]) for r in recs if r["robot"] == res)
+        rs = sorted((r.start, r.end) for r in recs if r.robot == res)
         assert all(e0 <= s1 + 1e-9 for (_, e0), (s1, _) in zip(rs, rs[1:]))
     # precedence within each job over the completed attempts
     for j in range(env.J):
-        rs = sorted((r["op"], r["start"], r["end"]) for r in recs if r["job"] == j and not r["interrupted"])
+        rs = sorted((r.op, r.start, r.end) for r in recs if r.job == j and not r.interrupted)
         assert all(e0 <= s1 + 1e-9 for (_, _, e0), (_, s1, _) in zip(rs, rs[1:]))
     assert m["energy"] == pytest.approx(m["energy_ops"] + m["energy_holding"] + m["energy_dwell"], rel=1e-9)
 
@@ -122,13 +122,13 @@ def test_breakdowns_random_latents_zero_violations(p, noise):
 def test_partial_energy_is_counted():
     env = AssemblyEnv("assembly/J10R3", breakdown_p=0.3)
     _, m, _ = rollout(env, 2)
-    broken = [r for r in env.records if r["interrupted"]]
+    broken = [r for r in env.records if r.interrupted]
     assert broken
     for b in broken:
-        frac = min((b["end"] - b["start"]) / b["motion_duration"], 1.0)
-        assert b["energy_partial"] == pytest.approx(b["energy"] * frac + b["dwell_power"] * max(b["end"] - b["start"] - b["motion_duration"], 0.0))
-    motion = sum(r["energy"] for r in env.records if not r["interrupted"]) + sum(
-        b["energy"] * min((b["end"] - b["start"]) / b["motion_duration"], 1.0) for b in broken)
+        frac = min((b.end - b.start) / b.motion_duration, 1.0)
+        assert b.energy_partial == pytest.approx(b.energy * frac + b.dwell_power * max(b.end - b.start - b.motion_duration, 0.0))
+    motion = sum(r.energy for r in env.records if not r.interrupted) + sum(
+        b.energy * min((b.end - b.start) / b.motion_duration, 1.0) for b in broken)
     assert m["energy_ops"] == pytest.approx(motion, rel=1e-9)
 
 

@@ -122,6 +122,7 @@ import json
 import logging
 import re
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -139,6 +140,36 @@ from cps_lirl.logic.spec import HybridAction
 from cps_lirl.paths import scenario_file
 
 log = logging.getLogger(__name__)
+
+
+@dataclass
+class OperationRecord:
+    """One executed operation, as the env ran it (what :meth:`AssemblyEnv.export_record` writes out).
+
+    ``end`` is the breakdown time for an interrupted operation, whose energy up to then is ``energy_partial``.
+    """
+
+    job: int
+    op: int
+    robot: int  #: the workcell
+    start: float
+    end: float
+    energy: float  #: the motion's energy (J)
+    x: np.ndarray  #: the executed trajectory parameters
+    pose_from: int  #: the pose the arm(s) started from
+    motion_duration: float
+    dwell: float = 0.0  #: process dwell after the motion (time noise)
+    dwell_power: float = 0.0
+    energy_dwell: float = 0.0
+    interrupted: bool = False
+    energy_parts: dict[str, float] | None = None  #: multi-arm workcells: arms, wait, machine
+    energy_partial: float | None = None  #: an interrupted operation's energy up to its breakdown
+    repair_until: float | None = None  #: an interrupted operation: when its workcell is repaired
+
+    @property
+    def energy_total(self) -> float:
+        """The energy the operation drew: motion plus dwell, or up to its breakdown."""
+        return self.energy_partial if self.energy_partial is not None else self.energy + self.energy_dwell
 
 
 # ------------------------------------------------------------------------------------------------
@@ -267,7 +298,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         for r, c in enumerate(self.sc.workcells):
             self._eligible[list(c.eligible_ops), r] = True
         self.state: AssemblyState | None = None
-        self.records: list[dict[str, Any]] = []
+        self.records: list[OperationRecord] = []
 
     # -- helpers -----------------------------------------------------------------------------------
     def decision_state(self) -> AssemblyState:
@@ -340,26 +371,26 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         s = self.state
         task = int(s.running[r])
         rec = self.records[self._running_rec[r]]
-        elapsed = s.now - rec["start"]
-        d = rec["motion_duration"]
-        partial = rec["energy"] * min(elapsed / d, 1.0) + rec["dwell_power"] * max(elapsed - d, 0.0)
-        full = rec["energy"] + rec["energy_dwell"]
+        elapsed = s.now - rec.start
+        d = rec.motion_duration
+        partial = rec.energy * min(elapsed / d, 1.0) + rec.dwell_power * max(elapsed - d, 0.0)
+        full = rec.energy + rec.energy_dwell
         self._refund += full - partial
-        self._ops_energy -= rec["energy"] - rec["energy"] * min(elapsed / d, 1.0)
-        self._dwell_energy -= rec["energy_dwell"] - rec["dwell_power"] * max(elapsed - d, 0.0)
-        rec.update({"interrupted": True, "end": s.now, "energy_partial": partial})
+        self._ops_energy -= rec.energy - rec.energy * min(elapsed / d, 1.0)
+        self._dwell_energy -= rec.energy_dwell - rec.dwell_power * max(elapsed - d, 0.0)
+        rec.interrupted, rec.end, rec.energy_partial = True, s.now, partial
         op, job = task % self.K, task // self.K
         s.started[task] = False
         s.running[r] = -1
         s.load[r] = 0
         s.free_at[r] = s.now
-        s.pose[r] = rec["pose_from"]
+        s.pose[r] = rec.pose_from
         s.job_next[job] = op
         s.job_ready[job] = s.now
         s.available[r] = False
         repair = float(self.np_random.uniform(1.5, 3.0)) * d
         self._repair_until[r] = s.now + repair
-        rec["repair_until"] = s.now + repair
+        rec.repair_until = s.now + repair
         self._fail_at[r] = np.inf
         self._repair_time += repair
         self._breakdowns += 1
@@ -435,11 +466,10 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
                 self._scheduled_breakdowns += 1
                 self._fail_at[r] = start + float(self.np_random.uniform(0.0, 1.0)) * (end - start)
             self._running_rec[r] = len(self.records)
-            self.records.append({"job": job, "op": op, "robot": r, "start": start, "end": end, "energy": energy,
-                                 "x": x.copy(), "pose_from": pose, "motion_duration": d, "dwell": dwell,
-                                 "dwell_power": dwell_w, "energy_dwell": dwell_w * dwell, "interrupted": False})
+            self.records.append(OperationRecord(job, op, r, start, end, energy, x.copy(), pose, d, dwell, dwell_w,
+                                                dwell_w * dwell))
             if isinstance(path, CellMotion):
-                self.records[-1]["energy_parts"] = path.energy_parts(x)
+                self.records[-1].energy_parts = path.energy_parts(x)
             self._dwell_energy += dwell_w * dwell
             self._dwell_time += dwell
             e_ops += dwell_w * dwell
@@ -523,7 +553,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         """Per workcell: time it ran operations (an interrupted one until its breakdown) / makespan."""
         busy = np.zeros(self.R)
         for rec in self.records:
-            busy[rec["robot"]] += rec["end"] - rec["start"]
+            busy[rec.robot] += rec.end - rec.start
         makespan = self._makespan_so_far()
         return busy / makespan if makespan > 0 else busy
 
@@ -532,7 +562,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         makespan = self._makespan_so_far()
         extra: dict[str, float] = {f"utilisation_{r}": float(u) for r, u in enumerate(self.utilisation())}
         if self.sc.multi_arm:  # completed operations' parts (the machine's and the waiting arms' energy)
-            parts = [rec["energy_parts"] for rec in self.records if "energy_parts" in rec and not rec["interrupted"]]
+            parts = [rec.energy_parts for rec in self.records if rec.energy_parts is not None and not rec.interrupted]
             extra["energy_machine"] = float(sum(p["machine"] for p in parts))
             extra["energy_arms_wait"] = float(sum(p["wait"] for p in parts))
             extra["energy_robots"] = float(self._energy - extra["energy_machine"])
@@ -573,27 +603,26 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         directory.mkdir(parents=True, exist_ok=True)
         ops = []
         for rec in self.records:
-            path = self.spec_logic.path(rec["robot"], rec["pose_from"], rec["op"])
-            x = rec["x"]
+            path = self.spec_logic.path(rec.robot, rec.pose_from, rec.op)
+            x = rec.x
             op = {
-                "job": rec["job"], "op": rec["op"], "op_name": self.sc.operations[rec["op"]].name,
-                "robot": rec["robot"], "start": rec["start"], "end": rec["end"], "duration": rec["end"] - rec["start"],
-                "energy": rec.get("energy_partial", rec["energy"] + rec.get("energy_dwell", 0.0)),
-                "motion_duration": rec.get("motion_duration", rec["end"] - rec["start"]),
-                "dwell": rec.get("dwell", 0.0), "interrupted": bool(rec.get("interrupted", False)),
+                "job": rec.job, "op": rec.op, "op_name": self.sc.operations[rec.op].name,
+                "robot": rec.robot, "start": rec.start, "end": rec.end, "duration": rec.end - rec.start,
+                "energy": rec.energy_total, "motion_duration": rec.motion_duration,
+                "dwell": rec.dwell, "interrupted": rec.interrupted,
             }
             if isinstance(path, CellMotion):
-                cell = self.sc.workcells[rec["robot"]]
+                cell = self.sc.workcells[rec.robot]
                 d_arms = path.arm_durations(x)
-                t_machine = rec["start"] + float(np.max(d_arms))
+                t_machine = rec.start + float(np.max(d_arms))
                 op["arms"] = [{"arm": a, "model": cell.all_arms[a].robot, "motion_duration": float(d_arms[a]),
-                               "energy_motion": float(m.energy(xa)), **_motion_export(m, xa, rec["start"], samples)}
+                               "energy_motion": float(m.energy(xa)), **_motion_export(m, xa, rec.start, samples)}
                               for a, (m, xa) in enumerate(zip(path.motions, path.per_arm(x)))]
                 op["machine"] = {"start": t_machine, "end": t_machine + path.machine_s, "duration": path.machine_s,
                                  "power_w": path.machine_w, "energy": path.machine_w * path.machine_s}
-                op["energy_parts"] = dict(rec["energy_parts"])
+                op["energy_parts"] = dict(rec.energy_parts)
             else:
-                op.update(_motion_export(path, x, rec["start"], samples))
+                op.update(_motion_export(path, x, rec.start, samples))
             ops.append(op)
         m = self.episode_metrics()
         schedule = {"scenario": self.scenario_name, "alpha": self.alpha, "makespan": m["makespan"],

@@ -69,6 +69,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from cps_lirl.agents.policies import Policy
+from cps_lirl.domains.assembly.env import OperationRecord
 from cps_lirl.domains.assembly.scenario import N_OPS
 from cps_lirl.errors import ConfigError
 from cps_lirl.domains.assembly.modes import ModeTable, mode_table
@@ -578,12 +579,12 @@ class PlanPolicy(Policy):
         return info
 
 
-def plan_deviations(plan: Plan, records: list[dict[str, Any]], ops_per_job: int = N_OPS) -> int:
+def plan_deviations(plan: Plan, records: list[OperationRecord], ops_per_job: int = N_OPS) -> int:
     """Executed operations whose workcell or position in the workcell's sequence differs from the plan."""
     pos = {t: (r, i) for r, seq in enumerate(plan.sequences) for i, (t, _) in enumerate(seq)}
     count, seen = 0, [0] * len(plan.sequences)
-    for rec in sorted(records, key=lambda q: (q["start"], q["robot"])):
-        t, r = rec["job"] * ops_per_job + rec["op"], rec["robot"]
+    for rec in sorted(records, key=lambda q: (q.start, q.robot)):
+        t, r = rec.job * ops_per_job + rec.op, rec.robot
         if pos.get(t) != (r, seen[r]):
             count += 1
         seen[r] += 1
