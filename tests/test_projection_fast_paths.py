@@ -379,6 +379,26 @@ def test_best_options_shortcut_is_as_good_as_the_full_assignment(monkeypatch):
             assert len(fast) == len(full)  # maximum cardinality first
 
 
+def test_compiled_scores_equal_their_numpy_definition():
+    """``scored_choice``'s scores against their numpy definition bit for bit: each feasible pair's features times
+    ``w`` accumulated left to right (``np.cumsum``), 0 on the infeasible ones; a preference's scores as given."""
+    rng = np.random.default_rng(8)
+    no_slots = np.zeros(0, dtype=np.int64)
+    for _ in range(300):
+        k, F = int(rng.integers(1, 40)), int(rng.integers(1, 9))
+        features, w = rng.normal(size=(k, F)), rng.normal(size=F)
+        feasible = rng.random(k) < 0.7
+        tasks, res = rng.integers(0, 5, k), rng.integers(0, 4, k)
+        idx, scores, _, _ = discrete.scored_choice(feasible, tasks, res, features, w, np.zeros(0), no_slots, no_slots,
+                                                   False, True)
+        want = np.where(feasible, np.cumsum(features * w, axis=1)[:, -1], 0.0)
+        assert np.array_equal(idx, np.flatnonzero(feasible)) and np.array_equal(scores, want)
+        given = rng.normal(size=k)
+        _, scores, _, _ = discrete.scored_choice(feasible, tasks, res, features, w, given, no_slots, no_slots, False,
+                                                 True)
+        assert np.array_equal(scores, given)
+
+
 def test_best_options_ties_go_to_the_lowest_resource_and_index():
     # two tasks with equal best scores on resources 2 and 0 (one slot each): each takes the lowest free one
     cands = Candidates(tasks=[1, 1, 0, 0], resources=[2, 0, 2, 0], features=np.zeros((4, 1)), slots={0: 1, 2: 1})
