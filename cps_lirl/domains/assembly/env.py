@@ -143,6 +143,24 @@ log = logging.getLogger(__name__)
 
 
 @dataclass
+class EpisodeTotals:
+    """What an episode accumulates (reset with the episode); energies in J, times in s."""
+
+    energy: float = 0.0  #: everything: operations, holding, dwell, less what breakdowns refunded
+    ops_energy: float = 0.0  #: the operations' motions (and machines)
+    hold_energy: float = 0.0  #: idle workcells holding their pose
+    dwell_energy: float = 0.0  #: holding during process dwell (time noise)
+    dwell_time: float = 0.0
+    refund: float = 0.0  #: this step's energy of interrupted operations that was not drawn
+    breakdowns: int = 0
+    scheduled_breakdowns: int = 0
+    repair_time: float = 0.0
+    steps: int = 0
+    ret: float = 0.0  #: the episode's return so far
+    last_c: float = 0.0  #: the schedule's end time at the last step (the makespan reward's reference)
+
+
+@dataclass
 class OperationRecord:
     """One executed operation, as the env ran it (what :meth:`AssemblyEnv.export_record` writes out).
 
@@ -375,9 +393,9 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         d = rec.motion_duration
         partial = rec.energy * min(elapsed / d, 1.0) + rec.dwell_power * max(elapsed - d, 0.0)
         full = rec.energy + rec.energy_dwell
-        self._refund += full - partial
-        self._ops_energy -= rec.energy - rec.energy * min(elapsed / d, 1.0)
-        self._dwell_energy -= rec.energy_dwell - rec.dwell_power * max(elapsed - d, 0.0)
+        self.ep.refund += full - partial
+        self.ep.ops_energy -= rec.energy - rec.energy * min(elapsed / d, 1.0)
+        self.ep.dwell_energy -= rec.energy_dwell - rec.dwell_power * max(elapsed - d, 0.0)
         rec.interrupted, rec.end, rec.energy_partial = True, s.now, partial
         op, job = task % self.K, task // self.K
         s.started[task] = False
@@ -392,8 +410,8 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         self._repair_until[r] = s.now + repair
         rec.repair_until = s.now + repair
         self._fail_at[r] = np.inf
-        self._repair_time += repair
-        self._breakdowns += 1
+        self.ep.repair_time += repair
+        self.ep.breakdowns += 1
 
     def _hold(self, t_next: float) -> float:
         """Holding energy of idle, available workcells from now to ``t_next``."""
@@ -429,19 +447,10 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         self._fail_at = np.full(R, np.inf)
         self._repair_until = np.full(R, np.inf)
         self._running_rec = np.full(R, -1, dtype=np.int64)
-        self._breakdowns = 0
-        self._scheduled_breakdowns = 0
-        self._repair_time = 0.0
-        self._refund = 0.0
-        self._dwell_energy = 0.0
-        self._dwell_time = 0.0
-        self._ops_energy = 0.0
-        self._energy = self._advance()
-        self._hold_energy = self._energy
-        self._steps = 0
+        self.ep = EpisodeTotals()
+        self.ep.energy = self.ep.hold_energy = self._advance()
         self.ledger = ViolationLedger()
-        self._return = 0.0
-        self._last_c = self._makespan_so_far()
+        self.ep.last_c = self._makespan_so_far()
         return self._obs(), {"decision_time": self.state.now}
 
     def _execute(self, pairs: np.ndarray, xs: list[np.ndarray]) -> float:
@@ -461,17 +470,17 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
                 dwell = max(float(self.np_random.normal(0.0, self.time_noise * mu)), 0.0)
                 dwell_w = float(self.spec_logic.hold_w[r, op + 1])
             start, end = s.now, s.now + d + dwell
-            if (self.breakdown_p > 0 and self._scheduled_breakdowns < self.max_breakdowns
+            if (self.breakdown_p > 0 and self.ep.scheduled_breakdowns < self.max_breakdowns
                     and self.np_random.random() < self.breakdown_p):
-                self._scheduled_breakdowns += 1
+                self.ep.scheduled_breakdowns += 1
                 self._fail_at[r] = start + float(self.np_random.uniform(0.0, 1.0)) * (end - start)
             self._running_rec[r] = len(self.records)
             self.records.append(OperationRecord(job, op, r, start, end, energy, x.copy(), pose, d, dwell, dwell_w,
                                                 dwell_w * dwell))
             if isinstance(path, CellMotion):
                 self.records[-1].energy_parts = path.energy_parts(x)
-            self._dwell_energy += dwell_w * dwell
-            self._dwell_time += dwell
+            self.ep.dwell_energy += dwell_w * dwell
+            self.ep.dwell_time += dwell
             e_ops += dwell_w * dwell
             s.started[task] = True
             s.running[r] = task
@@ -503,7 +512,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
     def step(self, action: Any):
         assert self.state is not None, "call reset() first"
         s = self.state
-        self._steps += 1
+        self.ep.steps += 1
         info: dict[str, Any] = {}
         if self.projects(action):
             res = self.project(s, action, *self._cands)
@@ -520,26 +529,26 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
             if not executed:
                 self.ledger.rejected += 1
         cost = self.ledger.add(violations)
-        dwell0 = self._dwell_energy
+        dwell0 = self.ep.dwell_energy
         e_step = self._execute(pairs, xs) if executed else 0.0
-        self._ops_energy += e_step - (self._dwell_energy - dwell0)
-        self._refund = 0.0
+        self.ep.ops_energy += e_step - (self.ep.dwell_energy - dwell0)
+        self.ep.refund = 0.0
         hold = self._advance(wait=len(pairs) == 0) if executed else 0.0
-        self._hold_energy += hold
-        e_step += hold - self._refund
-        self._energy += e_step
+        self.ep.hold_energy += hold
+        e_step += hold - self.ep.refund
+        self.ep.energy += e_step
         c_now = self._makespan_so_far()
         mc, sc_, me, se = self.norm
         a = self.alpha
-        reward = -(a * (c_now - self._last_c) / sc_ + (1 - a) * e_step / se)
-        self._last_c = c_now
+        reward = -(a * (c_now - self.ep.last_c) / sc_ + (1 - a) * e_step / se)
+        self.ep.last_c = c_now
         terminated = bool(s.finished.all())
-        truncated = (not terminated) and self._steps >= self.max_steps
+        truncated = (not terminated) and self.ep.steps >= self.max_steps
         if terminated:
             reward += a * mc / sc_ + (1 - a) * me / se
-        self._return += reward
+        self.ep.ret += reward
         info.update({"cost": cost, "violations": violations, "executed": executed, "makespan": c_now,
-                     "energy": self._energy, "decision_time": s.now})
+                     "energy": self.ep.energy, "decision_time": s.now})
         if terminated or truncated:
             info["episode_metrics"] = self.episode_metrics()
         return self._obs(), float(reward), terminated, truncated, info
@@ -565,23 +574,23 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
             parts = [rec.energy_parts for rec in self.records if rec.energy_parts is not None and not rec.interrupted]
             extra["energy_machine"] = float(sum(p["machine"] for p in parts))
             extra["energy_arms_wait"] = float(sum(p["wait"] for p in parts))
-            extra["energy_robots"] = float(self._energy - extra["energy_machine"])
+            extra["energy_robots"] = float(self.ep.energy - extra["energy_machine"])
         return {
             "makespan": makespan,
-            "energy": self._energy,
-            "energy_ops": self._ops_energy,
-            "energy_holding": self._hold_energy,
-            "energy_dwell": self._dwell_energy,
-            "objective": self.objective(makespan, self._energy),
-            "return": self._return,
+            "energy": self.ep.energy,
+            "energy_ops": self.ep.ops_energy,
+            "energy_holding": self.ep.hold_energy,
+            "energy_dwell": self.ep.dwell_energy,
+            "objective": self.objective(makespan, self.ep.energy),
+            "return": self.ep.ret,
             "violations": float(self.ledger.total),
             "rejected": float(self.ledger.rejected),
-            "steps": float(self._steps),
+            "steps": float(self.ep.steps),
             "completed": float(s.finished.all()),
-            "breakdowns": float(self._breakdowns),
-            "repair_time": self._repair_time,
+            "breakdowns": float(self.ep.breakdowns),
+            "repair_time": self.ep.repair_time,
             "noise": self.time_noise,
-            "noise_dwell_time": self._dwell_time,
+            "noise_dwell_time": self.ep.dwell_time,
             "breakdown_p": self.breakdown_p,
         } | extra
 
