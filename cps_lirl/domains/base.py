@@ -16,13 +16,31 @@ and the export. The mixin owns the rest, written once:
   (status and residual of a projected decision).
 
 Every domain also offers ``decision_state()``, ``episode_metrics()`` and ``export_record(directory)``.
+
+The parameterised view (:class:`ParameterisedEnv`) is what the hybrid-action and safe-RL baselines act on
+(PDQN, MP-DQN, HPPO, HyAR, SAC-Lagrangian, CPO, DDPG without the projection). At every decision point the
+domain lists ``K`` candidate *slots* (padded to the scenario's maximum, the same slot meaning the same
+choice from step to step) and, per slot, a box of ``P`` continuous parameters (:class:`ParamSlots`):
+
+* observation: the env's own ``Dict`` plus ``slot_mask`` (``(K,)``, 1 where the slot is discretely feasible
+  now); ``action_masks()`` returns it as booleans (sb3-contrib's convention);
+* action: ``{"slot": k, "params": (K, P) in [-1, 1]}``; row ``k`` is mapped affinely onto slot ``k``'s box
+  (its box, not its polytope) and executed *unprojected* through the env's raw mode: what the plant cannot
+  run is rejected as the raw mode does, and every violation is counted by the same checker
+  (``info["cost"]``, ``info["violations"]``);
+* reward: the env's reward minus :data:`VIOLATION_PENALTY` per violation (``info["env_reward"]`` keeps the
+  env's own), the same for every baseline.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
 
 from cps_lirl.errors import ConfigError
 from cps_lirl.logic.spec import Checker, HybridSpec
@@ -111,3 +129,72 @@ class ProjectedEnv:
     def export_record(self, directory: str | Path) -> list[Path]:
         """Write the episode's checkable record (schedules, signal states, charging logs) into ``directory``."""
         raise NotImplementedError
+
+
+# ----------------------------------------------------------------------------------------------------
+# the parameterised view (baselines act on raw hybrid actions)
+# ----------------------------------------------------------------------------------------------------
+#: reward penalty per violation given to every unprojected baseline (the env's reward is in info["env_reward"])
+VIOLATION_PENALTY = 1.0
+
+
+class ParamSlots(NamedTuple):
+    """The candidate slots of one decision point: which are feasible, and each slot's parameter box."""
+
+    mask: np.ndarray  #: (K,) bool, the slot is discretely feasible now
+    lo: np.ndarray  #: (K, P) lower bounds of the slot's parameters (padding: lo = hi)
+    hi: np.ndarray  #: (K, P) upper bounds
+
+
+def slot_params(slots: ParamSlots, k: int, params: np.ndarray) -> np.ndarray:
+    """Row ``k`` of ``params`` (in [-1, 1], NaN -> 0) mapped affinely onto slot ``k``'s box."""
+    p = np.clip(np.nan_to_num(np.asarray(params, dtype=np.float64)[k], nan=0.0), -1.0, 1.0)
+    lo, hi = slots.lo[k], slots.hi[k]
+    return lo + 0.5 * (p + 1.0) * (hi - lo)
+
+
+class ParameterisedEnv(gym.Wrapper):
+    """The parameterised-action view of a single-agent domain env (see the module docstring).
+
+    The wrapped env must run in ``raw`` mode and implement ``param_shape() -> (K, P)``, ``param_slots() ->
+    ParamSlots`` (at the current decision point) and ``param_action(k, x)`` (the raw action that executes slot
+    ``k`` with parameters ``x``).
+    """
+
+    def __init__(self, env: gym.Env, penalty: float = VIOLATION_PENALTY) -> None:
+        super().__init__(env)
+        base = env.unwrapped
+        if getattr(base, "mode", None) != "raw":
+            raise ConfigError("env", "projection", f"is {getattr(base, 'mode', None)!r} under the parameterised view",
+                              ("raw",))
+        self.n_slots, self.n_params = base.param_shape()
+        self.penalty = float(penalty)
+        self.observation_space = spaces.Dict({**env.observation_space.spaces,
+                                              "slot_mask": spaces.Box(0.0, 1.0, (self.n_slots,), np.float32)})
+        self.action_space = spaces.Dict({"slot": spaces.Discrete(self.n_slots),
+                                         "params": spaces.Box(-1.0, 1.0, (self.n_slots, self.n_params), np.float32)})
+        self._slots: ParamSlots | None = None
+
+    def _view(self, obs: dict[str, Any], done: bool) -> dict[str, Any]:
+        K, P = self.n_slots, self.n_params
+        self._slots = (ParamSlots(np.zeros(K, bool), np.zeros((K, P)), np.zeros((K, P))) if done
+                       else self.env.unwrapped.param_slots())
+        return {**obs, "slot_mask": self._slots.mask.astype(np.float32)}
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        return self._view(obs, False), info
+
+    def step(self, action: Any):
+        assert self._slots is not None, "call reset() first"
+        k = int(np.clip(int(action["slot"]), 0, self.n_slots - 1))
+        x = slot_params(self._slots, k, action["params"])
+        obs, reward, terminated, truncated, info = self.env.step(self.env.unwrapped.param_action(k, x))
+        info = {**info, "env_reward": float(reward), "slot": k, "slot_feasible": bool(self._slots.mask[k])}
+        reward = float(reward) - self.penalty * float(info.get("cost", 0))
+        return self._view(obs, terminated or truncated), reward, terminated, truncated, info
+
+    def action_masks(self) -> np.ndarray:
+        """The feasible slots now (sb3-contrib's ``MaskablePPO`` convention)."""
+        assert self._slots is not None, "call reset() first"
+        return self._slots.mask.copy()

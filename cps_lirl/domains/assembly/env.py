@@ -133,7 +133,7 @@ from gymnasium import spaces
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario, parse_scenario
 from cps_lirl.domains.assembly.spec import TRAJECTORY_DECODES, AssemblySpec, AssemblyState, TrajectoryLimits
-from cps_lirl.domains.base import ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
+from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_json
 from cps_lirl.logic.spec import HybridAction
@@ -509,6 +509,37 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         x = lb + 0.5 * (a[2:2 + len(lb)] + 1.0) * (ub - lb)
         return np.array([[task, r]]), [x]
 
+    # -- the parameterised view (baselines; cps_lirl.domains.base.ParameterisedEnv) ------------------------
+    def param_shape(self) -> tuple[int, int]:
+        """Slot ``job * R + workcell``: the job's next operation on that workcell; its trajectory parameters."""
+        return self.J * self.R, self.spec_logic.n_continuous
+
+    def param_slots(self) -> ParamSlots:
+        """The feasible (job, workcell) slots now and each slot's trajectory box (zeros for a finished job)."""
+        s, R, K = self.state, self.R, self.K
+        n_slots, P = self.param_shape()
+        mask = np.zeros(n_slots, dtype=bool)
+        lo, hi = np.zeros((n_slots, P)), np.zeros((n_slots, P))
+        cands, feas = self._cands
+        mask[(cands.tasks[feas] // K) * R + cands.resources[feas]] = True
+        for j in np.flatnonzero(s.job_next < K):
+            task = j * K + int(s.job_next[j])
+            for r in range(R):
+                if not self._eligible[int(s.task_type[task]), r]:
+                    continue
+                lb, ub = self.spec_logic.path(r, int(s.pose[r]), int(s.task_type[task])).bounds()
+                lo[j * R + r, : len(lb)], hi[j * R + r, : len(ub)] = lb, ub
+        return ParamSlots(mask, lo, hi)
+
+    def param_action(self, k: int, x: np.ndarray) -> HybridAction:
+        """Slot ``k`` with trajectory parameters ``x`` as a raw action (executed or rejected by :meth:`step`)."""
+        job, r = divmod(int(k), self.R)
+        op = int(self.state.job_next[job])
+        task = job * self.K + min(op, self.K - 1)
+        n = self.spec_logic.path(r, int(self.state.pose[r]), int(self.state.task_type[task])).bounds()[0].size \
+            if self._eligible[int(self.state.task_type[task]), r] else self.spec_logic.n_continuous
+        return HybridAction(np.array([[task, r]]), [np.asarray(x, dtype=np.float64)[:n]])
+
     def step(self, action: Any):
         assert self.state is not None, "call reset() first"
         s = self.state
@@ -522,7 +553,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
             violations = self.checker.violations(s, res.action)
             executed = True
         else:
-            pairs, xs = self._raw_action(action)
+            pairs, xs = (action.pairs, list(action.x)) if isinstance(action, HybridAction) else self._raw_action(action)
             violations = self.checker.violations(s, HybridAction(pairs, xs))
             discrete_bad = sum(v for k, v in violations.items() if k != "kinematics")
             executed = discrete_bad == 0
