@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import abc
-from dataclasses import asdict, dataclass
+import io
+import json
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -11,18 +13,14 @@ import numpy as np
 import torch
 from torch import nn
 
+from cps_lirl.agents.checkpoint import FORMAT, as_numpy, check_optimisers, decode_rng, encode_rng, read_checkpoint
+from cps_lirl.agents.transition import Transition
+from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.io import atomic_write_bytes
+from cps_lirl.options import validate
 
-class Transition(NamedTuple):
-    """One environment step seen by an agent (all arrays are float32 numpy)."""
-
-    obs: np.ndarray
-    latent: np.ndarray
-    reward: float
-    next_obs: np.ndarray
-    terminated: bool
-    truncated: bool
-    cost: float
-    executed: np.ndarray | None = None  # executed action in latent coordinates (when the env reports it)
+__all__ = ["START_LIMIT", "Agent", "ReplayBatch", "ReplayBuffer", "Transition", "adam", "config_from_options",
+           "init_output_layer", "mlp", "soft_update", "start_output_layer"]
 
 
 class ReplayBatch(NamedTuple):
@@ -129,8 +127,6 @@ class ReplayBuffer:
         return {**rows, "ptr": self.ptr, "full": self.full}
 
     def load(self, st: dict[str, Any]) -> None:
-        from cps_lirl.agents.checkpoint import as_numpy
-
         n = len(st["reward"])
         ptr, full = int(st["ptr"]), bool(st["full"])
         if n > self.size or not 0 <= ptr < self.size or n != (self.size if full else ptr):
@@ -143,8 +139,6 @@ class ReplayBuffer:
 def config_from_options(cls: type, options: dict[str, Any], where: str) -> Any:
     """Build a config dataclass from CLI/JSON options, each checked against its field (:mod:`cps_lirl.options`):
     a bad type, a value out of range, NaN or an unknown key is a one-line ConfigError."""
-    from cps_lirl.options import validate
-
     return validate(cls, options, where)
 
 
@@ -186,8 +180,6 @@ class Agent(abc.ABC):
     def start_at(self, latent: np.ndarray) -> None:
         """Make the untrained policy propose (about) the constant ``latent`` in every state
         (``RunConfig.init_search``); agents that cannot say so."""
-        from cps_lirl.errors import ConfigError
-
         raise ConfigError("train", "init_search", f"is set for agent {self.name!r}, which cannot start from a latent",
                           "0 for this agent, or an agent with a start: lirl-ddpg, lirl-td3, lirl-ppo")
 
@@ -197,12 +189,6 @@ class Agent(abc.ABC):
 
     def save(self, path: str | Path) -> None:
         """A checkpoint of data only (see :mod:`cps_lirl.agents.checkpoint` for its fields), written atomically."""
-        import io
-        import json
-
-        from cps_lirl.agents.checkpoint import FORMAT, encode_rng
-        from cps_lirl.io import atomic_write_bytes
-
         buf = io.BytesIO()
         torch.save({"format": FORMAT, "agent": self.name, "config": json.dumps(self.config_dict(), default=str),
                     "rng": encode_rng(self.rng), "steps": int(self.steps), "state": self.state_dict()}, buf)
@@ -210,9 +196,6 @@ class Agent(abc.ABC):
 
     def load(self, path: str | Path) -> None:
         """Read a checkpoint without running code; a file that is not this agent's is a one-line ``UserError``."""
-        from cps_lirl.agents.checkpoint import check_optimisers, decode_rng, read_checkpoint
-        from cps_lirl.errors import UserError
-
         path = Path(path)
         ck = read_checkpoint(path, self)  # refuses code, other agents, other shapes
         try:

@@ -9,7 +9,8 @@ which builds nothing else. Its fields (format :data:`FORMAT`):
 * ``rng``: the agent's numpy generator state as JSON text (PCG64's 128-bit integers fit no tensor dtype);
 * ``steps``: environment steps seen;
 * ``state``: the agent's ``state_dict()``: network and optimiser state dicts (tensors and numbers), the
-  replay buffer as tensors, torch generator states as uint8 tensors, pending trajectories as tensors.
+  replay buffer as tensors, torch generator states as uint8 tensors, pending trajectories as tensors
+  (:func:`encode_pending`, :func:`decode_pending`).
 
 Reading (:func:`read_checkpoint`) refuses, in one line naming the file and nothing run
 (:class:`~cps_lirl.errors.UserError`, exit status 2 in the CLI): a file that would need unpickling any
@@ -18,24 +19,28 @@ compares every tensor with the shape the agent built from the run's config needs
 
 Checkpoints written before format 2 (format 1: numpy arrays, the generator state as a dict, PPO's pending
 trajectories as ``Transition`` tuples) are read with only those classes allowed besides the default
-(:data:`LEGACY_GLOBALS`: numpy's array reconstruction, dtypes and scalars, and ``Transition``, none of which
-runs code), so they still load; :func:`upgrade_checkpoint` (``cps-lirl upgrade-checkpoint FILE``) rewrites
-one in format 2.
+(:func:`_legacy_globals`: numpy's array reconstruction, dtypes and scalars, and ``Transition`` under the
+name those files give it, ``cps_lirl.agents.base.Transition``; none of which runs code), so they still
+load; :func:`upgrade_checkpoint` (``cps-lirl upgrade-checkpoint FILE``) rewrites one in format 2.
 """
 
 from __future__ import annotations
 
+import io
 import json
 import logging
 import pickle
 import re
+import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 
+from cps_lirl.agents.transition import Transition
 from cps_lirl.errors import UserError
+from cps_lirl.io import atomic_write_bytes
 
 log = logging.getLogger(__name__)
 
@@ -44,11 +49,10 @@ FORMAT = "cps-lirl-checkpoint/2"
 
 def _legacy_globals() -> list[Any]:
     """Classes a format-1 checkpoint needs (numpy arrays and ``Transition``): constructors that run no code."""
-    from numpy._core import multiarray
+    from numpy._core import multiarray  # lazy: numpy-internal path (numpy 2's name), needed only for format-1 files
 
-    from cps_lirl.agents.base import Transition
-
-    out: list[Any] = [multiarray._reconstruct, np.ndarray, np.dtype, multiarray.scalar, Transition,
+    out: list[Any] = [multiarray._reconstruct, np.ndarray, np.dtype, multiarray.scalar,
+                      (Transition, "cps_lirl.agents.base.Transition"),
                       (multiarray._reconstruct, "numpy.core.multiarray._reconstruct"),
                       (multiarray.scalar, "numpy.core.multiarray.scalar")]
     out += [type(np.dtype(t)) for t in ("f2", "f4", "f8", "i1", "i2", "i4", "i8", "u1", "u2", "u4", "u8", "?")]
@@ -73,8 +77,6 @@ def _refused(path: Path, err: BaseException) -> UserError:
 
 
 def _torch_load(path: Path, legacy: bool) -> Any:
-    import warnings
-
     with warnings.catch_warnings():  # torch warns about a foreign file's pickle protocol before refusing it
         warnings.simplefilter("ignore", UserWarning)
         if not legacy:
@@ -136,6 +138,63 @@ def decode_rng(path: Path, gen: np.random.Generator, value: Any) -> None:
         gen.bit_generator.state = json.loads(value) if isinstance(value, str) else value
     except (TypeError, ValueError, KeyError) as e:
         raise UserError(f"{path}: field 'rng' is not a {type(gen.bit_generator).__name__} state ({e})") from None
+
+
+#: per-transition fields of pending trajectories in a checkpoint (stacked over every transition)
+_ROWS = ("obs", "latent", "next_obs", "executed")
+
+
+def _key_out(key: Any) -> str:
+    return json.dumps(key)
+
+
+def _key_in(text: str) -> Any:
+    def tup(x: Any) -> Any:
+        return tuple(tup(v) for v in x) if isinstance(x, list) else x
+    return tup(json.loads(text))
+
+
+def encode_pending(streams: dict[Any, list[Transition]], ready: list[list[Transition]], n: int, obs_dim: int,
+                   act_dim: int) -> dict[str, Any]:
+    """Trajectories not yet learned from, as tensors: every transition's fields stacked (``ready`` ones first,
+    then one per stream, in order), their ``lengths``, and the streams' ids as JSON text."""
+    trajs = [*ready, *streams.values()]
+    flat = [t for traj in trajs for t in traj]
+    dims = {"obs": obs_dim, "next_obs": obs_dim, "latent": act_dim, "executed": act_dim}
+    out: dict[str, Any] = {"n": int(n), "n_ready": len(ready), "keys": [_key_out(k) for k in streams],
+                           "lengths": torch.tensor([len(traj) for traj in trajs], dtype=torch.int64)}
+    for k in _ROWS:
+        if not flat:
+            out[k] = torch.zeros((0, dims[k]), dtype=torch.float32)
+            continue
+        rows = [getattr(t, k) if getattr(t, k) is not None else np.zeros(dims[k], np.float32) for t in flat]
+        out[k] = torch.from_numpy(np.stack([np.asarray(r) for r in rows]))
+    out["has_executed"] = torch.tensor([t.executed is not None for t in flat], dtype=torch.bool)
+    out["reward"] = torch.tensor([float(t.reward) for t in flat], dtype=torch.float64)
+    out["cost"] = torch.tensor([float(t.cost) for t in flat], dtype=torch.float64)
+    out["terminated"] = torch.tensor([bool(t.terminated) for t in flat], dtype=torch.bool)
+    out["truncated"] = torch.tensor([bool(t.truncated) for t in flat], dtype=torch.bool)
+    return out
+
+
+def decode_pending(p: dict[str, Any]) -> tuple[dict[Any, list[Transition]], list[list[Transition]], int]:
+    """``(streams, ready, n)`` of :func:`encode_pending` (a format-1 dict of ``Transition`` lists passes)."""
+    if "streams" in p:  # format 1, read with Transition allowed
+        return ({k: [Transition(*t) for t in v] for k, v in p["streams"].items()},
+                [[Transition(*t) for t in traj] for traj in p["ready"]], int(p["n"]))
+    cols = {k: as_numpy(p[k]) for k in (*_ROWS, "has_executed", "reward", "cost", "terminated", "truncated")}
+    trajs, i = [], 0
+    for length in as_numpy(p["lengths"]).tolist():
+        trajs.append([Transition(cols["obs"][j], cols["latent"][j], float(cols["reward"][j]), cols["next_obs"][j],
+                                 bool(cols["terminated"][j]), bool(cols["truncated"][j]), float(cols["cost"][j]),
+                                 cols["executed"][j] if cols["has_executed"][j] else None)
+                      for j in range(i, i + int(length))])
+        i += int(length)
+    n_ready = int(p["n_ready"])
+    keys = [_key_in(k) for k in p["keys"]]
+    if len(keys) != len(trajs) - n_ready:
+        raise ValueError(f"pending: {len(keys)} stream ids for {len(trajs) - n_ready} open trajectories")
+    return dict(zip(keys, trajs[n_ready:])), trajs[:n_ready], int(p["n"])
 
 
 def check_state(path: Path, need: Any, got: Any, field: str = "state") -> None:
@@ -210,8 +269,6 @@ def _upgraded(path: Path, ck: dict[str, Any], agent_name: str | None = None) -> 
 
 def upgrade(ck: dict[str, Any], agent_name: str | None = None) -> dict[str, Any]:
     """A format-1 checkpoint dict in format 2 (numpy arrays as tensors, the generator state as JSON)."""
-    from cps_lirl.agents.ppo import encode_pending
-
     st = dict(ck["state"])
     pend = st.get("pending")
     if isinstance(pend, dict) and "streams" in pend:  # PPO: its dims from the mean network and log_std
@@ -225,10 +282,6 @@ def upgrade(ck: dict[str, Any], agent_name: str | None = None) -> dict[str, Any]
 
 def upgrade_checkpoint(path: str | Path) -> bool:
     """Rewrite a format-1 checkpoint file in format 2 (atomically); False when it is format 2 already."""
-    import io
-
-    from cps_lirl.io import atomic_write_bytes
-
     path = Path(path)
     ck, legacy = load_file(path)
     if not legacy:
@@ -239,5 +292,5 @@ def upgrade_checkpoint(path: str | Path) -> bool:
     return True
 
 
-__all__ = ["FORMAT", "as_numpy", "check_optimisers", "check_state", "decode_rng", "encode_rng", "load_file", "read_checkpoint",
-           "to_tensors", "upgrade", "upgrade_checkpoint"]
+__all__ = ["FORMAT", "as_numpy", "check_optimisers", "check_state", "decode_pending", "decode_rng", "encode_pending",
+           "encode_rng", "load_file", "read_checkpoint", "to_tensors", "upgrade", "upgrade_checkpoint"]

@@ -25,6 +25,7 @@ from torch import nn
 from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
 from cps_lirl.agents.checkpoint import as_numpy
+from cps_lirl.errors import ConfigError
 from cps_lirl.options import option
 
 
@@ -127,8 +128,6 @@ class DDPGAgent(Agent):
 
     def __init__(self, obs_dim: int, act_dim: int, seed: int = 0, device: str = "auto", **options: Any) -> None:
         super().__init__(obs_dim, act_dim, seed, device)
-        from cps_lirl.errors import ConfigError
-
         self.cfg = config_from_options(DDPGConfig, {**self.defaults, **options}, f"agent {self.name}")
         if self.cfg.critic_input not in ("latent", "projected"):
             raise ConfigError(f"agent {self.name}", "critic_input", f"is {self.cfg.critic_input!r}", ("latent", "projected"))

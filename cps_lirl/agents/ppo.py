@@ -10,7 +10,6 @@ traffic light, say) keep separate trajectories.
 
 from __future__ import annotations
 
-import json
 from collections import defaultdict
 from dataclasses import dataclass
 from typing import Any
@@ -20,8 +19,8 @@ import torch
 from torch import nn
 
 from cps_lirl.agents.base import Agent, Transition, adam, config_from_options, init_output_layer, mlp, start_output_layer
+from cps_lirl.agents.checkpoint import decode_pending, encode_pending
 from cps_lirl.options import option
-from cps_lirl.agents.checkpoint import as_numpy
 
 
 @dataclass
@@ -176,60 +175,3 @@ class PPOAgent(Agent):
         self.gen.set_state(torch.as_tensor(st["gen"]).cpu())
         streams, self._ready, self._n = decode_pending(st["pending"])
         self._streams = defaultdict(list, streams)
-
-
-#: per-transition fields of pending trajectories in a checkpoint (stacked over every transition)
-_ROWS = ("obs", "latent", "next_obs", "executed")
-
-
-def _key_out(key: Any) -> str:
-    return json.dumps(key)
-
-
-def _key_in(text: str) -> Any:
-    def tup(x: Any) -> Any:
-        return tuple(tup(v) for v in x) if isinstance(x, list) else x
-    return tup(json.loads(text))
-
-
-def encode_pending(streams: dict[Any, list[Transition]], ready: list[list[Transition]], n: int, obs_dim: int,
-                   act_dim: int) -> dict[str, Any]:
-    """Trajectories not yet learned from, as tensors: every transition's fields stacked (``ready`` ones first,
-    then one per stream, in order), their ``lengths``, and the streams' ids as JSON text."""
-    trajs = [*ready, *streams.values()]
-    flat = [t for traj in trajs for t in traj]
-    dims = {"obs": obs_dim, "next_obs": obs_dim, "latent": act_dim, "executed": act_dim}
-    out: dict[str, Any] = {"n": int(n), "n_ready": len(ready), "keys": [_key_out(k) for k in streams],
-                           "lengths": torch.tensor([len(traj) for traj in trajs], dtype=torch.int64)}
-    for k in _ROWS:
-        if not flat:
-            out[k] = torch.zeros((0, dims[k]), dtype=torch.float32)
-            continue
-        rows = [getattr(t, k) if getattr(t, k) is not None else np.zeros(dims[k], np.float32) for t in flat]
-        out[k] = torch.from_numpy(np.stack([np.asarray(r) for r in rows]))
-    out["has_executed"] = torch.tensor([t.executed is not None for t in flat], dtype=torch.bool)
-    out["reward"] = torch.tensor([float(t.reward) for t in flat], dtype=torch.float64)
-    out["cost"] = torch.tensor([float(t.cost) for t in flat], dtype=torch.float64)
-    out["terminated"] = torch.tensor([bool(t.terminated) for t in flat], dtype=torch.bool)
-    out["truncated"] = torch.tensor([bool(t.truncated) for t in flat], dtype=torch.bool)
-    return out
-
-
-def decode_pending(p: dict[str, Any]) -> tuple[dict[Any, list[Transition]], list[list[Transition]], int]:
-    """``(streams, ready, n)`` of :func:`encode_pending` (a format-1 dict of ``Transition`` lists passes)."""
-    if "streams" in p:  # format 1, read with Transition allowed
-        return ({k: [Transition(*t) for t in v] for k, v in p["streams"].items()},
-                [[Transition(*t) for t in traj] for traj in p["ready"]], int(p["n"]))
-    cols = {k: as_numpy(p[k]) for k in (*_ROWS, "has_executed", "reward", "cost", "terminated", "truncated")}
-    trajs, i = [], 0
-    for length in as_numpy(p["lengths"]).tolist():
-        trajs.append([Transition(cols["obs"][j], cols["latent"][j], float(cols["reward"][j]), cols["next_obs"][j],
-                                 bool(cols["terminated"][j]), bool(cols["truncated"][j]), float(cols["cost"][j]),
-                                 cols["executed"][j] if cols["has_executed"][j] else None)
-                      for j in range(i, i + int(length))])
-        i += int(length)
-    n_ready = int(p["n_ready"])
-    keys = [_key_in(k) for k in p["keys"]]
-    if len(keys) != len(trajs) - n_ready:
-        raise ValueError(f"pending: {len(keys)} stream ids for {len(trajs) - n_ready} open trajectories")
-    return dict(zip(keys, trajs[n_ready:])), trajs[:n_ready], int(p["n"])
