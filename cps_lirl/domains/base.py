@@ -198,3 +198,70 @@ class ParameterisedEnv(gym.Wrapper):
         """The feasible slots now (sb3-contrib's ``MaskablePPO`` convention)."""
         assert self._slots is not None, "call reset() first"
         return self._slots.mask.copy()
+
+
+class ParameterisedParallelEnv:
+    """The parameterised-action view of a PettingZoo ``ParallelEnv`` (one slot choice per agent and decision).
+
+    The wrapped env runs in ``raw`` mode and implements ``param_shape() -> (K, P)``, ``param_slots(agent)`` and
+    ``param_action(agent, k, x)``; agents not at a decision point (``at_decision``) need no action.
+    """
+
+    def __init__(self, env: Any, penalty: float = VIOLATION_PENALTY) -> None:
+        if getattr(env, "mode", None) != "raw":
+            raise ConfigError("env", "projection", f"is {getattr(env, 'mode', None)!r} under the parameterised view",
+                              ("raw",))
+        self.env = env
+        self.n_slots, self.n_params = env.param_shape()
+        self.penalty = float(penalty)
+        self.possible_agents = list(env.possible_agents)
+        self.metadata = getattr(env, "metadata", {})
+        self._obs_spaces = {a: spaces.Dict({**env.observation_space(a).spaces,
+                                            "slot_mask": spaces.Box(0.0, 1.0, (self.n_slots,), np.float32)})
+                            for a in self.possible_agents}
+        act = spaces.Dict({"slot": spaces.Discrete(self.n_slots),
+                           "params": spaces.Box(-1.0, 1.0, (self.n_slots, self.n_params), np.float32)})
+        self._act_spaces = {a: act for a in self.possible_agents}
+        self._slots: dict[str, ParamSlots] = {}
+
+    @property
+    def agents(self) -> list[str]:
+        return self.env.agents
+
+    @property
+    def unwrapped(self) -> Any:
+        return self.env
+
+    def observation_space(self, agent: str) -> spaces.Space:
+        return self._obs_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Space:
+        return self._act_spaces[agent]
+
+    def _view(self, obs: dict[str, Any]) -> dict[str, Any]:
+        K, P = self.n_slots, self.n_params
+        none = ParamSlots(np.zeros(K, bool), np.zeros((K, P)), np.zeros((K, P)))
+        self._slots = {a: (self.env.param_slots(a) if self.env.at_decision(a) else none) for a in obs}
+        return {a: {**o, "slot_mask": self._slots[a].mask.astype(np.float32)} for a, o in obs.items()}
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        obs, infos = self.env.reset(seed=seed, options=options)
+        return self._view(obs), infos
+
+    def step(self, actions: dict[str, Any]):
+        raw = {}
+        for a, act in actions.items():
+            if a in self._slots and self.env.at_decision(a):
+                k = int(np.clip(int(act["slot"]), 0, self.n_slots - 1))
+                raw[a] = self.env.param_action(a, k, slot_params(self._slots[a], k, act["params"]))
+        obs, rew, term, trunc, infos = self.env.step(raw)
+        env_rew = {a: float(r) for a, r in rew.items()}
+        rew = {a: r - self.penalty * float(infos.get(a, {}).get("cost", 0)) for a, r in env_rew.items()}
+        infos = {a: {**i, "env_reward": env_rew.get(a, 0.0)} for a, i in infos.items()}
+        return self._view(obs), rew, term, trunc, infos
+
+    def action_masks(self, agent: str) -> np.ndarray:
+        return self._slots[agent].mask.copy()
+
+    def close(self) -> None:
+        self.env.close()

@@ -92,7 +92,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from cps_lirl.domains.base import ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
+from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.domains.evgrid.spec import EVSpec, EVState, StationLogic, cars_after, full_power
 from cps_lirl.domains.evgrid.station import (
     EMPTY_CAR_KWH,
@@ -277,6 +277,32 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         p = rated if power_kw is None else np.clip(np.asarray(power_kw, dtype=np.float64), 0.0, rated)
         a[self.Q:] = 2.0 * p / rated - 1.0
         return np.clip(a, -1.0, 1.0)
+
+    # -- the parameterised view (baselines; cps_lirl.domains.base.ParameterisedEnv) ------------------------
+    def param_shape(self) -> tuple[int, int]:
+        """Slot ``q * R + r``: plug the ``q``-th waiting car into charger ``r``; the last slot plugs in no car.
+        Every slot's parameters are the power set-points of all chargers (kW, over ``[0, rated]``)."""
+        return self.Q * self.R + 1, self.R
+
+    def param_slots(self) -> ParamSlots:
+        """The feasible plug-ins now (by the spec's own feasibility) and the chargers' power boxes."""
+        n_slots, R = self.param_shape()
+        mask = np.zeros(n_slots, dtype=bool)
+        mask[-1] = True  # plugging in nobody is always possible
+        pos = {int(c): q for q, c in enumerate(self.queue())}
+        cands, feas = self._cands
+        for c, r in zip(cands.tasks[feas], cands.resources[feas]):
+            if int(c) in pos:
+                mask[pos[int(c)] * R + int(r)] = True
+        rated = np.array([c.max_power_kw for c in self.station.chargers])
+        return ParamSlots(mask, np.zeros((n_slots, R)), np.tile(rated, (n_slots, 1)))
+
+    def param_action(self, k: int, x: np.ndarray) -> np.ndarray:
+        """Slot ``k`` with the chargers' set-points ``x`` (kW) as a raw action (executed or rejected by :meth:`step`)."""
+        q, r = divmod(int(k), self.R)
+        cars = self.queue()
+        plug = {int(cars[q]): r} if q < len(cars) else {}
+        return self.raw_action(plug, np.asarray(x, dtype=np.float64))
 
     def _decode_raw(self, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         a = np.clip(np.nan_to_num(np.asarray(a, dtype=np.float64).reshape(-1), nan=-1.0), -1.0, 1.0)

@@ -22,7 +22,9 @@ Hybrid action (lirl mode, per agent):
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^3``: ``a[0]`` picks any candidate phase (conflicting ones included), ``a[1]`` the
     green time over ``[1, 2 max_green]``, ``a[2]`` the yellow time over ``[0, 2 yellow]``; executed as
-    asked (no all-red; the green stretched to the next grid time), violations counted.
+    asked (no all-red; the green stretched to the next grid time), violations counted. A
+    :class:`~cps_lirl.logic.spec.HybridAction` (a phase and its green time, e.g. from the parameterised
+    view) is switched with the rules' yellow and all-red instead, and executed unprojected the same way.
 
 Program modes (``signals="fixed-time"`` or ``"actuated"``):
     SUMO runs the network's own fixed-time program or the actuated program of the
@@ -73,7 +75,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from cps_lirl.domains.base import ProjectedEnv, check_projection_mode
+from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mode
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
@@ -306,6 +308,25 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     def at_decision(self, agent: str) -> bool:
         return self.signals == "agent" and self.traffic_signals[self._idx[agent]].due(self.now)
 
+    # -- the parameterised view (baselines; cps_lirl.domains.base.ParameterisedParallelEnv) ----------------
+    def param_shape(self) -> tuple[int, int]:
+        """Per signal: slot ``p`` is its phase ``p`` (padded to the largest program), with one parameter, the
+        green time over ``[min_green, max_green]``."""
+        return self.K, 1
+
+    def param_slots(self, agent: str) -> ParamSlots:
+        """The phases the rules allow this signal now (the spec's discrete feasibility) and the green box."""
+        s = self.decision_state(agent)
+        cands = self.spec_logic.candidates(s)
+        mask = np.zeros(self.K, dtype=bool)
+        mask[: s.table.k] = self.spec_logic.feasible_mask(s, cands)
+        return ParamSlots(mask, np.full((self.K, 1), self.rules.min_green), np.full((self.K, 1), self.rules.max_green))
+
+    def param_action(self, agent: str, k: int, x: np.ndarray) -> HybridAction:
+        """Phase ``k`` for ``x[0]`` seconds of green, switched with the rules' yellow and all-red (as the plant's
+        controller would), executed unprojected: a phase the rules forbid now is shown and counted."""
+        return HybridAction(np.array([[int(k), 0]]), [np.asarray(x, dtype=np.float64).reshape(-1)[:1]])
+
     def _all_obs(self) -> dict[str, dict[str, np.ndarray]]:
         halt, cnt = self._lanes
         pad = self._app_pad  # (agents, L) lane index per approach slot, -1 past an intersection's lanes
@@ -372,6 +393,13 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             yellow = None
             info["executed_latent"] = res.executed_latent
             act = HybridAction(res.action.pairs, [np.array([float(d)])], res.action.blocks)
+        elif isinstance(action, HybridAction):  # a phase and its green, with the rules' yellow and all-red
+            p = min(max(int(action.pairs[0, 0]), 0), tab.k - 1)
+            g = float(np.nan_to_num(np.asarray(action.x[0], np.float64).reshape(-1)[0], nan=self.rules.min_green))
+            y = tab.switch_time(s.current, p)
+            d = max(int(self.rules.up(max(1.0, g) + y)) - y, 1)  # the next decision on the grid
+            yellow = None
+            act = HybridAction(np.array([[p, 0]]), [np.array([float(d)])])
         else:
             a = np.clip(np.nan_to_num(np.asarray(action, np.float64).reshape(-1), nan=0.0), -1, 1)
             p = min(int((a[0] + 1) / 2 * tab.k), tab.k - 1)
