@@ -15,6 +15,8 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from cps_lirl.errors import UserError
+from cps_lirl.options import format_options
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, check_policy_domain, load_entry
 
 log = logging.getLogger("cps_lirl")
 
@@ -49,8 +51,6 @@ OPTION_FLAGS = {"scenarios": "--env-opt", "agents": "--set", "policies": "--poli
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, load_entry
-
     reg = {"scenarios": SCENARIOS, "agents": AGENTS, "policies": POLICIES}[args.command]
     if args.options is not None:
         return _print_options(args.command, reg, args.options, load_entry)
@@ -62,8 +62,6 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def _print_options(command: str, reg: Any, name: str, load_entry: Any) -> int:
     """``cps-lirl agents --options NAME``: each option with its type, default, allowed values and help."""
-    from cps_lirl.options import format_options
-
     e = reg.entry(name)
     target = load_entry(e.target)
     defaults = dict(e.kwargs) if command == "scenarios" else dict(getattr(target, "defaults", {}) or {})
@@ -80,8 +78,6 @@ def _print_options(command: str, reg: Any, name: str, load_entry: Any) -> int:
 def _checked_env_opts(scenario: str, opts: dict[str, Any], alpha: float | None) -> dict[str, Any]:
     """``--env-opt`` (and ``--alpha``) typed and checked against the scenario's options class, before anything
     is built or written."""
-    from cps_lirl.registry import SCENARIOS
-
     opts = SCENARIOS.parse(scenario, opts)
     if alpha is not None:
         cls = SCENARIOS.options_class(scenario)
@@ -94,8 +90,6 @@ def _checked_env_opts(scenario: str, opts: dict[str, Any], alpha: float | None) 
 
 def _checked_agent_opts(agent: str, opts: dict[str, Any]) -> dict[str, Any]:
     """``--set`` typed and checked against the agent's config dataclass."""
-    from cps_lirl.registry import AGENTS
-
     return AGENTS.parse(agent, opts)
 
 
@@ -120,7 +114,7 @@ def _traffic_args(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.run import RunConfig, evaluate, train
+    from cps_lirl.experiments.run import RunConfig, evaluate, train  # lazy: start-up (torch: +3.5 s)
 
     env_options = _checked_env_opts(args.scenario, _env_opts(args), args.alpha)
     agent_options = _checked_agent_opts(args.agent, _kv(args.set, "--set"))
@@ -141,9 +135,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.run import evaluate
-
-    from cps_lirl.registry import POLICIES, SCENARIOS, check_policy_domain
+    from cps_lirl.experiments.run import evaluate  # lazy: start-up (torch: +3.5 s)
 
     popts = _kv(args.policy_opt, "--policy-opt")
     if args.time_limit is not None:
@@ -154,7 +146,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         popts = POLICIES.parse(args.policy, popts)
         env_options = _checked_env_opts(args.source, env_options, args.alpha)
     elif args.source not in SCENARIOS:
-        from cps_lirl.experiments.run import load_run_config
+        from cps_lirl.experiments.run import load_run_config  # lazy: start-up (torch: +3.5 s)
 
         env_options = _checked_env_opts(load_run_config(Path(args.source)).scenario, env_options, args.alpha)
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
@@ -171,7 +163,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def cmd_upgrade_checkpoint(args: argparse.Namespace) -> int:
     """Rewrite format-1 checkpoints in the current format; they are read without running code either way."""
-    from cps_lirl.agents.checkpoint import upgrade_checkpoint
+    from cps_lirl.agents.checkpoint import upgrade_checkpoint  # lazy: start-up (torch: +2.6 s)
 
     files: list[Path] = []
     for p in map(Path, args.paths):
@@ -184,7 +176,7 @@ def cmd_upgrade_checkpoint(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.plots import energy_curve_plot
+    from cps_lirl.experiments.plots import energy_curve_plot  # lazy: start-up (scipy, the assembly domain: +1 s)
 
     out = energy_curve_plot(args.scenario, Path(args.out) if args.out else None, points=args.points)
     print(f"figure: {out}")
@@ -213,8 +205,7 @@ def _episodes(text: str, flag: str = "--episodes") -> int | dict[str, int]:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.sweep import SweepConfig, run_sweep, summarise
-    from cps_lirl.registry import AGENTS
+    from cps_lirl.experiments.sweep import SweepConfig, run_sweep, summarise  # lazy: start-up (torch: +3.5 s)
 
     methods = _csv(args.methods, str, "--methods")
     agent_options = _kv(args.set, "--set")
@@ -236,7 +227,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_robustness(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.robustness import RobustnessConfig, run_robustness, summarise
+    from cps_lirl.experiments.robustness import (  # lazy: start-up (torch: +3.5 s)
+        RobustnessConfig, run_robustness, summarise)
 
     cfg = RobustnessConfig(scale=args.scale, noise=_csv(args.noise, float, "--noise"),
                            breakdown=_csv(args.breakdown, float, "--breakdown"), episodes_train=args.episodes_train,
@@ -252,7 +244,8 @@ def cmd_robustness(args: argparse.Namespace) -> int:
 
 
 def cmd_curves(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.curves import CurvesConfig, SummaryParams, run_curves, summarise
+    from cps_lirl.experiments.curves import (  # lazy: start-up (torch: +3.5 s)
+        CurvesConfig, SummaryParams, run_curves, summarise)
 
     params = SummaryParams(window=args.window, terminal=args.terminal_episodes, fraction=args.fraction)
     out = Path(args.out)

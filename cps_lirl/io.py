@@ -7,11 +7,14 @@ The temporary file is created with mode 0666 less the user's umask (as ``open(pa
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 import secrets
 from pathlib import Path
 from typing import Any, Iterable, Sequence
+
+import numpy as np
 
 
 def _tmp_near(path: Path) -> tuple[int, str]:
@@ -46,8 +49,6 @@ def atomic_write_text(path: str | Path, text: str) -> Path:
 
 
 def _default(o: Any) -> Any:
-    import numpy as np
-
     if isinstance(o, np.generic):
         return o.item()
     if isinstance(o, np.ndarray):
@@ -62,8 +63,6 @@ def atomic_write_json(path: str | Path, obj: Any) -> Path:
 
 
 def atomic_write_csv(path: str | Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
-    import io
-
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)

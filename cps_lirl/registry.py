@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import json
 import re
 from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-
 from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.options import parse_options
 
 
 class UnknownNameError(UserError):
@@ -95,8 +96,6 @@ class Registry:
         if cls is None:
             _check_options(self.kind, name, load_entry(self.entry(name).target), options)
             return dict(options)
-        from cps_lirl.options import parse_options
-
         return parse_options(cls, options, f"{self.kind} {name!r}", internal=internal)
 
     def check_options(self, name: str, options: dict[str, Any]) -> dict[str, Any]:
@@ -165,8 +164,6 @@ class ScenarioRegistry(Registry):
                          ASSEMBLY_OPTIONS)
         path = Path(name)
         if path.suffix == ".json" and path.is_file():
-            import json
-
             try:
                 data = json.loads(path.read_text())
             except (OSError, json.JSONDecodeError) as e:
@@ -304,7 +301,7 @@ def make_env(scenario: str, alpha: float | None = None, **options: Any) -> Any:
 
 def register_gymnasium() -> None:
     """Register every scenario with Gymnasium as ``cps_lirl/<name>`` (idempotent)."""
-    import gymnasium
+    import gymnasium  # lazy: start-up: with numpy +0.17 s on every `import cps_lirl` (0.03 s without)
 
     for name in SCENARIOS.names():
         gid = "cps_lirl/" + name.replace("/", "-")

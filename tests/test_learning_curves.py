@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import cps_lirl.experiments.curves as curves_mod
 from cps_lirl.cli import main
 from cps_lirl.experiments.curves import SummaryParams, curve_statistics, episodes_to_fraction, smooth
 
@@ -76,8 +77,6 @@ def snapshot(out: Path) -> dict[str, int]:
 
 
 def test_tiny_run_writes_everything_reruns_nothing_and_resumes(tmp_path, monkeypatch):
-    import cps_lirl.experiments.run as run_mod
-
     out = tmp_path / "curves"
     assert main(tiny(out)) == 0
     for name in ("curves.csv", "summary.json", "summary.md", "learning_curves.png", "curves.json"):
@@ -104,7 +103,7 @@ def test_tiny_run_writes_everything_reruns_nothing_and_resumes(tmp_path, monkeyp
 
     # a rerun trains and evaluates nothing: no run, cell or export file is touched
     before = snapshot(out)
-    monkeypatch.setattr(run_mod, "train", lambda *a, **k: pytest.fail("retrained a finished run"))
+    monkeypatch.setattr(curves_mod, "train", lambda *a, **k: pytest.fail("retrained a finished run"))
     assert main(tiny(out)) == 0
     assert snapshot(out) == before
     monkeypatch.undo()

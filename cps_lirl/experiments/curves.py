@@ -41,11 +41,13 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.registry import AGENTS, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -227,8 +229,6 @@ def _finished_run(parent: Path, episodes: int) -> Path | None:
 
 def run_cell(out: Path, cfg: CurvesConfig, agent: str, seed: int, progress: bool = False) -> dict[str, Any]:
     """Train (or resume) one (agent, seed), evaluate its final greedy policy, write the cell file."""
-    from cps_lirl.experiments.run import RunConfig, evaluate, train
-
     name = cell_name(agent, seed)
     parent = out / "runs" / agent / f"s{seed}"
     t0 = time.perf_counter()
@@ -273,8 +273,6 @@ def run_curves(cfg: CurvesConfig, out: str | Path, params: SummaryParams | None 
              len(todo), min(cfg.jobs, max(len(todo), 1)))
     bar: Any = None
     if progress:
-        from tqdm.auto import tqdm
-
         bar = tqdm(total=len(todo), desc="learning curves", unit="run", dynamic_ncols=True)
 
     def done(row: dict[str, Any]) -> None:
@@ -406,10 +404,10 @@ def _markdown(s: dict[str, Any]) -> str:
 
 
 def _figure(s: dict[str, Any]) -> bytes:
-    import matplotlib
+    import matplotlib  # lazy: optional extra [plot]
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: optional extra [plot], after the backend is set
 
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
     for k, (agent, a) in enumerate(s["agents"].items()):

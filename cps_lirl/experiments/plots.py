@@ -2,19 +2,23 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import numpy as np
 
+from cps_lirl.domains.assembly.env import resolve_scenario
+from cps_lirl.domains.assembly.spec import AssemblySpec
 from cps_lirl.errors import UserError
+from cps_lirl.io import atomic_write_bytes
 
 
 def _pyplot():
     try:
-        import matplotlib
+        import matplotlib  # lazy: optional extra [plot]
 
         matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        import matplotlib.pyplot as plt  # lazy: optional extra [plot], after the backend is set
     except ImportError:
         raise UserError("plotting needs matplotlib: pip install 'cps-lirl[plot]'") from None
     return plt
@@ -22,9 +26,7 @@ def _pyplot():
 
 def png_bytes(fig) -> bytes:
     """A finished figure as PNG bytes (tight layout, 120 dpi); the figure is closed."""
-    import io
-
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: optional extra [plot]; the figure's maker has set the backend
 
     fig.tight_layout()
     buf = io.BytesIO()
@@ -36,10 +38,6 @@ def png_bytes(fig) -> bytes:
 def energy_curve_plot(scenario: str, out: Path | None = None, points: int = 25) -> Path:
     """Energy [J] vs duration [s] of each operation from the home pose of workcell 0 (shape optimised at each T);
     in a multi-arm workcell each arm's motion (without the machine step and the waiting)."""
-    from cps_lirl.domains.assembly.env import resolve_scenario
-    from cps_lirl.domains.assembly.spec import AssemblySpec
-    from cps_lirl.io import atomic_write_bytes
-
     if not scenario.startswith("assembly/") and not scenario.endswith(".json"):
         raise UserError(f"energy-curve: scenario {scenario!r} is not an assembly scenario (allowed: assembly/...)")
     sc = resolve_scenario(scenario)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import multiprocessing as mp
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Any, Callable, Sequence
 
 
@@ -21,9 +23,6 @@ def run_cells(todo: Sequence[tuple], jobs: int, here: Callable[..., dict[str, An
                 bar.set_postfix_str(name(*c))
             done(here(*c))
         return
-    import multiprocessing as mp
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-
     with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as ex:
         futs = [ex.submit(child, *child_args, *c) for c in todo]
         try:

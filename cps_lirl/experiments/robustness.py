@@ -39,10 +39,14 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
+from tqdm.auto import tqdm
 
+from cps_lirl.domains.assembly.env import resolve_scenario
 from cps_lirl.errors import ConfigError, check_alpha
 from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
+from cps_lirl.experiments.run import RunConfig, evaluate, train
+from cps_lirl.experiments.sweep import _norm, weighted_cost
 from cps_lirl.registry import AGENTS
 
 log = logging.getLogger(__name__)
@@ -100,8 +104,6 @@ def cell_name(level: str, mode: str, seed: int) -> str:
 
 
 def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float], seed: int) -> Path:
-    from cps_lirl.experiments.run import RunConfig, train
-
     rc = RunConfig(scenario=f"assembly/{cfg.scale}", agent=cfg.agent, episodes=cfg.episodes_train, seed=seed,
                    alpha=cfg.alpha, env_options=dict(opts), agent_options=dict(cfg.agent_options or {}))
     return train(rc, out=out / "runs" / name / f"s{seed}", resume=True, progress=False)
@@ -110,8 +112,6 @@ def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float], 
 def run_cell(out: Path, cfg: RobustnessConfig, level: str, opts: dict[str, float], mode: str,
              seed: int) -> dict[str, Any]:
     """Train (or resume) the policy the cell needs and evaluate it on the perturbed env."""
-    from cps_lirl.experiments.run import evaluate
-
     t0 = time.perf_counter()
     run_dir = _train(out, cfg, "clean" if mode == "generalisation" else level,
                      {} if mode == "generalisation" else opts, seed)
@@ -138,8 +138,6 @@ def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True
     log.info("robustness: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
     it: Any = todo
     if progress:
-        from tqdm.auto import tqdm
-
         it = tqdm(todo, desc="robustness", unit="cell", dynamic_ncols=True)
     for c in it:
         if hasattr(it, "set_postfix_str"):
@@ -184,16 +182,11 @@ def _level_key(level: str) -> tuple[str, float]:
 
 
 def _cost(e: dict[str, float], alpha: float, norm: tuple[float, float, float, float]) -> float:
-    from cps_lirl.experiments.sweep import weighted_cost
-
     return weighted_cost(e, alpha, norm)
 
 
 def summarise(out: str | Path) -> list[dict[str, Any]]:
     """Write ``results.csv``, ``results.md`` and ``distributions.png`` from ``cells/``."""
-    from cps_lirl.domains.assembly.env import resolve_scenario
-    from cps_lirl.experiments.sweep import _norm
-
     out = Path(out)
     cells = [json.loads(p.read_text()) for p in sorted((out / "cells").glob("*.json"))]
     if not cells:
@@ -290,10 +283,10 @@ def _markdown(rows: list[dict[str, Any]], scale: str, alpha: float) -> str:
 
 
 def _figure(values: dict[tuple[str, str], dict[str, list[float]]], order: list[str], scale: str) -> bytes:
-    import matplotlib
+    import matplotlib  # lazy: optional extra [plot]
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: optional extra [plot], after the backend is set
 
     labels = {"makespan": "makespan [s]", "energy": "energy [J]", "cost": "weighted cost J (lower is better)"}
     fig, axes = plt.subplots(1, len(METRICS), figsize=(5.0 * len(METRICS), 4.2), squeeze=False)

@@ -37,11 +37,14 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
+from tqdm.auto import tqdm
 
+from cps_lirl.domains.assembly.env import resolve_scenario
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -169,8 +172,6 @@ def validate(cfg: SweepConfig) -> None:
 
 
 def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str, seed: int) -> dict[str, Any]:
-    from cps_lirl.experiments.run import RunConfig, evaluate, train
-
     name = cell_name(scale, alpha, method, seed)
     scenario = f"assembly/{scale}"
     export = out / "exports" / name
@@ -226,8 +227,6 @@ def run_sweep(cfg: SweepConfig, out: str | Path, progress: bool = True) -> Path:
              min(cfg.jobs, max(len(todo), 1)))
     bar: Any = None
     if progress:
-        from tqdm.auto import tqdm
-
         bar = tqdm(total=len(todo), desc="alpha sweep", unit="cell", dynamic_ncols=True)
 
     def done(row: dict[str, Any]) -> None:
@@ -258,8 +257,6 @@ def weighted_cost(m: dict[str, float], alpha: float, norm: tuple[float, float, f
 
 
 def _norm(scale: str) -> tuple[float, float, float, float]:
-    from cps_lirl.domains.assembly.env import resolve_scenario
-
     n = resolve_scenario(f"assembly/{scale}").normalisation
     return (n.makespan_mean, n.makespan_std, n.energy_mean, n.energy_std)
 
@@ -344,10 +341,10 @@ def _markdown(rows: list[dict[str, Any]], keys: Sequence[str]) -> str:
 
 
 def _figure(rows: list[dict[str, Any]]) -> bytes:
-    import matplotlib
+    import matplotlib  # lazy: optional extra [plot]
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: optional extra [plot], after the backend is set
 
     scales = sorted({r["scale"] for r in rows}, key=lambda s: (len(s), s))
     fig, axes = plt.subplots(1, len(scales), figsize=(5.5 * len(scales), 4.2), squeeze=False)
