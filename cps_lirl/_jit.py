@@ -40,7 +40,7 @@ def cache_subpath(source_dir: Path) -> str:
     ``source_dir`` (numba's own rule where it is importable: the folder's name and the SHA-1 of its absolute path)."""
     probe = str(Path(source_dir).resolve() / "_probe.py")
     try:
-        from numba.core.caching import _CacheLocator
+        from numba.core.caching import _CacheLocator  # lazy: numba-internal API, not in every numba version
 
         return _CacheLocator.get_suitable_cache_subpath(probe)
     except (ImportError, AttributeError):  # pragma: no cover - another numba layout: the same rule
@@ -56,14 +56,14 @@ def external_cache_dirs() -> list[Path]:
     if not HAVE_NUMBA:
         return out
     try:
-        from numba.core import config
+        from numba.core import config  # lazy: numba-internal API, not in every numba version
 
         if config.CACHE_DIR:
             out.append(Path(config.CACHE_DIR))
     except (ImportError, AttributeError):  # pragma: no cover
         pass
     try:
-        from numba.misc.appdirs import AppDirs
+        from numba.misc.appdirs import AppDirs  # lazy: numba-internal API, not in every numba version
 
         out.append(Path(AppDirs(appname="numba", appauthor=False).user_cache_dir))
     except (ImportError, AttributeError):  # pragma: no cover

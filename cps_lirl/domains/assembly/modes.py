@@ -39,6 +39,8 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.io import atomic_write_json
+
 log = logging.getLogger(__name__)
 
 CACHE_VERSION = "modes-v1"
@@ -102,8 +104,6 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True)
     if X is None:
         X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes)[0]
         if use_cache:
-            from cps_lirl.io import atomic_write_json
-
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write_json(path, {"kind": kind, "n_modes": n, "x": X.tolist()})
     _MEMO[(id(seg), kind, n)] = (seg, X)

@@ -24,7 +24,7 @@ def _flush_c_stdio() -> None:
 
 def quiet_highs() -> Any:
     """A ``highspy.Highs`` with ``output_flag`` off; the first one's banner goes to standard error."""
-    import highspy
+    import highspy  # lazy: optional extra [planners]
 
     global _constructed
     if _constructed:

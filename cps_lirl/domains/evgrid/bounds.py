@@ -181,7 +181,7 @@ def _profile(d: _Day, i: int, g: int, s: int, l: int, marg: np.ndarray) -> np.nd
 def _master(n_rows: int, row_ub: np.ndarray):  # noqa: ANN202 - a highspy.Highs
     """An empty master LP ``max v.x`` s.t. ``M x <= row_ub``, ``x >= 0``; columns are added per round, and
     each solve starts from the last basis."""
-    import highspy
+    import highspy  # lazy: optional extra [planners]
 
     h = quiet_highs()
     h.setOptionValue("threads", 1)

@@ -80,7 +80,9 @@ from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.logic.spec import HybridAction
+from cps_lirl.paths import scenarios_dir
 
 SIGNALS = ("agent", "fixed-time", "actuated")
 REWARD_SCALE = 1.0 / 1000.0
@@ -95,7 +97,7 @@ class SumoRunError(UserError):
 
 def _libsumo():
     try:
-        import libsumo
+        import libsumo  # lazy: optional extra [sumo]
     except ImportError as e:  # optional simulator
         raise UserError("traffic scenarios need libsumo (pip install 'cps-lirl[sumo]')") from e
     return libsumo
@@ -498,8 +500,6 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     # -- record ------------------------------------------------------------------------------------------
     def export_record(self, directory: str | Path) -> list[Path]:
         """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json`` and the network."""
-        from cps_lirl.io import atomic_write_json, atomic_write_text
-
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         ids = self.possible_agents
@@ -576,8 +576,6 @@ def _resolve(path: str | Path | None) -> Path | None:
     p = Path(path)
     if p.is_absolute() or p.exists():
         return p
-    from cps_lirl.paths import scenarios_dir
-
     return scenarios_dir() / p
 
 

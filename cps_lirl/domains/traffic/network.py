@@ -247,7 +247,7 @@ def read_network(net_file: str | Path, approach_m: float = 200.0) -> SignalNetwo
     Raises:
         SumoInputError: missing or malformed file, or a network without traffic lights.
     """
-    import sumolib
+    import sumolib  # lazy: optional extra [sumo]
 
     path = Path(net_file)
     root = _check_xml(path, "net", ("net",))
