@@ -31,7 +31,7 @@ import torch
 
 from cps_lirl.agents.base import Transition
 from cps_lirl.agents.ddpg import DDPGAgent
-from cps_lirl.experiments.run import Flattener
+from cps_lirl.experiments.rollout import Flattener
 from cps_lirl.registry import make
 
 

@@ -19,7 +19,7 @@ from cps_lirl.cli import main
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.station import load_station, parse_station, read_sessions
 from cps_lirl.errors import ConfigError
-from cps_lirl.experiments.run import run_episode
+from cps_lirl.experiments.rollout import run_episode
 from cps_lirl.paths import scenario_file
 from cps_lirl.registry import POLICIES, make
 

@@ -57,7 +57,8 @@ def _select_cfg(**kw):
 
 
 def test_select_initial_scores_the_untrained_policy_first(tmp_path):
-    from cps_lirl.experiments.run import iter_rows, train
+    from cps_lirl.experiments.run import train
+    from cps_lirl.experiments.rundir import iter_rows
 
     run = train(_select_cfg(select_initial=True), tmp_path, progress=False)
     scores = [(int(r["episodes_done"]), float(r["score"])) for r in iter_rows(run / "selection.csv")]

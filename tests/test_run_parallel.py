@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from cps_lirl.experiments.run import run_episode
+from cps_lirl.experiments.rollout import run_episode
 
 
 class TwoLights:

@@ -15,7 +15,8 @@ from cps_lirl.agents.ppo import PPOAgent
 from cps_lirl.agents.search import cem_search
 from cps_lirl.cli import main
 from cps_lirl.errors import ConfigError
-from cps_lirl.experiments.run import RunConfig, build_env, evaluate, run_episode, train
+from cps_lirl.experiments.rollout import run_episode
+from cps_lirl.experiments.run import RunConfig, build_env, evaluate, train
 
 
 def _quadratic(target: np.ndarray):

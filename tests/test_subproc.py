@@ -13,7 +13,8 @@ import pytest
 pytest.importorskip("libsumo")
 
 from cps_lirl.experiments.subproc import SubprocEnvError, SubprocEnvs  # noqa: E402
-from cps_lirl.experiments.run import RunConfig, build_env, run_episode, run_episodes, train  # noqa: E402
+from cps_lirl.experiments.rollout import run_episode, run_episodes  # noqa: E402
+from cps_lirl.experiments.run import RunConfig, build_env, train  # noqa: E402
 
 SCEN = "traffic/grid3x5"
 OPTS = {"horizon": 120}

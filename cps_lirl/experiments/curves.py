@@ -218,7 +218,7 @@ def validate_summary(p: SummaryParams) -> None:
 
 def _finished_run(parent: Path, episodes: int) -> Path | None:
     """A run under ``parent`` whose training has ended at ``episodes`` (so it need not be loaded again)."""
-    from cps_lirl.experiments.run import is_run_dir, latest_checkpoint
+    from cps_lirl.experiments.rundir import is_run_dir, latest_checkpoint
 
     for d in sorted(parent.glob("*__*"), reverse=True) if parent.is_dir() else []:
         ck = latest_checkpoint(d) if is_run_dir(d) else None

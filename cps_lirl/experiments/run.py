@@ -16,6 +16,10 @@ A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
 Everything is written atomically. ``train(..., resume=True)`` continues from the latest checkpoint:
 episode seeds are a function of (seed, episode), the agent's networks, optimisers, replay buffer
 and random generators are in the checkpoint, so a resumed run repeats the uninterrupted one.
+
+The episode loops are in :mod:`cps_lirl.experiments.rollout`, the greedy selection of ``best.pt`` in
+:mod:`cps_lirl.experiments.selection`, the projected critic's hook in :mod:`cps_lirl.experiments.projected_critic`,
+and the run folder's checks, checkpoint pointer and CSV reader in :mod:`cps_lirl.experiments.rundir`.
 """
 
 from __future__ import annotations
@@ -26,18 +30,26 @@ import io
 import json
 import logging
 import platform
+import random
 import subprocess
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
+import torch
 
+from cps_lirl import __version__
 from cps_lirl.agents.base import Agent, Transition
-from cps_lirl.agents.search import check_search
+from cps_lirl.agents.search import cem_search, check_search
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.domains.base import is_multiagent
+from cps_lirl.experiments.projected_critic import projection_hook
+from cps_lirl.experiments.rollout import Flattener, run_episode, run_episodes
+from cps_lirl.experiments.rundir import check_scenario, is_run_dir, latest_checkpoint, save_checkpoint, scenario_hash
+from cps_lirl.experiments.selection import Selector
+from cps_lirl.experiments.subproc import SubprocEnvs
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, make_env
 
 log = logging.getLogger(__name__)
@@ -71,7 +83,7 @@ class RunConfig:
     in env order, so a fixed seed and ``num_envs`` give the same run."""
     select_every: int = 0
     """Episodes between greedy selection rollouts (0: off). Every ``select_every`` episodes the greedy
-    policy runs ``select_episodes`` episodes (seeds ``SELECT_SEED + i``, apart from the training and
+    policy runs ``select_episodes`` episodes (seeds ``selection.SELECT_SEED + i``, apart from the training and
     evaluation seeds); the checkpoint with the best mean return is kept as ``best.pt`` (its score in
     ``best.json``, every score in ``selection.csv``) and :func:`evaluate` uses it instead of
     ``final.pt``. Selection never touches the agent's random state, so the training itself is the
@@ -101,10 +113,7 @@ class RunConfig:
 
 
 def code_version() -> dict[str, str]:
-    import cps_lirl
-    import torch
-
-    out = {"cps_lirl": cps_lirl.__version__, "python": platform.python_version(), "torch": torch.__version__}
+    out = {"cps_lirl": __version__, "python": platform.python_version(), "torch": torch.__version__}
     try:
         root = Path(__file__).resolve().parents[2]
         out["git"] = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"], capture_output=True,
@@ -116,23 +125,15 @@ def code_version() -> dict[str, str]:
 
 def seed_everything(seed: int) -> None:
     """The one place global generators are seeded (torch; numpy generators are explicit objects)."""
-    import random
-
-    import torch
-
     random.seed(seed)
     torch.manual_seed(seed)
 
 
 def configure_torch(threads: int) -> None:
-    import torch
-
     if threads < 1:
         raise ConfigError("train", "torch_threads", f"is {threads}", "a positive integer")
     torch.set_num_threads(int(threads))
 
-
-SELECT_SEED = 5_000
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -140,20 +141,6 @@ def episode_seed(seed: int, episode: int) -> int:
 
 
 build_env = make_env  # the env of a run (unknown scenario names list the known ones)
-
-
-class Flattener:
-    """Flattens Dict observations with ``gymnasium.spaces.flatten`` (never by position)."""
-
-    def __init__(self, space: Any) -> None:
-        from gymnasium import spaces
-
-        self.space = space
-        self.dim = int(spaces.flatdim(space))
-        self._flatten = spaces.flatten
-
-    def __call__(self, obs: Any) -> np.ndarray:
-        return np.asarray(self._flatten(self.space, obs), dtype=np.float32)
 
 
 def _spaces(env: Any) -> tuple[Any, Any]:
@@ -167,131 +154,6 @@ def build_agent(name: str, env: Any, seed: int, options: dict[str, Any], device:
     obs_space, act_space = _spaces(env)
     return AGENTS.build(name, obs_dim=Flattener(obs_space).dim, act_dim=int(np.prod(act_space.shape)), seed=seed,
                         device=device, **options)
-
-
-# ------------------------------------------------------------------------------------------------
-# episodes
-# ------------------------------------------------------------------------------------------------
-def run_episode(env: Any, act: Any, seed: int, observe: Any = None) -> dict[str, float]:
-    """One episode; ``act(obs, agent_id) -> action``; ``observe(transition, agent_id)`` for learners.
-
-    Returns the env's episode metrics plus ``charts/episodic_return``, ``cost/episode`` and
-    ``charts/length``.
-    """
-    loop = _parallel_loop if is_multiagent(env) else _single_loop
-    gen = loop(env, act, seed, observe)
-    try:
-        request = next(gen)
-        while True:  # the loop's requests, answered by the env in this process
-            kind, arg = request
-            request = gen.send(env.reset(seed=arg) if kind == "reset" else env.step(arg))
-    except StopIteration as stop:
-        return stop.value
-
-
-def run_episodes(envs: Any, act: Any, seeds: list[int], observe: Any = None) -> list[dict[str, float]]:
-    """One episode per seed on subprocess envs (:class:`~cps_lirl.experiments.subproc.SubprocEnvs`), in lockstep.
-
-    Every child steps at once; the parent answers them in env order (its transitions, then its next
-    actions), so the result depends only on the seeds and the agent. ``observe`` gets stream
-    ``(env index, agent id)``.
-    """
-    if len(seeds) > len(envs):
-        raise ValueError(f"run_episodes: {len(seeds)} seeds for {len(envs)} environments")
-    gens: dict[int, Any] = {}
-    for k, sd in enumerate(seeds):
-        env = envs.envs[k]
-        obs_k = None if observe is None else (lambda t, a, k=k: observe(t, (k, a)))
-        gens[k] = (_parallel_loop if env.multiagent else _single_loop)(env, act, sd, obs_k)
-        env.send(next(gens[k]))
-    out: dict[int, dict[str, float]] = {}
-    while gens:
-        for k in sorted(gens):
-            try:
-                envs.envs[k].send(gens[k].send(envs.envs[k].recv()))
-            except StopIteration as stop:
-                out[k] = stop.value
-                del gens[k]
-    return [out[k] for k in range(len(seeds))]
-
-
-def _single_loop(env: Any, act: Any, seed: int, observe: Any):
-    """Episode loop of a Gymnasium env; yields ``("reset", seed)`` / ``("step", action)``, is sent the answer."""
-    obs_space = env.observation_space
-    flat = Flattener(obs_space)
-    obs, _ = yield ("reset", seed)
-    o = flat(obs)
-    ret, cost, n = 0.0, 0.0, 0
-    metrics: dict[str, float] = {}
-    while True:
-        a = act(o, None)
-        obs2, r, term, trunc, info = yield ("step", a)
-        o2 = flat(obs2)
-        ret += float(r)
-        cost += float(info.get("cost", 0))
-        n += 1
-        if observe is not None:
-            observe(Transition(o, np.asarray(a, np.float32), float(r), o2, bool(term), bool(trunc),
-                               float(info.get("cost", 0)), _executed(info, a)), None)
-        o = o2
-        if term or trunc:
-            metrics = dict(info.get("episode_metrics", {}))
-            break
-    metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
-    return metrics
-
-
-def _executed(info: dict[str, Any], a: Any) -> np.ndarray | None:
-    ex = info.get("executed_latent")
-    return None if ex is None else np.asarray(ex, np.float32)
-
-
-def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
-    """Parameter sharing: each agent's own ``(obs, z, r, obs')`` is a transition of the shared learner.
-
-    Where an env says per agent whether its action was used this step (``info["decision"]``, e.g.
-    a traffic light in the middle of a green), an ignored action makes no transition: its reward
-    is added to the agent's last decision, whose transition ends at the agent's next decision (or
-    the episode's end) -- the semi-Markov view, so the learner never sees actions that did nothing.
-    Yields ``("reset", seed)`` / ``("step", actions)`` and is sent the env's answer.
-    """
-    flat = Flattener(env.observation_space(env.possible_agents[0]))
-    obs, _ = yield ("reset", seed)
-    ret, cost, n = 0.0, 0.0, 0
-    metrics: dict[str, float] = {}
-    pending: dict[Any, list] = {}  # agent -> [obs, action, reward so far, cost so far, info of the decision]
-
-    def emit(a: Any, o_next: np.ndarray, terminated: bool, truncated: bool) -> None:
-        p = pending.pop(a, None)
-        if p is not None and observe is not None:
-            observe(Transition(p[0], np.asarray(p[1], np.float32), p[2], o_next, terminated, truncated, p[3],
-                               _executed(p[4], p[1])), a)
-
-    while env.agents:
-        o = {a: flat(obs[a]) for a in env.agents}
-        actions = {a: act(o[a], a) for a in env.agents}
-        obs2, rew, term, trunc, infos = yield ("step", actions)
-        n += 1
-        for a in actions:
-            r = float(rew.get(a, 0.0))
-            info = infos.get(a, {})
-            c = float(info.get("cost", 0))
-            ret += r
-            cost += c
-            if info.get("decision", True) or a not in pending:
-                emit(a, o[a], False, False)  # the previous decision ends where this one starts
-                pending[a] = [o[a], actions[a], r, c, info]
-            else:  # ignored action: its step belongs to the running decision
-                pending[a][2] += r
-                pending[a][3] += c
-            done_t, done_tr = bool(term.get(a, False)), bool(trunc.get(a, False))
-            if a in obs2 and (done_t or done_tr or "decision" not in info):
-                emit(a, flat(obs2[a]), done_t, done_tr)
-            if "episode_metrics" in info:
-                metrics = dict(info["episode_metrics"])
-        obs = obs2
-    metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
-    return metrics
 
 
 # ------------------------------------------------------------------------------------------------
@@ -309,7 +171,7 @@ class EpisodeLog:
         self.tb = None
         if tensorboard_dir is not None:
             try:
-                from torch.utils.tensorboard import SummaryWriter
+                from torch.utils.tensorboard import SummaryWriter  # lazy: optional (tensorboard), slow to import
 
                 self.tb = SummaryWriter(str(tensorboard_dir))
             except Exception:  # tensorboard not installed: CSV only
@@ -353,16 +215,10 @@ def run_name(cfg: RunConfig, time: str | None = None) -> str:
     return f"{scenario}__{cfg.agent}__{cfg.seed}__{t}"
 
 
-def is_run_dir(path: Path) -> bool:
-    return (path / "config.json").is_file() and (path / "checkpoints").is_dir()
-
-
 def load_run_config(run_dir: Path) -> RunConfig:
     if not is_run_dir(run_dir):
         raise UserError(f"{run_dir} is not a run directory (no config.json and checkpoints/); "
                         "give a directory written by 'cps-lirl train'")
-    from cps_lirl.experiments.rundir import check_scenario
-
     path = run_dir / "config.json"
     try:
         data = json.loads(path.read_text())
@@ -377,25 +233,9 @@ def load_run_config(run_dir: Path) -> RunConfig:
 
 def write_run_config(run_dir: Path, cfg: RunConfig, agent: Agent) -> Path:
     """``config.json``: the run config, the agent's config, the code version and the scenario's file hashes."""
-    from cps_lirl.experiments.rundir import scenario_hash
-
     return atomic_write_json(run_dir / "config.json", {"run": asdict(cfg), "agent_config": agent.config_dict(),
                                                        "code": code_version(),
                                                        "scenario_hash": scenario_hash(cfg.scenario, cfg.env_options)})
-
-
-def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
-    ptr = run_dir / "checkpoints" / "latest.json"
-    if not ptr.is_file():
-        return None
-    try:
-        d = json.loads(ptr.read_text())
-        done, name = int(d["episodes_done"]), str(d["file"])
-    except (OSError, ValueError, KeyError, TypeError) as e:
-        raise UserError(f"{ptr}: not a checkpoint pointer ({type(e).__name__}: {e})") from None
-    if Path(name).name != name or not name.endswith(".pt"):
-        raise UserError(f"{ptr}: field 'file' is {name!r}, not the name of a .pt file in checkpoints/")
-    return done, run_dir / "checkpoints" / name
 
 
 def find_resumable(out: Path, cfg: RunConfig) -> Path | None:
@@ -453,7 +293,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     write_run_config(run_dir, cfg, agent)
     elog = EpisodeLog(run_dir / "episodes.csv", run_dir / "tb")
     elog.truncate(start)
-    hook = _projection_hook(agent, env)
+    hook = projection_hook(agent, env)
     if hook is not None and cfg.num_envs > 1:
         raise ConfigError("train", "num_envs", f"is {cfg.num_envs} with critic_input='projected'",
                           "1 (the projected critic reads the env's last projection in this process)")
@@ -467,7 +307,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
 
     if cfg.init_search and start == 0:
         _search_start(cfg, env, agent, run_dir, progress)
-    select = _Selector(run_dir, cfg, start)
+    select = Selector(run_dir, cfg, start)
     if (cfg.select_initial or cfg.init_search) and cfg.select_every and start == 0:
         select(env, agent, 0)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
@@ -480,8 +320,6 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
                 save_checkpoint(run_dir, agent, ep + 1)
     else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
-        from cps_lirl.experiments.subproc import SubprocEnvs
-
         env.close()
         with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:
             for first in range(start, cfg.episodes, cfg.num_envs):
@@ -508,8 +346,6 @@ SEARCH_EPISODE = 900_000
 
 def _search_start(cfg: RunConfig, env: Any, agent: Agent, run_dir: Path, progress: bool) -> None:
     """``RunConfig.init_search``: CEM over constant latents, then the agent starts at the best one."""
-    from cps_lirl.agents.search import cem_search
-
     seen: list[Transition] = []
     pop = cfg.init_search_pop
     iters = cfg.init_search // pop
@@ -535,130 +371,18 @@ def _search_start(cfg: RunConfig, env: Any, agent: Agent, run_dir: Path, progres
              int(res.violations))
 
 
-class _Selector:
-    """Greedy selection rollouts during training (``RunConfig.select_every``); keeps ``best.pt``."""
-
-    def __init__(self, run_dir: Path, cfg: RunConfig, start: int) -> None:
-        self.run_dir, self.cfg = run_dir, cfg
-        self._env: Any = None
-        self.best = -np.inf
-        info = run_dir / "best.json"
-        if start > 0 and info.is_file():
-            data = json.loads(info.read_text())
-            if int(data["episodes_done"]) <= start:
-                self.best = float(data["score"])
-        self.csv = run_dir / "selection.csv"
-        if not cfg.select_every:
-            return  # selection off: no files
-        if start == 0 or not self.csv.is_file():
-            self._write([])
-        else:  # resumed: drop scores logged after the checkpoint we resume from
-            kept = [r for r in iter_rows(self.csv) if int(r["episodes_done"]) <= start]
-            self._write([(int(r["episodes_done"]), float(r["score"])) for r in kept])
-
-    def _write(self, rows: list[tuple[int, float]]) -> None:
-        atomic_write_text(self.csv, "episodes_done,score\n" + "".join(f"{e},{sc!r}\n" for e, sc in rows))
-
-    def __call__(self, env: Any, agent: Agent, episodes_done: int) -> float:
-        """Score the greedy policy in ``env`` (None: an env of this selector's own)."""
-        if env is None:
-            if self._env is None:
-                self._env = build_env(self.cfg.scenario, self.cfg.alpha, **self.cfg.env_options)
-            env = self._env
-        greedy = lambda o, _a: agent.act(o, explore=False)  # noqa: E731
-        rets = [run_episode(env, greedy, SELECT_SEED + i)["charts/episodic_return"]
-                for i in range(self.cfg.select_episodes)]
-        score = float(np.mean(rets))
-        rows = [(int(r["episodes_done"]), float(r["score"])) for r in iter_rows(self.csv)]
-        self._write(rows + [(episodes_done, score)])
-        if score > self.best:
-            self.best = score
-            agent.save(self.run_dir / "best.pt")
-            atomic_write_json(self.run_dir / "best.json", {"episodes_done": episodes_done, "score": score,
-                                                           "select_episodes": self.cfg.select_episodes})
-        return score
-
-
 def _log_episode(elog: EpisodeLog, bar: Any, agent: Agent, ep: int, m: dict[str, float]) -> None:
     elog.append({"episode": ep, **m, **agent.last_losses, "charts/steps": agent.steps})
     if hasattr(bar, "set_postfix"):
         bar.set_postfix(ret=f"{m['charts/episodic_return']:.3f}", viol=int(m.get("violations", m["cost/episode"])))
 
 
-def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int) -> Path:
-    name = f"ep{episodes_done:06d}.pt"
-    path = run_dir / "checkpoints" / name
-    agent.save(path)
-    atomic_write_json(run_dir / "checkpoints" / "latest.json", {"episodes_done": episodes_done, "file": name})
-    return path
-
-
 def _progress(it: Any, on: bool, desc: str, initial: int, total: int) -> Any:
     if not on:
         return it
-    from tqdm.auto import tqdm
+    from tqdm.auto import tqdm  # lazy: progress bars only
 
     return tqdm(it, desc=desc, initial=initial, total=total, unit="ep", dynamic_ncols=True)
-
-
-class _ProjectedHook:
-    """For ``critic_input="projected"``: re-projects actor latents differentiably in the update.
-
-    Remembers, per replay slot, the first continuous block of the executed action; the actor's
-    continuous latent is decoded, projected with :func:`project_torch` and encoded back; the
-    discrete weights pass straight through.
-    """
-
-    def __init__(self, n_features: int, size: int) -> None:
-        from cps_lirl.projection.qp import QPProjector
-
-        self.n_features = n_features
-        self.blocks: list[Any] = [None] * size
-        self.qp = QPProjector()
-        self.pending: Any = None
-
-    def capture(self, env: Any) -> None:
-        """The executed block of the env's last projection (``last_projection``, the env contract)."""
-        res = getattr(getattr(env, "unwrapped", env), "last_projection", None)
-        blocks = res.action.blocks if res is not None else []
-        self.pending = blocks[0] if blocks else None
-
-    def remember(self, agent: Any, t: Transition) -> None:
-        self.blocks[agent.buffer.ptr] = self.pending
-        self.pending = None
-
-    def __call__(self, z: Any, index: np.ndarray) -> Any:
-        import torch
-
-        from cps_lirl.projection.torch_layer import project_torch
-
-        rows = []
-        nf = self.n_features
-        for i, k in enumerate(index):
-            blk = self.blocks[int(k)]
-            if blk is None:
-                rows.append(z[i])
-                continue
-            n = blk.n
-            lo = torch.as_tensor(blk.decode_lo, dtype=z.dtype)
-            hi = torch.as_tensor(blk.decode_hi, dtype=z.dtype)
-            zc = z[i, nf:nf + n].clamp(-1, 1)
-            v = lo + 0.5 * (zc + 1) * (hi - lo)
-            x = project_torch(v.double(), blk, self.qp).to(z.dtype)
-            span = torch.where((hi - lo).abs() > 1e-12, hi - lo, torch.ones_like(hi))
-            rows.append(torch.cat([z[i, :nf], 2 * (x - lo) / span - 1, z[i, nf + n:]]))
-        return torch.stack(rows)
-
-
-def _projection_hook(agent: Agent, env: Any) -> _ProjectedHook | None:
-    if getattr(getattr(agent, "cfg", None), "critic_input", "latent") != "projected":
-        return None
-    spec = getattr(getattr(env, "unwrapped", env), "spec_logic", None)
-    if spec is None:
-        raise ConfigError("agent", "critic_input", "is 'projected' but the env exposes no spec_logic", ("latent",))
-    hook = _ProjectedHook(spec.n_features, agent.buffer.size)  # type: ignore[attr-defined]
-    agent.projection_hook = hook  # type: ignore[attr-defined]
-    return hook
 
 
 # ------------------------------------------------------------------------------------------------
@@ -753,7 +477,3 @@ def evaluation_name(seed: int, episodes: int, alpha: float | None, env_options: 
         parts.append(f"{k}={v}")
     return "_".join("".join(ch if ch.isalnum() or ch in "=.-" else "-" for ch in p) for p in parts)
 
-
-def iter_rows(path: Path) -> Iterator[dict[str, str]]:
-    with path.open() as f:
-        yield from csv.DictReader(f)

@@ -6,16 +6,27 @@ scenario; the pilot file a generated ``assembly/elevator-<N>`` is made from) and
 :func:`check_scenario` recomputes it when a run is evaluated or resumed: a file that changed since
 training is one line naming the run's ``config.json``, the field and the file. A run written before
 this check has no hash: it is used with a logged warning.
+
+The folder's checkpoints are ``checkpoints/ep{N:06d}.pt`` with ``checkpoints/latest.json`` pointing at
+the newest (:func:`save_checkpoint`, :func:`latest_checkpoint`); its CSV files are read by :func:`iter_rows`.
 """
 
 from __future__ import annotations
 
+import csv
 import hashlib
+import json
 import logging
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Iterator
 
 from cps_lirl.errors import UserError
+from cps_lirl.io import atomic_write_json
+from cps_lirl.paths import scenarios_dir
+from cps_lirl.registry import SCENARIOS, ScenarioRegistry
+
+if TYPE_CHECKING:
+    from cps_lirl.agents.base import Agent
 
 log = logging.getLogger(__name__)
 
@@ -26,8 +37,6 @@ TRAFFIC_FILES = ("net", "routes", "additional")
 def _traffic_path(p: str | Path) -> Path:
     """Where the traffic env reads ``p`` (as ``cps_lirl.domains.traffic.env``: as given if it exists, else
     under ``scenarios/``)."""
-    from cps_lirl.paths import scenarios_dir
-
     p = Path(p)
     return p if p.is_absolute() or p.exists() else scenarios_dir() / p
 
@@ -35,9 +44,6 @@ def _traffic_path(p: str | Path) -> Path:
 def _scenario_path(name: str) -> Path | None:
     """The JSON file an assembly or evgrid env reads for scenario ``name`` (a path, a shipped file, or the
     elevator pilot a generated ``assembly/elevator-<N>`` is made from)."""
-    from cps_lirl.paths import scenarios_dir
-    from cps_lirl.registry import ScenarioRegistry
-
     p = Path(name)
     if p.suffix == ".json" and p.is_file():
         return p
@@ -51,8 +57,6 @@ def _scenario_path(name: str) -> Path | None:
 
 def scenario_files(scenario: str, env_options: dict[str, Any] | None = None) -> dict[str, Path]:
     """The files that define ``scenario`` built with ``env_options``, by role (``scenario``, ``net``, ...)."""
-    from cps_lirl.registry import SCENARIOS
-
     e = SCENARIOS.entry(scenario)
     kw = {**e.kwargs, **(env_options or {})}
     files: dict[str, Path] = {}
@@ -76,8 +80,6 @@ def _sha256(path: Path) -> str:
 
 
 def _shown(path: Path) -> str:
-    from cps_lirl.paths import scenarios_dir
-
     try:
         return str(Path("scenarios") / path.resolve().relative_to(scenarios_dir().resolve()))
     except ValueError:
@@ -115,4 +117,36 @@ def check_scenario(config_path: Path, scenario: str, env_options: dict[str, Any]
     raise UserError(f"{config_path}: field 'scenario_hash.sha256' does not match scenario {scenario!r}")
 
 
-__all__ = ["check_scenario", "scenario_files", "scenario_hash"]
+def is_run_dir(path: Path) -> bool:
+    return (path / "config.json").is_file() and (path / "checkpoints").is_dir()
+
+
+def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
+    ptr = run_dir / "checkpoints" / "latest.json"
+    if not ptr.is_file():
+        return None
+    try:
+        d = json.loads(ptr.read_text())
+        done, name = int(d["episodes_done"]), str(d["file"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise UserError(f"{ptr}: not a checkpoint pointer ({type(e).__name__}: {e})") from None
+    if Path(name).name != name or not name.endswith(".pt"):
+        raise UserError(f"{ptr}: field 'file' is {name!r}, not the name of a .pt file in checkpoints/")
+    return done, run_dir / "checkpoints" / name
+
+
+def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int) -> Path:
+    name = f"ep{episodes_done:06d}.pt"
+    path = run_dir / "checkpoints" / name
+    agent.save(path)
+    atomic_write_json(run_dir / "checkpoints" / "latest.json", {"episodes_done": episodes_done, "file": name})
+    return path
+
+
+def iter_rows(path: Path) -> Iterator[dict[str, str]]:
+    with path.open() as f:
+        yield from csv.DictReader(f)
+
+
+__all__ = ["check_scenario", "is_run_dir", "iter_rows", "latest_checkpoint", "save_checkpoint", "scenario_files",
+           "scenario_hash"]
