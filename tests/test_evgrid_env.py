@@ -189,7 +189,7 @@ def test_compiled_block_equals_its_numpy_definition():
 def test_block_buffer_layout_is_one_definition():
     """The views of the block kernel's float buffer (``_unpack_block``, compiled in the kernel, plain Python in
     ``EVSpec._block``) cover it in order, without gaps or overlaps, and ``_block_buffer_size`` is their sum."""
-    from cps_lirl.domains.evgrid.spec import N_CONTINUOUS, _block_buffer_size, _unpack_block, _unpack_block_py
+    from cps_lirl.domains.evgrid.kernels import N_CONTINUOUS, _block_buffer_size, _unpack_block, _unpack_block_py
 
     for n, m in ((1, 0), (1, 3), (4, 1), (14, 40)):
         size = _block_buffer_size(n, m)

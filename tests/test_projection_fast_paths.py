@@ -409,7 +409,7 @@ def test_best_options_ties_go_to_the_lowest_resource_and_index():
 
 
 def test_compiled_latent_sanitiser_and_ev_decoder_equal_their_numpy_definitions():
-    from cps_lirl.domains.evgrid.spec import N_CONTINUOUS, _decode_powers
+    from cps_lirl.domains.evgrid.kernels import N_CONTINUOUS, _decode_powers
     from cps_lirl.projection.projector import sanitize_latent
 
     rng = np.random.default_rng(4)

@@ -476,7 +476,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             "lines": [{"from": ln["from"], "to": ln["to"], "ampacity_a": ln["ampacity_a"]} for ln in st.lines],
             "nominal_voltage_kv": st.feeder.v_base_kv,
             "notes": ("limits checked on the nonlinear backward/forward sweep; the projection uses LinDistFlow rows "
-                      "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/spec.py); "
+                      "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/grid.py); "
                       "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor)"),
         }
 

@@ -56,7 +56,8 @@ from pettingzoo import ParallelEnv
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.station import Station
 from cps_lirl.errors import ConfigError
-from cps_lirl.domains.evgrid.spec import N_FEATURES, EVState, full_power
+from cps_lirl.domains.evgrid.kernels import N_FEATURES
+from cps_lirl.domains.evgrid.spec import EVState, full_power
 from cps_lirl.logic.spec import Block
 from cps_lirl.projection.projector import Preference, sanitize_latent
 

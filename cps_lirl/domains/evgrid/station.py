@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.domains.evgrid.feeder import Feeder
-from cps_lirl.domains.evgrid.spec import ChargerData, GridModel
+from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.paths import scenario_file
 
