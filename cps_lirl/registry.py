@@ -250,7 +250,7 @@ POLICIES.register("edf", "cps_lirl.domains.evgrid.controllers:EDFPolicy", domain
                   description="earliest departure first (projected)")
 POLICIES.register("llf", "cps_lirl.domains.evgrid.controllers:LLFPolicy", domain="evgrid",
                   description="least laxity first (projected)")
-POLICIES.register("offline-optimal", "cps_lirl.domains.evgrid.controllers:OfflineOptimalPolicy", domain="evgrid",
+POLICIES.register("offline-optimal", "cps_lirl.domains.evgrid.offline:OfflineOptimalPolicy", domain="evgrid",
                   options="cps_lirl.domains.evgrid.options:OfflineOptimalOptions",
                   description="perfect knowledge of the day: MILP over the horizon (HiGHS), replayed")
 POLICIES.register("energy-opt", "cps_lirl.domains.assembly.planners:EnergyOptPolicy", domain="assembly",

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cps_lirl.domains.evgrid.env import EVGridEnv
-from cps_lirl.domains.evgrid import controllers as P
+from cps_lirl.domains.evgrid import offline as P
 from cps_lirl.domains.evgrid.bounds import session_bound
 from cps_lirl.registry import POLICIES
 from tests.test_evgrid_env import day, one_charger_station, write_sessions

@@ -1,6 +1,6 @@
 """A session-based upper bound on a day's EV-station revenue (Dantzig-Wolfe / Lagrangian).
 
-The compact offline model (:func:`cps_lirl.domains.evgrid.controllers.solve_offline`) is weak as an LP: a car
+The compact offline model (:func:`cps_lirl.domains.evgrid.offline.solve_offline`) is weak as an LP: a car
 may occupy a fraction of a charger, and a half-full car may free half of its charger
 (``E (o[t-1] - o[t]) <= e[t-1]``). This bound keeps each car's own rules integral and relaxes only
 what couples the cars:

@@ -1,0 +1,603 @@
+"""The offline reference of the EV station (``offline-optimal``): a MILP plan of the whole day, and its bounds.
+
+``offline-optimal`` has perfect knowledge of the day's sessions: an integral plan of the whole day (a MILP
+over plug-ins and powers with HiGHS, :func:`solve_offline`) that fits the simulator's own rows at every
+step, replayed exactly through a :class:`~cps_lirl.projection.Preference`; it reports its revenue, an upper
+bound and the gap. The rule-based controllers are :mod:`cps_lirl.domains.evgrid.controllers`.
+
+The offline model
+-----------------
+Chargers with identical electrical data (bus, power factor, limit, connectors, price) form a group.
+Variables per car ``c``, group ``g`` and step ``t`` of the car's stay: ``o`` (binary, the car occupies
+a charger of ``g``), ``p`` (kW), ``s`` (binary, the car is plugged in at ``t``; only while it may still
+wait) and per car and step ``e`` (energy delivered so far). Constraints, each the simulator's rule:
+at most one plug-in per car, on one charger at a time; occupied from the plug-in on and without
+gaps; unplugged before departure only when full (``E (o[t-1] - o[t]) <= e[t-1]``); at most ``n_g``
+cars per group (charger exclusivity; connector compatibility and availability by construction);
+``p <= min(car max, charger limit) o``; ``e <= E`` requested; the queue never holds more than its size
+(so no arrival is turned away; the bound drops these rows); and at every step the projection's
+LinDistFlow rows. Objective:
+revenue (energy sold times price minus tariff) plus ``START_BONUS`` per car served (a tie-break).
+
+The rows' right-hand sides carry the linearisation margins, and the simulator computes those from
+the bounds of the cars connected *now* (more cars, less room). Hence two versions of the model:
+
+* relaxed -- margins of the base load alone, the widest rows the simulator ever allows. Every
+  trajectory of the simulator is one of its solutions (without the queue rows), so its LP value is an
+  upper bound on the daily revenue of *any* controller;
+* the plan -- solved on the relaxed rows, then checked against the rows the simulator will build
+  along it (its margins recomputed from the plan's connected cars and remaining energy); where the
+  plan does not fit, those rows are tightened to the simulator's and the plan's powers re-optimised
+  with its plug-in schedule fixed (an LP), until it fits (worst-case margins as the last resort).
+  The plan then lies inside the simulator's rows at every step: its replay earns its revenue exactly.
+
+The reported upper bound is the lower of that LP value and the *session bound*
+(:mod:`cps_lirl.domains.evgrid.bounds`): column generation over each car's integral sessions (charger
+group, plug-in step, leaving step, powers), with only the charger counts and the grid rows coupling the
+cars. It removes the LP's fractional unplugging and is 1-2% tighter on ``evgrid/default``.
+
+A day of ``evgrid/default`` has ~6,000 binaries and a weak LP relaxation (fractional occupancy), which
+HiGHS does not close in minutes. The MILP is therefore solved from good starts: EDF's own day with
+re-optimised powers (an LP), and the *restricted* model in which a car stays until departure; the
+better seeds a large-neighbourhood search -- windows of ``LNS_WINDOW`` steps of arrivals, whose cars'
+binaries are free while the rest stay at the incumbent, each a small MILP from the incumbent. The
+plan is a feasible lower bound on the optimum; the report gives it, the bound and the gap between them.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.sparse as sp
+
+from cps_lirl.agents.policies import Policy
+from cps_lirl.logic.spec import Block
+from cps_lirl.domains.evgrid._highs import quiet_highs
+from cps_lirl.domains.evgrid.bounds import session_bound
+from cps_lirl.domains.evgrid.controllers import EDFPolicy
+from cps_lirl.domains.evgrid.env import EVGridEnv
+from cps_lirl.domains.evgrid.groups import central_env as _env
+from cps_lirl.domains.evgrid.groups import charger_groups
+from cps_lirl.projection.projector import Preference
+
+log = logging.getLogger(__name__)
+
+#: objective bonus per car plugged in (currency units), only to break ties in favour of serving
+START_BONUS = 1e-3
+
+
+@dataclass
+class OfflinePlan:
+    """A day's integral plan and what is known about the optimum.
+
+    ``plug`` maps a car to ``(charger group, step)`` of its plug-in; ``power`` maps ``(car, step)`` to kW.
+    ``objective_revenue`` is the plan's revenue under the model (the replay reproduces it), ``bound_revenue``
+    an upper bound on the revenue of *any* controller on this day (the lower of the relaxed model's LP value
+    and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
+    ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.domains.evgrid.bounds`
+    (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``.
+    """
+
+    plug: dict[int, tuple[int, int]]
+    power: dict[tuple[int, int], float]
+    objective_revenue: float
+    bound_revenue: float
+    lp_bound_revenue: float
+    status: str
+    mip_gap: float
+    solve_s: float
+    n_binaries: int
+    rounds: int
+    charger_group: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    leave: dict[int, int] = field(default_factory=dict)  # car -> first step it no longer occupies a charger
+    session_bound_revenue: float = float("nan")
+    session_converged: bool = False
+
+    @property
+    def gap(self) -> float:
+        b = self.bound_revenue
+        return float((b - self.objective_revenue) / abs(b)) if b and np.isfinite(b) else float("nan")
+
+
+@dataclass
+class _Model:
+    """The offline MILP of one day in ``scipy.optimize.milp`` form; the grid rows' rhs is set per solve."""
+
+    cost: np.ndarray
+    integrality: np.ndarray
+    ub: np.ndarray
+    M: Any  # sparse constraint matrix, grid rows last
+    lo: np.ndarray
+    hi: np.ndarray
+    n_fixed_rows: int  # rows before the grid rows
+    grid_rows: list[tuple[int, int]]  # (step, row k) of every grid row, in order
+    idx_o: dict[tuple[int, int, int], int]
+    idx_p: dict[tuple[int, int, int], int]
+    idx_s: dict[tuple[int, int, int], int]
+    pmax: dict[tuple[int, int], float]
+    cars: list[int]
+    M_stay: Any = None  # rows o[t] = o[t-1] + s[t] (no unplugging before departure): the restricted model
+    queue_rows: Any = None  # indices of the queue-size rows
+
+
+#: share of the time limit for the restricted model (no unplugging before departure); the rest is for the LNS
+RESTRICTED_SHARE = 0.2
+#: LNS window (steps of arrival whose cars' binaries are free) and its stride
+LNS_WINDOW = 24
+LNS_STRIDE = 12
+#: kW every grid row of the offline model keeps free, so that the plan lies strictly inside the simulator's rows
+PLAN_SLACK_KW = 1e-4
+
+
+def _build_model(e: Any, grp: np.ndarray) -> _Model:
+    st, s = e.station, e.state
+    grid = st.grid
+    H, W, dt, Q = e.horizon, st.max_wait_steps, st.dt_h, st.queue_size
+    S = grid.feeder.s_base_kva
+    G = int(grp.max()) + 1
+    rep = np.array([int(np.flatnonzero(grp == g)[0]) for g in range(G)])
+    n_g = np.bincount(grp, minlength=G)
+    avail_g = np.array([st.chargers[r].available for r in rep])
+    elig_g = st.eligible[:, rep]
+    A_g = grid.A_full[:, rep] * S  # kW of row per kW of a group's charger
+    price_g = st.sell_price[rep]
+    tariff = st.tariff[:H]
+    cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
+    idx_o: dict[tuple[int, int, int], int] = {}
+    idx_p: dict[tuple[int, int, int], int] = {}
+    idx_s: dict[tuple[int, int, int], int] = {}
+    ub: list[float] = []
+    cost: list[float] = []
+    integ: list[int] = []
+    pmax: dict[tuple[int, int], float] = {}
+
+    def new(u: float, c_: float, binary: bool) -> int:
+        ub.append(u)
+        cost.append(c_)
+        integ.append(int(binary))
+        return len(ub) - 1
+
+    for c in cars:
+        a, d = int(s.arrival[c]), int(min(s.departure[c], H))
+        for g in range(G):
+            if not (avail_g[g] and elig_g[s.task_type[c], g]):
+                continue
+            pm = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
+            pmax[(c, g)] = pm
+            for t in range(a, d):
+                idx_o[(c, g, t)] = new(1.0, 0.0, True)
+                idx_p[(c, g, t)] = new(pm, -(price_g[g] - tariff[t]) * dt, False)
+                if t < a + W:
+                    idx_s[(c, g, t)] = new(1.0, -START_BONUS, True)
+    rows: list[int] = []
+    cols: list[int] = []
+    vals: list[float] = []
+    lo: list[float] = []
+    hi: list[float] = []
+    r_ = [0]
+
+    def row(entries: list[tuple[int, float]], l: float, u: float) -> None:
+        for j, v in entries:
+            rows.append(r_[0])
+            cols.append(j)
+            vals.append(v)
+        lo.append(l)
+        hi.append(u)
+        r_[0] += 1
+
+    # delivered energy through step t, one chain per car (keeps the "unplugged only when full" rows short)
+    idx_e: dict[tuple[int, int], int] = {}
+    for c in cars:
+        a, d = int(s.arrival[c]), int(min(s.departure[c], H))
+        if any((c, g, a) in idx_o for g in range(G)):
+            for t in range(a, d):
+                idx_e[(c, t)] = new(float(s.energy_req[c]), 0.0, False)  # ub: no more than requested
+    by_car: dict[int, list[tuple[int, int, int]]] = {}
+    for key in idx_o:
+        by_car.setdefault(key[0], []).append(key)
+    for c, keys in by_car.items():
+        a, E = int(s.arrival[c]), float(s.energy_req[c])
+        row([(idx_s[k], 1.0) for k in keys if k in idx_s], -np.inf, 1.0)  # at most one plug-in
+        ts = sorted({k[2] for k in keys})
+        for t in ts:
+            here = [(c, g, tt) for (_, g, tt) in keys if tt == t]
+            row([(idx_o[k], 1.0) for k in here], -np.inf, 1.0)  # one charger at a time
+            ent = [(idx_e[(c, t)], 1.0)] + [(idx_p[k], -dt) for k in here]
+            if (c, t - 1) in idx_e:
+                ent.append((idx_e[(c, t - 1)], -1.0))
+            row(ent, 0.0, 0.0)  # e[t] = e[t-1] + dt * p[t]
+        for (c_, g, t) in keys:
+            o, p = idx_o[(c, g, t)], idx_p[(c, g, t)]
+            row([(p, 1.0), (o, -pmax[(c, g)])], -np.inf, 0.0)  # power only while plugged in
+            prev = idx_o.get((c, g, t - 1))
+            ent = [(o, 1.0)] + ([(prev, -1.0)] if prev is not None else [])
+            if (c, g, t) in idx_s:
+                ent.append((idx_s[(c, g, t)], -1.0))
+            row(ent, -np.inf, 0.0)  # occupied only if occupied before or plugged in now
+            if (c, g, t) in idx_s:
+                row([(idx_s[(c, g, t)], 1.0), (o, -1.0)], -np.inf, 0.0)  # a car plugged in occupies its charger
+            if prev is not None:  # unplugged before departure only when full: E (o[t-1] - o[t]) <= e[t-1]
+                row([(prev, E), (o, -E), (idx_e[(c, t - 1)], -1.0)], -np.inf, 0.0)
+    # charger exclusivity: at most n_g cars in a group at a time
+    occ: dict[tuple[int, int], list[int]] = {}
+    for (c, g, t), j in idx_o.items():
+        occ.setdefault((g, t), []).append(j)
+    for (g, t), js in occ.items():
+        row([(j, 1.0) for j in js], -np.inf, float(n_g[g]))
+    # the queue never overflows (the simulator turns an arrival away at a full queue): cars in their
+    # waiting window at t that were not plugged in before t number at most Q. (A restriction of the
+    # simulator, which may turn cars away: the bound drops these rows.)
+    q_first = r_[0]
+    for t in range(H):
+        in_win = [c for c in cars if s.arrival[c] <= t < min(s.arrival[c] + W, s.departure[c])]
+        if len(in_win) > Q:
+            ent = [(j, 1.0) for c in in_win for (cc, g, tt), j in idx_s.items() if cc == c and tt < t]
+            row(ent, float(len(in_win) - Q), np.inf)
+    queue_rows = np.arange(q_first, r_[0])
+    n_fixed = r_[0]
+    flows: dict[int, list[tuple[int, int]]] = {}
+    for (c, g, t), j in idx_p.items():
+        flows.setdefault(t, []).append((j, g))
+    grid_rows: list[tuple[int, int]] = []
+    for t in sorted(flows):
+        for k in range(A_g.shape[0]):
+            ent = [(j, float(A_g[k, g])) for j, g in flows[t] if A_g[k, g] != 0.0]
+            if ent:
+                row(ent, -np.inf, 0.0)  # rhs set per solve
+                grid_rows.append((t, k))
+    M = sp.csr_matrix((vals, (rows, cols)), shape=(r_[0], len(ub)))
+    srows, scols, svals = [], [], []
+    for k_, ((c, g, t), o) in enumerate(idx_o.items()):
+        ent = [(o, 1.0)]
+        if (c, g, t - 1) in idx_o:
+            ent.append((idx_o[(c, g, t - 1)], -1.0))
+        if (c, g, t) in idx_s:
+            ent.append((idx_s[(c, g, t)], -1.0))
+        for j, v in ent:
+            srows.append(k_), scols.append(j), svals.append(v)
+    M_stay = sp.csr_matrix((svals, (srows, scols)), shape=(len(idx_o), len(ub)))
+    return _Model(np.asarray(cost), np.asarray(integ), np.asarray(ub), M, np.asarray(lo), np.asarray(hi), n_fixed,
+                  grid_rows, idx_o, idx_p, idx_s, pmax, cars, M_stay, queue_rows)
+
+
+@dataclass
+class _Solved:
+    x: np.ndarray | None
+    objective: float
+    dual_bound: float
+    gap: float
+    status: str
+
+
+def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo: np.ndarray, hi: np.ndarray,
+           time_limit: float, mip_rel_gap: float, x0: np.ndarray | None = None, lb: np.ndarray | None = None) -> _Solved:
+    """``min cost x`` s.t. ``lo <= M x <= hi``, ``lb <= x <= ub`` (``lb`` default 0) with HiGHS (highspy),
+    optionally from the MIP start ``x0``."""
+    import highspy  # lazy: optional solver (HiGHS)
+
+    inf = highspy.kHighsInf
+    M = M.tocsr()
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = int(M.shape[1]), int(M.shape[0])
+    lp.col_cost_ = np.asarray(cost, dtype=np.float64)
+    lp.col_lower_ = np.zeros(M.shape[1]) if lb is None else np.asarray(lb, dtype=np.float64)
+    lp.col_upper_ = np.asarray(ub, dtype=np.float64)
+    lp.row_lower_ = np.where(np.isfinite(lo), lo, -inf)
+    lp.row_upper_ = np.where(np.isfinite(hi), hi, inf)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.start_ = M.indptr.astype(np.int32)
+    lp.a_matrix_.index_ = M.indices.astype(np.int32)
+    lp.a_matrix_.value_ = M.data.astype(np.float64)
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = lp.num_col_, lp.num_row_
+    is_mip = bool(np.any(integrality))
+    if is_mip:
+        lp.integrality_ = [highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
+                           for v in integrality]
+    h = quiet_highs()
+    h.setOptionValue("time_limit", max(float(time_limit), 1.0))
+    h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
+    h.setOptionValue("random_seed", 0)
+    h.setOptionValue("threads", 1)
+    h.passModel(lp)
+    if x0 is not None and is_mip:
+        sol = highspy.HighsSolution()
+        sol.col_value = list(np.asarray(x0, dtype=np.float64))
+        sol.value_valid = True
+        h.setSolution(sol)
+    h.run()
+    status = h.modelStatusToString(h.getModelStatus())
+    info = h.getInfo()
+    if info.primal_solution_status < 1:  # no feasible point
+        return _Solved(None, float("nan"), float("nan"), float("nan"), status)
+    x = np.asarray(h.getSolution().col_value)
+    obj = float(info.objective_function_value)
+    db = float(info.mip_dual_bound) if is_mip else obj
+    gap = float(info.mip_gap) if is_mip else 0.0
+    return _Solved(x, obj, db, gap, status)
+
+
+def _plan_from(e: Any, mdl: _Model, x: np.ndarray, grp: np.ndarray) -> tuple[dict, dict, dict]:
+    plug: dict[int, tuple[int, int]] = {}
+    for (c, g, t), j in mdl.idx_s.items():
+        if x[j] > 0.5:
+            plug[c] = (g, t)
+    power: dict[tuple[int, int], float] = {}
+    for (c, g, t), j in mdl.idx_p.items():
+        if c in plug and plug[c][0] == g and x[j] > 1e-9:
+            power[(c, t)] = float(x[j])
+    leave: dict[int, int] = {}
+    for c, (g, t0) in plug.items():
+        t = t0
+        while (c, g, t) in mdl.idx_o and x[mdl.idx_o[(c, g, t)]] > 0.5:
+            t += 1
+        leave[c] = t
+    return plug, power, leave
+
+
+def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np.ndarray:
+    """The simulator's grid-row rhs [kW] at every step along the plan (its margins read the connected cars' bounds)."""
+    st, s = e.station, e.state
+    grid = st.grid
+    dt, H = st.dt_h, e.horizon
+    S = grid.feeder.s_base_kva
+    plug, power, leave = plan
+    delivered = {c: 0.0 for c in plug}
+    out = np.zeros((H, grid.m))
+    members = {g: list(np.flatnonzero(grp == g)) for g in range(int(grp.max()) + 1)}
+    for t in range(H):
+        ub = np.zeros(grid.R)
+        used = {g: 0 for g in members}
+        for c, (g, t0) in plug.items():
+            if t0 <= t < min(leave[c], int(s.departure[c])):
+                rem = float(s.energy_req[c]) - delivered[c]
+                if rem <= EMPTY_KWH:
+                    continue  # the simulator has unplugged it
+                r = members[g][used[g]]
+                used[g] += 1
+                ub[r] = max(0.0, min(grid.p_limit_kw[r], float(s.max_power[c]), rem / dt))
+        out[t] = grid.rhs(t, ub) * S
+        for c in plug:
+            delivered[c] += power.get((c, t), 0.0) * dt
+    return out
+
+
+#: a car with less than this still to go has finished (the simulator's threshold)
+EMPTY_KWH = 1e-6
+
+
+def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, policy: Policy) -> np.ndarray | None:
+    """``policy``'s day on a fresh copy of the simulator, written as a point of the model (a MIP start)."""
+    sim = EVGridEnv(e.station, horizon=e.horizon)
+    obs, _ = sim.reset(seed=0, options={"sessions": e.sessions})
+    policy.reset(sim, 0)
+    while True:
+        obs, _, term, _, _ = sim.step(policy.act(sim, obs))
+        if term:
+            break
+    car_of = {sid: k for k, sid in enumerate(e.sessions.ids)}
+    rid = {ch.id: r for r, ch in enumerate(e.station.chargers)}
+    x = np.zeros(len(mdl.cost))
+    first: dict[int, tuple[int, int]] = {}
+    last_t: dict[int, int] = {}
+    for t, ch, veh, p, _ in sim._rec_charging:
+        if not veh:
+            continue
+        c, g = car_of[veh], int(grp[rid[ch]])
+        if (c, g, t) not in mdl.idx_o:
+            return None
+        first.setdefault(c, (g, t))
+        last_t[c] = t
+        x[mdl.idx_o[(c, g, t)]] = 1.0
+        x[mdl.idx_p[(c, g, t)]] = min(float(p), mdl.ub[mdl.idx_p[(c, g, t)]])
+    dt = e.station.dt_h
+    for c, (g, t0) in first.items():
+        if (c, g, t0) not in mdl.idx_s:
+            return None
+        x[mdl.idx_s[(c, g, t0)]] = 1.0
+        # a car the simulator unplugged when full got all it asked (to its threshold): close the rounding
+        j = mdl.idx_p[(c, g, last_t[c])]
+        got = sum(x[mdl.idx_p[(c, g, t)]] for t in range(t0, last_t[c] + 1)) * dt
+        short = float(e.state.energy_req[c]) - got
+        if 0.0 < short <= 10 * EMPTY_KWH:
+            x[j] = min(x[j] + short / dt, mdl.ub[j])
+    return x
+
+
+def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> OfflinePlan:
+    """The perfect-knowledge optimum of the env's current day (call after ``reset``), see the module docstring.
+
+    ``time_limit`` [s] bounds the MILP solves (``RESTRICTED_SHARE`` of it for the restricted model, the rest
+    shared by the LNS windows); the LPs (bound, power re-optimisation) come on top.
+    """
+    e = _env(env)
+    st = e.station
+    grid = st.grid
+    H = e.horizon
+    S = grid.feeder.s_base_kva
+    grp = charger_groups(e)
+    t0 = time.perf_counter()
+    mdl = _build_model(e, grp)
+    nv = len(mdl.cost)
+    if nv == 0:
+        return OfflinePlan({}, {}, 0.0, 0.0, 0.0, "empty", 0.0, 0.0, 0, 0, grp)
+    tt = np.array([t for t, _ in mdl.grid_rows], dtype=np.int64)
+    kk = np.array([k for _, k in mdl.grid_rows], dtype=np.int64)
+    relaxed_rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S  # the widest rows
+    worst_rhs = np.stack([grid.rhs(t, grid.p_limit_kw) for t in range(H)]) * S  # every charger at its limit
+    n_stay = mdl.M_stay.shape[0]
+    M_restricted = sp.vstack([mdl.M, mdl.M_stay]).tocsr()
+    lo_restricted = np.concatenate([mdl.lo, np.zeros(n_stay)])
+    A_kw = grid.A_full * S
+    is_int = mdl.integrality.astype(bool)
+    no_int = np.zeros(nv)
+
+    def grid_hi(rhs: np.ndarray) -> np.ndarray:
+        hi = mdl.hi.copy()
+        hi[mdl.n_fixed_rows:] = rhs[tt, kk] - PLAN_SLACK_KW
+        return hi
+
+    def revenue_of(x: np.ndarray | None) -> float:
+        return -np.inf if x is None else float(-(mdl.cost @ x))
+
+    def powers_for(x: np.ndarray, rhs: np.ndarray) -> np.ndarray | None:
+        """The best powers for ``x``'s plug-in schedule (its binaries fixed) under the rows ``rhs``: an LP."""
+        lb = np.zeros(nv)
+        ub = mdl.ub.copy()
+        lb[is_int] = ub[is_int] = np.round(x[is_int])
+        return _highs(mdl.cost, no_int, ub, mdl.M, mdl.lo, grid_hi(rhs), time_limit, mip_rel_gap, lb=lb).x
+
+    # the bound: LP relaxation of the relaxed model (no queue rows) -- every simulator trajectory is one of
+    # its solutions
+    lo_bound = mdl.lo.copy()
+    lo_bound[mdl.queue_rows] = -np.inf
+    lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs), time_limit, mip_rel_gap)
+    lp_bound = -lp.objective if lp.x is not None else float("inf")
+    # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
+    sb = session_bound(e, time_limit=time_limit)
+    bound = min(lp_bound, sb.bound)
+    log.debug("offline-optimal: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
+              "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
+    # starts: EDF's day with re-optimised powers; the restricted model (no unplugging before departure)
+    starts: list[tuple[str, np.ndarray]] = []
+    x_edf = _warm_start(e, mdl, grp, EDFPolicy())
+    if x_edf is not None:
+        x_edf_lp = powers_for(x_edf, relaxed_rhs)
+        log.debug("offline-optimal: EDF %.3f, with optimal powers %.3f", revenue_of(x_edf), revenue_of(x_edf_lp))
+        starts += [("edf", x_edf)] + ([("edf+lp", x_edf_lp)] if x_edf_lp is not None else [])
+    hi = grid_hi(relaxed_rhs)
+    ta = time.perf_counter()
+    a = _highs(mdl.cost, mdl.integrality, mdl.ub, M_restricted, lo_restricted, np.concatenate([hi, np.zeros(n_stay)]),
+               RESTRICTED_SHARE * time_limit, mip_rel_gap)
+    if a.x is not None:
+        starts.append(("restricted", a.x))
+    log.debug("offline-optimal: restricted model %s %.3f in %.1f s", a.status, revenue_of(a.x), time.perf_counter() - ta)
+    if not starts:
+        raise RuntimeError(f"offline-optimal: HiGHS found no plan ({a.status})")
+    best_name, x = max(starts, key=lambda kv: revenue_of(kv[1]))
+    # large-neighbourhood search: the binaries of the cars arriving in one window are free, the rest fixed
+    # to the incumbent; a small MILP each, from the incumbent, windows sliding over the day
+    car_of_col = np.full(nv, -1, dtype=np.int64)
+    arr_of_col = np.full(nv, -1, dtype=np.int64)
+    for (c, g, t), j in (*mdl.idx_o.items(), *mdl.idx_s.items()):
+        car_of_col[j], arr_of_col[j] = c, int(e.state.arrival[c])
+    windows = list(range(0, H, LNS_STRIDE))
+    per = (1.0 - RESTRICTED_SHARE) * time_limit / max(len(windows), 1)
+    improved = 0
+    for w in windows:
+        free = is_int & (arr_of_col >= w) & (arr_of_col < w + LNS_WINDOW)
+        if not free.any():
+            continue
+        lb = np.zeros(nv)
+        ub = mdl.ub.copy()
+        fix = is_int & ~free
+        lb[fix] = ub[fix] = np.round(x[fix])
+        sub = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb)
+        log.debug("offline-optimal: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
+                  int(free.sum()), sub.status, revenue_of(sub.x), -sub.dual_bound)
+        if sub.x is not None and revenue_of(sub.x) > revenue_of(x) + 1e-6:
+            x = sub.x
+            improved += 1
+    log.debug("offline-optimal: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
+              len(windows), revenue_of(x), time.perf_counter() - ta)
+    status, mip_gap = f"LNS from {best_name}: {improved} improving windows", float("nan")
+    # the simulator's margins read the connected cars' bounds: where they are wider than the model's
+    # along the plan, tighten the rows and re-optimise the plan's powers (its plug-in schedule fixed)
+    rhs = relaxed_rhs.copy()
+    rounds = 0
+    for rounds in range(1, max_rounds + 2):
+        cand = _plan_from(e, mdl, x, grp)
+        sim = _simulator_rhs(e, cand, grp)
+        load = np.zeros((H, grid.m))
+        for (c, t), p in cand[1].items():
+            load[t] += A_kw[:, np.flatnonzero(grp == cand[0][c][0])[0]] * p
+        bad = load > sim
+        if not bad.any():
+            break
+        if rounds > max_rounds:
+            raise RuntimeError("offline-optimal: the plan does not fit the simulator's rows after "
+                               f"{max_rounds} rounds")
+        log.debug("offline-optimal: round %d: the simulator's margins are wider at %d step(s); tightening", rounds,
+                  int(bad.any(axis=1).sum()))
+        rhs = np.minimum(rhs, sim) if rounds < max_rounds else np.minimum(rhs, worst_rhs)
+        x_new = powers_for(x, rhs)
+        if x_new is None:  # the schedule needs more than the tightened rows give: the worst-case rows
+            rhs = np.minimum(rhs, worst_rhs)
+            x_new = powers_for(x, rhs)
+            if x_new is None:
+                raise RuntimeError("offline-optimal: no powers fit the plan's schedule under the simulator's rows")
+        x = x_new
+    plan = _plan_from(e, mdl, x, grp)
+    revenue = revenue_of(x) - START_BONUS * float(sum(x[j] for j in mdl.idx_s.values()))
+    bound = max(bound, revenue)  # a bound below a feasible plan would be solver rounding
+    solve_s = time.perf_counter() - t0
+    log.info("offline-optimal: %d cars, %d variables (%d binary), %s, %d round(s), %.1f s: plan revenue %.3f, "
+             "upper bound %.3f (LP %.3f, sessions %.3f)", len(mdl.cars), nv, int(mdl.integrality.sum()), status, rounds,
+             solve_s, revenue, bound, lp_bound, sb.bound)
+    return OfflinePlan(plan[0], plan[1], revenue, bound, lp_bound, status, mip_gap, solve_s,
+                       int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged)
+
+
+class OfflineOptimalPolicy(Policy):
+    """Perfect knowledge of the day: the offline MILP's plan, executed through the projection.
+
+    At each decision step a car the plan plugs in now (or earlier, if it still waits) scores positive
+    on the free chargers of its planned group, every other pair negative; each connected car's
+    preliminary set-point is its planned power (clipped to its bound). The plan lies inside the
+    simulator's rows at every step (see :func:`solve_offline`), so the projection returns it unchanged
+    and the replay earns the plan's revenue; the simulator's checker still grades every step.
+
+    Args:
+        time_limit: HiGHS time limit [s] per day (shared by the solves of the rounds).
+        mip_rel_gap: relative MIP gap at which HiGHS stops.
+        max_rounds: margin-tightening rounds before falling back to the worst-case margins.
+    """
+
+    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> None:
+        self.time_limit = float(time_limit)
+        self.mip_rel_gap = float(mip_rel_gap)
+        self.max_rounds = int(max_rounds)
+        self.plan: OfflinePlan | None = None
+        self.plans: list[OfflinePlan] = []
+        self._day: Any = None
+
+    def _ensure_plan(self, env: Any) -> OfflinePlan:
+        if self._day is not env.sessions or self.plan is None:
+            self.plan = solve_offline(env, self.time_limit, self.mip_rel_gap, self.max_rounds)
+            self.plans.append(self.plan)
+            self._day = env.sessions
+        return self.plan
+
+    def episode_info(self) -> dict[str, Any]:
+        p = self.plan
+        if p is None:
+            return {}
+        return {"offline/plan_revenue": p.objective_revenue, "offline/bound_revenue": p.bound_revenue,
+                "offline/lp_bound_revenue": p.lp_bound_revenue, "offline/session_bound_revenue": p.session_bound_revenue,
+                "offline/gap": p.gap, "offline/solve_s": p.solve_s,
+                "offline/rounds": float(p.rounds)}
+
+    def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
+        e = _env(env)
+        plan = self._ensure_plan(e)
+        s = e.state
+        t = s.t
+        cands, _ = e.candidates()
+        grp = plan.charger_group
+        sc = np.full(len(cands), -1.0)
+        for k, (c, r) in enumerate(zip(cands.tasks, cands.resources)):
+            pl = plan.plug.get(int(c))
+            if pl is not None and pl[1] <= t and grp[r] == pl[0]:
+                sc[k] = 1.0
+
+        def power(blocks: list[Block]) -> list[np.ndarray]:
+            return [np.minimum([plan.power.get((int(c), t), 0.0) for c in b.label["cars"]], b.ub) for b in blocks]
+
+        return Preference(scores=sc, continuous=power)
+
+
+
+__all__ = ["OfflineOptimalPolicy", "OfflinePlan", "solve_offline"]
