@@ -15,14 +15,9 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from scipy.interpolate import BSpline  # noqa: E402
 
-from cps_lirl.domains.assembly.robot import (  # noqa: E402
-    ArmModel,
-    MotorModel,
-    PathDynamics,
-    TimeScaling,
-    direct_energy,
-    find_urdf,
-)
+from cps_lirl.domains.assembly.arm import ArmModel, MotorModel, find_urdf  # noqa: E402
+from cps_lirl.domains.assembly.robot import PathDynamics, direct_energy  # noqa: E402
+from cps_lirl.domains.assembly.timescaling import TimeScaling  # noqa: E402
 
 HOME = np.array([0.0, -1.57, 1.57, -1.57, -1.57, 0.0])
 # assembly moves from the home pose: pick at the conveyor, place at the fixture, screw-driving pose

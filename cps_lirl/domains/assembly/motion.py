@@ -14,7 +14,7 @@ import numpy as np
 # ------------------------------------------------------------------------------------------------
 @functools.lru_cache(maxsize=32)
 def _arm(robot: str, accel: tuple[float, ...], vscale: float, motor_items: tuple) -> Any:
-    from cps_lirl.domains.assembly.robot import ArmModel, MotorModel  # lazy: Pinocchio (the robot extra) loads on first use
+    from cps_lirl.domains.assembly.arm import ArmModel, MotorModel  # lazy: Pinocchio (the robot extra) loads on first use
 
     motor = MotorModel(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in motor_items}) if motor_items else MotorModel()
     return ArmModel(robot, accel_limits=np.asarray(accel), motor=motor, velocity_scale=vscale)
