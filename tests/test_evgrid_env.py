@@ -121,7 +121,8 @@ def test_compiled_block_equals_its_numpy_definition():
     """The block kernel (packed constants, packed result, plain loops) against the definitions written with numpy:
     ``upper_bounds``, ``GridModel.rhs``, the columns of ``A_full``, a strictly feasible anchor, the features."""
     from cps_lirl.domains.evgrid.spec import cars_after
-    from cps_lirl.projection.qp import FirstPaths, QPPath, QPProjector, first_paths
+    from cps_lirl.projection.first_paths import FirstPaths, QPPath, first_paths
+    from cps_lirl.projection.qp import QPProjector
 
     env = make("evgrid/large")
     spec, grid = env.spec_logic, env.station.grid

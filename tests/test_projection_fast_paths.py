@@ -14,7 +14,7 @@ import quadprog
 import cps_lirl.projection.discrete as discrete
 from cps_lirl.logic import Block, Candidates, HybridSpec, SlotTable
 from cps_lirl.projection import QPProjector
-from cps_lirl.projection.qp import box_dual_projection
+from cps_lirl.projection.first_paths import box_dual_projection
 from cps_lirl.projection.reference import slsqp_projection
 
 
@@ -117,7 +117,8 @@ def test_compiled_anchor_pull_is_the_python_pull():
     """``anchor_pull`` (step 5 inside ``first_paths``) against ``pull_to_anchor`` with ``Block.residual``: the same
     point to rounding, a residual of exactly 0, the anchor itself where x is the anchor; and it declines (the
     Python path raises) where the anchor is not strictly inside the rows."""
-    from cps_lirl.projection.qp import anchor_pull, pull_to_anchor
+    from cps_lirl.projection.first_paths import anchor_pull
+    from cps_lirl.projection.qp import pull_to_anchor
 
     rng = np.random.default_rng(11)
     for _ in range(300):
@@ -147,7 +148,7 @@ def test_compiled_small_solve_is_numpy_solve_or_least_squares():
     definite systems; where a working row repeats (``M`` singular, a pivot vanishes) a least-squares solution, which
     solves the consistent system to rounding (numba's ``lstsq`` keeps every singular value, numpy's default cuts
     the tiny ones, so the two pick different solutions)."""
-    from cps_lirl.projection.qp import _solve_small
+    from cps_lirl.projection.first_paths import _solve_small
 
     rng = np.random.default_rng(12)
     for _ in range(300):
@@ -174,7 +175,7 @@ def test_compiled_dual_line_search_is_the_root_of_the_numpy_slope():
     """``_dual_slope`` against its numpy definition, and ``_dual_line_step`` maximises the concave dual on [0, 1]: its
     slope (non-increasing in ``t``) is zero there, or non-positive at 0, or non-negative at 1 (to rounding; where
     the slope is flat at zero any point of the flat part is a maximum)."""
-    from cps_lirl.projection.qp import _dual_line_step, _dual_slope
+    from cps_lirl.projection.first_paths import _dual_line_step, _dual_slope
 
     rng = np.random.default_rng(13)
     inside = 0
@@ -208,7 +209,8 @@ def test_compiled_dual_line_search_is_the_root_of_the_numpy_slope():
 def _first_paths_reference(blk: Block, v: np.ndarray, dual_iter: int):
     """Steps 1-3 (and 5 after 3) written with numpy and the Python projection functions:
     ``(x, viol, certified, path, pull)``."""
-    from cps_lirl.projection.qp import QPPath, pull_to_anchor
+    from cps_lirl.projection.first_paths import QPPath
+    from cps_lirl.projection.qp import pull_to_anchor
 
     if not np.all(np.isfinite(v)):
         return v, np.inf, False, QPPath.NONFINITE, 0.0
@@ -231,7 +233,7 @@ def test_compiled_first_paths_equal_their_numpy_definition():
     """``first_paths`` (one compiled call) against ``_first_paths_reference`` on random blocks and hostile points
     (inside, NaN and inf entries, no rows, the dual method off): a named result with the same path, violation,
     certificate and point (the pulled point and its distance to rounding)."""
-    from cps_lirl.projection.qp import FirstPaths, QPPath, first_paths
+    from cps_lirl.projection.first_paths import FirstPaths, QPPath, first_paths
 
     rng = np.random.default_rng(14)
     seen: set[QPPath] = set()

@@ -28,7 +28,7 @@ import numpy as np
 from cps_lirl._jit import njit
 
 if TYPE_CHECKING:  # the projection imports this module
-    from cps_lirl.projection.qp import FirstPaths
+    from cps_lirl.projection.first_paths import FirstPaths
 
 #: Absolute tolerance the checker uses on every continuous inequality.
 CHECK_TOL = 1e-9
@@ -265,7 +265,7 @@ class DecodedBlock(NamedTuple):
         block: the continuous block.
         v: its preliminary point ``Block.decode(z_c)``.
         first: the QP's first paths at ``v`` where the spec's kernel ran them
-            (:class:`~cps_lirl.projection.qp.FirstPaths`), else None.
+            (:class:`~cps_lirl.projection.first_paths.FirstPaths`), else None.
     """
 
     block: Block
@@ -353,9 +353,10 @@ class HybridSpec(abc.ABC):
 
         A spec whose blocks come from a compiled kernel may compute the points in the same call (they must
         equal ``Block.decode``'s) and, with ``dual_iter`` > 0, also the QP's first paths on them: ``first`` is
-        then the :class:`~cps_lirl.projection.qp.FirstPaths` that :func:`~cps_lirl.projection.qp.first_paths`
-        ``(v, A, b, lb, ub, anchor, dual_iter)`` gives (its kernel, :func:`~cps_lirl.projection.qp.first_paths_kernel`,
-        called from the spec's, and the numbers named by ``FirstPaths.from_kernel``), which the projector hands
+        then the :class:`~cps_lirl.projection.first_paths.FirstPaths` that
+        :func:`~cps_lirl.projection.first_paths.first_paths` ``(v, A, b, lb, ub, anchor, dual_iter)`` gives (its
+        kernel, :func:`~cps_lirl.projection.first_paths.first_paths_kernel`, called from the spec's, and the
+        numbers named by ``FirstPaths.from_kernel``), which the projector hands
         to :meth:`~cps_lirl.projection.qp.QPProjector.project`."""
         return [DecodedBlock(b, b.decode(z_c)) for b in self.blocks(state, pairs)]
 

@@ -2,7 +2,8 @@
 
 from cps_lirl.projection.discrete import assign
 from cps_lirl.projection.projector import Preference, ProjectionResult, Projector, decode_block, encode_block, sanitize_latent
-from cps_lirl.projection.qp import BACKENDS, FirstPaths, QPPath, QPProjector, QPResult
+from cps_lirl.projection.first_paths import FirstPaths, QPPath
+from cps_lirl.projection.qp import BACKENDS, QPProjector, QPResult
 
 __all__ = [
     "BACKENDS", "FirstPaths", "Preference", "ProjectionResult", "Projector", "QPPath", "QPProjector", "QPResult",

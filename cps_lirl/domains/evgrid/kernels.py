@@ -13,7 +13,7 @@ import numpy as np
 
 from cps_lirl._jit import njit
 from cps_lirl.logic.spec import _bounds_error
-from cps_lirl.projection.qp import first_paths_kernel
+from cps_lirl.projection.first_paths import first_paths_kernel
 
 #: features of a (car, charger) pair, the columns of ``Candidates.features`` (see ``EVSpec``)
 N_FEATURES = 7
@@ -131,7 +131,7 @@ def _unpack_block(out: np.ndarray, n: int, m: int):
 #: :func:`_unpack_block` as plain Python, for the views on the Python side (a compiled call costs more than the slices)
 _unpack_block_py = getattr(_unpack_block, "py_func", _unpack_block)
 
-#: the path code :func:`_block_numbers` returns where it did not run the QP's first paths (no :class:`~cps_lirl.projection.qp.QPPath`)
+#: the path code :func:`_block_numbers` returns where it did not run the QP's first paths (no :class:`~cps_lirl.projection.first_paths.QPPath`)
 _FIRST_PATHS_NOT_RUN = -1
 
 
@@ -146,7 +146,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     car at each), ``floats`` the buffer of :func:`_unpack_block` (``lb, ub, anchor, b, A, phi, v, x``; views of it
     make the block; ``v`` is the block's decoded point :func:`_decode_powers` at ``z_c``, unused with ``z_c``
     empty; ``x, viol, ok, path, pull`` are the QP's first paths
-    (:func:`~cps_lirl.projection.qp.first_paths_kernel`) at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else
+    (:func:`~cps_lirl.projection.first_paths.first_paths_kernel`) at ``v`` with ``dual_iter`` > 0 and ``z_c`` given, else
     ``path`` is ``_FIRST_PATHS_NOT_RUN``), ``bad`` the bound check of :func:`~cps_lirl.logic.spec.Block` (0:
     finite and ``lb <= ub``).
 

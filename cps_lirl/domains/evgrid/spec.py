@@ -51,7 +51,7 @@ from cps_lirl.domains.evgrid.kernels import (
     _unpack_block_py,
 )
 from cps_lirl.projection.projector import sanitize_latent
-from cps_lirl.projection.qp import FirstPaths
+from cps_lirl.projection.first_paths import FirstPaths
 
 
 # ------------------------------------------------------------------------------------------------
