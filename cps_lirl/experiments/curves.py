@@ -48,6 +48,7 @@ from cps_lirl.io import atomic_write_bytes, atomic_write_csv, atomic_write_json,
 from cps_lirl.experiments.plots import png_bytes
 from cps_lirl.experiments.pool import run_cells
 from cps_lirl.experiments.run import RunConfig, evaluate, train
+from cps_lirl.experiments.rundir import is_run_dir, latest_checkpoint
 from cps_lirl.registry import AGENTS, SCENARIOS
 
 log = logging.getLogger(__name__)
@@ -218,8 +219,6 @@ def validate_summary(p: SummaryParams) -> None:
 
 def _finished_run(parent: Path, episodes: int) -> Path | None:
     """A run under ``parent`` whose training has ended at ``episodes`` (so it need not be loaded again)."""
-    from cps_lirl.experiments.rundir import is_run_dir, latest_checkpoint
-
     for d in sorted(parent.glob("*__*"), reverse=True) if parent.is_dir() else []:
         ck = latest_checkpoint(d) if is_run_dir(d) else None
         if ck is not None and ck[0] == episodes and (d / "final.pt").is_file():
