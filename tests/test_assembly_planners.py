@@ -12,7 +12,8 @@ from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.domains.assembly.scenario import N_OPS, parse_scenario
 from cps_lirl.experiments.run import evaluate
 from cps_lirl.paths import scenario_file
-from cps_lirl.domains.assembly.planners import CPSatRefPolicy, TimeOptPolicy, solve_schedule
+from cps_lirl.domains.assembly.planners import CPSatRefPolicy, TimeOptPolicy
+from cps_lirl.domains.assembly.schedule import solve_schedule
 from cps_lirl.domains.assembly.modes import mode_table
 from cps_lirl.registry import POLICIES
 

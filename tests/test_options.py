@@ -209,7 +209,8 @@ def test_copied_choices_match_their_sources() -> None:
     from cps_lirl.agents.ddpg import NOISE_TYPES, DDPGConfig
     from cps_lirl.domains.assembly import options as ao
     from cps_lirl.domains.assembly.env import TRAJECTORY_DECODES
-    from cps_lirl.domains.assembly.planners import SETUPS, SPEEDS
+    from cps_lirl.domains.assembly.planners import SPEEDS
+    from cps_lirl.domains.assembly.schedule import SETUPS
     from cps_lirl.domains.evgrid import options as eo
     from cps_lirl.domains.traffic import options as to
     from cps_lirl.domains.traffic.env import SIGNALS

@@ -16,7 +16,7 @@ from cps_lirl.options import option
 TRAJECTORY_DECODES = ("pareto", "tradeoff", "box")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
-#: the planners' ``setup`` values (``cps_lirl.domains.assembly.planners.SETUPS``)
+#: the planners' ``setup`` values (``cps_lirl.domains.assembly.schedule.SETUPS``)
 SETUPS = ("auto", "exact", "max")
 #: ``line0-first``'s ``speed`` values (``cps_lirl.domains.assembly.planners.SPEEDS``)
 SPEEDS = ("nominal", "energy", "time")
