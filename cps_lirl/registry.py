@@ -234,6 +234,10 @@ AGENTS.register("lirl-td3", "cps_lirl.agents.ddpg:TD3Agent", options="cps_lirl.a
                 description="TD3 on the latent (twin critics, delayed actor, target smoothing), projection in the loop")
 AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", options="cps_lirl.agents.ppo:PPOConfig",
                 description="score-function policy gradient on the latent")
+AGENTS.register("sac-lag", "cps_lirl.agents.sac_lag:SACLagAgent", options="cps_lirl.agents.sac_lag:SACLagConfig",
+                description="hybrid SAC-Lagrangian on the parameterised view (slot categorical x Gaussian parameters)")
+AGENTS.register("ddpg-raw", "cps_lirl.agents.ddpg_raw:DDPGRawAgent", options="cps_lirl.agents.ddpg_raw:DDPGRawConfig",
+                description="lirl-ddpg without the projection: argmax slot scores plus parameters, executed raw")
 
 # --- policies (no learning) ------------------------------------------------------------------
 POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
