@@ -216,6 +216,9 @@ SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.domains.traffic.env:make
 SCENARIOS.register("traffic", "cps_lirl.domains.traffic.env:make_traffic", scenario_name="traffic", domain="traffic",
                    options=TRAFFIC_OPTIONS,
                    description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml")
+SCENARIOS.register("platform/platform", "cps_lirl.domains.platform.env:PlatformEnv", domain="platform",
+                   options="cps_lirl.domains.platform.options:PlatformEnvOptions",
+                   description="Platform (Masson et al. 2016; gym-platform): run / hop / leap, one parameter each")
 POLICIES.register("fixed-time", "cps_lirl.domains.traffic.controllers:FixedTimePolicy", domain="traffic",
                   description="SUMO's own fixed-time program (raw, no override)")
 POLICIES.register("actuated", "cps_lirl.domains.traffic.controllers:ActuatedPolicy", domain="traffic",
@@ -242,6 +245,10 @@ AGENTS.register("sac-lag", "cps_lirl.agents.sac_lag:SACLagAgent", options="cps_l
                 description="hybrid SAC-Lagrangian on the parameterised view (slot categorical x Gaussian parameters)")
 AGENTS.register("ddpg-raw", "cps_lirl.agents.ddpg_raw:DDPGRawAgent", options="cps_lirl.agents.ddpg_raw:DDPGRawConfig",
                 description="lirl-ddpg without the projection: argmax slot scores plus parameters, executed raw")
+AGENTS.register("pdqn", "cps_lirl.agents.pdqn:PDQNAgent", options="cps_lirl.agents.pdqn:PDQNConfig",
+                description="P-DQN on the parameterised view: Q over slots, parameter net, inverting gradients")
+AGENTS.register("mp-dqn", "cps_lirl.agents.pdqn:MPDQNAgent", options="cps_lirl.agents.pdqn:MPDQNConfig",
+                description="MP-DQN: P-DQN with one Q pass per slot (only that slot's parameters)")
 
 # --- policies (no learning) ------------------------------------------------------------------
 POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
