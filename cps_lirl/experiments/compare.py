@@ -1,0 +1,473 @@
+"""Comparison runs: methods x scenarios x seeds (x one setting axis) as cells, resumable, in local processes.
+
+``cps-lirl compare --methods lirl-ddpg,dispatch,random --scenarios assembly/J10R3,evgrid/default --seeds 3
+--episodes 20 --eval-episodes 3 --axis alpha=0.1,0.9 --jobs 2 --out DIR`` (or ``--config FILE.toml``).
+
+A *method* is a learning agent (a name in ``AGENTS``: trained for its episode budget, then its greedy policy
+evaluated) or a named policy (``POLICIES``: evaluated). A policy of another domain than a scenario's is
+skipped there with one logged line. A *cell* is one (method, scenario, setting, seed); its evaluation episodes
+use the seeds ``EVAL_SEED + 1000 * seed + i``, the same for every method. The ``random`` policy is a
+reference cell on every scenario even when it is not among the methods (the normalised score's 0).
+
+The setting axis (``--axis KEY=V1,V2``) is ``alpha`` (the trade-off weight) or an env option; it applies to
+the scenarios whose options have that key, the others run without it (one logged line each).
+
+Layout of ``DIR``:
+
+* ``compare.json``: the configuration; ``cells/{cell}.json``: one file per finished cell (written atomically;
+  a rerun skips it; a finished cell run with another budget is an error, not silently reused);
+* ``runs/{cell}/``: the learners' run directories (a killed learner resumes from its checkpoint);
+* ``results.csv``: tidy, one row per cell, phase and metric (method, scenario, domain, seed, setting, phase,
+  metric, value); ``train`` rows are the mean over the final 10 % of the training episodes (at least one),
+  except ``violations_per_1k_steps`` (over all of them), ``eval`` rows the mean over the evaluation episodes;
+* ``tables.md`` / ``tables.csv``, ``aggregate.json`` / ``aggregate.md``: :mod:`cps_lirl.experiments.compare_tables`;
+* ``report.html``: :mod:`cps_lirl.experiments.report`.
+
+Everything after the cells is rebuilt from the cell files alone (:func:`summarise`).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+import tomllib
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.experiments.compare_tables import REFERENCE, VIOL_KEY, domain_metric, write_aggregate, write_tables
+from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.report import write_report
+from cps_lirl.experiments.run import RunConfig, evaluate, train
+from cps_lirl.experiments.rundir import iter_rows
+from cps_lirl.io import atomic_write_csv, atomic_write_json
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
+
+log = logging.getLogger(__name__)
+
+#: first evaluation seed; a cell of seed s evaluates on EVAL_SEED + 1000 s + i
+EVAL_SEED = 10_000
+
+
+@dataclass
+class MethodConfig:
+    """One method of a comparison."""
+
+    name: str
+    """Agent or policy name."""
+    episodes: int | None = None
+    """Learners: training episodes (None: the comparison's ``episodes``)."""
+    options: dict[str, Any] = field(default_factory=dict)
+    """Agent config overrides (``--set``) or policy options (``--policy-opt``)."""
+
+
+@dataclass
+class CompareConfig:
+    """One comparison."""
+
+    methods: list[MethodConfig]
+    """The methods, in order."""
+    scenarios: list[str]
+    """Scenario names or scenario files, any domain."""
+    seeds: int = 3
+    """Seeds 0 .. seeds-1 of every cell."""
+    episodes: int = 20
+    """Training episodes of a learner without its own budget."""
+    eval_episodes: int = 3
+    """Evaluation episodes of every cell."""
+    axis: tuple[str, list[Any]] | None = None
+    """The setting axis: (``alpha`` or an env option, its values); None: one setting."""
+    env_options: dict[str, dict[str, Any]] = field(default_factory=dict)
+    """Env options per scenario name; the key ``*`` applies to every scenario."""
+    jobs: int = 1
+    """Cells run at once, each in its own process."""
+    torch_threads: int = 1
+    """torch threads of each learner cell."""
+    checkpoint_every: int = 10
+    """Learners: episodes between checkpoints (what a killed cell resumes from)."""
+
+    def method(self, name: str) -> MethodConfig:
+        return next(m for m in self.methods if m.name == name)
+
+    def budget(self, name: str) -> int | None:
+        if name not in AGENTS:
+            return None
+        m = self.method(name)
+        return int(self.episodes if m.episodes is None else m.episodes)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {**asdict(self), "axis": None if self.axis is None else [self.axis[0], list(self.axis[1])]}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "CompareConfig":
+        d = dict(d)
+        d["methods"] = [MethodConfig(**m) for m in d["methods"]]
+        d["axis"] = None if d.get("axis") is None else (d["axis"][0], list(d["axis"][1]))
+        return cls(**d)
+
+
+# ------------------------------------------------------------------------------------------------
+# configuration: TOML file, flags, validation (in one place)
+# ------------------------------------------------------------------------------------------------
+def parse_axis(text: str) -> tuple[str, list[Any]]:
+    """``alpha=0.1,0.5,0.9`` -> ``("alpha", [0.1, 0.5, 0.9])`` (each value read as JSON where it parses)."""
+    key, eq, vals = text.partition("=")
+    values = [v.strip() for v in vals.split(",") if v.strip()]
+    if not eq or not key.strip() or not values:
+        raise UserError(f"--axis {text!r}: expected KEY=V1,V2,... (alpha or an env option)")
+    out = []
+    for v in values:
+        try:
+            out.append(json.loads(v))
+        except json.JSONDecodeError:
+            out.append(v)
+    return key.strip(), out
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    """A comparison file::
+
+        scenarios = ["assembly/J10R3", "evgrid/default"]
+        seeds = 3
+        episodes = 20          # default budget of the learners
+        eval_episodes = 3
+        jobs = 2
+        axis = {alpha = [0.1, 0.9]}
+        [env_options."evgrid/default"]
+        horizon = 24
+        [methods.lirl-ddpg]
+        episodes = 50
+        options = {lr_actor = 1e-3}
+        [methods.dispatch]
+        [methods.random]
+
+    Returns the keyword arguments of :class:`CompareConfig` (methods as :class:`MethodConfig`).
+    """
+    p = Path(path)
+    try:
+        data = tomllib.loads(p.read_text())
+    except OSError as e:
+        raise UserError(f"--config {p}: cannot read ({e.strerror or e})") from None
+    except tomllib.TOMLDecodeError as e:
+        raise UserError(f"--config {p}: not valid TOML ({e})") from None
+    known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "jobs",
+             "torch_threads", "checkpoint_every"}
+    unknown = sorted(set(data) - known)
+    if unknown:
+        raise ConfigError(f"compare file {p}", unknown[0], "is not a key", sorted(known))
+    out = dict(data)
+    if "methods" in data:
+        ms = data["methods"]
+        if not isinstance(ms, dict):
+            raise ConfigError(f"compare file {p}", "methods", "is not a table of [methods.NAME]", "tables")
+        methods = []
+        for name, spec in ms.items():
+            spec = dict(spec or {})
+            bad = sorted(set(spec) - {"episodes", "options"})
+            if bad:
+                raise ConfigError(f"compare file {p}", f"methods.{name}.{bad[0]}", "is not a key", ["episodes", "options"])
+            methods.append(MethodConfig(name, spec.get("episodes"), dict(spec.get("options") or {})))
+        out["methods"] = methods
+    if "axis" in data:
+        ax = data["axis"]
+        if not isinstance(ax, dict) or len(ax) != 1 or not isinstance(next(iter(ax.values())), list):
+            raise ConfigError(f"compare file {p}", "axis", f"is {ax!r}", "one KEY = [values]")
+        key = next(iter(ax))
+        out["axis"] = (key, list(ax[key]))
+    return out
+
+
+def _positive(where: str, name: str, v: Any) -> None:
+    if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+        raise ConfigError(where, name, f"is {v!r}", "a positive integer")
+
+
+def _has_option(scenario: str, key: str) -> bool:
+    cls = SCENARIOS.options_class(scenario)
+    return cls is not None and key in cls.__dataclass_fields__
+
+
+def validate(cfg: CompareConfig) -> None:
+    """Every name, budget, option and axis value checked before anything is built or written (one-line errors)."""
+    where = "compare"
+    if not cfg.methods:
+        raise ConfigError(where, "methods", "is empty", AGENTS.names() + POLICIES.names())
+    if not cfg.scenarios:
+        raise ConfigError(where, "scenarios", "is empty", SCENARIOS.names())
+    names = [m.name for m in cfg.methods]
+    if len(set(names)) != len(names):
+        raise ConfigError(where, "methods", f"names a method twice ({names})", "distinct names")
+    if len(set(cfg.scenarios)) != len(cfg.scenarios):
+        raise ConfigError(where, "scenarios", f"names a scenario twice ({cfg.scenarios})", "distinct names")
+    for name in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every"):
+        _positive(where, name, getattr(cfg, name))
+    for m in cfg.methods:
+        if m.name in AGENTS:
+            if m.episodes is not None:
+                _positive(where, f"methods.{m.name}.episodes", m.episodes)
+            m.options = AGENTS.parse(m.name, m.options)
+        elif m.name in POLICIES:
+            if m.episodes is not None:
+                raise ConfigError(where, f"methods.{m.name}.episodes", "is set for a policy (it does not learn)",
+                                  "no episodes for policies")
+            m.options = POLICIES.parse(m.name, m.options)
+        else:
+            raise ConfigError(where, "methods", f"has {m.name!r}", AGENTS.names() + POLICIES.names())
+    for s in cfg.scenarios:
+        SCENARIOS.entry(s)
+    for key in cfg.env_options:
+        if key != "*" and key not in cfg.scenarios:
+            raise ConfigError(where, "env_options", f"names {key!r}, not among the scenarios", cfg.scenarios + ["*"])
+    for s in cfg.scenarios:
+        SCENARIOS.parse(s, env_options_of(cfg, s))
+    if cfg.axis is not None:
+        key, values = cfg.axis
+        if not values or len(set(map(repr, values))) != len(values):
+            raise ConfigError(where, "axis", f"{key} has values {values}", "distinct values, at least one")
+        fits = [s for s in cfg.scenarios if _has_option(s, key)]
+        if not fits:
+            allowed = sorted({k for s in cfg.scenarios for k in (SCENARIOS.options_class(s) or object).__dict__
+                              .get("__dataclass_fields__", {})} - {"scenario"})
+            raise ConfigError(where, "axis", f"is {key!r}, an option of none of the scenarios", allowed)
+        for s in fits:
+            if key in env_options_of(cfg, s):
+                raise ConfigError(where, "axis", f"is {key!r}, also set as an env option of {s}", "one or the other")
+            for v in values:
+                if key == "alpha":
+                    check_alpha(v, where)
+                else:
+                    SCENARIOS.parse(s, {key: v})
+
+
+def env_options_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
+    return {**cfg.env_options.get("*", {}), **cfg.env_options.get(scenario, {})}
+
+
+# ------------------------------------------------------------------------------------------------
+# cells
+# ------------------------------------------------------------------------------------------------
+def _tag(text: Any) -> str:
+    s = "".join(ch if ch.isalnum() or ch in "-_.=" else "-" for ch in str(text))
+    return s.lstrip("-.") or "x"
+
+
+def scenario_tag(scenario: str) -> str:
+    return _tag(Path(scenario).stem if scenario.endswith(".json") else scenario.replace("/", "-"))
+
+
+def setting_label(key: str | None, value: Any) -> str:
+    """``alpha=0.1``; ``""`` where the cell has no setting."""
+    return "" if key is None else f"{key}={value}"
+
+
+def cell_name(method: str, scenario: str, key: str | None, value: Any, seed: int) -> str:
+    setting = _tag(setting_label(key, value)) if key is not None else "default"
+    return f"{scenario_tag(scenario)}__{setting}__{method}__s{seed}"
+
+
+def domain_of(scenario: str) -> str:
+    return SCENARIOS.entry(scenario).domain
+
+
+def applies(method: str, scenario: str) -> bool:
+    """A learner and a policy without a domain apply everywhere; a domain's policy only to its domain."""
+    if method in AGENTS:
+        return True
+    d = POLICIES.entry(method).domain
+    return not d or d == domain_of(scenario)
+
+
+def plan(cfg: CompareConfig, quiet: bool = False) -> list[tuple[str, str, str | None, Any, int]]:
+    """Every cell ``(method, scenario, setting key, setting value, seed)``; skips logged once each."""
+    cells = []
+    methods = [m.name for m in cfg.methods]
+    if REFERENCE not in methods:
+        methods.append(REFERENCE)
+        if not quiet:
+            log.info("compare: %r is not among the methods; run as the reference (score 0) on every scenario", REFERENCE)
+    for s in cfg.scenarios:
+        settings: list[tuple[str | None, Any]] = [(None, None)]
+        if cfg.axis is not None:
+            if _has_option(s, cfg.axis[0]):
+                settings = [(cfg.axis[0], v) for v in cfg.axis[1]]
+            elif not quiet:
+                log.info("compare: axis %r does not apply to %s (%s); run once without it", cfg.axis[0], s, domain_of(s))
+        for m in methods:
+            if not applies(m, s):
+                if not quiet:
+                    log.info("compare: skip %s on %s (a policy of the %s domain; the scenario is %s)", m, s,
+                             POLICIES.entry(m).domain, domain_of(s))
+                continue
+            cells.extend((m, s, k, v, seed) for k, v in settings for seed in range(cfg.seeds))
+    return cells
+
+
+def _identity(cfg: CompareConfig, method: str, scenario: str, key: str | None, value: Any) -> dict[str, Any]:
+    """What a finished cell must match to be reused."""
+    opts = cfg.method(method).options if method in [m.name for m in cfg.methods] else {}
+    return {"episodes": cfg.budget(method), "eval_episodes": cfg.eval_episodes, "options": opts,
+            "env_options": env_options_of(cfg, scenario), "setting": setting_label(key, value)}
+
+
+def _numeric_means(rows: list[dict[str, Any]]) -> dict[str, float]:
+    keys: list[str] = []
+    for r in rows:
+        keys.extend(k for k in r if k not in keys)
+    out = {}
+    for k in keys:
+        vals = []
+        for r in rows:
+            try:
+                vals.append(float(r[k]))
+            except (KeyError, TypeError, ValueError):
+                pass
+        if vals and len(vals) == len(rows) and k != "episode":
+            out[k] = float(np.mean(vals))
+    return out
+
+
+def _violation_rate(rows: list[dict[str, Any]]) -> float:
+    """Violations per 1,000 env steps: the env's ``steps`` where it counts them, else the loop's steps."""
+    steps = sum(float(r["steps"] if r.get("steps") not in (None, "") else r["charts/length"]) for r in rows)
+    viol = sum(float(r["violations"] if r.get("violations") not in (None, "") else r["cost/episode"]) for r in rows)
+    return 1000.0 * viol / steps if steps > 0 else float("nan")
+
+
+def train_metrics(run_dir: Path) -> dict[str, float]:
+    """Mean of the final 10 % of the training episodes (at least one); violations per 1k steps over all."""
+    rows = list(iter_rows(run_dir / "episodes.csv"))
+    tail = rows[-max(1, len(rows) // 10):]
+    return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows), "episodes": float(len(rows))}
+
+
+def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str | None, value: Any,
+             seed: int) -> dict[str, Any]:
+    name = cell_name(method, scenario, key, value, seed)
+    t0 = time.perf_counter()
+    env_opts = env_options_of(cfg, scenario)
+    alpha = None
+    if key == "alpha":
+        alpha = float(value)
+    elif key is not None:
+        env_opts[key] = value
+    eval_seed = EVAL_SEED + 1000 * seed
+    train_m: dict[str, float] | None = None
+    run_rel = None
+    if method in AGENTS:
+        rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.budget(method), seed=seed, alpha=alpha,
+                       env_options=env_opts, agent_options=dict(cfg.method(method).options),
+                       checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads)
+        run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
+        res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed)
+        train_m = train_metrics(run_dir)
+        run_rel = str(run_dir.relative_to(out))
+    else:
+        popts = cfg.method(method).options if method in [m.name for m in cfg.methods] else {}
+        res = evaluate(scenario, policy=method, episodes=cfg.eval_episodes, seed=eval_seed, alpha=alpha,
+                       env_options=env_opts, policy_options=dict(popts))
+    eval_m = {**res.summary()["mean"], VIOL_KEY: _violation_rate(res.episodes)}
+    row = {"method": method, "scenario": scenario, "domain": domain_of(scenario), "seed": seed,
+           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "policy",
+           "reference": method == REFERENCE and method not in [m.name for m in cfg.methods],
+           "identity": _identity(cfg, method, scenario, key, value), "run": run_rel, "eval_seed": eval_seed,
+           "wall_s": time.perf_counter() - t0, "train": train_m, "eval": eval_m}
+    atomic_write_json(out / "cells" / f"{name}.json", row)
+    return row
+
+
+def _cell_in_child(out: str, meta: dict[str, Any], *cell: Any) -> dict[str, Any]:
+    """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    try:
+        return run_cell(Path(out), CompareConfig.from_dict(meta), *cell)
+    except UserError as e:
+        raise UserError(str(e)) from None  # ConfigError's own __init__ does not survive pickling
+
+
+def _finished(out: Path, cfg: CompareConfig, cell: tuple) -> bool:
+    """The cell's file exists (and was run with this budget: otherwise a one-line error)."""
+    p = out / "cells" / f"{cell_name(*cell)}.json"
+    if not p.is_file():
+        return False
+    saved = json.loads(p.read_text()).get("identity")
+    now = json.loads(json.dumps(_identity(cfg, *cell[:4])))
+    if saved != now:
+        diff = sorted(k for k in now if saved is None or saved.get(k) != now[k])
+        raise UserError(f"compare: finished cell {p.name} was run with other {', '.join(diff)} "
+                        f"({ {k: (saved or {}).get(k) for k in diff} }, now { {k: now[k] for k in diff} }); "
+                        "give another --out or remove that cell file")
+    return True
+
+
+def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> Path:
+    """Run every missing cell, then write results, tables, aggregate and report; returns ``out``."""
+    validate(cfg)
+    out = Path(out)
+    cells = plan(cfg)
+    done_before = [c for c in cells if _finished(out, cfg, c)]
+    todo = [c for c in cells if c not in done_before]
+    (out / "cells").mkdir(parents=True, exist_ok=True)
+    atomic_write_json(out / "compare.json", cfg.to_dict())
+    log.info("compare: %d cells, %d done, %d to run (%d at once)", len(cells), len(done_before), len(todo),
+             min(cfg.jobs, max(len(todo), 1)))
+    bar: Any = None
+    if progress:
+        bar = tqdm(total=len(cells), initial=len(done_before), desc="compare", unit="cell", dynamic_ncols=True)
+
+    def done(row: dict[str, Any]) -> None:
+        metric, _ = domain_metric(row["domain"])
+        log.info("%s on %s%s seed %d: %s %.4g, violations/1k steps %.3g (%.0f s)", row["method"], row["scenario"],
+                 f" {row['setting']}" if row["setting"] else "", row["seed"], metric, row["eval"].get(metric, float("nan")), row["eval"][VIOL_KEY],
+                 row["wall_s"])
+        if bar is not None:
+            bar.update(1)
+
+    try:
+        run_cells(todo, cfg.jobs, lambda *c: run_cell(out, cfg, *c), _cell_in_child, (str(out), cfg.to_dict()), done,
+                  bar, cell_name)
+    finally:
+        if bar is not None:
+            bar.close()
+    summarise(out)
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# results, from the cell files alone
+# ------------------------------------------------------------------------------------------------
+def load_cells(out: Path) -> list[dict[str, Any]]:
+    return [json.loads(p.read_text()) for p in sorted((out / "cells").glob("*.json"))]
+
+
+RESULT_COLUMNS = ("method", "scenario", "domain", "seed", "setting", "phase", "metric", "value")
+
+
+def tidy_rows(cells: list[dict[str, Any]]) -> list[tuple]:
+    rows = []
+    for c in cells:
+        for phase in ("train", "eval"):
+            for metric, value in sorted((c.get(phase) or {}).items()):
+                rows.append((c["method"], c["scenario"], c["domain"], c["seed"], c["setting"], phase, metric, value))
+    return rows
+
+
+def summarise(out: str | Path) -> dict[str, Path]:
+    """``results.csv``, the tables, the aggregate and ``report.html`` from the cell files; their paths."""
+    out = Path(out)
+    cells = load_cells(out)
+    if not cells:
+        raise ConfigError("compare", "out", f"{out} has no finished cells", "a comparison directory")
+    paths = {"results": atomic_write_csv(out / "results.csv", RESULT_COLUMNS, tidy_rows(cells))}
+    paths.update(write_tables(out, cells))
+    paths.update(write_aggregate(out, cells))
+    paths["report"] = write_report(out, cells)
+    return paths
+
+
+__all__ = ["CompareConfig", "MethodConfig", "cell_name", "load_toml", "parse_axis", "plan", "run_cell",
+           "run_compare", "summarise", "validate"]
