@@ -1,7 +1,10 @@
 """Episode loops: one episode in this process, or one per subprocess env in lockstep.
 
 :func:`run_episode` plays a Gymnasium or PettingZoo env with ``act(obs, agent_id) -> action``; learners get
-each :class:`~cps_lirl.agents.base.Transition` through ``observe``. The loops are generators that yield
+each :class:`~cps_lirl.agents.base.Transition` through ``observe``. On the parameterised view of an env (an
+observation with ``slot_mask``, :mod:`cps_lirl.domains.base`) the mask is taken out of the observation by name
+and handed over on its own: ``act(obs, agent_id, mask)``, and learners get a
+:class:`~cps_lirl.agents.param.ParamTransition`. The loops are generators that yield
 ``("reset", seed)`` / ``("step", action)`` and are sent the env's answer, so the same loop drives an env in
 this process and a :class:`~cps_lirl.experiments.subproc.RemoteEnv`. Observations are flattened by
 :class:`Flattener`, never sliced by position.
@@ -15,19 +18,44 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.agents.base import Transition
+from cps_lirl.agents.param import ParamTransition
 from cps_lirl.domains.base import is_multiagent
+
+#: the observation entry of the parameterised view that is a mask, not an input
+SLOT_MASK = "slot_mask"
 
 
 class Flattener:
-    """Flattens Dict observations with ``gymnasium.spaces.flatten`` (never by position)."""
+    """Flattens Dict observations with ``gymnasium.spaces.flatten`` (never by position); the parameterised
+    view's ``slot_mask`` is left out of the vector (:meth:`mask` reads it by name)."""
 
     def __init__(self, space: Any) -> None:
+        self.masked = isinstance(space, spaces.Dict) and SLOT_MASK in space.spaces
+        if self.masked:
+            space = spaces.Dict({k: v for k, v in space.spaces.items() if k != SLOT_MASK})
         self.space = space
         self.dim = int(spaces.flatdim(space))
         self._flatten = spaces.flatten
 
     def __call__(self, obs: Any) -> np.ndarray:
+        if self.masked:
+            obs = {k: v for k, v in obs.items() if k != SLOT_MASK}
         return np.asarray(self._flatten(self.space, obs), dtype=np.float32)
+
+    def mask(self, obs: Any) -> np.ndarray | None:
+        """The slot mask of a parameterised view's observation (None for any other env)."""
+        return np.asarray(obs[SLOT_MASK]) > 0.5 if self.masked else None
+
+
+def _act(act: Any, o: np.ndarray, agent: Any, mask: np.ndarray | None) -> Any:
+    return act(o, agent) if mask is None else act(o, agent, mask)
+
+
+def _transition(o: np.ndarray, a: Any, r: float, o2: np.ndarray, term: bool, trunc: bool, c: float,
+                info: dict[str, Any], m: np.ndarray | None, m2: np.ndarray | None) -> Transition | ParamTransition:
+    if isinstance(a, dict):  # a parameterised action {"slot", "params"}
+        return ParamTransition(o, int(a["slot"]), np.asarray(a["params"], np.float32), r, o2, term, trunc, c, m, m2)
+    return Transition(o, np.asarray(a, np.float32), r, o2, term, trunc, c, _executed(info, a))
 
 
 
@@ -79,20 +107,20 @@ def _single_loop(env: Any, act: Any, seed: int, observe: Any):
     obs_space = env.observation_space
     flat = Flattener(obs_space)
     obs, _ = yield ("reset", seed)
-    o = flat(obs)
+    o, m = flat(obs), flat.mask(obs)
     ret, cost, n = 0.0, 0.0, 0
     metrics: dict[str, float] = {}
     while True:
-        a = act(o, None)
+        a = _act(act, o, None, m)
         obs2, r, term, trunc, info = yield ("step", a)
-        o2 = flat(obs2)
+        o2, m2 = flat(obs2), flat.mask(obs2)
         ret += float(r)
         cost += float(info.get("cost", 0))
         n += 1
         if observe is not None:
-            observe(Transition(o, np.asarray(a, np.float32), float(r), o2, bool(term), bool(trunc),
-                               float(info.get("cost", 0)), _executed(info, a)), None)
-        o = o2
+            observe(_transition(o, a, float(r), o2, bool(term), bool(trunc), float(info.get("cost", 0)), info, m, m2),
+                    None)
+        o, m = o2, m2
         if term or trunc:
             metrics = dict(info.get("episode_metrics", {}))
             break
@@ -118,17 +146,17 @@ def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
     obs, _ = yield ("reset", seed)
     ret, cost, n = 0.0, 0.0, 0
     metrics: dict[str, float] = {}
-    pending: dict[Any, list] = {}  # agent -> [obs, action, reward so far, cost so far, info of the decision]
+    pending: dict[Any, list] = {}  # agent -> [obs, action, reward so far, cost so far, info, slot mask]
 
-    def emit(a: Any, o_next: np.ndarray, terminated: bool, truncated: bool) -> None:
+    def emit(a: Any, o_next: np.ndarray, terminated: bool, truncated: bool, m_next: np.ndarray | None) -> None:
         p = pending.pop(a, None)
         if p is not None and observe is not None:
-            observe(Transition(p[0], np.asarray(p[1], np.float32), p[2], o_next, terminated, truncated, p[3],
-                               _executed(p[4], p[1])), a)
+            observe(_transition(p[0], p[1], p[2], o_next, terminated, truncated, p[3], p[4], p[5], m_next), a)
 
     while env.agents:
         o = {a: flat(obs[a]) for a in env.agents}
-        actions = {a: act(o[a], a) for a in env.agents}
+        m = {a: flat.mask(obs[a]) for a in env.agents}
+        actions = {a: _act(act, o[a], a, m[a]) for a in env.agents}
         obs2, rew, term, trunc, infos = yield ("step", actions)
         n += 1
         for a in actions:
@@ -138,14 +166,14 @@ def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
             ret += r
             cost += c
             if info.get("decision", True) or a not in pending:
-                emit(a, o[a], False, False)  # the previous decision ends where this one starts
-                pending[a] = [o[a], actions[a], r, c, info]
+                emit(a, o[a], False, False, m[a])  # the previous decision ends where this one starts
+                pending[a] = [o[a], actions[a], r, c, info, m[a]]
             else:  # ignored action: its step belongs to the running decision
                 pending[a][2] += r
                 pending[a][3] += c
             done_t, done_tr = bool(term.get(a, False)), bool(trunc.get(a, False))
             if a in obs2 and (done_t or done_tr or "decision" not in info):
-                emit(a, flat(obs2[a]), done_t, done_tr)
+                emit(a, flat(obs2[a]), done_t, done_tr, flat.mask(obs2[a]))
             if "episode_metrics" in info:
                 metrics = dict(info["episode_metrics"])
         obs = obs2

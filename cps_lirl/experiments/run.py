@@ -50,6 +50,7 @@ from cps_lirl.experiments.rollout import Flattener, run_episode, run_episodes
 from cps_lirl.experiments.rundir import check_scenario, is_run_dir, latest_checkpoint, save_checkpoint, scenario_hash
 from cps_lirl.experiments.selection import Selector
 from cps_lirl.experiments.subproc import SubprocEnvs
+from cps_lirl.experiments.views import acts_on_slots, agent_act, agent_dims, make_agent_env
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, make_env
 
 log = logging.getLogger(__name__)
@@ -152,8 +153,8 @@ def _spaces(env: Any) -> tuple[Any, Any]:
 
 def build_agent(name: str, env: Any, seed: int, options: dict[str, Any], device: str = "auto") -> Agent:
     obs_space, act_space = _spaces(env)
-    return AGENTS.build(name, obs_dim=Flattener(obs_space).dim, act_dim=int(np.prod(act_space.shape)), seed=seed,
-                        device=device, **options)
+    return AGENTS.build(name, **agent_dims(env, Flattener(obs_space).dim, act_space), seed=seed, device=device,
+                        **options)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -277,8 +278,11 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         cfg = saved
     seed_everything(cfg.seed)
     configure_torch(cfg.torch_threads)
-    env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)
+    env = make_agent_env(cfg.scenario, cfg.agent, cfg.alpha, **cfg.env_options)
     agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
+    if cfg.num_envs > 1 and acts_on_slots(cfg.agent):
+        raise ConfigError("train", "num_envs", f"is {cfg.num_envs} for {cfg.agent!r}",
+                          "1 (the parameterised view runs in this process)")
     if run_dir is not None:
         ck = latest_checkpoint(run_dir)
         if ck is not None:
@@ -297,7 +301,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if hook is not None and cfg.num_envs > 1:
         raise ConfigError("train", "num_envs", f"is {cfg.num_envs} with critic_input='projected'",
                           "1 (the projected critic reads the env's last projection in this process)")
-    act = lambda o, _a: agent.act(o, explore=True)  # noqa: E731
+    act = agent_act(agent, explore=True)
 
     def observe(t: Transition, stream: Any) -> None:
         if hook is not None:  # the transition's step is the env's last (the loops observe right after it)
@@ -425,7 +429,8 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
                             "or a run directory")
         cfg = load_run_config(src)
         configure_torch(cfg.torch_threads)
-        env = build_env(cfg.scenario, cfg.alpha if alpha is None else alpha, **{**cfg.env_options, **env_options})
+        env = make_agent_env(cfg.scenario, cfg.agent, cfg.alpha if alpha is None else alpha,
+                             **{**cfg.env_options, **env_options})
         agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
         ck = src / "final.pt"
         if cfg.select_every and (src / "best.pt").is_file():
@@ -436,7 +441,7 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
                 raise UserError(f"{src} has no final.pt and no checkpoint to evaluate")
             ck = latest[1]
         agent.load(ck)
-        act = lambda o, _a: agent.act(o, explore=False)  # noqa: E731
+        act = agent_act(agent, explore=False)
         scenario, controller = cfg.scenario, f"{cfg.agent} ({src.name})"
     else:
         SCENARIOS.entry(source)

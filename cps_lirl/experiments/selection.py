@@ -18,7 +18,7 @@ from cps_lirl.agents.base import Agent
 from cps_lirl.experiments.rollout import run_episode
 from cps_lirl.experiments.rundir import iter_rows
 from cps_lirl.io import atomic_write_json, atomic_write_text
-from cps_lirl.registry import make_env
+from cps_lirl.experiments.views import agent_act, make_agent_env
 
 if TYPE_CHECKING:
     from cps_lirl.experiments.run import RunConfig
@@ -54,9 +54,9 @@ class Selector:
         """Score the greedy policy in ``env`` (None: an env of this selector's own)."""
         if env is None:
             if self._env is None:
-                self._env = make_env(self.cfg.scenario, self.cfg.alpha, **self.cfg.env_options)
+                self._env = make_agent_env(self.cfg.scenario, self.cfg.agent, self.cfg.alpha, **self.cfg.env_options)
             env = self._env
-        greedy = lambda o, _a: agent.act(o, explore=False)  # noqa: E731
+        greedy = agent_act(agent, explore=False)
         rets = [run_episode(env, greedy, SELECT_SEED + i)["charts/episodic_return"]
                 for i in range(self.cfg.select_episodes)]
         score = float(np.mean(rets))
