@@ -159,12 +159,13 @@ def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
         actions = {a: _act(act, o[a], a, m[a]) for a in env.agents}
         obs2, rew, term, trunc, infos = yield ("step", actions)
         n += 1
+        step_cost = 0.0
         for a in actions:
             r = float(rew.get(a, 0.0))
             info = infos.get(a, {})
             c = float(info.get("cost", 0))
             ret += r
-            cost += c
+            step_cost = max(step_cost, c)  # every agent reports the whole env's count of this step
             if info.get("decision", True) or a not in pending:
                 emit(a, o[a], False, False, m[a])  # the previous decision ends where this one starts
                 pending[a] = [o[a], actions[a], r, c, info, m[a]]
@@ -176,6 +177,7 @@ def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
                 emit(a, flat(obs2[a]), done_t, done_tr, flat.mask(obs2[a]))
             if "episode_metrics" in info:
                 metrics = dict(info["episode_metrics"])
+        cost += step_cost
         obs = obs2
     metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
     return metrics
