@@ -261,6 +261,46 @@ def cmd_curves(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    """``cps-lirl compare``: the configuration from ``--config`` and the flags (flags win), checked in one place
+    (:func:`cps_lirl.experiments.compare.validate`) before anything is written."""
+    from cps_lirl.experiments.compare import (  # lazy: start-up (torch: +3.5 s)
+        CompareConfig, MethodConfig, load_toml, parse_axis, run_compare, summarise, validate)
+
+    out = Path(args.out)
+    if not args.summarise_only:
+        kw = load_toml(args.config) if args.config else {}
+        if args.methods is not None:
+            given = {m.name: m for m in kw.get("methods", [])}
+            kw["methods"] = [given.get(n, MethodConfig(n)) for n in _csv(args.methods, str, "--methods")]
+        if args.scenarios is not None:
+            kw["scenarios"] = list(_csv(args.scenarios, str, "--scenarios"))
+        for key in ("methods", "scenarios"):
+            if not kw.get(key):
+                raise UserError(f"compare: give --{key} (comma-separated) or a --config file that lists {key}")
+        for key in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every"):
+            if getattr(args, key) is not None:
+                kw[key] = getattr(args, key)
+        if args.axis is not None:
+            kw["axis"] = parse_axis(args.axis)
+        env_options: dict[str, dict[str, Any]] = {k: dict(v) for k, v in kw.get("env_options", {}).items()}
+        for key, val in _kv(args.env_opt, "--env-opt").items():
+            scenario, _, name = key.rpartition(":")
+            env_options.setdefault(scenario or "*", {})[name] = val
+        kw["env_options"] = env_options
+        agent_options = _kv(args.set, "--set")
+        for m in kw["methods"]:
+            if m.name in AGENTS:
+                m.options = {**m.options, **agent_options}
+        cfg = CompareConfig(**kw)
+        validate(cfg)
+        paths = run_compare(cfg, out, progress=not args.no_progress)
+    else:
+        paths = summarise(out)
+    print("results: " + ", ".join(str(p) for p in paths.values()))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cps-lirl", description="Logic-informed RL for cyber-physical systems.")
     p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
@@ -382,6 +422,25 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
     sc.add_argument("--no-progress", action="store_true")
     sc.set_defaults(func=cmd_curves)
+
+    cp = sub.add_parser("compare", help="methods x scenarios x seeds (x a setting axis): tables, aggregate, HTML report")
+    cp.add_argument("--config", default=None, metavar="FILE.toml", help="comparison file (the flags override it)")
+    cp.add_argument("--methods", default=None, help="agents (trained) and policies, comma-separated")
+    cp.add_argument("--scenarios", default=None, help="scenario names or files of any domain, comma-separated")
+    cp.add_argument("--seeds", type=int, default=None, help="seeds 0..N-1 per cell (default 3)")
+    cp.add_argument("--episodes", type=int, default=None, help="training episodes of each learner (default 20)")
+    cp.add_argument("--eval-episodes", type=int, default=None, help="evaluation episodes of each cell (default 3)")
+    cp.add_argument("--axis", default=None, metavar="KEY=V1,V2", help="setting axis: alpha or an env option")
+    cp.add_argument("--set", action="append", metavar="KEY=VALUE", help="config override of every learner (repeatable)")
+    cp.add_argument("--env-opt", action="append", metavar="[SCENARIO:]KEY=VALUE",
+                    help="env option of one scenario, or of all without SCENARIO: (repeatable)")
+    cp.add_argument("--jobs", type=int, default=None, help="cells run at once, each in its own process (default 1)")
+    cp.add_argument("--torch-threads", type=int, default=None, help="torch threads of each learner cell (default 1)")
+    cp.add_argument("--checkpoint-every", type=int, default=None, help="learners: episodes between checkpoints")
+    cp.add_argument("--out", required=True, help="comparison directory (rerun to resume)")
+    cp.add_argument("--summarise-only", action="store_true", help="only rebuild results, tables, aggregate, report")
+    cp.add_argument("--no-progress", action="store_true")
+    cp.set_defaults(func=cmd_compare)
     return p
 
 
