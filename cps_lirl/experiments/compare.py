@@ -40,7 +40,8 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.compare_tables import REFERENCE, VIOL_KEY, domain_metric, write_aggregate, write_tables
+from cps_lirl.experiments.compare_tables import (REFERENCE, VIOL_KEY, aggregate, domain_metric, write_aggregate,
+                                                 write_tables)
 from cps_lirl.experiments.pool import run_cells
 from cps_lirl.experiments.report import write_report
 from cps_lirl.experiments.run import RunConfig, evaluate, train
@@ -404,8 +405,8 @@ def _finished(out: Path, cfg: CompareConfig, cell: tuple) -> bool:
     return True
 
 
-def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> Path:
-    """Run every missing cell, then write results, tables, aggregate and report; returns ``out``."""
+def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> dict[str, Path]:
+    """Run every missing cell, then write results, tables, aggregate and report; returns their paths."""
     validate(cfg)
     out = Path(out)
     cells = plan(cfg)
@@ -433,8 +434,7 @@ def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> P
     finally:
         if bar is not None:
             bar.close()
-    summarise(out)
-    return out
+    return summarise(out)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -462,10 +462,11 @@ def summarise(out: str | Path) -> dict[str, Path]:
     cells = load_cells(out)
     if not cells:
         raise ConfigError("compare", "out", f"{out} has no finished cells", "a comparison directory")
+    agg = aggregate(cells)
     paths = {"results": atomic_write_csv(out / "results.csv", RESULT_COLUMNS, tidy_rows(cells))}
     paths.update(write_tables(out, cells))
-    paths.update(write_aggregate(out, cells))
-    paths["report"] = write_report(out, cells)
+    paths.update(write_aggregate(out, agg))
+    paths["report"] = write_report(out, cells, agg)
     return paths
 
 

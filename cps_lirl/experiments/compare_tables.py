@@ -125,8 +125,8 @@ def normalised_scores(cells: list[dict[str, Any]]) -> tuple[list[dict[str, Any]]
         if not one > zero:
             tasks.append({**task, "zero": zero, "one": one, "best": best,
                           "excluded": "no method measured above random: nothing to scale by"})
-            log.info("compare: %s %s left out of the aggregate: no method above random (%s %.4g)", scenario, setting,
-                     metric, sign * zero)
+            log.info("compare: %s%s left out of the aggregate: no method above random (%s %.4g)", scenario,
+                     f" {setting}" if setting else "", metric, sign * zero)
             continue
         tasks.append({**task, "zero": zero, "one": one, "best": best, "excluded": None})
         for c in cs:
@@ -195,8 +195,8 @@ def aggregate_markdown(agg: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_aggregate(out: Path, cells: list[dict[str, Any]]) -> dict[str, Path]:
-    agg = aggregate(cells)
+def write_aggregate(out: Path, agg: dict[str, Any]) -> dict[str, Path]:
+    """``aggregate.json`` and ``aggregate.md`` of :func:`aggregate`'s result."""
     return {"aggregate_json": atomic_write_json(out / "aggregate.json", agg),
             "aggregate_md": atomic_write_text(out / "aggregate.md", aggregate_markdown(agg))}
 

@@ -103,11 +103,13 @@ CSS = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}
        "th{background:#eee}img{max-width:100%}.note{color:#555}")
 
 
-def render(out: Path, cells: list[dict[str, Any]]) -> str:
+def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None) -> str:
+    """The report's HTML; ``agg``: :func:`~cps_lirl.experiments.compare_tables.aggregate` of ``cells`` (computed
+    when not given)."""
     rows = table_rows(cells)
     by = {(r["domain"], r["scenario"], r["setting"], r["method"], r["phase"], r["metric"]): r for r in rows}
     curves = learning_curves(out, cells)
-    agg = aggregate(cells)
+    agg = aggregate(cells) if agg is None else agg
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>cps-lirl comparison: {html.escape(out.name)}"
              f"</title><style>{CSS}</style></head><body>",
              f"<h1>Comparison {html.escape(out.name)}</h1>",
@@ -157,8 +159,8 @@ def render(out: Path, cells: list[dict[str, Any]]) -> str:
     return "\n".join(parts)
 
 
-def write_report(out: Path, cells: list[dict[str, Any]]) -> Path:
-    return atomic_write_text(out / "report.html", render(out, cells))
+def write_report(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None) -> Path:
+    return atomic_write_text(out / "report.html", render(out, cells, agg))
 
 
 __all__ = ["learning_curves", "render", "write_report"]
