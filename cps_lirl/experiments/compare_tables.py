@@ -168,7 +168,10 @@ def aggregate(cells: list[dict[str, Any]], reps: int = 2000, seed: int = 0) -> d
                         "tasks": len(common)})
     return {"normalisation": NORMALISATION,
             "statistics": f"IQM over runs x tasks; 95 % percentile intervals of a stratified bootstrap ({reps} "
-                          f"replicates, seed {seed}), cps_lirl.experiments.stats (rliable's definitions, own code)",
+                          f"replicates, seed {seed}), cps_lirl.experiments.stats (rliable's definitions, own code). "
+                          "By construction the per-task *mean* of random is 0 and of the best method 1 (the IQM "
+                          "trims, so it need not be); a method is pooled over the tasks it ran (a domain's own "
+                          "policy over that domain's), so compare IQMs across equal task counts",
             "tasks": tasks, "iqm": iqm, "probability_of_improvement": poi, "scores": scores}
 
 
