@@ -136,6 +136,17 @@ def test_a_learner_cell_without_its_file_resumes_its_run(grid, caplog):
     assert "1 to run" in caplog.text and "resuming" in caplog.text
 
 
+def test_a_finished_cell_with_another_budget_is_an_error_not_reused(grid, capsys):
+    before = {p: p.stat().st_mtime_ns for p in (grid / "cells").glob("*.json")}
+    results = (grid / "results.csv").stat().st_mtime_ns
+    assert cli.main([a if a != "1" or i != ARGS.index("--eval-episodes") + 1 else "2" for i, a in enumerate(ARGS)]
+                    + ["--out", str(grid)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "was run with other eval_episodes" in err, err
+    assert {p: p.stat().st_mtime_ns for p in (grid / "cells").glob("*.json")} == before
+    assert (grid / "results.csv").stat().st_mtime_ns == results
+
+
 @pytest.mark.parametrize("extra, needle", [
     (["--methods", "lirl-ddpg,nosuch"], "'methods' has 'nosuch'"),
     (["--axis", "nosuch=1,2"], "'axis' is 'nosuch', an option of none of the scenarios"),
