@@ -43,7 +43,7 @@ def _fmt_metrics(mean: dict[str, float], keys: Sequence[str]) -> str:
     return ", ".join(parts)
 
 
-HEADLINE = ("makespan", "energy", "objective", "delay", "throughput", "revenue", "success_rate", "violations")
+HEADLINE = ("makespan", "energy", "objective", "completed", "delay", "throughput", "revenue", "success_rate", "violations")
 
 
 #: the flag that sets each kind's options
