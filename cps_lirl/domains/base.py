@@ -161,6 +161,8 @@ class ParameterisedEnv(gym.Wrapper):
     ``k`` with parameters ``x``).
     """
 
+    action_view = "parameterised"
+
     def __init__(self, env: gym.Env, penalty: float = VIOLATION_PENALTY) -> None:
         super().__init__(env)
         base = env.unwrapped
@@ -206,6 +208,8 @@ class ParameterisedParallelEnv:
     The wrapped env runs in ``raw`` mode and implements ``param_shape() -> (K, P)``, ``param_slots(agent)`` and
     ``param_action(agent, k, x)``; agents not at a decision point (``at_decision``) need no action.
     """
+
+    action_view = "parameterised"
 
     def __init__(self, env: Any, penalty: float = VIOLATION_PENALTY) -> None:
         if getattr(env, "mode", None) != "raw":

@@ -15,17 +15,24 @@ import numpy as np
 from cps_lirl.agents.base import Agent
 from cps_lirl.domains.base import ParameterisedEnv, ParameterisedParallelEnv, is_multiagent
 from cps_lirl.errors import ConfigError
-from cps_lirl.registry import AGENTS, load_entry, make_env
+from cps_lirl.registry import AGENTS, SCENARIOS, load_entry, make_env
+
+PARAMETERISED = "parameterised"
 
 
 def acts_on_slots(agent: str) -> bool:
     """Whether the agent of this name acts on the parameterised view (raw hybrid actions)."""
-    return getattr(load_entry(AGENTS.entry(agent).target), "action_kind", "latent") == "parameterised"
+    return getattr(load_entry(AGENTS.entry(agent).target), "action_kind", "latent") == PARAMETERISED
 
 
 def make_agent_env(scenario: str, agent: str, alpha: float | None = None, **options: Any) -> Any:
-    """The env ``agent`` trains and is evaluated on: the scenario's env, or its parameterised view in raw mode."""
-    if not acts_on_slots(agent):
+    """The env ``agent`` trains and is evaluated on: the scenario's env, or its parameterised view in raw mode
+    (a scenario whose env is natively parameterised, such as Platform, as it is)."""
+    native = getattr(load_entry(SCENARIOS.entry(scenario).target), "action_view", "latent") == PARAMETERISED
+    if native != acts_on_slots(agent) and native:
+        raise ConfigError(f"scenario {scenario!r}", "agent", f"is {agent!r}, which acts on a projected latent; this "
+                          "scenario has parameterised actions only", sorted(a for a in AGENTS.names() if acts_on_slots(a)))
+    if native or not acts_on_slots(agent):
         return make_env(scenario, alpha, **options)
     if options.get("projection", "raw") != "raw":
         raise ConfigError(f"agent {agent!r}", "projection", f"is {options['projection']!r}: this baseline acts on "
@@ -43,6 +50,6 @@ def agent_act(agent: Agent, explore: bool) -> Callable[..., Any]:
 
 def agent_dims(env: Any, obs_dim: int, act_space: Any) -> dict[str, int]:
     """The size arguments of an agent on ``env``: the latent's dimension, or the slots and their parameters."""
-    if isinstance(env, (ParameterisedEnv, ParameterisedParallelEnv)):
+    if getattr(env, "action_view", None) == PARAMETERISED:
         return {"obs_dim": obs_dim, "n_slots": env.n_slots, "n_params": env.n_params}
     return {"obs_dim": obs_dim, "act_dim": int(np.prod(act_space.shape))}

@@ -48,6 +48,7 @@ Terminated when the player touches an enemy, falls into a gap or reaches the rig
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -55,6 +56,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.domains.base import ParamSlots, slot_params
+from cps_lirl.io import atomic_write_csv
 
 # -- gym-platform's constants -------------------------------------------------------------------------
 PLATFORM_HEIGHT = 40.0
@@ -210,6 +212,8 @@ class PlatformEnv(gym.Env):
     """Platform (see the module docstring: it is this env's spec)."""
 
     metadata = {"render_modes": []}
+    #: this env is natively in the parameterised-view contract (cps_lirl.domains.base)
+    action_view = "parameterised"
 
     def __init__(self, max_steps: int = 250) -> None:
         self.max_steps = int(max_steps)
@@ -248,6 +252,8 @@ class PlatformEnv(gym.Env):
             e.reset()
         self.steps = 0
         self._xpos = 0.0
+        self._return = 0.0
+        self.log: list[tuple[int, str, float, float, float, float]] = []  # step, action, param, reward, x, y
         return self._obs(), {}
 
     def step(self, action: Any):
@@ -267,9 +273,26 @@ class PlatformEnv(gym.Env):
             running = running and not terminated
             substeps += 1
         self.steps += 1
+        self._return += float(reward)
+        self.log.append((self.steps, ACTIONS[k], param, float(reward), float(self.player.position[0]),
+                         float(self.player.position[1])))
         truncated = not terminated and self.steps >= self.max_steps
         info = {"cost": 0, "violations": {}, "substeps": substeps, "action": ACTIONS[k], "param": param}
+        if terminated or truncated:
+            info["episode_metrics"] = self.episode_metrics()
         return self._obs(), float(reward), bool(terminated), bool(truncated), info
+
+    def episode_metrics(self) -> dict[str, float]:
+        """The episode's return (1.0: the goal reached), the distance covered and its decisions."""
+        return {"return": self._return, "distance": float(self.player.position[0]) / self.right_bound,
+                "decisions": float(self.steps), "violations": 0.0}
+
+    def export_record(self, directory: str | Path) -> list[Path]:
+        """``episode.csv``: per decision the action, its parameter (in its own units), the reward and where the
+        player stood after it."""
+        path = Path(directory) / "episode.csv"
+        atomic_write_csv(path, ["step", "action", "param", "reward", "x", "y"], self.log)
+        return [path]
 
     # -- dynamics --------------------------------------------------------------------------------------
     def _on_platforms(self) -> bool:
