@@ -13,14 +13,7 @@ from cps_lirl.agents.hppo import HPPOAgent, Rollout, clipped_surrogate, gae
 from cps_lirl.agents.param import ParamTransition
 from cps_lirl.registry import AGENTS
 
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    """Tiny networks: one intra-op thread is faster, and the machine is shared."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_thread")  # tiny networks: one torch thread (tests/conftest.py)
 
 
 def play(agent, steps: int, seed: int = 0, episode: int = 7):

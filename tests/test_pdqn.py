@@ -9,20 +9,14 @@ import torch
 from torch import nn
 
 from cps_lirl.agents.param import ParamTransition
-from cps_lirl.agents.pdqn import MPDQNAgent, MultiPassQNet, ParamBatch, PDQNAgent, QNet, invert_gradients
+from cps_lirl.agents.param import ParamBatch
+from cps_lirl.agents.pdqn import MPDQNAgent, MultiPassQNet, PDQNAgent, QNet, invert_gradients
 from cps_lirl.domains.platform.env import PlatformEnv
 from cps_lirl.registry import AGENTS
 
+pytestmark = pytest.mark.usefixtures("one_thread")  # tiny networks: one torch thread (tests/conftest.py)
+
 PLATFORM = dict(obs_dim=9, n_slots=3, n_params=1)
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    """Tiny networks: one torch thread (on a shared 2-core machine more threads only contend)."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
 
 
 def _run(agent, episodes: int, seed: int, explore: bool = True, learn: bool = True) -> tuple[list, list]:
@@ -141,8 +135,10 @@ def test_the_target_maximises_over_the_unmasked_slots_only(cls: type) -> None:
         agent.q_t.net[-1].bias.copy_(torch.tensor([100.0, 0.0, 0.0]))  # slot 0 looks best everywhere
     gen = torch.Generator().manual_seed(0)
     next_mask = torch.tensor([[False, True, True]] * 3 + [[True, True, False]] * 2 + [[False, False, False]])
-    b = ParamBatch(torch.rand(B, 4, generator=gen), torch.zeros(B, dtype=torch.long), torch.rand(B, K, generator=gen),
-                   torch.ones(B), torch.rand(B, 4, generator=gen), torch.tensor([0.0, 1, 0, 0, 0, 0]), next_mask)
+    b = ParamBatch(obs=torch.rand(B, 4, generator=gen), slot=torch.zeros(B, dtype=torch.long),
+                   params=torch.rand(B, K, generator=gen), reward=torch.ones(B), cost=torch.zeros(B),
+                   next_obs=torch.rand(B, 4, generator=gen), done=torch.tensor([0.0, 1, 0, 0, 0, 0]),
+                   mask=torch.ones(B, K, dtype=torch.bool), next_mask=next_mask)
     with torch.no_grad():
         q_next = agent.q_t(b.next_obs, agent.param_t(b.next_obs))
     allowed = next_mask.clone()

@@ -10,19 +10,13 @@ import torch
 
 from cps_lirl.agents.lagrange import Lagrange
 from cps_lirl.agents.param import ParamTransition, masked_argmax
-from cps_lirl.agents.sac_lag import Actor, ParamBatch, soft_value
+from cps_lirl.agents.param import ParamBatch
+from cps_lirl.agents.sac_lag import Actor, soft_value
 from cps_lirl.registry import AGENTS
 
+pytestmark = pytest.mark.usefixtures("one_thread")  # tiny networks: one torch thread (tests/conftest.py)
+
 OBS, K, P = 6, 4, 2
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    """Tiny networks: one torch thread (on a shared 2-core machine more threads only contend)."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
 
 
 SMALL_SAC = dict(hidden=(16, 16), batch_size=8, learning_starts=16, buffer_size=64)

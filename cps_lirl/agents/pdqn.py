@@ -31,7 +31,7 @@ frozen pass-through layer, ``init_params``) where the parameters start.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 import torch
@@ -39,7 +39,7 @@ from torch import nn
 
 from cps_lirl.agents.base import adam, config_from_options, mlp, soft_update
 from cps_lirl.agents.checkpoint import as_numpy
-from cps_lirl.agents.param import ParamAgent, ParamTransition, masked_argmax, param_action
+from cps_lirl.agents.param import ParamAgent, ParamBatch, ParamReplayBuffer, ParamTransition, masked_argmax, param_action
 from cps_lirl.errors import ConfigError
 from cps_lirl.options import option
 
@@ -161,66 +161,6 @@ class ParamNet(nn.Module):
         return self.net(obs) + self.offset
 
 
-class ParamBatch(NamedTuple):
-    obs: torch.Tensor
-    slot: torch.Tensor  #: (B,) int64
-    params: torch.Tensor  #: (B, K * P)
-    reward: torch.Tensor
-    next_obs: torch.Tensor
-    done: torch.Tensor  #: 1 where the episode terminated (truncation bootstraps)
-    next_mask: torch.Tensor  #: (B, K) bool
-
-
-class ParamReplay:
-    """FIFO replay of parameterised transitions (saved with checkpoints as tensors)."""
-
-    FIELDS = ("obs", "slot", "params", "reward", "next_obs", "done", "mask", "next_mask")
-
-    def __init__(self, obs_dim: int, n_slots: int, n_params: int, size: int) -> None:
-        self.size = int(size)
-        self.obs = np.zeros((self.size, obs_dim), np.float32)
-        self.next_obs = np.zeros((self.size, obs_dim), np.float32)
-        self.slot = np.zeros(self.size, np.int64)
-        self.params = np.zeros((self.size, n_slots * n_params), np.float32)
-        self.reward = np.zeros(self.size, np.float32)
-        self.done = np.zeros(self.size, np.float32)
-        self.mask = np.ones((self.size, n_slots), bool)
-        self.next_mask = np.ones((self.size, n_slots), bool)
-        self.ptr, self.full = 0, False
-
-    def __len__(self) -> int:
-        return self.size if self.full else self.ptr
-
-    def add(self, t: ParamTransition) -> None:
-        i = self.ptr
-        self.obs[i], self.next_obs[i] = t.obs, t.next_obs
-        self.slot[i], self.params[i] = int(t.slot), np.asarray(t.params, np.float32).reshape(-1)
-        self.reward[i], self.done[i] = t.reward, float(t.terminated)
-        self.mask[i] = True if t.mask is None else np.asarray(t.mask, bool)
-        self.next_mask[i] = True if t.next_mask is None else np.asarray(t.next_mask, bool)
-        self.ptr = (i + 1) % self.size
-        self.full = self.full or self.ptr == 0
-
-    def sample(self, n: int, rng: np.random.Generator, device: torch.device) -> ParamBatch:
-        idx = rng.integers(0, len(self), size=n)
-        f = lambda a: torch.as_tensor(a[idx], device=device)  # noqa: E731
-        return ParamBatch(f(self.obs), f(self.slot), f(self.params), f(self.reward), f(self.next_obs), f(self.done),
-                          f(self.next_mask))
-
-    def state(self) -> dict[str, Any]:
-        n = len(self)
-        return {**{k: torch.from_numpy(getattr(self, k)[:n].copy()) for k in self.FIELDS},
-                "ptr": self.ptr, "full": self.full}
-
-    def load(self, st: dict[str, Any]) -> None:
-        n, ptr, full = len(st["reward"]), int(st["ptr"]), bool(st["full"])
-        if n > self.size or not 0 <= ptr < self.size or n != (self.size if full else ptr):
-            raise ValueError(f"replay buffer of {n} rows, ptr {ptr}, full {full} does not fit a buffer of {self.size}")
-        for k in self.FIELDS:
-            getattr(self, k)[:n] = as_numpy(st[k])
-        self.ptr, self.full = ptr, full
-
-
 class PDQNAgent(ParamAgent):
     name = "pdqn"
     config_class: type = PDQNConfig
@@ -247,7 +187,7 @@ class PDQNAgent(ParamAgent):
         self.param_t.load_state_dict(self.param.state_dict())
         self.opt_q = adam(self.q.parameters(), c.lr_q)
         self.opt_p = adam(self.param.parameters(), c.lr_params)
-        self.buffer = ParamReplay(obs_dim, self.n_slots, self.n_params, c.buffer_size)
+        self.buffer = ParamReplayBuffer(obs_dim, self.n_slots, self.n_params, c.buffer_size)
         self.episodes = 0
         self.n_updates = 0
         self._ou = np.zeros(KP)  # the OU process of every slot's parameters (never reset, as the authors')
