@@ -28,7 +28,7 @@ class ParamTransition(NamedTuple):
 
     obs: np.ndarray
     slot: int
-    params: np.ndarray  #: (K, P), all slots' parameters as the agent output them (in [-1, 1])
+    params: np.ndarray  #: (K, P), all slots' parameters as the agent output them (the view clips them into [-1, 1])
     reward: float  #: the view's reward (the env's minus the violation penalty)
     next_obs: np.ndarray
     terminated: bool
