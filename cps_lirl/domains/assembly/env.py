@@ -122,7 +122,6 @@ import json
 import logging
 import re
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -131,6 +130,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
+from cps_lirl.domains.assembly.records import EpisodeTotals, OperationRecord
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario, parse_scenario
 from cps_lirl.domains.assembly.spec import TRAJECTORY_DECODES, AssemblySpec, AssemblyState, TrajectoryLimits
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
@@ -140,54 +140,6 @@ from cps_lirl.logic.spec import HybridAction
 from cps_lirl.paths import scenario_file
 
 log = logging.getLogger(__name__)
-
-
-@dataclass
-class EpisodeTotals:
-    """What an episode accumulates (reset with the episode); energies in J, times in s."""
-
-    energy: float = 0.0  #: everything: operations, holding, dwell, less what breakdowns refunded
-    ops_energy: float = 0.0  #: the operations' motions (and machines)
-    hold_energy: float = 0.0  #: idle workcells holding their pose
-    dwell_energy: float = 0.0  #: holding during process dwell (time noise)
-    dwell_time: float = 0.0
-    refund: float = 0.0  #: this step's energy of interrupted operations that was not drawn
-    breakdowns: int = 0
-    scheduled_breakdowns: int = 0
-    repair_time: float = 0.0
-    steps: int = 0
-    ret: float = 0.0  #: the episode's return so far
-    last_c: float = 0.0  #: the schedule's end time at the last step (the makespan reward's reference)
-
-
-@dataclass
-class OperationRecord:
-    """One executed operation, as the env ran it (what :meth:`AssemblyEnv.export_record` writes out).
-
-    ``end`` is the breakdown time for an interrupted operation, whose energy up to then is ``energy_partial``.
-    """
-
-    job: int
-    op: int
-    robot: int  #: the workcell
-    start: float
-    end: float
-    energy: float  #: the motion's energy (J)
-    x: np.ndarray  #: the executed trajectory parameters
-    pose_from: int  #: the pose the arm(s) started from
-    motion_duration: float
-    dwell: float = 0.0  #: process dwell after the motion (time noise)
-    dwell_power: float = 0.0
-    energy_dwell: float = 0.0
-    interrupted: bool = False
-    energy_parts: dict[str, float] | None = None  #: multi-arm workcells: arms, wait, machine
-    energy_partial: float | None = None  #: an interrupted operation's energy up to its breakdown
-    repair_until: float | None = None  #: an interrupted operation: when its workcell is repaired
-
-    @property
-    def energy_total(self) -> float:
-        """The energy the operation drew: motion plus dwell, or up to its breakdown."""
-        return self.energy_partial if self.energy_partial is not None else self.energy + self.energy_dwell
 
 
 # ------------------------------------------------------------------------------------------------

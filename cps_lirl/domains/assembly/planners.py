@@ -52,7 +52,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.agents.policies import Policy
-from cps_lirl.domains.assembly.env import OperationRecord
+from cps_lirl.domains.assembly.records import OperationRecord
 from cps_lirl.domains.assembly.scenario import N_OPS
 from cps_lirl.domains.assembly.schedule import SETUPS, Plan, solve_schedule
 from cps_lirl.errors import ConfigError
