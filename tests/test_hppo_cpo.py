@@ -9,7 +9,8 @@ import torch
 from scipy.optimize import minimize
 
 from cps_lirl.agents.cpo import CPOAgent, Trial, conjugate_gradient, cpo_direction, hybrid_kl, line_search
-from cps_lirl.agents.hppo import HPPOAgent, Rollout, clipped_surrogate, gae
+from cps_lirl.agents.base import gae
+from cps_lirl.agents.hppo import HPPOAgent, Rollout, clipped_surrogate
 from cps_lirl.agents.param import ParamTransition
 from cps_lirl.registry import AGENTS
 

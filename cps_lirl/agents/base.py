@@ -20,7 +20,7 @@ from cps_lirl.io import atomic_write_bytes
 from cps_lirl.options import validate
 
 __all__ = ["START_LIMIT", "Agent", "ReplayBatch", "ReplayBuffer", "Transition", "adam", "config_from_options",
-           "init_output_layer", "mlp", "soft_update", "start_output_layer"]
+           "gae", "init_output_layer", "mlp", "soft_update", "start_output_layer"]
 
 
 class ReplayBatch(NamedTuple):
@@ -207,3 +207,19 @@ class Agent(abc.ABC):
                             f"{first})") from None
         check_optimisers(path, self)
         decode_rng(path, self.rng, ck["rng"])
+
+
+def gae(signal: np.ndarray, v: np.ndarray, v_next: np.ndarray, terminated: np.ndarray, gamma: float,
+        lam: float) -> np.ndarray:
+    """GAE(lambda) advantages of one trajectory, column by column (``signal``, ``v``, ``v_next``: ``(T, C)``).
+
+    A terminal step does not bootstrap; the last step of a cut (truncated or open) trajectory bootstraps from
+    ``v_next``; the recursion does not cross the trajectory's end.
+    """
+    adv = np.zeros_like(signal)
+    last = np.zeros(signal.shape[1], dtype=signal.dtype)
+    for i in reversed(range(len(signal))):
+        delta = signal[i] + gamma * v_next[i] * (1.0 - terminated[i]) - v[i]
+        last = delta + gamma * lam * (0.0 if i == len(signal) - 1 else 1.0) * last
+        adv[i] = last
+    return adv

@@ -36,7 +36,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import adam, config_from_options, mlp
+from cps_lirl.agents.base import adam, config_from_options, gae, mlp
 from cps_lirl.agents.checkpoint import as_numpy
 from cps_lirl.agents.param import ParamAgent, ParamTransition, param_action
 from cps_lirl.options import option
@@ -130,22 +130,6 @@ def clipped_surrogate(logp: torch.Tensor, logp_old: torch.Tensor, adv: torch.Ten
     logp_old)``."""
     ratio = (logp - logp_old).exp()
     return -torch.min(ratio * adv, ratio.clamp(1.0 - clip, 1.0 + clip) * adv).mean()
-
-
-def gae(signal: np.ndarray, v: np.ndarray, v_next: np.ndarray, terminated: np.ndarray, gamma: float,
-        lam: float) -> np.ndarray:
-    """GAE(lambda) advantages of one trajectory, column by column (``signal``, ``v``, ``v_next``: ``(T, C)``).
-
-    A terminal step does not bootstrap; the last step of a cut (truncated or open) trajectory bootstraps from
-    ``v_next``; the recursion does not cross the trajectory's end.
-    """
-    adv = np.zeros_like(signal)
-    last = np.zeros(signal.shape[1], dtype=signal.dtype)
-    for i in reversed(range(len(signal))):
-        delta = signal[i] + gamma * v_next[i] * (1.0 - terminated[i]) - v[i]
-        last = delta + gamma * lam * (0.0 if i == len(signal) - 1 else 1.0) * last
-        adv[i] = last
-    return adv
 
 
 class Rollout(NamedTuple):

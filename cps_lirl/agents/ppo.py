@@ -18,7 +18,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from cps_lirl.agents.base import Agent, Transition, adam, config_from_options, init_output_layer, mlp, start_output_layer
+from cps_lirl.agents.base import (Agent, Transition, adam, config_from_options, gae, init_output_layer, mlp,
+                                  start_output_layer)
 from cps_lirl.agents.checkpoint import decode_pending, encode_pending
 from cps_lirl.options import option
 
@@ -110,13 +111,7 @@ class PPOAgent(Agent):
             with torch.no_grad():
                 v = self.v(torch.as_tensor(o, device=self.device)).squeeze(-1).cpu().numpy()
                 v2 = self.v(torch.as_tensor(o2, device=self.device)).squeeze(-1).cpu().numpy()
-            a = np.zeros_like(r)
-            last = 0.0
-            for i in reversed(range(len(traj))):
-                delta = r[i] + c.gamma * v2[i] * (1 - term[i]) - v[i]
-                cont = 0.0 if i == len(traj) - 1 else 1.0
-                last = delta + c.gamma * c.gae_lambda * cont * last
-                a[i] = last
+            a = gae(r[:, None], v[:, None], v2[:, None], term[:, None], c.gamma, c.gae_lambda)[:, 0]
             obs.append(o)
             z.append(np.stack([t.latent for t in traj]))
             adv.append(a)
