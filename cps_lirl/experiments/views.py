@@ -29,10 +29,11 @@ def make_agent_env(scenario: str, agent: str, alpha: float | None = None, **opti
     """The env ``agent`` trains and is evaluated on: the scenario's env, or its parameterised view in raw mode
     (a scenario whose env is natively parameterised, such as Platform, as it is)."""
     native = getattr(load_entry(SCENARIOS.entry(scenario).target), "action_view", "latent") == PARAMETERISED
-    if native != acts_on_slots(agent) and native:
+    slots = acts_on_slots(agent)
+    if native and not slots:
         raise ConfigError(f"scenario {scenario!r}", "agent", f"is {agent!r}, which acts on a projected latent; this "
                           "scenario has parameterised actions only", sorted(a for a in AGENTS.names() if acts_on_slots(a)))
-    if native or not acts_on_slots(agent):
+    if native or not slots:
         return make_env(scenario, alpha, **options)
     if options.get("projection", "raw") != "raw":
         raise ConfigError(f"agent {agent!r}", "projection", f"is {options['projection']!r}: this baseline acts on "
