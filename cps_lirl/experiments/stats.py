@@ -12,7 +12,7 @@ The aggregate follows rliable's definitions (Agarwal et al. 2021, ``rliable/metr
   X's and Y's runs independently per task.
 
 rliable itself is not used: rliable 1.2.0 needs ``arch<8``, and arch 7.2 does not import beside pandas 3
-(``deprecate_kwarg() missing 1 required positional argument``), so the two functions below are ours,
+(``deprecate_kwarg() missing 1 required positional argument``), so the functions below are ours,
 written from those definitions. Same inputs and seed, same numbers.
 """
 
@@ -117,5 +117,39 @@ def stratified_bootstrap_poi(x: np.ndarray, y: np.ndarray, reps: int = 2000, con
     return Interval(probability_of_improvement(x, y), float(lo), float(hi))
 
 
-__all__ = ["Interval", "MeanCI", "iqm", "normalise", "probability_of_improvement", "stratified_bootstrap_iqm",
-           "stratified_bootstrap_poi", "t_ci"]
+class Profile(NamedTuple):
+    """A performance profile: per threshold ``taus[k]`` the fraction of runs above it, with its band."""
+
+    taus: np.ndarray
+    fraction: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+
+
+def score_distribution(scores: np.ndarray, taus: Sequence[float]) -> np.ndarray:
+    """Per ``tau`` the fraction of all entries of ``scores`` (runs x tasks pooled) strictly above it
+    (rliable's ``run_score_deviation`` at each ``tau``)."""
+    x = np.asarray(scores, dtype=float).reshape(-1)
+    t = np.asarray(taus, dtype=float).reshape(-1)
+    return (x[None, :] > t[:, None]).mean(axis=1)
+
+
+def performance_profile(scores: np.ndarray, taus: Sequence[float], reps: int = 2000, confidence: float = 0.95,
+                        seed: int = 0) -> Profile:
+    """:func:`score_distribution` of ``scores`` (runs x tasks) with per-``tau`` percentile intervals of a
+    stratified bootstrap (our own implementation of rliable's ``create_performance_profile(score_dict, tau_list)``
+    with its defaults; see the module docstring)."""
+    scores = np.asarray(scores, dtype=float)
+    if scores.ndim != 2 or scores.size == 0:
+        raise ValueError(f"scores must be a non-empty runs x tasks matrix, got shape {scores.shape}")
+    t = np.asarray(taus, dtype=float).reshape(-1)
+    rng = np.random.default_rng(seed)
+    boot = _resample(rng, scores, reps).reshape(reps, -1)
+    fractions = np.stack([(boot > tau).mean(axis=1) for tau in t], axis=1)  # reps x taus
+    a = (1 - confidence) / 2 * 100
+    lo, hi = np.percentile(fractions, [a, 100 - a], axis=0)
+    return Profile(t, score_distribution(scores, t), lo, hi)
+
+
+__all__ = ["Interval", "MeanCI", "Profile", "iqm", "normalise", "performance_profile", "probability_of_improvement",
+           "score_distribution", "stratified_bootstrap_iqm", "stratified_bootstrap_poi", "t_ci"]
