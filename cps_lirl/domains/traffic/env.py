@@ -170,6 +170,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
         self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
         self.app_flat = np.concatenate(self.app_ix)  # every intersection's approach lanes, one after another
+        self.app_lanes = [lanes[k] for k in self.app_flat]  # the same, by lane id (a lane in two is counted twice)
         self.traffic_signals = [TrafficSignal(tid, tab, app, inc, out) for tid, tab, app, inc, out in
                                 zip(self.possible_agents, self.tables, self.app_ix, self.in_ix, self.out_ix)]
         self._app_pad = np.full((len(self.app_ix), self.L), -1, dtype=np.int64)
@@ -191,6 +192,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._running = False
         self.np_random = np.random.default_rng()
         self.signal_log: list[tuple[int, list[str]]] = []
+        self._series: list[tuple[int, int, float, float, float, float]] = []
         self.last_metrics: dict[str, float] = {}
         self.now = 0
 
@@ -229,6 +231,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._get_count = getattr(lib, "lane_getLastStepVehicleNumber", ls.lane.getLastStepVehicleNumber)
         self._get_state = getattr(lib, "trafficlight_getRedYellowGreenState", ls.trafficlight.getRedYellowGreenState)
         self._get_next_switch = getattr(lib, "trafficlight_getNextSwitch", ls.trafficlight.getNextSwitch)
+        self._get_wait = getattr(lib, "lane_getWaitingTime", ls.lane.getWaitingTime)
+        self._get_vehicles = getattr(lib, "vehicle_getIDCount", ls.vehicle.getIDCount)
         if self.signals == "actuated":
             for tid in self.possible_agents:
                 ls.trafficlight.setProgram(tid, "actuated")
@@ -286,8 +290,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                 self.monitor.observe_run(t, states, end - t)
                 self.signal_log.extend((u, states) for u in range(t, end))
                 if t % QUEUE_SAMPLE_S == 0:
-                    halt = np.fromiter(map(self._get_halt, self.lanes), float, len(self.lanes))
-                    self._queue_samples.append(float(halt[self.app_flat].sum()) / len(self.app_ix))
+                    self._sample(t)
                 w = time.perf_counter()
                 if end == t + 1:
                     ls.simulationStep()
@@ -300,6 +303,17 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                 raise
             self._stop()
             raise SumoRunError(f"SUMO failed at t={t} s on {self.net_path.name}: {e}") from None
+
+    def _sample(self, t: int) -> None:
+        """The ``QUEUE_SAMPLE_S`` sample at ``t`` (before the step from ``t``): the ``queue`` metric's halting
+        vehicles per intersection and a ``timeseries.csv`` row (read-only getters: the simulation is unchanged)."""
+        app = self.app_lanes
+        halt = float(sum(map(self._get_halt, app)))
+        cnt = float(sum(map(self._get_count, app)))
+        wait = float(sum(map(self._get_wait, app)))
+        self._queue_samples.append(halt / len(self.app_ix))
+        self._series.append((t, int(self._get_vehicles()), cnt, halt, halt / len(self.app_ix),
+                             wait / cnt if cnt > 0 else 0.0))
 
     # -- state ------------------------------------------------------------------------------------------
     def decision_state(self, agent: str | None = None) -> SignalState:
@@ -367,6 +381,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             sig.reset()
         self._next_set = 0
         self._queue_samples: list[float] = []
+        self._series: list[tuple[int, int, float, float, float, float]] = []  #: timeseries.csv rows
         self._return = 0.0
         self._decisions = 0
         self.signal_log = []
@@ -499,7 +514,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
 
     # -- record ------------------------------------------------------------------------------------------
     def export_record(self, directory: str | Path) -> list[Path]:
-        """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json`` and the network."""
+        """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json``, the network and
+        ``timeseries.csv``: every ``QUEUE_SAMPLE_S`` s ``time`` [s], ``vehicles`` in the network, ``approach_vehicles``
+        and ``halting`` (speed < 0.1 m/s) on the intersections' approach lanes, ``queue`` = halting / intersections
+        (the samples the ``queue`` metric averages) and ``mean_waiting_s`` = the approach lanes' summed current
+        waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none)."""
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         ids = self.possible_agents
@@ -519,7 +538,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         shutil.copyfile(self.net_path, tmp)
         p3 = directory / self.net_path.name
         os.replace(tmp, p3)
-        return [p1, p2, p3]
+        rows = ["time,vehicles,approach_vehicles,halting,queue,mean_waiting_s"]
+        rows.extend(f"{t},{v},{c:g},{h:g},{q:.6g},{w:.6g}" for t, v, c, h, q, w in self._series)
+        p4 = atomic_write_text(directory / "timeseries.csv", "\n".join(rows) + "\n")
+        return [p1, p2, p3, p4]
 
 
 class TrafficGymEnv(gym.Env):
