@@ -7,7 +7,10 @@ A *method* is a learning agent (a name in ``AGENTS``: trained for its episode bu
 evaluated) or a named policy (``POLICIES``: evaluated). A policy of another domain than a scenario's is
 skipped there with one logged line. A *cell* is one (method, scenario, setting, seed); its evaluation episodes
 use the seeds ``EVAL_SEED + 1000 * seed + i``, the same for every method. The ``random`` policy is a
-reference cell on every scenario even when it is not among the methods (the normalised score's 0).
+reference cell on every scenario even when it is not among the methods (the normalised score's 0), and so is
+the domain's best-known reference (the 1: assembly ``cpsat-ref`` with a 10 s time limit, evgrid
+``session-bound``, the upper bound of every evaluation day, traffic ``max-pressure``;
+:data:`~cps_lirl.experiments.compare_tables.REFERENCES`) unless ``references`` is off (``--no-reference``).
 
 The setting axis (``--axis KEY=V1,V2``) is ``alpha`` (the trade-off weight) or an env option; it applies to
 the scenarios whose options have that key, the others run without it (one logged line each).
@@ -17,6 +20,11 @@ Layout of ``DIR``:
 * ``compare.json``: the configuration; ``cells/{cell}.json``: one file per finished cell (written atomically;
   a rerun skips it; a finished cell run with another budget is an error, not silently reused);
 * ``runs/{cell}/``: the learners' run directories (a killed learner resumes from its checkpoint);
+* ``exports/{cell}/``: the checkable record of the cell's first evaluation episode (``evaluate(..., export=)``:
+  assembly schedule, traffic signal states, evgrid charging and feeder logs) with its ``evaluation.json``;
+  written before the cell file, so a finished cell has it (the cell file names it under ``export``). The
+  export is not part of a cell's identity (what a rerun compares: budget, evaluation episodes, options,
+  env options, setting);
 * ``results.csv``: tidy, one row per cell, phase and metric (method, scenario, domain, seed, setting, phase,
   metric, value); ``train`` rows are the mean over the final 10 % of the training episodes (at least one),
   except ``violations_per_1k_steps`` (over all of them), ``eval`` rows the mean over the evaluation episodes;
@@ -40,11 +48,12 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.compare_tables import (REFERENCE, VIOL_KEY, aggregate, domain_metric, write_aggregate,
-                                                 write_tables)
+from cps_lirl.experiments.compare_tables import (BOUND, REFERENCE, VIOL_KEY, aggregate, domain_metric, reference_of,
+                                                 write_aggregate, write_tables)
 from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.ray_backend import check_backend
 from cps_lirl.experiments.report import write_report
-from cps_lirl.experiments.run import RunConfig, evaluate, train
+from cps_lirl.experiments.run import EvalResult, RunConfig, build_env, evaluate, train
 from cps_lirl.experiments.rundir import iter_rows
 from cps_lirl.io import atomic_write_csv, atomic_write_json
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
@@ -91,6 +100,14 @@ class CompareConfig:
     """torch threads of each learner cell."""
     checkpoint_every: int = 10
     """Learners: episodes between checkpoints (what a killed cell resumes from)."""
+    backend: str = "local"
+    """Where the cells run: ``local`` (this process, or ``jobs`` local processes) or ``ray`` (Ray tasks:
+    :mod:`cps_lirl.experiments.ray_backend`)."""
+    address: str | None = None
+    """``ray``: the cluster, ``auto`` / ``HOST:PORT`` / ``ray://HOST:PORT``; None: a local Ray instance of
+    ``jobs`` CPUs."""
+    references: bool = True
+    """Run each domain's best-known reference as the normalised score's 1 (False: the best method measured)."""
 
     def method(self, name: str) -> MethodConfig:
         return next(m for m in self.methods if m.name == name)
@@ -138,6 +155,8 @@ def load_toml(path: str | Path) -> dict[str, Any]:
         episodes = 20          # default budget of the learners
         eval_episodes = 3
         jobs = 2
+        backend = "ray"        # optional: the cells as Ray tasks
+        address = "auto"       # optional: the Ray cluster (none: a local instance of `jobs` CPUs)
         axis = {alpha = [0.1, 0.9]}
         [env_options."evgrid/default"]
         horizon = 24
@@ -157,7 +176,7 @@ def load_toml(path: str | Path) -> dict[str, Any]:
     except tomllib.TOMLDecodeError as e:
         raise UserError(f"--config {p}: not valid TOML ({e})") from None
     known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "jobs",
-             "torch_threads", "checkpoint_every"}
+             "torch_threads", "checkpoint_every", "backend", "address", "references"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ConfigError(f"compare file {p}", unknown[0], "is not a key", sorted(known))
@@ -207,6 +226,7 @@ def validate(cfg: CompareConfig) -> None:
         raise ConfigError(where, "scenarios", f"names a scenario twice ({cfg.scenarios})", "distinct names")
     for name in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every"):
         _positive(where, name, getattr(cfg, name))
+    check_backend(where, cfg.backend, cfg.address)
     for m in cfg.methods:
         if m.name in AGENTS:
             if m.episodes is not None:
@@ -283,14 +303,36 @@ def applies(method: str, scenario: str) -> bool:
     return not d or d == domain_of(scenario)
 
 
+def reference_cells(cfg: CompareConfig, scenario: str) -> list[str]:
+    """The reference methods the comparison adds on ``scenario`` (not among its methods): ``random`` (the 0) and,
+    with ``references`` on, the domain's best-known reference (the 1, :data:`compare_tables.REFERENCES`)."""
+    if not isinstance(cfg.references, bool):
+        raise ConfigError("compare", "references", f"is {cfg.references!r}", ["true", "false"])
+    names = [m.name for m in cfg.methods]
+    ref = reference_of(domain_of(scenario)) if cfg.references else None
+    return [m for m in (REFERENCE, ref.name if ref else None) if m is not None and m not in names]
+
+
+def reference_options(method: str, scenario: str) -> dict[str, Any]:
+    """The options of a reference cell the comparison adds (``cpsat-ref``'s time limit, the bound's limits)."""
+    ref = reference_of(domain_of(scenario))
+    return dict(ref.options) if ref is not None and ref.name == method else {}
+
+
 def plan(cfg: CompareConfig, quiet: bool = False) -> list[tuple[str, str, str | None, Any, int]]:
-    """Every cell ``(method, scenario, setting key, setting value, seed)``; skips logged once each."""
+    """Every cell ``(method, scenario, setting key, setting value, seed)``, the reference cells after the methods
+    (:func:`reference_cells`); skips and added references logged once each."""
     cells = []
     methods = [m.name for m in cfg.methods]
-    if REFERENCE not in methods:
-        methods.append(REFERENCE)
-        if not quiet:
+    if not quiet:
+        if REFERENCE not in methods:
             log.info("compare: %r is not among the methods; run as the reference (score 0) on every scenario", REFERENCE)
+        added = {m: reference_options(m, s) for s in cfg.scenarios for m in reference_cells(cfg, s) if m != REFERENCE}
+        if added:
+            log.info("compare: best-known references (score 1) run as reference cells: %s",
+                     ", ".join(f"{m} {o}" if o else m for m, o in added.items()))
+        if not cfg.references:
+            log.info("compare: references off: 1 = the best method measured in this comparison on each task")
     for s in cfg.scenarios:
         settings: list[tuple[str | None, Any]] = [(None, None)]
         if cfg.axis is not None:
@@ -298,8 +340,8 @@ def plan(cfg: CompareConfig, quiet: bool = False) -> list[tuple[str, str, str | 
                 settings = [(cfg.axis[0], v) for v in cfg.axis[1]]
             elif not quiet:
                 log.info("compare: axis %r does not apply to %s (%s); run once without it", cfg.axis[0], s, domain_of(s))
-        for m in methods:
-            if not applies(m, s):
+        for m in methods + reference_cells(cfg, s):
+            if m in methods and not applies(m, s):
                 if not quiet:
                     log.info("compare: skip %s on %s (a policy of the %s domain; the scenario is %s)", m, s,
                              POLICIES.entry(m).domain, domain_of(s))
@@ -308,9 +350,32 @@ def plan(cfg: CompareConfig, quiet: bool = False) -> list[tuple[str, str, str | 
     return cells
 
 
+def bound_evaluation(scenario: str, episodes: int, seed: int, env_options: dict[str, Any],
+                     export: Path | None = None, rounds: int = 300, time_limit: float = 60.0) -> EvalResult:
+    """The ``session-bound`` reference cell: per evaluation episode ``i`` the env is reset with ``seed + i`` (the
+    day every method's cell of this seed is evaluated on) and its revenue is the session (Dantzig-Wolfe) upper
+    bound of that day (:func:`cps_lirl.domains.evgrid.bounds.session_bound`: no MILP, column generation for at
+    most ``rounds`` rounds or ``time_limit`` s, valid wherever it stops); no controller runs, so no violations."""
+    from cps_lirl.domains.evgrid.bounds import session_bound  # lazy: evgrid only
+
+    env = build_env(scenario, None, **env_options)
+    rows = []
+    for i in range(episodes):
+        env.reset(seed=seed + i)
+        sb = session_bound(env.unwrapped if hasattr(env, "unwrapped") else env, rounds=rounds, time_limit=time_limit)
+        rows.append({"revenue": sb.bound, "bound/master": sb.master, "bound/converged": float(sb.converged),
+                     "bound/rounds": float(sb.rounds), "bound/columns": float(sb.columns),
+                     "bound/solve_s": sb.solve_s, "steps": 0.0, "violations": 0.0})
+    res = EvalResult(scenario, scenario, BOUND, rows, [], {"seed": int(seed), "episodes": int(episodes), "alpha": None,
+                                                         "env_options": env_options})
+    if export is not None:
+        atomic_write_json(Path(export) / "evaluation.json", res.summary())
+    return res
+
+
 def _identity(cfg: CompareConfig, method: str, scenario: str, key: str | None, value: Any) -> dict[str, Any]:
     """What a finished cell must match to be reused."""
-    opts = cfg.method(method).options if method in [m.name for m in cfg.methods] else {}
+    opts = cfg.method(method).options if method in [m.name for m in cfg.methods] else reference_options(method, scenario)
     return {"episodes": cfg.budget(method), "eval_episodes": cfg.eval_episodes, "options": opts,
             "env_options": env_options_of(cfg, scenario), "setting": setting_label(key, value)}
 
@@ -357,6 +422,7 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
     elif key is not None:
         env_opts[key] = value
     eval_seed = EVAL_SEED + 1000 * seed
+    export = out / "exports" / name  # the first evaluation episode's record, written before the cell file
     train_m: dict[str, float] | None = None
     run_rel = None
     if method in AGENTS:
@@ -364,18 +430,22 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
                        env_options=env_opts, agent_options=dict(cfg.method(method).options),
                        checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads)
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
-        res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed)
+        res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed, export=export)
         train_m = train_metrics(run_dir)
         run_rel = str(run_dir.relative_to(out))
+    elif method == BOUND:
+        res = bound_evaluation(scenario, cfg.eval_episodes, eval_seed, env_opts, export,
+                               **reference_options(method, scenario))
     else:
-        popts = cfg.method(method).options if method in [m.name for m in cfg.methods] else {}
+        popts = cfg.method(method).options if method in [m.name for m in cfg.methods] else reference_options(method, scenario)
         res = evaluate(scenario, policy=method, episodes=cfg.eval_episodes, seed=eval_seed, alpha=alpha,
-                       env_options=env_opts, policy_options=dict(popts))
+                       env_options=env_opts, policy_options=dict(popts), export=export)
     eval_m = {**res.summary()["mean"], VIOL_KEY: _violation_rate(res.episodes)}
     row = {"method": method, "scenario": scenario, "domain": domain_of(scenario), "seed": seed,
-           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "policy",
-           "reference": method == REFERENCE and method not in [m.name for m in cfg.methods],
-           "identity": _identity(cfg, method, scenario, key, value), "run": run_rel, "eval_seed": eval_seed,
+           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "bound" if method == BOUND else "policy",
+           "reference": method in reference_cells(cfg, scenario),
+           "identity": _identity(cfg, method, scenario, key, value), "run": run_rel,
+           "export": str(export.relative_to(out)), "eval_seed": eval_seed,
            "wall_s": time.perf_counter() - t0, "train": train_m, "eval": eval_m}
     atomic_write_json(out / "cells" / f"{name}.json", row)
     return row
@@ -430,7 +500,7 @@ def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> d
 
     try:
         run_cells(todo, cfg.jobs, lambda *c: run_cell(out, cfg, *c), _cell_in_child, (str(out), cfg.to_dict()), done,
-                  bar, cell_name)
+                  bar, cell_name, backend=cfg.backend, address=cfg.address, out=out)
     finally:
         if bar is not None:
             bar.close()
@@ -456,13 +526,17 @@ def tidy_rows(cells: list[dict[str, Any]]) -> list[tuple]:
     return rows
 
 
-def summarise(out: str | Path) -> dict[str, Path]:
-    """``results.csv``, the tables, the aggregate and ``report.html`` from the cell files; their paths."""
+def summarise(out: str | Path, references: bool | None = None) -> dict[str, Path]:
+    """``results.csv``, the tables, the aggregate and ``report.html`` from the cell files; their paths.
+    ``references``: whether the reference cells give the normalised score's 1 (None: as ``compare.json`` says)."""
     out = Path(out)
     cells = load_cells(out)
     if not cells:
         raise ConfigError("compare", "out", f"{out} has no finished cells", "a comparison directory")
-    agg = aggregate(cells)
+    if references is None:
+        saved = json.loads((out / "compare.json").read_text()) if (out / "compare.json").is_file() else {}
+        references = bool(saved.get("references", True))
+    agg = aggregate(cells, references=references)
     paths = {"results": atomic_write_csv(out / "results.csv", RESULT_COLUMNS, tidy_rows(cells))}
     paths.update(write_tables(out, cells))
     paths.update(write_aggregate(out, agg))
