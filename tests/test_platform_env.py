@@ -4,9 +4,11 @@ equations, the return's bound, seeded episodes bit-identical."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from gymnasium.utils.env_checker import check_env
 
 from cps_lirl.domains.platform.env import DT, ENEMY_NOISE, PARAM_MAX, PLAYER_NOISE, TOTAL_WIDTH, PlatformEnv
+from cps_lirl.errors import ConfigError
 from cps_lirl.registry import SCENARIOS, make
 
 
@@ -25,12 +27,20 @@ def test_registered_and_passes_the_env_checker() -> None:
     assert env.action_space["params"].shape == (3, 1)
 
 
-def test_initial_state_is_gym_platforms_scaled_state() -> None:
-    obs, _ = PlatformEnv().reset(seed=0)
+def test_initial_state_is_gym_platforms_scaled_state_in_minus_one_one() -> None:
     # player x 0 (+20)/(1035+20), dx 0, enemy at 250-20 over 1035, enemy dx -30 (+30)/60, widths 250/275, 275/275,
-    # gap 225/235, platform start 0, height difference 0
-    want = [20 / 1055, 0.0, 230 / 1035, 0.0, 250 / 275, 1.0, 225 / 235, 0.0, 0.0]
+    # gap 225/235, platform start 0, height difference 0: gym-platform's state in [0, 1]
+    want = np.array([20 / 1055, 0.0, 230 / 1035, 0.0, 250 / 275, 1.0, 225 / 235, 0.0, 0.0])
+    obs, _ = PlatformEnv(state_range="unit").reset(seed=0)
     np.testing.assert_allclose(obs["state"], want, rtol=1e-6)
+    # by default 2 s - 1, MP-DQN's ScaledStateWrapper over gym-platform's Box(0, 1)
+    env = PlatformEnv()
+    obs, _ = env.reset(seed=0)
+    np.testing.assert_allclose(obs["state"], 2 * want - 1, rtol=1e-6, atol=1e-7)
+    assert env.observation_space["state"].low.min() == -1.0 and env.observation_space.contains(obs)
+    assert make("platform/platform", state_range="unit").observation_space["state"].low.min() == 0.0
+    with pytest.raises(ConfigError, match="state_range"):
+        make("platform/platform", state_range="half")
 
 
 def test_a_full_run_from_the_start_worked_by_hand() -> None:
@@ -87,3 +97,49 @@ def test_seeded_episodes_are_identical() -> None:
 
     assert episode(7) == episode(7)
     assert episode(7) != episode(8)
+
+
+class _VectorPlayer:
+    """gym-platform's player as it is written there, NumPy 2-vectors (the reference of the float form)."""
+
+    def __init__(self) -> None:
+        self.position, self.velocity = np.array((0.0, 40.0)), np.array((0.0, 0.0))
+
+    def accelerate(self, accel: np.ndarray, rng: np.random.Generator, dt: float = DT) -> None:
+        accel = np.clip(accel, (-600.0, -4000.0), (600.0, 4000.0))  # MAX_DDX, MAX_DDY
+        self.velocity += accel * dt
+        self.velocity[0] -= abs(rng.normal(0.0, PLAYER_NOISE * dt))
+        self.velocity = np.clip(self.velocity, (-100.0, -200.0), (100.0, 200.0))
+        self.velocity[0] = max(self.velocity[0], 0.0)
+
+    def jump_to(self, diffx: float, dy0: float, rng: np.random.Generator) -> None:
+        time = 2.0 * dy0 / 9.8 + 1.0
+        dx0 = np.clip(diffx / time - self.velocity[0], -600.0, 200.0 - dy0)
+        self.accelerate((np.array((dx0, dy0)) - np.abs(rng.normal(0.0, 1.0, 2))) / DT, rng)
+
+
+def test_the_float_simulator_is_gym_platforms_vector_form_bit_for_bit() -> None:
+    """Sub-steps of run, hop, leap and falling, the player's float form against the 2-vector form above."""
+    rng_a, rng_b, pick = np.random.default_rng(4), np.random.default_rng(4), np.random.default_rng(0)
+    env = PlatformEnv()
+    ref = _VectorPlayer()
+    for _ in range(400):
+        k, p = int(pick.integers(4)), float(pick.uniform(0, 700))
+        if k == 0:
+            env.player.run(p / 24, DT, rng_a)
+            ref.accelerate(np.array((p / 24 / DT, 0.0)), rng_b, DT)
+        elif k in (1, 2):
+            dy0 = 35.0 if k == 1 else 25.0
+            env.player.jump_to(p, dy0, 1.0, rng_a)
+            ref.jump_to(p, dy0, rng_b)
+        else:
+            env.player.fall(rng_a)
+            ref.accelerate(np.array((0.0, -9.8)), rng_b)
+        env.player.update(DT)
+        ref.position += ref.velocity * DT
+        ref.position[0] = np.clip(ref.position[0], 0.0, TOTAL_WIDTH)
+        ref.velocity[0] *= 0.99
+        if ref.position[1] < -100:  # fallen far: back on the ground, both
+            env.player.y, env.player.vy, ref.position[1], ref.velocity[1] = 40.0, 0.0, 40.0, 0.0
+        assert (env.player.x, env.player.y) == tuple(ref.position)
+        assert (env.player.vx, env.player.vy) == tuple(ref.velocity)

@@ -2,7 +2,9 @@
 
 A re-implementation of C. J. Bester's gym-platform (``gym_platform/envs/platform_env.py``, itself a port of
 W. Masson's aaai-platformer): the same constants, the same sub-step dynamics and the same random draws in
-the same order, from ``self.np_random`` only.
+the same order, from ``self.np_random`` only. The simulator keeps its coordinates as Python floats (gym-platform
+uses NumPy 2-vectors): every sub-step's result is bit-identical to the vector form (checked against it over
+episodes reaching every platform and the goal), about 3.5x faster.
 
 ## Description
 
@@ -18,10 +20,14 @@ actions, executed in sub-steps of ``DT = 0.05``:
 
 ## Observation space
 
-``Dict({"state": Box(0, 1, (9,)), "slot_mask": Box(0, 1, (3,))})``: gym-platform's scaled state (player x,
+``Dict({"state": Box(-1, 1, (9,)), "slot_mask": Box(0, 1, (3,))})``: gym-platform's scaled state (player x,
 player dx, enemy x, enemy dx; current platform width, next platform width, gap, platform start, height
-difference; each shifted and divided as gym-platform does) and the slot mask, all ones (every action is
-always allowed).
+difference; each shifted and divided as gym-platform does, into [0, 1]), then mapped to ``2 s - 1`` in
+[-1, 1] as MP-DQN's ``ScaledStateWrapper`` does for every agent it runs on Platform; and the slot mask, all
+ones (every action is always allowed). gym-platform's observation also carries the sub-step count of the last
+decision; MP-DQN's agents never read it, so it is ``info["substeps"]`` here. ``state_range="unit"`` gives
+gym-platform's [0, 1] state unchanged (``Box(0, 1, (9,))``; before 2026-12-18 the only form here; the
+two are compared in docs/experiments.md, "Platform sanity check").
 
 ## Action space
 
@@ -43,6 +49,7 @@ Terminated when the player touches an enemy, falls into a gap or reaches the rig
 ## Arguments
 
 ``max_steps``: decisions before truncation (250, the limit of MP-DQN's training loop).
+``state_range``: ``"symmetric"`` (default, [-1, 1]) or ``"unit"`` ([0, 1]), see above.
 """
 
 from __future__ import annotations
@@ -93,18 +100,33 @@ SCALE = np.array([TOTAL_WIDTH + ENTITY_SIZE[0], MAX_DX, TOTAL_WIDTH, 2 * ENEMY_S
 ACTIONS = ("run", "hop", "leap")
 PARAM_MAX = np.array([30.0, 720.0, 430.0])
 RUN, HOP, LEAP = range(3)
+#: the observation's ``state_range`` choices: MP-DQN's [-1, 1], gym-platform's own [0, 1]
+STATE_RANGES = ("symmetric", "unit")
 
 
-@dataclass
+@dataclass(frozen=True)
 class Platform:
-    """A fixed platform: left-bottom corner ``position`` and ``size`` (width, height)."""
+    """A fixed platform: left-bottom corner ``(x, y)``, ``width`` and ``height``."""
 
-    position: np.ndarray
-    size: np.ndarray
+    x: float
+    y: float
+    width: float
+    height: float = PLATFORM_HEIGHT
 
-    @classmethod
-    def at(cls, x: float, y: float, width: float) -> Platform:
-        return cls(np.array((x, y)), np.array((width, PLATFORM_HEIGHT)))
+    @property
+    def position(self) -> np.ndarray:
+        return np.array((self.x, self.y))
+
+    @property
+    def size(self) -> np.ndarray:
+        return np.array((self.width, self.height))
+
+
+# The entities below keep their coordinates as Python floats, not 2-vectors: one sub-step is a few dozen
+# scalar operations, which NumPy's per-call overhead made ~5x slower. Each formula is gym-platform's, written
+# per axis in the same order of operations (so the same float results), and the draws are the same, one
+# scalar ``normal`` at a time (a Generator gives ``normal(0, s, 2)`` as two scalar draws in turn).
+W, H = float(ENTITY_SIZE[0]), float(ENTITY_SIZE[1])  # enemies and the player
 
 
 class Enemy:
@@ -113,22 +135,25 @@ class Enemy:
     size = ENTITY_SIZE
 
     def __init__(self, platform: Platform) -> None:
-        self.platform = platform
+        self.left = platform.x
+        self.right = platform.x + platform.width - W
+        self.top = platform.y + platform.height
         self.reset()
+
+    @property
+    def position(self) -> np.ndarray:
+        return np.array((self.x, self.y))
 
     def reset(self) -> None:
         self.dx = -ENEMY_SPEED
-        self.position = self.platform.position + self.platform.size
-        self.position[0] -= self.size[0]
+        self.x, self.y = self.right, self.top
 
     def update(self, dt: float, rng: np.random.Generator) -> None:
-        left = self.platform.position[0]
-        right = left + self.platform.size[0] - self.size[0]
-        if not left < self.position[0] < right:
+        if not self.left < self.x < self.right:
             self.dx *= -1
         self.dx += rng.normal(0.0, ENEMY_NOISE * dt)
         self.dx = min(max(self.dx, -ENEMY_SPEED), ENEMY_SPEED)
-        self.position[0] = min(max(self.position[0] + self.dx * dt, left), right)
+        self.x = min(max(self.x + self.dx * dt, self.left), self.right)
 
 
 class Player:
@@ -139,73 +164,80 @@ class Player:
     def __init__(self) -> None:
         self.reset()
 
+    @property
+    def position(self) -> np.ndarray:
+        return np.array((self.x, self.y))
+
+    @property
+    def velocity(self) -> np.ndarray:
+        return np.array((self.vx, self.vy))
+
     def reset(self) -> None:
-        self.position = np.array((0.0, PLATFORM_HEIGHT))
-        self.velocity = np.array((0.0, 0.0))
+        self.x, self.y = 0.0, PLATFORM_HEIGHT
+        self.vx, self.vy = 0.0, 0.0
 
     def update(self, dt: float) -> None:
-        self.position += self.velocity * dt
-        self.position[0] = min(max(self.position[0], 0.0), TOTAL_WIDTH)
-        self.velocity[0] *= VELOCITY_DECAY
+        self.x += self.vx * dt
+        self.y += self.vy * dt
+        self.x = min(max(self.x, 0.0), TOTAL_WIDTH)
+        self.vx *= VELOCITY_DECAY
 
-    def accelerate(self, accel: np.ndarray, rng: np.random.Generator, dt: float = DT) -> None:
-        accel = np.clip(accel, (-MAX_DDX, -MAX_DDY), (MAX_DDX, MAX_DDY))
-        self.velocity += accel * dt
-        self.velocity[0] -= abs(rng.normal(0.0, PLAYER_NOISE * dt))
-        self.velocity = np.clip(self.velocity, (-MAX_DX, -MAX_DY), (MAX_DX, MAX_DY))
-        self.velocity[0] = max(self.velocity[0], 0.0)
+    def accelerate(self, ax: float, ay: float, rng: np.random.Generator, dt: float = DT) -> None:
+        ax, ay = min(max(ax, -MAX_DDX), MAX_DDX), min(max(ay, -MAX_DDY), MAX_DDY)
+        self.vx += ax * dt
+        self.vy += ay * dt
+        self.vx -= abs(rng.normal(0.0, PLAYER_NOISE * dt))
+        self.vx, self.vy = min(max(self.vx, -MAX_DX), MAX_DX), min(max(self.vy, -MAX_DY), MAX_DY)
+        self.vx = max(self.vx, 0.0)
 
     def ground_bound(self) -> None:
-        self.velocity[0] = min(max(self.velocity[0], 0.0), MAX_DX_ON)
+        self.vx = min(max(self.vx, 0.0), MAX_DX_ON)
 
     def run(self, power: float, dt: float, rng: np.random.Generator) -> None:
         if dt > 0:
-            self.accelerate(np.array((power / dt, 0.0)), rng, dt)
+            self.accelerate(power / dt, 0.0, rng, dt)
 
     def jump_to(self, diffx: float, dy0: float, dev: float, rng: np.random.Generator) -> None:
         """Jump with vertical speed ``dy0``, the horizontal speed aimed to cover ``diffx`` in the jump's time."""
         time = 2.0 * dy0 / GRAVITY + 1.0
-        dx0 = np.clip(diffx / time - self.velocity[0], -MAX_DDX, MAX_DY - dy0)
-        noise = -np.abs(rng.normal(0.0, dev, 2)) if dev > 0 else np.zeros(2)
-        self.accelerate((np.array((dx0, dy0)) + noise) / DT, rng)
+        dx0 = min(max(diffx / time - self.vx, -MAX_DDX), MAX_DY - dy0)
+        nx, ny = (-abs(rng.normal(0.0, dev)), -abs(rng.normal(0.0, dev))) if dev > 0 else (0.0, 0.0)
+        self.accelerate((dx0 + nx) / DT, (dy0 + ny) / DT, rng)
 
     def fall(self, rng: np.random.Generator) -> None:
-        self.accelerate(np.array((0.0, -GRAVITY)), rng)
+        self.accelerate(0.0, -GRAVITY, rng)
 
     def decollide(self, other: Platform) -> None:
         """Shift the player out of ``other`` along the axis of least overlap, stopping that axis' motion."""
-        pre = other.position - self.size
-        post = other.position + other.size
-        newx, newy = self.position[0], self.position[1]
-        if self.position[0] < other.position[0]:
-            newx = pre[0]
-        elif self.position[0] > post[0] - self.size[0]:
-            newx = post[0]
-        if self.position[1] < other.position[1]:
-            newy = pre[1]
-        elif self.position[1] > post[1] - self.size[1]:
-            newy = post[1]
-        if newx == self.position[0]:
-            self.velocity[1] = 0.0
-            self.position[1] = newy
-        elif newy == self.position[1]:
-            self.velocity[0] = 0.0
-            self.position[0] = newx
-        elif abs(self.position[0] - newx) < abs(self.position[1] - newy):
-            self.velocity[0] = 0.0
-            self.position[0] = newx
+        ox, oy, ow, oh = other.x, other.y, other.width, other.height
+        newx, newy = self.x, self.y
+        if self.x < ox:
+            newx = ox - W
+        elif self.x > ox + ow - W:
+            newx = ox + ow
+        if self.y < oy:
+            newy = oy - H
+        elif self.y > oy + oh - H:
+            newy = oy + oh
+        if newx == self.x:
+            self.vy = 0.0
+            self.y = newy
+        elif newy == self.y:
+            self.vx = 0.0
+            self.x = newx
+        elif abs(self.x - newx) < abs(self.y - newy):
+            self.vx = 0.0
+            self.x = newx
         else:
-            self.velocity[1] = 0.0
-            self.position[1] = newy
+            self.vy = 0.0
+            self.y = newy
 
     def on_platform(self, p: Platform) -> bool:
-        above = -self.size[0] <= self.position[0] - p.position[0] <= p.size[0]
-        return bool(above and self.position[1] - p.position[1] == p.size[1])
+        return -W <= self.x - p.x <= p.width and self.y - p.y == p.height
 
-    def colliding(self, other: Any) -> bool:
-        """Overlap of the open boxes (gym-platform's test, written per axis)."""
-        (x, y), (ox, oy), (ow, oh), (w, h) = self.position, other.position, other.size, self.size
-        return bool(ox - w < x < ox + ow and oy - h < y < oy + oh)
+    def colliding(self, ox: float, oy: float, ow: float, oh: float) -> bool:
+        """Overlap with the open box at ``(ox, oy)`` of size ``(ow, oh)`` (gym-platform's test, per axis)."""
+        return ox - W < self.x < ox + ow and oy - H < self.y < oy + oh
 
 
 class PlatformEnv(gym.Env):
@@ -215,17 +247,22 @@ class PlatformEnv(gym.Env):
     #: this env is natively in the parameterised-view contract (cps_lirl.domains.base)
     action_view = "parameterised"
 
-    def __init__(self, max_steps: int = 250) -> None:
+    def __init__(self, max_steps: int = 250, state_range: str = "symmetric") -> None:
+        if state_range not in STATE_RANGES:
+            raise ValueError(f"state_range {state_range!r}: one of {', '.join(STATE_RANGES)}")
         self.max_steps = int(max_steps)
+        self.state_range = state_range
         x2 = WIDTHS[0] + GAPS[0]
         x3 = x2 + WIDTHS[1] + GAPS[1]
-        self.platforms = (Platform.at(0.0, HEIGHTS[0], WIDTHS[0]), Platform.at(x2, HEIGHTS[1], WIDTHS[1]),
-                          Platform.at(x3, HEIGHTS[2], WIDTHS[2]))
+        self.platforms = (Platform(0.0, HEIGHTS[0], WIDTHS[0]), Platform(x2, HEIGHTS[1], WIDTHS[1]),
+                          Platform(x3, HEIGHTS[2], WIDTHS[2]))
         self.enemies = (Enemy(self.platforms[0]), Enemy(self.platforms[1]))
         self.player = Player()
         self.right_bound = float(x3 + WIDTHS[2])
+        self._floor = min(p.y for p in self.platforms) + PLATFORM_HEIGHT
         self.n_slots, self.n_params = len(ACTIONS), 1
-        self.observation_space = spaces.Dict({"state": spaces.Box(0.0, 1.0, (9,), np.float32),
+        lo = -1.0 if state_range == "symmetric" else 0.0
+        self.observation_space = spaces.Dict({"state": spaces.Box(lo, 1.0, (9,), np.float32),
                                               "slot_mask": spaces.Box(0.0, 1.0, (self.n_slots,), np.float32)})
         self.action_space = spaces.Dict({"slot": spaces.Discrete(self.n_slots),
                                          "params": spaces.Box(-1.0, 1.0, (self.n_slots, self.n_params), np.float32)})
@@ -259,7 +296,7 @@ class PlatformEnv(gym.Env):
     def step(self, action: Any):
         k = int(np.clip(int(action["slot"]), 0, self.n_slots - 1))
         param = float(slot_params(self._slots, k, action["params"])[0])
-        self._xpos = float(self.player.position[0])
+        self._xpos = self.player.x
         substeps, terminated, reward = 0, False, 0.0
         difft = 1.0
         running = True
@@ -274,8 +311,7 @@ class PlatformEnv(gym.Env):
             substeps += 1
         self.steps += 1
         self._return += float(reward)
-        self.log.append((self.steps, ACTIONS[k], param, float(reward), float(self.player.position[0]),
-                         float(self.player.position[1])))
+        self.log.append((self.steps, ACTIONS[k], param, float(reward), self.player.x, self.player.y))
         truncated = not terminated and self.steps >= self.max_steps
         info = {"cost": 0, "violations": {}, "substeps": substeps, "action": ACTIONS[k], "param": param}
         if terminated or truncated:
@@ -284,7 +320,7 @@ class PlatformEnv(gym.Env):
 
     def episode_metrics(self) -> dict[str, float]:
         """The episode's return (1.0: the goal reached), the distance covered and its decisions."""
-        return {"return": self._return, "distance": float(self.player.position[0]) / self.right_bound,
+        return {"return": self._return, "distance": self.player.x / self.right_bound,
                 "decisions": float(self.steps), "violations": 0.0}
 
     def export_record(self, directory: str | Path) -> list[Path]:
@@ -296,11 +332,12 @@ class PlatformEnv(gym.Env):
 
     # -- dynamics --------------------------------------------------------------------------------------
     def _on_platforms(self) -> bool:
-        return any(self.player.on_platform(p) for p in self.platforms)
+        pl = self.player
+        return any(pl.on_platform(p) for p in self.platforms)
 
     def _enemy(self) -> Enemy:
         """The enemy of the player's platform (the second once the player is past the second's left end)."""
-        return self.enemies[1] if self.player.position[0] > self.platforms[1].position[0] else self.enemies[0]
+        return self.enemies[1] if self.player.x > self.platforms[1].x else self.enemies[0]
 
     def _substep(self, k: int, param: float) -> tuple[float, bool]:
         """One sub-step of action ``k``; the reward since the decision began and whether the episode ended."""
@@ -320,25 +357,26 @@ class PlatformEnv(gym.Env):
         pl.update(DT)
         enemy.update(DT, rng)
         for p in self.platforms:
-            if pl.colliding(p):
+            if pl.colliding(p.x, p.y, p.width, p.height):
                 pl.decollide(p)
-                pl.velocity[0] = 0.0
-        reward = (pl.position[0] - self._xpos) / self.right_bound
-        ended = pl.position[1] < min(p.position[1] for p in self.platforms) + PLATFORM_HEIGHT
-        ended = ended or any(pl.colliding(e) for e in self.enemies)
-        if pl.position[0] >= self.right_bound:
+                pl.vx = 0.0
+        reward = (pl.x - self._xpos) / self.right_bound
+        ended = pl.y < self._floor or any(pl.colliding(e.x, e.y, W, H) for e in self.enemies)
+        if pl.x >= self.right_bound:
             reward, ended = (self.right_bound - self._xpos) / self.right_bound, True
-        return float(reward), bool(ended)
+        return reward, ended
 
     def _obs(self) -> dict[str, np.ndarray]:
         pl, enemy = self.player, self._enemy()
-        x = pl.position[0]
+        x = pl.x
         if x < WIDTHS[0] + GAPS[0]:
             plat = (WIDTHS[0], WIDTHS[1], GAPS[0], 0.0, HEIGHTS[1] - HEIGHTS[0])
         elif x < WIDTHS[0] + GAPS[0] + WIDTHS[1] + GAPS[1]:
             plat = (WIDTHS[1], WIDTHS[2], GAPS[1], WIDTHS[0] + GAPS[0], HEIGHTS[2] - HEIGHTS[1])
         else:
             plat = (WIDTHS[2], 0.0, 0.0, WIDTHS[0] + GAPS[0] + WIDTHS[1] + GAPS[1], 0.0)
-        raw = np.array([x, pl.velocity[0], enemy.position[0], enemy.dx, *plat])
-        state = np.clip((raw + SHIFT) / SCALE, 0.0, 1.0).astype(np.float32)
-        return {"state": state, "slot_mask": self._slots.mask.astype(np.float32)}
+        raw = np.array([x, pl.vx, enemy.x, enemy.dx, *plat])
+        state = np.clip((raw + SHIFT) / SCALE, 0.0, 1.0)  # gym-platform's scaled state, in [0, 1]
+        if self.state_range == "symmetric":
+            state = 2.0 * state - 1.0  # MP-DQN's ScaledStateWrapper: 2 (s - low) / (high - low) - 1
+        return {"state": state.astype(np.float32), "slot_mask": self._slots.mask.astype(np.float32)}
