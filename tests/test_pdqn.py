@@ -186,7 +186,8 @@ def test_learns_on_platform(name: str, lr_params: float) -> None:
     evaluations of 30 episodes after 100 and 150: the better one beats the uniformly random policy's mean return
     (about 0.16) by at least 0.05; the untrained greedy policy gets about 0 (it creeps at run 3 until an enemy
     arrives). Greedy returns swing from one evaluation to the next this early, hence the better of two; the run is
-    seeded, so its numbers are the same every time (measured: pdqn 0.29 / 0.26, mp-dqn 0.14 / 0.25). P-DQN's
+    seeded, so its numbers are the same every time (measured with the state in [-1, 1], the env's default since
+    2026-12-18: pdqn 0.08 / 0.26, mp-dqn 0.15 / 0.30; in [0, 1] they were 0.29 / 0.26 and 0.14 / 0.25). P-DQN's
     parameter network learns at 1e-3 here (the authors' 1e-4 needs more episodes than a test affords)."""
     env = PlatformEnv()
     rng = np.random.default_rng(0)
