@@ -51,7 +51,7 @@ from cps_lirl.experiments.rundir import check_scenario, is_run_dir, latest_check
 from cps_lirl.experiments.selection import Selector
 from cps_lirl.experiments.subproc import SubprocEnvs
 from cps_lirl.experiments.views import acts_on_slots, agent_act, agent_dims, make_agent_env
-from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, make_env
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, load_entry, make_env
 
 log = logging.getLogger(__name__)
 
@@ -153,8 +153,16 @@ def _spaces(env: Any) -> tuple[Any, Any]:
 
 def build_agent(name: str, env: Any, seed: int, options: dict[str, Any], device: str = "auto") -> Agent:
     obs_space, act_space = _spaces(env)
+    if external_loop(name):  # it trains in its own loop (SB3's learn), built on the env's spaces
+        return AGENTS.build(name, env=env, seed=seed, device=device, **options)
     return AGENTS.build(name, **agent_dims(env, Flattener(obs_space).dim, act_space), seed=seed, device=device,
                         **options)
+
+
+def external_loop(name: str) -> bool:
+    """Whether the agent of this name plays its training episodes in its own loop (``external_loop = True``:
+    SB3's ``learn``); :func:`train` then hands it the env and logs, selects and checkpoints what it reports."""
+    return bool(getattr(load_entry(AGENTS.entry(name).target), "external_loop", False))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -283,6 +291,9 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if cfg.num_envs > 1 and acts_on_slots(cfg.agent):
         raise ConfigError("train", "num_envs", f"is {cfg.num_envs} for {cfg.agent!r}",
                           "1 (the parameterised view runs in this process)")
+    if cfg.num_envs > 1 and external_loop(cfg.agent):
+        raise ConfigError("train", "num_envs", f"is {cfg.num_envs} for {cfg.agent!r}",
+                          "1 (the agent's own loop plays one env in this process)")
     if run_dir is not None:
         ck = latest_checkpoint(run_dir)
         if ck is not None:
@@ -315,7 +326,22 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if (cfg.select_initial or cfg.init_search) and cfg.select_every and start == 0:
         select(env, agent, 0)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
-    if cfg.num_envs == 1:
+    if external_loop(cfg.agent):  # the agent's loop plays episodes start.. on env; each one reported comes here
+
+        def episode_done(ep: int, m: dict[str, float]) -> None:
+            _log_episode(elog, bar, agent, ep, m)
+            if hasattr(bar, "update"):
+                bar.update(1)
+            if cfg.select_every and (ep + 1) % cfg.select_every == 0:
+                select(None, agent, ep + 1)  # in the selector's own env: the training env is mid-episode
+            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+                save_checkpoint(run_dir, agent, ep + 1)
+
+        if start < cfg.episodes:
+            agent.learn(env, start, cfg.episodes, lambda ep: episode_seed(cfg.seed, ep), episode_done)
+        if hasattr(bar, "close"):
+            bar.close()
+    elif cfg.num_envs == 1:
         for ep in bar:
             m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
             _log_episode(elog, bar, agent, ep, m)
