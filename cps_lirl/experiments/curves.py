@@ -9,7 +9,9 @@ exact resume), then its final greedy policy is evaluated for ``eval_episodes`` e
 env's dense physical checks; the first episode's schedule is exported). The cell's file
 ``cells/{agent}__s{seed}.json`` is written atomically when both are done; a rerun skips every cell
 whose file exists, and a training cut off mid-way resumes from its last checkpoint. ``jobs > 1``
-runs that many cells at once, one process each (``spawn``); a cell's numbers do not depend on it.
+runs that many cells at once, one process each (``spawn``); a cell's numbers do not depend on it. The
+cells run through the comparison runner (:mod:`cps_lirl.experiments.presets`, preset ``curves``:
+``cps-lirl compare --preset curves``).
 
 The tables and the figure are regenerated from the cells and their runs' ``episodes.csv`` alone
 (:func:`summarise`); the smoothing window, the terminal-episode count ``K`` and the fraction are
@@ -32,7 +34,6 @@ with ``r_s[e]`` the training return of seed ``s`` in episode ``e = 1..N``:
 from __future__ import annotations
 
 import csv
-import io
 import json
 import logging
 import time
@@ -41,12 +42,11 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.io import atomic_write_bytes, atomic_write_csv, atomic_write_json, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
-from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.experiments.rundir import is_run_dir, latest_checkpoint
 from cps_lirl.registry import AGENTS, SCENARIOS
@@ -243,51 +243,37 @@ def run_cell(out: Path, cfg: CurvesConfig, agent: str, seed: int, progress: bool
     row = {"agent": agent, "seed": seed, "scale": cfg.scale, "alpha": cfg.alpha, "episodes": cfg.episodes,
            "run": str(run_dir.relative_to(out)), "train_s": t1 - t0, "eval_s": time.perf_counter() - t1,
            "export": str((out / "exports" / name / "schedule.json").relative_to(out)), "evaluation": res.episodes}
-    atomic_write_json(out / "cells" / f"{name}.json", row)
     return row
 
 
-def _cell_in_child(out: str, meta: dict[str, Any], agent: str, seed: int) -> dict[str, Any]:
-    """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    cfg = CurvesConfig(**{**meta, "agents": tuple(meta["agents"])})
-    try:
-        return run_cell(Path(out), cfg, agent, seed)
-    except UserError as e:
-        raise UserError(str(e)) from None  # ConfigError's own __init__ does not survive pickling
+def _load(meta: dict[str, Any]) -> CurvesConfig:
+    return CurvesConfig(**{**meta, "agents": tuple(meta["agents"])})
+
+
+def cells(cfg: CurvesConfig) -> list[Cell]:
+    """One cell per (agent, seed); its identity is the run-defining fields (``RUN_FIELDS``)."""
+    identity = {k: v for k, v in _meta(cfg).items() if k in RUN_FIELDS}
+    return [Cell(cell_name(a, s), (a, s), identity) for a in cfg.agents for s in range(cfg.seeds)]
+
+
+def _describe(row: dict[str, Any]) -> str:
+    ev = row["evaluation"]
+    return (f"{cell_name(row['agent'], row['seed'])}: greedy return {np.mean([e[RETURN] for e in ev]):.4g}, violations "
+            f"{int(sum(e.get('violations', e['cost/episode']) for e in ev))} (train {row['train_s']:.0f} s, "
+            f"eval {row['eval_s']:.0f} s)")
+
+
+PRESET = Preset("curves", "learning curves", "curves.json", run_cell, _meta, _load, _describe, unit="run")
 
 
 def run_curves(cfg: CurvesConfig, out: str | Path, params: SummaryParams | None = None,
-               progress: bool = True) -> Path:
+               progress: bool = True, backend: str | None = None, address: str | None = None) -> Path:
     """Run every missing cell, then write the tables and the figure; returns ``out``."""
     out = Path(out)
     params = params or SummaryParams()
     validate(cfg, out)
     validate_summary(params)
-    (out / "cells").mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out / "curves.json", _meta(cfg))
-    cells = [(a, s) for a in cfg.agents for s in range(cfg.seeds)]
-    todo = [c for c in cells if not (out / "cells" / f"{cell_name(*c)}.json").is_file()]
-    log.info("learning curves: %d runs, %d done, %d to run (%d at once)", len(cells), len(cells) - len(todo),
-             len(todo), min(cfg.jobs, max(len(todo), 1)))
-    bar: Any = None
-    if progress:
-        bar = tqdm(total=len(todo), desc="learning curves", unit="run", dynamic_ncols=True)
-
-    def done(row: dict[str, Any]) -> None:
-        ev = row["evaluation"]
-        log.info("%s: greedy return %.4g, violations %d (train %.0f s, eval %.0f s)", cell_name(row["agent"], row["seed"]),
-                 np.mean([e[RETURN] for e in ev]), int(sum(e.get("violations", e["cost/episode"]) for e in ev)),
-                 row["train_s"], row["eval_s"])
-        if bar is not None:
-            bar.update(1)
-
-    try:
-        run_cells(todo, cfg.jobs, lambda a, s: run_cell(out, cfg, a, s, progress=progress), _cell_in_child,
-                  (str(out), _meta(cfg)), done, bar, cell_name)
-    finally:
-        if bar is not None:
-            bar.close()
+    run_grid(PRESET, cfg, out, cells(cfg), cfg.jobs, progress, backend, address)
     summarise(out, params)
     return out
 
@@ -427,5 +413,5 @@ def _figure(s: dict[str, Any]) -> bytes:
     return png_bytes(fig)
 
 
-__all__ = ["CurvesConfig", "SummaryParams", "curve_statistics", "episodes_to_fraction", "run_cell", "run_curves",
-           "smooth", "summarise"]
+__all__ = ["PRESET", "CurvesConfig", "SummaryParams", "cells", "curve_statistics", "episodes_to_fraction", "run_cell",
+           "run_curves", "smooth", "summarise"]

@@ -8,13 +8,18 @@ Perturbations are the env options ``time_noise`` (process-time noise, sigma = s 
 A *level* is one of them at one value (``noise0.3``, ``fail0.05``); ``clean`` is neither.
 
 * Training: per seed, the agent is trained clean once, and once per level on the perturbed env
-  (``runs/{level}/s{seed}``; an interrupted training resumes from its last checkpoint).
+  (``runs/{level}/s{seed}``; an interrupted training resumes from its last checkpoint). Each training is a
+  cell of its own (``cells/train/{level}__s{seed}.json``: the policy's run directory and training time),
+  run before the evaluation cells (``jobs`` of them at once).
 * Evaluation cells, per level: **generalisation** = the clean-trained policy evaluated on the
   perturbed env; **training** = the policy trained at that level evaluated on it. Both use the same
   ``eval_episodes`` evaluation seeds (greedy policy, the perturbation drawn from each episode's seed).
   The level ``clean`` (mode training only) is the clean policy on the clean env, for reference.
   Each cell (level, mode, seed) is written atomically to ``cells/{level}__{mode}__s{seed}.json`` when
-  done; a rerun skips every finished cell. The distributions pool the episodes of every seed.
+  done; a rerun skips every finished cell (one that was run with another agent, budget, alpha, options or
+  evaluation is a one-line error). The distributions pool the episodes of every seed.
+  The cells run through the comparison runner (:mod:`cps_lirl.experiments.presets`, preset ``robustness``:
+  ``cps-lirl compare --preset robustness``).
 * ``results.csv`` / ``results.md``: per (level, mode) and metric (makespan [s], energy [J], weighted cost
   ``J = alpha C / s_C + (1 - alpha) E / s_E``, lower is better) the mean, std, min, 5/25/50/75/95 %
   quantiles and max over the evaluation episodes; per (level, metric) the **coverage** and the
@@ -39,12 +44,12 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from cps_lirl.domains.assembly.env import resolve_scenario
 from cps_lirl.errors import ConfigError, check_alpha
-from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.io import atomic_write_bytes, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
+from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.experiments.sweep import _norm, weighted_cost
 from cps_lirl.registry import AGENTS
@@ -79,6 +84,8 @@ class RobustnessConfig:
     """First evaluation episode seed."""
     agent_options: dict[str, Any] = field(default_factory=dict)
     """Agent config overrides."""
+    jobs: int = 1
+    """Cells (trainings, then evaluations) run at once, each in its own process."""
 
 
 def levels(cfg: RobustnessConfig) -> list[tuple[str, dict[str, float]]]:
@@ -97,6 +104,8 @@ def validate(cfg: RobustnessConfig) -> None:
         raise ConfigError("robustness", "noise/breakdown", "has a value out of range", "noise in (0, 10], p in (0, 1)")
     if cfg.alpha is not None:
         check_alpha(cfg.alpha, "robustness")
+    if not isinstance(cfg.jobs, int) or isinstance(cfg.jobs, bool) or cfg.jobs < 1:
+        raise ConfigError("robustness", "jobs", f"is {cfg.jobs!r}", "a positive integer")
 
 
 def cell_name(level: str, mode: str, seed: int) -> str:
@@ -109,47 +118,72 @@ def _train(out: Path, cfg: RobustnessConfig, name: str, opts: dict[str, float], 
     return train(rc, out=out / "runs" / name / f"s{seed}", resume=True, progress=False)
 
 
-def run_cell(out: Path, cfg: RobustnessConfig, level: str, opts: dict[str, float], mode: str,
+def train_name(level: str, seed: int) -> str:
+    """The training cell of the policy trained at ``level`` (``clean``: unperturbed)."""
+    return f"train/{level}__s{seed}"
+
+
+def run_cell(out: Path, cfg: RobustnessConfig, kind: str, level: str, opts: dict[str, float], mode: str,
              seed: int) -> dict[str, Any]:
-    """Train (or resume) the policy the cell needs and evaluate it on the perturbed env."""
+    """``kind`` ``train``: train (or resume) the policy of ``level``; ``evaluate``: evaluate the policy the
+    cell needs (``mode``) on the env perturbed as ``level``, from its training cell's file."""
     t0 = time.perf_counter()
-    run_dir = _train(out, cfg, "clean" if mode == "generalisation" else level,
-                     {} if mode == "generalisation" else opts, seed)
-    t1 = time.perf_counter()
-    res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=cfg.eval_seed, alpha=cfg.alpha,
+    if kind == "train":
+        run_dir = _train(out, cfg, level, dict(opts), seed)
+        return {"scale": cfg.scale, "level": level, "seed": seed, "env_options": opts, "policy": str(run_dir),
+                "train_s": time.perf_counter() - t0}
+    policy = "clean" if mode == "generalisation" else level
+    trained = json.loads((out / "cells" / f"{train_name(policy, seed)}.json").read_text())
+    res = evaluate(trained["policy"], episodes=cfg.eval_episodes, seed=cfg.eval_seed, alpha=cfg.alpha,
                    env_options=dict(opts))
-    row = {"scale": cfg.scale, "level": level, "mode": mode, "seed": seed, "env_options": opts, "policy": str(run_dir),
-           "train_s": t1 - t0, "eval_s": time.perf_counter() - t1, "episodes": res.episodes}
-    atomic_write_json(out / "cells" / f"{cell_name(level, mode, seed)}.json", row)
-    return row
+    return {"scale": cfg.scale, "level": level, "mode": mode, "seed": seed, "env_options": opts,
+            "policy": trained["policy"], "train_s": trained["train_s"], "eval_s": time.perf_counter() - t0,
+            "episodes": res.episodes}
 
 
-def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True) -> Path:
+def _meta(cfg: RobustnessConfig) -> dict[str, Any]:
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()}
+
+
+def _load(meta: dict[str, Any]) -> RobustnessConfig:
+    return RobustnessConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in meta.items()})
+
+
+def cells(cfg: RobustnessConfig) -> list[Cell]:
+    """Stage 0: every policy's training (clean, and per level) per seed; stage 1: the evaluation cells."""
+    trained = {"scale": cfg.scale, "agent": cfg.agent, "episodes_train": cfg.episodes_train, "alpha": cfg.alpha,
+               "agent_options": dict(cfg.agent_options or {})}
+    evaluated = {**trained, "eval_episodes": cfg.eval_episodes, "eval_seed": cfg.eval_seed}
+    train = [Cell(train_name(lv, seed), ("train", lv, o, "training", seed), {**trained, "env_options": o}, 0)
+             for seed in range(cfg.seeds) for lv, o in [("clean", {})] + levels(cfg)]
+    ev = [(lv, o, mode, seed) for seed in range(cfg.seeds) for lv, o in levels(cfg)
+          for mode in ("generalisation", "training")]
+    ev += [("clean", {}, "training", seed) for seed in range(cfg.seeds)]  # the reference: clean on clean
+    return train + [Cell(cell_name(lv, mode, seed), ("evaluate", lv, o, mode, seed),
+                         {**evaluated, "env_options": o}, 1) for lv, o, mode, seed in ev]
+
+
+def _describe(row: dict[str, Any]) -> str:
+    if "mode" not in row:
+        return f"{train_name(row['level'], row['seed'])}: trained ({row['train_s']:.0f} s)"
+    eps = row["episodes"]
+    return (f"{cell_name(row['level'], row['mode'], row['seed'])}: "
+            f"makespan {np.mean([e['makespan'] for e in eps]):.2f} s, "
+            f"energy {np.mean([e['energy'] for e in eps]):.1f} J, "
+            f"violations {sum(int(e['violations']) for e in eps)} "
+            f"(train {row['train_s']:.0f} s, eval {row['eval_s']:.0f} s)")
+
+
+PRESET = Preset("robustness", "robustness", "robustness.json", run_cell, _meta, _load, _describe)
+
+
+def run_robustness(cfg: RobustnessConfig, out: str | Path, progress: bool = True, backend: str | None = None,
+                   address: str | None = None) -> Path:
     """Run every missing cell, then write the tables and the figure; returns ``out``."""
     validate(cfg)
-    out = Path(out)
-    (out / "cells").mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out / "robustness.json", {k: (list(v) if isinstance(v, tuple) else v)
-                                                for k, v in cfg.__dict__.items()})
-    cells = [(lv, o, mode, seed) for seed in range(cfg.seeds) for lv, o in levels(cfg)
-             for mode in ("generalisation", "training")]
-    cells += [("clean", {}, "training", seed) for seed in range(cfg.seeds)]  # the reference: clean on clean
-    todo = [c for c in cells if not (out / "cells" / f"{cell_name(c[0], c[2], c[3])}.json").is_file()]
-    log.info("robustness: %d cells, %d done, %d to run", len(cells), len(cells) - len(todo), len(todo))
-    it: Any = todo
-    if progress:
-        it = tqdm(todo, desc="robustness", unit="cell", dynamic_ncols=True)
-    for c in it:
-        if hasattr(it, "set_postfix_str"):
-            it.set_postfix_str(cell_name(c[0], c[2], c[3]))
-        row = run_cell(out, cfg, *c)
-        v = [int(e["violations"]) for e in row["episodes"]]
-        log.info("%s: makespan %.2f s, energy %.1f J, violations %d (train %.0f s, eval %.0f s)",
-                 cell_name(c[0], c[2], c[3]),
-                 np.mean([e["makespan"] for e in row["episodes"]]), np.mean([e["energy"] for e in row["episodes"]]),
-                 sum(v), row["train_s"], row["eval_s"])
+    run_grid(PRESET, cfg, out, cells(cfg), cfg.jobs, progress, backend, address)
     summarise(out)
-    return out
+    return Path(out)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -309,4 +343,5 @@ def _figure(values: dict[tuple[str, str], dict[str, list[float]]], order: list[s
     return png_bytes(fig)
 
 
-__all__ = ["RobustnessConfig", "coverage", "distribution", "levels", "run_cell", "run_robustness", "summarise"]
+__all__ = ["PRESET", "RobustnessConfig", "cells", "coverage", "distribution", "levels", "run_cell", "run_robustness",
+           "summarise"]

@@ -12,7 +12,8 @@ exported (``schedule.json``) and graded by the env's checker with dense physical
 Layout of ``DIR``:
 
 * ``cells/{scale}__a{alpha}__{method}__s{seed}.json``: the cell's metrics, written atomically
-  when the cell is done; a rerun skips every cell whose file exists (resumable); a learner
+  when the cell is done; a rerun skips every cell whose file exists (resumable; a finished cell run
+  with another budget, search, selection, agent options or time limit is a one-line error); a learner
   interrupted mid-training resumes from its last checkpoint under ``runs/``;
 * ``runs/``, ``exports/``: training run directories and exported schedules per cell;
 * ``results.csv`` / ``results.md``: per (scale, alpha, method) the mean (and std over seeds) of
@@ -22,7 +23,9 @@ Layout of ``DIR``:
   lowest of every method in the cell; definitions in ``docs/experiments.md``);
 * ``objective_vs_alpha.png``: the normalised objective vs alpha, one panel per scale.
 
-The tables and the figure are regenerated from the cell files alone (``summarise``).
+The tables and the figure are regenerated from the cell files alone (``summarise``). The cells run through
+the comparison runner (:mod:`cps_lirl.experiments.presets`, preset ``alpha``: ``cps-lirl compare --preset
+alpha``): first each scale's first cell of every alpha-free planner, then the rest.
 """
 
 from __future__ import annotations
@@ -37,13 +40,12 @@ from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from cps_lirl.domains.assembly.env import resolve_scenario
-from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.io import atomic_write_bytes, atomic_write_json, atomic_write_text
+from cps_lirl.errors import ConfigError, check_alpha
+from cps_lirl.io import atomic_write_bytes, atomic_write_text
 from cps_lirl.experiments.plots import png_bytes
-from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS
 
@@ -120,6 +122,15 @@ def _check_per_scale(cfg: SweepConfig, name: str, least: int) -> None:
 ALPHA_FREE = ("energy-opt", "time-opt")
 
 
+def _planner(policy: str) -> bool:
+    """The policy takes a solver time limit (``time_limit`` applies to it; ``random`` and the like have none)."""
+    try:
+        POLICIES.parse(policy, {"time_limit": 1.0})
+    except ConfigError:
+        return False
+    return True
+
+
 def _alpha_tag(a: float) -> str:
     return f"{a:.2f}"
 
@@ -185,7 +196,7 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
         res = evaluate(str(run_dir), episodes=1, export=export, env_options=env_opts)
         source = str(run_dir)
     else:
-        opts: dict[str, Any] = {"time_limit": cfg.time_limit}
+        opts: dict[str, Any] = {"time_limit": cfg.time_limit} if _planner(method) else {}
         if method in ALPHA_FREE:
             opts["plan_file"] = str(out / "plans" / f"{scale}__{method}.json")
         res = evaluate(scenario, policy=method, episodes=1, alpha=alpha, export=export, env_options=env_opts,
@@ -197,7 +208,6 @@ def run_cell(out: Path, cfg: SweepConfig, scale: str, alpha: float, method: str,
            "search_episodes": cfg.init_search_for(scale) if method in AGENTS else None,
            "wall_s": time.perf_counter() - t0, "export": str(export / "schedule.json"),
            "metrics": {k: v for k, v in m.items()}}
-    atomic_write_json(out / "cells" / f"{name}.json", row)
     return row
 
 
@@ -205,46 +215,43 @@ def _meta(cfg: SweepConfig) -> dict[str, Any]:
     return {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.__dict__.items()}
 
 
-def _cell_in_child(out: str, meta: dict[str, Any], scale: str, alpha: float, method: str, seed: int) -> dict[str, Any]:
-    """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    cfg = SweepConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in meta.items()})
-    try:
-        return run_cell(Path(out), cfg, scale, alpha, method, seed)
-    except UserError as e:
-        raise UserError(str(e)) from None  # ConfigError's own __init__ does not survive pickling
+def _load(meta: dict[str, Any]) -> SweepConfig:
+    return SweepConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in meta.items()})
 
 
-def run_sweep(cfg: SweepConfig, out: str | Path, progress: bool = True) -> Path:
+def _identity(cfg: SweepConfig, scale: str, method: str) -> dict[str, Any]:
+    """What a finished cell must match to be reused."""
+    if method in AGENTS:
+        return {"episodes": cfg.episodes_for(scale), "init_search": cfg.init_search_for(scale),
+                "select_every": cfg.select_every, "agent_options": dict(cfg.agent_options or {})}
+    return {"time_limit": cfg.time_limit} if _planner(method) else {}
+
+
+def cells(cfg: SweepConfig) -> list[Cell]:
+    """The sweep's cells in run order; each scale's first cell of an alpha-free planner is stage 0."""
+    ordered = _order(_cells(cfg))
+    first = {(c[0], c[2]): c for c in reversed(ordered) if c[2] in ALPHA_FREE}
+    return [Cell(cell_name(*c), c, _identity(cfg, c[0], c[2]), 0 if first.get((c[0], c[2])) == c else 1)
+            for c in ordered]
+
+
+def _describe(row: dict[str, Any]) -> str:
+    m = row["metrics"]
+    return (f"{cell_name(row['scale'], row['alpha'], row['method'], row['seed'])}: makespan {m['makespan']:.2f} s, "
+            f"energy {m['energy']:.1f} J, objective {m['objective']:.4f}, violations {int(m['violations'])} "
+            f"({row['wall_s']:.0f} s)")
+
+
+PRESET = Preset("alpha", "alpha sweep", "sweep.json", run_cell, _meta, _load, _describe)
+
+
+def run_sweep(cfg: SweepConfig, out: str | Path, progress: bool = True, backend: str | None = None,
+              address: str | None = None) -> Path:
     """Run every missing cell, then write the tables and the figure; returns ``out``."""
     validate(cfg)
-    out = Path(out)
-    (out / "cells").mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out / "sweep.json", _meta(cfg))
-    cells = _cells(cfg)
-    todo = _order([c for c in cells if not (out / "cells" / f"{cell_name(*c)}.json").is_file()])
-    log.info("alpha sweep: %d cells, %d done, %d to run (%d at once)", len(cells), len(cells) - len(todo), len(todo),
-             min(cfg.jobs, max(len(todo), 1)))
-    bar: Any = None
-    if progress:
-        bar = tqdm(total=len(todo), desc="alpha sweep", unit="cell", dynamic_ncols=True)
-
-    def done(row: dict[str, Any]) -> None:
-        m = row["metrics"]
-        log.info("%s: makespan %.2f s, energy %.1f J, objective %.4f, violations %d (%.0f s)",
-                 cell_name(row["scale"], row["alpha"], row["method"], row["seed"]), m["makespan"], m["energy"],
-                 m["objective"], int(m["violations"]), row["wall_s"])
-        if bar is not None:
-            bar.update(1)
-
-    try:
-        run_cells(todo, cfg.jobs, lambda *c: run_cell(out, cfg, *c), _cell_in_child, (str(out), _meta(cfg)), done,
-                  bar, cell_name)
-    finally:
-        if bar is not None:
-            bar.close()
+    run_grid(PRESET, cfg, out, cells(cfg), cfg.jobs, progress, backend, address)
     summarise(out, cfg)
-    return out
+    return Path(out)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -361,4 +368,4 @@ def _figure(rows: list[dict[str, Any]]) -> bytes:
     return png_bytes(fig)
 
 
-__all__ = ["SweepConfig", "cell_name", "run_cell", "run_sweep", "summarise", "weighted_cost"]
+__all__ = ["PRESET", "SweepConfig", "cell_name", "cells", "run_cell", "run_sweep", "summarise", "weighted_cost"]
