@@ -220,7 +220,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.summarise_only:
         summarise(Path(args.out), cfg)
     else:
-        run_sweep(cfg, args.out, progress=not args.no_progress)
+        run_sweep(cfg, args.out, progress=not args.no_progress, backend=args.backend,
+                  address=args.address)
     print(f"results: {Path(args.out) / 'results.md'}, {Path(args.out) / 'results.csv'}, "
           f"{Path(args.out) / 'objective_vs_alpha.png'}")
     return 0
@@ -233,11 +234,12 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     cfg = RobustnessConfig(scale=args.scale, noise=_csv(args.noise, float, "--noise"),
                            breakdown=_csv(args.breakdown, float, "--breakdown"), episodes_train=args.episodes_train,
                            eval_episodes=args.eval_episodes, alpha=args.alpha, agent=args.agent, seeds=args.seeds,
-                           agent_options=_checked_agent_opts(args.agent, _kv(args.set, "--set")))
+                           agent_options=_checked_agent_opts(args.agent, _kv(args.set, "--set")), jobs=args.jobs)
     if args.summarise_only:
         summarise(Path(args.out))
     else:
-        run_robustness(cfg, args.out, progress=not args.no_progress)
+        run_robustness(cfg, args.out, progress=not args.no_progress, backend=args.backend,
+                       address=args.address)
     print(f"results: {Path(args.out) / 'results.md'}, {Path(args.out) / 'results.csv'}, "
           f"{Path(args.out) / 'distributions.png'}")
     return 0
@@ -256,7 +258,8 @@ def cmd_curves(args: argparse.Namespace) -> int:
                            seeds=args.seeds, episodes=args.episodes, eval_episodes=args.eval_episodes,
                            agent_options=_kv(args.set, "--set"), env_options=_kv(args.env_opt, "--env-opt"),
                            jobs=args.jobs, checkpoint_every=args.checkpoint_every, torch_threads=args.torch_threads)
-        run_curves(cfg, out, params, progress=not args.no_progress)
+        run_curves(cfg, out, params, progress=not args.no_progress, backend=args.backend,
+                   address=args.address)
     print(f"results: {out / 'summary.md'}, {out / 'summary.json'}, {out / 'curves.csv'}, {out / 'learning_curves.png'}")
     return 0
 
@@ -299,6 +302,114 @@ def cmd_compare(args: argparse.Namespace) -> int:
         paths = summarise(out)
     print("results: " + ", ".join(str(p) for p in paths.values()))
     return 0
+
+
+def _backend_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--backend", default=None, metavar="local|ray",
+                   help="where the cells run: local processes (default) or Ray tasks (pip install 'cps-lirl[ray]')")
+    p.add_argument("--address", default=None, metavar="auto|HOST:PORT",
+                   help="--backend ray: the Ray cluster (default: a local Ray instance of --jobs CPUs)")
+
+
+def _alpha_flags(p: argparse.ArgumentParser) -> None:
+    """The flags of ``sweep alpha`` / ``compare --preset alpha``."""
+    p.add_argument("--scales", default="J10R3,J20R3", help="assembly scenarios, comma-separated")
+    p.add_argument("--alphas", default="0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9")
+    p.add_argument("--methods", default="lirl-ddpg,energy-opt,time-opt,cpsat-ref", help="agents and policies")
+    p.add_argument("--seeds", type=int, default=3, help="seeds per learner (planners: one run)")
+    p.add_argument("--episodes", default="100", metavar="N[,SCALE=N...]",
+                   help="training episodes per learner cell: one number, or a default and per-scale values "
+                        "(e.g. 200,J50R5=60,J100R5=30)")
+    p.add_argument("--time-limit", type=float, default=60.0, help="planner time limit [s]")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    p.add_argument("--select-every", type=int, default=0, metavar="N",
+                   help="learners: evaluate the best greedy checkpoint scored every N episodes (0: the final one)")
+    p.add_argument("--init-search", default="0", metavar="N[,SCALE=N...]",
+                   help="learners: search episodes for a constant-latent start, as --episodes (0: off)")
+    p.add_argument("--jobs", type=int, default=1, help="cells run at once, each in its own process")
+    p.add_argument("--torch-threads", type=int, default=1, help="torch threads of each learner cell")
+    p.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
+    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    p.add_argument("--no-progress", action="store_true")
+    _backend_flags(p)
+    p.set_defaults(func=cmd_sweep)
+
+
+def _robustness_flags(p: argparse.ArgumentParser) -> None:
+    """The flags of ``sweep robustness`` / ``compare --preset robustness``."""
+    p.add_argument("--scale", default="J10R3", help="assembly scenario")
+    p.add_argument("--noise", default="0.1,0.3,0.5", help="process-time noise factors (empty: none)")
+    p.add_argument("--breakdown", default="0.01,0.03,0.05", help="breakdown probabilities (empty: none)")
+    p.add_argument("--episodes-train", type=int, default=100, help="training episodes per policy")
+    p.add_argument("--eval-episodes", type=int, default=30, help="evaluation episodes per (level, mode)")
+    p.add_argument("--alpha", type=float, default=None)
+    p.add_argument("--agent", default="lirl-ddpg")
+    p.add_argument("--seeds", type=int, default=1, help="training seeds (each trains every policy)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="cells (trainings, then evaluations) run at once, one process each")
+    p.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
+    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    p.add_argument("--no-progress", action="store_true")
+    _backend_flags(p)
+    p.set_defaults(func=cmd_robustness)
+
+
+def _curves_flags(p: argparse.ArgumentParser) -> None:
+    """The flags of ``sweep curves`` / ``compare --preset curves``."""
+    p.add_argument("--scale", default="J100R5", help="assembly scenario")
+    p.add_argument("--alpha", type=float, default=0.5)
+    p.add_argument("--agents", default="lirl-ddpg", help="learning agents, comma-separated")
+    p.add_argument("--seeds", type=int, default=10, help="training seeds 0..N-1 per agent")
+    p.add_argument("--episodes", type=int, default=100, help="training episodes per run")
+    p.add_argument("--eval-episodes", type=int, default=1, help="greedy evaluation episodes of each final policy")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    p.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
+    p.add_argument("--jobs", type=int, default=1, help="runs trained at once, one process each")
+    p.add_argument("--checkpoint-every", type=int, default=10)
+    p.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch per process")
+    p.add_argument("--window", type=int, default=10, help="trailing smoothing window [episodes] of the curves")
+    p.add_argument("--terminal-episodes", type=int, default=10,
+                   help="K: the terminal (initial) return is the mean of the last (first) K episodes")
+    p.add_argument("--fraction", type=float, default=0.95, help="'episodes to reach FRACTION of the final return'")
+    p.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
+    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    p.add_argument("--no-progress", action="store_true")
+    _backend_flags(p)
+    p.set_defaults(func=cmd_curves)
+
+
+#: the presets of the comparison runner (cps_lirl.experiments.presets): name -> (help, flags)
+PRESET_FLAGS = {
+    "alpha": ("assembly: methods x scales x alpha (see docs/experiments.md)", _alpha_flags),
+    "robustness": ("assembly: LIRL trained clean vs perturbed, evaluated perturbed", _robustness_flags),
+    "curves": ("assembly: learning curves over seeds, episodes to 95%% of the final return", _curves_flags),
+}
+
+
+def _preset_argv(argv: Sequence[str]) -> tuple[str, list[str]] | None:
+    """``[-v] compare ... --preset NAME ...`` -> (NAME, the other arguments); None for any other command line."""
+    i = 0
+    while i < len(argv) and argv[i] in ("-v", "--verbose"):
+        i += 1
+    if i >= len(argv) or argv[i] != "compare":
+        return None
+    rest = list(argv[:i]) + list(argv[i + 1:])
+    for j, a in enumerate(rest):
+        if a == "--preset" and j + 1 < len(rest) and rest[j + 1] in PRESET_FLAGS:
+            return rest[j + 1], rest[:j] + rest[j + 2:]
+        if a.startswith("--preset=") and a.partition("=")[2] in PRESET_FLAGS:
+            return a.partition("=")[2], rest[:j] + rest[j + 1:]
+    return None
+
+
+def build_preset_parser(name: str) -> argparse.ArgumentParser:
+    """``cps-lirl compare --preset NAME``: the preset's own flags (those of ``cps-lirl sweep NAME``)."""
+    help_, add = PRESET_FLAGS[name]
+    p = argparse.ArgumentParser(prog=f"cps-lirl compare --preset {name}", description=help_.replace("%%", "%"))
+    p.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    add(p)
+    return p
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -366,64 +477,14 @@ def build_parser() -> argparse.ArgumentParser:
     ec.add_argument("--points", type=int, default=25)
     ec.set_defaults(func=cmd_plot)
 
-    sw = sub.add_parser("sweep", help="experiments over a grid of settings (resumable)")
+    sw = sub.add_parser("sweep", help="experiments over a grid of settings (resumable; = compare --preset NAME)")
     swsub = sw.add_subparsers(dest="sweep", required=True)
-    sa = swsub.add_parser("alpha", help="assembly: methods x scales x alpha (see docs/experiments.md)")
-    sa.add_argument("--scales", default="J10R3,J20R3", help="assembly scenarios, comma-separated")
-    sa.add_argument("--alphas", default="0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9")
-    sa.add_argument("--methods", default="lirl-ddpg,energy-opt,time-opt,cpsat-ref", help="agents and policies")
-    sa.add_argument("--seeds", type=int, default=3, help="seeds per learner (planners: one run)")
-    sa.add_argument("--episodes", default="100", metavar="N[,SCALE=N...]",
-                    help="training episodes per learner cell: one number, or a default and per-scale values "
-                         "(e.g. 200,J50R5=60,J100R5=30)")
-    sa.add_argument("--time-limit", type=float, default=60.0, help="planner time limit [s]")
-    sa.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
-    sa.add_argument("--select-every", type=int, default=0, metavar="N",
-                    help="learners: evaluate the best greedy checkpoint scored every N episodes (0: the final one)")
-    sa.add_argument("--init-search", default="0", metavar="N[,SCALE=N...]",
-                    help="learners: search episodes for a constant-latent start, as --episodes (0: off)")
-    sa.add_argument("--jobs", type=int, default=1, help="cells run at once, each in its own process")
-    sa.add_argument("--torch-threads", type=int, default=1, help="torch threads of each learner cell")
-    sa.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
-    sa.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    sa.add_argument("--no-progress", action="store_true")
-    sa.set_defaults(func=cmd_sweep)
-    sr = swsub.add_parser("robustness", help="assembly: LIRL trained clean vs perturbed, evaluated perturbed")
-    sr.add_argument("--scale", default="J10R3", help="assembly scenario")
-    sr.add_argument("--noise", default="0.1,0.3,0.5", help="process-time noise factors (empty: none)")
-    sr.add_argument("--breakdown", default="0.01,0.03,0.05", help="breakdown probabilities (empty: none)")
-    sr.add_argument("--episodes-train", type=int, default=100, help="training episodes per policy")
-    sr.add_argument("--eval-episodes", type=int, default=30, help="evaluation episodes per (level, mode)")
-    sr.add_argument("--alpha", type=float, default=None)
-    sr.add_argument("--agent", default="lirl-ddpg")
-    sr.add_argument("--seeds", type=int, default=1, help="training seeds (each trains every policy)")
-    sr.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
-    sr.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
-    sr.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    sr.add_argument("--no-progress", action="store_true")
-    sr.set_defaults(func=cmd_robustness)
-    sc = swsub.add_parser("curves", help="assembly: learning curves over seeds, episodes to 95%% of the final return")
-    sc.add_argument("--scale", default="J100R5", help="assembly scenario")
-    sc.add_argument("--alpha", type=float, default=0.5)
-    sc.add_argument("--agents", default="lirl-ddpg", help="learning agents, comma-separated")
-    sc.add_argument("--seeds", type=int, default=10, help="training seeds 0..N-1 per agent")
-    sc.add_argument("--episodes", type=int, default=100, help="training episodes per run")
-    sc.add_argument("--eval-episodes", type=int, default=1, help="greedy evaluation episodes of each final policy")
-    sc.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
-    sc.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
-    sc.add_argument("--jobs", type=int, default=1, help="runs trained at once, one process each")
-    sc.add_argument("--checkpoint-every", type=int, default=10)
-    sc.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch per process")
-    sc.add_argument("--window", type=int, default=10, help="trailing smoothing window [episodes] of the curves")
-    sc.add_argument("--terminal-episodes", type=int, default=10,
-                    help="K: the terminal (initial) return is the mean of the last (first) K episodes")
-    sc.add_argument("--fraction", type=float, default=0.95, help="'episodes to reach FRACTION of the final return'")
-    sc.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
-    sc.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    sc.add_argument("--no-progress", action="store_true")
-    sc.set_defaults(func=cmd_curves)
+    for name, (help_, add) in PRESET_FLAGS.items():
+        add(swsub.add_parser(name, help=help_))
 
     cp = sub.add_parser("compare", help="methods x scenarios x seeds (x a setting axis): tables, aggregate, HTML report")
+    cp.add_argument("--preset", choices=sorted(PRESET_FLAGS), default=None,
+                    help="run a preset experiment with its own flags instead (cps-lirl compare --preset NAME --help)")
     cp.add_argument("--config", default=None, metavar="FILE.toml", help="comparison file (the flags override it)")
     cp.add_argument("--methods", default=None, help="agents (trained) and policies, comma-separated")
     cp.add_argument("--scenarios", default=None, help="scenario names or files of any domain, comma-separated")
@@ -445,8 +506,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    preset = _preset_argv(argv)
+    parser = build_parser() if preset is None else build_preset_parser(preset[0])
+    args = parser.parse_args(argv if preset is None else preset[1])
     logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     try:
