@@ -176,10 +176,41 @@ def cmd_upgrade_checkpoint(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from cps_lirl.experiments.plots import energy_curve_plot  # lazy: start-up (scipy, the assembly domain: +1 s)
+    """``cps-lirl plot energy-curve SCENARIO`` or ``cps-lirl plot PATH``: an export directory's figures, or a run
+    directory's (one greedy episode evaluated and exported to a temporary directory first)."""
+    path = Path(args.path)
+    if args.path == "energy-curve" and not path.is_dir():
+        from cps_lirl.experiments.plots import energy_curve_plot  # lazy: start-up (scipy, the assembly domain: +1 s)
 
-    out = energy_curve_plot(args.scenario, Path(args.out) if args.out else None, points=args.points)
-    print(f"figure: {out}")
+        if args.scenario is None:
+            raise UserError("plot energy-curve: give the SCENARIO (an assembly scenario, e.g. assembly/J10R3)")
+        if args.format != "png":
+            raise UserError(f"plot energy-curve: --format {args.format} (allowed: png)")
+        out = energy_curve_plot(args.scenario, Path(args.out) if args.out else None, points=args.points)
+        print(f"figure: {out}")
+        return 0
+    if args.scenario is not None:
+        raise UserError(f"plot {args.path}: unexpected argument {args.scenario!r} (cps-lirl plot PATH [--out DIR] "
+                        "[--format png|svg], or cps-lirl plot energy-curve SCENARIO)")
+    import tempfile
+
+    from cps_lirl.experiments.domain_plots import figure_bytes, figures, slug  # lazy: matplotlib
+    from cps_lirl.io import atomic_write_bytes
+
+    if not path.is_dir():
+        raise UserError(f"plot {path}: no such directory (an export directory or a run directory)")
+    out = Path(args.out) if args.out else path / "figures"
+    if (path / "config.json").is_file():  # a run directory: one greedy episode, exported where nobody looks
+        from cps_lirl.experiments.run import evaluate  # lazy: torch
+
+        with tempfile.TemporaryDirectory(prefix="cps_lirl_plot_") as tmp:
+            evaluate(str(path), episodes=1, export=tmp)
+            figs = figures(Path(tmp), args.max_intersections)
+    else:
+        figs = figures(path, args.max_intersections)
+    for title, fig in figs:
+        f = atomic_write_bytes(out / f"{slug(title)}.{args.format}", figure_bytes(fig, args.format))
+        print(f"figure: {f}")
     return 0
 
 
@@ -469,13 +500,21 @@ def build_parser() -> argparse.ArgumentParser:
     u.add_argument("paths", nargs="+", metavar="FILE_OR_RUN_DIR", help="a .pt file, or a run directory (all its .pt files)")
     u.set_defaults(func=cmd_upgrade_checkpoint)
 
-    pl = sub.add_parser("plot", help="figures")
-    psub = pl.add_subparsers(dest="figure", required=True)
-    ec = psub.add_parser("energy-curve", help="energy vs duration of each operation (U-shaped)")
-    ec.add_argument("scenario")
-    ec.add_argument("--out", default=None, help="PNG path (default: energy-curve_<scenario>.png)")
-    ec.add_argument("--points", type=int, default=25)
-    ec.set_defaults(func=cmd_plot)
+    pl = sub.add_parser("plot", help="figures: a run's or an export's per-domain figures, or energy-curve SCENARIO",
+                        description="cps-lirl plot PATH [--out DIR] [--format png|svg]: the figures of an export "
+                                    "directory (evaluate --export), or of a run directory (one greedy episode "
+                                    "evaluated first), one file per figure. cps-lirl plot energy-curve SCENARIO "
+                                    "[--out FILE.png] [--points N]: energy vs duration of each operation (U-shaped).")
+    pl.add_argument("path", metavar="PATH", help="an export directory, a run directory, or 'energy-curve'")
+    pl.add_argument("scenario", nargs="?", default=None, metavar="SCENARIO", help="energy-curve: assembly scenario")
+    pl.add_argument("--out", default=None,
+                    help="PATH: the figures' directory (default PATH/figures); energy-curve: the PNG path "
+                         "(default energy-curve_<scenario>.png)")
+    pl.add_argument("--format", default="png", choices=("png", "svg"), help="PATH: file format of the figures")
+    pl.add_argument("--max-intersections", type=int, default=4, metavar="N",
+                    help="traffic: signal timelines of the first N intersections")
+    pl.add_argument("--points", type=int, default=25, help="energy-curve: durations per operation")
+    pl.set_defaults(func=cmd_plot)
 
     sw = sub.add_parser("sweep", help="experiments over a grid of settings (resumable; = compare --preset NAME)")
     swsub = sw.add_subparsers(dest="sweep", required=True)
