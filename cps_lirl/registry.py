@@ -253,6 +253,8 @@ AGENTS.register("sb3-ppo", "cps_lirl.agents.sb3:SB3PPOAgent", options="cps_lirl.
                 description="Stable-Baselines3 PPO on the latent, SB3's own loop (extra: pip install 'cps-lirl[sb3]')")
 AGENTS.register("sb3-sac", "cps_lirl.agents.sb3:SB3SACAgent", options="cps_lirl.agents.sb3:SB3SACConfig",
                 description="Stable-Baselines3 SAC on the latent, SB3's own loop (extra: pip install 'cps-lirl[sb3]')")
+AGENTS.register("hyar", "cps_lirl.agents.hyar:HyARAgent", options="cps_lirl.agents.hyar:HyARConfig",
+                description="HyAR: TD3 in a learned latent action space (slot embeddings + conditional VAE), nearest-slot decoding")
 
 # --- policies (no learning) ------------------------------------------------------------------
 POLICIES.register("random", "cps_lirl.agents.policies:RandomLatentPolicy",
