@@ -188,6 +188,8 @@ def test_traffic_waiting_queue_and_phases(traffic_export):
     for t in (0, 37, 119):  # the colour index of every link at a few seconds is its SUMO letter
         assert [letters[int(k)] for k in img[:, t]] == list(states[t])
     assert len(figures(traffic_export, max_intersections=2)[1][1].axes) == 2
+    with pytest.raises(UserError, match="max_intersections"):
+        figures(traffic_export, max_intersections=0)
 
 
 def test_platform_trajectory(platform_export):

@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
-from cps_lirl.errors import UserError
+from cps_lirl.errors import ConfigError, UserError
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
@@ -223,7 +223,7 @@ def traffic_figures(d: Path, max_intersections: int = 4) -> list[tuple[str, "Fig
             raise UserError(f"plot: {sig_path} needs columns time (integer seconds), tls_id, state") from None
     if not by_tls:
         raise UserError(f"plot: {sig_path} has no signal states")
-    shown = list(by_tls)[: max(int(max_intersections), 1)]
+    shown = list(by_tls)[:max_intersections]
     letters = list(STATE_COLOURS)
     code = {c: i for i, c in enumerate(letters)}
     from matplotlib.colors import ListedColormap  # lazy: optional extra [plot]
@@ -447,6 +447,8 @@ def record_domain(export_dir: Path) -> str:
 def figures(export_dir: Path, max_intersections: int = 4) -> list[tuple[str, "Figure"]]:
     """(title, figure) per figure of the domain whose record `export_dir` holds; UserError if none."""
     d = Path(export_dir)
+    if isinstance(max_intersections, bool) or not isinstance(max_intersections, int) or max_intersections < 1:
+        raise ConfigError("plot", "max_intersections", f"is {max_intersections!r}", "a positive integer")
     domain = record_domain(d)
     if domain == "assembly":
         return assembly_figures(d)
