@@ -20,10 +20,11 @@ from cps_lirl.experiments.compare import CompareConfig, MethodConfig, load_toml,
 from cps_lirl.experiments.stats import (iqm, probability_of_improvement, stratified_bootstrap_iqm,
                                         stratified_bootstrap_poi, t_ci)
 
-#: two fast methods (a learner with a 1-episode budget, the random reference) x two domains x two seeds
+#: two fast methods (a learner with a 1-episode budget, the random reference) x two domains x two seeds; without
+#: the best-known references (their own tests: tests/test_compare_references.py)
 ARGS = ["compare", "--methods", "lirl-ddpg,random", "--scenarios", "assembly/J10R3,evgrid/default", "--seeds", "2",
         "--episodes", "1", "--eval-episodes", "1", "--env-opt", "evgrid/default:horizon=24",
-        "--env-opt", "evgrid/default:arrival_scale=8", "--no-progress"]
+        "--env-opt", "evgrid/default:arrival_scale=8", "--no-progress", "--no-reference"]
 CELLS = {(m, s, seed) for m in ("lirl-ddpg", "random") for s in ("assembly/J10R3", "evgrid/default") for seed in (0, 1)}
 
 
@@ -170,7 +171,8 @@ def test_a_policy_of_another_domain_is_skipped_with_one_line(caplog):
     with caplog.at_level(logging.INFO):
         cells = plan(cfg)
     assert {(m, s) for m, s, *_ in cells} == {("dispatch", "assembly/J10R3"), ("edf", "evgrid/default"),
-                                              ("random", "assembly/J10R3"), ("random", "evgrid/default")}
+                                              ("random", "assembly/J10R3"), ("random", "evgrid/default"),
+                                              ("cpsat-ref", "assembly/J10R3"), ("session-bound", "evgrid/default")}
     assert {(s, k, v) for _, s, k, v, _ in cells} == {("assembly/J10R3", "alpha", 0.1), ("assembly/J10R3", "alpha", 0.9),
                                                       ("evgrid/default", None, None)}  # evgrid has no alpha
     assert caplog.text.count("skip dispatch on evgrid/default") == 1

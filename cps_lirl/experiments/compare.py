@@ -375,7 +375,8 @@ def bound_evaluation(scenario: str, episodes: int, seed: int, env_options: dict[
 
 def _identity(cfg: CompareConfig, method: str, scenario: str, key: str | None, value: Any) -> dict[str, Any]:
     """What a finished cell must match to be reused."""
-    opts = cfg.method(method).options if method in [m.name for m in cfg.methods] else reference_options(method, scenario)
+    names = [m.name for m in cfg.methods]
+    opts = cfg.method(method).options if method in names else reference_options(method, scenario)
     return {"episodes": cfg.budget(method), "eval_episodes": cfg.eval_episodes, "options": opts,
             "env_options": env_options_of(cfg, scenario), "setting": setting_label(key, value)}
 
@@ -437,12 +438,14 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
         res = bound_evaluation(scenario, cfg.eval_episodes, eval_seed, env_opts, export,
                                **reference_options(method, scenario))
     else:
-        popts = cfg.method(method).options if method in [m.name for m in cfg.methods] else reference_options(method, scenario)
+        names = [m.name for m in cfg.methods]
+        popts = cfg.method(method).options if method in names else reference_options(method, scenario)
         res = evaluate(scenario, policy=method, episodes=cfg.eval_episodes, seed=eval_seed, alpha=alpha,
                        env_options=env_opts, policy_options=dict(popts), export=export)
     eval_m = {**res.summary()["mean"], VIOL_KEY: _violation_rate(res.episodes)}
     row = {"method": method, "scenario": scenario, "domain": domain_of(scenario), "seed": seed,
-           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "bound" if method == BOUND else "policy",
+           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "bound" if method == BOUND
+           else "policy",
            "reference": method in reference_cells(cfg, scenario),
            "identity": _identity(cfg, method, scenario, key, value), "run": run_rel,
            "export": str(export.relative_to(out)), "eval_seed": eval_seed,
