@@ -315,6 +315,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for key in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every"):
             if getattr(args, key) is not None:
                 kw[key] = getattr(args, key)
+        if args.no_reference:
+            kw["references"] = False
         if args.axis is not None:
             kw["axis"] = parse_axis(args.axis)
         env_options: dict[str, dict[str, Any]] = {k: dict(v) for k, v in kw.get("env_options", {}).items()}
@@ -330,7 +332,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         validate(cfg)
         paths = run_compare(cfg, out, progress=not args.no_progress)
     else:
-        paths = summarise(out)
+        paths = summarise(out, references=False if args.no_reference else None)
     print("results: " + ", ".join(str(p) for p in paths.values()))
     return 0
 
@@ -539,6 +541,9 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("--checkpoint-every", type=int, default=None, help="learners: episodes between checkpoints")
     cp.add_argument("--out", required=True, help="comparison directory (rerun to resume)")
     cp.add_argument("--summarise-only", action="store_true", help="only rebuild results, tables, aggregate, report")
+    cp.add_argument("--no-reference", action="store_true",
+                    help="skip the best-known references (cpsat-ref, the EV session bound, max-pressure): the "
+                         "normalised score's 1 is then the best method measured (TOML: references = false)")
     cp.add_argument("--no-progress", action="store_true")
     cp.set_defaults(func=cmd_compare)
     return p
