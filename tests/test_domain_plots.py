@@ -120,8 +120,9 @@ def test_assembly_gantt_and_energy(assembly_export):
     heights = [b.get_height() for b in energy.containers[0]]
     cells = sorted({o["robot"] for o in ops})
     assert len(heights) == len(cells) == 2
+    scale = {"[kJ]": 1e3, "[J]": 1.0}[energy.get_ylabel().split()[-1]]
     for r in cells:
-        assert heights[r] == pytest.approx(sum(o["energy"] for o in ops if o["robot"] == r) / 1e3)
+        assert heights[r] * scale == pytest.approx(sum(o["energy"] for o in ops if o["robot"] == r))
 
 
 def test_evgrid_power_voltage_chargers_cars(evgrid_export):

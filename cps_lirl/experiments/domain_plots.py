@@ -169,10 +169,11 @@ def assembly_figures(d: Path) -> list[tuple[str, "Figure"]]:
         energy[int(o["robot"])] += float(o["energy"])
         count[int(o["robot"])] += 1
     fig2, (ax2,) = _figure(7, 4)
-    bars = ax2.bar(range(cells), energy / 1e3, color="#4c72b0", label="operations' energy")
+    unit, scale = ("kJ", 1e3) if energy.max(initial=0.0) >= 1e4 else ("J", 1.0)
+    bars = ax2.bar(range(cells), energy / scale, color="#4c72b0", label="operations' energy")
     ax2.bar_label(bars, [f"{n} ops" for n in count], fontsize=8)
     ax2.set_xticks(range(cells), [f"workcell {r}" for r in range(cells)])
-    ax2.set_ylabel("energy of its operations [kJ]")
+    ax2.set_ylabel(f"energy of its operations [{unit}]")
     hold = sched.get("energy_holding")
     extra = f"; holding (idle workcells) {float(hold) / 1e3:.1f} kJ" if hold is not None else ""
     ax2.set_title(f"{name}: energy per workcell (total {float(sched.get('energy', energy.sum())) / 1e3:.1f} kJ"
