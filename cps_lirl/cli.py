@@ -312,7 +312,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for key in ("methods", "scenarios"):
             if not kw.get(key):
                 raise UserError(f"compare: give --{key} (comma-separated) or a --config file that lists {key}")
-        for key in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every"):
+        for key in ("seeds", "episodes", "eval_episodes", "jobs", "torch_threads", "checkpoint_every", "backend",
+                    "address"):
             if getattr(args, key) is not None:
                 kw[key] = getattr(args, key)
         if args.no_reference:
@@ -537,6 +538,10 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("--env-opt", action="append", metavar="[SCENARIO:]KEY=VALUE",
                     help="env option of one scenario, or of all without SCENARIO: (repeatable)")
     cp.add_argument("--jobs", type=int, default=None, help="cells run at once, each in its own process (default 1)")
+    cp.add_argument("--backend", default=None, metavar="local|ray",
+                    help="where the cells run: local processes (default) or Ray tasks (pip install 'cps-lirl[ray]')")
+    cp.add_argument("--address", default=None, metavar="auto|HOST:PORT",
+                    help="--backend ray: the Ray cluster (default: a local Ray instance of --jobs CPUs)")
     cp.add_argument("--torch-threads", type=int, default=None, help="torch threads of each learner cell (default 1)")
     cp.add_argument("--checkpoint-every", type=int, default=None, help="learners: episodes between checkpoints")
     cp.add_argument("--out", required=True, help="comparison directory (rerun to resume)")
