@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.errors import UserError
+
 
 class Policy:
     """Base class: a controller evaluated on the same simulator as the agents."""
@@ -30,10 +32,18 @@ class Policy:
 
 
 class RandomLatentPolicy(Policy):
-    """Uniform random latent in the env's action box, executed through the projection (feasible)."""
+    """Uniform random latent in the env's action box, executed through the projection (feasible).
 
-    def act(self, env: Any, obs: Any, agent: Any = None) -> np.ndarray:
+    On a natively parameterised scenario (``platform/platform``: no latent, no projection) it draws a slot
+    uniformly among those the slot mask allows and every parameter uniformly in ``[-1, 1]``.
+    """
+
+    def act(self, env: Any, obs: Any, agent: Any = None, mask: np.ndarray | None = None) -> Any:
         space = env.action_space(agent) if agent is not None else env.action_space
+        if getattr(env, "action_view", None) == "parameterised":
+            allowed = np.flatnonzero(mask) if mask is not None and np.any(mask) else np.arange(env.n_slots)
+            params = self.rng.uniform(-1.0, 1.0, (env.n_slots, env.n_params)).astype(np.float32)
+            return {"slot": int(self.rng.choice(allowed)), "params": params}
         return self.rng.uniform(space.low, space.high).astype(space.dtype)
 
 
@@ -42,7 +52,10 @@ class ZeroLatentPolicy(Policy):
     untrained policy whose output starts at 0 does; in evgrid an EDF-like default, in assembly the
     middle of every decode range)."""
 
-    def act(self, env: Any, obs: Any, agent: Any = None) -> np.ndarray:
+    def act(self, env: Any, obs: Any, agent: Any = None, mask: np.ndarray | None = None) -> np.ndarray:
+        if getattr(env, "action_view", None) == "parameterised":
+            raise UserError(f"zero-latent: {type(env).__name__} has no latent (a parameterised scenario); "
+                            "use random or a learner")
         space = env.action_space(agent) if agent is not None else env.action_space
         return np.zeros(space.shape, dtype=space.dtype)
 

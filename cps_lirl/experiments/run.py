@@ -476,7 +476,7 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
         scenario, controller = source, policy
         pol.reset(env, seed)
         raw_env = env.unwrapped if hasattr(env, "unwrapped") else env
-        act = lambda o, a: pol.act(raw_env, o, a)  # noqa: E731
+        act = lambda o, a, mask=None: pol.act(raw_env, o, a, **({} if mask is None else {"mask": mask}))  # noqa: E731
     rows = []
     exported: list[str] = []
     for i in range(episodes):
