@@ -57,7 +57,11 @@ def _results_without_times(path: Path) -> list[dict[str, str]]:
     return [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
 
 
-@pytest.mark.parametrize("name", sorted(PRESETS))
+#: every preset; alpha's tiny run costs ~30 s of CPU (its first J10R3 episode with the physical checks)
+ALL = [pytest.param(n, marks=pytest.mark.slow) if n == "alpha" else n for n in sorted(PRESETS)]
+
+
+@pytest.mark.parametrize("name", ALL)
 def test_a_preset_via_compare_writes_what_sweep_writes_and_a_rerun_runs_no_cell(name, tmp_path, monkeypatch,
                                                                                   capsys):
     via_sweep, via_compare = tmp_path / "sweep", tmp_path / "compare"
