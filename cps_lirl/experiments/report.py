@@ -305,14 +305,16 @@ def domain_figures(out: Path, cells: list[dict[str, Any]], max_intersections: in
         title = (f"{method} on {scenario}{' ' + setting if setting else ''}: seed {c['seed']} (eval {metric} "
                  f"{c['eval'][metric]:.4g}, best of {n} seed{'s' if n > 1 else ''})")
         export = out / c["export"] if c.get("export") else None
-        if export is None or not export.is_dir():
+        if c.get("kind") == "bound":
+            body = "<p class='note'>An upper bound, no controller ran: no episode to draw.</p>"
+        elif export is None or not export.is_dir():
             body = ("<p class='note'>No export for this cell (it finished before cells exported their first "
                     "evaluation episode).</p>")
         else:
             try:  # a UserError: the export holds no episode record (a bound cell runs no controller) or is broken
                 figs = figures(export, max_intersections=max_intersections)
             except UserError as e:
-                body = f"<p class='note'>No figures: {html.escape(str(e))}</p>"
+                body = f"<p class='note'>No figures: {html.escape(str(e).replace(str(out) + '/', ''))}</p>"
             else:
                 body = ("<div class='figs'>" + "".join(_img(figure_bytes(fig), f"{name}, {method} on {scenario}")
                                                          for name, fig in figs) + "</div>") if figs else \
