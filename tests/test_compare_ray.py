@@ -17,6 +17,7 @@ import pytest
 
 ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'cps-lirl[ray]')")
 
+import cps_lirl  # noqa: E402
 from cps_lirl import __version__, cli  # noqa: E402
 from cps_lirl.errors import ConfigError, UserError  # noqa: E402
 from cps_lirl.experiments import compare, ray_backend  # noqa: E402
@@ -127,7 +128,7 @@ def test_a_cell_without_the_shared_folder_comes_back_whole(tmp_path, one_thread)
     assert again.summary()["mean"]["objective"] == pytest.approx(row["eval"]["objective"], rel=1e-12)
 
 
-def test_a_failing_task_is_one_line_naming_the_cell(tmp_path, ray_temp):
+def test_a_failing_task_is_one_line_naming_the_cell(tmp_path, ray_temp, monkeypatch):
     ray.init(num_cpus=1, include_dashboard=False)
     try:
         out = tmp_path / "out"
@@ -137,6 +138,14 @@ def test_a_failing_task_is_one_line_naming_the_cell(tmp_path, ray_temp):
         msg = str(e.value)
         assert "cell cell-not-a-number failed on a Ray worker: TypeError" in msg and "\n" not in msg
         assert ray.is_initialized()  # the caller's instance is left running
+        with monkeypatch.context() as m:  # a node with another cps-lirl than the driver's refuses the cell
+            m.setattr(cps_lirl, "__version__", "0.0.0-driver")
+            with pytest.raises(UserError) as e:
+                ray_backend.run_cells_ray([("1",)], 1, int, (str(out),), lambda row: None, out=out,
+                                          name=lambda x: f"cell-{x}")
+        msg = str(e.value)
+        assert msg.startswith("cell cell-1: node ") and f"has cps-lirl {__version__}, the driver 0.0.0-driver" in msg
+        assert "\n" not in msg
     finally:
         ray.shutdown()
 
