@@ -362,7 +362,9 @@ def bound_evaluation(scenario: str, episodes: int, seed: int, env_options: dict[
     rows = []
     for i in range(episodes):
         env.reset(seed=seed + i)
-        sb = session_bound(env.unwrapped if hasattr(env, "unwrapped") else env, rounds=rounds, time_limit=time_limit)
+        raw = env.unwrapped if hasattr(env, "unwrapped") else env
+        # the per-charger view's day is its central env's, reset with the same seed
+        sb = session_bound(getattr(raw, "central", raw), rounds=rounds, time_limit=time_limit)
         rows.append({"revenue": sb.bound, "bound/master": sb.master, "bound/converged": float(sb.converged),
                      "bound/rounds": float(sb.rounds), "bound/columns": float(sb.columns),
                      "bound/solve_s": sb.solve_s, "steps": 0.0, "violations": 0.0})
