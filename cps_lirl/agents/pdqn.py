@@ -26,6 +26,20 @@ gamma 0.9, Polyak factors 0.1 (Q) and 0.001 (parameters), replay 10,000, updates
 epsilon 1.0 -> 0.01 over 1,000 episodes, OU noise theta 0.15, sigma 1e-4, gradient norm clip 10; Kaiming
 initialisation, the parameter network's output layer drawn from N(0, 1e-4) and a fixed offset (the authors'
 frozen pass-through layer, ``init_params``) where the parameters start.
+
+Checked line by line against those files on 2026-12-18 (Platform sanity check, docs/experiments.md): the
+Q-network (Kaiming hidden layers, PyTorch's default output weights, zero biases; multi-pass as
+``MultiPassQActor``), the parameter network (output N(0, 1e-4), the frozen offset), the MSE TD loss on
+``(s, k, x)`` with the target networks' max, the un-indexed sum-over-slots parameter objective with inverted
+gradients (``indexed``, ``weighted``, ``zero_index_gradients`` all off in ``run_platform_pdqn.py``), the update
+order (Q step, parameter step, then both Polyak steps), updates from ``max(batch, 500)`` transitions, replay
+sampled with replacement, epsilon stepped per finished episode, and ``use_ornstein_noise=True`` (so a random
+slot keeps the network's parameters, plus OU noise on the chosen slot only) match. The one difference left:
+:meth:`PDQNAgent.act` clips the parameters into ``[-1, 1]`` before they are stored and executed, the authors
+store them unclipped (their env clips on execution); with inverting gradients and noise of sigma 1e-4 the
+outputs stay within the bounds but for overshoots of that order. The deviation found was on the env side: the
+authors' agents see Platform's state in [-1, 1] (``ScaledStateWrapper``), now the Platform env's default; the
+numbers with it (3 seeds, 3,000 episodes: not yet 0.9) are in docs/experiments.md.
 """
 
 from __future__ import annotations
