@@ -271,9 +271,12 @@ POLICIES.register("edf", "cps_lirl.domains.evgrid.controllers:EDFPolicy", domain
                   description="earliest departure first (projected)")
 POLICIES.register("llf", "cps_lirl.domains.evgrid.controllers:LLFPolicy", domain="evgrid",
                   description="least laxity first (projected)")
+POLICIES.register("offline-plan", "cps_lirl.domains.evgrid.offline:OfflinePlanPolicy", domain="evgrid",
+                  options="cps_lirl.domains.evgrid.options:OfflineOptimalOptions",
+                  description="perfect knowledge of the day: MILP plan (HiGHS), replayed; status, bounds, gap")
 POLICIES.register("offline-optimal", "cps_lirl.domains.evgrid.offline:OfflineOptimalPolicy", domain="evgrid",
                   options="cps_lirl.domains.evgrid.options:OfflineOptimalOptions",
-                  description="perfect knowledge of the day: MILP over the horizon (HiGHS), replayed")
+                  description="deprecated name of offline-plan")
 POLICIES.register("energy-opt", "cps_lirl.domains.assembly.planners:EnergyOptPolicy", domain="assembly",
                   options="cps_lirl.domains.assembly.options:PlanPolicyOptions",
                   description="hierarchical: energy-optimal trajectories, then CP-SAT makespan schedule")

@@ -48,7 +48,7 @@ def test_hand_worked_day_where_the_lp_frees_half_a_charger(tmp_path):
     assert sb.converged
     assert sb.bound == pytest.approx(20.0, abs=1e-6)
     assert sb.master == pytest.approx(20.0, abs=1e-6)
-    pol = POLICIES.build("offline-optimal", time_limit=10)
+    pol = POLICIES.build("offline-plan", time_limit=10)
     m = day(EVGridEnv(path, sessions=ses, horizon=36), pol, 0)
     plan = pol.plan
     assert plan.lp_bound_revenue == pytest.approx(28.0, abs=3e-3)  # + the start bonus of two plug-ins

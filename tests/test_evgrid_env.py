@@ -445,7 +445,7 @@ def test_offline_optimal_hand_worked_day(tmp_path):
     path.write_text(json.dumps(st))
     ses = write_sessions(tmp_path / "s.csv", [{"session_id": "a", "arrival": 0, "departure": 120, "energy_kwh": 20,
                                                "max_power_kw": 50, "connector": "ccs"}])
-    pol = POLICIES.build("offline-optimal", time_limit=10)
+    pol = POLICIES.build("offline-plan", time_limit=10)
     m = day(EVGridEnv(path, sessions=ses, horizon=36), pol, 0)
     plan = pol.plan
     assert plan.plug == {0: (0, 0)}
@@ -471,7 +471,7 @@ def test_offline_optimal_is_feasible_and_bounds_its_plan(tmp_path):
              "max_power_kw": 50, "connector": "ccs"} for k in range(6)]
     ses = write_sessions(tmp_path / "s.csv", rows)
     env = EVGridEnv(path, sessions=ses, horizon=48)
-    pol = POLICIES.build("offline-optimal", time_limit=10)
+    pol = POLICIES.build("offline-plan", time_limit=10)
     m = day(env, pol, 0)
     assert m["violations"] == 0
     plan = pol.plan

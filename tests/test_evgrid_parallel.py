@@ -212,7 +212,7 @@ def test_bad_agent_names_and_actions_name_the_field():
         env.step(good)
 
 
-@pytest.mark.parametrize("name", ["edf", "llf", "equal-share", "uncontrolled", "offline-optimal"])
+@pytest.mark.parametrize("name", ["edf", "llf", "equal-share", "uncontrolled", "offline-plan"])
 def test_station_wide_controllers_refuse_the_per_charger_view(name):
     from cps_lirl.errors import UserError
     from cps_lirl.registry import POLICIES

@@ -235,8 +235,8 @@ def test_make_checks_options_before_building() -> None:
 
 def test_policy_build_checks_options() -> None:
     with pytest.raises(ConfigError, match="'max_rounds' is 'x'"):
-        POLICIES.build("offline-optimal", max_rounds="x")
-    assert POLICIES.build("offline-optimal", time_limit="5").time_limit == 5.0
+        POLICIES.build("offline-plan", max_rounds="x")
+    assert POLICIES.build("offline-plan", time_limit="5").time_limit == 5.0
 
 
 # -- run names -----------------------------------------------------------------------------------------
@@ -261,7 +261,7 @@ STATION = Path(__file__).resolve().parents[1] / "scenarios" / "evgrid" / "defaul
     (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--env-opt", "alpha=2"], "alpha"),
     (["train", str(STATION), "--agent", "lirl-ppo", "--env-opt", "foo=1"], "foo"),
     (["evaluate", "evgrid/default", "--policy", "max-pressure"], "policy"),
-    (["evaluate", "evgrid/default", "--policy", "offline-optimal", "--policy-opt", "max_rounds=nan"], "max_rounds"),
+    (["evaluate", "evgrid/default", "--policy", "offline-plan", "--policy-opt", "max_rounds=nan"], "max_rounds"),
 ])
 def test_cli_bad_option_is_one_line_and_writes_nothing(argv: list[str], field: str, tmp_path: Path,
                                                        capsys: pytest.CaptureFixture, monkeypatch) -> None:

@@ -10,10 +10,10 @@ Policy names (``cps-lirl evaluate evgrid/default --policy NAME``):
 * ``edf`` -- earliest departure first: cars are plugged in and served in order of departure, each
   getting as much as the grid rows left by the earlier ones allow.
 * ``llf`` -- least laxity first (laxity = time to departure - remaining energy / achievable rate).
-* ``offline-optimal`` -- perfect knowledge of the day's sessions, a MILP plan of the whole day replayed
+* ``offline-plan`` -- perfect knowledge of the day's sessions, a MILP plan of the whole day replayed
   exactly: :mod:`cps_lirl.domains.evgrid.offline`.
 
-``equal-share``, ``edf``, ``llf`` and ``offline-optimal`` act through a
+``equal-share``, ``edf``, ``llf`` and ``offline-plan`` act through a
 :class:`~cps_lirl.projection.Preference`: their wish is projected like any latent, so they are feasible
 by construction; their points are computed on the block's own rows, so the projection returns them
 unchanged (to rounding).

@@ -16,7 +16,7 @@ def central_env(env: Any) -> EVGridEnv:
     error for anything else, e.g. the per-charger PettingZoo view)."""
     e = env.unwrapped if hasattr(env, "unwrapped") else env
     if not isinstance(e, EVGridEnv):
-        raise UserError(f"the EV controllers (edf, llf, equal-share, uncontrolled, offline-optimal) are station-wide: "
+        raise UserError(f"the EV controllers (edf, llf, equal-share, uncontrolled, offline-plan) are station-wide: "
                         f"they need the central env (evgrid/default, evgrid/large or a station file), not "
                         f"{type(e).__name__}")
     return e

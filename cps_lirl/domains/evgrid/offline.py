@@ -1,9 +1,22 @@
-"""The offline reference of the EV station (``offline-optimal``): a MILP plan of the whole day, and its bounds.
+"""The offline reference of the EV station (``offline-plan``): a MILP plan of the whole day, and its bounds.
 
-``offline-optimal`` has perfect knowledge of the day's sessions: an integral plan of the whole day (a MILP
-over plug-ins and powers with HiGHS, :func:`solve_offline`) that fits the simulator's own rows at every
-step, replayed exactly through a :class:`~cps_lirl.projection.Preference`; it reports its revenue, an upper
-bound and the gap. The rule-based controllers are :mod:`cps_lirl.domains.evgrid.controllers`.
+``offline-plan`` (formerly ``offline-optimal``, still accepted with a deprecation line) has perfect knowledge
+of the day's sessions: an integral plan of the whole day (a MILP over plug-ins and powers with HiGHS,
+:func:`solve_offline`) that fits the simulator's own rows at every step, replayed exactly through a
+:class:`~cps_lirl.projection.Preference`; it reports its revenue, an upper bound and the gap. It returns a
+result on every valid input; its ``status`` (:data:`STATUSES`) says what it is: ``optimal`` only when the gap
+to the bound is at most :data:`OPTIMAL_GAP`, ``feasible`` (a MILP plan that fits the simulator as solved),
+``repaired`` (re-optimised under tighter rows until it fitted), ``fallback-edf`` (EDF's own day: no repaired
+plan fitted, or it earned less than EDF), ``empty``. The plan starts from EDF's day and is never worse.
+The rule-based controllers are :mod:`cps_lirl.domains.evgrid.controllers`.
+
+Determinism: HiGHS runs with ``random_seed = 0`` and ``threads = 1``; it offers no deterministic work limit
+(work units), so each MILP's share of ``time_limit`` becomes a node limit (:data:`NODES_PER_S` per second,
+the same on every machine) under a wall-clock cap of :data:`CLOCK_CAP` times the share. A solve that ends on
+its gap, its node limit or its infeasibility is the same on every run; one stopped by the clock (a root node
+longer than the cap; counted in ``offline/clock_stops``) can end elsewhere under another machine load, and the
+plan with it. The LPs run to optimality (the time limit only as a guard). The session bound stops at its round limit or the same clock
+(``session_converged``); either way it is a valid bound.
 
 The offline model
 -----------------
@@ -28,8 +41,13 @@ the bounds of the cars connected *now* (more cars, less room). Hence two version
 * the plan -- solved on the relaxed rows, then checked against the rows the simulator will build
   along it (its margins recomputed from the plan's connected cars and remaining energy); where the
   plan does not fit, those rows are tightened to the simulator's and the plan's powers re-optimised
-  with its plug-in schedule fixed (an LP), until it fits (worst-case margins as the last resort).
-  The plan then lies inside the simulator's rows at every step: its replay earns its revenue exactly.
+  with its plug-in schedule fixed (an LP), until it fits (worst-case margins -- every charger at its
+  limit, the tightest the simulator ever builds -- as the last resort). Where even these leave no powers
+  for the schedule (a car the plan unplugs early cannot be full by then), the *repair* keeps the plan's
+  plug-ins (group and step) and re-optimises when each car leaves and its powers under the worst-case
+  rows (a small MILP); where that fails too, or the fitted plan earns less than EDF's own day, the day
+  is EDF's (``fallback-edf``). The plan then lies inside the simulator's rows at every step: its replay
+  earns its revenue exactly.
 
 The reported upper bound is the lower of that LP value and the *session bound*
 (:mod:`cps_lirl.domains.evgrid.bounds`): column generation over each car's integral sessions (charger
@@ -66,6 +84,12 @@ from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
 
+#: what :attr:`OfflinePlan.status` says: ``optimal`` (gap to the bound at most :data:`OPTIMAL_GAP`), ``feasible``
+#: (the MILP plan fits the simulator's rows as solved), ``repaired`` (its powers, or its leaving steps, were
+#: re-optimised under tighter rows until it fitted), ``fallback-edf`` (no repaired plan fitted, or it earned less
+#: than EDF: the day is EDF's own), ``empty`` (no car can be served)
+STATUSES = ("optimal", "feasible", "repaired", "fallback-edf", "empty")
+
 #: objective bonus per car plugged in (currency units), only to break ties in favour of serving
 START_BONUS = 1e-3
 
@@ -79,7 +103,8 @@ class OfflinePlan:
     an upper bound on the revenue of *any* controller on this day (the lower of the relaxed model's LP value
     and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
     ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.domains.evgrid.bounds`
-    (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``.
+    (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``. ``status`` is one of
+    :data:`STATUSES`.
     """
 
     plug: dict[int, tuple[int, int]]
@@ -96,6 +121,9 @@ class OfflinePlan:
     leave: dict[int, int] = field(default_factory=dict)  # car -> first step it no longer occupies a charger
     session_bound_revenue: float = float("nan")
     session_converged: bool = False
+    edf_revenue: float = float("nan")  # the fallback controller's own day on the same sessions
+    detail: str = ""  # how the plan was found (starts, LNS windows, repairs), or why the fallback was taken
+    clock_stops: int = 0  # HiGHS solves of this plan stopped by the wall clock (0: the same plan on every run)
 
     @property
     def gap(self) -> float:
@@ -274,9 +302,14 @@ class _Solved:
 
 
 def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo: np.ndarray, hi: np.ndarray,
-           time_limit: float, mip_rel_gap: float, x0: np.ndarray | None = None, lb: np.ndarray | None = None) -> _Solved:
+           time_limit: float, mip_rel_gap: float, x0: np.ndarray | None = None, lb: np.ndarray | None = None,
+           nodes_for: float | None = None) -> _Solved:
     """``min cost x`` s.t. ``lo <= M x <= hi``, ``lb <= x <= ub`` (``lb`` default 0) with HiGHS (highspy),
-    optionally from the MIP start ``x0``."""
+    optionally from the MIP start ``x0``.
+
+    ``nodes_for`` [s]: a MILP's deterministic budget, :data:`NODES_PER_S` branch-and-bound nodes per second of
+    it (at least :data:`MIN_NODES`), under a wall-clock cap of :data:`CLOCK_CAP` times it; without it
+    ``time_limit`` is the wall-clock limit."""
     import highspy  # lazy: optional solver (HiGHS)
 
     inf = highspy.kHighsInf
@@ -298,6 +331,9 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
         lp.integrality_ = [highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
                            for v in integrality]
     h = quiet_highs()
+    if nodes_for is not None and is_mip:
+        h.setOptionValue("mip_max_nodes", max(MIN_NODES, int(NODES_PER_S * nodes_for)))
+        time_limit = CLOCK_CAP * nodes_for
     h.setOptionValue("time_limit", max(float(time_limit), 1.0))
     h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
     h.setOptionValue("random_seed", 0)
@@ -310,6 +346,8 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
         h.setSolution(sol)
     h.run()
     status = h.modelStatusToString(h.getModelStatus())
+    if h.getModelStatus() == highspy.HighsModelStatus.kTimeLimit:
+        CLOCK_STOPS[0] += 1
     info = h.getInfo()
     if info.primal_solution_status < 1:  # no feasible point
         return _Solved(None, float("nan"), float("nan"), float("nan"), status)
@@ -367,10 +405,20 @@ def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np
 
 #: a car with less than this still to go has finished (the simulator's threshold)
 EMPTY_KWH = 1e-6
+#: HiGHS solves stopped by the wall clock rather than by their gap or infeasibility (in this process); a plan
+#: whose solves all ended on their own is the same on every run, one with clock stops can vary with the load
+CLOCK_STOPS = [0]
+#: the MILPs' deterministic budget (:func:`_highs`): nodes per second of their share of ``time_limit``, at least
+#: ``MIN_NODES``, and the wall-clock cap (a multiple of the share) that stops a solve whose root alone is too long
+NODES_PER_S = 50
+MIN_NODES = 20
+CLOCK_CAP = 4.0
+#: relative gap below which the plan is reported ``optimal`` (HiGHS's own default ``mip_rel_gap``)
+OPTIMAL_GAP = 1e-4
 
 
-def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, policy: Policy) -> np.ndarray | None:
-    """``policy``'s day on a fresh copy of the simulator, written as a point of the model (a MIP start)."""
+def _policy_day(e: Any, policy: Policy) -> EVGridEnv:
+    """``policy``'s day on a fresh copy of the simulator (the same sessions), run to the end."""
     sim = EVGridEnv(e.station, horizon=e.horizon)
     obs, _ = sim.reset(seed=0, options={"sessions": e.sessions})
     policy.reset(sim, 0)
@@ -378,6 +426,12 @@ def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, policy: Policy) -> np.ndar
         obs, _, term, _, _ = sim.step(policy.act(sim, obs))
         if term:
             break
+    return sim
+
+
+def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: EVGridEnv) -> np.ndarray | None:
+    """A simulated day ``sim`` (:func:`_policy_day`) written as a point of the model (a MIP start); ``None``
+    where the day is not a point of the model (a car on a charger or at a step the model has no column for)."""
     car_of = {sid: k for k, sid in enumerate(e.sessions.ids)}
     rid = {ch.id: r for r, ch in enumerate(e.station.chargers)}
     x = np.zeros(len(mdl.cost))
@@ -423,7 +477,7 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     mdl = _build_model(e, grp)
     nv = len(mdl.cost)
     if nv == 0:
-        return OfflinePlan({}, {}, 0.0, 0.0, 0.0, "empty", 0.0, 0.0, 0, 0, grp)
+        return OfflinePlan({}, {}, 0.0, 0.0, 0.0, "empty", 0.0, 0.0, 0, 0, grp, edf_revenue=0.0)
     tt = np.array([t for t, _ in mdl.grid_rows], dtype=np.int64)
     kk = np.array([k for _, k in mdl.grid_rows], dtype=np.int64)
     relaxed_rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S  # the widest rows
@@ -459,24 +513,38 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
     sb = session_bound(e, time_limit=time_limit)
     bound = min(lp_bound, sb.bound)
-    log.debug("offline-optimal: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
+    log.debug("offline-plan: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
               "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
+    # the fallback: EDF's own day on the simulator (feasible by construction); the plan starts from it and is
+    # never worse
+    edf_sim = _policy_day(e, EDFPolicy())
+    edf_revenue = float(edf_sim._m["revenue"])
+    x_edf = _warm_start(e, mdl, grp, edf_sim)
+    clock0 = CLOCK_STOPS[0]
+
+    def fallback(why: str) -> OfflinePlan:
+        log.info("offline-plan: fallback-edf: %s; the plan is EDF's own day: revenue %.3f, upper bound %.3f (LP %.3f, "
+                 "sessions %.3f)", why, edf_revenue, max(bound, edf_revenue), lp_bound, sb.bound)
+        plug, power, leave = _plan_from(e, mdl, x_edf, grp) if x_edf is not None else ({}, {}, {})
+        return OfflinePlan(plug, power, edf_revenue, max(bound, edf_revenue), lp_bound, "fallback-edf", float("nan"),
+                           time.perf_counter() - t0, int(mdl.integrality.sum()), 0, grp, leave, sb.bound,
+                           sb.converged, edf_revenue=edf_revenue, detail=why, clock_stops=CLOCK_STOPS[0] - clock0)
+
     # starts: EDF's day with re-optimised powers; the restricted model (no unplugging before departure)
     starts: list[tuple[str, np.ndarray]] = []
-    x_edf = _warm_start(e, mdl, grp, EDFPolicy())
     if x_edf is not None:
         x_edf_lp = powers_for(x_edf, relaxed_rhs)
-        log.debug("offline-optimal: EDF %.3f, with optimal powers %.3f", revenue_of(x_edf), revenue_of(x_edf_lp))
+        log.debug("offline-plan: EDF %.3f, with optimal powers %.3f", revenue_of(x_edf), revenue_of(x_edf_lp))
         starts += [("edf", x_edf)] + ([("edf+lp", x_edf_lp)] if x_edf_lp is not None else [])
     hi = grid_hi(relaxed_rhs)
     ta = time.perf_counter()
     a = _highs(mdl.cost, mdl.integrality, mdl.ub, M_restricted, lo_restricted, np.concatenate([hi, np.zeros(n_stay)]),
-               RESTRICTED_SHARE * time_limit, mip_rel_gap)
+               RESTRICTED_SHARE * time_limit, mip_rel_gap, nodes_for=RESTRICTED_SHARE * time_limit)
     if a.x is not None:
         starts.append(("restricted", a.x))
-    log.debug("offline-optimal: restricted model %s %.3f in %.1f s", a.status, revenue_of(a.x), time.perf_counter() - ta)
+    log.debug("offline-plan: restricted model %s %.3f in %.1f s", a.status, revenue_of(a.x), time.perf_counter() - ta)
     if not starts:
-        raise RuntimeError(f"offline-optimal: HiGHS found no plan ({a.status})")
+        return fallback(f"HiGHS found no plan ({a.status}) and EDF's day is not a point of the model")
     best_name, x = max(starts, key=lambda kv: revenue_of(kv[1]))
     # large-neighbourhood search: the binaries of the cars arriving in one window are free, the rest fixed
     # to the incumbent; a small MILP each, from the incumbent, windows sliding over the day
@@ -495,32 +563,38 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         ub = mdl.ub.copy()
         fix = is_int & ~free
         lb[fix] = ub[fix] = np.round(x[fix])
-        sub = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb)
-        log.debug("offline-optimal: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
+        sub = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb, nodes_for=per)
+        log.debug("offline-plan: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
                   int(free.sum()), sub.status, revenue_of(sub.x), -sub.dual_bound)
         if sub.x is not None and revenue_of(sub.x) > revenue_of(x) + 1e-6:
             x = sub.x
             improved += 1
-    log.debug("offline-optimal: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
+    log.debug("offline-plan: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
               len(windows), revenue_of(x), time.perf_counter() - ta)
-    status, mip_gap = f"LNS from {best_name}: {improved} improving windows", float("nan")
-    # the simulator's margins read the connected cars' bounds: where they are wider than the model's
-    # along the plan, tighten the rows and re-optimise the plan's powers (its plug-in schedule fixed)
-    rhs = relaxed_rhs.copy()
-    rounds = 0
-    for rounds in range(1, max_rounds + 2):
-        cand = _plan_from(e, mdl, x, grp)
+    detail = f"LNS from {best_name}: {improved} improving windows"
+
+    def misfit(xx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The simulator's rows along ``xx``'s plan and where the plan's load exceeds them (steps x rows)."""
+        cand = _plan_from(e, mdl, xx, grp)
         sim = _simulator_rhs(e, cand, grp)
         load = np.zeros((H, grid.m))
         for (c, t), p in cand[1].items():
             load[t] += A_kw[:, np.flatnonzero(grp == cand[0][c][0])[0]] * p
-        bad = load > sim
+        return sim, load > sim
+
+    # the simulator's margins read the connected cars' bounds: where they are wider than the model's
+    # along the plan, tighten the rows and re-optimise the plan's powers (its plug-in schedule fixed)
+    rhs = relaxed_rhs.copy()
+    rounds = 0
+    fits = False
+    for rounds in range(1, max_rounds + 2):
+        sim, bad = misfit(x)
         if not bad.any():
+            fits = True
             break
         if rounds > max_rounds:
-            raise RuntimeError("offline-optimal: the plan does not fit the simulator's rows after "
-                               f"{max_rounds} rounds")
-        log.debug("offline-optimal: round %d: the simulator's margins are wider at %d step(s); tightening", rounds,
+            break
+        log.debug("offline-plan: round %d: the simulator's margins are wider at %d step(s); tightening", rounds,
                   int(bad.any(axis=1).sum()))
         rhs = np.minimum(rhs, sim) if rounds < max_rounds else np.minimum(rhs, worst_rhs)
         x_new = powers_for(x, rhs)
@@ -528,32 +602,60 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
             rhs = np.minimum(rhs, worst_rhs)
             x_new = powers_for(x, rhs)
             if x_new is None:
-                raise RuntimeError("offline-optimal: no powers fit the plan's schedule under the simulator's rows")
+                break
         x = x_new
+    repaired = rounds > 1
+    if not fits:
+        # repair: the plan's plug-ins (charger group, step) kept, when each car leaves and its powers
+        # re-optimised (a MILP) under the worst-case rows (every charger at its limit: the tightest margins
+        # the simulator ever builds, so whatever fits them fits the simulator's rows)
+        plug = _plan_from(e, mdl, x, grp)[0]
+        lb = np.zeros(nv)
+        ub = mdl.ub.copy()
+        for (c, g, t), j in mdl.idx_s.items():
+            lb[j] = ub[j] = 1.0 if plug.get(c) == (g, t) else 0.0
+        for (c, g, t), j in mdl.idx_o.items():
+            if plug.get(c, (-1,))[0] != g:
+                ub[j] = ub[mdl.idx_p[(c, g, t)]] = 0.0
+        rep_ = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, grid_hi(np.minimum(relaxed_rhs, worst_rhs)),
+                      RESTRICTED_SHARE * time_limit, mip_rel_gap, lb=lb, nodes_for=RESTRICTED_SHARE * time_limit)
+        log.debug("offline-plan: repair of the plug-in schedule under the worst-case rows: %s %.3f", rep_.status,
+                  revenue_of(rep_.x))
+        if rep_.x is None or misfit(rep_.x)[1].any():
+            return fallback(f"{detail}; no powers fit the plan's schedule under the simulator's rows after {rounds} "
+                            f"round(s), and the repair under the worst-case rows found none ({rep_.status})")
+        x, repaired = rep_.x, True
     plan = _plan_from(e, mdl, x, grp)
     revenue = revenue_of(x) - START_BONUS * float(sum(x[j] for j in mdl.idx_s.values()))
+    if revenue < edf_revenue - 1e-6:
+        return fallback(f"{detail}: the plan fitted to the simulator's rows earns {revenue:.3f}, less than EDF")
     bound = max(bound, revenue)  # a bound below a feasible plan would be solver rounding
+    gap = (bound - revenue) / abs(bound) if bound else 0.0
+    status = "optimal" if gap <= OPTIMAL_GAP else ("repaired" if repaired else "feasible")
     solve_s = time.perf_counter() - t0
-    log.info("offline-optimal: %d cars, %d variables (%d binary), %s, %d round(s), %.1f s: plan revenue %.3f, "
-             "upper bound %.3f (LP %.3f, sessions %.3f)", len(mdl.cars), nv, int(mdl.integrality.sum()), status, rounds,
-             solve_s, revenue, bound, lp_bound, sb.bound)
-    return OfflinePlan(plan[0], plan[1], revenue, bound, lp_bound, status, mip_gap, solve_s,
-                       int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged)
+    log.info("offline-plan: %d cars, %d variables (%d binary), %s (%s), %d round(s), %.1f s: plan revenue %.3f, "
+             "upper bound %.3f (LP %.3f, sessions %.3f), gap %.2f%%, EDF %.3f", len(mdl.cars), nv,
+             int(mdl.integrality.sum()), status, detail, rounds, solve_s, revenue, bound, lp_bound, sb.bound,
+             100 * gap, edf_revenue)
+    return OfflinePlan(plan[0], plan[1], revenue, bound, lp_bound, status, float("nan"), solve_s,
+                       int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged,
+                       edf_revenue=edf_revenue, detail=detail, clock_stops=CLOCK_STOPS[0] - clock0)
 
 
-class OfflineOptimalPolicy(Policy):
-    """Perfect knowledge of the day: the offline MILP's plan, executed through the projection.
+class OfflinePlanPolicy(Policy):
+    """Perfect knowledge of the day (``offline-plan``): the offline MILP's plan, executed through the projection.
 
     At each decision step a car the plan plugs in now (or earlier, if it still waits) scores positive
     on the free chargers of its planned group, every other pair negative; each connected car's
     preliminary set-point is its planned power (clipped to its bound). The plan lies inside the
     simulator's rows at every step (see :func:`solve_offline`), so the projection returns it unchanged
-    and the replay earns the plan's revenue; the simulator's checker still grades every step.
+    and the replay earns the plan's revenue; the simulator's checker still grades every step. With the
+    status ``fallback-edf`` the day is EDF's own (this policy acts as :class:`EDFPolicy`).
 
     Args:
         time_limit: HiGHS time limit [s] per day (shared by the solves of the rounds).
         mip_rel_gap: relative MIP gap at which HiGHS stops.
-        max_rounds: margin-tightening rounds before falling back to the worst-case margins.
+        max_rounds: margin-tightening rounds before the worst-case margins and the repair.
     """
 
     def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> None:
@@ -563,26 +665,32 @@ class OfflineOptimalPolicy(Policy):
         self.plan: OfflinePlan | None = None
         self.plans: list[OfflinePlan] = []
         self._day: Any = None
+        self._edf = EDFPolicy()
 
     def _ensure_plan(self, env: Any) -> OfflinePlan:
         if self._day is not env.sessions or self.plan is None:
             self.plan = solve_offline(env, self.time_limit, self.mip_rel_gap, self.max_rounds)
             self.plans.append(self.plan)
             self._day = env.sessions
+            self._edf.reset(env, 0)
         return self.plan
 
     def episode_info(self) -> dict[str, Any]:
+        """The plan's revenue, its bounds (the lower of LP and session bound; each) and gap, EDF's day, status."""
         p = self.plan
         if p is None:
             return {}
-        return {"offline/plan_revenue": p.objective_revenue, "offline/bound_revenue": p.bound_revenue,
-                "offline/lp_bound_revenue": p.lp_bound_revenue, "offline/session_bound_revenue": p.session_bound_revenue,
-                "offline/gap": p.gap, "offline/solve_s": p.solve_s,
-                "offline/rounds": float(p.rounds)}
+        return {"offline/status": p.status, "offline/plan_revenue": p.objective_revenue,
+                "offline/bound_revenue": p.bound_revenue, "offline/lp_bound_revenue": p.lp_bound_revenue,
+                "offline/session_bound_revenue": p.session_bound_revenue, "offline/gap": p.gap,
+                "offline/edf_revenue": p.edf_revenue, "offline/solve_s": p.solve_s, "offline/rounds": float(p.rounds),
+                "offline/clock_stops": float(p.clock_stops)}
 
     def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
         e = _env(env)
         plan = self._ensure_plan(e)
+        if plan.status == "fallback-edf":
+            return self._edf.act(e, obs)
         s = e.state
         t = s.t
         cands, _ = e.candidates()
@@ -599,5 +707,13 @@ class OfflineOptimalPolicy(Policy):
         return Preference(scores=sc, continuous=power)
 
 
+class OfflineOptimalPolicy(OfflinePlanPolicy):
+    """``offline-optimal``: the deprecated name of ``offline-plan`` (the plan is optimal only when its status says so)."""
 
-__all__ = ["OfflineOptimalPolicy", "OfflinePlan", "solve_offline"]
+    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> None:
+        log.warning("the policy name offline-optimal is deprecated: use offline-plan (the same plan; its status says "
+                    "whether it is optimal)")
+        super().__init__(time_limit, mip_rel_gap, max_rounds)
+
+
+__all__ = ["OfflineOptimalPolicy", "OfflinePlan", "OfflinePlanPolicy", "STATUSES", "solve_offline"]

@@ -1,4 +1,4 @@
-"""Options of the EV station envs (``--env-opt``) and of the offline-optimal policy (``--policy-opt``).
+"""Options of the EV station envs (``--env-opt``) and of the offline-plan policy (``--policy-opt``).
 
 One dataclass per constructor, field for field (``tests/test_options.py`` keeps the names equal to the
 constructor's parameters); :mod:`cps_lirl.options` checks type, range and allowed values before anything
@@ -44,7 +44,7 @@ class EVGridParallelEnvOptions(EVGridEnvOptions):
 
 @dataclass
 class OfflineOptimalOptions:
-    """``offline-optimal``: the day's MILP (HiGHS)."""
+    """``offline-plan`` (alias ``offline-optimal``): the day's MILP (HiGHS)."""
 
     time_limit: float = option(60.0, low=0, low_open=True)
     """HiGHS time limit [s] per day (also ``--time-limit``)."""
