@@ -130,9 +130,24 @@ def test_bad_option_is_a_config_error(agent: str, options: dict, tmp_path: Path)
     assert not any(tmp_path.iterdir())  # refused before a run directory exists
 
 
+@pytest.mark.slow  # two full evgrid/default-parallel days per agent: 4-25 s on the shared 2-core machine
+@pytest.mark.parametrize("agent", list(FAST))
+def test_multiagent_scenario_shares_one_policy(agent: str, tmp_path: Path, one_thread) -> None:
+    env = make_env("evgrid/default-parallel")
+    n_agents = len(env.possible_agents)
+    run_dir = train(RunConfig("evgrid/default-parallel", agent, episodes=1, agent_options=FAST[agent]),
+                    out=tmp_path, progress=False)
+    (row,) = rows(run_dir)
+    assert float(row["cost/episode"]) == 0.0 and float(row["violations"]) == 0.0
+    st = torch.load(run_dir / "final.pt", weights_only=True)["state"]
+    assert st["num_timesteps"] == n_agents * float(row["charts/length"])  # each agent one sub-env of the VecEnv
+    if agent == "sb3-sac":
+        assert tuple(st["replay"]["rewards"].shape) == (float(row["charts/length"]), n_agents)
+    res = evaluate(str(run_dir), episodes=1)  # our parallel loop, every agent acting with the shared policy
+    assert res.episodes[0]["cost/episode"] == 0
+
+
 def test_refused_settings_are_one_line_errors(tmp_path: Path) -> None:
-    with pytest.raises(ConfigError, match="single-agent"):
-        train(RunConfig("evgrid/default-parallel", "sb3-ppo", episodes=1), out=tmp_path, progress=False)
     with pytest.raises(ConfigError, match="num_envs"):
         train(RunConfig("assembly/J10R3", "sb3-sac", episodes=1, num_envs=2), out=tmp_path, progress=False)
     assert not any(tmp_path.iterdir())

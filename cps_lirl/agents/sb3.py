@@ -9,8 +9,8 @@ dispatches on it and calls :meth:`SB3Agent.learn`), so PPO and SAC are exactly S
 timeout bootstrapping, clipped surrogate (PPO); its replay buffer, twin critics, learned entropy coefficient
 (SAC). What cps-lirl adds around it:
 
-* the env is one :class:`~stable_baselines3.common.vec_env.DummyVecEnv` sub-env whose episode ``k`` is reset
-  with the run's seed of episode ``k`` (:class:`EpisodeSeeds`), the seeds our own loop uses;
+* a single-agent env is one :class:`~stable_baselines3.common.vec_env.DummyVecEnv` sub-env whose episode ``k``
+  is reset with the run's seed of episode ``k`` (:class:`EpisodeSeeds`), the seeds our own loop uses;
 * a callback (:func:`_episode_callback`) sums each episode's reward, ``info["cost"]`` and length, takes the env's
   ``episode_metrics`` at its last step, and hands the row to the run (the same keys as
   :func:`cps_lirl.experiments.rollout.run_episode`, plus SB3's latest ``train/*`` values as ``losses/*``),
@@ -24,17 +24,24 @@ timeout bootstrapping, clipped surrogate (PPO); its replay buffer, twin critics,
   action space's generator state (SAC's random warm-up actions) and, for SAC, the
   filled rows of the replay buffer. Loading rebuilds the model from the run's config and loads them.
 
-Resume: a killed run continues from its last checkpoint (episode count, networks, optimisers, SAC's replay
-buffer). PPO's rollout in progress at the checkpoint is not saved: the resumed run starts a fresh rollout at
-the next episode, so a resumed PPO run does not repeat the uninterrupted one step for step. Likewise the
-last, incomplete PPO rollout of a run is never learned from.
+Multi-agent scenarios (PettingZoo ``ParallelEnv``): parameter sharing, each agent one sub-env of a VecEnv
+(:class:`cps_lirl.agents.sb3_vec.ParallelVecEnv`); an episode's row sums the reward over the agents and counts
+the env's violations once per step, as our loop does; SB3's ``n_steps`` and ``learning_starts`` count
+agent-steps (``num_timesteps`` grows by the number of agents per env step).
 
-Limits: single-agent scenarios only (a PettingZoo scenario is a one-line error), ``num_envs`` 1, no
-``init_search`` (no constant-latent start). Needs the ``sb3`` extra: ``pip install 'cps-lirl[sb3]'``.
+Resume: a killed run continues from its last checkpoint (episode count, networks, optimisers, SAC's replay
+buffer). A resumed SAC run repeats the uninterrupted one (the same rows, tested). PPO's rollout in progress at
+the checkpoint is not saved: the resumed run starts a fresh rollout at the next episode, so a resumed PPO run
+does not repeat the uninterrupted one step for step. Likewise the last, incomplete PPO rollout of a run is
+never learned from.
+
+Limits: ``num_envs`` 1, no ``init_search`` (no constant-latent start), a Box latent action, agents that stay
+for the whole episode. Needs the ``sb3`` extra: ``pip install 'cps-lirl[sb3]'``.
 """
 
 from __future__ import annotations
 
+import gc
 import json
 import re
 from dataclasses import dataclass
@@ -197,12 +204,13 @@ def _callback_class() -> type:
             if self.stop:  # SAC: the step after the run's last episode is not part of the run
                 self.model.num_timesteps -= self.training_env.num_envs
                 return False
-            info = self.locals["infos"][0]
-            self.ret += float(self.locals["rewards"][0])
-            self.cost += float(info.get("cost", 0))
+            infos, dones = self.locals["infos"], np.asarray(self.locals["dones"])
+            self.ret += float(np.sum(self.locals["rewards"]))  # over the agents, as our loop sums them
+            self.cost += max(float(i.get("cost", 0)) for i in infos)  # each agent's info has the env's count
             self.n += 1
-            if self.locals["dones"][0]:
-                m = dict(info.get("episode_metrics", {}))
+            if dones.any():
+                assert dones.all(), "an episode ends for every agent at once (sb3_vec.ParallelVecEnv)"
+                m = next((dict(i["episode_metrics"]) for i in infos if "episode_metrics" in i), {})
                 m.update({"charts/episodic_return": self.ret, "cost/episode": self.cost, "charts/length": float(self.n)})
                 self.ended.append(m)
                 self.ret, self.cost, self.n = 0.0, 0.0, 0
@@ -242,11 +250,22 @@ class SB3Agent(Agent):
         if env is None:
             raise UserError(f"{where} is built on a scenario's env (its observation and action spaces); "
                             "train it with 'cps-lirl train SCENARIO --agent " + self.name + "'")
-        if is_multiagent(env):
-            raise ConfigError(where, "scenario", "is a multi-agent (PettingZoo) scenario; sb3 agents take "
-                              "single-agent scenarios", "a Gymnasium scenario such as assembly/J10R3, evgrid/default")
         sb3 = _sb3(self.name)
-        self.obs_space, self.act_space = env.observation_space, env.action_space
+        # SB3's learn leaves reference cycles (its frames' locals) that hold an earlier run's env until the next
+        # collection; collected now, that env (a traffic env's libsumo simulation, one per process) is closed
+        # before this agent's env starts, e.g. for the evaluation right after training in the same process
+        gc.collect()
+        self.multiagent = is_multiagent(env)
+        if self.multiagent:  # parameter sharing: one policy, each agent one sub-env (sb3_vec.ParallelVecEnv)
+            a0 = env.possible_agents[0]
+            if any(env.observation_space(a) != env.observation_space(a0) or env.action_space(a) != env.action_space(a0)
+                   for a in env.possible_agents):
+                raise ConfigError(where, "scenario", "has agents with different spaces; sb3 agents share one policy",
+                                  "a scenario whose agents have the same observation and action spaces")
+            self.obs_space, self.act_space = env.observation_space(a0), env.action_space(a0)
+        else:
+            self.obs_space, self.act_space = env.observation_space, env.action_space
+        n_envs = len(env.possible_agents) if self.multiagent else 1
         if not isinstance(self.act_space, spaces.Box):
             raise ConfigError(where, "scenario", f"has a {type(self.act_space).__name__} action space",
                               "a scenario with a Box latent action")
@@ -255,7 +274,7 @@ class SB3Agent(Agent):
         policy = "MultiInputPolicy" if isinstance(self.obs_space, spaces.Dict) else "MlpPolicy"
         model = getattr(sb3, self.algo)(policy, env=None, seed=seed, device=str(self.device), verbose=0,
                                         _init_setup_model=False, **self._kwargs(where))
-        model.observation_space, model.action_space, model.n_envs = self.obs_space, self.act_space, 1
+        model.observation_space, model.action_space, model.n_envs = self.obs_space, self.act_space, n_envs
         model._setup_model()
         self.model = model
 
@@ -287,11 +306,25 @@ class SB3Agent(Agent):
         from stable_baselines3.common.logger import Logger
         from stable_baselines3.common.vec_env import DummyVecEnv
 
-        self.model.set_env(DummyVecEnv([lambda: EpisodeSeeds(env, seed_of, first)]))  # resets at learn's start
+        if self.multiagent:
+            from cps_lirl.agents.sb3_vec import ParallelVecEnv  # lazy: imports SB3
+
+            venv = ParallelVecEnv(env, seed_of, first)
+        else:
+            venv = DummyVecEnv([lambda: EpisodeSeeds(env, seed_of, first)])
+        self.model.set_env(venv)  # reset at learn's start
         self.model.set_logger(Logger(folder=None, output_formats=[]))  # values only (no files, no stdout)
         cb = _callback_class()(self, first, last, on_episode, self.defer_episode_end)
-        self.model.learn(total_timesteps=_NO_STEP_LIMIT, callback=cb, log_interval=None, reset_num_timesteps=False,
-                         progress_bar=False)
+        try:
+            self.model.learn(total_timesteps=_NO_STEP_LIMIT, callback=cb, log_interval=None,
+                             reset_num_timesteps=False, progress_bar=False)
+        finally:  # nothing of SB3's keeps the run's env alive after the run (libsumo: one simulation per process):
+            self.model.env = None  # SB3's locals live on in reference cycles until a collection; they keep the
+            cb.locals, cb.globals = {}, {}  # VecEnv, so the VecEnv lets go of the env
+            if self.multiagent:
+                venv.env = None
+            else:
+                venv.envs = []
 
     def _episode_done(self, length: int) -> None:
         self.episodes += 1
