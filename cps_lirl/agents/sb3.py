@@ -11,7 +11,7 @@ timeout bootstrapping, clipped surrogate (PPO); its replay buffer, twin critics,
 
 * a single-agent env is one :class:`~stable_baselines3.common.vec_env.DummyVecEnv` sub-env whose episode ``k``
   is reset with the run's seed of episode ``k`` (:class:`EpisodeSeeds`), the seeds our own loop uses;
-* a callback (:func:`_episode_callback`) sums each episode's reward, ``info["cost"]`` and length, takes the env's
+* a callback (``EpisodeRows``, :func:`_callback_class`) sums each episode's reward, ``info["cost"]`` and length, takes the env's
   ``episode_metrics`` at its last step, and hands the row to the run (the same keys as
   :func:`cps_lirl.experiments.rollout.run_episode`, plus SB3's latest ``train/*`` values as ``losses/*``),
   which logs it, runs selection and checkpoints every ``checkpoint_every`` episodes; it stops ``learn`` after
@@ -36,7 +36,8 @@ does not repeat the uninterrupted one step for step. Likewise the last, incomple
 never learned from.
 
 Limits: ``num_envs`` 1, no ``init_search`` (no constant-latent start), a Box latent action, agents that stay
-for the whole episode. Needs the ``sb3`` extra: ``pip install 'cps-lirl[sb3]'``.
+for the whole episode; selection (``select_every``) scores in an env of its own, which on a traffic scenario
+would be a second libsumo simulation in the process (not supported there). Needs the ``sb3`` extra: ``pip install 'cps-lirl[sb3]'``.
 """
 
 from __future__ import annotations
