@@ -73,7 +73,9 @@ Reward:
     schedule's end time and ``dE`` the energy added (operations + holding), plus
     ``alpha * m_C / s_C + (1 - alpha) * m_E / s_E`` on the last step, so an episode's rewards sum to
     ``R = -(alpha * (C - m_C) / s_C + (1 - alpha) * (E - m_E) / s_E)`` with the scenario's
-    normalisation statistics (random feasible rollouts, stored in the scenario file).
+    normalisation statistics (random feasible rollouts, stored in the scenario file; for a file without
+    the block computed on first use and cached by the file's hash, see
+    :mod:`~cps_lirl.domains.assembly.normalise`; ``env.objective_normalisation`` says which).
 
 Episode end:
     terminated when every operation has finished; truncated after ``max_steps`` (raw mode only:
@@ -117,6 +119,7 @@ Arguments:
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import json
 import logging
@@ -130,6 +133,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
+from cps_lirl.domains.assembly.normalise import ensure_normalisation
 from cps_lirl.domains.assembly.records import EpisodeTotals, OperationRecord
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario, parse_scenario
 from cps_lirl.domains.assembly.spec import TRAJECTORY_DECODES, AssemblySpec, AssemblyState, TrajectoryLimits
@@ -189,9 +193,11 @@ def elevator_scenario(jobs: int) -> AssemblyScenario:
         raise ConfigError("scenario assembly/elevator-<N>", "N", f"is {jobs!r}", "an integer >= 1 (or 'pilot')")
     name = f"assembly/elevator-{jobs}"
     try:
-        return load_scenario(scenario_file(name))
+        shipped = load_scenario(scenario_file(name))
     except UserError:
-        pass
+        shipped = None
+    if shipped is not None:
+        return ensure_normalisation(shipped)
     pilot = json.loads(scenario_file("assembly/elevator-pilot").read_text())
     if jobs == pilot["jobs"]:
         return load_scenario(scenario_file("assembly/elevator-pilot"))
@@ -203,19 +209,23 @@ def elevator_scenario(jobs: int) -> AssemblyScenario:
     data["normalisation"] = rollout_statistics(data, n)
     log.info("%s: generated from elevator-pilot, normalisation from %d random rollouts in %.1f s", name, n,
              time.perf_counter() - t0)
-    return parse_scenario(data, where=name)
+    sc = parse_scenario(data, where=name)
+    return dataclasses.replace(sc, normalisation=dataclasses.replace(sc.normalisation, source="computed"))
 
 
 def resolve_scenario(scenario: str | Path | AssemblyScenario) -> AssemblyScenario:
+    """A scenario object as given (a parsed dict without a block keeps the raw objective: how the statistics
+    are computed), else the named or given file, whose missing normalisation block is computed or read from
+    the cache (:func:`~cps_lirl.domains.assembly.normalise.ensure_normalisation`)."""
     if isinstance(scenario, AssemblyScenario):
         return scenario
     p = Path(str(scenario))
     if p.suffix == ".json" and p.exists():
-        return load_scenario(p)
+        return ensure_normalisation(load_scenario(p))
     m = ELEVATOR_RE.match(str(scenario))
     if m:
         return elevator_scenario(int(m.group(1)))
-    return load_scenario(scenario_file(str(scenario)))
+    return ensure_normalisation(load_scenario(scenario_file(str(scenario))))
 
 
 class AssemblyEnv(ProjectedEnv, gym.Env):
@@ -252,8 +262,10 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         norm = self.sc.normalisation
         if norm is None:  # un-normalised scenario (e.g. while computing the statistics)
             self.norm = (0.0, 1.0, 0.0, 1.0)
+            self.objective_normalisation = "none: the raw objective (s and J added; only to compute statistics)"
         else:
             self.norm = (norm.makespan_mean, norm.makespan_std, norm.energy_mean, norm.energy_std)
+            self.objective_normalisation = norm.describe()
         self.observation_space = spaces.Dict({
             "job_progress": spaces.Box(0.0, 1.0, (J,), np.float32),
             "job_busy": spaces.Box(0.0, 10.0, (J,), np.float32),

@@ -16,7 +16,9 @@ A scenario is a JSON file under ``scenarios/assembly/``::
                         "episodes": N, "seed": S, "policy": "random"}
     }
 
-Every workcell may run every operation unless ``eligible_ops`` says otherwise.
+Every workcell may run every operation unless ``eligible_ops`` says otherwise. A file without the
+``normalisation`` block gets it computed, by the same random rollouts, on first use and cached by the
+file's content hash (:mod:`cps_lirl.domains.assembly.normalise`).
 
 Generalisations (the elevator door-header lines use them; the reducer files use none):
 
@@ -110,13 +112,29 @@ class Workcell:
 
 @dataclass(frozen=True)
 class Normalisation:
-    makespan_mean: float
-    makespan_std: float
-    energy_mean: float
-    energy_std: float
-    episodes: int = 0
-    seed: int = 0
+    """Random-rollout statistics that put the objective on a standardised scale (see ``AssemblyEnv``)."""
+
+    makespan_mean: float  #: mean makespan of the random feasible policy [s]
+    makespan_std: float  #: its standard deviation [s]
+    energy_mean: float  #: mean energy [J]
+    energy_std: float  #: its standard deviation [J]
+    episodes: int = 0  #: random episodes behind the statistics
+    seed: int = 0  #: seed of the first one (then seed + 1, ...)
     policy: str = "random"
+    #: where they come from: ``"file"`` (the scenario file's block), ``"computed"`` (rolled out on this use,
+    #: :mod:`cps_lirl.domains.assembly.normalise`), ``"cached"`` (read from that module's cache)
+    source: str = "file"
+    cache: str = ""  #: the cache entry (computed or cached), "" when none was written
+
+    def describe(self) -> str:
+        """One line: which normalisation the objective uses."""
+        made = (f"{self.episodes} {self.policy} episodes, seeds {self.seed}..{self.seed + self.episodes - 1}"
+                if self.episodes > 0 else "as written")
+        if self.source == "file":
+            return f"the scenario file's normalisation block ({made})"
+        if self.source == "cached":
+            return f"cached at {self.cache} ({made})"
+        return f"computed ({made}), " + (f"cached at {self.cache}" if self.cache else "not cached")
 
 
 @dataclass
