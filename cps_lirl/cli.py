@@ -130,6 +130,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         res = evaluate(str(run_dir), episodes=args.eval_episodes, export=run_dir / "export")
         s = res.summary()
         print(f"evaluation over {s['n_episodes']} episodes (greedy policy): {_fmt_metrics(s['mean'], HEADLINE)}")
+        if "normalisation" in s:
+            print(f"objective normalisation: {s['normalisation']}")
         print(f"exported: {', '.join(res.exported)}")
     return 0
 
@@ -156,6 +158,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         print(json.dumps(s, indent=1))
     else:
         print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
+        if "normalisation" in s:
+            print(f"objective normalisation: {s['normalisation']}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
     return 0

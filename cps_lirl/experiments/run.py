@@ -426,14 +426,16 @@ class EvalResult:
     episodes: list[dict[str, float]]
     exported: list[str]
     settings: dict[str, Any] = field(default_factory=dict)  # seed, episodes, alpha, env options of the evaluation
+    normalisation: str | None = None  # assembly: which statistics standardise the objective (block, computed, cached)
 
     def summary(self) -> dict[str, Any]:
         keys = [k for k in self.episodes[0] if isinstance(self.episodes[0][k], (int, float))]
         mean = {k: float(np.mean([e[k] for e in self.episodes])) for k in keys}
         std = {k: float(np.std([e[k] for e in self.episodes])) for k in keys}
-        return {"source": self.source, "scenario": self.scenario, "controller": self.controller,
-                "n_episodes": len(self.episodes), "settings": self.settings, "mean": mean, "std": std,
-                "episodes": self.episodes, "exported": self.exported}
+        out = {"source": self.source, "scenario": self.scenario, "controller": self.controller,
+               "n_episodes": len(self.episodes), "settings": self.settings, "mean": mean, "std": std,
+               "episodes": self.episodes, "exported": self.exported}
+        return out | ({"normalisation": self.normalisation} if self.normalisation is not None else {})
 
 
 def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: int = 10_000, alpha: float | None = None,
@@ -488,7 +490,8 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
             target = env.unwrapped if hasattr(env, "unwrapped") else env
             exported = [str(p) for p in target.export_record(Path(export))]
     res = EvalResult(str(source), scenario, controller, rows, exported,
-                     {"seed": int(seed), "episodes": int(episodes), "alpha": alpha, "env_options": env_options})
+                     {"seed": int(seed), "episodes": int(episodes), "alpha": alpha, "env_options": env_options},
+                     getattr(env.unwrapped if hasattr(env, "unwrapped") else env, "objective_normalisation", None))
     if export is not None:
         atomic_write_json(Path(export) / "evaluation.json", res.summary())
     if policy is None:
