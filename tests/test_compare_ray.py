@@ -20,7 +20,7 @@ ray = pytest.importorskip("ray", reason="ray is not installed (pip install 'cps-
 import cps_lirl  # noqa: E402
 from cps_lirl import __version__, cli  # noqa: E402
 from cps_lirl.errors import ConfigError, UserError  # noqa: E402
-from cps_lirl.experiments import compare, ray_backend  # noqa: E402
+from cps_lirl.experiments import compare, presets, ray_backend  # noqa: E402
 from cps_lirl.experiments.compare import CompareConfig, MethodConfig, load_toml, validate  # noqa: E402
 from cps_lirl.experiments.run import evaluate  # noqa: E402
 
@@ -107,8 +107,9 @@ def test_a_cell_without_the_shared_folder_comes_back_whole(tmp_path, one_thread)
     driver = tmp_path / "driver"
     driver.mkdir()
     ray_backend.atomic_write_text(driver / ray_backend.TOKEN_FILE, "the driver's token\n")
-    res = ray_backend._task(compare._cell_in_child, (str(driver), cfg.to_dict()), 0, "another token", __version__,
-                            name, cell)
+    grid_cell = next(c for c in compare.grid_cells(cfg, quiet=True) if c.name == name)
+    res = ray_backend._task(presets._cell_in_child, ("compare", str(driver), cfg.to_dict()), 1, "another token",
+                            __version__, name, tuple(grid_cell))
     assert not res.shared
     assert sorted(driver.iterdir()) == [driver / ray_backend.TOKEN_FILE]  # the task wrote nothing there
     assert set(Path(tempfile.gettempdir()).glob("cps-lirl-cell-*")) == node_tmp  # its temporary folder is gone

@@ -45,12 +45,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.compare_tables import (BOUND, REFERENCE, VIOL_KEY, aggregate, domain_metric, reference_of,
                                                  write_aggregate, write_tables)
-from cps_lirl.experiments.pool import run_cells
+from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.ray_backend import check_backend
 from cps_lirl.experiments.report import write_report
 from cps_lirl.experiments.run import EvalResult, RunConfig, build_env, evaluate, train
@@ -452,63 +451,31 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
            "identity": _identity(cfg, method, scenario, key, value), "run": run_rel,
            "export": str(export.relative_to(out)), "eval_seed": eval_seed,
            "wall_s": time.perf_counter() - t0, "train": train_m, "eval": eval_m}
-    atomic_write_json(out / "cells" / f"{name}.json", row)
-    return row
+    return row  # the runner writes it as cells/{name}.json (presets.run_grid)
 
 
-def _cell_in_child(out: str, meta: dict[str, Any], *cell: Any) -> dict[str, Any]:
-    """``run_cell`` in a worker process; errors come back as plain one-line ``UserError``s."""
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    try:
-        return run_cell(Path(out), CompareConfig.from_dict(meta), *cell)
-    except UserError as e:
-        raise UserError(str(e)) from None  # ConfigError's own __init__ does not survive pickling
+def _describe(row: dict[str, Any]) -> str:
+    metric, _ = domain_metric(row["domain"])
+    return (f"{row['method']} on {row['scenario']}{' ' + row['setting'] if row['setting'] else ''} seed {row['seed']}: "
+            f"{metric} {row['eval'].get(metric, float('nan')):.4g}, violations/1k steps {row['eval'][VIOL_KEY]:.3g} "
+            f"({row['wall_s']:.0f} s)")
 
 
-def _finished(out: Path, cfg: CompareConfig, cell: tuple) -> bool:
-    """The cell's file exists (and was run with this budget: otherwise a one-line error)."""
-    p = out / "cells" / f"{cell_name(*cell)}.json"
-    if not p.is_file():
-        return False
-    saved = json.loads(p.read_text()).get("identity")
-    now = json.loads(json.dumps(_identity(cfg, *cell[:4])))
-    if saved != now:
-        diff = sorted(k for k in now if saved is None or saved.get(k) != now[k])
-        raise UserError(f"compare: finished cell {p.name} was run with other {', '.join(diff)} "
-                        f"({ {k: (saved or {}).get(k) for k in diff} }, now { {k: now[k] for k in diff} }); "
-                        "give another --out or remove that cell file")
-    return True
+#: compare's own grid as a preset of the one cell runner (:mod:`cps_lirl.experiments.presets`)
+PRESET = Preset("compare", "compare", "compare.json", run_cell, CompareConfig.to_dict, CompareConfig.from_dict,
+                _describe)
+
+
+def grid_cells(cfg: CompareConfig, quiet: bool = False) -> list[Cell]:
+    """:func:`plan`'s cells as the runner's cells (their file ``cells/{cell_name}.json``, their identity)."""
+    return [Cell(cell_name(*c), c, json.loads(json.dumps(_identity(cfg, *c[:4])))) for c in plan(cfg, quiet)]
 
 
 def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> dict[str, Path]:
-    """Run every missing cell, then write results, tables, aggregate and report; returns their paths."""
+    """Run every missing cell (the runner of :mod:`cps_lirl.experiments.presets`: a rerun skips finished cells,
+    a finished cell of other settings is a one-line error), then write results, tables, aggregate and report."""
     validate(cfg)
-    out = Path(out)
-    cells = plan(cfg)
-    done_before = [c for c in cells if _finished(out, cfg, c)]
-    todo = [c for c in cells if c not in done_before]
-    (out / "cells").mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out / "compare.json", cfg.to_dict())
-    log.info("compare: %d cells, %d done, %d to run (%d at once)", len(cells), len(done_before), len(todo),
-             min(cfg.jobs, max(len(todo), 1)))
-    bar: Any = None
-    if progress:
-        bar = tqdm(total=len(cells), initial=len(done_before), desc="compare", unit="cell", dynamic_ncols=True)
-
-    def done(row: dict[str, Any]) -> None:
-        metric, _ = domain_metric(row["domain"])
-        log.info("%s on %s%s seed %d: %s %.4g, violations/1k steps %.3g (%.0f s)", row["method"], row["scenario"],
-                 f" {row['setting']}" if row["setting"] else "", row["seed"], metric, row["eval"].get(metric, float("nan")), row["eval"][VIOL_KEY],
-                 row["wall_s"])
-        if bar is not None:
-            bar.update(1)
-
-    try:
-        run_cells(todo, cfg.jobs, lambda *c: run_cell(out, cfg, *c), _cell_in_child, (str(out), cfg.to_dict()), done,
-                  bar, cell_name, backend=cfg.backend, address=cfg.address, out=out)
-    finally:
-        if bar is not None:
-            bar.close()
+    run_grid(PRESET, cfg, out, grid_cells(cfg), cfg.jobs, progress, cfg.backend, cfg.address)
     return summarise(out)
 
 

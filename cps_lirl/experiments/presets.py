@@ -41,6 +41,8 @@ log = logging.getLogger(__name__)
 #: preset name -> the module that defines it (a module-level ``PRESET``); imported when used (torch)
 PRESETS = {"alpha": "cps_lirl.experiments.sweep", "robustness": "cps_lirl.experiments.robustness",
            "curves": "cps_lirl.experiments.curves"}
+#: every experiment the runner runs: the presets and compare's own grid (methods x scenarios x seeds x axis)
+RUNNERS = {**PRESETS, "compare": "cps_lirl.experiments.compare"}
 
 
 class Cell(NamedTuple):
@@ -80,7 +82,7 @@ class Preset:
 
 def preset(name: str) -> Preset:
     """The preset ``name`` (its module imported now)."""
-    return importlib.import_module(PRESETS[name]).PRESET
+    return importlib.import_module(RUNNERS[name]).PRESET
 
 
 def cell_file(out: Path, name: str) -> Path:
