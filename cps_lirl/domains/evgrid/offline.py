@@ -413,6 +413,11 @@ CLOCK_STOPS = [0]
 NODES_PER_S = 50
 MIN_NODES = 20
 CLOCK_CAP = 4.0
+#: wall-clock guard [s] of the LPs (bound, power re-optimisation): they run to optimality, not to ``time_limit``
+#: (an LP stopped early would leave no bound, or no powers, for a reason that is only the machine's load)
+LP_GUARD_S = 600.0
+#: the session bound's column generation runs at least this long [s] (or to its round limit / convergence)
+SESSION_MIN_S = 30.0
 #: relative gap below which the plan is reported ``optimal`` (HiGHS's own default ``mip_rel_gap``)
 OPTIMAL_GAP = 1e-4
 
@@ -465,7 +470,8 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     """The perfect-knowledge optimum of the env's current day (call after ``reset``), see the module docstring.
 
     ``time_limit`` [s] bounds the MILP solves (``RESTRICTED_SHARE`` of it for the restricted model, the rest
-    shared by the LNS windows); the LPs (bound, power re-optimisation) come on top.
+    shared by the LNS windows, each as a node limit, :func:`_highs`); the LPs (bound, power re-optimisation)
+    run to optimality on top, the session bound for at least :data:`SESSION_MIN_S`.
     """
     e = _env(env)
     st = e.station
@@ -502,16 +508,16 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         lb = np.zeros(nv)
         ub = mdl.ub.copy()
         lb[is_int] = ub[is_int] = np.round(x[is_int])
-        return _highs(mdl.cost, no_int, ub, mdl.M, mdl.lo, grid_hi(rhs), time_limit, mip_rel_gap, lb=lb).x
+        return _highs(mdl.cost, no_int, ub, mdl.M, mdl.lo, grid_hi(rhs), LP_GUARD_S, mip_rel_gap, lb=lb).x
 
     # the bound: LP relaxation of the relaxed model (no queue rows) -- every simulator trajectory is one of
     # its solutions
     lo_bound = mdl.lo.copy()
     lo_bound[mdl.queue_rows] = -np.inf
-    lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs), time_limit, mip_rel_gap)
+    lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs), LP_GUARD_S, mip_rel_gap)
     lp_bound = -lp.objective if lp.x is not None else float("inf")
     # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
-    sb = session_bound(e, time_limit=time_limit)
+    sb = session_bound(e, time_limit=max(time_limit, SESSION_MIN_S))
     bound = min(lp_bound, sb.bound)
     log.debug("offline-plan: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
               "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
