@@ -160,6 +160,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
+        for i, ep in enumerate(s["episodes"]):  # the offline reference's result per day: status, bounds, gap
+            if "offline/status" in ep:
+                print(f"  day {i}: offline plan {ep['offline/status']}, revenue {ep['offline/plan_revenue']:.4g}, "
+                      f"bound {ep['offline/bound_revenue']:.4g} (LP {ep['offline/lp_bound_revenue']:.4g}, sessions "
+                      f"{ep['offline/session_bound_revenue']:.4g}), gap {100 * ep['offline/gap']:.2f}%, "
+                      f"EDF {ep['offline/edf_revenue']:.4g}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
     return 0

@@ -127,3 +127,17 @@ def test_offline_plan_on_the_family(tmp_path, case):
     station, rows = mus.user_case(seed=0) if case == "user-40" else mus.family_case(int(case.split("-")[1]))
     sp, cp = _files(tmp_path, station, rows, case)
     _check_case(sp, cp, time_limit=5.0)
+
+
+def test_evaluate_prints_the_plan_its_bounds_and_gap(tmp_path, capsys):
+    from cps_lirl.cli import main
+
+    station, rows = mus.user_case(seed=1, n_sessions=8)
+    sp, cp = _files(tmp_path, station, rows, "cli")
+    assert main(["evaluate", str(sp), "--policy", "offline-plan", "--episodes", "1", "--time-limit", "5",
+                 "--env-opt", f"sessions={cp}"]) == 0
+    out = capsys.readouterr().out
+    line = next(ln for ln in out.splitlines() if "offline plan" in ln)
+    status = line.split("offline plan ")[1].split(",")[0]
+    assert status in P.STATUSES
+    assert "bound" in line and "LP" in line and "sessions" in line and "gap" in line and "EDF" in line

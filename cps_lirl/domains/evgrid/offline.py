@@ -631,6 +631,7 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
             return fallback(f"{detail}; no powers fit the plan's schedule under the simulator's rows after {rounds} "
                             f"round(s), and the repair under the worst-case rows found none ({rep_.status})")
         x, repaired = rep_.x, True
+        detail += "; leaving steps and powers re-optimised under the worst-case rows"
     plan = _plan_from(e, mdl, x, grp)
     revenue = revenue_of(x) - START_BONUS * float(sum(x[j] for j in mdl.idx_s.values()))
     if revenue < edf_revenue - 1e-6:
