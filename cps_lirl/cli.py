@@ -337,7 +337,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         kw["env_options"] = env_options
         agent_options = _kv(args.set, "--set")
         for m in kw["methods"]:
-            if m.name in AGENTS:
+            if m.name.removesuffix("+mask") in AGENTS:  # compare.MASK_SUFFIX: the masked form of an agent
                 m.options = {**m.options, **agent_options}
         cfg = CompareConfig(**kw)
         validate(cfg)

@@ -222,3 +222,15 @@ def test_bootstrap_resamples_within_each_task():
     assert est == (0.5, 0.5, 0.5)
     spread = stratified_bootstrap_iqm(np.array([[0.0], [1.0], [2.0], [3.0]]), reps=500, seed=3)
     assert spread.low < spread.point < spread.high
+
+
+def test_a_masked_form_is_its_own_method_beside_the_agent():
+    from cps_lirl.errors import ConfigError
+
+    cfg = CompareConfig([MethodConfig("pdqn", 1), MethodConfig("pdqn+mask", 1)], ["assembly/J10R3"], seeds=1,
+                        references=False)
+    validate(cfg)
+    assert "mask" not in cfg.method("pdqn").options and cfg.method("pdqn+mask").options["mask"] is True
+    assert {c[0] for c in plan(cfg, quiet=True)} == {"pdqn", "pdqn+mask", "random"}
+    with pytest.raises(ConfigError, match=r"'lirl-ppo\+mask' \(lirl-ppo has no mask option\)"):
+        validate(CompareConfig([MethodConfig("lirl-ppo+mask")], ["assembly/J10R3"], seeds=1))

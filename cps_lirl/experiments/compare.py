@@ -4,7 +4,8 @@
 --episodes 20 --eval-episodes 3 --axis alpha=0.1,0.9 --jobs 2 --out DIR`` (or ``--config FILE.toml``).
 
 A *method* is a learning agent (a name in ``AGENTS``: trained for its episode budget, then its greedy policy
-evaluated) or a named policy (``POLICIES``: evaluated). A policy of another domain than a scenario's is
+evaluated; ``AGENT+mask`` is that agent with ``mask=true``, so both forms sit side by side) or a named policy
+(``POLICIES``: evaluated). A policy of another domain than a scenario's is
 skipped there with one logged line. A *cell* is one (method, scenario, setting, seed); its evaluation episodes
 use the seeds ``EVAL_SEED + 1000 * seed + i``, the same for every method. The ``random`` policy is a
 reference cell on every scenario even when it is not among the methods (the normalised score's 0), and so is
@@ -62,6 +63,18 @@ log = logging.getLogger(__name__)
 #: first evaluation seed; a cell of seed s evaluates on EVAL_SEED + 1000 s + i
 EVAL_SEED = 10_000
 
+#: a method ``AGENT+mask`` is the agent with ``mask=true`` (the masked form, named so in every table)
+MASK_SUFFIX = "+mask"
+
+
+def agent_of(method: str) -> str:
+    """The registered name behind a method: ``pdqn+mask`` -> ``pdqn``; any other name is itself."""
+    return method[:-len(MASK_SUFFIX)] if method.endswith(MASK_SUFFIX) else method
+
+
+def is_learner(method: str) -> bool:
+    return agent_of(method) in AGENTS
+
 
 @dataclass
 class MethodConfig:
@@ -112,7 +125,7 @@ class CompareConfig:
         return next(m for m in self.methods if m.name == name)
 
     def budget(self, name: str) -> int | None:
-        if name not in AGENTS:
+        if not is_learner(name):
             return None
         m = self.method(name)
         return int(self.episodes if m.episodes is None else m.episodes)
@@ -227,10 +240,18 @@ def validate(cfg: CompareConfig) -> None:
         _positive(where, name, getattr(cfg, name))
     check_backend(where, cfg.backend, cfg.address)
     for m in cfg.methods:
-        if m.name in AGENTS:
+        if is_learner(m.name):
             if m.episodes is not None:
                 _positive(where, f"methods.{m.name}.episodes", m.episodes)
-            m.options = AGENTS.parse(m.name, m.options)
+            agent = agent_of(m.name)
+            if agent != m.name:
+                masked = [a for a in AGENTS.names()
+                          if "mask" in getattr(AGENTS.options_class(a), "__dataclass_fields__", {})]
+                if agent not in masked:
+                    raise ConfigError(where, "methods", f"has {m.name!r} ({agent} has no mask option)",
+                                      [a + MASK_SUFFIX for a in masked])
+                m.options = {**m.options, "mask": True}
+            m.options = AGENTS.parse(agent, m.options)
         elif m.name in POLICIES:
             if m.episodes is not None:
                 raise ConfigError(where, f"methods.{m.name}.episodes", "is set for a policy (it does not learn)",
@@ -296,7 +317,7 @@ def domain_of(scenario: str) -> str:
 
 def applies(method: str, scenario: str) -> bool:
     """A learner and a policy without a domain apply everywhere; a domain's policy only to its domain."""
-    if method in AGENTS:
+    if is_learner(method):
         return True
     d = POLICIES.entry(method).domain
     return not d or d == domain_of(scenario)
@@ -427,8 +448,8 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
     export = out / "exports" / name  # the first evaluation episode's record, written before the cell file
     train_m: dict[str, float] | None = None
     run_rel = None
-    if method in AGENTS:
-        rc = RunConfig(scenario=scenario, agent=method, episodes=cfg.budget(method), seed=seed, alpha=alpha,
+    if is_learner(method):
+        rc = RunConfig(scenario=scenario, agent=agent_of(method), episodes=cfg.budget(method), seed=seed, alpha=alpha,
                        env_options=env_opts, agent_options=dict(cfg.method(method).options),
                        checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads)
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
@@ -445,7 +466,7 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
                        env_options=env_opts, policy_options=dict(popts), export=export)
     eval_m = {**res.summary()["mean"], VIOL_KEY: _violation_rate(res.episodes)}
     row = {"method": method, "scenario": scenario, "domain": domain_of(scenario), "seed": seed,
-           "setting": setting_label(key, value), "kind": "learner" if method in AGENTS else "bound" if method == BOUND
+           "setting": setting_label(key, value), "kind": "learner" if is_learner(method) else "bound" if method == BOUND
            else "policy",
            "reference": method in reference_cells(cfg, scenario),
            "identity": _identity(cfg, method, scenario, key, value), "run": run_rel,
