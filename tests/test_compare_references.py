@@ -241,3 +241,17 @@ def test_revenue_above_the_bound_raises_naming_the_cell_unless_it_violated():
     (t,), scores = normalised_scores(raw)  # unprojected, with violations: allowed above the bound, and named
     assert t["above_bound"] == [{"method": "ddpg-raw", "seed": 0, "score": pytest.approx(1.1)}]
     assert "above the bound with violations: ddpg-raw" in t["note"]
+
+
+def test_a_method_with_evaluation_violations_never_gives_the_one():
+    """An unprojected baseline whose rejected actions leave a short, cheap schedule may out-score every feasible
+    method on the objective alone; the 1 is the best method that violated nothing."""
+    sc = "assembly/J10R3"
+    cells = [_cell("random", sc, s, v, reference=True) for s, v in ((0, 1.0), (1, 3.0))]
+    cells += [_cell("cpsat-ref", sc, s, 10.0, reference=True) for s in (0, 1)]
+    cells += [_cell("pdqn", sc, s, 30.0, viol=1e4) for s in (0, 1)]
+    (t,), scores = normalised_scores(cells)
+    assert (t["one"], t["one_from"], t["beats_reference"]) == (10.0, "cpsat-ref", [])
+    assert [s["score"] for s in scores if s["method"] == "pdqn"] == [3.5, 3.5]  # scored, never the scale
+    (t,), _ = normalised_scores(cells, references=False)  # without cpsat-ref no feasible method is above random
+    assert t["one_from"] == "random" and "nothing to scale by" in t["excluded"]

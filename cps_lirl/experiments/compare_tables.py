@@ -66,14 +66,16 @@ REFERENCES = {"assembly": Reference("cpsat-ref", "best-of", {"time_limit": 10.0}
               "evgrid": Reference(BOUND, "bound", {"rounds": 300, "time_limit": 60.0}),
               "traffic": Reference("max-pressure", "best-of")}
 NORMALISATION = ("score normalised per task (scenario x setting): 0 = the random policy's mean; 1 = assembly: the "
-                 "best mean of cpsat-ref (10 s time limit) and the methods, evgrid: the session (Dantzig-Wolfe) upper "
-                 "bound on the revenue of the same evaluation days (a cell scores 1 - (its days' bound - its revenue)"
-                 " / random's mean gap to the bound; never above 1), traffic: the best mean of max-pressure and the "
-                 "methods, other domains: the best method's mean measured in this comparison; lower-is-better "
-                 "metrics (traffic delay) are negated first")
+                 "best mean of cpsat-ref (10 s time limit) and the methods without evaluation violations, evgrid: "
+                 "the session (Dantzig-Wolfe) upper bound on the revenue of the same evaluation days (a cell scores "
+                 "1 - (its days' bound - its revenue) / random's mean gap to the bound; never above 1), traffic: the "
+                 "best mean of max-pressure and the methods without evaluation violations, other domains: the best "
+                 "such method's mean measured in this comparison; lower-is-better metrics (traffic delay) are "
+                 "negated first")
 NORMALISATION_MEASURED = ("score normalised per task (scenario x setting): 0 = the random policy's mean, 1 = the best "
-                          "method's mean measured in this comparison (not a best-known reference: references "
-                          "switched off); lower-is-better metrics (traffic delay) are negated first")
+                          "mean of a method without evaluation violations measured in this comparison (not a "
+                          "best-known reference: references switched off); lower-is-better metrics (traffic delay) "
+                          "are negated first")
 #: a revenue above the bound by more than this (relative to the bound, at least 1e-6 absolute) is a bug
 BOUND_TOL = 1e-6
 
@@ -198,7 +200,11 @@ def normalised_scores(cells: list[dict[str, Any]], references: bool = True
             tasks.append({**task, "excluded": f"no {REFERENCE} cell"})
             continue
         controllers = {m: v for m, v in means.items() if m != BOUND}
-        best_method = max(controllers, key=lambda m: controllers[m])
+        # only a method that violated nothing in evaluation can be "the best": an unprojected baseline whose
+        # infeasible actions were rejected may score above every feasible method on the objective alone
+        feasible = {m: v for m, v in controllers.items()
+                    if all(float(c["eval"].get(VIOL_KEY, 0.0) or 0.0) == 0.0 for c in cs if c["method"] == m)}
+        best_method = max(feasible or controllers, key=lambda m: controllers[m])
         zero = means[REFERENCE]
         note = None
         if ref is None or ref.name not in means:
@@ -208,7 +214,7 @@ def normalised_scores(cells: list[dict[str, Any]], references: bool = True
         elif ref.rule == "best-of":
             rule, one, one_from = "best-of", controllers[best_method], best_method
             task.update(reference=ref.name, reference_value=means[ref.name],
-                        beats_reference=sorted(m for m, v in controllers.items() if v > means[ref.name]))
+                        beats_reference=sorted(m for m, v in feasible.items() if v > means[ref.name]))
         else:
             rule, one_from = "bound", ref.name
             bound = per_seed[ref.name]
