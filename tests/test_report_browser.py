@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from cps_lirl import cli
-from cps_lirl.experiments import report
+from cps_lirl.experiments import compare, report
 from cps_lirl.experiments.compare import load_cells
 
 CHROMIUM, DRIVER = Path("/usr/bin/chromium"), Path("/usr/bin/chromedriver")
@@ -99,7 +99,8 @@ def test_header_states_the_run_and_the_missing_cells(grid):
     cells = load_cells(grid)
     cfg = json.loads((grid / "compare.json").read_text())
     agg = json.loads((grid / "aggregate.json").read_text())
-    html = report.header(grid, cells, agg)
+    plan = compare.plan_summary(grid)
+    html = report.header(grid, cells, agg, plan)
     assert "cps-lirl 0.1.0" in html and agg["normalisation"].split(":")[0] in html
     for m in ("random", "zero-latent", "dispatch", "lirl-ddpg", "edf"):
         assert f"<td>{m}</td>" in html
@@ -107,7 +108,7 @@ def test_header_states_the_run_and_the_missing_cells(grid):
     assert f"Seeds 0..{cfg['seeds'] - 1}" in html and "All 16 planned cells finished" in html
     # two cells not finished: the header names them
     gone = [c for c in cells if (c["method"], c["seed"]) in {("dispatch", 1), ("edf", 0)}]
-    partial = report.header(grid, [c for c in cells if c not in gone], agg)
+    partial = report.header(grid, [c for c in cells if c not in gone], agg, plan)
     assert "Missing: 2 of 16 planned cells not finished" in partial
     assert re.search(r"<td>dispatch</td><td>assembly/J10R3</td><td>-</td><td>1</td>", partial)
     assert re.search(r"<td>edf</td><td>evgrid/default</td><td>-</td><td>0</td>", partial)

@@ -519,6 +519,21 @@ def tidy_rows(cells: list[dict[str, Any]]) -> list[tuple]:
     return rows
 
 
+def plan_summary(out: Path) -> dict[str, Any]:
+    """What the report's header states of ``out/compare.json``: the methods ``(name, budget, options)``, the
+    scenarios ``(name, domain, env options)``, seeds, evaluation episodes and seed, the axis and the planned
+    cells ``(method, scenario, setting, seed)``; ``{"why": ...}`` where it cannot be read."""
+    try:
+        cfg = CompareConfig.from_dict(json.loads((out / "compare.json").read_text()))
+        planned = plan(cfg, quiet=True)
+    except (OSError, ValueError, TypeError, KeyError) as e:  # UserError is a ValueError
+        return {"why": f"compare.json not readable ({e})"}
+    return {"methods": [(m.name, cfg.budget(m.name), m.options) for m in cfg.methods],
+            "scenarios": [(s, domain_of(s), env_options_of(cfg, s)) for s in cfg.scenarios],
+            "seeds": cfg.seeds, "eval_episodes": cfg.eval_episodes, "eval_seed": EVAL_SEED, "axis": cfg.axis,
+            "planned": [(m, s, setting_label(k, v), seed) for m, s, k, v, seed in planned]}
+
+
 def summarise(out: str | Path, references: bool | None = None) -> dict[str, Path]:
     """``results.csv``, the tables, the aggregate and ``report.html`` from the cell files; their paths.
     ``references``: whether the reference cells give the normalised score's 1 (None: as ``compare.json`` says)."""
@@ -533,7 +548,7 @@ def summarise(out: str | Path, references: bool | None = None) -> dict[str, Path
     paths = {"results": atomic_write_csv(out / "results.csv", RESULT_COLUMNS, tidy_rows(cells))}
     paths.update(write_tables(out, cells))
     paths.update(write_aggregate(out, agg))
-    paths["report"] = write_report(out, cells, agg)
+    paths["report"] = write_report(out, cells, agg, plan_summary(out))
     return paths
 
 

@@ -31,7 +31,6 @@ from __future__ import annotations
 import base64
 import datetime as _dt
 import html
-import json
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -208,22 +207,14 @@ CSS = ("body{font-family:sans-serif;max-width:1250px;margin:2em auto;color:#222}
 # ------------------------------------------------------------------------------------------------
 # header: what was run, what is missing
 # ------------------------------------------------------------------------------------------------
-def _planned(out: Path) -> tuple[Any, list[tuple], str | None]:
-    """The comparison's configuration and its planned cells from ``compare.json``; ``(None, [], why)`` where it
-    cannot be read."""
-    from cps_lirl.experiments import compare  # lazy: compare imports this module to write the report
-
-    try:
-        cfg = compare.CompareConfig.from_dict(json.loads((out / "compare.json").read_text()))
-        return cfg, compare.plan(cfg, quiet=True), None
-    except (OSError, ValueError, TypeError, KeyError) as e:  # UserError is a ValueError
-        return None, [], f"compare.json not readable ({e})"
-
-
-def header(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any]) -> str:
-    from cps_lirl.experiments import compare  # lazy: compare imports this module to write the report
-
-    cfg, planned, why = _planned(out)
+def header(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any], plan: dict[str, Any] | None = None) -> str:
+    """What was run and what is missing. ``plan``: :func:`cps_lirl.experiments.compare.plan_summary` of ``out``
+    (the methods, scenarios, seeds and planned cells of ``compare.json``; ``{"why": ...}`` where it cannot be
+    read); None: read from the cell files alone."""
+    plan = plan or {"why": "no plan given"}
+    why = plan.get("why")
+    cfg = None if why else plan
+    planned = plan.get("planned", [])
     version = code_version()
     now = _dt.datetime.now(_dt.timezone.utc)
     parts = [f"<p class='note'>Generated {now:%Y-%m-%d %H:%M} UTC by <code>cps-lirl compare</code>, cps-lirl "
@@ -238,29 +229,27 @@ def header(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any]) -> str:
                      f"{html.escape(', '.join(sorted({c['scenario'] for c in cells})))}. Seeds: "
                      f"{html.escape(', '.join(str(s) for s in sorted({c['seed'] for c in cells})))}.</p>")
     else:
-        names = [m.name for m in cfg.methods]
-        rows = [[m.name, "learner" if cfg.budget(m.name) is not None else "policy",
-                 "-" if cfg.budget(m.name) is None else f"{cfg.budget(m.name)} episodes", _options(m.options)]
-                for m in cfg.methods]
+        names = [name for name, _, _ in cfg["methods"]]
+        rows = [[name, "learner" if budget is not None else "policy",
+                 "-" if budget is None else f"{budget} episodes", _options(options)]
+                for name, budget, options in cfg["methods"]]
         for m in dict.fromkeys(p[0] for p in planned if p[0] not in names):  # the references the comparison adds
             opts = next(((c.get("identity") or {}).get("options") or {} for c in cells if c["method"] == m), {})
             role = "the score's 0" if m == REFERENCE else "the score's 1"
             rows.append([m, f"reference ({role}, added by the comparison)", "-", _options(opts)])
         parts.append(_table(["method", "kind", "training budget", "options"], rows))
         parts.append(_table(["scenario", "domain", "env options"],
-                            [[s, compare.domain_of(s), _options(compare.env_options_of(cfg, s))]
-                             for s in cfg.scenarios]))
-        axis = "none" if cfg.axis is None else f"{cfg.axis[0]} = {', '.join(map(str, cfg.axis[1]))}"
-        parts.append(f"<p>Seeds 0..{cfg.seeds - 1} of every cell; {cfg.eval_episodes} evaluation episode(s) per "
-                     f"cell on seeds {compare.EVAL_SEED} + 1000 seed + i (the same for every method); setting axis: "
+                            [[s, domain, _options(env_options)] for s, domain, env_options in cfg["scenarios"]]))
+        axis = "none" if cfg["axis"] is None else f"{cfg['axis'][0]} = {', '.join(map(str, cfg['axis'][1]))}"
+        parts.append(f"<p>Seeds 0..{cfg['seeds'] - 1} of every cell; {cfg['eval_episodes']} evaluation episode(s) "
+                     f"per cell on seeds {cfg['eval_seed']} + 1000 seed + i (the same for every method); setting axis: "
                      f"{html.escape(axis)}. Learners are evaluated greedily after training; <i>train</i> columns are "
                      "the final 10 % of the training episodes (violations: all of them).</p>")
     parts.append(f"<p>Normalisation: {html.escape(agg['normalisation'])}.</p>")
     if cfg is not None:
         done = {(c["method"], c["scenario"], c["setting"], c["seed"]) for c in cells}
         missing: dict[tuple[str, str, str], list[int]] = {}
-        for m, s, k, v, seed in planned:
-            label = compare.setting_label(k, v)
+        for m, s, label, seed in planned:
             if (m, s, label, seed) not in done:
                 missing.setdefault((m, s, label), []).append(seed)
         if missing:
@@ -343,16 +332,17 @@ def _poi_matrix(agg: dict[str, Any]) -> str:
     return _table(["P(row > column)"] + methods, rows)
 
 
-def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None) -> str:
+def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None,
+           plan: dict[str, Any] | None = None) -> str:
     """The report's HTML; ``agg``: :func:`~cps_lirl.experiments.compare_tables.aggregate` of ``cells`` (computed
-    when not given)."""
+    when not given); ``plan``: what :func:`header` states."""
     rows = table_rows(cells)
     by = {(r["domain"], r["scenario"], r["setting"], r["method"], r["phase"], r["metric"]): r for r in rows}
     curves = learning_curves(out, cells)
     agg = aggregate(cells) if agg is None else agg
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>cps-lirl comparison: {html.escape(out.name)}"
              f"</title><style>{CSS}</style></head><body>",
-             f"<h1>Comparison {html.escape(out.name)}</h1>", header(out, cells, agg),
+             f"<h1>Comparison {html.escape(out.name)}</h1>", header(out, cells, agg, plan),
              "<p class='note'>Tables: mean ± half-width of the 95 % Student-t interval over seeds; <i>train</i>: the "
              "final 10 % of the training episodes (violations: all of them); <i>eval</i>: the evaluation episodes; "
              "violations per 1,000 env steps.</p>"]
@@ -412,8 +402,9 @@ def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = 
     return "\n".join(parts)
 
 
-def write_report(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None) -> Path:
-    return atomic_write_text(out / "report.html", render(out, cells, agg))
+def write_report(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None,
+                 plan: dict[str, Any] | None = None) -> Path:
+    return atomic_write_text(out / "report.html", render(out, cells, agg, plan))
 
 
 __all__ = ["Curve", "best_cells", "domain_figures", "header", "learning_curves", "performance_profiles", "render",
