@@ -22,6 +22,7 @@ import sys
 import time
 from pathlib import Path
 
+from cps_lirl.domains.assembly.env import rollout_statistics
 from cps_lirl.domains.assembly.normalise import SEED, compute, episodes_for
 from cps_lirl.domains.assembly.scenario import load_scenario
 from cps_lirl.errors import UserError
@@ -43,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
         n = args.episodes or episodes_for(sc.jobs, sc.n_ops)
         data = json.loads(args.file.read_text())
         t0 = time.perf_counter()
-        block = compute(data, n, args.seed, where=str(args.file))
+        block = compute(data, rollout_statistics, n, args.seed, where=str(args.file))
         logging.info("%s: %d random episodes (seeds %d..%d) in %.1f s", args.file, n, args.seed, args.seed + n - 1,
                      time.perf_counter() - t0)
     except UserError as e:

@@ -197,7 +197,7 @@ def elevator_scenario(jobs: int) -> AssemblyScenario:
     except UserError:
         shipped = None
     if shipped is not None:
-        return ensure_normalisation(shipped)
+        return ensure_normalisation(shipped, rollout_statistics)
     pilot = json.loads(scenario_file("assembly/elevator-pilot").read_text())
     if jobs == pilot["jobs"]:
         return load_scenario(scenario_file("assembly/elevator-pilot"))
@@ -221,11 +221,11 @@ def resolve_scenario(scenario: str | Path | AssemblyScenario) -> AssemblyScenari
         return scenario
     p = Path(str(scenario))
     if p.suffix == ".json" and p.exists():
-        return ensure_normalisation(load_scenario(p))
+        return ensure_normalisation(load_scenario(p), rollout_statistics)
     m = ELEVATOR_RE.match(str(scenario))
     if m:
         return elevator_scenario(int(m.group(1)))
-    return ensure_normalisation(load_scenario(scenario_file(str(scenario))))
+    return ensure_normalisation(load_scenario(scenario_file(str(scenario))), rollout_statistics)
 
 
 class AssemblyEnv(ProjectedEnv, gym.Env):

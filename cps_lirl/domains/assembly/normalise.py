@@ -37,7 +37,7 @@ import math
 import os
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, Normalisation
 from cps_lirl.errors import UserError
@@ -72,16 +72,20 @@ def _seeds(seed: int, episodes: int) -> str:
     return f"{seed}..{seed + episodes - 1}" if episodes > 1 else str(seed)
 
 
-def compute(data: dict[str, Any], episodes: int | None = None, seed: int = SEED,
+#: ``rollout(data, episodes, seed) -> block``: :func:`cps_lirl.domains.assembly.env.rollout_statistics`, handed in
+#: by its callers (the env builds on this module, so this module does not import the env)
+Rollout = Callable[[dict[str, Any], int, int], dict[str, Any]]
+
+
+def compute(data: dict[str, Any], rollout: Rollout, episodes: int | None = None, seed: int = SEED,
             where: str = "scenario") -> dict[str, Any]:
     """The normalisation block of a scenario dict (its own block, if any, ignored): ``episodes`` random
-    episodes (default :func:`episodes_for`) with seeds ``seed .. seed + episodes - 1``."""
-    from cps_lirl.domains.assembly.env import rollout_statistics  # lazy: env imports this module
-
+    episodes (default :func:`episodes_for`) with seeds ``seed .. seed + episodes - 1``, rolled out by
+    ``rollout``."""
     if episodes is None:
         episodes = episodes_for(int(data["jobs"]), len(data["operations"]))
     try:
-        return rollout_statistics({k: v for k, v in data.items() if k != "normalisation"}, int(episodes), int(seed))
+        return rollout({k: v for k, v in data.items() if k != "normalisation"}, int(episodes), int(seed))
     except RuntimeError as e:  # a random rollout that violates or cannot finish: the file's layout, not the user's call
         raise UserError(f"{where}: no normalisation block, and the random rollouts that would compute it failed "
                         f"({e}); add a normalisation block (makespan_mean/std, energy_mean/std)") from None
@@ -100,9 +104,9 @@ def _read_entry(path: Path, episodes: int) -> Normalisation | None:
         return None
 
 
-def ensure_normalisation(sc: AssemblyScenario) -> AssemblyScenario:
+def ensure_normalisation(sc: AssemblyScenario, rollout: Rollout) -> AssemblyScenario:
     """``sc`` itself when it has a block or no file; else ``sc`` with the file's computed (or cached)
-    statistics, stated in one log line."""
+    statistics (rolled out by ``rollout``), stated in one log line."""
     if sc.normalisation is not None or sc.path is None:
         return sc
     try:
@@ -123,7 +127,7 @@ def ensure_normalisation(sc: AssemblyScenario) -> AssemblyScenario:
                  entry_path)
     else:
         t0 = time.perf_counter()
-        block = compute(data, episodes, SEED, where=str(sc.path))
+        block = compute(data, rollout, episodes, SEED, where=str(sc.path))
         seconds = time.perf_counter() - t0
         try:
             atomic_write_json(entry_path, {"file": str(sc.path), "sha256": digest, "procedure": PROCEDURE,
