@@ -11,10 +11,12 @@ import argparse
 import json
 import logging
 import sys
+import tempfile
 from pathlib import Path
 from typing import Any, Sequence
 
 from cps_lirl.errors import UserError
+from cps_lirl.io import atomic_write_bytes
 from cps_lirl.options import format_options
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, check_policy_domain, load_entry
 
@@ -202,10 +204,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if args.scenario is not None:
         raise UserError(f"plot {args.path}: unexpected argument {args.scenario!r} (cps-lirl plot PATH [--out DIR] "
                         "[--format png|svg], or cps-lirl plot energy-curve SCENARIO)")
-    import tempfile
-
     from cps_lirl.experiments.domain_plots import figure_bytes, figures, slug  # lazy: matplotlib
-    from cps_lirl.io import atomic_write_bytes
 
     if not path.is_dir():
         raise UserError(f"plot {path}: no such directory (an export directory or a run directory)")

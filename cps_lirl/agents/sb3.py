@@ -55,7 +55,6 @@ import torch
 from gymnasium import spaces
 
 from cps_lirl.agents.base import Agent, Transition, config_from_options
-from cps_lirl.domains.base import is_multiagent
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.options import option
 
@@ -256,7 +255,7 @@ class SB3Agent(Agent):
         # collection; collected now, that env (a traffic env's libsumo simulation, one per process) is closed
         # before this agent's env starts, e.g. for the evaluation right after training in the same process
         gc.collect()
-        self.multiagent = is_multiagent(env)
+        self.multiagent = hasattr(env, "possible_agents")  # a PettingZoo ParallelEnv (domains.base.is_multiagent)
         if self.multiagent:  # parameter sharing: one policy, each agent one sub-env (sb3_vec.ParallelVecEnv)
             a0 = env.possible_agents[0]
             if any(env.observation_space(a) != env.observation_space(a0) or env.action_space(a) != env.action_space(a0)
@@ -304,8 +303,8 @@ class SB3Agent(Agent):
     def learn(self, env: Any, first: int, last: int, seed_of: Callable[[int], int],
               on_episode: Callable[[int, dict[str, float]], None]) -> None:
         """Episodes ``first .. last - 1`` with SB3's ``learn``; ``on_episode(ep, row)`` after each."""
-        from stable_baselines3.common.logger import Logger
-        from stable_baselines3.common.vec_env import DummyVecEnv
+        from stable_baselines3.common.logger import Logger  # lazy: optional extra [sb3]
+        from stable_baselines3.common.vec_env import DummyVecEnv  # lazy: optional extra [sb3]
 
         if self.multiagent:
             from cps_lirl.agents.sb3_vec import ParallelVecEnv  # lazy: imports SB3
@@ -336,7 +335,7 @@ class SB3Agent(Agent):
 
     # --- checkpoints (data only) ----------------------------------------------------------------
     def state_dict(self) -> dict[str, Any]:
-        from stable_baselines3.common.save_util import recursive_getattr
+        from stable_baselines3.common.save_util import recursive_getattr  # lazy: optional extra [sb3]
 
         m = self.model
         modules, tensors = m._get_torch_save_params()
@@ -352,7 +351,7 @@ class SB3Agent(Agent):
         return st
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
-        from stable_baselines3.common.save_util import recursive_getattr
+        from stable_baselines3.common.save_util import recursive_getattr  # lazy: optional extra [sb3]
 
         m = self.model
         modules, tensors = m._get_torch_save_params()

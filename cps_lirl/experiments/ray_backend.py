@@ -59,7 +59,7 @@ EXTRA_HINT = "pip install 'cps-lirl[ray]'"
 def import_ray() -> Any:
     """The ``ray`` module, or a one-line error naming the extra."""
     try:
-        import ray
+        import ray  # lazy: optional extra [ray]
     except ImportError:
         raise UserError(f"backend 'ray' needs Ray, which is not installed: {EXTRA_HINT}") from None
     return ray
@@ -128,7 +128,7 @@ def _reads_token(out: Path, token: str) -> bool:
 def _task(child: Callable[..., dict[str, Any]], child_args: tuple, out_at: int, token: str, version: str,
           name: str, cell: tuple) -> CellResult:
     """One cell on a Ray worker: in the driver's folder when it is reachable here, else in a temporary one."""
-    import cps_lirl
+    import cps_lirl  # lazy: the version installed where this runs (a Ray worker's node)
 
     node = socket.gethostname()
     if cps_lirl.__version__ != version:
@@ -218,7 +218,7 @@ def run_cells_ray(todo: Sequence[tuple], jobs: int, child: Callable[..., dict[st
     if not todo:
         return
     ray = import_ray()
-    import cps_lirl
+    import cps_lirl  # lazy: the version installed where this runs (a Ray worker's node)
 
     out = Path(out)
     try:
