@@ -83,7 +83,7 @@ def test_tables_mean_and_t_interval_over_seeds(grid):
 
 def test_aggregate_random_is_zero_and_best_is_one_on_each_scenario(grid):
     agg = json.loads((grid / "aggregate.json").read_text())
-    assert "1 = the best method's mean measured in this comparison" in agg["normalisation"]
+    assert "1 = the best mean of a method without evaluation violations measured in this comparison" in agg["normalisation"]
     tasks = [t for t in agg["tasks"] if not t["excluded"]]
     assert {t["scenario"] for t in tasks} == {"assembly/J10R3", "evgrid/default"}  # both measured above random
     for t in tasks:

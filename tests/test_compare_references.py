@@ -190,7 +190,7 @@ def test_no_reference_flag_runs_no_reference_cell(tmp_path, caplog):
     assert {c["method"] for c in _cells(out)} == {"edf", "random"}
     assert json.loads((out / "compare.json").read_text())["references"] is False
     agg = json.loads((out / "aggregate.json").read_text())
-    assert "1 = the best method's mean measured in this comparison" in agg["normalisation"]
+    assert "1 = the best mean of a method without evaluation violations measured in this comparison" in agg["normalisation"]
     (t,) = agg["tasks"]
     if t["excluded"] is None:  # edf above random on that day
         assert t["rule"] == "best-measured" and t["one_from"] == "edf"

@@ -10,10 +10,9 @@ import pytest
 import torch
 
 from cps_lirl.agents.hyar import HyARAgent, LatentBatch, latent_range, nearest_slot, vae_loss
-from cps_lirl.agents.param import ParamTransition
-from cps_lirl.domains.platform.env import PlatformEnv
 from cps_lirl.experiments.run import RunConfig, evaluate, train
 from cps_lirl.registry import AGENTS
+from tests.test_pdqn import _run  # Platform episodes of a parameterised agent
 
 pytestmark = pytest.mark.usefixtures("one_thread")  # tiny networks: one torch thread (tests/conftest.py)
 
@@ -22,28 +21,6 @@ PLATFORM = dict(obs_dim=9, n_slots=3, n_params=1)
 QUICK = dict(random_steps=40, vae_pretrain_steps=30, learning_starts=16, batch_size=16, vae_batch_size=16,
              latent_range_samples=200, vae_hidden=32, hidden=(32, 32), vae_after=5, vae_every=5,
              expl_noise_episodes=20)
-
-
-def _run(agent, episodes: int, seed: int, explore: bool = True, learn: bool = True) -> tuple[list, list, list]:
-    """Episodes of Platform; the actions taken, the losses after each step and the returns."""
-    env = PlatformEnv()
-    obs, _ = env.reset(seed=seed)
-    actions, losses, returns = [], [], []
-    for _ in range(episodes):
-        done, ret = False, 0.0
-        while not done:
-            m = obs["slot_mask"] > 0.5
-            a = agent.act(obs["state"], explore=explore, mask=m)
-            nxt, r, term, trunc, _ = env.step(a)
-            if learn:
-                agent.observe(ParamTransition(obs["state"], a["slot"], a["params"], r, nxt["state"], term, trunc,
-                                              0.0, m, nxt["slot_mask"] > 0.5))
-            actions.append((a["slot"], a["params"].tobytes()))
-            losses.append(dict(agent.last_losses))
-            obs, done, ret = nxt, term or trunc, ret + r
-        returns.append(ret)
-        obs, _ = env.reset()
-    return actions, losses, returns
 
 
 def _set_table(agent: HyARAgent, table: np.ndarray) -> None:

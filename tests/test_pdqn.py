@@ -19,8 +19,8 @@ pytestmark = pytest.mark.usefixtures("one_thread")  # tiny networks: one torch t
 PLATFORM = dict(obs_dim=9, n_slots=3, n_params=1)
 
 
-def _run(agent, episodes: int, seed: int, explore: bool = True, learn: bool = True) -> tuple[list, list]:
-    """Episodes of Platform; the actions taken and the losses after each step."""
+def _run(agent, episodes: int, seed: int, explore: bool = True, learn: bool = True) -> tuple[list, list, list]:
+    """Episodes of Platform; the actions taken, the losses after each step and the returns (also tests/test_hyar)."""
     env = PlatformEnv()
     obs, _ = env.reset(seed=seed)
     actions, losses, returns = [], [], []
