@@ -308,7 +308,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     """``cps-lirl compare``: the configuration from ``--config`` and the flags (flags win), checked in one place
     (:func:`cps_lirl.experiments.compare.validate`) before anything is written."""
     from cps_lirl.experiments.compare import (  # lazy: start-up (torch: +3.5 s)
-        CompareConfig, MethodConfig, load_toml, parse_axis, run_compare, summarise, validate)
+        CompareConfig, MethodConfig, is_learner, load_toml, parse_axis, run_compare, summarise, validate)
 
     out = Path(args.out)
     if not args.summarise_only:
@@ -336,7 +336,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         kw["env_options"] = env_options
         agent_options = _kv(args.set, "--set")
         for m in kw["methods"]:
-            if m.name.removesuffix("+mask") in AGENTS:  # compare.MASK_SUFFIX: the masked form of an agent
+            if is_learner(m.name):  # an agent or its masked form (AGENT+mask)
                 m.options = {**m.options, **agent_options}
         cfg = CompareConfig(**kw)
         validate(cfg)

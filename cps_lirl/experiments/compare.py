@@ -469,10 +469,10 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
            "setting": setting_label(key, value), "kind": "learner" if is_learner(method) else "bound" if method == BOUND
            else "policy",
            "reference": method in reference_cells(cfg, scenario),
-           "identity": _identity(cfg, method, scenario, key, value), "run": run_rel,
+           "run": run_rel,
            "export": str(export.relative_to(out)), "eval_seed": eval_seed,
            "wall_s": time.perf_counter() - t0, "train": train_m, "eval": eval_m}
-    return row  # the runner writes it as cells/{name}.json (presets.run_grid)
+    return row  # the runner adds the cell's identity and writes it as cells/{name}.json (presets.run_grid)
 
 
 def _describe(row: dict[str, Any]) -> str:
@@ -489,7 +489,7 @@ PRESET = Preset("compare", "compare", "compare.json", run_cell, CompareConfig.to
 
 def grid_cells(cfg: CompareConfig, quiet: bool = False) -> list[Cell]:
     """:func:`plan`'s cells as the runner's cells (their file ``cells/{cell_name}.json``, their identity)."""
-    return [Cell(cell_name(*c), c, json.loads(json.dumps(_identity(cfg, *c[:4])))) for c in plan(cfg, quiet)]
+    return [Cell(cell_name(*c), c, _identity(cfg, *c[:4])) for c in plan(cfg, quiet)]
 
 
 def run_compare(cfg: CompareConfig, out: str | Path, progress: bool = True) -> dict[str, Path]:
