@@ -18,8 +18,8 @@ longer than the cap; counted in ``offline/clock_stops``) can end elsewhere under
 plan with it. The LPs run to optimality (the time limit only as a guard). The session bound stops at its round limit or the same clock
 (``session_converged``); either way it is a valid bound.
 
-The offline model
------------------
+The offline model (:mod:`cps_lirl.domains.evgrid.offline_model`)
+-----------------------------------------------------------------
 Chargers with identical electrical data (bus, power factor, limit, connectors, price) form a group.
 Variables per car ``c``, group ``g`` and step ``t`` of the car's stay: ``o`` (binary, the car occupies
 a charger of ``g``), ``p`` (kW), ``s`` (binary, the car is plugged in at ``t``; only while it may still
@@ -74,12 +74,26 @@ import scipy.sparse as sp
 
 from cps_lirl.agents.policies import Policy
 from cps_lirl.logic.spec import Block
-from cps_lirl.domains.evgrid._highs import quiet_highs
 from cps_lirl.domains.evgrid.bounds import session_bound
 from cps_lirl.domains.evgrid.controllers import EDFPolicy
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.groups import central_env as _env
 from cps_lirl.domains.evgrid.groups import charger_groups
+from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kept importable from here too)
+    CLOCK_CAP,  # noqa: F401
+    CLOCK_STOPS,
+    EMPTY_KWH,  # noqa: F401
+    MIN_NODES,  # noqa: F401
+    NODES_PER_S,  # noqa: F401
+    START_BONUS,
+    _build_model,
+    _highs,
+    _Model,  # noqa: F401
+    _plan_from,
+    _simulator_rhs,  # solve_offline looks it up here: a monkeypatch on offline._simulator_rhs takes effect
+    _Solved,  # noqa: F401
+    _warm_start,
+)
 from cps_lirl.projection.projector import Preference
 
 log = logging.getLogger(__name__)
@@ -89,9 +103,6 @@ log = logging.getLogger(__name__)
 #: re-optimised under tighter rows until it fitted), ``fallback-edf`` (no repaired plan fitted, or it earned less
 #: than EDF: the day is EDF's own), ``empty`` (no car can be served)
 STATUSES = ("optimal", "feasible", "repaired", "fallback-edf", "empty")
-
-#: objective bonus per car plugged in (currency units), only to break ties in favour of serving
-START_BONUS = 1e-3
 
 
 @dataclass
@@ -131,26 +142,6 @@ class OfflinePlan:
         return float((b - self.objective_revenue) / abs(b)) if b and np.isfinite(b) else float("nan")
 
 
-@dataclass
-class _Model:
-    """The offline MILP of one day in ``scipy.optimize.milp`` form; the grid rows' rhs is set per solve."""
-
-    cost: np.ndarray
-    integrality: np.ndarray
-    ub: np.ndarray
-    M: Any  # sparse constraint matrix, grid rows last
-    lo: np.ndarray
-    hi: np.ndarray
-    n_fixed_rows: int  # rows before the grid rows
-    grid_rows: list[tuple[int, int]]  # (step, row k) of every grid row, in order
-    idx_o: dict[tuple[int, int, int], int]
-    idx_p: dict[tuple[int, int, int], int]
-    idx_s: dict[tuple[int, int, int], int]
-    pmax: dict[tuple[int, int], float]
-    cars: list[int]
-    M_stay: Any = None  # rows o[t] = o[t-1] + s[t] (no unplugging before departure): the restricted model
-    queue_rows: Any = None  # indices of the queue-size rows
-
 
 #: share of the time limit for the restricted model (no unplugging before departure); the rest is for the LNS
 RESTRICTED_SHARE = 0.2
@@ -160,259 +151,6 @@ LNS_STRIDE = 12
 #: kW every grid row of the offline model keeps free, so that the plan lies strictly inside the simulator's rows
 PLAN_SLACK_KW = 1e-4
 
-
-def _build_model(e: Any, grp: np.ndarray) -> _Model:
-    st, s = e.station, e.state
-    grid = st.grid
-    H, W, dt, Q = e.horizon, st.max_wait_steps, st.dt_h, st.queue_size
-    S = grid.feeder.s_base_kva
-    G = int(grp.max()) + 1
-    rep = np.array([int(np.flatnonzero(grp == g)[0]) for g in range(G)])
-    n_g = np.bincount(grp, minlength=G)
-    avail_g = np.array([st.chargers[r].available for r in rep])
-    elig_g = st.eligible[:, rep]
-    A_g = grid.A_full[:, rep] * S  # kW of row per kW of a group's charger
-    price_g = st.sell_price[rep]
-    tariff = st.tariff[:H]
-    cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
-    idx_o: dict[tuple[int, int, int], int] = {}
-    idx_p: dict[tuple[int, int, int], int] = {}
-    idx_s: dict[tuple[int, int, int], int] = {}
-    ub: list[float] = []
-    cost: list[float] = []
-    integ: list[int] = []
-    pmax: dict[tuple[int, int], float] = {}
-
-    def new(u: float, c_: float, binary: bool) -> int:
-        ub.append(u)
-        cost.append(c_)
-        integ.append(int(binary))
-        return len(ub) - 1
-
-    for c in cars:
-        a, d = int(s.arrival[c]), int(min(s.departure[c], H))
-        for g in range(G):
-            if not (avail_g[g] and elig_g[s.task_type[c], g]):
-                continue
-            pm = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
-            pmax[(c, g)] = pm
-            for t in range(a, d):
-                idx_o[(c, g, t)] = new(1.0, 0.0, True)
-                idx_p[(c, g, t)] = new(pm, -(price_g[g] - tariff[t]) * dt, False)
-                if t < a + W:
-                    idx_s[(c, g, t)] = new(1.0, -START_BONUS, True)
-    rows: list[int] = []
-    cols: list[int] = []
-    vals: list[float] = []
-    lo: list[float] = []
-    hi: list[float] = []
-    r_ = [0]
-
-    def row(entries: list[tuple[int, float]], l: float, u: float) -> None:
-        for j, v in entries:
-            rows.append(r_[0])
-            cols.append(j)
-            vals.append(v)
-        lo.append(l)
-        hi.append(u)
-        r_[0] += 1
-
-    # delivered energy through step t, one chain per car (keeps the "unplugged only when full" rows short)
-    idx_e: dict[tuple[int, int], int] = {}
-    for c in cars:
-        a, d = int(s.arrival[c]), int(min(s.departure[c], H))
-        if any((c, g, a) in idx_o for g in range(G)):
-            for t in range(a, d):
-                idx_e[(c, t)] = new(float(s.energy_req[c]), 0.0, False)  # ub: no more than requested
-    by_car: dict[int, list[tuple[int, int, int]]] = {}
-    for key in idx_o:
-        by_car.setdefault(key[0], []).append(key)
-    for c, keys in by_car.items():
-        a, E = int(s.arrival[c]), float(s.energy_req[c])
-        row([(idx_s[k], 1.0) for k in keys if k in idx_s], -np.inf, 1.0)  # at most one plug-in
-        ts = sorted({k[2] for k in keys})
-        for t in ts:
-            here = [(c, g, tt) for (_, g, tt) in keys if tt == t]
-            row([(idx_o[k], 1.0) for k in here], -np.inf, 1.0)  # one charger at a time
-            ent = [(idx_e[(c, t)], 1.0)] + [(idx_p[k], -dt) for k in here]
-            if (c, t - 1) in idx_e:
-                ent.append((idx_e[(c, t - 1)], -1.0))
-            row(ent, 0.0, 0.0)  # e[t] = e[t-1] + dt * p[t]
-        for (c_, g, t) in keys:
-            o, p = idx_o[(c, g, t)], idx_p[(c, g, t)]
-            row([(p, 1.0), (o, -pmax[(c, g)])], -np.inf, 0.0)  # power only while plugged in
-            prev = idx_o.get((c, g, t - 1))
-            ent = [(o, 1.0)] + ([(prev, -1.0)] if prev is not None else [])
-            if (c, g, t) in idx_s:
-                ent.append((idx_s[(c, g, t)], -1.0))
-            row(ent, -np.inf, 0.0)  # occupied only if occupied before or plugged in now
-            if (c, g, t) in idx_s:
-                row([(idx_s[(c, g, t)], 1.0), (o, -1.0)], -np.inf, 0.0)  # a car plugged in occupies its charger
-            if prev is not None:  # unplugged before departure only when full: E (o[t-1] - o[t]) <= e[t-1]
-                row([(prev, E), (o, -E), (idx_e[(c, t - 1)], -1.0)], -np.inf, 0.0)
-    # charger exclusivity: at most n_g cars in a group at a time
-    occ: dict[tuple[int, int], list[int]] = {}
-    for (c, g, t), j in idx_o.items():
-        occ.setdefault((g, t), []).append(j)
-    for (g, t), js in occ.items():
-        row([(j, 1.0) for j in js], -np.inf, float(n_g[g]))
-    # the queue never overflows (the simulator turns an arrival away at a full queue): cars in their
-    # waiting window at t that were not plugged in before t number at most Q. (A restriction of the
-    # simulator, which may turn cars away: the bound drops these rows.)
-    q_first = r_[0]
-    for t in range(H):
-        in_win = [c for c in cars if s.arrival[c] <= t < min(s.arrival[c] + W, s.departure[c])]
-        if len(in_win) > Q:
-            ent = [(j, 1.0) for c in in_win for (cc, g, tt), j in idx_s.items() if cc == c and tt < t]
-            row(ent, float(len(in_win) - Q), np.inf)
-    queue_rows = np.arange(q_first, r_[0])
-    n_fixed = r_[0]
-    flows: dict[int, list[tuple[int, int]]] = {}
-    for (c, g, t), j in idx_p.items():
-        flows.setdefault(t, []).append((j, g))
-    grid_rows: list[tuple[int, int]] = []
-    for t in sorted(flows):
-        for k in range(A_g.shape[0]):
-            ent = [(j, float(A_g[k, g])) for j, g in flows[t] if A_g[k, g] != 0.0]
-            if ent:
-                row(ent, -np.inf, 0.0)  # rhs set per solve
-                grid_rows.append((t, k))
-    M = sp.csr_matrix((vals, (rows, cols)), shape=(r_[0], len(ub)))
-    srows, scols, svals = [], [], []
-    for k_, ((c, g, t), o) in enumerate(idx_o.items()):
-        ent = [(o, 1.0)]
-        if (c, g, t - 1) in idx_o:
-            ent.append((idx_o[(c, g, t - 1)], -1.0))
-        if (c, g, t) in idx_s:
-            ent.append((idx_s[(c, g, t)], -1.0))
-        for j, v in ent:
-            srows.append(k_), scols.append(j), svals.append(v)
-    M_stay = sp.csr_matrix((svals, (srows, scols)), shape=(len(idx_o), len(ub)))
-    return _Model(np.asarray(cost), np.asarray(integ), np.asarray(ub), M, np.asarray(lo), np.asarray(hi), n_fixed,
-                  grid_rows, idx_o, idx_p, idx_s, pmax, cars, M_stay, queue_rows)
-
-
-@dataclass
-class _Solved:
-    x: np.ndarray | None
-    objective: float
-    dual_bound: float
-    gap: float
-    status: str
-
-
-def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo: np.ndarray, hi: np.ndarray,
-           time_limit: float, mip_rel_gap: float, x0: np.ndarray | None = None, lb: np.ndarray | None = None,
-           nodes_for: float | None = None) -> _Solved:
-    """``min cost x`` s.t. ``lo <= M x <= hi``, ``lb <= x <= ub`` (``lb`` default 0) with HiGHS (highspy),
-    optionally from the MIP start ``x0``.
-
-    ``nodes_for`` [s]: a MILP's deterministic budget, :data:`NODES_PER_S` branch-and-bound nodes per second of
-    it (at least :data:`MIN_NODES`), under a wall-clock cap of :data:`CLOCK_CAP` times it; without it
-    ``time_limit`` is the wall-clock limit."""
-    import highspy  # lazy: optional solver (HiGHS)
-
-    inf = highspy.kHighsInf
-    M = M.tocsr()
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = int(M.shape[1]), int(M.shape[0])
-    lp.col_cost_ = np.asarray(cost, dtype=np.float64)
-    lp.col_lower_ = np.zeros(M.shape[1]) if lb is None else np.asarray(lb, dtype=np.float64)
-    lp.col_upper_ = np.asarray(ub, dtype=np.float64)
-    lp.row_lower_ = np.where(np.isfinite(lo), lo, -inf)
-    lp.row_upper_ = np.where(np.isfinite(hi), hi, inf)
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-    lp.a_matrix_.start_ = M.indptr.astype(np.int32)
-    lp.a_matrix_.index_ = M.indices.astype(np.int32)
-    lp.a_matrix_.value_ = M.data.astype(np.float64)
-    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = lp.num_col_, lp.num_row_
-    is_mip = bool(np.any(integrality))
-    if is_mip:
-        lp.integrality_ = [highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
-                           for v in integrality]
-    h = quiet_highs()
-    if nodes_for is not None and is_mip:
-        h.setOptionValue("mip_max_nodes", max(MIN_NODES, int(NODES_PER_S * nodes_for)))
-        time_limit = CLOCK_CAP * nodes_for
-    h.setOptionValue("time_limit", max(float(time_limit), 1.0))
-    h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
-    h.setOptionValue("random_seed", 0)
-    h.setOptionValue("threads", 1)
-    h.passModel(lp)
-    if x0 is not None and is_mip:
-        sol = highspy.HighsSolution()
-        sol.col_value = list(np.asarray(x0, dtype=np.float64))
-        sol.value_valid = True
-        h.setSolution(sol)
-    h.run()
-    status = h.modelStatusToString(h.getModelStatus())
-    if h.getModelStatus() == highspy.HighsModelStatus.kTimeLimit:
-        CLOCK_STOPS[0] += 1
-    info = h.getInfo()
-    if info.primal_solution_status < 1:  # no feasible point
-        return _Solved(None, float("nan"), float("nan"), float("nan"), status)
-    x = np.asarray(h.getSolution().col_value)
-    obj = float(info.objective_function_value)
-    db = float(info.mip_dual_bound) if is_mip else obj
-    gap = float(info.mip_gap) if is_mip else 0.0
-    return _Solved(x, obj, db, gap, status)
-
-
-def _plan_from(e: Any, mdl: _Model, x: np.ndarray, grp: np.ndarray) -> tuple[dict, dict, dict]:
-    plug: dict[int, tuple[int, int]] = {}
-    for (c, g, t), j in mdl.idx_s.items():
-        if x[j] > 0.5:
-            plug[c] = (g, t)
-    power: dict[tuple[int, int], float] = {}
-    for (c, g, t), j in mdl.idx_p.items():
-        if c in plug and plug[c][0] == g and x[j] > 1e-9:
-            power[(c, t)] = float(x[j])
-    leave: dict[int, int] = {}
-    for c, (g, t0) in plug.items():
-        t = t0
-        while (c, g, t) in mdl.idx_o and x[mdl.idx_o[(c, g, t)]] > 0.5:
-            t += 1
-        leave[c] = t
-    return plug, power, leave
-
-
-def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np.ndarray:
-    """The simulator's grid-row rhs [kW] at every step along the plan (its margins read the connected cars' bounds)."""
-    st, s = e.station, e.state
-    grid = st.grid
-    dt, H = st.dt_h, e.horizon
-    S = grid.feeder.s_base_kva
-    plug, power, leave = plan
-    delivered = {c: 0.0 for c in plug}
-    out = np.zeros((H, grid.m))
-    members = {g: list(np.flatnonzero(grp == g)) for g in range(int(grp.max()) + 1)}
-    for t in range(H):
-        ub = np.zeros(grid.R)
-        used = {g: 0 for g in members}
-        for c, (g, t0) in plug.items():
-            if t0 <= t < min(leave[c], int(s.departure[c])):
-                rem = float(s.energy_req[c]) - delivered[c]
-                if rem <= EMPTY_KWH:
-                    continue  # the simulator has unplugged it
-                r = members[g][used[g]]
-                used[g] += 1
-                ub[r] = max(0.0, min(grid.p_limit_kw[r], float(s.max_power[c]), rem / dt))
-        out[t] = grid.rhs(t, ub) * S
-        for c in plug:
-            delivered[c] += power.get((c, t), 0.0) * dt
-    return out
-
-
-#: a car with less than this still to go has finished (the simulator's threshold)
-EMPTY_KWH = 1e-6
-#: HiGHS solves stopped by the wall clock rather than by their gap or infeasibility (in this process); a plan
-#: whose solves all ended on their own is the same on every run, one with clock stops can vary with the load
-CLOCK_STOPS = [0]
-#: the MILPs' deterministic budget (:func:`_highs`): nodes per second of their share of ``time_limit``, at least
-#: ``MIN_NODES``, and the wall-clock cap (a multiple of the share) that stops a solve whose root alone is too long
-NODES_PER_S = 50
-MIN_NODES = 20
-CLOCK_CAP = 4.0
 #: wall-clock guard [s] of the LPs (bound, power re-optimisation): they run to optimality, not to ``time_limit``
 #: (an LP stopped early would leave no bound, or no powers, for a reason that is only the machine's load)
 LP_GUARD_S = 600.0
@@ -432,38 +170,6 @@ def _policy_day(e: Any, policy: Policy) -> EVGridEnv:
         if term:
             break
     return sim
-
-
-def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: EVGridEnv) -> np.ndarray | None:
-    """A simulated day ``sim`` (:func:`_policy_day`) written as a point of the model (a MIP start); ``None``
-    where the day is not a point of the model (a car on a charger or at a step the model has no column for)."""
-    car_of = {sid: k for k, sid in enumerate(e.sessions.ids)}
-    rid = {ch.id: r for r, ch in enumerate(e.station.chargers)}
-    x = np.zeros(len(mdl.cost))
-    first: dict[int, tuple[int, int]] = {}
-    last_t: dict[int, int] = {}
-    for t, ch, veh, p, _ in sim._rec_charging:
-        if not veh:
-            continue
-        c, g = car_of[veh], int(grp[rid[ch]])
-        if (c, g, t) not in mdl.idx_o:
-            return None
-        first.setdefault(c, (g, t))
-        last_t[c] = t
-        x[mdl.idx_o[(c, g, t)]] = 1.0
-        x[mdl.idx_p[(c, g, t)]] = min(float(p), mdl.ub[mdl.idx_p[(c, g, t)]])
-    dt = e.station.dt_h
-    for c, (g, t0) in first.items():
-        if (c, g, t0) not in mdl.idx_s:
-            return None
-        x[mdl.idx_s[(c, g, t0)]] = 1.0
-        # a car the simulator unplugged when full got all it asked (to its threshold): close the rounding
-        j = mdl.idx_p[(c, g, last_t[c])]
-        got = sum(x[mdl.idx_p[(c, g, t)]] for t in range(t0, last_t[c] + 1)) * dt
-        short = float(e.state.energy_req[c]) - got
-        if 0.0 < short <= 10 * EMPTY_KWH:
-            x[j] = min(x[j] + short / dt, mdl.ub[j])
-    return x
 
 
 def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> OfflinePlan:
