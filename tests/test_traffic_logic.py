@@ -181,6 +181,6 @@ def test_bad_rules_are_one_line_errors(table):
     with pytest.raises(SumoInputError, match="shorter than 3 s"):
         SignalRules(yellow_s=2).validate()
     with pytest.raises(SumoInputError, match="cannot be met"):
-        PhaseTable(table.inter, SignalRules(max_red=20))
+        PhaseTable(table.inter, SignalRules(max_red=20, derive=False))  # derive=True raises it, noted
     net = read_network(ROOT / "scenarios/sumo/grid3x5/grid3x5.net.xml")
     assert PhaseTable(net.intersections[0], SignalRules(yellow_s=4)).yellow_s == 4

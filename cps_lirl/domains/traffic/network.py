@@ -14,9 +14,27 @@ unions of program greens -- a phase the agent can compose, which may well confli
 phase is conflict-free, and the yellow / all-red transition between two phases.
 
 Signal state characters follow SUMO (``r`` red, ``y`` yellow, ``g`` green that yields, ``G``
-priority green, ``s`` green after stopping, ``o``/``O`` off).  Two foe links shown green at once are
-a conflict unless one of them is a yielding green (``g``/``s``/``o``) whose response says it yields
-to the other -- exactly the permissive-left case of SUMO's own programs.
+priority green, ``s`` green after stopping, ``o``/``O`` off).  The conflict rule, from the
+junction's ``foes`` (paths cross or merge) and ``response`` (who yields to whom) bits: two foe
+links ``i``, ``j`` shown green at once are a conflict unless
+
+* one of them is a yielding green ``g``/``o`` whose response says it yields to the other (SUMO's
+  permissive left: ``g`` turning left across a ``G`` through movement), or
+* the two merge into the same outgoing lane and the response says one yields to the other,
+  whatever their greens (SUMO resolves a merge on its internal lanes by that response even between
+  two ``G``: on RESCO's ingolstadt7 two left-turn lanes shown ``G`` merge into one lane), or
+* one of them is ``s`` (stop, then go): SUMO lets a vehicle on an ``s`` link pass only after a full
+  stop and "if no vehicle uses a higher priority foe edge", i.e. it yields to *every* foe, whatever
+  the response bits say (those are computed for the right-on-red junction as if it were green:
+  on RESCO's grid4x4 the ``s`` right turn does not "yield" to the merging opposite left, yet SUMO
+  keeps it stopped while that left runs).
+
+Two priority greens ``G`` whose paths cross always conflict, as do two yielding greens of which neither
+yields to the other.  Pedestrian crossings are links of the traffic light like any other: their
+request rows (walking area -> crossing connections, which ``sumolib`` does not list among the
+light's connections) are read from the file, so the conflict rule covers walkers and vehicles.
+A link index that no connection uses (SUMO allows them) is kept in the state, never a foe, and
+serves nothing.
 
 Bad input raises :class:`SumoInputError` (a :class:`~cps_lirl.errors.UserError`, hence a
 ``ValueError``) with a one-line message, before any simulation starts.
@@ -60,27 +78,55 @@ def classify(state: str | bytes | np.ndarray) -> np.ndarray:
     return _CLASS[state]
 
 
+def stop_of(state: str | bytes | np.ndarray) -> np.ndarray:
+    """Boolean mask of links shown ``s`` (green after a full stop: yields to every foe)."""
+    if isinstance(state, str):
+        state = state.encode("ascii")
+    if isinstance(state, (bytes, bytearray)):
+        state = np.frombuffer(state, dtype=np.uint8)
+    return np.asarray(state) == ord("s")
+
+
 def green_of(state: str | bytes | np.ndarray) -> np.ndarray:
     """Boolean mask of links shown green (``G``, ``g``, ``s``, ``o``, ``O``)."""
     return classify(state) >= MINOR
 
 
-def conflict_matrix(foes: np.ndarray, yields: np.ndarray, cls: np.ndarray) -> np.ndarray:
+def excused_by(yields: np.ndarray, cls: np.ndarray, stop: np.ndarray | None = None,
+               merge_yields: np.ndarray | None = None) -> np.ndarray:
+    """``(n, n)`` bool: ``[i, j]`` -- link ``i``, green in this state, gives way to foe ``j``.
+
+    True when ``i`` is a yielding green (``g``/``o``) whose response yields to ``j``, when ``i``
+    yields to ``j`` where they merge (``merge_yields``), or when ``i`` is ``s`` (stop then go: it
+    yields to every foe).
+    """
+    minor = cls == MINOR
+    out = minor[:, None] & yields
+    if merge_yields is not None:
+        out = out | merge_yields
+    if stop is not None and stop.any():
+        out = out | stop[:, None]
+    return out
+
+
+def conflict_matrix(foes: np.ndarray, yields: np.ndarray, cls: np.ndarray,
+                    stop: np.ndarray | None = None, merge_yields: np.ndarray | None = None) -> np.ndarray:
     """``(n, n)`` bool: pairs of links in conflict under per-link classes ``cls``.
 
-    A pair conflicts when both links are green, they are foes, and neither is a yielding green that
-    must yield to the other.
+    A pair conflicts when both links are green, they are foes, and neither gives way to the other
+    (:func:`excused_by`; ``stop``: the links shown ``s``, see the module docstring).
     """
     green = cls >= MINOR
-    minor = cls == MINOR
     both = green[:, None] & green[None, :]
-    excused = (minor[:, None] & yields) | (minor[None, :] & yields.T)
-    return foes & both & ~excused
+    ex = excused_by(yields, cls, stop, merge_yields)
+    return foes & both & ~(ex | ex.T)
 
 
-def conflicting_pairs(foes: np.ndarray, yields: np.ndarray, state: str | bytes) -> int:
+def conflicting_pairs(foes: np.ndarray, yields: np.ndarray, state: str | bytes,
+                      merge_yields: np.ndarray | None = None) -> int:
     """Number of unordered link pairs in conflict in ``state``."""
-    return int(np.count_nonzero(np.triu(conflict_matrix(foes, yields, classify(state)), 1)))
+    cm = conflict_matrix(foes, yields, classify(state), stop_of(state), merge_yields)
+    return int(np.count_nonzero(np.triu(cm, 1)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -98,6 +144,12 @@ class Intersection:
             junction's ``response`` bits).
         program: the network's default program as ``(duration_s, state)`` phases.
         program_id: its id.
+        program_type: its SUMO type (``static``, ``actuated``, ``delay_based``, ...).
+        phase_min, phase_max: per program phase, the shortest and longest time it may run
+            (``minDur`` / ``maxDur`` of an actuated phase; the duration of a static one).
+        merge_yields: ``(n, n)`` bool: ``yields`` restricted to links into the same outgoing lane.
+        link_kind: per link ``vehicle``, ``crossing`` (a pedestrian crossing) or ``none`` (a link
+            index no connection uses).
         greens: the program's green phases (a green and no yellow), in program order, unique.
         yellow_s: shortest yellow the program shows (s).
         allred_s: all-red time after a yellow in the program (0 when it has none).
@@ -122,15 +174,29 @@ class Intersection:
     approach_lanes: tuple[str, ...]
     out_lanes: tuple[str, ...]
     in_lanes: tuple[str, ...] = ()
+    program_type: str = "static"
+    phase_min: tuple[float, ...] = ()
+    phase_max: tuple[float, ...] = ()
+    link_kind: tuple[str, ...] = ()
+    merge_yields: np.ndarray | None = None
+
+    @property
+    def vehicle(self) -> np.ndarray:
+        """``(n,)`` bool: links that carry vehicles (not a crossing, not an unused index)."""
+        if not self.link_kind:
+            return np.ones(self.n_links, dtype=bool)
+        return np.array([k == "vehicle" for k in self.link_kind], dtype=bool)
 
     def conflicts(self, state: str | bytes) -> int:
         """Conflicting link pairs shown green together in ``state``."""
-        return conflicting_pairs(self.foes, self.yields, state)
+        return conflicting_pairs(self.foes, self.yields, state, self.merge_yields)
 
     def approaches(self) -> list[str]:
         """Incoming edges (approaches) in the order their links first appear."""
         out: list[str] = []
-        for lane in self.link_from:
+        for lane, veh in zip(self.link_from, self.vehicle):
+            if not veh:
+                continue
             e = lane.rsplit("_", 1)[0]
             if e not in out:
                 out.append(e)
@@ -257,45 +323,70 @@ def read_network(net_file: str | Path, approach_m: float = 200.0) -> SignalNetwo
         net = sumolib.net.readNet(str(path), withPrograms=True, withFoes=True)
     except Exception as e:  # sumolib raises assorted errors on broken content
         raise SumoInputError(f"net file {path} cannot be read by sumolib ({type(e).__name__}: {e})") from None
+    # pedestrian crossings: walking area -> crossing connections controlled by a light (sumolib,
+    # reading without internal edges, does not list them among the light's connections)
+    crossings: dict[str, list[tuple[int, str, str]]] = {}
+    for c in root.iter("connection"):
+        tl, frm = c.get("tl"), c.get("from") or ""
+        if tl is None or not frm.startswith(":") or c.get("linkIndex") is None:
+            continue
+        crossings.setdefault(tl, []).append((int(c.get("linkIndex")), f"{frm}_{c.get('fromLane', '0')}",
+                                             f"{c.get('to')}_{c.get('toLane', '0')}"))
+    int_lanes = {j.get("id"): (j.get("intLanes") or "").split() for j in root.iter("junction")}
     inters = []
     lane_len: dict[str, float] = {}
     for tls in sorted(net.getTrafficLights(), key=lambda t: t.getID()):
-        inters.append(_read_tls(net, tls, approach_m, lane_len, path))
+        inters.append(_read_tls(net, tls, approach_m, lane_len, path, crossings.get(tls.getID(), []), int_lanes))
     if not inters:
         raise SumoInputError(f"net file {path} has no traffic lights")
     return SignalNetwork(path, tuple(inters), lane_len)
 
 
-def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Path) -> Intersection:
+def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Path,
+              crossings: list[tuple[int, str, str]] = (), int_lanes: dict[str, list[str]] | None = None
+              ) -> Intersection:
     tid = tls.getID()
     conns = tls.getConnections()  # [inLane, outLane, linkIndex]
     if not conns:
         raise SumoInputError(f"net file {path}: traffic light {tid!r} controls no links")
-    n = 1 + max(c[2] for c in conns)
+    n = 1 + max([c[2] for c in conns] + [k for k, _, _ in crossings])
     link_from: list[str | None] = [None] * n
     link_to: list[str | None] = [None] * n
     link_dir: list[str] = ["?"] * n
+    kind = ["none"] * n
     link_conn: list[list] = [[] for _ in range(n)]
+    req: list[list[tuple[object, int]]] = [[] for _ in range(n)]
     for in_lane, out_lane, k in conns:
         link_from[k] = link_from[k] or in_lane.getID()
         link_to[k] = link_to[k] or out_lane.getID()
+        kind[k] = "vehicle"
         for c in in_lane.getOutgoing():
             if c.getToLane() is out_lane and c.getTLLinkIndex() == k:
                 link_conn[k].append(c)
                 link_dir[k] = c.getDirection()
         lane_len[in_lane.getID()] = in_lane.getLength()
         lane_len[out_lane.getID()] = out_lane.getLength()
-    if any(f is None for f in link_from):
-        missing = [k for k, f in enumerate(link_from) if f is None]
-        raise SumoInputError(f"net file {path}: traffic light {tid!r} has no connection for link indices {missing}")
     # junction request index of every connection, then foes / yields between tls links
-    req: list[list[tuple[object, int]]] = []
     for k in range(n):
-        rows = []
         for c in link_conn[k]:
             node = c.getFrom().getToNode()
-            rows.append((node, node.getLinkIndex(c)))
-        req.append(rows)
+            req[k].append((node, node.getLinkIndex(c)))
+    for k, frm, to in crossings:  # the crossing's request row: its lane's place in the junction's intLanes
+        if kind[k] == "vehicle":
+            continue
+        jid = frm[1:].rsplit("_", 2)[0]
+        node = net.getNode(jid) if net.hasNode(jid) else None
+        lanes = (int_lanes or {}).get(jid, [])
+        if node is None or to not in lanes:
+            raise SumoInputError(f"net file {path}: traffic light {tid!r} link {k} ({frm} -> {to}) is not a lane "
+                                 "of its junction's internal lanes")
+        link_from[k], link_to[k], link_dir[k], kind[k] = frm, to, "c", "crossing"
+        req[k].append((node, lanes.index(to)))
+    for k in range(n):  # an index no connection uses: kept in the state, serves nothing
+        if link_from[k] is None:
+            link_from[k], link_to[k] = "", ""
+    if not any(x == "vehicle" for x in kind):
+        raise SumoInputError(f"net file {path}: traffic light {tid!r} controls no vehicle link")
     foes = np.zeros((n, n), dtype=bool)
     yields = np.zeros((n, n), dtype=bool)
     for i, j in itertools.permutations(range(n), 2):
@@ -309,11 +400,23 @@ def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Pat
                 if resp is not None and resp[len(resp) - rj - 1] == "1":
                     yields[i, j] = True
     foes |= foes.T
+    veh = np.array([kd == "vehicle" for kd in kind])
+    same_to = np.array([[a == b for b in link_to] for a in link_to]) & veh[:, None] & veh[None, :]
+    merge_yields = yields & foes & same_to
     programs = tls.getPrograms()
     if not programs:
         raise SumoInputError(f"net file {path}: traffic light {tid!r} has no program")
     pid = "0" if "0" in programs else sorted(programs)[0]
-    phases = [(float(p.duration), p.state) for p in programs[pid].getPhases()]
+    prog = programs[pid]
+    raw = prog.getPhases()
+    phases = [(float(p.duration), p.state) for p in raw]
+    ptype = str(getattr(prog, "_type", "static") or "static")
+    dyn = ptype != "static"
+    # an actuated phase runs its duration first, then between minDur and maxDur
+    pmin = tuple(min(float(p.duration), float(p.minDur)) if dyn and float(p.minDur) >= 0 else float(p.duration)
+                 for p in raw)
+    pmax = tuple(max(float(p.duration), float(p.maxDur)) if dyn and float(p.maxDur) >= 0 else float(p.duration)
+                 for p in raw)
     bad = [st for _, st in phases if len(st) != n]
     if bad:
         raise SumoInputError(f"net file {path}: traffic light {tid!r} program {pid!r} has a state of length "
@@ -321,7 +424,7 @@ def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Pat
     greens, yellow, allred = _program_timing(phases)
     if not greens:
         raise SumoInputError(f"net file {path}: traffic light {tid!r} program {pid!r} has no green phase")
-    in_lanes = list(dict.fromkeys(link_from))
+    in_lanes = list(dict.fromkeys(f for f, kd in zip(link_from, kind) if kd == "vehicle"))
     approach: list[str] = []
     for lid in in_lanes:
         approach.append(lid)
@@ -333,8 +436,10 @@ def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Pat
     return Intersection(
         tls_id=tid, n_links=n, link_from=tuple(link_from), link_to=tuple(link_to), link_dir=tuple(link_dir),
         foes=foes, yields=yields, program=tuple(phases), program_id=pid, greens=tuple(greens), yellow_s=yellow,
-        allred_s=allred, approach_lanes=tuple(approach), out_lanes=tuple(dict.fromkeys(link_to)),
-        in_lanes=tuple(in_lanes),
+        allred_s=allred, approach_lanes=tuple(approach),
+        out_lanes=tuple(dict.fromkeys(t for t, kd in zip(link_to, kind) if kd == "vehicle")),
+        in_lanes=tuple(in_lanes), program_type=ptype, phase_min=pmin, phase_max=pmax, link_kind=tuple(kind),
+        merge_yields=merge_yields,
     )
 
 

@@ -29,17 +29,18 @@ one pair (phase index, resource 0) per candidate phase; one continuous block: th
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
 from cps_lirl.logic.spec import (
     Block, Candidates, ContinuousConstraint, DiscreteConstraint, HybridAction, HybridSpec,
 )
-from cps_lirl.domains.traffic.network import (
-    MAJOR, MINOR, YELLOW, Intersection, SumoInputError, candidate_phases, classify, conflict_matrix, green_of,
-)
+from cps_lirl.domains.traffic.monitor import MONITORED, SignalMonitor
+from cps_lirl.domains.traffic.network import MAJOR, Intersection, SumoInputError, candidate_phases, green_of
+from cps_lirl.domains.traffic.program import ProgramTiming, program_timing
+from cps_lirl.errors import ConfigError
 
 #: scoring features of each candidate phase (columns of Candidates.features)
 FEATURES = ("queue_share", "pressure", "is_current", "red_age", "slack", "served_share")
@@ -57,6 +58,10 @@ class SignalRules:
             (None: the network's own).
         allred_s: all-red after a yellow (None: the network's own).
         decision_s: decision period: every decision (and so every green end) falls on a multiple.
+        derive: take ``min_green`` / ``max_green`` / ``max_red`` (and the checked yellow and all-red)
+            from the network's own program where it does not keep the declared value, per light, and
+            say so (:func:`intersection_rules`, :func:`rules_report`); False: the declared values
+            hold everywhere (a program that breaks them is counted; an unmeetable max_red raises).
     """
 
     min_green: float = 5.0
@@ -65,6 +70,7 @@ class SignalRules:
     yellow_s: float | None = None
     allred_s: float | None = None
     decision_s: int = 5
+    derive: bool = True
 
     def up(self, x: float | np.ndarray) -> float | np.ndarray:
         """Smallest grid time >= x."""
@@ -89,16 +95,81 @@ class SignalRules:
             raise SumoInputError(f"{where}: allred {self.allred_s} s is negative")
 
 
-class PhaseTable:
-    """One intersection's candidate phases and the derived masks (built once per network)."""
+#: the two candidate sets of :class:`PhaseTable`
+PHASES = ("program", "all")
 
-    def __init__(self, inter: Intersection, rules: SignalRules) -> None:
+
+def intersection_rules(inter: Intersection, rules: SignalRules,
+                       timing: ProgramTiming | None = None) -> tuple[SignalRules, dict[str, str]]:
+    """The rules light ``inter`` keeps, and why each differs from the declared one.
+
+    With ``rules.derive`` (the default) a declared value the network's own program does not keep is
+    replaced by the program's (:mod:`cps_lirl.domains.traffic.program`), so that the program itself
+    passes the checker: ``min_green`` lowered to the program's shortest green of a served link,
+    ``max_green`` raised to its longest unchanged green state, ``max_red`` raised to its longest red of
+    a served link.  The notes (rule -> one line) say which and by how much; an empty dict: every
+    declared value holds.  ``derive=False``: the declared values, no notes.
+    """
+    notes: dict[str, str] = {}
+    if not rules.derive:
+        return rules, notes
+    t = timing or program_timing(inter)
+    lo, hi, red = rules.min_green, rules.max_green, rules.max_red
+    short = t.shortest_green[t.served]
+    short = float(short.min()) if short.size and np.isfinite(short).any() else np.inf
+    if short < lo:
+        notes["min_green"] = f"the program shows a {short:g} s green (declared {lo:g} s)"
+        lo = short
+    if t.longest_green_state > hi:
+        notes["max_green"] = f"the program holds a green state {t.longest_green_state:g} s (declared {hi:g} s)"
+        hi = t.longest_green_state
+    longest = float(t.longest_red[t.served].max()) if t.served.any() else 0.0
+    if longest > red:
+        notes["max_red"] = f"the program keeps a served link red {longest:g} s (declared {red:g} s)"
+        red = longest
+    return replace(rules, min_green=lo, max_green=hi, max_red=red), notes
+
+
+class PhaseTable:
+    """One intersection's candidate phases, its rules and the derived masks (built once per network).
+
+    ``phases``: ``"program"`` -- the program's own green phases (its green states, in program
+    order), or ``"all"`` -- those plus one split phase per approach and the pairwise unions of
+    program greens (:func:`~cps_lirl.domains.traffic.network.candidate_phases`; compositions that may
+    conflict, masked).  The default is ``"program"``: its phases are the movements the network was
+    designed to serve together, conflict-free under the junction's own right of way (where a union
+    of two can put a ``G`` against a foe that the program never shows with it), the max-red schedule
+    and the fallback are built from them, and it is the action set of sumo-rl / RESCO, whose maps
+    the benchmarks use; ``"all"`` gives a controller more (and partly conflicting) choices.
+
+    ``rules``: the light's own rules (:func:`intersection_rules`), read by the spec and the monitor;
+    ``notes`` says where they differ from the declared ones.  Yellow and all-red: the executed
+    yellow is ``max(network yellow, declared yellow, 3 s)``, the all-red the network's (or the
+    declared one); the checker holds a transition to the shorter of that and what the program
+    itself shows (``yellow_check_s``, ``allred_check_s``), so both the program and this
+    environment's transitions pass.  Links the program takes from ``G``/``g`` to red with no yellow
+    are exempt from the yellow rule (``yellow_exempt``, noted).
+    """
+
+    def __init__(self, inter: Intersection, rules: SignalRules, phases: str = "program") -> None:
+        if phases not in PHASES:
+            raise ConfigError("env", "phases", f"is {phases!r}", PHASES)
         self.inter = inter
+        self.mode = phases
         self.n = inter.n_links
-        self.phases: list[str] = candidate_phases(inter)
-        self.k = len(self.phases)
+        self.timing = program_timing(inter)
+        declared = rules
+        rules, self.notes = intersection_rules(inter, declared, self.timing)
+        cands = list(inter.greens) if phases == "program" else candidate_phases(inter)
+        self.phases: list[str] = cands
         self.green = np.array([green_of(p) for p in self.phases], dtype=bool)  # (k, n)
         self.conflicts = np.array([inter.conflicts(p) for p in self.phases], dtype=np.int64)
+        if not (self.conflicts == 0).any():  # the always-feasible fallback needs one conflict-free phase
+            self.phases.append("r" * self.n)
+            self.green = np.vstack([self.green, np.zeros(self.n, bool)])
+            self.conflicts = np.append(self.conflicts, 0)
+            self.notes["conflict"] = "every program green conflicts; all-red added as the fallback phase"
+        self.k = len(self.phases)
         self.program = np.array([p in inter.greens for p in self.phases], dtype=bool)
         self.served = self.green[self.program].any(axis=0)  # links the program serves (max-red applies)
         ny = int(inter.yellow_s)
@@ -107,39 +178,67 @@ class PhaseTable:
                                  f"network's {ny} s")
         self.yellow_s = int(np.ceil(max(ny, rules.yellow_s or 0, 3)))
         self.allred_s = int(np.ceil(inter.allred_s if rules.allred_s is None else rules.allred_s))
+        self.yellow_check_s = float(self.yellow_s)
+        self.allred_check_s = float(self.allred_s)
+        self.yellow_exempt = np.zeros(self.n, dtype=bool)
+        if rules.derive:
+            if self.timing.shortest_yellow < self.yellow_s:
+                self.yellow_check_s = self.timing.shortest_yellow
+                self.notes["yellow"] = (f"the program shows a {self.timing.shortest_yellow:g} s yellow; "
+                                        f"{self.yellow_s} s executed")
+            if self.timing.clearance < self.allred_s:
+                self.allred_check_s = self.timing.clearance
+                self.notes["all_red"] = (f"the program gives a foe green {self.timing.clearance:g} s after a yellow; "
+                                         f"{self.allred_s} s executed")
+            if self.timing.no_yellow.any():
+                self.yellow_exempt = self.timing.no_yellow.copy()
+                self.notes.setdefault("yellow", f"links {np.flatnonzero(self.yellow_exempt).tolist()} go from "
+                                      "green to red with no yellow in the program: exempt")
         self.switch_s = self.yellow_s + self.allred_s
         n_prog = int(self.program.sum())
         #: length of one future phase in the max-red schedule: decision, transition, minimum green
         self.cycle_step = float(rules.up(rules.min_green + self.switch_s))
         need = (n_prog + 1) * self.cycle_step + self.switch_s
         if rules.max_red < need:
-            raise SumoInputError(f"traffic light {inter.tls_id!r}: max_red {rules.max_red} s cannot be met; a cycle "
-                                 f"of its {n_prog} program greens at min green (decision period "
-                                 f"{rules.decision_s} s) needs {need:g} s")
+            if not rules.derive:
+                raise SumoInputError(f"traffic light {inter.tls_id!r}: max_red {rules.max_red} s cannot be met; a "
+                                     f"cycle of its {n_prog} program greens at min green (decision period "
+                                     f"{rules.decision_s} s) needs {need:g} s")
+            self.notes["max_red"] = (f"a cycle of its {n_prog} program greens at min green needs {need:g} s "
+                                     f"(declared {declared.max_red:g} s)")
+            rules = replace(rules, max_red=need)
         if rules.down(rules.max_green + self.switch_s) - self.switch_s < rules.up(rules.min_green + self.switch_s) \
                 - self.switch_s:
             raise SumoInputError(f"traffic light {inter.tls_id!r}: no green time in [{rules.min_green:g}, "
                                  f"{rules.max_green:g}] s ends on the {rules.decision_s} s decision grid after a "
                                  f"{self.switch_s} s transition")
+        self.rules = rules
+        self.declared = declared
         # bitmasks for the max-red schedule
         self.masks = [sum(1 << int(j) for j in np.flatnonzero(g)) for g in self.green]
         self.served_mask = sum(1 << int(j) for j in np.flatnonzero(self.served))
         self.cover = [[int(q) for q in np.flatnonzero(self.program) if self.green[q, j]] for j in range(self.n)]
         leaves = self.green[:, None, :] & ~self.green[None, :, :]
         self.leaves = leaves.any(axis=2)  # (k, k): some link loses green from phase a to phase b
-        # lanes: link -> incoming lane index, outgoing lane index
+        # lanes: link -> incoming lane index, outgoing lane index (crossings and unused indices: none)
+        self.vehicle = inter.vehicle
         self.in_lanes = list(inter.in_lanes)
         self.out_lanes = list(inter.out_lanes)
-        self.link_in = np.array([self.in_lanes.index(x) for x in inter.link_from], dtype=np.int64)
-        self.link_out = np.array([self.out_lanes.index(x) for x in inter.link_to], dtype=np.int64)
+        self.link_in = np.array([self.in_lanes.index(x) if v else 0 for x, v in zip(inter.link_from, self.vehicle)],
+                                dtype=np.int64)
+        self.link_out = np.array([self.out_lanes.index(x) if v else 0 for x, v in zip(inter.link_to, self.vehicle)],
+                                 dtype=np.int64)
         lane_of = np.zeros((self.k, len(self.in_lanes)), dtype=bool)
         for p in range(self.k):
-            lane_of[p, self.link_in[self.green[p]]] = True
+            lane_of[p, self.link_in[self.green[p] & self.vehicle]] = True
         self.phase_lanes = lane_of.astype(np.float64)  # (k, n_in): lanes with a green link in the phase
         self.prog_idx = np.flatnonzero(self.program)
-        # foes not excused by a yield when the gaining link is a yielding green (for all-red checks)
+        #: program order of the program greens (the fallback's "next phase")
+        order = {st: i for i, st in enumerate(inter.greens)}
+        self.prog_order = sorted(self.prog_idx.tolist(), key=lambda q: order[self.phases[q]])
         self.foes = inter.foes
         self.yields = inter.yields
+        self.merge_yields = inter.merge_yields
 
     def index(self, state: str) -> int:
         return self.phases.index(state)
@@ -203,7 +302,8 @@ class TrafficSpec(HybridSpec):
         """
         if "limits" in s._cache:
             return s._cache["limits"]
-        r, t = self.rules, s.table
+        t = s.table
+        r = t.rules
         k = t.k
         deadline = np.where(s.green_now, s.now + r.max_red, s.red_since + r.max_red)
         if s.current >= 0:
@@ -249,18 +349,58 @@ class TrafficSpec(HybridSpec):
         ok, _, ub = self.limits(s)
         return bool(ok[p]), float(ub[p])
 
+    # -- never an empty feasible set -------------------------------------------------------------------
+    def fallback(self, s: SignalState) -> int:
+        """The phase shown when no candidate satisfies every rule (always conflict-free).
+
+        In order: keep the current phase if it is conflict-free and another minimum green fits under
+        the maximum; else the program's next green after the current one (the transition the program
+        itself makes; after a non-program phase, the program green serving the link that has waited
+        longest); else the first conflict-free phase (all-red where the program has none, see
+        :class:`PhaseTable`).  Why this order: the rules can only all fail through ``max_red`` (a
+        movement past its deadline, e.g. after a raw or foreign controller starved it, or a declared
+        ``max_red`` the derivation did not raise); then the round the program makes is the schedule
+        that serves every waiting movement soonest without breaking the conflict and max-green
+        rules, and it is what the network's engineers would show.  The checker still counts the
+        ``max_red`` the choice does not repair (:meth:`MaxRed.violations` reads the strict rule).
+        """
+        t = s.table
+        r = t.rules
+        free = t.conflicts == 0
+        cur = s.current
+        if cur >= 0 and free[cur] and s.elapsed + float(r.up(r.min_green)) <= r.max_green + 1e-9:
+            return cur
+        order = [q for q in t.prog_order if free[q]]
+        if order:
+            if cur >= 0 and cur in t.prog_order:
+                i = t.prog_order.index(cur)
+                for q in t.prog_order[i + 1:] + t.prog_order[: i + 1]:
+                    if free[q] and q != cur:
+                        return q
+            else:
+                wait = np.where(s.green_now, -np.inf, s.now - s.red_since)
+                return max(order, key=lambda q: (float(np.max(np.where(t.green[q], wait, -np.inf))), -order.index(q)))
+        return int(np.flatnonzero(free)[0])
+
+    def feasible_mask(self, state: SignalState, cands: Candidates) -> np.ndarray:
+        """The rules' mask (AND of every discrete constraint's); where it is empty, only :meth:`fallback`."""
+        ok = super().feasible_mask(state, cands)
+        if not ok.any():
+            ok = np.asarray(cands.tasks) == self.fallback(state)
+        return ok
+
     def snap(self, s: SignalState, p: int, x: float) -> int:
         """The executed green time: the grid-compatible value of ``[lb, ub]`` nearest to ``x``."""
         _, lb, ub = self.limits(s)
-        g = self.rules.decision_s
+        g = s.table.rules.decision_s
         d = lb[p] + np.round((float(x) - lb[p]) / g) * g
         return int(round(float(np.clip(d, lb[p], ub[p]))))
 
     def phase_features(self, s: SignalState) -> np.ndarray:
-        t, r = self.rules, s.table
+        t, r = s.table.rules, s.table
         q = r.phase_lanes @ s.lane_queue
         q_share = q / max(1.0, float(s.lane_queue.sum()))
-        press_link = s.lane_count[r.link_in] - s.out_count[r.link_out]
+        press_link = np.where(r.vehicle, s.lane_count[r.link_in] - s.out_count[r.link_out], 0.0)
         press = r.green.astype(np.float64) @ press_link
         press = press / (1.0 + float(np.abs(press_link).sum()))
         cur = (np.arange(r.k) == s.current).astype(np.float64)
@@ -313,12 +453,12 @@ class KeepWithinMaxGreen(DiscreteConstraint):
         self.spec = spec
 
     def mask(self, s: SignalState, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
-        r = self.spec.rules
+        r = s.table.rules
         keep = tasks == s.current
         return ~keep | (s.elapsed + r.up(r.min_green) <= r.max_green + 1e-9)
 
     def violations(self, s: SignalState, action: HybridAction) -> int:
-        r = self.spec.rules
+        r = s.table.rules
         bad = 0
         for (p, _), x in zip(action.pairs, action.x or [None] * len(action.pairs)):
             d = float(np.asarray(x).reshape(-1)[0]) if x is not None else r.min_green
@@ -342,7 +482,7 @@ class MaxRed(DiscreteConstraint):
         bad = 0
         for (p, _), x in zip(action.pairs, action.x or [None] * len(action.pairs)):
             ok, dmax = self.spec.green_limit(s, int(p))
-            d = float(np.asarray(x).reshape(-1)[0]) if x is not None else self.spec.rules.min_green
+            d = float(np.asarray(x).reshape(-1)[0]) if x is not None else s.table.rules.min_green
             bad += int((not ok) or d > dmax + 1e-6)
         return bad
 
@@ -356,7 +496,7 @@ class GreenTime(ContinuousConstraint):
         self.spec = spec
 
     def violations(self, s: SignalState, action: HybridAction) -> int:
-        r = self.spec.rules
+        r = s.table.rules
         bad = 0
         for x in action.x:
             d = float(np.asarray(x).reshape(-1)[0])
@@ -365,145 +505,70 @@ class GreenTime(ContinuousConstraint):
 
 
 # ------------------------------------------------------------------------------------------------
-# the per-second monitor: counts violations from the signal states SUMO shows
+# the rules each light keeps, as a table
 # ------------------------------------------------------------------------------------------------
-MONITORED = ("conflict", "yellow", "all_red", "min_green", "max_green", "max_red")
+REPORT_FIELDS = ("tls_id", "rule", "value", "executed", "declared", "source", "note")
 
 
-class SignalMonitor:
-    """Counts rule violations from the displayed signal states, one state string per second.
+def rules_report(network: Any, rules: SignalRules | None = None, phases: str = "program") -> list[dict[str, Any]]:
+    """One row per light and rule: what a controller must keep on ``network`` under ``rules``.
 
-    It reads nothing but the states (and the network's foe relation): ``observe(t, states)`` is
-    called with every simulated second's SUMO state strings.  Counting:
-
-    * ``conflict``: conflicting link pairs shown green, per second;
-    * ``yellow``: a link that went from green to red without yellow, or whose yellow lasted less
-      than the yellow time;
-    * ``all_red``: a link that gained green less than the all-red time after a (non-yielding) foe
-      link's yellow ended (or while it was still yellow);
-    * ``min_green``: a link green for less than ``min_green`` s;
-    * ``max_green``: the same green state shown longer than ``max_green`` s;
-    * ``max_red``: a program-served link without green for longer than ``max_red`` s (once per wait).
+    Fields (:data:`REPORT_FIELDS`): ``tls_id``; ``rule`` (``conflict``, ``yellow``, ``all_red``,
+    ``min_green``, ``max_green``, ``max_red``, ``phases``); ``value`` -- the limit the checker holds
+    (seconds; for ``conflict`` the number of foe link pairs, for ``phases`` the number of candidate
+    phases); ``executed`` -- the yellow / all-red this environment's own transitions show (None for
+    the other rules); ``declared`` -- the declared value (None where the rule has none); ``source``
+    -- ``declared``, ``network`` (read from the junction or the program's timing as is) or
+    ``program`` (the declared value replaced because the program does not keep it); ``note`` -- why,
+    in one line.  ``network``: a :class:`~cps_lirl.domains.traffic.network.SignalNetwork`.
     """
+    rules = rules or SignalRules()
+    rows: list[dict[str, Any]] = []
+    for inter in network.intersections:
+        t = PhaseTable(inter, rules, phases)
+        n_foe = int(np.count_nonzero(np.triu(inter.foes, 1)))
+        n_yield = int(np.count_nonzero(np.triu(inter.foes & (inter.yields | inter.yields.T), 1)))
+        kinds = list(inter.link_kind) or ["vehicle"] * inter.n_links
+        n_cross, n_none = kinds.count("crossing"), kinds.count("none")
 
-    def __init__(self, tables: Sequence[PhaseTable], rules: SignalRules) -> None:
-        self.tables = list(tables)
-        self.rules = rules
-        self._seen: list[dict[str, tuple[np.ndarray, int]]] = [{} for _ in self.tables]
-        self.reset(0.0)
+        def row(rule: str, value: Any, executed: Any, declared: Any, source: str, note: str) -> None:
+            rows.append(dict(zip(REPORT_FIELDS, (inter.tls_id, rule, value, executed, declared, source, note))))
 
-    def reset(self, t0: float) -> None:
-        self.t0 = t0
-        self.counts = {k: 0 for k in MONITORED}
-        n = [t.n for t in self.tables]
-        self.last: list[str | None] = [None] * len(self.tables)
-        self.last_cls = [np.zeros(k, np.uint8) for k in n]
-        self.since_state = [t0] * len(self.tables)
-        self.green_since = [np.full(k, t0) for k in n]
-        self.red_since = [np.full(k, t0) for k in n]
-        self.yellow_since = [np.full(k, t0) for k in n]
-        self.yellow_end = [np.full(k, -np.inf) for k in n]
-        self.conf_now = [0] * len(self.tables)
-        self.red_flag = [np.zeros(k, bool) for k in n]
-        self.green_flag = [False] * len(self.tables)
-        self.now = t0
+        row("conflict", n_foe, None, None, "network",
+            f"{inter.n_links} links ({n_cross} crossings, {n_none} unused); foe pairs from the junction's foes bits, "
+            f"{n_yield} with a yield (a g that yields, or any s, is no conflict)" + _note(t, "conflict"))
+        for rule, chk, ex, dec in (("yellow", t.yellow_check_s, t.yellow_s, rules.yellow_s),
+                                   ("all_red", t.allred_check_s, t.allred_s, rules.allred_s)):
+            src = "program" if rule in t.notes else ("declared" if dec is not None else "network")
+            row(rule, float(chk), int(ex), dec, src, t.notes.get(rule, "the network's program" if dec is None
+                                                                  else "declared"))
+        for rule in ("min_green", "max_green", "max_red"):
+            val, dec = float(getattr(t.rules, rule)), float(getattr(rules, rule))
+            src = "program" if rule in t.notes else "declared"
+            row(rule, val, None, dec, src, t.notes.get(rule, ""))
+        row("phases", t.k, None, None, "network", f"{phases}: {int(t.program.sum())} program greens, "
+            f"{int((t.conflicts == 0).sum())} conflict-free ({inter.program_type} program {inter.program_id!r})")
+    return rows
 
-    def observe(self, t: float, states: Sequence[str]) -> None:
-        """Record the states shown during second ``[t, t + 1)``."""
-        self.now = t
-        c = self.counts
-        for i, st in enumerate(states):
-            if st != self.last[i]:
-                self._change(i, t, st)
-            c["conflict"] += self.conf_now[i]
 
-    def observe_run(self, t: float, states: Sequence[str], seconds: int) -> None:
-        """Record the same states shown during ``[t, t + seconds)``: exactly ``seconds`` calls of
-        :meth:`observe` (after the first second nothing changes, so only conflicts accumulate)."""
-        self.observe(t, states)
-        if seconds > 1:
-            self.counts["conflict"] += (seconds - 1) * sum(self.conf_now)
-            self.now = t + seconds - 1
+def _note(t: PhaseTable, rule: str) -> str:
+    return f"; {t.notes[rule]}" if rule in t.notes else ""
 
-    def _change(self, i: int, t: float, st: str) -> None:
-        tab, r, c = self.tables[i], self.rules, self.counts
-        cached = self._seen[i].get(st)
-        if cached is None:  # states repeat: classify and count conflicts once per distinct string
-            cls = classify(st)
-            if cls.shape[0] != tab.n:
-                raise ValueError(f"traffic light {tab.inter.tls_id!r} shows {st!r}, expected {tab.n} links")
-            cached = (cls, int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, cls), 1))))
-            self._seen[i][st] = cached
-        new = cached[0]
-        old = self.last_cls[i]
-        first = self.last[i] is None
-        if not first:
-            old_green, new_green = old >= MINOR, new >= MINOR
-            old_y, new_y = old == YELLOW, new == YELLOW
-            # max green: the previous state had green and no yellow
-            prev = self.last[i]
-            if old_green.any() and not old_y.any() and not self.green_flag[i]:
-                if t - self.since_state[i] > r.max_green + 1e-9:
-                    c["max_green"] += 1
-            # links losing green
-            lost = old_green & ~new_green
-            short = lost & (t - self.green_since[i] < r.min_green - 1e-9)
-            c["min_green"] += int(np.count_nonzero(short))
-            c["yellow"] += int(np.count_nonzero(lost & ~new_y))
-            # yellow ending
-            y_end = old_y & ~new_y
-            c["yellow"] += int(np.count_nonzero(y_end & (t - self.yellow_since[i] < tab.yellow_s - 1e-9)))
-            self.yellow_end[i][y_end] = t
-            # links gaining green
-            gain = ~old_green & new_green
-            if gain.any():
-                wait = t - self.red_since[i]
-                late = gain & tab.served & (wait > r.max_red + 1e-9) & ~self.red_flag[i]
-                c["max_red"] += int(np.count_nonzero(late))
-                minor = new == MINOR
-                foes = tab.foes & ~(minor[:, None] & tab.yields)
-                clear = (t - self.yellow_end[i]) < tab.allred_s - 1e-9
-                clear = clear | new_y
-                bad = gain & np.any(foes & clear[None, :], axis=1)
-                c["all_red"] += int(np.count_nonzero(bad))
-            self.green_since[i][gain] = t
-            self.red_since[i][lost] = t
-            self.red_flag[i][gain] = False
-            self.yellow_since[i][~old_y & new_y] = t
-            del prev
-        else:
-            self.green_since[i][:] = t
-            self.red_since[i][:] = t
-            self.yellow_since[i][new == YELLOW] = t
-        self.last[i] = st
-        self.last_cls[i] = new
-        self.since_state[i] = t
-        self.green_flag[i] = False
-        self.conf_now[i] = cached[1]
 
-    def check_running(self, t_end: float) -> None:
-        """Count ongoing runs that already exceed a limit at ``t_end`` (each run counted once)."""
-        r, c = self.rules, self.counts
-        for i, tab in enumerate(self.tables):
-            if self.last[i] is None:
-                continue
-            cls = self.last_cls[i]
-            # the time tests first: most calls end there, with no array work
-            if not self.green_flag[i] and t_end - self.since_state[i] > r.max_green + 1e-9:
-                if (cls >= MINOR).any() and not (cls == YELLOW).any():
-                    c["max_green"] += 1
-                    self.green_flag[i] = True
-            if t_end - self.red_since[i].min() > r.max_red + 1e-9:
-                over = ~(cls >= MINOR) & tab.served & ~self.red_flag[i] & (t_end - self.red_since[i] > r.max_red + 1e-9)
-                if over.any():
-                    c["max_red"] += int(np.count_nonzero(over))
-                    self.red_flag[i] |= over
-
-    def total(self) -> int:
-        return int(sum(self.counts.values()))
+def format_rules_report(rows: list[dict[str, Any]]) -> str:
+    """The report as a plain text table (one line per row, columns aligned)."""
+    def cell(v: Any) -> str:
+        return "" if v is None else (f"{v:g}" if isinstance(v, float) else str(v))
+    cols = [[f] + [cell(r[f]) for r in rows] for f in REPORT_FIELDS]
+    width = [max(map(len, c)) for c in cols[:-1]]
+    lines = []
+    for i in range(len(rows) + 1):
+        lines.append("  ".join(c[i].ljust(w) for c, w in zip(cols[:-1], width)) + "  " + cols[-1][i])
+    return "\n".join(x.rstrip() for x in lines)
 
 
 __all__ = [
-    "FEATURES", "MONITORED", "GreenTime", "KeepWithinMaxGreen", "MaxRed", "NoConflictingGreens", "PhaseTable",
-    "SignalMonitor", "SignalRules", "SignalState", "TrafficSpec", "MAJOR",
+    "FEATURES", "MONITORED", "PHASES", "REPORT_FIELDS", "GreenTime", "KeepWithinMaxGreen", "MaxRed",
+    "NoConflictingGreens", "PhaseTable", "SignalMonitor", "SignalRules", "SignalState", "TrafficSpec", "MAJOR",
+    "format_rules_report", "intersection_rules", "rules_report",
 ]
