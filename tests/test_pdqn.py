@@ -128,6 +128,22 @@ def test_a_masked_slot_is_never_chosen(cls: type) -> None:
 
 
 @pytest.mark.parametrize("cls", [PDQNAgent, MPDQNAgent])
+def test_parameters_are_stored_unclipped_and_executed_clipped(cls: type) -> None:
+    """As the authors' act: the parameters leave the agent (and enter the replay) as the network gives them, out
+    of [-1, 1] too; the env clips the executed one onto its bound (gym-platform's ``np.clip(param, ...)``)."""
+    agent = cls(**PLATFORM, seed=0, device="cpu")
+    agent.param.offset.copy_(torch.tensor([1.5, -1.25, 0.0]))  # a network that has overshot its bounds
+    env = PlatformEnv()
+    obs, _ = env.reset(seed=0)
+    a = agent.act(obs["state"], explore=False)
+    assert a["params"][0, 0] == pytest.approx(1.5, abs=1e-2) and a["params"][1, 0] == pytest.approx(-1.25, abs=1e-2)
+    nxt, r, term, trunc, info = env.step({"slot": 0, "params": a["params"]})
+    assert info["param"] == 30.0  # run's upper bound
+    agent.observe(ParamTransition(obs["state"], 0, a["params"], r, nxt["state"], term, trunc, 0.0))
+    assert agent.buffer.params[0, 0] == pytest.approx(1.5, abs=1e-2)
+
+
+@pytest.mark.parametrize("cls", [PDQNAgent, MPDQNAgent])
 def test_the_target_maximises_over_the_unmasked_slots_only(cls: type) -> None:
     K, B = 3, 6
     agent = cls(obs_dim=4, n_slots=K, n_params=1, seed=0, device="cpu", mask=True, gamma=0.5)
@@ -187,7 +203,8 @@ def test_learns_on_platform(name: str, lr_params: float) -> None:
     (about 0.16) by at least 0.05; the untrained greedy policy gets about 0 (it creeps at run 3 until an enemy
     arrives). Greedy returns swing from one evaluation to the next this early, hence the better of two; the run is
     seeded, so its numbers are the same every time (measured with the state in [-1, 1], the env's default since
-    2026-12-18: pdqn 0.08 / 0.26, mp-dqn 0.15 / 0.30; in [0, 1] they were 0.29 / 0.26 and 0.14 / 0.25). P-DQN's
+    2026-12-18, the parameters stored unclipped: pdqn 0.08 / 0.26, mp-dqn 0.25 / 0.32; clipped, mp-dqn
+    had 0.15 / 0.30; in [0, 1] they were 0.29 / 0.26 and 0.14 / 0.25). P-DQN's
     parameter network learns at 1e-3 here (the authors' 1e-4 needs more episodes than a test affords)."""
     env = PlatformEnv()
     rng = np.random.default_rng(0)

@@ -34,12 +34,13 @@ Q-network (Kaiming hidden layers, PyTorch's default output weights, zero biases;
 gradients (``indexed``, ``weighted``, ``zero_index_gradients`` all off in ``run_platform_pdqn.py``), the update
 order (Q step, parameter step, then both Polyak steps), updates from ``max(batch, 500)`` transitions, replay
 sampled with replacement, epsilon stepped per finished episode, and ``use_ornstein_noise=True`` (so a random
-slot keeps the network's parameters, plus OU noise on the chosen slot only) match. The one difference left:
-:meth:`PDQNAgent.act` clips the parameters into ``[-1, 1]`` before they are stored and executed, the authors
-store them unclipped (their env clips on execution); with inverting gradients and noise of sigma 1e-4 the
-outputs stay within the bounds but for overshoots of that order. The deviation found was on the env side: the
-authors' agents see Platform's state in [-1, 1] (``ScaledStateWrapper``), now the Platform env's default; the
-numbers with it (3 seeds, 3,000 episodes: not yet 0.9) are in docs/experiments.md.
+slot keeps the network's parameters, plus OU noise on the chosen slot only) match. :meth:`PDQNAgent.act` returns the
+parameters unclipped, as the authors' ``act`` does (``agents/pdqn.py``: ``return action, action_parameters,
+all_action_parameters`` with the noise added and no clip): the replay stores them so and the view clips them
+into ``[-1, 1]`` on execution (``slot_params``), as gym-platform clips them (``np.clip(param,
+PARAMETERS_MIN, PARAMETERS_MAX)``); until 2026-12-18 they were clipped before they were stored. The other
+deviation found was on the env side: the authors' agents see Platform's state in [-1, 1]
+(``ScaledStateWrapper``), now the Platform env's default. The numbers are in docs/experiments.md.
 """
 
 from __future__ import annotations
@@ -241,7 +242,8 @@ class PDQNAgent(ParamAgent):
             self._ou = self._ou - th * self._ou + sd * self.rng.standard_normal(self._ou.shape)
             own = slice(k * self.n_params, (k + 1) * self.n_params)
             x[own] += self._ou[own]  # noise on the chosen slot's parameters only
-        return param_action(k, np.clip(x, -1.0, 1.0).reshape(self.n_slots, self.n_params))
+        # unclipped, as the authors' act returns and stores them: the view clips on execution (slot_params)
+        return param_action(k, x.reshape(self.n_slots, self.n_params))
 
     # -- learning --------------------------------------------------------------------------------------
     def observe(self, t: ParamTransition, stream: Any = 0) -> None:
