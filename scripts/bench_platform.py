@@ -2,7 +2,9 @@
 
 Trains each agent on ``platform/platform`` for ``--episodes`` episodes with each of ``--seeds`` seeds in its
 own small loop (the env, the agent, nothing of ``cps_lirl.experiments``), and every ``--every`` episodes
-evaluates the greedy policy (no epsilon, no noise) on ``--eval-episodes`` episodes of a separately seeded env.
+evaluates the greedy policy (no epsilon, no noise) on ``--eval-episodes`` episodes of a separately seeded env;
+the last checkpoint on ``--final-eval-episodes`` (1,000, as MP-DQN's ``run_platform_pdqn.py`` evaluates once
+training ends: ``evaluation_episodes=1000``, epsilon 0, no noise).
 Every option is the agent's default, plus what :data:`AGENT_OPTIONS` names for it: for pdqn and mp-dqn the
 parameters start where the authors' Platform runs start them (run 3, hop 10, leap 400, written in [-1, 1] as
 ``init_params``), as MP-DQN's ``run_platform_pdqn.py`` does. The env's state is in [-1, 1] (MP-DQN's
@@ -72,9 +74,9 @@ def evaluate(agent: Any, episodes: int, seed: int, env_opts: dict[str, Any]) -> 
 
 
 def train(name: str, seed: int, episodes: int, every: int, eval_episodes: int,
-          env_opts: dict[str, Any]) -> dict[str, Any]:
+          env_opts: dict[str, Any], final_eval_episodes: int | None = None) -> dict[str, Any]:
     """One agent, one seed: the greedy evaluation returns and the env steps so far at episode 0, ``every``, ...,
-    ``episodes``."""
+    ``episodes`` (the last on ``final_eval_episodes`` episodes, default ``eval_episodes``)."""
     import torch
 
     from cps_lirl.agents.param import ParamTransition
@@ -103,7 +105,8 @@ def train(name: str, seed: int, episodes: int, every: int, eval_episodes: int,
         returns.append(ret)
         obs, _ = env.reset()
         if ep % every == 0 or ep == episodes:
-            evals[ep], steps[ep] = evaluate(agent, eval_episodes, 10_000 + seed, env_opts), n_steps
+            n_eval = (final_eval_episodes or eval_episodes) if ep == episodes else eval_episodes
+            evals[ep], steps[ep] = evaluate(agent, n_eval, 10_000 + seed, env_opts), n_steps
             log.info("%s seed %d episode %d (%d steps): greedy %.3f, training (last %d) %.3f, %.0f s", name, seed, ep,
                      n_steps, evals[ep], every, float(np.mean(returns[-every:])), time.perf_counter() - t0)
     return {"agent": name, "seed": seed, "options": extra, "evals": evals, "steps": steps,
@@ -144,6 +147,8 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--every", type=int, default=500, help="episodes between greedy evaluations")
     ap.add_argument("--eval-episodes", type=int, default=100)
+    ap.add_argument("--final-eval-episodes", type=int, default=1000,
+                    help="evaluation episodes at the last checkpoint (the authors': 1000)")
     ap.add_argument("--state-range", default="symmetric", choices=("symmetric", "unit"),
                     help="the env's state scale: [-1, 1] (MP-DQN's) or gym-platform's [0, 1]")
     ap.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
@@ -155,6 +160,7 @@ def main() -> None:
     names, seeds = args.agents.split(","), [int(s) for s in args.seeds.split(",")]
     env_opts = {"state_range": args.state_range}
     head = {"episodes": args.episodes, "seeds": seeds, "every": args.every, "eval_episodes": args.eval_episodes,
+            "final_eval_episodes": args.final_eval_episodes,
             "env": {"scenario": "platform/platform", **env_opts}}
     results: list[dict[str, Any]] = []
 
@@ -167,7 +173,8 @@ def main() -> None:
         return out
 
     with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futs = [pool.submit(train, n, s, args.episodes, args.every, args.eval_episodes, env_opts)
+        futs = [pool.submit(train, n, s, args.episodes, args.every, args.eval_episodes, env_opts,
+                            args.final_eval_episodes)
                 for n in names for s in seeds]
         for f in as_completed(futs):
             results.append(f.result())
