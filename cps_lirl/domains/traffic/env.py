@@ -403,13 +403,16 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         info: dict[str, Any] = {"decision": True}
         if self.projects(action):
             res = self.project(s, action)  # last_projection: the last signal's decision
-            if res.status != "ok":  # cannot happen by the max-red invariant; keep the rules anyway
-                raise RuntimeError(f"traffic light {agent}: empty feasible phase set at t={self.now}")
-            p = int(res.action.pairs[0, 0])
-            d = self.spec_logic.snap(s, p, float(res.action.x[0][0]))
+            if res.status == "ok":
+                p, x, blocks = int(res.action.pairs[0, 0]), float(res.action.x[0][0]), res.action.blocks
+            else:  # the spec's mask always keeps a phase (TrafficSpec.fallback); should the projection still
+                # choose none, the fallback runs at its shortest green (the checkers count what it breaks)
+                p = self.spec_logic.fallback(s)
+                x, blocks = float(self.spec_logic.limits(s)[1][p]), []
+            d = self.spec_logic.snap(s, p, x)
             yellow = None
             info["executed_latent"] = res.executed_latent
-            act = HybridAction(res.action.pairs, [np.array([float(d)])], res.action.blocks)
+            act = HybridAction(np.array([[p, 0]]), [np.array([float(d)])], blocks)
         elif isinstance(action, HybridAction):  # a phase and its green, with the rules' yellow and all-red
             p = min(max(int(action.pairs[0, 0]), 0), tab.k - 1)
             g = float(np.nan_to_num(np.asarray(action.x[0], np.float64).reshape(-1)[0], nan=self.rules.min_green))
