@@ -96,7 +96,7 @@ class SignalRules:
 
 
 #: the two candidate sets of :class:`PhaseTable`
-PHASES = ("program", "all")
+PHASES = ("all", "program")
 
 
 def intersection_rules(inter: Intersection, rules: SignalRules,
@@ -136,22 +136,25 @@ class PhaseTable:
     ``phases``: ``"program"`` -- the program's own green phases (its green states, in program
     order), or ``"all"`` -- those plus one split phase per approach and the pairwise unions of
     program greens (:func:`~cps_lirl.domains.traffic.network.candidate_phases`; compositions that may
-    conflict, masked).  The default is ``"program"``: its phases are the movements the network was
-    designed to serve together, conflict-free under the junction's own right of way (where a union
-    of two can put a ``G`` against a foe that the program never shows with it), the max-red schedule
-    and the fallback are built from them, and it is the action set of sumo-rl / RESCO, whose maps
-    the benchmarks use; ``"all"`` gives a controller more (and partly conflicting) choices.
+    conflict, masked).  The default is ``"all"``, the set every caller had before the choice existed:
+    an agent's spaces depend on it (the observation's phase one-hot and the parameterised view are
+    padded to the largest ``k``), so a different default would silently change the spaces of every
+    traffic run and invalidate saved policies; it is also the env option's default.  ``"program"``
+    keeps a controller to the movements the network was designed to serve together (conflict-free
+    under the junction's right of way, where a union of two greens can put a ``G`` against a foe)
+    and is the action set of sumo-rl / RESCO: choose it to compare with those benchmarks.  The
+    max-red schedule and the fallback use the program greens in either set.
 
     ``rules``: the light's own rules (:func:`intersection_rules`), read by the spec and the monitor;
     ``notes`` says where they differ from the declared ones.  Yellow and all-red: the executed
     yellow is ``max(network yellow, declared yellow, 3 s)``, the all-red the network's (or the
     declared one); the checker holds a transition to the shorter of that and what the program
     itself shows (``yellow_check_s``, ``allred_check_s``), so both the program and this
-    environment's transitions pass.  Links the program takes from ``G``/``g`` to red with no yellow
-    are exempt from the yellow rule (``yellow_exempt``, noted).
+    environment's transitions pass.  Pedestrian crossings have no yellow (``yellow_exempt``), nor
+    have vehicle links the program takes from ``G``/``g`` to red with no yellow (noted).
     """
 
-    def __init__(self, inter: Intersection, rules: SignalRules, phases: str = "program") -> None:
+    def __init__(self, inter: Intersection, rules: SignalRules, phases: str = "all") -> None:
         if phases not in PHASES:
             raise ConfigError("env", "phases", f"is {phases!r}", PHASES)
         self.inter = inter
@@ -180,7 +183,9 @@ class PhaseTable:
         self.allred_s = int(np.ceil(inter.allred_s if rules.allred_s is None else rules.allred_s))
         self.yellow_check_s = float(self.yellow_s)
         self.allred_check_s = float(self.allred_s)
-        self.yellow_exempt = np.zeros(self.n, dtype=bool)
+        #: links the yellow rule does not apply to: pedestrian crossings (a walk signal has no yellow; SUMO ends
+        #: it with red, the clearance is the next phase) and unused indices; with derive, the program's own
+        self.yellow_exempt = ~inter.vehicle
         if rules.derive:
             if self.timing.shortest_yellow < self.yellow_s:
                 self.yellow_check_s = self.timing.shortest_yellow
@@ -190,10 +195,11 @@ class PhaseTable:
                 self.allred_check_s = self.timing.clearance
                 self.notes["all_red"] = (f"the program gives a foe green {self.timing.clearance:g} s after a yellow; "
                                          f"{self.allred_s} s executed")
-            if self.timing.no_yellow.any():
-                self.yellow_exempt = self.timing.no_yellow.copy()
-                self.notes.setdefault("yellow", f"links {np.flatnonzero(self.yellow_exempt).tolist()} go from "
-                                      "green to red with no yellow in the program: exempt")
+            skip = self.timing.no_yellow & inter.vehicle
+            if skip.any():
+                self.yellow_exempt = self.yellow_exempt | skip
+                self.notes.setdefault("yellow", f"vehicle links {np.flatnonzero(skip).tolist()} go from green to red "
+                                      "with no yellow in the program: exempt")
         self.switch_s = self.yellow_s + self.allred_s
         n_prog = int(self.program.sum())
         #: length of one future phase in the max-red schedule: decision, transition, minimum green
@@ -510,7 +516,7 @@ class GreenTime(ContinuousConstraint):
 REPORT_FIELDS = ("tls_id", "rule", "value", "executed", "declared", "source", "note")
 
 
-def rules_report(network: Any, rules: SignalRules | None = None, phases: str = "program") -> list[dict[str, Any]]:
+def rules_report(network: Any, rules: SignalRules | None = None, phases: str = "all") -> list[dict[str, Any]]:
     """One row per light and rule: what a controller must keep on ``network`` under ``rules``.
 
     Fields (:data:`REPORT_FIELDS`): ``tls_id``; ``rule`` (``conflict``, ``yellow``, ``all_red``,
