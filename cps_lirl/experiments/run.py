@@ -438,14 +438,15 @@ class EvalResult:
         return out | ({"normalisation": self.normalisation} if self.normalisation is not None else {})
 
 
-def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: int = 10_000, alpha: float | None = None,
-             export: str | Path | None = None, env_options: dict[str, Any] | None = None,
+def evaluate(source: str, policy: str | None = None, episodes: int | None = 5, seed: int = 10_000,
+             alpha: float | None = None, export: str | Path | None = None, env_options: dict[str, Any] | None = None,
              policy_options: dict[str, Any] | None = None) -> EvalResult:
     """Evaluate a trained run (``source`` = run directory) or a named policy on a scenario.
 
+    ``episodes=None``: one per day of a replayed session file of several days (the env's ``n_days``), else 5.
     The first episode's checkable record is exported to ``export`` when given.
     """
-    if episodes < 1:
+    if episodes is not None and episodes < 1:
         raise ConfigError("evaluate", "episodes", f"is {episodes}", "a positive integer")
     if alpha is not None:
         alpha = check_alpha(alpha)
@@ -479,6 +480,11 @@ def evaluate(source: str, policy: str | None = None, episodes: int = 5, seed: in
         pol.reset(env, seed)
         raw_env = env.unwrapped if hasattr(env, "unwrapped") else env
         act = lambda o, a, mask=None: pol.act(raw_env, o, a, **({} if mask is None else {"mask": mask}))  # noqa: E731
+    if episodes is None:
+        days = getattr(env.unwrapped if hasattr(env, "unwrapped") else env, "n_days", None)
+        episodes = days if days is not None and days > 1 else 5
+        if days is not None and days > 1:
+            log.info("evaluate: %d episodes, one per day of the session file", episodes)
     rows = []
     exported: list[str] = []
     for i in range(episodes):

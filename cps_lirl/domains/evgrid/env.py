@@ -59,8 +59,18 @@ Arguments:
     projection: ``"lirl"`` or ``"raw"``.
     qp_backend: ``"osqp"`` or ``"piqp"``.
     horizon: steps per episode (default: the station's, a day).
-    sessions: path of a session CSV to replay instead of sampling arrivals (see :func:`read_sessions`).
+    sessions: path of a session file to replay instead of sampling arrivals: a CSV or an ACN-Data JSON export
+        (:mod:`cps_lirl.domains.evgrid.sessions`), split by the arrival's local day; each reset replays the
+        next picked day, in order, starting over after the last (``reset(options={"day": k})``: the k-th
+        picked day); ``n_days`` is how many there are.
     arrival_scale: multiplies the arrival rate.
+    timezone: IANA zone that places the session file's aware times on the local clock (default: the file's
+        own ``timezone`` field, else UTC).
+    station_map: JSON file mapping ACN ``stationID``/``spaceID`` onto the station's chargers (their inlet and
+        ``max_power_kw``); without it every ACN car gets the station's AC connector type and fastest AC charger's
+        power. Cars are never pinned to a charger.
+    days: which days of the session file to replay, in order: ``all``, ``2019-05-01``,
+        ``2019-05-01:2019-05-03``, or day indices (``0,2``).
 
 Station file (JSON, ``scenarios/evgrid/*.json``)::
 
@@ -84,6 +94,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import time
 from pathlib import Path
 from typing import Any
@@ -93,6 +104,7 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
+from cps_lirl.domains.evgrid.sessions import SessionLog, read_session_file
 from cps_lirl.domains.evgrid.spec import EVSpec, EVState, StationLogic, cars_after, full_power
 from cps_lirl.domains.evgrid.station import (
     EMPTY_CAR_KWH,
@@ -104,10 +116,12 @@ from cps_lirl.domains.evgrid.station import (
     resolve_station,
     sample_sessions,
 )
-from cps_lirl.errors import UserError
+from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.io import atomic_write_bytes
 from cps_lirl.logic.spec import HybridAction
 from cps_lirl.projection.projector import ProjectionResult, Projector
+
+log = logging.getLogger(__name__)
 
 # ------------------------------------------------------------------------------------------------
 # environment
@@ -118,7 +132,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
 
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
-                 arrival_scale: float = 1.0) -> None:
+                 arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
+                 days: Any = "all") -> None:
         super().__init__()
         check_projection_mode(projection)
         self.station = st = resolve_station(scenario)
@@ -126,7 +141,16 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.horizon = st.steps if horizon is None else int(_int("env", "horizon", horizon, 1, st.steps))
         self.arrival_scale = _num("env", "arrival_scale", arrival_scale, lo=0.0)
         self._sessions_path = Path(sessions) if sessions is not None else None
-        self._fixed_sessions = read_sessions(sessions, st) if sessions is not None else None
+        self._replay: SessionLog | None = None
+        self._next_day = 0
+        if sessions is not None:
+            self._replay = read_session_file(sessions, st, timezone, station_map, days)
+            self._log_after_horizon()
+        else:
+            for name, val, unset in (("timezone", timezone, None), ("station_map", station_map, None),
+                                     ("days", days, "all")):
+                if val != unset:
+                    raise ConfigError("env", name, f"is {val!r} without a session file", "set sessions=FILE too")
         R, Q = st.n_chargers, st.queue_size
         self.R, self.Q = R, Q
         self.dt_h = st.dt_h
@@ -148,6 +172,29 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self.state: EVState | None = None
         self.sessions: Sessions | None = None
+
+    # -- replayed session files --------------------------------------------------------------------------
+    @property
+    def n_days(self) -> int | None:
+        """Days of the replayed session file (its picked days), ``None`` when arrivals are sampled."""
+        return None if self._replay is None else len(self._replay)
+
+    def _log_after_horizon(self) -> None:
+        end = self.horizon * self.station.step_minutes
+        late = sum(int(np.count_nonzero(d.arrival_min >= end)) for d in self._replay.days)
+        if late:
+            log.info("sessions %s: %d cars arrive after the horizon (%d steps, %g min) and are not replayed",
+                     self._replay.path, late, self.horizon, end)
+
+    def _replay_day(self, options: dict[str, Any]) -> Sessions:
+        rp = self._replay
+        if not len(rp):
+            raise UserError(f"session file {rp.path}: no day to replay")
+        k = options.get("day", self._next_day)
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not (0 <= k < len(rp)):
+            raise ConfigError("reset options", "day", f"is {k!r}", f"an index of the picked days, 0..{len(rp) - 1}")
+        self._next_day = (int(k) + 1) % len(rp)
+        return rp.days[int(k)]
 
     # -- helpers -----------------------------------------------------------------------------------------
     def decision_state(self) -> EVState:
@@ -224,8 +271,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         if "sessions" in options:
             ses = options["sessions"]
             ses = ses if isinstance(ses, Sessions) else read_sessions(ses, st)
-        elif self._fixed_sessions is not None:
-            ses = self._fixed_sessions
+        elif self._replay is not None:
+            ses = self._replay_day(options)
         else:
             ses = sample_sessions(st, self.np_random, self.arrival_scale)
         self.sessions = ses
@@ -256,7 +303,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.proj_times: list[float] = []
         self._set_step(0)
         self._skip()
-        return self._obs(), {"step": self.state.t}
+        return self._obs(), {"step": self.state.t, **({"day": ses.day} if ses.day else {})}
 
     def _project(self, action: Any) -> ProjectionResult:
         """The projection of the policy's latent (the spec's default added) or of a controller's preference;

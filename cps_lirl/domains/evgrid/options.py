@@ -29,9 +29,17 @@ class EVGridEnvOptions:
     horizon: int | None = option(None, low=1)
     """Steps per episode, at most the station's (none: the station's, a day)."""
     sessions: str | None = option(None)
-    """Path of a session CSV replayed instead of sampled arrivals."""
+    """Path of a session file replayed instead of sampled arrivals: a CSV or an ACN-Data JSON export, one episode per
+    local day of arrival, in order (docs/evgrid.md)."""
     arrival_scale: float = option(1.0, low=0)
     """Multiplies the arrival rate."""
+    timezone: str | None = option(None)
+    """IANA time zone of the session file's local clock (none: the file's own timezone field, else UTC)."""
+    station_map: str | None = option(None)
+    """JSON file mapping ACN stationID/spaceID onto the station's chargers (none: every ACN car gets the AC
+    connector type and the fastest AC charger's power)."""
+    days: Any = option("all")
+    """Days of the session file replayed, in order: all, a date YYYY-MM-DD, FIRST:LAST, or day indices such as 0,2."""
 
 
 @dataclass

@@ -41,7 +41,8 @@ Info (per agent):
 
 Arguments:
     as :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` (``scenario``, ``qp_backend``, ``horizon``,
-    ``sessions``, ``arrival_scale``); the view is projected only (``projection="lirl"``).
+    ``sessions``, ``arrival_scale``, ``timezone``, ``station_map``, ``days``); the view is projected only
+    (``projection="lirl"``).
 """
 
 from __future__ import annotations
@@ -71,12 +72,14 @@ class EVGridParallelEnv(ParallelEnv):
 
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
-                 arrival_scale: float = 1.0) -> None:
+                 arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
+                 days: Any = "all") -> None:
         if projection != "lirl":
             raise ConfigError("env", "projection", f"is {projection!r}; the per-charger view is projected only "
                               "(the raw mode is the central env's)", ("lirl",))
         self.central = EVGridEnv(scenario, projection="lirl", qp_backend=qp_backend, horizon=horizon,
-                                 sessions=sessions, arrival_scale=arrival_scale)
+                                 sessions=sessions, arrival_scale=arrival_scale, timezone=timezone,
+                                 station_map=station_map, days=days)
         c = self.central
         self.possible_agents = [AGENT_PREFIX + ch.id for ch in c.station.chargers]
         self.agents: list[str] = []
@@ -140,6 +143,10 @@ class EVGridParallelEnv(ParallelEnv):
 
     def episode_metrics(self) -> dict[str, float]:
         return self.central.episode_metrics()
+
+    @property
+    def n_days(self) -> int | None:
+        return self.central.n_days
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):

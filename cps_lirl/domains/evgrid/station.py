@@ -1,15 +1,12 @@
-"""The station file and the charging sessions: chargers, fleet classes, tariff, the grid it sits on (validated
-field by field, one-line errors naming the field), and the day's sessions (sampled from the fleet classes or
-read from a CSV file)."""
+"""The station file: chargers, fleet classes, tariff, the grid it sits on (validated field by field, one-line
+errors naming the field). The day's sessions (sampled from the fleet classes, or read from a CSV or an ACN-Data
+export) are :mod:`cps_lirl.domains.evgrid.sessions`; its names are importable from here as before."""
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 from dataclasses import dataclass, field
-from datetime import datetime
 from pathlib import Path
 from typing import Any
 
@@ -17,12 +14,12 @@ import numpy as np
 
 from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
+from cps_lirl.domains.evgrid.sessions import SESSION_COLUMNS, Sessions, read_sessions, sample_sessions
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.paths import scenario_file
 
 SLACK_BUS = "grid"
 KINDS = ("AC", "DC")
-SESSION_COLUMNS = ("arrival", "departure", "energy_kwh", "max_power_kw", "connector")
 EMPTY_CAR_KWH = 1e-6  # a car with less than this still to go has finished
 
 
@@ -363,119 +360,5 @@ def resolve_station(scenario: str | Path | Station) -> Station:
     return load_station(scenario_file(str(scenario)))
 
 
-# ------------------------------------------------------------------------------------------------
-# sessions (arrivals)
-# ------------------------------------------------------------------------------------------------
-@dataclass
-class Sessions:
-    """The cars of one day, sorted by arrival. Times in minutes from the start of the day."""
-
-    ids: list[str]
-    arrival_min: np.ndarray
-    departure_min: np.ndarray
-    energy_kwh: np.ndarray
-    max_power_kw: np.ndarray
-    connector: np.ndarray  # index into the station's connector types
-
-    def __len__(self) -> int:
-        return len(self.ids)
-
-    def steps(self, step_minutes: float) -> tuple[np.ndarray, np.ndarray]:
-        a = np.floor(self.arrival_min / step_minutes).astype(np.int64)
-        d = np.maximum(a + 1, np.floor(self.departure_min / step_minutes).astype(np.int64))
-        return a, d
-
-    def to_csv(self, connector_types: list[str]) -> str:
-        buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(("session_id",) + SESSION_COLUMNS)
-        for k in range(len(self)):
-            w.writerow((self.ids[k], f"{self.arrival_min[k]:.3f}", f"{self.departure_min[k]:.3f}",
-                        f"{self.energy_kwh[k]:.6f}", f"{self.max_power_kw[k]:.6f}", connector_types[self.connector[k]]))
-        return buf.getvalue()
-
-
-def sample_sessions(station: Station, rng: np.random.Generator, scale: float = 1.0) -> Sessions:
-    """A seeded non-homogeneous Poisson day: per step ``Poisson(rate(hour) * dt)`` arrivals, uniform within the step."""
-    sm = station.step_minutes
-    hours = (np.arange(station.steps) * sm / 60.0).astype(np.int64) % 24
-    lam = station.rate_per_hour[hours] * sm / 60.0 * scale
-    counts = rng.poisson(lam)
-    n = int(counts.sum())
-    t0 = np.repeat(np.arange(station.steps), counts)
-    arrival = (t0 + rng.uniform(0.0, 1.0, n)) * sm
-    shares = np.array([f.share for f in station.fleet], dtype=np.float64)
-    cls = rng.choice(len(station.fleet), size=n, p=shares / shares.sum())
-    dep = np.empty(n)
-    energy = np.empty(n)
-    pmax = np.empty(n)
-    conn = np.empty(n, dtype=np.int64)
-    ctype = {c: k for k, c in enumerate(station.connector_types)}
-    for k in range(n):
-        fc = station.fleet[cls[k]]
-        pmax[k] = fc.max_power_kw[int(rng.integers(len(fc.max_power_kw)))]
-        dwell = rng.uniform(*fc.dwell_hours)
-        dep[k] = arrival[k] + dwell * 60.0
-        # what the car could take in its dwell at its own maximum (a request it could never get is capped)
-        energy[k] = min(rng.uniform(*fc.energy_kwh), 0.9 * pmax[k] * dwell)
-        conn[k] = ctype[fc.connector]
-    order = np.argsort(arrival, kind="stable")
-    return Sessions([f"EV{k:04d}" for k in range(n)], arrival[order], dep[order], energy[order], pmax[order], conn[order])
-
-
-def _parse_time(value: str, origin: list[datetime | None]) -> float:
-    """Minutes from the start of the day: a number of minutes, or an ISO date-time (day of the first row)."""
-    v = value.strip()
-    try:
-        return float(v)
-    except ValueError:
-        pass
-    dt = datetime.fromisoformat(v.replace("Z", "+00:00"))
-    if origin[0] is None:
-        origin[0] = dt.replace(hour=0, minute=0, second=0, microsecond=0)
-    return (dt - origin[0]).total_seconds() / 60.0
-
-
-def read_sessions(path: str | Path, station: Station) -> Sessions:
-    """A session log in ACN-Data style: one row per car.
-
-    Columns: ``arrival``, ``departure`` (minutes from the start of the day, or ISO date-times, the day
-    being that of the first row), ``energy_kwh`` (requested), ``max_power_kw``, ``connector`` (one of
-    the station's car inlets); optional ``session_id``. Errors name the column or the row.
-    """
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise UserError(f"session file {path} not found") from None
-    reader = csv.DictReader(io.StringIO(text))
-    cols = [c.strip() for c in (reader.fieldnames or [])]
-    missing = [c for c in SESSION_COLUMNS if c not in cols]
-    if missing:
-        raise ConfigError(str(path), ",".join(missing), "is missing (column)", ", ".join(SESSION_COLUMNS) + " [, session_id]")
-    ids, arr, dep, en, pm, cn = [], [], [], [], [], []
-    origin: list[datetime | None] = [None]
-    ctype = {c: k for k, c in enumerate(station.connector_types)}
-    for i, row in enumerate(reader, start=2):  # row 1 is the header
-        row = {k.strip(): (v or "").strip() for k, v in row.items() if k is not None}
-        sid = row.get("session_id") or f"row{i}"
-        w = f"{path}: row {i} (session {sid})"
-        try:
-            a = _parse_time(row["arrival"], origin)
-            d = _parse_time(row["departure"], origin)
-        except ValueError:
-            raise ConfigError(w, "arrival/departure", f"is {row['arrival']!r}/{row['departure']!r}",
-                              "minutes from the start of the day or ISO date-times") from None
-        if not (math.isfinite(a) and math.isfinite(d)) or a < 0:
-            raise ConfigError(w, "arrival", f"is {a:g} min", "a time on or after the start of the day")
-        if d <= a:
-            raise ConfigError(w, "departure", f"({row['departure']}) is not after arrival ({row['arrival']})")
-        e = _num(w, "energy_kwh", row["energy_kwh"], lo=0.0, lo_open=True)
-        p = _num(w, "max_power_kw", row["max_power_kw"], lo=0.0, lo_open=True)
-        c = row["connector"]
-        if c not in ctype:
-            raise ConfigError(w, "connector", f"is {c!r}", station.connector_types)
-        ids.append(sid), arr.append(a), dep.append(d), en.append(e), pm.append(p), cn.append(ctype[c])
-    order = np.argsort(np.asarray(arr, dtype=np.float64), kind="stable")
-    return Sessions([ids[k] for k in order], np.asarray(arr)[order], np.asarray(dep)[order], np.asarray(en)[order],
-                    np.asarray(pm)[order], np.asarray(cn, dtype=np.int64)[order])
+__all__ = ["EMPTY_CAR_KWH", "KINDS", "SESSION_COLUMNS", "SLACK_BUS", "Charger", "FleetClass", "Sessions", "Station",
+           "load_station", "parse_station", "read_sessions", "resolve_station", "sample_sessions"]
