@@ -17,6 +17,7 @@ from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.sessions import read_session_file, select_days
 from cps_lirl.domains.evgrid.station import read_sessions, resolve_station
 from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.registry import make
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "tests" / "data" / "acn_sample.json"
@@ -240,6 +241,10 @@ def test_env_replays_one_day_per_reset_in_order(tmp_path):
     with pytest.raises(ConfigError, match="'timezone'"):
         EVGridEnv("evgrid/default", timezone="UTC")  # a zone without a session file
     assert EVGridEnv("evgrid/default").n_days is None
+    par = make("evgrid/default-parallel", sessions=str(SAMPLE), days="1,2")  # the per-charger view replays the same
+    assert par.unwrapped.n_days == 2
+    par.reset(seed=0)
+    assert par.central.sessions.day == DAYS[1] and (par.reset(seed=1), par.central.sessions.day)[1] == DAYS[2]
 
 
 @pytest.mark.parametrize("horizon", [108, pytest.param(None, marks=pytest.mark.slow)])
