@@ -27,8 +27,12 @@ Raw mode (``projection="raw"``):
     view) is switched with the rules' yellow and all-red instead, and executed unprojected the same way.
 
 Program modes (``signals="fixed-time"`` or ``"actuated"``):
-    SUMO runs the network's own fixed-time program or the actuated program of the
-    ``.actuated.add.xml`` file; actions are ignored; a step is ``decision_s`` seconds.
+    SUMO runs the network's own program or the actuated program of the ``.actuated.add.xml`` file; actions
+    are ignored; a step is ``decision_s`` seconds. ``fixed-time`` always runs the net's program as static: a
+    program of another type (``actuated``, ...) runs as a static copy with its phase durations (one log line).
+    ``actuated`` without an ``.actuated.add.xml`` (and no ``additional``) builds actuated programs from the net's
+    phases (:func:`~cps_lirl.domains.traffic.sumocfg.actuated_programs_xml`) in the env's temp folder; the export
+    keeps a copy.
 
 Observation (``Dict`` per agent, padded to the largest intersection):
     ``queue`` (L,) halting vehicles / lane capacity and ``density`` (L,) vehicles / capacity on the
@@ -39,18 +43,27 @@ Reward:
     per agent ``-(halting vehicles on its approach lanes at the step end) * step seconds / 1000``.
 
 Episode end:
-    truncated for every agent when the simulation reaches ``horizon`` seconds.
+    truncated for every agent when the simulation reaches ``begin + horizon`` seconds (SUMO starts at
+    ``begin``; the env's clock, ``info["time"]`` and the exported ``time`` columns count from ``begin``).
 
 Metrics (RESCO conventions, ``info[agent]["episode_metrics"]`` at the end): ``delay`` (mean
 tripinfo timeLoss + departDelay of arrived vehicles), ``trip_time``, ``waiting_time``, ``queue``
 (halting vehicles per intersection, sampled every 10 s), ``throughput`` (arrived veh/h),
 ``violations`` (counted by the :class:`~cps_lirl.domains.traffic.spec.SignalMonitor` from the states
-SUMO shows every second) and one ``violations/<rule>`` per rule.
+SUMO shows every second) and one ``violations/<rule>`` per rule; ``teleports`` and ``teleports/<reason>``
+(``jam``, ``yield``, ``wrong_lane``: SUMO's own counts, ``simulation.getParameter("", "stats.teleports.*")``,
+which equal the sum of ``simulation.getStartingTeleportNumber`` over the run); ``begin_s``, ``horizon_s``;
+``co2_kg`` (the arrived vehicles' CO2, ``emissions=True``).
 
 Arguments:
-    net, routes: ``.net.xml`` and ``.rou.xml`` paths (any network with traffic lights).
+    net, routes: ``.net.xml`` and ``.rou.xml`` paths (any network with traffic lights); ``routes`` may be
+    several files (a comma list or a sequence).
     additional: actuated programs (``signals="actuated"``; default ``<net stem>.actuated.add.xml``).
-    horizon: episode length in simulated seconds.
+    additional_files: SUMO additional files loaded in every mode (comma list; vehicle types, detectors, ...).
+    horizon: episode length in simulated seconds (None: 3600).  begin: SUMO's begin time [s].
+    sumo_args: further SUMO options (a shell-quoted string); SUMO's own rejection is a one-line error at reset.
+    tripinfo, emissions: keep SUMO's ``tripinfo.xml`` / ``emissions.xml`` in the export.
+    phases: the candidate phases, ``"all"`` (program greens, splits, compositions) or ``"program"``.
     projection: ``"lirl"`` or ``"raw"``.  signals: ``"agent"``, ``"fixed-time"``, ``"actuated"``.
     min_green, max_green, max_red, yellow, allred: rules (seconds; yellow/allred None: the network's).
     decision_s: decision period (s).  qp_backend: ``"osqp"`` or ``"piqp"``.
@@ -61,6 +74,7 @@ use subprocess environments to run several.
 
 from __future__ import annotations
 
+import logging
 import os
 import shutil
 import tempfile
@@ -79,6 +93,10 @@ from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mod
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
+from cps_lirl.domains.traffic.sumocfg import (
+    ACTUATED_ID, TELEPORTS, apply_sumocfg, captured_stderr, file_list, seconds, signal_programs, start_error,
+    sumo_arg_tokens, sumo_command,
+)
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.logic.spec import HybridAction
@@ -88,6 +106,7 @@ SIGNALS = ("agent", "fixed-time", "actuated")
 REWARD_SCALE = 1.0 / 1000.0
 QUEUE_SAMPLE_S = 10
 
+log = logging.getLogger(__name__)
 _LIVE: weakref.ReferenceType | None = None  # the env that owns this process's libsumo simulation
 
 
@@ -112,43 +131,52 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     __doc__ = __doc__
     metadata = {"render_modes": [], "name": "cps_lirl_traffic_v0"}
 
-    def __init__(self, net: str | Path | None = None, routes: str | Path | None = None,
-                 additional: str | Path | None = None, horizon: float = 3600, projection: str = "lirl",
+    def __init__(self, net: str | Path | None = None, routes: str | Path | list | tuple | None = None,
+                 additional: str | Path | None = None, additional_files: str | list | tuple | None = None,
+                 horizon: float | None = None, begin: float | None = 0.0, projection: str = "lirl",
                  signals: str = "agent", min_green: float = 5.0, max_green: float = 60.0, max_red: float = 120.0,
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
-                 decision_s: int = 5, scenario_name: str = "traffic") -> None:
+                 decision_s: int = 5, sumo_args: str | None = None, tripinfo: bool = False, emissions: bool = False,
+                 phases: str = "all", scenario_name: str = "traffic") -> None:
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
+        if phases not in ("all", "program"):
+            raise ConfigError("env", "phases", f"is {phases!r}", ("all", "program"))
         if net is None or routes is None:
             raise ConfigError("env", "net" if net is None else "routes", "is missing",
-                              "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml)")
-        try:
-            horizon = int(round(float(horizon)))
-        except (TypeError, ValueError):
-            raise ConfigError("env", "horizon", f"is {horizon!r}", "a positive number of seconds") from None
-        if horizon < 1:
-            raise ConfigError("env", "horizon", f"is {horizon}", "a positive number of seconds")
+                              "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml, or --sumocfg X)")
+        horizon, begin = seconds("horizon", 3600 if horizon is None else horizon, 1), seconds("begin", begin or 0, 0)
         self.net_path = Path(net).resolve()
-        self.routes_path = Path(routes).resolve()
+        self.routes_paths = [Path(r).resolve() for r in file_list(routes)]
+        self.routes_path = self.routes_paths[0]
+        self.additional_files = [Path(a).resolve() for a in file_list(additional_files)]
+        for a in self.additional_files:
+            if not a.is_file():
+                raise SumoInputError(f"additional file {a} not found")
+        self._sumo_tokens = sumo_arg_tokens(sumo_args)
+        self.sumo_args = sumo_args
         self.rules = SignalRules(float(min_green), float(max_green), float(max_red),
                                  None if yellow is None else float(yellow), None if allred is None else float(allred),
                                  decision_s)
         self.rules.validate("env")
         self.network = read_network(self.net_path)
-        check_routes(self.routes_path, _net_edges(self.net_path))
-        self.additional = None
-        if signals == "actuated":
-            add = Path(additional) if additional else self.net_path.with_name(
-                self.net_path.name.replace(".net.xml", ".actuated.add.xml"))
-            if not add.is_file():
-                raise SumoInputError(f"actuated programs file {add} not found (give additional=PATH)")
-            self.additional = add.resolve()
-        self.horizon = horizon
+        edges = _net_edges(self.net_path)
+        for r in self.routes_paths:
+            check_routes(r, edges)
+        self.horizon, self.begin = horizon, begin
         self.signals = signals
+        self.tripinfo, self.emissions, self.phases = bool(tripinfo), bool(emissions), phases
         self.decision_s = int(decision_s)
         self.scenario_name = scenario_name
-        self.tables = [PhaseTable(it, self.rules) for it in self.network.intersections]
+        self._tmp = tempfile.mkdtemp(prefix="cps_lirl_sumo_")
+        progs = signal_programs(signals, self.net_path, additional, self.rules.min_green, self.rules.max_green,
+                                Path(self._tmp))
+        self.additional, self.generated, self._programs = progs.additional, progs.generated, progs.programs
+        if progs.note:
+            log.info(progs.note)
+        self.tables = [PhaseTable(it, self.rules) if phases == "all" else PhaseTable(it, self.rules, phases=phases)
+                       for it in self.network.intersections]
         self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
         self.possible_agents = list(self.network.tls_ids)
@@ -188,7 +216,6 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         act = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self._obs_spaces = {a: obs for a in self.possible_agents}
         self._act_spaces = {a: act for a in self.possible_agents}
-        self._tmp = tempfile.mkdtemp(prefix="cps_lirl_sumo_")
         self._running = False
         self.np_random = np.random.default_rng()
         self.signal_log: list[tuple[int, list[str]]] = []
@@ -213,15 +240,22 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         ls = _libsumo()
         self._ls = ls
         self._tripinfo = os.path.join(self._tmp, "tripinfo.xml")
-        args = ["sumo", "-n", str(self.net_path), "-r", str(self.routes_path), "--begin", "0",
-                "--seed", str(int(seed)), "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable",
-                "true", "--tripinfo-output", self._tripinfo, "--time-to-teleport", "300"]
-        if self.additional is not None:
-            args += ["-a", str(self.additional)]
-        try:
-            ls.start(args)
-        except Exception as e:
-            raise SumoRunError(f"SUMO could not start on {self.net_path.name} / {self.routes_path.name}: {e}") from None
+        self._emission_file = os.path.join(self._tmp, "emissions.xml")
+        adds = [*self.additional_files, *{p: None for p in (self.additional, self.generated) if p is not None}]
+        args = sumo_command(self.net_path, self.routes_paths, self.begin, int(seed), self._tripinfo,
+                            self._emission_file if self.emissions else None, adds, self._sumo_tokens)
+        with captured_stderr() as err:
+            try:
+                ls.start(args)
+                failed = None
+            except Exception as e:
+                failed = str(e)
+        if failed is not None:
+            what = f"--sumo-args {self.sumo_args!r}" if self.sumo_args else \
+                f"{self.net_path.name} / {', '.join(r.name for r in self.routes_paths)}"
+            raise SumoRunError(f"SUMO rejected {what}: {start_error(err[0], failed)}")
+        if err[0].strip():
+            log.warning("SUMO at start: %s", " ".join(err[0].split()))
         _LIVE = weakref.ref(self)
         self._running = True
         # plain getters at step ends (lane subscriptions would be evaluated at every simulationStep
@@ -235,7 +269,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._get_vehicles = getattr(lib, "vehicle_getIDCount", ls.vehicle.getIDCount)
         if self.signals == "actuated":
             for tid in self.possible_agents:
-                ls.trafficlight.setProgram(tid, "actuated")
+                ls.trafficlight.setProgram(tid, ACTUATED_ID)
+        for tid, pid in self._programs.items():  # fixed-time: the net's program (or its static copy)
+            if ls.trafficlight.getProgram(tid) != pid:
+                ls.trafficlight.setProgram(tid, pid)
 
     def _stop(self) -> None:
         global _LIVE
@@ -263,6 +300,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         (``getNextSwitch``: the program's next phase; 86,400 s for a state this env set).  The
         states are read from SUMO at the start of every run and recorded for each of its seconds.
         Actuated programs may switch before their reported next switch: they step second by second.
+        The env's clock counts from ``begin``; SUMO's is ``begin`` ahead.
         """
         ls = self._ls
         tl = ls.trafficlight
@@ -270,6 +308,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         get_state, next_switch = self._get_state, self._get_next_switch
         agent = self.signals == "agent"
         per_second = self.signals == "actuated"
+        b = self.begin
         t = self.now
         try:
             while self.now < until:
@@ -284,7 +323,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                 states = list(map(get_state, ids))
                 end = t + 1
                 if not per_second:
-                    switch = min(map(next_switch, ids))
+                    switch = min(map(next_switch, ids)) - b
                     end = max(end, int(min(until, self._next_set if agent else np.inf,
                                            (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S, np.floor(switch + 1e-6))))
                 self.monitor.observe_run(t, states, end - t)
@@ -295,7 +334,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                 if end == t + 1:
                     ls.simulationStep()
                 else:
-                    ls.simulationStep(float(end))
+                    ls.simulationStep(float(end + b))
                 self.sim_wall_s += time.perf_counter() - w
                 self.now = end
         except Exception as e:
@@ -482,15 +521,31 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         """The metrics of the last finished episode (SUMO's trip data is read when the episode ends)."""
         return dict(self.last_metrics)
 
+    def _teleports(self) -> dict[str, float]:
+        """SUMO's teleport counts so far: total and by reason (``stats.teleports.*``)."""
+        get = self._ls.simulation.getParameter
+        out = {"teleports": float(get("", "stats.teleports.total"))}
+        for key, sumo_key in TELEPORTS:
+            out[f"teleports/{key}"] = float(get("", f"stats.teleports.{sumo_key}"))
+        return out
+
     def _finish(self) -> dict[str, float]:
+        try:
+            teleports = self._teleports()
+        except Exception as e:
+            self._stop()
+            raise SumoRunError(f"SUMO gave no teleport statistics ({e})") from None
         self._stop()
-        delay, trip, wait = [], [], []
+        delay, trip, wait, co2 = [], [], [], 0.0
         try:
             root = ET.parse(self._tripinfo).getroot()
             for ti in root.iter("tripinfo"):
                 delay.append(float(ti.get("timeLoss", 0)) + float(ti.get("departDelay", 0)))
                 trip.append(float(ti.get("duration", 0)))
                 wait.append(float(ti.get("waitingTime", 0)))
+                em = ti.find("emissions")
+                if em is not None:
+                    co2 += float(em.get("CO2_abs", 0))  # mg
         except (OSError, ET.ParseError) as e:
             raise SumoRunError(f"SUMO wrote no readable tripinfo ({e})") from None
         mean = lambda v: float(np.mean(v)) if v else 0.0  # noqa: E731
@@ -498,8 +553,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             "delay": mean(delay), "trip_time": mean(trip), "waiting_time": mean(wait),
             "queue": mean(self._queue_samples), "throughput": len(delay) * 3600.0 / self.horizon,
             "arrived": float(len(delay)), "violations": float(self.monitor.total()), "return": self._return,
-            "decisions": float(self._decisions), "horizon_s": float(self.horizon),
+            "decisions": float(self._decisions), "horizon_s": float(self.horizon), "begin_s": float(self.begin),
+            **teleports,
         }
+        if self.emissions:
+            m["co2_kg"] = co2 / 1e6
         for k in MONITORED:
             m[f"violations/{k}"] = float(self.monitor.counts[k])
         self.last_metrics = m
@@ -521,7 +579,9 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         ``timeseries.csv``: every ``QUEUE_SAMPLE_S`` s ``time`` [s], ``vehicles`` in the network, ``approach_vehicles``
         and ``halting`` (speed < 0.1 m/s) on the intersections' approach lanes, ``queue`` = halting / intersections
         (the samples the ``queue`` metric averages) and ``mean_waiting_s`` = the approach lanes' summed current
-        waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none)."""
+        waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none); the ``time`` columns count from
+        ``begin``. Also SUMO's ``tripinfo.xml`` / ``emissions.xml`` when ``tripinfo`` / ``emissions`` are set, and the
+        programs file the env built (``static.generated.add.xml`` / ``actuated.generated.add.xml``)."""
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         ids = self.possible_agents
@@ -529,8 +589,10 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         for t, states in self.signal_log:
             lines.extend(f"{t},{tid},{st}" for tid, st in zip(ids, states))
         p1 = atomic_write_text(directory / "signals.csv", "\n".join(lines) + "\n")
-        meta = {"scenario": self.scenario_name, "net": self.net_path.name, "routes": self.routes_path.name,
-                "signals": self.signals, "projection": self.mode, "horizon_s": self.horizon,
+        meta = {"scenario": self.scenario_name, "net": self.net_path.name,
+                "routes": ",".join(r.name for r in self.routes_paths), "signals": self.signals,
+                "projection": self.mode, "begin_s": self.begin, "horizon_s": self.horizon,
+                "sumo_args": self.sumo_args, "programs": self.generated.name if self.generated else None,
                 "rules": {"min_green": self.rules.min_green, "max_green": self.rules.max_green,
                           "max_red": self.rules.max_red,
                           "yellow_s": {t.inter.tls_id: t.yellow_s for t in self.tables},
@@ -544,7 +606,17 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         rows = ["time,vehicles,approach_vehicles,halting,queue,mean_waiting_s"]
         rows.extend(f"{t},{v},{c:g},{h:g},{q:.6g},{w:.6g}" for t, v, c, h, q, w in self._series)
         p4 = atomic_write_text(directory / "timeseries.csv", "\n".join(rows) + "\n")
-        return [p1, p2, p3, p4]
+        kept = [Path(self._tripinfo)] if self.tripinfo else []
+        kept += [Path(self._emission_file)] if self.emissions else []
+        kept += [self.generated] if self.generated is not None else []
+        out = [p1, p2, p3, p4]
+        for src in kept:  # SUMO's own outputs asked for, and the programs this env built
+            if src.is_file():
+                tmp = directory / (src.name + ".tmp")
+                shutil.copyfile(src, tmp)
+                os.replace(tmp, directory / src.name)
+                out.append(directory / src.name)
+        return out
 
 
 class TrafficGymEnv(gym.Env):
@@ -604,13 +676,22 @@ def _resolve(path: str | Path | None) -> Path | None:
     return scenarios_dir() / p
 
 
-def make_traffic(net: str | Path | None = None, routes: str | Path | None = None, additional: str | Path | None = None,
-                 central: bool = False, **options: Any) -> TrafficEnv | TrafficGymEnv:
+def make_traffic(net: str | Path | None = None, routes: str | Path | list | None = None,
+                 additional: str | Path | None = None, central: bool = False, sumocfg: str | Path | None = None,
+                 **options: Any) -> TrafficEnv | TrafficGymEnv:
     """A traffic env; relative paths that do not exist from here are read under ``scenarios/``.
 
+    ``sumocfg``: a SUMO configuration file (or ``"resco:<map>"``) gives the net, route files, additional files,
+    begin and the horizon (its end - begin); ``net``, ``routes``, ``additional_files``, ``begin`` and ``horizon``
+    given here override it (:func:`~cps_lirl.domains.traffic.sumocfg.apply_sumocfg`, one log line).
     ``central=True`` gives the single-agent Gymnasium view.
     """
-    opts = dict(net=_resolve(net), routes=_resolve(routes), additional=_resolve(additional), **options)
+    if sumocfg is not None:
+        net, routes, options = apply_sumocfg(sumocfg, net, routes, options)
+    opts = dict(net=_resolve(net), routes=[_resolve(r) for r in file_list(routes)] or None,
+                additional=_resolve(additional), **options)
+    if options.get("additional_files") is not None:
+        opts["additional_files"] = [_resolve(a) for a in file_list(options["additional_files"])]
     return TrafficGymEnv(**opts) if central else TrafficEnv(**opts)
 
 

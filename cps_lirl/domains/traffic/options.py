@@ -1,5 +1,5 @@
-"""Options of the traffic env (``--env-opt``, ``--net``, ``--routes``, ``--horizon``) and of the
-score-based signal policies (``--policy-opt``).
+"""Options of the traffic env (``--env-opt``, ``--net``, ``--routes``, ``--horizon``, ``--begin``, ``--sumocfg``,
+``--sumo-args``) and of the score-based signal policies (``--policy-opt``).
 
 One dataclass per constructor, field for field (``tests/test_options.py`` keeps the names equal to the
 parameters of :func:`~cps_lirl.domains.traffic.env.make_traffic` and ``TrafficEnv``); :mod:`cps_lirl.options`
@@ -15,6 +15,8 @@ from cps_lirl.options import option
 
 #: the env's ``signals`` values (``cps_lirl.domains.traffic.env.SIGNALS``)
 SIGNALS = ("agent", "fixed-time", "actuated")
+#: the env's ``phases`` values
+PHASES = ("all", "program")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 
@@ -23,16 +25,24 @@ QP_BACKENDS = ("osqp", "piqp")
 class TrafficEnvOptions:
     """``make_traffic``'s keyword arguments (and through it ``TrafficEnv``'s)."""
 
+    sumocfg: str | None = option(None)
+    """SUMO configuration (also ``--sumocfg``; ``resco:<map>`` for a RESCO map): net, route and additional files,
+    begin and end, paths relative to it; the options given explicitly override it."""
     net: str | None = option(None)
     """SUMO network ``.net.xml`` (also ``--net``)."""
     routes: str | None = option(None)
-    """SUMO routes ``.rou.xml`` (also ``--routes``)."""
+    """SUMO route files, comma-separated (also ``--routes a.rou.xml,b.rou.xml``)."""
     additional: str | None = option(None)
-    """Actuated programs (``signals=actuated``; default ``<net stem>.actuated.add.xml``)."""
+    """Actuated programs (``signals=actuated``; default ``<net stem>.actuated.add.xml``, else built from the net)."""
+    additional_files: str | None = option(None)
+    """SUMO additional files loaded in every mode, comma-separated (vehicle types, detectors; from the sumocfg)."""
     central: bool = option(False, set_by="the scenario name (traffic/grid3x5-central)")
     """The single-agent Gymnasium view (joint action) instead of one agent per signal."""
-    horizon: float = option(3600.0, low=1)
-    """Episode length in simulated seconds (also ``--horizon``)."""
+    horizon: float | None = option(None, low=1)
+    """Episode length in simulated seconds from ``begin`` (also ``--horizon``; none: the sumocfg's end - begin, else
+    3600)."""
+    begin: float | None = option(None, low=0)
+    """SUMO's begin time [s] (also ``--begin``; none: the sumocfg's begin, else 0)."""
     projection: str = option("lirl", choices=("lirl", "raw"))
     """``lirl``: latents projected onto the feasible set; ``raw``: raw actions executed or rejected, counted."""
     signals: str = option("agent", choices=SIGNALS)
@@ -51,6 +61,14 @@ class TrafficEnvOptions:
     """QP solver of the projection's continuous part."""
     decision_s: int = option(5, low=1)
     """Decision period [s]."""
+    sumo_args: str | None = option(None)
+    """Further SUMO options, one shell-quoted string (also ``--sumo-args "--time-to-teleport -1"``)."""
+    tripinfo: bool = option(False)
+    """Keep SUMO's ``tripinfo.xml`` of the exported episode in the export folder."""
+    emissions: bool = option(False)
+    """SUMO's emissions device on every vehicle: ``emissions.xml`` kept in the export, ``co2_kg`` in the metrics."""
+    phases: str = option("all", choices=PHASES)
+    """Candidate phases: ``all`` (program greens, splits, compositions) or ``program`` (the program's greens)."""
     scenario_name: str = option("traffic", set_by="the SCENARIO argument")
     """The scenario's name in results."""
 
