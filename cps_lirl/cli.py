@@ -48,6 +48,15 @@ def _fmt_metrics(mean: dict[str, float], keys: Sequence[str]) -> str:
 HEADLINE = ("makespan", "energy", "objective", "completed", "delay", "throughput", "revenue", "success_rate", "violations")
 
 
+def _headline(mean: dict[str, float]) -> str:
+    """The printed summary; traffic says its simulated period (``delay 35.8 s over 0-3600 s``) and teleports."""
+    if not {"delay", "begin_s", "horizon_s"} <= set(mean):
+        return _fmt_metrics(mean, HEADLINE)
+    b, h = mean["begin_s"], mean["horizon_s"]
+    parts = [f"delay {mean['delay']:.4g} s over {b:g}-{b + h:g} s", f"throughput {mean.get('throughput', 0):.4g} veh/h"]
+    return ", ".join(parts + [_fmt_metrics(mean, ("teleports", "co2_kg", "violations"))])
+
+
 #: the flag that sets each kind's options
 OPTION_FLAGS = {"scenarios": "--env-opt", "agents": "--set", "policies": "--policy-opt"}
 
@@ -96,23 +105,38 @@ def _checked_agent_opts(agent: str, opts: dict[str, Any]) -> dict[str, Any]:
 
 
 def _env_opts(args: argparse.Namespace) -> dict[str, Any]:
-    """``--env-opt`` pairs plus the traffic shortcuts ``--net``, ``--routes``, ``--horizon``."""
+    """``--env-opt`` pairs plus the traffic shortcuts ``--net``, ``--routes``, ``--sumocfg``, ``--horizon``,
+    ``--begin``, ``--sumo-args`` (the flags win over the same ``--env-opt`` key; paths are made absolute here)."""
     opts = _kv(args.env_opt, "--env-opt")
-    for key in ("net", "routes"):
+    for key in ("net", "routes", "sumocfg"):
         val = getattr(args, key, None)
         if val is not None:
-            opts[key] = str(Path(val).resolve())
+            opts[key] = val if val.startswith("resco:") else ",".join(
+                str(Path(v.strip()).resolve()) for v in val.split(",") if v.strip())
     if getattr(args, "horizon", None) is not None:
         if args.horizon <= 0:
             raise UserError(f"--horizon {args.horizon}: expected a positive number of seconds")
         opts["horizon"] = args.horizon
+    if getattr(args, "begin", None) is not None:
+        if args.begin < 0:
+            raise UserError(f"--begin {args.begin}: expected a number of seconds >= 0")
+        opts["begin"] = args.begin
+    if getattr(args, "sumo_args", None) is not None:
+        opts["sumo_args"] = args.sumo_args
     return opts
 
 
 def _traffic_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--net", default=None, metavar="X.net.xml", help="SUMO network (traffic scenarios)")
-    p.add_argument("--routes", default=None, metavar="Y.rou.xml", help="SUMO routes (traffic scenarios)")
-    p.add_argument("--horizon", type=float, default=None, metavar="SECONDS", help="episode length (traffic)")
+    p.add_argument("--routes", default=None, metavar="Y.rou.xml[,Z.rou.xml]", help="SUMO route files (traffic)")
+    p.add_argument("--sumocfg", default=None, metavar="X.sumocfg",
+                   help="SUMO configuration: net, routes, additional files, begin, end (traffic; flags override it)")
+    p.add_argument("--horizon", type=float, default=None, metavar="SECONDS",
+                   help="episode length from --begin (traffic; default: the sumocfg's end - begin, else 3600)")
+    p.add_argument("--begin", type=float, default=None, metavar="SECONDS",
+                   help="SUMO's begin time (traffic; default: the sumocfg's begin, else 0)")
+    p.add_argument("--sumo-args", default=None, metavar='"--opt value ..."',
+                   help="further SUMO options, one quoted string (traffic), e.g. \"--time-to-teleport -1\"")
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -131,7 +155,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     if args.eval_episodes > 0:
         res = evaluate(str(run_dir), episodes=args.eval_episodes, export=run_dir / "export")
         s = res.summary()
-        print(f"evaluation over {s['n_episodes']} episodes (greedy policy): {_fmt_metrics(s['mean'], HEADLINE)}")
+        print(f"evaluation over {s['n_episodes']} episodes (greedy policy): {_headline(s['mean'])}")
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
         print(f"exported: {', '.join(res.exported)}")
@@ -159,7 +183,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(s, indent=1))
     else:
-        print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_fmt_metrics(s['mean'], HEADLINE)}")
+        print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_headline(s['mean'])}")
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
         for i, ep in enumerate(s["episodes"]):  # the offline reference's result per day: status, bounds, gap
@@ -497,8 +521,7 @@ def build_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("evaluate", help="evaluate a run directory, or a policy on a scenario")
     e.add_argument("source", help="RUN_DIR or SCENARIO")
     e.add_argument("--policy", default=None)
-    e.add_argument("--episodes", type=int, default=None,
-                   help="episodes (default 5; with a session file of several days, one per day)")
+    e.add_argument("--episodes", type=int, default=5)
     e.add_argument("--seed", type=int, default=10_000)
     e.add_argument("--alpha", type=float, default=None)
     e.add_argument("--export", default=None, metavar="DIR", help="write the first episode's checkable record here")
