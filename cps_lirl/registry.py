@@ -15,6 +15,7 @@ from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from cps_lirl.domains.traffic.resco import MAPS as RESCO_MAPS, describe as resco_describe
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.options import parse_options
 
@@ -215,7 +216,11 @@ SCENARIOS.register("traffic/grid3x5-central", "cps_lirl.domains.traffic.env:make
                    description="SUMO 3x5 grid, single-agent Gymnasium view (joint action)")
 SCENARIOS.register("traffic", "cps_lirl.domains.traffic.env:make_traffic", scenario_name="traffic", domain="traffic",
                    options=TRAFFIC_OPTIONS,
-                   description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml")
+                   description="any SUMO network by path: --net X.net.xml --routes Y.rou.xml, or --sumocfg X.sumocfg")
+for _name in RESCO_MAPS:  # the installed sumo-rl's RESCO maps, each over its .sumocfg's begin-end (benchmark hour)
+    SCENARIOS.register(f"traffic/resco-{_name}", "cps_lirl.domains.traffic.env:make_traffic", sumocfg=f"resco:{_name}",
+                       scenario_name=f"traffic/resco-{_name}", domain="traffic", options=TRAFFIC_OPTIONS,
+                       description=resco_describe(_name))
 SCENARIOS.register("platform/platform", "cps_lirl.domains.platform.env:PlatformEnv", domain="platform",
                    options="cps_lirl.domains.platform.options:PlatformEnvOptions",
                    description="Platform (Masson et al. 2016; gym-platform): run / hop / leap, one parameter each")
