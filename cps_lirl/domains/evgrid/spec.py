@@ -14,6 +14,12 @@ Continuous (one block over the power set-points of every connected car, in kW, g
     the bus voltage), ``transformer`` (apparent power <= kVA), ``line_ampacity`` (every cable's thermal
     current), ``voltage`` (every bus within the band, default [0.95, 1.05] pu).
 
+The projection caps a charger at ``min(rated kW, sqrt(3) V_nom v_lo I_max pf)`` (its current at the band's
+lowest voltage, the only one it can guarantee), while the checker allows ``I_max`` at the exact bus voltage:
+:func:`charger_power_limits` says per charger where that falls short of the rating, and why, with the numbers.
+A violation's size (A over a current limit, kVA over the transformer, p.u. outside the band, ...) is
+:func:`violation_excess`.
+
 How the grid limits become linear rows with a margin that keeps them safe under the exact flow is
 :mod:`cps_lirl.domains.evgrid.grid`; the compiled kernels that build each step's numbers are
 :mod:`cps_lirl.domains.evgrid.kernels`.
@@ -22,7 +28,7 @@ How the grid limits become linear rows with a margin that keeps them safe under 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -39,6 +45,7 @@ from cps_lirl.logic.spec import (
     SlotTable,
     as_vector,
 )
+from cps_lirl.domains.evgrid.feeder import SQRT3
 from cps_lirl.domains.evgrid.grid import REL_TOL, GridCheck, GridModel
 from cps_lirl.domains.evgrid.kernels import (
     _FIRST_PATHS_NOT_RUN,
@@ -392,6 +399,129 @@ class EVSpec(HybridSpec):
         return res
 
 
+# ------------------------------------------------------------------------------------------------
+# how far past a limit (violation sizes) and what a charger can deliver (power limits)
+# ------------------------------------------------------------------------------------------------
+#: the unit a violation's size is measured in, per continuous constraint (the discrete ones are counts only)
+EXCESS_UNITS = {"car_power": "kW", "car_energy": "kWh", "charger_power": "kW", "charger_current": "A",
+                "transformer": "kVA", "line_ampacity": "A", "voltage": "pu"}
+
+
+class Excess(NamedTuple):
+    """The largest excess of one constraint in one executed step: ``amount`` in ``unit`` past the limit, at
+    ``index`` (a charger for the car and charger rows, a bus for the voltage, the branch's child bus for a line,
+    -1 for the transformer)."""
+
+    amount: float
+    unit: str
+    index: int
+
+
+def _worst(excess: np.ndarray) -> tuple[float, int]:
+    ex = np.where(np.isnan(excess), np.inf, excess)
+    k = int(np.argmax(ex))
+    return float(ex[k]), k
+
+
+def violation_excess(spec: EVSpec, state: EVState, action: HybridAction, names: Any = None) -> dict[str, Excess]:
+    """The size of each continuous violation of ``action`` (executed set-points ``action.x[0]``, kW per charger):
+    ``car_power`` ``max(p - car max, -p)`` [kW], ``car_energy`` ``p dt - E_rem`` [kWh], ``charger_power``
+    ``p - rated`` [kW], ``charger_current`` ``I - I_max`` [A] with ``I = P / (sqrt(3) V_nom v_bus pf)`` at the
+    exact bus voltage, ``transformer`` ``|S| - kVA`` [kVA] (exact flow, losses included), ``line_ampacity``
+    ``|I| - ampacity`` [A], ``voltage`` ``max(v_lo - v, v - v_hi)`` [pu]. Only the constraints in ``names`` (all
+    of :data:`EXCESS_UNITS` when None) are sized; an amount <= 0 means the limit holds (the caller asks for the
+    constraints the checker counted)."""
+    names = EXCESS_UNITS if names is None else [n for n in names if n in EXCESS_UNITS]
+    out: dict[str, Excess] = {}
+    p = _PowerConstraint.power(state, action)
+    if p.shape != state.car_at.shape:
+        return {n: Excess(float("inf"), EXCESS_UNITS[n], -1) for n in names}
+    g = spec.grid
+    car = cars_after(state, action.pairs)
+    has, c = car >= 0, np.maximum(car, 0)
+    chk = spec.grid_check(state, np.where(np.isfinite(p), p, 0.0)) if any(
+        n in ("charger_current", "transformer", "line_ampacity", "voltage") for n in names) else None
+    for n in names:
+        if n == "car_power":
+            lim = np.where(has, state.max_power[c], 0.0)
+            amount, k = _worst(np.maximum(p - lim, -p))
+        elif n == "car_energy":
+            amount, k = _worst(np.where(has, p * state.dt_h - state.energy_rem[c], -np.inf))
+        elif n == "charger_power":
+            amount, k = _worst(p - g.ch.max_power_kw)
+        elif n == "charger_current":
+            amount, k = _worst(chk.charger_current_a - g.ch.max_current_a)
+        elif n == "transformer":
+            amount, k = chk.transformer_kva - g.kva, -1
+        elif n == "line_ampacity":
+            f = g.feeder
+            amp = np.where(np.isfinite(f.ampacity_a), f.ampacity_a, np.nan)
+            ex = np.where(np.isfinite(chk.line_loading), (chk.line_loading - 1.0) * amp, -np.inf)
+            ex[g.tb] = -np.inf
+            amount, k = _worst(ex)
+        else:  # voltage
+            vm = chk.flow.v_mag
+            ex = np.maximum(g.v_lo - vm, vm - g.v_hi)
+            ex[0] = -np.inf  # the slack
+            amount, k = _worst(ex)
+        out[n] = Excess(amount, EXCESS_UNITS[n], k)
+    return out
+
+
+class ChargerLimit(NamedTuple):
+    """What one charger can deliver, and what the projection allows it (:func:`charger_power_limits`)."""
+
+    rated_kw: float  # the station file's max_power_kw
+    rated_a: float  # max_current_a (per phase)
+    power_factor: float
+    kw_at_slack: float  # rated_a carries this at the slack voltage v0 (the highest any bus reaches)
+    kw_at_band_low: float  # ... and this at the band's lowest voltage v_lo
+    limit_kw: float  # the projection's cap: min(rated_kw, kw_at_band_low)
+    v_needed_pu: float  # the bus voltage at which rated_a carries rated_kw
+    reachable: bool  # rated_kw <= kw_at_slack: some voltage in the feeder lets the charger reach it
+    note: str  # empty where limit_kw == rated_kw; otherwise why not, with the numbers
+
+
+def charger_power_limits(grid: GridModel, ids: Any = None) -> list[ChargerLimit]:
+    """Each charger's power limit from its rated power and current, and why it falls short of the rating.
+
+    A three-phase charger at rated current ``I`` and power factor ``pf`` draws ``P = sqrt(3) V_nom v I pf``
+    at bus voltage ``v`` [pu] (``V_nom`` line-to-line, kV). The exact check (:class:`ChargerCurrent`) allows
+    ``I`` at the bus voltage of the exact flow. The projection's rows are linear in the set-points, so it
+    caps a charger at ``min(rated kW, sqrt(3) V_nom v_lo I pf)``: the band's lowest voltage is the only one
+    it can guarantee at the charger's bus (the voltage rows keep every bus >= ``v_lo``), so the cap is safe
+    at any voltage the projection allows. Loads only lower the voltage below the slack's ``v0``, so a
+    rating with ``sqrt(3) V_nom v0 I pf`` < rated kW is never reached by any controller. An "11 kW / 16 A"
+    charger at pf 0.99 on 0.4 kV: ``16 A`` carry 10.97 kW at 1.00 pu and 10.43 kW at 0.95 pu; the projection
+    caps it at 10.43 kW, the rated 11 kW would need 1.002 pu.
+    """
+    ch = grid.ch
+    v_kv = grid.feeder.v_base_kv
+    out = []
+    for i in range(len(ch.bus)):
+        rated, amps, pf = float(ch.max_power_kw[i]), float(ch.max_current_a[i]), float(ch.power_factor[i])
+        per_pu = SQRT3 * v_kv * amps * pf
+        at_v0, at_lo = per_pu * grid.v0, per_pu * grid.v_lo
+        limit = float(grid.p_limit_kw[i])
+        need = rated / per_pu
+        reach = rated <= at_v0 * (1 + 1e-12)
+        name = f"{ids[i]}: " if ids is not None else ""
+        note = ""
+        if limit < rated * (1 - 1e-12):
+            head = (f"{name}{rated:g} kW needs {rated / (SQRT3 * v_kv * pf * grid.v0):.2f} A at {v_kv * 1000:g} V "
+                    f"x {grid.v0:g} pu and pf {pf:g}, rated {amps:g} A: ")
+            if not reach:
+                note = (head + f"never reachable (at most {at_v0:.2f} kW at the slack's {grid.v0:g} pu, the highest "
+                        f"voltage in the feeder); the projection caps it at {limit:.2f} kW ({amps:g} A at the band's "
+                        f"lowest {grid.v_lo:g} pu, safe at any voltage in the band)")
+            else:
+                note = (head + f"reached only at a bus voltage >= {need:.4f} pu; the projection caps it at "
+                        f"{limit:.2f} kW ({amps:g} A at the band's lowest {grid.v_lo:g} pu, safe at any voltage in "
+                        "the band)")
+        out.append(ChargerLimit(rated, amps, pf, at_v0, at_lo, limit, need, reach, note))
+    return out
+
+
 def full_power(block: Block, x: np.ndarray, n_chargers: int) -> np.ndarray:
     """A block point scattered into the vector of every charger's set-point (0 where no car)."""
     p = np.zeros(n_chargers)
@@ -400,6 +530,7 @@ def full_power(block: Block, x: np.ndarray, n_chargers: int) -> np.ndarray:
 
 
 __all__ = [
-    "CarEnergy", "CarPower", "ChargerCurrent", "ChargerPower", "EVSpec", "EVState", "LineAmpacity", "StationLogic",
-    "TransformerLimit", "VoltageBand", "Waiting", "cars_after", "full_power",
+    "EXCESS_UNITS", "CarEnergy", "CarPower", "ChargerCurrent", "ChargerLimit", "ChargerPower", "EVSpec", "EVState",
+    "Excess", "LineAmpacity", "StationLogic", "TransformerLimit", "VoltageBand", "Waiting", "cars_after",
+    "charger_power_limits", "full_power", "violation_excess",
 ]
