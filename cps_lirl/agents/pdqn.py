@@ -34,13 +34,13 @@ Q-network (Kaiming hidden layers, PyTorch's default output weights, zero biases;
 gradients (``indexed``, ``weighted``, ``zero_index_gradients`` all off in ``run_platform_pdqn.py``), the update
 order (Q step, parameter step, then both Polyak steps), updates from ``max(batch, 500)`` transitions, replay
 sampled with replacement, epsilon stepped per finished episode, and ``use_ornstein_noise=True`` (so a random
-slot keeps the network's parameters, plus OU noise on the chosen slot only) match. :meth:`PDQNAgent.act` returns the
-parameters unclipped, as the authors' ``act`` does (``agents/pdqn.py``: ``return action, action_parameters,
-all_action_parameters`` with the noise added and no clip): the replay stores them so and the view clips them
-into ``[-1, 1]`` on execution (``slot_params``), as gym-platform clips them (``np.clip(param,
-PARAMETERS_MIN, PARAMETERS_MAX)``); until 2026-12-18 they were clipped before they were stored. The other
-deviation found was on the env side: the authors' agents see Platform's state in [-1, 1]
-(``ScaledStateWrapper``), now the Platform env's default. The numbers are in docs/experiments.md.
+slot keeps the network's parameters, plus OU noise on the chosen slot only) match. :meth:`PDQNAgent.act`
+returns the parameters unclipped, as the authors' ``act`` does (``agents/pdqn.py``: the noise added, no clip):
+the replay stores them so, and the view clips them into ``[-1, 1]`` on execution (``slot_params``) as
+gym-platform clips them (``np.clip(param, PARAMETERS_MIN, PARAMETERS_MAX)``); before 2026-12-18 they were
+clipped before they were stored. The other deviation found was on the env side: the authors' agents see
+Platform's state in [-1, 1] (``ScaledStateWrapper``), now the Platform env's default. The numbers are in
+docs/experiments.md.
 """
 
 from __future__ import annotations
