@@ -4,8 +4,10 @@ export) are :mod:`cps_lirl.domains.evgrid.sessions`; its names are importable fr
 
 from __future__ import annotations
 
+import copy
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -360,5 +362,123 @@ def resolve_station(scenario: str | Path | Station) -> Station:
     return load_station(scenario_file(str(scenario)))
 
 
-__all__ = ["EMPTY_CAR_KWH", "KINDS", "SESSION_COLUMNS", "SLACK_BUS", "Charger", "FleetClass", "Sessions", "Station",
-           "load_station", "parse_station", "read_sessions", "resolve_station", "sample_sessions"]
+# ------------------------------------------------------------------------------------------------
+# overrides of the station file's fields (--station-opt KEY=VALUE)
+# ------------------------------------------------------------------------------------------------
+#: the fields :func:`parse_station` reads, per level of the station file (``[]``: every entry of a list); a level
+#: not named here (``connectors``, ``selling_price_per_kwh``, ``base_load.bus_share``) takes any key
+STATION_FIELDS: dict[str, tuple[str, ...]] = {
+    "": ("name", "description", "time", "grid", "chargers", "base_load", "tariff", "selling_price_per_kwh",
+         "connectors", "arrivals", "currency"),
+    "time": ("step_minutes", "steps"),
+    "grid": ("voltage_kv", "base_kva", "slack_voltage_pu", "voltage_band_pu", "transformer", "lines"),
+    "grid.transformer": ("kva", "uk_percent", "r_percent", "lv_bus"),
+    "grid.lines[]": ("from", "to", "r_ohm", "x_ohm", "ampacity_a", "cable"),
+    "chargers[]": ("id", "bus", "kind", "connectors", "max_power_kw", "max_current_a", "power_factor", "available"),
+    "base_load": ("kw_by_hour", "power_factor", "bus_share"),
+    "tariff": ("price_per_kwh_by_hour", "currency"),
+    "arrivals": ("rate_per_hour", "max_wait_minutes", "queue_size", "fleet"),
+    "arrivals.fleet[]": ("name", "share", "connector", "max_power_kw", "energy_kwh", "dwell_hours"),
+}
+_NAME = r"[A-Za-z_][A-Za-z0-9_]*"
+_KEY = re.compile(rf"{_NAME}(\[[^\[\]]+\])*(\.{_NAME}(\[[^\[\]]+\])*)*")
+_PART = re.compile(rf"{_NAME}|\[[^\[\]]+\]")
+
+
+def _key_parts(key: str, where: str) -> list[str | int]:
+    """``chargers[2].max_power_kw`` -> ``["chargers", 2, "max_power_kw"]``; ``chargers[AC2]`` -> ``[..., "[AC2", ...]``
+    (an id, resolved against the list's entries)."""
+    if not _KEY.fullmatch(key):
+        raise ConfigError(where, key, "is not a key of the station file",
+                          "dotted names with [index] or [id], e.g. transformer.kva, chargers[2].max_power_kw")
+    parts: list[str | int] = []
+    for tok in _PART.findall(key):
+        if tok.startswith("["):
+            inner = tok[1:-1].strip()
+            parts.append(int(inner) if inner.isdigit() else "[" + inner)
+        else:
+            parts.append(tok)
+    return parts
+
+
+def _set_field(data: dict[str, Any], key: str, value: Any, where: str) -> None:
+    parts = _key_parts(key, where)
+    if parts[0] not in STATION_FIELDS[""] and parts[0] in STATION_FIELDS["grid"]:
+        parts = ["grid"] + parts  # the grid's fields by their own name: transformer.kva, lines[0].ampacity_a
+    node: Any = data
+    level, shown = "", ""
+    for k, part in enumerate(parts):
+        last = k == len(parts) - 1
+        if isinstance(part, str) and not part.startswith("["):
+            shown = f"{shown}.{part}" if shown else part
+            if not isinstance(node, dict):
+                raise ConfigError(where, key, f"names a field of {shown.rsplit('.', 1)[0]!r}, which is not an object")
+            allowed = STATION_FIELDS.get(level)
+            if allowed is not None and part not in allowed and part not in node:
+                raise ConfigError(where, key, f"has {part!r}, not a field of {level or 'the station file'}",
+                                  sorted(set(allowed) | set(node)))
+            if last:
+                node[part] = value
+                return
+            if part not in node:
+                node[part] = {}
+            node, level = node[part], f"{level}.{part}" if level else part
+            continue
+        if not isinstance(node, list):
+            raise ConfigError(where, key, f"indexes {shown!r}, which is not a list")
+        if isinstance(part, str):  # [id]
+            ids = [str(e.get("id")) for e in node if isinstance(e, dict)]
+            if part[1:] not in ids:
+                raise ConfigError(where, key, f"names {part[1:]!r}, not an id in {shown}", ids)
+            i = ids.index(part[1:])
+        else:
+            i = part
+        if not 0 <= i < len(node):
+            raise ConfigError(where, key, f"indexes entry {i} of {shown}, which has {len(node)}",
+                              f"an index in 0..{len(node) - 1}" if node else "no index (the list is empty)")
+        shown = f"{shown}[{i}]"
+        if last:
+            node[i] = value
+            return
+        node, level = node[i], f"{level}[]"
+
+
+def _opt_value(text: Any) -> Any:
+    if not isinstance(text, str):
+        return text
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
+
+
+def apply_station_opts(station: Station, items: Any) -> Station:
+    """The station with ``items`` applied: ``KEY=VALUE`` strings (or a dict) naming the station file's fields by
+    their dotted keys (``grid.transformer.kva=200``; the grid's own fields also without ``grid.``:
+    ``transformer.kva=200``, ``lines[0].ampacity_a=150``; list entries by index or id: ``chargers[2].max_power_kw=22``,
+    ``chargers[AC2].available=false``), values read as JSON where they parse (``[0.94, 1.06]``, ``false``) and as
+    strings otherwise. The edited file goes through :func:`parse_station` again, so a bad value is the same
+    one-line error the file would give; an unknown key names the level's fields. Its ``path`` is None (the
+    export writes the edited file)."""
+    if not items:
+        return station
+    if not isinstance(items, (str, list, tuple, dict)):
+        raise ConfigError("env", "station_opt", f"is {items!r}",
+                          "a list of KEY=VALUE strings, or a KEY -> VALUE object")
+    pairs = list(items.items()) if isinstance(items, dict) else []
+    if not isinstance(items, dict):
+        for it in ([items] if isinstance(items, str) else list(items)):
+            key, sep, val = str(it).partition("=")
+            if not sep or not key.strip():
+                raise ConfigError("--station-opt", str(it), "is not KEY=VALUE", "e.g. transformer.kva=200")
+            pairs.append((key.strip(), val.strip()))
+    where = f"--station-opt on {station.path or station.name}"
+    data = copy.deepcopy(station.raw)
+    for key, val in pairs:
+        _set_field(data, key, _opt_value(val), where)
+    return parse_station(data, where=where, path=None)
+
+
+__all__ = ["EMPTY_CAR_KWH", "KINDS", "SESSION_COLUMNS", "SLACK_BUS", "STATION_FIELDS", "Charger", "FleetClass",
+           "Sessions", "Station", "apply_station_opts", "load_station", "parse_station", "read_sessions",
+           "resolve_station", "sample_sessions"]
