@@ -49,10 +49,17 @@ Metrics (``info["episode_metrics"]``):
     ``revenue``, ``sales``, ``energy_cost``, ``energy_delivered_kwh``, ``energy_requested_kwh``,
     ``energy_fraction`` (delivered / requested by every arriving car), ``avg_power_kw`` (mean station
     power over the day), ``utilisation`` (time-averaged fraction of chargers with a car plugged in),
-    ``arrivals``, ``served``, ``success_rate`` (arriving cars that start charging), ``completed``
-    (cars that got all they asked), ``violations`` (total count), ``violation_rate`` (fraction of the
+    ``arrivals``, ``served``, ``success_rate`` (arriving cars that got their requested energy, within
+    ``SATISFIED_TOL_KWH`` = 0.01 kWh; until issue 20 it counted the cars that *started* charging, now
+    ``started_rate``), ``started_rate``, ``satisfied_cars``, ``unsatisfied_cars``, ``energy_unmet_kwh`` (the
+    arrived cars' shortfalls), ``mean_waiting_min`` (arrival step to plug-in step, cars plugged in),
+    ``completed`` (cars unplugged full), ``violations`` (total count), ``violations/<constraint>`` (counts),
+    ``max_excess/<constraint>_<unit>`` (the largest excess: kW, kWh, A, kVA, pu; see
+    :func:`~cps_lirl.domains.evgrid.spec.violation_excess`), ``violation_rate`` (fraction of the
     day's steps with at least one violation), ``peak_transformer_loading``, ``min_voltage_pu``,
-    ``max_line_loading`` (exact flow), ``return``, ``decisions``.
+    ``max_line_loading`` (exact flow), ``return``, ``decisions``. Revenue is in the station's ``currency``
+    (``env.currency``; the file's ``currency`` field, default EUR). Per car: ``cars.csv`` of the export
+    (:mod:`cps_lirl.domains.evgrid.outcomes`).
 
 Arguments:
     scenario: ``evgrid/default``, ``evgrid/large`` or the path of a station file.
@@ -64,6 +71,9 @@ Arguments:
         next picked day, in order, starting over after the last (``reset(options={"day": k})``: the k-th
         picked day); ``n_days`` is how many there are.
     arrival_scale: multiplies the arrival rate.
+    station_opt: ``KEY=VALUE`` overrides of the station file's fields (``transformer.kva=200``,
+        ``chargers[2].max_power_kw=22``; :func:`~cps_lirl.domains.evgrid.station.apply_station_opts`), validated
+        by the station file's own parser; CLI ``--station-opt``.
     timezone: IANA zone that places the session file's aware times on the local clock (default: the file's
         own ``timezone`` field, else UTC).
     station_map: JSON file mapping ACN ``stationID``/``spaceID`` onto the station's chargers (their inlet and
@@ -105,7 +115,31 @@ from gymnasium import spaces
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.domains.evgrid.sessions import SessionLog, read_session_file
-from cps_lirl.domains.evgrid.spec import EVSpec, EVState, StationLogic, cars_after, full_power
+from cps_lirl.domains.evgrid.grid import REL_TOL, SAFETY_PU
+from cps_lirl.domains.evgrid.outcomes import (
+    SATISFIED_TOL_KWH,
+    CarLedger,
+    ViolationRow,
+    car_metrics,
+    car_rows,
+    cars_csv,
+    currency_of,
+    excess_metrics,
+    feeder_csv,
+    feeder_row,
+    line_name,
+    violations_csv,
+)
+from cps_lirl.domains.evgrid.spec import (
+    EXCESS_UNITS,
+    EVSpec,
+    EVState,
+    StationLogic,
+    cars_after,
+    charger_power_limits,
+    full_power,
+    violation_excess,
+)
 from cps_lirl.domains.evgrid.station import (
     EMPTY_CAR_KWH,
     Sessions,
@@ -113,6 +147,7 @@ from cps_lirl.domains.evgrid.station import (
     _int,
     _num,
     read_sessions,
+    apply_station_opts,
     resolve_station,
     sample_sessions,
 )
@@ -133,10 +168,11 @@ class EVGridEnv(ProjectedEnv, gym.Env):
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
-                 days: Any = "all") -> None:
+                 days: Any = "all", station_opt: Any = None) -> None:
         super().__init__()
         check_projection_mode(projection)
-        self.station = st = resolve_station(scenario)
+        self.station = st = apply_station_opts(resolve_station(scenario), station_opt)
+        self.currency = currency_of(st.raw, st.name)
         self.scenario_name = st.name
         self.horizon = st.steps if horizon is None else int(_int("env", "horizon", horizon, 1, st.steps))
         self.arrival_scale = _num("env", "arrival_scale", arrival_scale, lo=0.0)
@@ -221,6 +257,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         for c in new:
             if int(np.count_nonzero(s.waiting)) >= self.Q:
                 self._balked += 1
+                self._cars.balked[c] = True
                 continue
             s.waiting[c] = True
         self._arrivals += len(new)
@@ -298,6 +335,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                    "violations": 0, "viol_steps": 0, "steps": 0, "decisions": 0, "return": 0.0,
                    "peak_tr": 0.0, "v_min": np.inf, "line_max": 0.0, "completed": 0}
         self.ledger = ViolationLedger({n: 0 for n in self.checker.names})
+        self._cars = CarLedger.new(T)
+        self._rec_violations: list[ViolationRow] = []
         self._rec_charging: list[tuple] = []
         self._rec_feeder: list[tuple] = []
         self.proj_times: list[float] = []
@@ -391,6 +430,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         action_exec = HybridAction(pairs, [p])
         violations = self.checker.violations(s, action_exec)
         cost = self.ledger.add(violations)
+        if cost:
+            self._record_violations(action_exec, violations)
         reward = self._execute(executed_pairs, p, cost)
         info.update({"cost": cost, "violations": violations, "revenue": reward, "power_kw": float(p.sum())})
         self._advance()
@@ -422,8 +463,10 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             s.load[r] = 1
             s.waiting[c] = False
             self._served[c] = True
+            self._cars.plug(c, r, s.t)
         has = s.car_at >= 0
         p = np.where(has & np.isfinite(p), p, 0.0)
+        self._cars.deliver(s.car_at, p, s.dt_h, st.sell_price, s.tariff)
         c = s.car_at[has]
         e = p[has] * s.dt_h
         s.energy_rem[c] = np.maximum(s.energy_rem[c] - e, 0.0)
@@ -449,7 +492,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
     def _record_flow(self, chk) -> None:
         s = self.state
         lmax = float(np.nanmax(chk.line_loading)) if np.any(np.isfinite(chk.line_loading)) else 0.0
-        self._rec_feeder.append((s.t, chk.transformer_kw, chk.transformer_kvar, chk.v_min, chk.v_max, lmax))
+        self._rec_feeder.append(feeder_row(s.t, chk, self.station.grid.tb))
         m = self._m
         m["steps"] += 1
         m["occupied"] += float(np.count_nonzero(s.car_at >= 0)) / self.R
@@ -498,7 +541,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             "avg_power_kw": m["energy_kwh"] / (steps * self.dt_h),
             "utilisation": m["occupied"] / steps,
             "arrivals": float(arrivals), "served": float(served),
-            "success_rate": served / arrivals if arrivals else 1.0,
+            **car_metrics(self.car_rows(), arrivals, served),
             "completed": float(m["completed"]), "balked": float(self._balked),
             "violations": float(m["violations"]), "violation_rate": m["viol_steps"] / steps,
             "rejected": float(self.ledger.rejected),
@@ -509,27 +552,76 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         }
         for k, v in self.ledger.by_name.items():
             out[f"violations/{k}"] = float(v)
+        out.update(excess_metrics(self._rec_violations, EXCESS_UNITS))
         return {k: float(v) for k, v in out.items()}
 
-    def limits(self) -> dict[str, Any]:
+    def car_rows(self):
+        """What happened to each car that arrived (the rows of ``cars.csv``, :func:`~.outcomes.car_rows`)."""
         st = self.station
-        g = st.grid
+        return car_rows(self._cars, self.state, self.sessions, [c.id for c in st.chargers], st.step_minutes,
+                        st.max_wait_steps, self.horizon)
+
+    def _record_violations(self, action: HybridAction, violations: dict[str, int]) -> None:
+        """One row per violated constraint of this step: its count and, for a continuous one, the largest excess."""
+        st, t = self.station, self.state.t
+        bad = [n for n, k in violations.items() if k]
+        sizes = violation_excess(self.spec_logic, self.state, action, bad)
+        ids = [c.id for c in st.chargers]
+        for n in bad:
+            ex = sizes.get(n)
+            if ex is None:
+                self._rec_violations.append(ViolationRow(t, n, int(violations[n]), float("nan"), "count", ""))
+                continue
+            if n == "voltage":
+                where = f"bus {st.bus_names[ex.index]}"
+            elif n == "line_ampacity":
+                where = f"line {line_name(st.bus_names, st.feeder.parent, ex.index)}"
+            elif n == "transformer":
+                where = "transformer"
+            else:
+                where = f"charger {ids[ex.index]}" if 0 <= ex.index < len(ids) else ""
+            self._rec_violations.append(ViolationRow(t, n, int(violations[n]), ex.amount, ex.unit, where))
+
+    def limits(self) -> dict[str, Any]:
+        """Every limit the projection and the checker use (``limits.json``), with the chargers' power limits and
+        why a charger's falls short of its rating (:func:`~cps_lirl.domains.evgrid.spec.charger_power_limits`)."""
+        st = self.station
+        cl = charger_power_limits(st.grid, [c.id for c in st.chargers])
         return {
             "transformer_kva": st.transformer_kva,
             "voltage_pu": list(st.v_band),
+            "slack_voltage_pu": st.v0,
             "chargers": [{"id": c.id, "bus": c.bus, "kind": c.kind, "max_current_a": c.max_current_a,
                           "max_power_kw": c.max_power_kw, "power_factor": c.power_factor,
-                          "power_limit_kw": float(g.p_limit_kw[i])} for i, c in enumerate(st.chargers)],
+                          "power_limit_kw": lim.limit_kw, "power_at_max_current_kw": {
+                              "slack_voltage": lim.kw_at_slack, "band_low_voltage": lim.kw_at_band_low},
+                          "voltage_for_max_power_pu": lim.v_needed_pu, "max_power_reachable": lim.reachable,
+                          "available": c.available, "power_limit_note": lim.note}
+                         for c, lim in zip(st.chargers, cl)],
             "lines": [{"from": ln["from"], "to": ln["to"], "ampacity_a": ln["ampacity_a"]} for ln in st.lines],
             "nominal_voltage_kv": st.feeder.v_base_kv,
+            "cars": {"max_power_kw": "each car's own (sessions.csv max_power_kw)",
+                     "energy_kwh": "each car's request (sessions.csv energy_kwh)",
+                     "satisfied_tolerance_kwh": SATISFIED_TOL_KWH},
+            "queue_size": st.queue_size,
+            "max_wait_minutes": st.max_wait_steps * st.step_minutes,
+            "step_minutes": st.step_minutes,
+            "checker_relative_tolerance": REL_TOL,
+            "projection_row_safety_pu": SAFETY_PU,
+            "currency": self.currency,
             "notes": ("limits checked on the nonlinear backward/forward sweep; the projection uses LinDistFlow rows "
                       "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/grid.py); "
-                      "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor)"),
+                      "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor), the "
+                      "checker allows max_current_a at the exact bus voltage (power_limit_note says where a "
+                      "charger cannot reach max_power_kw, and why)"),
         }
 
     def export_record(self, directory: str | Path) -> list[Path]:
-        """Write ``charging.csv``, ``feeder.csv``, ``limits.json``, ``metrics.json``, ``sessions.csv`` and the
-        station file of the most recent episode. Everything is rendered first, then each file is written
+        """Write ``charging.csv``, ``cars.csv`` (one row per car, :mod:`~cps_lirl.domains.evgrid.outcomes`),
+        ``feeder.csv`` (clock time, transformer kW / kvar / kVA and its limit, the extreme voltages with their bus
+        and the band), ``violations.csv`` (per step and constraint: count, largest excess, unit, where),
+        ``limits.json``, ``metrics.json``, ``sessions.csv`` and the station file (with any ``station_opt``
+        applied) of the most recent episode. Everything is rendered first, then each file is written
         atomically (temp file + ``os.replace``)."""
         if self.state is None:
             raise UserError("export_record: no episode has been run")
@@ -546,12 +638,13 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         files = {
             "charging.csv": csv_text(("step", "charger", "vehicle", "power_kw", "current_a"), self._rec_charging,
                                      lambda r: (r[0], r[1], r[2], f"{r[3]:.6f}", f"{r[4]:.6f}")),
-            "feeder.csv": csv_text(("step", "transformer_kw", "transformer_kvar", "min_voltage_pu", "max_voltage_pu",
-                                    "max_line_loading"), self._rec_feeder,
-                                   lambda r: (r[0], f"{r[1]:.6f}", f"{r[2]:.6f}", f"{r[3]:.8f}", f"{r[4]:.8f}",
-                                              f"{r[5]:.8f}")),
+            "cars.csv": cars_csv(self.car_rows(), self.currency),
+            "feeder.csv": feeder_csv(self._rec_feeder, st.step_minutes, st.transformer_kva, st.v_band, st.bus_names,
+                                     st.feeder.parent),
+            "violations.csv": violations_csv(self._rec_violations, st.step_minutes),
             "limits.json": json.dumps(self.limits(), indent=1) + "\n",
-            "metrics.json": json.dumps({"scenario": self.scenario_name, "mode": self.mode,
+            "metrics.json": json.dumps({"scenario": self.scenario_name, "mode": self.mode, "currency": self.currency,
+                                        "satisfied_tolerance_kwh": SATISFIED_TOL_KWH,
                                         "metrics": self.episode_metrics()}, indent=1) + "\n",
             "sessions.csv": self.sessions.to_csv(st.connector_types),
         }

@@ -40,6 +40,10 @@ class EVGridEnvOptions:
     connector type and the fastest AC charger's power)."""
     days: Any = option("all")
     """Days of the session file replayed, in order: all, a date YYYY-MM-DD, FIRST:LAST, or day indices such as 0,2."""
+    station_opt: Any = option(None)
+    """Overrides of the station file's fields: a list of KEY=VALUE strings (transformer.kva=200,
+    chargers[2].max_power_kw=22), one such string, or a KEY -> VALUE object; checked by the station file's parser
+    when the env is built (also --station-opt)."""
 
 
 @dataclass
