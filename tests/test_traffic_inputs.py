@@ -4,7 +4,6 @@ kept in the export, fixed-time on an actuated net, actuated without an .actuated
 
 from __future__ import annotations
 
-import inspect
 import re
 import shutil
 import xml.etree.ElementTree as ET
@@ -18,7 +17,7 @@ import cps_lirl  # noqa: E402
 from cps_lirl.cli import main  # noqa: E402
 from cps_lirl.domains.traffic.env import SumoRunError, make_traffic  # noqa: E402
 from cps_lirl.domains.traffic.network import SumoInputError  # noqa: E402
-from cps_lirl.domains.traffic.spec import PhaseTable  # noqa: E402
+from cps_lirl.errors import ConfigError  # noqa: E402
 from cps_lirl.domains.traffic.sumocfg import parse_time, read_sumocfg  # noqa: E402
 from cps_lirl.registry import SCENARIOS  # noqa: E402
 
@@ -233,11 +232,14 @@ def test_actuated_without_an_add_file_builds_programs_from_the_net(tmp_path):
         make_traffic(str(net), str(rou), signals="actuated", additional=str(tmp_path / "missing.add.xml"))
 
 
-@pytest.mark.skipif("phases" not in inspect.signature(PhaseTable).parameters,
-                    reason="PhaseTable(inter, rules, phases=...) has not landed in spec.py yet")
 def test_phases_option_reaches_the_phase_table():
-    env = make_traffic("sumo/grid3x5/grid3x5.net.xml", "sumo/grid3x5/grid3x5.rou.xml", horizon=30, phases="program")
-    try:
-        assert all(t.k == int(t.program.sum()) for t in env.tables)
-    finally:
+    tables = {}
+    for phases in ("all", "program"):
+        env = make_traffic("sumo/grid3x5/grid3x5.net.xml", "sumo/grid3x5/grid3x5.rou.xml", horizon=30, phases=phases)
+        tables[phases] = env.tables
         env.close()
+    for full, prog in zip(tables["all"], tables["program"]):
+        assert prog.k < full.k
+        assert set(prog.phases) <= set(prog.inter.greens) | {"r" * prog.n}
+    with pytest.raises(ConfigError, match="'phases' is 'some'"):
+        cps_lirl.make("traffic/grid3x5", phases="some")

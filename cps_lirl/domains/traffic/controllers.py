@@ -1,8 +1,11 @@
 """Traffic-signal baselines as policies (see :mod:`cps_lirl.agents.policies` for the contract).
 
-* ``fixed-time``: SUMO runs the network's own fixed-time program, untouched (raw: nothing is
-  projected; the monitor still counts what SUMO shows against the rules).
-* ``actuated``: SUMO's actuated control, the programs of ``<net>.actuated.add.xml``.
+* ``fixed-time``: SUMO runs the network's own program as a static program, untouched (raw: nothing is
+  projected; the monitor still counts what SUMO shows against the rules); a program of another type
+  (``actuated``, ...) runs as a static copy with its phase durations.
+* ``actuated``: SUMO's actuated control, the programs of ``<net>.actuated.add.xml``, else programs built from
+  the net's own phases (green phases between the minimum and maximum green;
+  :func:`~cps_lirl.domains.traffic.sumocfg.actuated_programs_xml`).
 * ``max-pressure``: at each decision the phase with the largest pressure (sum over its green
   links of vehicles on the incoming lane minus vehicles on the outgoing lane), held for the
   minimum green and then re-decided (keeping the phase is an extension), as in Varaiya's
@@ -25,7 +28,7 @@ from cps_lirl.projection.projector import Preference
 
 
 class FixedTimePolicy(Policy):
-    """SUMO's fixed-time program (the network's default program), no override."""
+    """SUMO's fixed-time program (the network's default program, run static), no override."""
 
     env_options = {"signals": "fixed-time"}
 
@@ -34,7 +37,7 @@ class FixedTimePolicy(Policy):
 
 
 class ActuatedPolicy(FixedTimePolicy):
-    """SUMO's actuated control (programs from ``<net>.actuated.add.xml``)."""
+    """SUMO's actuated control (programs from ``<net>.actuated.add.xml``, else built from the net's phases)."""
 
     env_options = {"signals": "actuated"}
 

@@ -141,8 +141,6 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
-        if phases not in ("all", "program"):
-            raise ConfigError("env", "phases", f"is {phases!r}", ("all", "program"))
         if net is None or routes is None:
             raise ConfigError("env", "net" if net is None else "routes", "is missing",
                               "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml, or --sumocfg X)")
@@ -175,8 +173,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.additional, self.generated, self._programs = progs.additional, progs.generated, progs.programs
         if progs.note:
             log.info(progs.note)
-        self.tables = [PhaseTable(it, self.rules) if phases == "all" else PhaseTable(it, self.rules, phases=phases)
-                       for it in self.network.intersections]
+        self.tables = [PhaseTable(it, self.rules, phases=phases) for it in self.network.intersections]
         self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
         self.possible_agents = list(self.network.tls_ids)
@@ -687,7 +684,8 @@ def make_traffic(net: str | Path | None = None, routes: str | Path | list | None
     ``central=True`` gives the single-agent Gymnasium view.
     """
     if sumocfg is not None:
-        net, routes, options = apply_sumocfg(sumocfg, net, routes, options)
+        cfg = sumocfg if str(sumocfg).startswith("resco:") else _resolve(sumocfg)
+        net, routes, options = apply_sumocfg(cfg, net, routes, options)
     opts = dict(net=_resolve(net), routes=[_resolve(r) for r in file_list(routes)] or None,
                 additional=_resolve(additional), **options)
     if options.get("additional_files") is not None:
