@@ -225,9 +225,9 @@ SCENARIOS.register("platform/platform", "cps_lirl.domains.platform.env:PlatformE
                    options="cps_lirl.domains.platform.options:PlatformEnvOptions",
                    description="Platform (Masson et al. 2016; gym-platform): run / hop / leap, one parameter each")
 POLICIES.register("fixed-time", "cps_lirl.domains.traffic.controllers:FixedTimePolicy", domain="traffic",
-                  description="SUMO's own fixed-time program (raw, no override)")
+                  description="SUMO's own program run static, its durations (raw, no override)")
 POLICIES.register("actuated", "cps_lirl.domains.traffic.controllers:ActuatedPolicy", domain="traffic",
-                  description="SUMO's actuated program from <net>.actuated.add.xml (raw)")
+                  description="SUMO's actuated programs from <net>.actuated.add.xml, else built from the net (raw)")
 POLICIES.register("max-pressure", "cps_lirl.domains.traffic.controllers:MaxPressurePolicy", domain="traffic",
                   options="cps_lirl.domains.traffic.options:ScorePolicyOptions",
                   description="max-pressure phase, min-green steps (projected)")
