@@ -57,6 +57,11 @@ def _headline(mean: dict[str, float]) -> str:
     return ", ".join(parts + [_fmt_metrics(mean, ("teleports", "co2_kg", "violations"))])
 
 
+#: ``--station-opt``'s help (train, evaluate)
+STATION_OPT_HELP = ("evgrid: a station file field (repeatable), e.g. transformer.kva=200, chargers[2].max_power_kw=22, "
+                    "grid.voltage_band_pu=[0.94,1.06]; checked by the station file's parser")
+
+
 #: the flag that sets each kind's options
 OPTION_FLAGS = {"scenarios": "--env-opt", "agents": "--set", "policies": "--policy-opt"}
 
@@ -90,6 +95,11 @@ def _checked_env_opts(scenario: str, opts: dict[str, Any], alpha: float | None) 
     """``--env-opt`` (and ``--alpha``) typed and checked against the scenario's options class, before anything
     is built or written."""
     opts = SCENARIOS.parse(scenario, opts)
+    if opts.get("station_opt"):  # the station file's parser, before anything is built or written
+        from cps_lirl.domains.evgrid.station import apply_station_opts, resolve_station  # lazy: the EV domain only
+
+        apply_station_opts(resolve_station(SCENARIOS.entry(scenario).kwargs.get("scenario", scenario)),
+                           opts["station_opt"])
     if alpha is not None:
         cls = SCENARIOS.options_class(scenario)
         if cls is not None and "alpha" not in cls.__dataclass_fields__:
@@ -123,6 +133,8 @@ def _env_opts(args: argparse.Namespace) -> dict[str, Any]:
         opts["begin"] = args.begin
     if getattr(args, "sumo_args", None) is not None:
         opts["sumo_args"] = args.sumo_args
+    if getattr(args, "station_opt", None):
+        opts["station_opt"] = list(opts.get("station_opt") or []) + list(args.station_opt)
     return opts
 
 
@@ -137,6 +149,24 @@ def _traffic_args(p: argparse.ArgumentParser) -> None:
                    help="SUMO's begin time (traffic; default: the sumocfg's begin, else 0)")
     p.add_argument("--sumo-args", default=None, metavar='"--opt value ..."',
                    help="further SUMO options, one quoted string (traffic), e.g. \"--time-to-teleport -1\"")
+
+
+def _ev_summary(scenario: str, env_options: dict[str, Any]) -> dict[str, Any] | None:
+    """evgrid: the station's currency and the chargers that cannot reach their rated power (None: another domain)."""
+    e = SCENARIOS.entry(scenario)
+    if e.domain != "evgrid":
+        return None
+    from cps_lirl.domains.evgrid.outcomes import station_summary  # lazy: the EV domain, for its summary only
+
+    return station_summary(e.kwargs.get("scenario", scenario), env_options.get("station_opt"))
+
+
+def _print_ev(ev: dict[str, Any] | None, mean: dict[str, float]) -> None:
+    if ev is not None:
+        from cps_lirl.domains.evgrid.outcomes import summary_lines  # lazy: the EV domain, for its summary only
+
+        for line in summary_lines(mean, ev):
+            print(f"  {line}")
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -155,9 +185,11 @@ def cmd_train(args: argparse.Namespace) -> int:
     if args.eval_episodes > 0:
         res = evaluate(str(run_dir), episodes=args.eval_episodes, export=run_dir / "export")
         s = res.summary()
+        ev = _ev_summary(args.scenario, env_options)
         print(f"evaluation over {s['n_episodes']} episodes (greedy policy): {_headline(s['mean'])}")
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
+        _print_ev(ev, s["mean"])
         print(f"exported: {', '.join(res.exported)}")
     return 0
 
@@ -176,16 +208,26 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     elif args.source not in SCENARIOS:
         from cps_lirl.experiments.run import load_run_config  # lazy: start-up (torch: +3.5 s)
 
-        env_options = _checked_env_opts(load_run_config(Path(args.source)).scenario, env_options, args.alpha)
+        cfg = load_run_config(Path(args.source))
+        env_options = _checked_env_opts(cfg.scenario, env_options, args.alpha)
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                    export=args.export, env_options=env_options, policy_options=popts)
     s = res.summary()
+    if args.policy is not None:
+        ev = _ev_summary(args.source, env_options)
+    elif args.source in SCENARIOS:
+        ev = None
+    else:
+        ev = _ev_summary(cfg.scenario, {**cfg.env_options, **env_options})
+    if ev is not None:
+        s = {**s, "station": ev}
     if args.json:
         print(json.dumps(s, indent=1))
     else:
         print(f"{s['controller']} on {s['scenario']}, {s['n_episodes']} episodes: {_headline(s['mean'])}")
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
+        _print_ev(ev, s["mean"])
         for i, ep in enumerate(s["episodes"]):  # the offline reference's result per day: status, bounds, gap
             if "offline/status" in ep:
                 print(f"  day {i}: offline plan {ep['offline/status']}, revenue {ep['offline/plan_revenue']:.4g}, "
@@ -500,6 +542,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--resume", action="store_true", help="continue the newest matching run from its last checkpoint")
     t.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     t.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
+    t.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     _traffic_args(t)
     t.add_argument("--checkpoint-every", type=int, default=10)
     t.add_argument("--select-every", type=int, default=0, metavar="N",
@@ -528,6 +571,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--time-limit", type=float, default=None, help="solver time limit [s] for planner policies")
     e.add_argument("--policy-opt", action="append", metavar="KEY=VALUE")
     e.add_argument("--env-opt", action="append", metavar="KEY=VALUE")
+    e.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
     _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
