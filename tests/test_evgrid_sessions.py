@@ -191,6 +191,11 @@ def test_csv_of_two_days_keeps_the_second_day(station, tmp_path, caplog):
     mins = _csv(tmp_path / "m.csv", [_row("a", "60", "120"), _row("b", "1500", "1600")])
     got = read_session_file(mins, station)
     assert got.labels == ["day0", "day1"] and got.days[1].arrival_min[0] == pytest.approx(60)
+    # every calendar day between the first and the last counts: an empty one is an episode without cars
+    gap = _csv(tmp_path / "g.csv", [_row("a", "2019-05-01T08:00:00", "2019-05-01T10:00:00"),
+                                    _row("b", "2019-05-03T09:00:00", "2019-05-03T11:00:00")])
+    got = read_session_file(gap, station)
+    assert got.labels == DAYS and [d.ids for d in got.days] == [["a"], [], ["b"]]
     mixed = _csv(tmp_path / "x.csv", [_row("a", "60", "120"), _row("b", "2019-05-01T08:00:00", "2019-05-01T09:00:00")])
     with pytest.raises(ConfigError, match="row 3"):
         read_session_file(mixed, station)
