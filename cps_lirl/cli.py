@@ -564,7 +564,8 @@ def build_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("evaluate", help="evaluate a run directory, or a policy on a scenario")
     e.add_argument("source", help="RUN_DIR or SCENARIO")
     e.add_argument("--policy", default=None)
-    e.add_argument("--episodes", type=int, default=5)
+    e.add_argument("--episodes", type=int, default=None,
+                   help="episodes (default 5; with a session file of several days, one per day)")
     e.add_argument("--seed", type=int, default=10_000)
     e.add_argument("--alpha", type=float, default=None)
     e.add_argument("--export", default=None, metavar="DIR", help="write the first episode's checkable record here")
