@@ -270,3 +270,18 @@ def test_generated_programs_through_sumo_have_no_violation(generated, kind, tmp_
     m = run_program(generated[kind], _routes_for(generated[kind], tmp_path), 300)
     assert m["arrived"] > 0
     assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
+
+
+def test_rules_follow_an_additional_actuated_program():
+    from cps_lirl.domains.traffic.network import with_programs  # lazy: the one test of the additional reader
+
+    net = read_network(SHIPPED[1])
+    act = with_programs(net, SHIPPED[1].with_name("spider.actuated.add.xml"))
+    it, base = act.intersections[1], net.intersections[1]
+    assert it.program_type == "actuated" and base.program_type == "static"
+    assert it.greens == base.greens and max(it.phase_max) == 50
+    t = program_timing(it)
+    tab = PhaseTable(it, SignalRules())
+    # every other green at its maxDur, with the yellows and all-reds between: what a served link may wait
+    assert tab.rules.max_red == float(t.longest_red[t.served].max()) > 120 and "max_red" in tab.notes
+    assert PhaseTable(base, SignalRules()).rules.max_red == 120

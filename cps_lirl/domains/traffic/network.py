@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import itertools
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -441,6 +441,49 @@ def _read_tls(net, tls, approach_m: float, lane_len: dict[str, float], path: Pat
         in_lanes=tuple(in_lanes), program_type=ptype, phase_min=pmin, phase_max=pmax, link_kind=tuple(kind),
         merge_yields=merge_yields,
     )
+
+
+def with_programs(network: SignalNetwork, additional: str | Path, program_id: str | None = None) -> SignalNetwork:
+    """``network`` with each light's program replaced by the one an additional file gives it.
+
+    For the rules of a run that does not use the net's default program (``signals="actuated"`` with an
+    ``.actuated.add.xml``): the program timing the rules are derived from (phases, ``minDur`` /
+    ``maxDur``, type, greens, yellow, all-red) is then the program SUMO runs.  ``program_id``: which
+    of a light's programs in the file (default: the first).  Lights the file does not name keep theirs;
+    a program whose state length does not match the light's links raises :class:`SumoInputError`.
+    """
+    path = Path(additional)
+    root = _check_xml(path, "additional", ("additional", "add"))
+    found: dict[str, ET.Element] = {}
+    for tl in root.iter("tlLogic"):
+        tid = tl.get("id")
+        if tid and tid not in found and (program_id is None or tl.get("programID") == program_id):
+            found[tid] = tl
+    out = []
+    for it in network.intersections:
+        tl = found.get(it.tls_id)
+        if tl is None:
+            out.append(it)
+            continue
+        ptype = tl.get("type", "static")
+        rows = []
+        for ph in tl.iter("phase"):
+            d, st = float(ph.get("duration", "0")), ph.get("state", "")
+            lo, hi = float(ph.get("minDur", d)), float(ph.get("maxDur", d))
+            rows.append((d, st, min(d, lo) if ptype != "static" else d, max(d, hi) if ptype != "static" else d))
+        bad = [st for _, st, _, _ in rows if len(st) != it.n_links]
+        if not rows or bad:
+            raise SumoInputError(f"additional file {path}: traffic light {it.tls_id!r} program {tl.get('programID')!r} "
+                                 f"has {'no phase' if not rows else f'a state of length {len(bad[0])}'}, expected "
+                                 f"{it.n_links} links")
+        phases = [(d, st) for d, st, _, _ in rows]
+        greens, yellow, allred = _program_timing(phases)
+        if not greens:
+            raise SumoInputError(f"additional file {path}: traffic light {it.tls_id!r} program has no green phase")
+        out.append(replace(it, program=tuple(phases), program_id=str(tl.get("programID", "")), program_type=ptype,
+                           phase_min=tuple(r[2] for r in rows), phase_max=tuple(r[3] for r in rows),
+                           greens=tuple(greens), yellow_s=yellow, allred_s=allred))
+    return replace(network, intersections=tuple(out))
 
 
 # ------------------------------------------------------------------------------------------------
