@@ -21,9 +21,15 @@ Kinds of table:
   along increasing T as in :meth:`PathDynamics.energy_curve`). Mode ``m`` of an operation is mode
   ``m`` of both its segments.
 
-The energy-optimal point costs about a second per segment, so segment modes are cached on disk
-(``$CPS_LIRL_CACHE`` or ``~/.cache/cps_lirl``), keyed by a fingerprint of the segment's physics
-(arm, poses, payload, limits, ``T_min`` and the energy at the time-optimal point).
+The energy-optimal point costs about a second per segment, so segment modes are looked up by a fingerprint
+of the segment's physics (arm, poses, payload, limits, ``T_min`` and the energy at the time-optimal point), in
+this order: the process's memo; the table shipped with the package (:data:`SHIPPED_FILE`: the ``energy`` modes
+of every segment of the shipped scenarios, about 40 KB, written by ``cps-lirl warmup --write-shipped-modes`` and
+checked against a fresh computation by ``tests/test_shipped_modes.py``); the disk
+cache (``$CPS_LIRL_CACHE`` or ``~/.cache/cps_lirl``); else computed and written to the disk cache. A found entry
+is used only if its first mode is feasible for the segment (``is_feasible(x, tol=1e-7)``). Segments are computed
+when first asked for (the env's block of an operation, the planners' tables), so a user's scenario pays for the
+segments its episodes touch, once per machine.
 """
 
 from __future__ import annotations
@@ -45,11 +51,49 @@ log = logging.getLogger(__name__)
 
 CACHE_VERSION = "modes-v1"
 KINDS = ("time", "energy", "grid")
+#: the segment modes of the shipped scenarios: ``{"version", "entries": {"<kind>-<fingerprint>": x rows}}``
+SHIPPED_FILE = Path(__file__).resolve().parent / "segment_modes.json"
 
 
 def cache_dir() -> Path:
     root = os.environ.get("CPS_LIRL_CACHE")
     return Path(root) if root else Path.home() / ".cache" / "cps_lirl"
+
+
+def shipped_entries(path: Path | None = None) -> dict[str, list[list[float]]]:
+    """The shipped table's entries (read once per process; empty when the file is missing, unreadable or of
+    another :data:`CACHE_VERSION`)."""
+    path = SHIPPED_FILE if path is None else Path(path)
+    got = _SHIPPED.get(path)
+    if got is None:
+        try:
+            data = json.loads(path.read_text())
+            got = data["entries"] if data.get("version") == CACHE_VERSION else {}
+        except (OSError, ValueError, KeyError, AttributeError):
+            got = {}
+        if not isinstance(got, dict):
+            got = {}
+        _SHIPPED[path] = got
+    return got
+
+
+_SHIPPED: dict[Path, dict[str, list[list[float]]]] = {}
+
+
+def segment_key(seg: Any, kind: str, n_modes: int = 8) -> str:
+    """``"<kind>-<fingerprint>"``: the name of a segment's modes in the shipped table and the disk cache."""
+    return f"{kind}-{_fingerprint(seg, n_modes if kind == 'grid' else 1)}"
+
+
+def _usable(X: Any, seg: Any) -> np.ndarray | None:
+    """``X`` as a float array if it is a table of the segment's decisions with a feasible first mode, else None."""
+    try:
+        X = np.asarray(X, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if X.ndim != 2 or X.shape[1] != seg.dim or not seg.is_feasible(X[0], tol=1e-7):
+        return None
+    return X
 
 
 def _fingerprint(seg: Any, n_modes: int) -> str:
@@ -80,8 +124,9 @@ def _grid(seg: Any, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
     return X, np.array([seg.energy(x) for x in X])
 
 
-def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> np.ndarray:
-    """Decisions ``(M, dim)`` of one segment for a table kind (``M = 1`` for time/energy)."""
+def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True, shipped: bool = True) -> np.ndarray:
+    """Decisions ``(M, dim)`` of one segment for a table kind (``M = 1`` for time/energy); ``use_cache=False``
+    computes them (no shipped table, no disk cache), ``shipped=False`` skips the shipped table only."""
     if kind == "time":
         return seg.time_optimal()[None, :]
     if kind not in ("energy", "grid"):
@@ -92,14 +137,16 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True)
     mem = _MEMO.get((id(seg), kind, n))
     if mem is not None and mem[0] is seg:  # the memo holds the segment, so its id is not reused
         return mem[1]
-    path = cache_dir() / "assembly-modes" / f"{kind}-{_fingerprint(seg, n)}.json"
+    key = segment_key(seg, kind, n)
+    path = cache_dir() / "assembly-modes" / f"{key}.json"
     X = None
-    if use_cache and path.is_file():
+    if use_cache and shipped:
+        got = shipped_entries().get(key)
+        X = None if got is None else _usable(got, seg)
+    if X is None and use_cache and path.is_file():
         try:
-            X = np.asarray(json.loads(path.read_text())["x"], dtype=float)
+            X = _usable(json.loads(path.read_text())["x"], seg)
         except (OSError, ValueError, KeyError):
-            X = None
-        if X is not None and (X.ndim != 2 or X.shape[1] != seg.dim or not seg.is_feasible(X[0], tol=1e-7)):
             X = None
     if X is None:
         X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes)[0]

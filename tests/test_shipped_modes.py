@@ -1,0 +1,99 @@
+"""The shipped segment modes (``cps_lirl/domains/assembly/segment_modes.json``): they cover the shipped scenarios,
+equal a fresh computation, are used without computing, and an entry that does not fit its segment is recomputed."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from cps_lirl.domains.assembly import modes
+from cps_lirl.registry import make
+from cps_lirl.warmup import SHIPPED_ASSEMBLY
+
+# the optimiser runs the same float operations; 1e-9 leaves room for another BLAS's last bits (equal here)
+RTOL = 1e-9
+
+
+def _segments(name: str) -> list:
+    spec = make(name).unwrapped.spec_logic
+    out = {}
+    for r, cell in enumerate(spec.sc.workcells):
+        for p in range(spec.K + 1):
+            for k in range(spec.K):
+                if k in cell.eligible_ops or not spec.sc.multi_arm:
+                    for seg in spec.path(r, p, k).segments:
+                        out.setdefault(modes.segment_key(seg, "energy"), seg)
+    return list(out.values())
+
+
+@pytest.fixture(scope="module")
+def j10r3():
+    return _segments("assembly/J10R3")
+
+
+@pytest.fixture(autouse=True)
+def _fresh(monkeypatch, tmp_path):
+    monkeypatch.setenv("CPS_LIRL_CACHE", str(tmp_path / "cache"))
+    modes._MEMO.clear()
+    modes._SHIPPED.clear()
+    yield
+    modes._MEMO.clear()
+    modes._SHIPPED.clear()
+
+
+def test_the_shipped_table_covers_j10r3(j10r3):
+    shipped = modes.shipped_entries()
+    assert len(j10r3) == 70
+    assert all(modes.segment_key(seg, "energy") in shipped for seg in j10r3)
+
+
+def test_shipped_modes_equal_a_fresh_computation(j10r3):
+    shipped = modes.shipped_entries()
+    for seg in (j10r3[0], j10r3[1], j10r3[-1]):  # an approach from home, a transfer, the last segment found
+        fresh = modes.segment_modes(seg, "energy", use_cache=False)
+        np.testing.assert_allclose(np.asarray(shipped[modes.segment_key(seg, "energy")]), fresh, rtol=RTOL, atol=0)
+
+
+def test_a_shipped_segment_is_not_computed(j10r3, monkeypatch, tmp_path):
+    seg = j10r3[5]
+    monkeypatch.setattr(type(seg), "energy_optimal", lambda self, *a, **k: pytest.fail("computed"))
+    X = modes.segment_modes(seg, "energy")
+    assert X.tolist() == modes.shipped_entries()[modes.segment_key(seg, "energy")]
+    assert not (tmp_path / "cache").exists()  # nothing written to the disk cache either
+
+
+def test_a_shipped_entry_that_does_not_fit_is_recomputed(j10r3, monkeypatch, tmp_path):
+    seg = j10r3[3]
+    bad = np.asarray(modes.shipped_entries()[modes.segment_key(seg, "energy")])
+    bad[0, 0] = 0.5 * seg.T_min  # faster than the segment can move
+    fake = tmp_path / "segment_modes.json"
+    fake.write_text(json.dumps({"version": modes.CACHE_VERSION, "entries": {modes.segment_key(seg, "energy"): bad.tolist()}}))
+    monkeypatch.setattr(modes, "SHIPPED_FILE", fake)
+    sentinel = seg.time_optimal()
+    monkeypatch.setattr(type(seg), "energy_optimal", lambda self, *a, **k: sentinel)
+    assert np.array_equal(modes.segment_modes(seg, "energy"), sentinel[None, :])
+    assert list((tmp_path / "cache" / "assembly-modes").glob("energy-*.json"))  # computed, then cached on disk
+    fake.write_text(json.dumps({"version": "modes-v0", "entries": {}}))  # another version: no entries
+    modes._SHIPPED.clear()
+    assert modes.shipped_entries() == {}
+
+
+@pytest.mark.slow
+def test_every_shipped_entry_equals_a_fresh_computation():
+    """Minutes: every segment of every shipped scenario is in the table and equal to its fresh computation, and the
+    J10R3 energy mode table built from the shipped entries equals the one computed without them."""
+    shipped = modes.shipped_entries()
+    seen = set()
+    for name in SHIPPED_ASSEMBLY:
+        for seg in _segments(name):
+            key = modes.segment_key(seg, "energy")
+            seen.add(key)
+            np.testing.assert_allclose(np.asarray(shipped[key]), modes.segment_modes(seg, "energy", use_cache=False),
+                                       rtol=RTOL, atol=0, err_msg=f"{name} {key}")
+    assert seen == set(shipped)
+    spec = make("assembly/J10R3").unwrapped.spec_logic
+    a, b = modes.mode_table(spec, "energy"), modes.mode_table(spec, "energy", use_cache=False)
+    for field in ("x", "duration", "energy"):
+        np.testing.assert_allclose(getattr(a, field), getattr(b, field), rtol=RTOL, atol=0)
