@@ -239,6 +239,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_warmup(args: argparse.Namespace) -> int:
+    """Compile and cache the kernels by playing a few steps of each scenario (or rewrite the shipped modes)."""
+    from cps_lirl import warmup  # lazy: start-up (the assembly domain, scipy: +1 s)
+
+    if args.write_shipped_modes:
+        print(f"wrote {warmup.write_shipped_modes()}")
+        return 0
+    done = warmup.warm_up(args.scenario or warmup.WARM_SCENARIOS, args.steps)
+    for name, n, dt in done:
+        print(f"warm-up: {name}: {n} steps in {dt:.1f} s")
+    print(f"warm-up: kernels compiled and cached in {sum(d[2] for d in done):.1f} s")
+    return 0
+
+
 def cmd_upgrade_checkpoint(args: argparse.Namespace) -> int:
     """Rewrite format-1 checkpoints in the current format; they are read without running code either way."""
     from cps_lirl.agents.checkpoint import upgrade_checkpoint  # lazy: start-up (torch: +2.6 s)
@@ -576,6 +590,14 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
     _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
+
+    wu = sub.add_parser("warmup", help="compile and cache the numba kernels once (scripts/setup.sh runs it)")
+    wu.add_argument("--scenario", action="append", default=None, metavar="NAME",
+                    help="scenario to play (repeatable; default: assembly/J10R3 and evgrid/default)")
+    wu.add_argument("--steps", type=int, default=60, help="steps per scenario (an episode may end earlier)")
+    wu.add_argument("--write-shipped-modes", action="store_true",
+                    help="maintainers: recompute the shipped assembly segment modes instead (minutes)")
+    wu.set_defaults(func=cmd_warmup)
 
     u = sub.add_parser("upgrade-checkpoint", help="rewrite checkpoints of an older cps-lirl in the current format")
     u.add_argument("paths", nargs="+", metavar="FILE_OR_RUN_DIR", help="a .pt file, or a run directory (all its .pt files)")

@@ -10,4 +10,7 @@ python3 -m venv "$venv"
 "$venv/bin/python" -m pip install --quiet --upgrade pip
 "$venv/bin/python" -m pip install --quiet -c "$here/scripts/constraints.txt" torch==2.13.0
 "$venv/bin/python" -m pip install --quiet -c "$here/scripts/constraints.txt" -e "$here[all]"
+# compile the numba kernels once, into their on-disk cache (else the first run pays it: about a minute);
+# the shipped scenarios' trajectory modes ship with the package (cps_lirl/domains/assembly/segment_modes.json)
+OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" "$venv/bin/cps-lirl" warmup
 echo "cps-lirl set up in $venv"
