@@ -413,7 +413,10 @@ def test_projected_baselines_are_feasible_and_serve_cars(name):
     env = make("evgrid/default", **pol.env_options)
     m = day(env, pol, 0)
     assert m["violations"] == 0
-    assert m["success_rate"] > 0.8 and m["energy_fraction"] > 0.7
+    # started_rate is what success_rate meant before issue 20 (cars that started charging); success_rate now
+    # counts the cars that got their energy, never more
+    assert m["started_rate"] > 0.8 and m["energy_fraction"] > 0.7
+    assert m["success_rate"] <= m["started_rate"]
 
 
 def test_greedy_points_are_their_own_projection():
