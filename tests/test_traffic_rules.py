@@ -250,11 +250,13 @@ def run_program(net: Path, routes: Path, horizon: int) -> dict[str, float]:
         env.close()
 
 
-FAST_MAPS = ("grid4x4", "arterial4x4", "cologne1", "cologne3", "ingolstadt1", "ingolstadt7")
+#: the env records a program-driven state one second late (read before the step that applies the switch), so SUMO's
+#: first phase shows its duration + 1 s: cologne8's light 32319828 opens with its 78 s green, its max_green
+LAG = "env records program-driven states 1 s late: the first phase runs duration + 1 s in the record"
 
 
-@pytest.mark.parametrize("name", [*FAST_MAPS, *(pytest.param(m, marks=pytest.mark.slow)
-                                                for m in RESCO_MAPS if m not in FAST_MAPS)])
+@pytest.mark.parametrize("name", [pytest.param(m, marks=pytest.mark.xfail(strict=True, reason=LAG))
+                                  if m == "cologne8" else m for m in RESCO_MAPS])
 def test_resco_fixed_time_through_sumo_has_no_violation(name):
     net = resco_net(name)
     routes = sorted(net.parent.glob("*.rou.xml"))[0]
@@ -262,9 +264,7 @@ def test_resco_fixed_time_through_sumo_has_no_violation(name):
     assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
 
 
-@pytest.mark.xfail(strict=True, reason="env records a program-driven state one second late (read before the step "
-                   "that applies it), so SUMO's first phase shows duration + 1 s: the 82 s greens of the generated "
-                   "fringe lights count as max_green (one per light); the replay test above passes")
+@pytest.mark.xfail(strict=True, reason=LAG + " (the generated fringe lights' 82 s greens); the replay passes")
 @pytest.mark.parametrize("kind", ["crossings", "actuated"])
 def test_generated_programs_through_sumo_have_no_violation(generated, kind, tmp_path):
     m = run_program(generated[kind], _routes_for(generated[kind], tmp_path), 300)
@@ -285,3 +285,27 @@ def test_rules_follow_an_additional_actuated_program():
     # every other green at its maxDur, with the yellows and all-reds between: what a served link may wait
     assert tab.rules.max_red == float(t.longest_red[t.served].max()) > 120 and "max_red" in tab.notes
     assert PhaseTable(base, SignalRules()).rules.max_red == 120
+
+
+def test_the_program_runs_pass_once_the_one_second_lag_is_undone(generated, tmp_path):
+    """What the xfails above blame: the same runs' records, each state moved to the second SUMO applied it, pass."""
+    pytest.importorskip("libsumo")
+    from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional
+
+    c8 = resco_net("cologne8")
+    for net, routes in ((c8, sorted(c8.parent.glob("*.rou.xml"))[0]),
+                        (generated["crossings"], _routes_for(generated["crossings"], tmp_path))):
+        env = make_traffic(net, routes, horizon=300, signals="fixed-time")
+        try:
+            env.reset(seed=0)
+            while env.agents:
+                env.step({})
+            assert env.monitor.counts["max_green"] >= 1  # as recorded
+            log = [states for _, states in env.signal_log]
+            mon = SignalMonitor(env.tables, env.rules)
+            for t, states in enumerate(log[1:]):  # record[t + 1] is what ran during [t, t + 1)
+                mon.observe(t, states)
+                mon.check_running(t + 1)
+            assert mon.total() == 0, (net.name, mon.counts)
+        finally:
+            env.close()
