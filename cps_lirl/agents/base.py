@@ -31,6 +31,8 @@ class ReplayBatch(NamedTuple):
     done: torch.Tensor
     executed: torch.Tensor
     index: np.ndarray
+    mc_return: torch.Tensor  # the discounted return to the episode's end (0 where not known yet)
+    has_return: torch.Tensor  # 1.0 where ``mc_return`` is known (its episode has terminated), else 0.0
 
 
 def mlp(sizes: list[int], act: type[nn.Module] = nn.ReLU, out_act: type[nn.Module] | None = None) -> nn.Sequential:
@@ -88,7 +90,13 @@ def init_output_layer(net: nn.Sequential, scale: float) -> None:
 
 
 class ReplayBuffer:
-    """Fixed-size FIFO replay buffer over flat observations and latents (saved with checkpoints)."""
+    """Fixed-size FIFO replay buffer over flat observations and latents (saved with checkpoints).
+
+    Each row can also hold the discounted Monte-Carlo return from it to its episode's end
+    (:meth:`set_returns`, once the episode has terminated): ``G_t = r_t + gamma G_{t+1}``, ``G`` of the last
+    step its reward. A row overwritten by :meth:`add` loses its return. The returns are saved only when some
+    row has one, so a checkpoint written without them still loads.
+    """
 
     def __init__(self, obs_dim: int, act_dim: int, size: int) -> None:
         self.size = int(size)
@@ -98,32 +106,46 @@ class ReplayBuffer:
         self.executed = np.zeros((self.size, act_dim), np.float32)
         self.reward = np.zeros(self.size, np.float32)
         self.done = np.zeros(self.size, np.float32)
+        self.ret = np.zeros(self.size, np.float32)
+        self.has_ret = np.zeros(self.size, np.float32)
         self.ptr = 0
         self.full = False
 
     def __len__(self) -> int:
         return self.size if self.full else self.ptr
 
-    def add(self, t: Transition) -> None:
+    def add(self, t: Transition) -> int:
+        """Store ``t``; returns its row."""
         i = self.ptr
         self.obs[i], self.next_obs[i], self.latent[i] = t.obs, t.next_obs, t.latent
         self.executed[i] = t.latent if t.executed is None else t.executed
         self.reward[i] = t.reward
         self.done[i] = float(t.terminated)  # truncation bootstraps
+        self.ret[i], self.has_ret[i] = 0.0, 0.0
         self.ptr = (i + 1) % self.size
         self.full = self.full or self.ptr == 0
+        return i
+
+    def set_returns(self, rows: list[int], gamma: float) -> None:
+        """Rows of one terminated episode, in order: each gets its discounted return to the episode's end."""
+        g = 0.0
+        for i in reversed(rows):
+            g = float(self.reward[i]) + gamma * g
+            self.ret[i], self.has_ret[i] = g, 1.0
 
     def sample(self, n: int, rng: np.random.Generator, device: torch.device) -> ReplayBatch:
         idx = rng.integers(0, len(self), size=n)
         f = lambda a: torch.as_tensor(a[idx], device=device)  # noqa: E731
         return ReplayBatch(f(self.obs), f(self.latent), f(self.reward), f(self.next_obs), f(self.done),
-                           f(self.executed), idx)
+                           f(self.executed), idx, f(self.ret), f(self.has_ret))
+
+    ROWS = ("obs", "next_obs", "latent", "executed", "reward", "done")
 
     def state(self) -> dict[str, Any]:
         """The filled rows as tensors (copies), plus the write pointer: data a checkpoint can hold."""
         n = len(self)
-        rows = {k: torch.from_numpy(getattr(self, k)[:n].copy())
-                for k in ("obs", "next_obs", "latent", "executed", "reward", "done")}
+        keys = self.ROWS + (("ret", "has_ret") if self.has_ret[:n].any() else ())
+        rows = {k: torch.from_numpy(getattr(self, k)[:n].copy()) for k in keys}
         return {**rows, "ptr": self.ptr, "full": self.full}
 
     def load(self, st: dict[str, Any]) -> None:
@@ -131,8 +153,11 @@ class ReplayBuffer:
         ptr, full = int(st["ptr"]), bool(st["full"])
         if n > self.size or not 0 <= ptr < self.size or n != (self.size if full else ptr):
             raise ValueError(f"replay buffer of {n} rows, ptr {ptr}, full {full} does not fit a buffer of {self.size}")
-        for k in ("obs", "next_obs", "latent", "executed", "reward", "done"):
+        for k in self.ROWS:
             getattr(self, k)[:n] = as_numpy(st[k])
+        self.ret[:], self.has_ret[:] = 0.0, 0.0
+        if "ret" in st:
+            self.ret[:n], self.has_ret[:n] = as_numpy(st["ret"]), as_numpy(st["has_ret"])
         self.ptr, self.full = ptr, full
 
 

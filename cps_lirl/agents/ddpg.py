@@ -7,7 +7,9 @@ result clipped to the box before the env projects it. The critic learns ``Q(s, z
 latent coordinates (``critic_input="projected"``); in the second case the actor's gradient passes
 through the differentiable projection of the continuous part
 (:func:`cps_lirl.projection.torch_layer.project_torch`) when the env reports the blocks, and
-straight through for the discrete weights.
+straight through for the discrete weights. The critic's target is the one-step
+``y = r + gamma (1 - d) Q'(s', mu'(s'))``, or, with ``mc_mix = beta > 0``, ``(1 - beta) y + beta G`` where the
+transition's episode has terminated (``G``: its discounted return to the episode's end, kept in the replay buffer).
 
 Defaults from the LIRL paper: actor 128-64, critic 64 (state) + 64 (action) -> 32, learning rates
 5e-4 / 1e-3, gamma 0.98, batch 128, tau 0.005, updates start after 500 transitions.
@@ -24,7 +26,7 @@ from torch import nn
 
 from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
-from cps_lirl.agents.checkpoint import as_numpy
+from cps_lirl.agents.checkpoint import _key_in, _key_out, as_numpy
 from cps_lirl.errors import ConfigError
 from cps_lirl.options import option
 
@@ -87,6 +89,13 @@ class DDPGConfig:
     """TD3's target policy smoothing: std of the Gaussian noise on the target action (latent units)."""
     target_noise_clip: float = option(0.5, low=0)
     """Clip of the target policy smoothing noise."""
+
+    mc_mix: float = option(0.0, low=0, high=1)
+    """Weight ``beta`` of the Monte-Carlo return in the critic's target: ``y = (1 - beta) y_TD + beta G`` with
+    ``G`` the discounted return from the transition to its episode's end, known once the episode has terminated
+    (until then, and for a truncated episode, ``y = y_TD``). ``G`` carries a late reward (the assembly
+    objective's terms on an episode's last step) back to every decision of the episode at once, where the
+    one-step target needs about one target-network time constant (``1 / tau`` updates) per decision."""
 
     actor_out_init: float = option(0.0, low=0)
     """If > 0, the actor's final layer starts in ``U(-actor_out_init, actor_out_init)`` (the DDPG paper: 3e-3),
@@ -162,6 +171,7 @@ class DDPGAgent(Agent):
         self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
         self._noise_fresh = True
         self.buffer = ReplayBuffer(obs_dim, act_dim, c.buffer_size)
+        self._open: dict[Any, list[int]] = {}  # stream -> buffer rows of its running episode (mc_mix)
         self.projection_hook = None  # set by the trainer for critic_input="projected" (see module doc)
 
     def noise_std(self) -> float:
@@ -198,8 +208,20 @@ class DDPGAgent(Agent):
             self._noise = (1 - th) * self._noise + np.sqrt(1 - (1 - th) ** 2) * self.rng.normal(0.0, 1.0, self.act_dim)
         return self._noise
 
+    def _store(self, t: Transition, stream: Any) -> None:
+        """Into the buffer (reward scaled); with ``mc_mix`` a terminated episode's rows get their returns."""
+        row = self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
+        if self.cfg.mc_mix <= 0:
+            return
+        rows = self._open.setdefault(stream, [])
+        rows.append(row)
+        if t.terminated:
+            self.buffer.set_returns(self._open.pop(stream), self.cfg.gamma)
+        elif t.truncated:  # the return beyond the cut is unknown: these rows keep the one-step target
+            del self._open[stream]
+
     def observe(self, t: Transition, stream: Any = 0) -> None:
-        self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
+        self._store(t, stream)
         self.steps += 1
         if t.terminated or t.truncated:
             self._noise_fresh = True  # temporally correlated noise restarts with the next episode
@@ -221,6 +243,8 @@ class DDPGAgent(Agent):
             if self.critic2_t is not None:
                 q_next = torch.minimum(q_next, self.critic2_t(b.next_obs, z_next))
             target = b.reward + c.gamma * (1.0 - b.done) * q_next
+            if c.mc_mix > 0:
+                target = target + c.mc_mix * b.has_return * (b.mc_return - target)
         q = self.critic(b.obs, act_in)
         loss_c = nn.functional.mse_loss(q, target)
         if self.critic2 is not None:
@@ -263,7 +287,8 @@ class DDPGAgent(Agent):
     def prefill(self, transitions: list[Transition]) -> None:
         """Into the replay buffer (rewards scaled as in :meth:`observe`); no update, no step counted."""
         for t in transitions:
-            self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
+            self._store(t, "prefill")
+        self._open.pop("prefill", None)
 
     def _nets(self) -> tuple[str, ...]:
         twin = ("critic2", "critic2_t") if self.critic2 is not None else ()
@@ -272,7 +297,10 @@ class DDPGAgent(Agent):
     def state_dict(self) -> dict[str, Any]:
         return {**{k: getattr(self, k).state_dict() for k in self._nets()}, "buffer": self.buffer.state(),
                 "n_updates": self.n_updates, "noise": torch.from_numpy(np.array(self._noise, np.float64)),
-                "noise_fresh": self._noise_fresh, "anchor": self._anchor.detach().cpu().clone()}
+                "noise_fresh": self._noise_fresh, "anchor": self._anchor.detach().cpu().clone(),
+                **({"mc_open": {"keys": [_key_out(k) for k in self._open],
+                                "rows": [torch.tensor(v, dtype=torch.int64) for v in self._open.values()]}}
+                   if self._open else {})}  # only while an episode runs (a checkpoint falls between episodes)
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
@@ -283,6 +311,8 @@ class DDPGAgent(Agent):
         self._noise_fresh = bool(st.get("noise_fresh", True))
         self._anchor = torch.as_tensor(as_numpy(st.get("anchor", np.zeros(self.act_dim)), np.float32),
                                        device=self.device)
+        mc = st.get("mc_open", {"keys": [], "rows": []})
+        self._open = {_key_in(k): [int(i) for i in as_numpy(v).tolist()] for k, v in zip(mc["keys"], mc["rows"])}
 
 
 class TD3Agent(DDPGAgent):
