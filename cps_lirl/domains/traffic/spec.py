@@ -19,8 +19,15 @@ Declared once here, read by the projector (masks, the green-time block) and by t
   120 s).  This makes the feasible set depend on the state: a phase is feasible only when, after
   it (with its transition), a schedule of program greens at minimum green still reaches every
   waiting movement before its deadline (earliest-deadline-first).  The slack of that schedule
-  bounds the green time from above.  Because the schedule's first phase is feasible at the next
-  decision by construction, the feasible set is never empty.
+  bounds the green time from above.  From a state the schedule did not produce (a movement already
+  past its deadline: a raw or foreign controller before, hostile test states, a program greens
+  cycle longer than ``max_red``) no phase may pass; the mask then holds only
+  :meth:`TrafficSpec.fallback` (keep the current green, else the program's next green, else
+  all-red), so the feasible set is never empty, and the checker counts what that phase breaks.
+
+Per light the rules are the declared ones where the network's own program keeps them and the
+program's where it does not (:func:`intersection_rules`, ``SignalRules.derive``; the conflict rule
+is the network's, :mod:`cps_lirl.domains.traffic.network`); :func:`rules_report` lists them.
 
 Decision state: :class:`SignalState` (one intersection at a decision point).  Discrete candidates:
 one pair (phase index, resource 0) per candidate phase; one continuous block: the green time
