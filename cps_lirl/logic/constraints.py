@@ -26,7 +26,88 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl._jit import njit
 from cps_lirl.logic.spec import DiscreteConstraint, HybridAction
+
+
+# ------------------------------------------------------------------------------------------------
+# compiled counts (and the precedence mask): each equals its constraint's numpy definition (``violations_reference``,
+# ``mask_reference``, kept beside it; ``tests/test_logic_kernels.py``). A projected step calls every mask and every
+# count once, and each numpy call costs about a microsecond, more than its arithmetic; the masks of one or two
+# numpy calls stay numpy (a compiled call costs about as much to dispatch)
+# ------------------------------------------------------------------------------------------------
+@njit
+def _capacity_count(load: np.ndarray, capacity: np.ndarray, res: np.ndarray) -> int:
+    n_res = capacity.shape[0]
+    after = np.zeros(n_res, dtype=np.int64)
+    bad = 0
+    for i in range(res.shape[0]):
+        if res[i] < 0 or res[i] >= n_res:
+            bad += 1
+        else:
+            after[res[i]] += 1
+    for r in range(n_res):
+        over = load[r] + after[r] - capacity[r]
+        if over > 0:
+            bad += over
+    return bad
+
+
+@njit
+def _precedence_mask(pred: np.ndarray, finished: np.ndarray, started: np.ndarray, tasks: np.ndarray) -> np.ndarray:
+    out = np.empty(tasks.shape[0], dtype=np.bool_)
+    for i in range(tasks.shape[0]):
+        p = pred[tasks[i]]
+        out[i] = (p < 0 or finished[p]) and not started[tasks[i]]
+    return out
+
+
+@njit
+def _precedence_count(pred: np.ndarray, finished: np.ndarray, started: np.ndarray, tasks: np.ndarray) -> int:
+    n = pred.shape[0]
+    count = 0
+    for i in range(tasks.shape[0]):
+        t = tasks[i]
+        if t < 0 or t >= n:
+            count += 1
+            continue
+        p = pred[t]
+        if not (p < 0 or finished[p]):
+            count += 1
+        if started[t]:
+            count += 1
+        for e in range(i):  # the same task assigned twice: every repeat after its first counts once
+            if tasks[e] == t:
+                count += 1
+                break
+    return count
+
+
+@njit
+def _eligibility_count(eligible: np.ndarray, task_type: np.ndarray, t: np.ndarray, r: np.ndarray) -> int:
+    n_t, n_r = task_type.shape[0], eligible.shape[1]
+    count = 0
+    for i in range(t.shape[0]):
+        if t[i] < 0 or t[i] >= n_t or r[i] < 0 or r[i] >= n_r:
+            count += 1
+        elif eligible[task_type[t[i]], r[i]] == 0:
+            count += 1
+    return count
+
+
+@njit
+def _availability_count(available: np.ndarray, r: np.ndarray) -> int:
+    n_r = available.shape[0]
+    count = 0
+    for i in range(r.shape[0]):
+        if r[i] < 0 or r[i] >= n_r or available[r[i]] == 0:
+            count += 1
+    return count
+
+
+def _arr(a):
+    """``a`` as an array (as is when it already is one: the kernels take the state's arrays without a copy)."""
+    return a if type(a) is np.ndarray else np.asarray(a)
 
 
 class Capacity(DiscreteConstraint):
@@ -38,6 +119,9 @@ class Capacity(DiscreteConstraint):
         return np.asarray(state.load)[resources] < np.asarray(state.capacity)[resources]
 
     def violations(self, state: Any, action: HybridAction) -> int:
+        return int(_capacity_count(_arr(state.load), _arr(state.capacity), action.pairs[:, 1]))
+
+    def violations_reference(self, state: Any, action: HybridAction) -> int:
         n_res = len(state.capacity)
         res = action.pairs[:, 1]
         bad_idx = int(np.sum((res < 0) | (res >= n_res)))
@@ -52,12 +136,18 @@ class Precedence(DiscreteConstraint):
     name = "precedence"
 
     def mask(self, state: Any, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
+        return _precedence_mask(_arr(state.pred), _arr(state.finished), _arr(state.started), _arr(tasks))
+
+    def violations(self, state: Any, action: HybridAction) -> int:
+        return int(_precedence_count(_arr(state.pred), _arr(state.finished), _arr(state.started), action.pairs[:, 0]))
+
+    def mask_reference(self, state: Any, tasks: np.ndarray, resources: np.ndarray) -> np.ndarray:
         pred = np.asarray(state.pred)[tasks]
         finished = np.asarray(state.finished)
         pred_done = np.where(pred < 0, True, finished[np.maximum(pred, 0)])
         return pred_done & ~np.asarray(state.started)[tasks]
 
-    def violations(self, state: Any, action: HybridAction) -> int:
+    def violations_reference(self, state: Any, action: HybridAction) -> int:
         n = len(state.pred)
         tasks = action.pairs[:, 0]
         valid = (tasks >= 0) & (tasks < n)
@@ -81,6 +171,10 @@ class Eligibility(DiscreteConstraint):
         return np.asarray(state.eligible)[np.asarray(state.task_type)[tasks], resources]
 
     def violations(self, state: Any, action: HybridAction) -> int:
+        p = action.pairs
+        return int(_eligibility_count(_arr(state.eligible), _arr(state.task_type), p[:, 0], p[:, 1]))
+
+    def violations_reference(self, state: Any, action: HybridAction) -> int:
         n_t, n_r = len(state.task_type), np.asarray(state.eligible).shape[1]
         t, r = action.pairs[:, 0], action.pairs[:, 1]
         valid = (t >= 0) & (t < n_t) & (r >= 0) & (r < n_r)
@@ -97,6 +191,9 @@ class Availability(DiscreteConstraint):
         return np.asarray(state.available)[resources]
 
     def violations(self, state: Any, action: HybridAction) -> int:
+        return int(_availability_count(_arr(state.available), action.pairs[:, 1]))
+
+    def violations_reference(self, state: Any, action: HybridAction) -> int:
         n_r = len(state.available)
         r = action.pairs[:, 1]
         valid = (r >= 0) & (r < n_r)

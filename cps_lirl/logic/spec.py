@@ -54,6 +54,15 @@ class SlotTable(Mapping):
         if not (r[1:] > r[:-1]).all() and np.unique(r).shape[0] != r.shape[0]:  # increasing ids are distinct
             raise ValueError("SlotTable: resources must be distinct")
 
+    @classmethod
+    def from_kernel(cls, resources: np.ndarray, counts: np.ndarray) -> "SlotTable":
+        """A table from a compiled builder's arrays, without the constructor's conversions and checks (a spec
+        builds one every step): the builder guarantees ``resources`` and ``counts`` 1-D int64 of one length,
+        ``resources`` distinct."""
+        t = object.__new__(cls)
+        t.resources, t.counts = resources, counts
+        return t
+
     def __getitem__(self, r: int) -> int:
         hit = np.flatnonzero(self.resources == r)
         if hit.size == 0:
@@ -97,6 +106,18 @@ class Candidates:
         self.features = feats.reshape(len(self.tasks), feats.shape[-1] if feats.ndim == 2 else -1)
         if len(self.resources) != len(self.tasks):
             raise ValueError("Candidates: tasks and resources must have the same length")
+
+    @classmethod
+    def from_kernel(cls, tasks: np.ndarray, resources: np.ndarray, features: np.ndarray, slots: Mapping[int, int],
+                    allow_unassigned: bool = False) -> "Candidates":
+        """Candidates from a compiled builder's arrays, without the constructor's conversions (a spec builds them
+        every step): the builder guarantees ``tasks`` and ``resources`` 1-D int64 of one length and ``features``
+        2-D float64 with a row per pair."""
+        c = object.__new__(cls)
+        d = c.__dict__
+        d["tasks"], d["resources"], d["features"], d["slots"] = tasks, resources, features, slots
+        d["allow_unassigned"] = allow_unassigned
+        return c
 
     def __len__(self) -> int:
         return len(self.tasks)
@@ -201,7 +222,11 @@ class Block:
         n, off = self.lb.shape[0], self.latent_offset
         if z_c.shape[0] < off + n:
             raise ValueError(f"block needs {n} continuous latent entries from {off}, latent has {z_c.shape[0]}")
-        return self.decode_lo + 0.5 * (z_c[off:off + n] + 1.0) * (self.decode_hi - self.decode_lo)
+        lo, hi = self.decode_lo, self.decode_hi
+        if (type(z_c) is np.ndarray and z_c.dtype == np.float64 and z_c.ndim == 1 and type(lo) is np.ndarray
+                and type(hi) is np.ndarray and lo.dtype == hi.dtype == np.float64 and lo.shape == hi.shape == (n,)):
+            return _affine_decode(z_c, off, lo, hi)  # compiled: a block is decoded every step
+        return lo + 0.5 * (z_c[off:off + n] + 1.0) * (hi - lo)
 
     def residual(self, x: np.ndarray) -> float:
         """Largest violation of any row or bound at ``x`` (0 when feasible).
@@ -214,6 +239,17 @@ class Block:
         if x.shape[0] != self.lb.shape[0]:
             raise ValueError(f"Block.residual: x has {x.shape[0]} entries, the block has {self.lb.shape[0]}")
         return float(_residual(self.A, self.b, self.lb, self.ub, x))
+
+
+@njit
+def _affine_decode(z_c: np.ndarray, off: int, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """:meth:`Block.decode`'s affine rescale ``lo + 0.5 (z_c[off:off + n] + 1) (hi - lo)``, element by element as
+    numpy evaluates it (the same numbers, one call instead of five)."""
+    n = lo.shape[0]
+    v = np.empty(n)
+    for j in range(n):
+        v[j] = lo[j] + 0.5 * (z_c[off + j] + 1.0) * (hi[j] - lo[j])
+    return v
 
 
 @njit
@@ -361,13 +397,22 @@ class HybridSpec(abc.ABC):
         return [DecodedBlock(b, b.decode(z_c)) for b in self.blocks(state, pairs)]
 
     def feasible_mask(self, state: Any, cands: Candidates) -> np.ndarray:
-        """AND of every discrete constraint's mask."""
-        ok = np.ones(len(cands), dtype=bool)
+        """AND of every discrete constraint's mask (the constraints after the first that leaves none feasible are not
+        asked)."""
+        ok = None
+        if len(cands) == 0:
+            return np.ones(0, dtype=bool)
         for c in self.discrete:
-            if not ok.any():
+            m = c.mask(state, cands.tasks, cands.resources)
+            if not (type(m) is np.ndarray and m.dtype == np.bool_):
+                m = np.asarray(m, dtype=bool)
+            if ok is None:
+                ok = m.copy()  # a mask may be an array the constraint keeps
+            else:
+                np.logical_and(ok, m, out=ok)
+            if not np.count_nonzero(ok):  # (a quarter of ndarray.any's cost)
                 break
-            ok &= np.asarray(c.mask(state, cands.tasks, cands.resources), dtype=bool)
-        return ok
+        return np.ones(len(cands), dtype=bool) if ok is None else ok
 
 
 class Checker:
@@ -394,8 +439,49 @@ class Checker:
         return sum(self.violations(state, action).values())
 
 
+@njit
+def _row_count(A: np.ndarray, b: np.ndarray, lb: np.ndarray, ub: np.ndarray, x: np.ndarray, tol: float) -> int:
+    """One block's term of :func:`block_row_violations_reference`, compiled: 1 when ``x`` has a non-finite entry,
+    else the bounds ``x < lb - tol``, ``x > ub + tol`` and rows ``A x > b + tol`` it breaks (each row summed left
+    to right)."""
+    n = x.shape[0]
+    for j in range(n):
+        if not np.isfinite(x[j]):
+            return 1
+    count = 0
+    for j in range(n):
+        if x[j] < lb[j] - tol:
+            count += 1
+    for j in range(n):
+        if x[j] > ub[j] + tol:
+            count += 1
+    for i in range(A.shape[0]):
+        s = 0.0
+        for j in range(n):
+            s += A[i, j] * x[j]
+        if s > b[i] + tol:
+            count += 1
+    return count
+
+
 def block_row_violations(blocks: Sequence[Block], xs: Sequence[np.ndarray], tol: float = CHECK_TOL) -> int:
-    """Count violated rows and bounds of declared blocks at executed points (checker helper)."""
+    """Count violated rows and bounds of declared blocks at executed points (checker helper): per block 1 when
+    ``x`` has the wrong shape or a non-finite entry, else each violated bound and row (a compiled count per block,
+    :func:`_row_count`; equal to :func:`block_row_violations_reference` but where a row lands within rounding of
+    ``b + tol``)."""
+    count = 0
+    for blk, x in zip(blocks, xs):
+        if not (type(x) is np.ndarray and x.dtype == np.float64):
+            x = np.asarray(x, dtype=np.float64)
+        if x.shape != blk.lb.shape:
+            count += 1
+            continue
+        count += _row_count(blk.A, blk.b, blk.lb, blk.ub, x, tol)
+    return count
+
+
+def block_row_violations_reference(blocks: Sequence[Block], xs: Sequence[np.ndarray], tol: float = CHECK_TOL) -> int:
+    """:func:`block_row_violations` in numpy (its definition, kept for the equality test)."""
     count = 0
     for blk, x in zip(blocks, xs):
         x = np.asarray(x, dtype=np.float64)

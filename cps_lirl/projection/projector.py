@@ -81,6 +81,17 @@ def decode_block(block: Block, z_c: np.ndarray) -> np.ndarray:
     return block.decode(z_c)
 
 
+@njit
+def _encode_into(out: np.ndarray, offset: int, x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+    """``out[offset:offset + n] = clip(encode_block(x), -1, 1)`` element by element, as numpy evaluates it."""
+    for j in range(lo.shape[0]):
+        span = hi[j] - lo[j]
+        if not abs(span) > 1e-12:
+            span = 1.0
+        e = 2.0 * (x[j] - lo[j]) / span - 1.0
+        out[offset + j] = min(max(e, -1.0), 1.0)
+
+
 def encode_block(block: Block, x: np.ndarray) -> np.ndarray:
     """Inverse of the affine decode: a block point back into latent coordinates."""
     span = block.decode_hi - block.decode_lo  # may be negative (a decode box may run high to low)
@@ -218,7 +229,10 @@ class Projector:
                 if b.decoder is not None or b.latent_offset in written:
                     continue
                 off = spec.n_features + b.latent_offset
-                executed[off:off + b.n] = np.clip(encode_block(b, q.x), -1.0, 1.0)
+                if off + b.n <= executed.shape[0] and q.x.shape[0] == b.n:
+                    _encode_into(executed, off, q.x, b.decode_lo, b.decode_hi)
+                else:  # a slice past the latent's end is cut as numpy cuts it
+                    executed[off:off + b.n] = np.clip(encode_block(b, q.x), -1.0, 1.0)
                 written.add(b.latent_offset)
         return ProjectionResult(action, chosen, status, qps, residual, time.perf_counter() - t0,
                                 len(cands), n_feasible, executed)
