@@ -132,6 +132,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from cps_lirl.domains.assembly.kernels import observation_buffer
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
 from cps_lirl.domains.assembly.normalise import ensure_normalisation
 from cps_lirl.domains.assembly.records import EpisodeTotals, OperationRecord
@@ -288,27 +289,28 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         return self.state
 
     def _obs(self) -> dict[str, np.ndarray]:
+        """The observation (one compiled call, :func:`~cps_lirl.domains.assembly.kernels.observation_buffer`, its
+        parts views of one buffer; equal to its numpy definition
+        :func:`~cps_lirl.domains.assembly.kernels.observation_reference`)."""
         s = self.state
-        ts = self.spec_logic.t_scale
-        job_busy = np.clip((s.job_ready - s.now) / ts, 0.0, 10.0)
-        return {
-            "job_progress": (np.minimum(s.job_next, self.K) / self.K).astype(np.float32),
-            "job_busy": job_busy.astype(np.float32),
-            "cell_busy": np.clip((s.free_at - s.now) / ts, 0.0, 10.0).astype(np.float32),
-            "cell_pose": (s.pose / self.K).astype(np.float32),
-            "cell_available": s.available.astype(np.float32),
-            "progress": np.array([s.started.mean()], dtype=np.float32),
-        }
+        J, R = self.J, self.R
+        buf = observation_buffer(s.job_next, self.K, s.job_ready, float(s.now), self.spec_logic.t_scale, s.free_at,
+                                 s.pose, s.available, s.started)
+        o = 2 * J
+        return {"job_progress": buf[:J], "job_busy": buf[J:o], "cell_busy": buf[o:o + R],
+                "cell_pose": buf[o + R:o + 2 * R], "cell_available": buf[o + 2 * R:o + 3 * R],
+                "progress": buf[o + 3 * R:]}
 
     def _has_decision(self) -> bool:
         """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""
         s = self.state
-        if not np.any(s.available & (s.load < s.capacity)):  # no workcell could take a task (capacity, availability)
+        if not np.count_nonzero(s.available & (s.load < s.capacity)):  # no workcell could take a task (capacity,
+            # availability); count_nonzero: a quarter of ndarray.any's cost, and this runs at every event
             return False
         cands = self.spec_logic.candidates(s)
         feas = self.spec_logic.feasible_mask(s, cands)
         self._cands = (cands, feas)
-        return bool(feas.any())
+        return np.count_nonzero(feas) > 0
 
     def _advance(self, wait: bool = False) -> float:
         """Run events until a decision point or the end; returns holding energy accrued [J].
@@ -317,25 +319,35 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         """
         s = self.state
         hold = 0.0
-        while not s.finished.all():
+        n_tasks = s.finished.shape[0]
+        while np.count_nonzero(s.finished) < n_tasks:  # not every task has finished
             if not wait and self._has_decision():
                 break
             wait = False
             busy = s.running >= 0
             down = ~s.available
-            if not busy.any() and not down.any():
+            any_busy, any_down = np.count_nonzero(busy) > 0, np.count_nonzero(down) > 0
+            if not any_busy and not any_down:
                 raise RuntimeError("assembly deadlock: no running operation and no feasible decision "
                                    "(is every operation eligible on an available workcell?)")
-            t_next = float(np.min(np.r_[s.free_at[busy], self._fail_at[busy], self._repair_until[down]]))
+            # the next event: the earliest end, breakdown or repair (min of the parts' minima: the same number)
+            t_next = np.inf
+            if any_busy:
+                t_next = min(s.free_at[busy].min(), self._fail_at[busy].min())
+            if any_down:
+                t_next = min(t_next, self._repair_until[down].min())
+            t_next = float(t_next)
             hold += self._hold(t_next)
             s.now = t_next
-            for r in np.flatnonzero(busy & (self._fail_at <= t_next)):
-                self._interrupt(int(r))
-            busy = s.running >= 0
-            for r in np.flatnonzero(down & (self._repair_until <= t_next)):
-                s.available[r] = True
-                s.idle_since[r] = t_next
-                self._repair_until[r] = np.inf
+            if self.breakdown_p > 0:  # no breakdown is ever scheduled otherwise
+                for r in np.flatnonzero(busy & (self._fail_at <= t_next)):
+                    self._interrupt(int(r))
+                busy = s.running >= 0
+            if any_down:
+                for r in np.flatnonzero(down & (self._repair_until <= t_next)):
+                    s.available[r] = True
+                    s.idle_since[r] = t_next
+                    self._repair_until[r] = np.inf
             done = busy & (s.free_at <= t_next)
             for r in np.flatnonzero(done):
                 task = s.running[r]

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.domains.assembly.kernels import candidate_arrays
 from cps_lirl.domains.assembly.modes import segment_modes  # the disk-cached optima
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion, _arm, _motor_items, _path
 from cps_lirl.domains.assembly.scenario import AssemblyScenario
@@ -19,6 +20,7 @@ from cps_lirl.logic.spec import (
     ContinuousConstraint,
     HybridAction,
     HybridSpec,
+    SlotTable,
     block_row_violations,
 )
 
@@ -131,6 +133,7 @@ class AssemblySpec(HybridSpec):
         # features 2 and 3 of every (workcell, pose, op), read by candidates() at each decision point
         self._feat_time = -np.nan_to_num(self.t_min) / self.t_scale
         self._feat_energy = -np.nan_to_num(self.e_fast) / self.e_scale
+        self._resource_ids = np.arange(R, dtype=np.int64)
         if not scenario.multi_arm:
             self.hold_w = np.array([[self.path(r, p, 0).arm.holding_power(self.pose_q(r, p), 0.0)
                                      for p in range(K + 1)] for r in range(R)])
@@ -174,6 +177,16 @@ class AssemblySpec(HybridSpec):
 
     # -- discrete universe -----------------------------------------------------------------------
     def candidates(self, state: AssemblyState) -> Candidates:
+        """Each unfinished job's next operation on every workcell with a free slot, with its features (one compiled
+        call, :func:`~cps_lirl.domains.assembly.kernels.candidate_arrays`; equal to :meth:`candidates_reference`)."""
+        tasks, res, feats, slots = candidate_arrays(
+            state.job_next, self.K, state.load, state.capacity, state.pose, self._feat_time, self._feat_energy,
+            float(state.now), state.job_ready, state.idle_since, 5 * self.t_scale)
+        idle_ok = self.allow_idle and bool(np.any(state.running >= 0))
+        return Candidates.from_kernel(tasks, res, feats, SlotTable.from_kernel(self._resource_ids, slots), idle_ok)
+
+    def candidates_reference(self, state: AssemblyState) -> Candidates:
+        """:meth:`candidates` in numpy (its definition, kept for the equality test)."""
         K = self.K
         jobs = np.flatnonzero(state.job_next < K)
         R = len(state.load)
