@@ -76,6 +76,9 @@ Reward:
     normalisation statistics (random feasible rollouts, stored in the scenario file; for a file without
     the block computed on first use and cached by the file's hash, see
     :mod:`~cps_lirl.domains.assembly.normalise`; ``env.objective_normalisation`` says which).
+    In ``lirl`` mode, where every episode completes, the last step's constant is also reported as
+    ``info["reward_offset"]``: the same for every episode, it is left out of what learners learn from
+    (:mod:`cps_lirl.experiments.rollout`).
 
 Episode end:
     terminated when every operation has finished; truncated after ``max_steps`` (raw mode only:
@@ -438,7 +441,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
             pose = int(s.pose[r])
             path = self.spec_logic.path(r, pose, op)
             x = np.asarray(x, dtype=np.float64)
-            energy = float(path.energy(x))
+            energy = float(path.executed_energy(x))
             d = path.duration(x)
             dwell, dwell_w = 0.0, 0.0
             if self.time_noise > 0:
@@ -552,7 +555,10 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         terminated = bool(s.finished.all())
         truncated = (not terminated) and self.ep.steps >= self.max_steps
         if terminated:
-            reward += a * mc / sc_ + (1 - a) * me / se
+            offset = a * mc / sc_ + (1 - a) * me / se
+            reward += offset
+            if self.mode == "lirl":  # every projected episode completes, so every one gets it
+                info["reward_offset"] = offset
         self.ep.ret += reward
         info.update({"cost": cost, "violations": violations, "executed": executed, "makespan": c_now,
                      "energy": self.ep.energy, "decision_time": s.now})

@@ -89,6 +89,13 @@ class OperationMotion:
         xa, xt = self.split(x)
         return float(self.approach.energy(xa) + self.transfer.energy(xt))
 
+    def executed_energy(self, x: np.ndarray) -> float:
+        """:meth:`energy` of an executed motion, each segment's by its compiled kernel
+        (:meth:`~cps_lirl.domains.assembly.robot.PathDynamics.energy_compiled`: equal to rounding)."""
+        x = np.asarray(x, dtype=np.float64)
+        d = self.seg_dim
+        return float(self.approach.energy_compiled(x[:d]) + self.transfer.energy_compiled(x[d:]))
+
     def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
         xa, xt = self.split(x)
         ca, ct = self.approach.check(xa, n=n), self.transfer.check(xt, n=n)
@@ -199,6 +206,11 @@ class CellMotion:
     def energy(self, x: np.ndarray) -> float:
         p = self.energy_parts(x)
         return p["arms"] + p["wait"] + p["machine"]
+
+    def executed_energy(self, x: np.ndarray) -> float:
+        """The energy of an executed operation: :meth:`energy` itself (numpy; its parts are recorded with it, and a
+        multi-arm operation is rare enough per step that the numpy calls do not count)."""
+        return self.energy(x)
 
     def check(self, x: np.ndarray, n: int = 200) -> dict[str, float]:
         cs = [m.check(xi, n=n) for m, xi in zip(self.motions, self.per_arm(x))]

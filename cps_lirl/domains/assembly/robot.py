@@ -34,6 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import linprog, minimize, minimize_scalar
 
 from cps_lirl.domains.assembly.arm import ArmModel
+from cps_lirl._jit import njit
 from cps_lirl.domains.assembly.timescaling import TimeScaling
 
 log = logging.getLogger(__name__)
@@ -436,6 +437,14 @@ class PathDynamics:
             np.maximum(mech, 0.0, out=mech)
         return T * (np.vdot(self._w_ones, mech) + np.vdot(self._w_k, tau * tau) + self._standby)
 
+    def energy_compiled(self, x: np.ndarray) -> float:
+        """:meth:`energy` in one compiled call (:func:`~cps_lirl.domains.assembly.kernels.path_energy`, equal to
+        rounding: its sums run in another order); for executed operations, where the numpy calls cost more
+        than the arithmetic. ``x``: 1-D float64 of length ``dim``."""
+        Q = self._quad
+        return path_energy(x, Q.P_flat, Q.p_flat, self._table, self.n_grid, self.dq, Q.weights, self._k,
+                           self._standby, self._regen)
+
     def energy_batch(self, X: ArrayLike) -> FloatArray:
         """Energies [J] of many decisions, ``X`` of shape ``(N, dim)`` -> ``(N,)``."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
@@ -558,6 +567,58 @@ class PathDynamics:
         self._x_eopt = np.asarray(best[1], dtype=float)
         log.debug("energy-optimal T=%.4f s, E=%.3f J", self._x_eopt[0], best[0])
         return self._x_eopt.copy()
+
+
+@njit
+def path_energy(x: np.ndarray, P_flat: np.ndarray, p_flat: np.ndarray, table: np.ndarray, n_grid: int,
+                dq: np.ndarray, weights: np.ndarray, copper: np.ndarray, standby: float, regen: bool) -> float:
+    """Energy [J] of ``x = (T, shape)`` on one segment, :meth:`PathDynamics.energy` compiled (its definition, kept as
+    the energy every optimisation and plan uses; ``tests/test_assembly_kernels.py``) in one pass over the quadrature
+    nodes: ``T * (sum_k w_k sum_i [max(tau_ki sd_k dq_i, 0)
+    + k_i tau_ki^2] + standby)`` with ``(s, s', s'')`` at node ``k`` from ``P_flat @ shape + p_flat``,
+    ``sd = s' / T``, ``sdd = s'' / T^2``, the torques ``tau_k = a sdd + b sd^2 + c`` linearly interpolated in
+    the ``(a, b, c, da, db, dc)`` table at ``s`` (clipped to [0, 1]), and the mechanical power clipped at 0
+    unless ``regen``.
+
+    Not bit-identical: numpy sums the node powers with BLAS (``vdot``, ``einsum``, ``@``), whose order and fused
+    multiply-adds a loop cannot copy; it agrees to rounding (relative 1e-12, tested), so an executed operation's
+    energy (:meth:`~cps_lirl.domains.assembly.motion.OperationMotion.executed_energy`) differs from the numpy
+    value in its last bits."""
+    T = x[0]
+    m, nq, ns = weights.shape[0], dq.shape[0], x.shape[0] - 1
+    inv_t = 1.0 / T
+    inv_t2 = 1.0 / (T * T)
+    mech_sum = 0.0
+    cu_sum = 0.0
+    for k in range(m):
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        for j in range(ns):
+            z = x[1 + j]
+            a0 += P_flat[k, j] * z
+            a1 += P_flat[m + k, j] * z
+            a2 += P_flat[2 * m + k, j] * z
+        s = a0 + p_flat[k]
+        sd = (a1 + p_flat[m + k]) * inv_t
+        sdd = (a2 + p_flat[2 * m + k]) * inv_t2
+        u = min(max(s, 0.0), 1.0) * (n_grid - 1)
+        i0 = int(u)
+        if i0 > n_grid - 2:
+            i0 = n_grid - 2
+        w = u - i0
+        c1 = sd * sd
+        c3, c4 = sdd * w, c1 * w
+        wk = weights[k]
+        for i in range(nq):
+            tau = (sdd * table[i0, i] + c1 * table[i0, nq + i] + table[i0, 2 * nq + i]
+                   + c3 * table[i0, 3 * nq + i] + c4 * table[i0, 4 * nq + i] + w * table[i0, 5 * nq + i])
+            mech = tau * (sd * dq[i])
+            if not regen and mech < 0.0:
+                mech = 0.0
+            mech_sum += wk * mech
+            cu_sum += (wk * copper[i]) * (tau * tau)
+    return T * (mech_sum + cu_sum + standby)
 
 
 def direct_energy(arm: ArmModel, path: PathDynamics, x: ArrayLike, n: int = 2001) -> float:
