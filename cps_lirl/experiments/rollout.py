@@ -8,6 +8,12 @@ and handed over on its own: ``act(obs, agent_id, mask)``, and learners get a
 ``("reset", seed)`` / ``("step", action)`` and are sent the env's answer, so the same loop drives an env in
 this process and a :class:`~cps_lirl.experiments.subproc.RemoteEnv`. Observations are flattened by
 :class:`Flattener`, never sliced by position.
+
+A learner's transition carries the step's reward less ``info["reward_offset"]`` where the env reports one: a
+part of the reward that every episode gets (the assembly objective's centring terms on an episode's last step,
++27.7 at J10R3 against about -0.6 per decision). A constant shared by every episode changes no ranking of
+policies, but as a spike at the end it dominated the critic's targets (issue 21). The episode's return and its
+metrics keep the env's reward.
 """
 
 from __future__ import annotations
@@ -118,7 +124,7 @@ def _single_loop(env: Any, act: Any, seed: int, observe: Any):
         cost += float(info.get("cost", 0))
         n += 1
         if observe is not None:
-            observe(_transition(o, a, float(r), o2, bool(term), bool(trunc), float(info.get("cost", 0)), info, m, m2),
+            observe(_transition(o, a, _learned(r, info), o2, bool(term), bool(trunc), float(info.get("cost", 0)), info, m, m2),
                     None)
         o, m = o2, m2
         if term or trunc:
@@ -126,6 +132,11 @@ def _single_loop(env: Any, act: Any, seed: int, observe: Any):
             break
     metrics.update({"charts/episodic_return": ret, "cost/episode": cost, "charts/length": float(n)})
     return metrics
+
+
+def _learned(r: Any, info: dict[str, Any]) -> float:
+    """The reward a learner gets: the env's less its ``reward_offset`` (see the module doc)."""
+    return float(r) - float(info.get("reward_offset", 0.0))
 
 
 def _executed(info: dict[str, Any], a: Any) -> np.ndarray | None:
@@ -161,10 +172,10 @@ def _parallel_loop(env: Any, act: Any, seed: int, observe: Any):
         n += 1
         step_cost = 0.0
         for a in actions:
-            r = float(rew.get(a, 0.0))
             info = infos.get(a, {})
+            ret += float(rew.get(a, 0.0))
+            r = _learned(rew.get(a, 0.0), info)
             c = float(info.get("cost", 0))
-            ret += r
             step_cost = max(step_cost, c)  # every agent reports the whole env's count of this step
             if info.get("decision", True) or a not in pending:
                 emit(a, o[a], False, False, m[a])  # the previous decision ends where this one starts
