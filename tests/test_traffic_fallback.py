@@ -156,7 +156,36 @@ def test_projected_run_on_grid4x4_completes():
             info = next(iter(infos.values()))
         m = info["episode_metrics"]
         assert m["horizon_s"] == 300 and m["decisions"] > 0
-        assert m["violations/conflict"] == 0 and m["violations/yellow"] == 0 and m["violations/all_red"] == 0
-        assert m["violations"] == sum(m[k] for k in m if k.startswith("violations/"))
+        assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
+    finally:
+        env.close()
+
+
+@pytest.mark.slow
+def test_projected_random_on_arterial4x4_keeps_max_red():
+    """The max-red schedule's choice of program green: serving the most waiting links let a later deadline crowd out
+    an earlier one (17 max-red breaches in 1,200 s of this run, the first at 340 s); by urgency, none."""
+    pytest.importorskip("libsumo")
+    from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional
+
+    net = resco_net("arterial4x4")
+    env = make_traffic(net, net.parent / "arterial4x4_1.rou.xml", horizon=1200)
+    rng = np.random.default_rng(0)
+    spec = env.spec_logic
+    fallbacks = 0
+    try:
+        env.reset(seed=0)
+        info: dict = {}
+        while env.agents:
+            for a in env.agents:
+                if env.at_decision(a):
+                    s = env.decision_state(a)
+                    fallbacks += int(not strict_mask(spec, s, spec.candidates(s)).any())
+            acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+            _, _, _, _, infos = env.step(acts)
+            info = next(iter(infos.values()))
+        m = info["episode_metrics"]
+        assert fallbacks == 0 and m["violations"] == 0, (fallbacks, {k: v for k, v in m.items()
+                                                                     if k.startswith("violations/") and v})
     finally:
         env.close()

@@ -310,7 +310,10 @@ class TrafficSpec(HybridSpec):
 
         Phase ``p`` shows after a transition of ``sw`` s; its green ``d`` ends on the decision grid.
         Then, earliest deadline first, each waiting movement's program green follows at one
-        ``cycle_step`` per phase (decision, transition, minimum green).  The schedule's smallest
+        ``cycle_step`` per phase (decision, transition, minimum green); of the program greens that
+        serve it, the one serving the most urgent other waiting movements (lexicographically by
+        deadline; serving the most of them, as before, let a later deadline crowd out an earlier one:
+        arterial4x4 at 330 s, the random policy, 17 max-red breaches in 1,200 s).  The schedule's smallest
         slack, rounded down to the grid, is how much longer than its minimum ``p`` may stay green.
         """
         if "limits" in s._cache:
@@ -336,18 +339,23 @@ class TrafficSpec(HybridSpec):
         order = [int(j) for j in np.argsort(deadline, kind="stable")]
         dl = deadline.tolist()
         step, S = t.cycle_step, t.switch_s
+        # links as bits in urgency order (the earliest deadline highest): comparing two phases' masks as
+        # integers then prefers the phase that serves the most urgent waiting links (lexicographically)
+        n = t.n
+        weight = [0] * n
+        for rank, j in enumerate(order):
+            weight[j] = 1 << (n - 1 - rank)
+        um = [sum(weight[j] for j in np.flatnonzero(g)) for g in t.green]
+        served_u = sum(weight[j] for j in np.flatnonzero(t.served))
         slack = np.full(k, np.inf)
         for p in range(k):
-            unserved = t.served_mask & ~t.masks[p]
+            ru = served_u & ~um[p]
             kk, sl = 0, np.inf
-            for j in order:
-                if not unserved:
-                    break
-                if not (unserved >> j) & 1:
-                    continue
+            while ru:
+                j = order[n - ru.bit_length()]  # the most urgent link still waiting
                 sl = min(sl, dl[j] - (e_min[p] + kk * step + S))
-                q = max(t.cover[j], key=lambda q: (t.masks[q] & unserved).bit_count())
-                unserved &= ~t.masks[q]
+                q = max(t.cover[j], key=lambda q: um[q] & ru)
+                ru &= ~um[q]
                 kk += 1
             slack[p] = sl
         extra = np.where(np.isfinite(slack), r.down(np.where(np.isfinite(slack), slack, 0.0)), np.inf)
