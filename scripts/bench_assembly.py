@@ -5,6 +5,8 @@ the projection in the loop) until ``--decisions`` decisions have been made. Meas
 the same process, so that ratios hold on a noisy machine:
 
 * ``decisions_per_s``: decisions / wall time of ``env.step`` (projection + checker + simulation);
+  ``cpu_decisions_per_s`` / ``cpu_step_us_p50``: the same by the process's CPU time (``time.process_time``), which
+  a machine shared with other jobs inflates far less than the wall time (their preemptions are not counted);
 * ``projection_us_p50`` / ``_p99``: wall time of the whole projection ``Π_s`` per decision
   (assignment + every continuous QP with its exact finish), from the projector's own timer;
 * ``qp_us_p50``: one continuous QP (ours) per block;
@@ -45,14 +47,16 @@ def bench(scale: str, decisions: int, n_ref: int, seed: int) -> dict:
     rng = np.random.default_rng(seed)
     warm_up(env, np.random.default_rng(seed + 1))
     env.reset(seed=seed)
-    step_s, proj_us, qp_us, ref_us, slsqp_us = [], [], [], [], []
+    step_s, cpu_s, proj_us, qp_us, ref_us, slsqp_us = [], [], [], [], [], []
     statuses: Counter = Counter()
     max_diff, ref_fail, episodes = 0.0, 0, 0
     while len(step_s) < decisions:
         z = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+        c0 = time.process_time()
         t0 = time.perf_counter()
         _, _, term, trunc, info = env.step(z)
         step_s.append(time.perf_counter() - t0)
+        cpu_s.append(time.process_time() - c0)
         if info["cost"] != 0:
             raise AssertionError(f"{scale}: a projected step has violations {info['violations']}")
         res = env.last_projection
@@ -82,6 +86,8 @@ def bench(scale: str, decisions: int, n_ref: int, seed: int) -> dict:
         "decisions": len(step_s), "episodes_finished": episodes,
         "decisions_per_s": round(len(step_s) / float(np.sum(step_s)), 1),
         "step_us_p50": round(float(np.percentile(step_s, 50)) * 1e6, 1),
+        "cpu_decisions_per_s": round(len(cpu_s) / float(np.sum(cpu_s)), 1),
+        "cpu_step_us_p50": round(float(np.percentile(cpu_s, 50)) * 1e6, 1),
         "projection_us_p50": round(p50, 1), "projection_us_p99": round(float(np.percentile(proj_us, 99)), 1),
         "qp_us_p50": round(float(np.percentile(qp_us, 50)), 1) if qp_us else None,
         "slsqp_us_p50": round(float(np.percentile(slsqp_us, 50)), 1) if slsqp_us else None,
