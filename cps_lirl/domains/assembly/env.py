@@ -307,8 +307,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
     def _has_decision(self) -> bool:
         """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""
         s = self.state
-        if not np.count_nonzero(s.available & (s.load < s.capacity)):  # no workcell could take a task (capacity,
-            # availability); count_nonzero: a quarter of ndarray.any's cost, and this runs at every event
+        if not np.count_nonzero(s.available & (s.load < s.capacity)):  # no workcell could take a task now
             return False
         cands = self.spec_logic.candidates(s)
         feas = self.spec_logic.feasible_mask(s, cands)
@@ -333,13 +332,12 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
             if not any_busy and not any_down:
                 raise RuntimeError("assembly deadlock: no running operation and no feasible decision "
                                    "(is every operation eligible on an available workcell?)")
-            # the next event: the earliest end, breakdown or repair (min of the parts' minima: the same number)
             t_next = np.inf
             if any_busy:
                 t_next = min(s.free_at[busy].min(), self._fail_at[busy].min())
             if any_down:
                 t_next = min(t_next, self._repair_until[down].min())
-            t_next = float(t_next)
+            t_next = float(t_next)  # the earliest end, breakdown or repair (the min of the parts' minima)
             hold += self._hold(t_next)
             s.now = t_next
             if self.breakdown_p > 0:  # no breakdown is ever scheduled otherwise
