@@ -56,6 +56,14 @@ def test_shipped_modes_equal_a_fresh_computation(j10r3):
         np.testing.assert_allclose(np.asarray(shipped[modes.segment_key(seg, "energy")]), fresh, rtol=RTOL, atol=0)
 
 
+def test_the_grid_built_on_the_shipped_energy_optimum_is_the_fresh_grid(j10r3):
+    seg = j10r3[2]
+    shipped = modes.segment_modes(seg, "grid", 8)
+    modes._MEMO.clear()
+    np.testing.assert_allclose(shipped, modes.segment_modes(seg, "grid", 8, use_cache=False), rtol=RTOL, atol=0)
+    assert np.array_equal(shipped[8 - 3], modes.shipped_entries()[modes.segment_key(seg, "energy")][0])  # mode n - 3
+
+
 def test_a_shipped_segment_is_not_computed(j10r3, monkeypatch, tmp_path):
     seg = j10r3[5]
     monkeypatch.setattr(type(seg), "energy_optimal", lambda self, *a, **k: pytest.fail("computed"))

@@ -105,9 +105,10 @@ def _fingerprint(seg: Any, n_modes: int) -> str:
     return hashlib.sha256(json.dumps(parts).encode()).hexdigest()[:24]
 
 
-def _grid(seg: Any, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(n_modes, dim)`` decisions sorted by duration and their energies (see the module doc)."""
-    x_t, x_e = seg.time_optimal(), seg.energy_optimal()
+def _grid(seg: Any, n_modes: int, use_cache: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """``(n_modes, dim)`` decisions sorted by duration and their energies (see the module doc); the energy-optimal
+    point is the segment's ``energy`` mode (shipped or cached where ``use_cache``: the same computation)."""
+    x_t, x_e = seg.time_optimal(), segment_modes(seg, "energy", use_cache=use_cache)[0]
     T_min, T_e, T_max = seg.T_min, float(x_e[0]), seg.T_max
     n_low = n_modes - 4
     xs = [x_t]
@@ -124,9 +125,9 @@ def _grid(seg: Any, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
     return X, np.array([seg.energy(x) for x in X])
 
 
-def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True, shipped: bool = True) -> np.ndarray:
+def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True) -> np.ndarray:
     """Decisions ``(M, dim)`` of one segment for a table kind (``M = 1`` for time/energy); ``use_cache=False``
-    computes them (no shipped table, no disk cache), ``shipped=False`` skips the shipped table only."""
+    computes them (no shipped table, no disk cache)."""
     if kind == "time":
         return seg.time_optimal()[None, :]
     if kind not in ("energy", "grid"):
@@ -140,7 +141,7 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True,
     key = segment_key(seg, kind, n)
     path = cache_dir() / "assembly-modes" / f"{key}.json"
     X = None
-    if use_cache and shipped:
+    if use_cache:
         got = shipped_entries().get(key)
         X = None if got is None else _usable(got, seg)
     if X is None and use_cache and path.is_file():
@@ -149,7 +150,7 @@ def segment_modes(seg: Any, kind: str, n_modes: int = 8, use_cache: bool = True,
         except (OSError, ValueError, KeyError):
             X = None
     if X is None:
-        X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes)[0]
+        X = seg.energy_optimal()[None, :] if kind == "energy" else _grid(seg, n_modes, use_cache)[0]
         if use_cache:
             path.parent.mkdir(parents=True, exist_ok=True)
             atomic_write_json(path, {"kind": kind, "n_modes": n, "x": X.tolist()})
