@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from cps_lirl.domains.evgrid import offline as P
+from cps_lirl.domains.evgrid import offline_model
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.registry import POLICIES
 from tests.test_evgrid_env import day
@@ -74,8 +75,11 @@ def test_user_station_files_are_deterministic_and_load(tmp_path):
 
 
 @pytest.mark.parametrize("case", ["user-12", "family-5", "family-0"])
-def test_offline_plan_returns_fits_and_is_deterministic(tmp_path, case):
-    """Small days (solves end on their own, no clock stop): all properties, and the same plan twice."""
+def test_offline_plan_returns_fits_and_is_deterministic(tmp_path, case, monkeypatch):
+    """Small days: all properties, and the same plan twice. The MILPs' node limits are what makes a plan
+    reproducible; their wall-clock cap (``CLOCK_CAP`` times the share) only guards against a root that is too long,
+    and on a loaded machine it can fire first, so it is lifted here: every solve ends on its gap or its nodes."""
+    monkeypatch.setattr(offline_model, "CLOCK_CAP", 1000.0)
     if case == "user-12":
         station, rows = mus.user_case(seed=1, n_sessions=12)
     else:
