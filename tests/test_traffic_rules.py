@@ -250,13 +250,7 @@ def run_program(net: Path, routes: Path, horizon: int) -> dict[str, float]:
         env.close()
 
 
-#: the env records a program-driven state one second late (read before the step that applies the switch), so SUMO's
-#: first phase shows its duration + 1 s: cologne8's light 32319828 opens with its 78 s green, its max_green
-LAG = "env records program-driven states 1 s late: the first phase runs duration + 1 s in the record"
-
-
-@pytest.mark.parametrize("name", [pytest.param(m, marks=pytest.mark.xfail(strict=True, reason=LAG))
-                                  if m == "cologne8" else m for m in RESCO_MAPS])
+@pytest.mark.parametrize("name", RESCO_MAPS)
 def test_resco_fixed_time_through_sumo_has_no_violation(name):
     net = resco_net(name)
     routes = sorted(net.parent.glob("*.rou.xml"))[0]
@@ -264,7 +258,6 @@ def test_resco_fixed_time_through_sumo_has_no_violation(name):
     assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
 
 
-@pytest.mark.xfail(strict=True, reason=LAG + " (the generated fringe lights' 82 s greens); the replay passes")
 @pytest.mark.parametrize("kind", ["crossings", "actuated"])
 def test_generated_programs_through_sumo_have_no_violation(generated, kind, tmp_path):
     m = run_program(generated[kind], _routes_for(generated[kind], tmp_path), 300)
@@ -287,25 +280,56 @@ def test_rules_follow_an_additional_actuated_program():
     assert PhaseTable(base, SignalRules()).rules.max_red == 120
 
 
-def test_the_program_runs_pass_once_the_one_second_lag_is_undone(generated, tmp_path):
-    """What the xfails above blame: the same runs' records, each state moved to the second SUMO applied it, pass."""
+def test_the_record_replays_exactly_in_plain_sumo(generated, tmp_path):
+    """The exported ``signals.csv`` is what SUMO showed each second: set second by second in plain SUMO (libsumo,
+    no program), it gives every vehicle the same trip as the program run (tripinfo equal). Cologne8's light
+    32319828 opens with its 78 s green, its max_green: exactly at the limit, not a second over."""
     pytest.importorskip("libsumo")
+    import csv
+    import xml.etree.ElementTree as ET
+
+    import libsumo  # lazy: optional extra [sumo]
+
     from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional
+    from cps_lirl.domains.traffic.sumocfg import sumo_command  # lazy: with the env above
+
+    def trips(path: Path) -> dict[str, tuple[str, str]]:
+        return {t.get("id"): (t.get("arrival"), t.get("timeLoss")) for t in ET.parse(path).getroot().iter("tripinfo")}
 
     c8 = resco_net("cologne8")
-    for net, routes in ((c8, sorted(c8.parent.glob("*.rou.xml"))[0]),
-                        (generated["crossings"], _routes_for(generated["crossings"], tmp_path))):
-        env = make_traffic(net, routes, horizon=300, signals="fixed-time")
+    c8_routes = sorted(c8.parent.glob("*.rou.xml"))[0]
+    for net, routes, begin in ((c8, c8_routes, 0), (c8, c8_routes, 25200),
+                               (generated["crossings"], _routes_for(generated["crossings"], tmp_path), 0)):
+        out = tmp_path / f"{net.name}.{begin}"
+        env = make_traffic(net, routes, horizon=300, begin=begin, signals="fixed-time", tripinfo=True)
         try:
             env.reset(seed=0)
             while env.agents:
                 env.step({})
-            assert env.monitor.counts["max_green"] >= 1  # as recorded
-            log = [states for _, states in env.signal_log]
-            mon = SignalMonitor(env.tables, env.rules)
-            for t, states in enumerate(log[1:]):  # record[t + 1] is what ran during [t, t + 1)
-                mon.observe(t, states)
-                mon.check_running(t + 1)
-            assert mon.total() == 0, (net.name, mon.counts)
+            assert env.monitor.total() == 0, env.monitor.counts
+            env.export_record(out)
         finally:
             env.close()
+        if net == c8 and begin == 0:  # no traffic yet: the program's first green, then the next light
+            run = [r["state"] for r in csv.DictReader((out / "signals.csv").open()) if r["tls_id"] == "32319828"]
+            assert len(run) == 300 and run[:78] == [run[0]] * 78 and run[78] != run[0]
+            continue
+        by_t: dict[int, list[tuple[str, str]]] = {}
+        for r in csv.DictReader((out / "signals.csv").open()):
+            by_t.setdefault(int(r["time"]), []).append((r["tls_id"], r["state"]))
+        again = tmp_path / f"{net.name}.{begin}.replay.xml"
+        seed = int(np.random.default_rng(0).integers(0, 2**31 - 1))  # the SUMO seed reset(seed=0) gave
+        libsumo.start(sumo_command(net, [routes], begin, seed, str(again), None, [], []))
+        shown: dict[str, str] = {}
+        try:
+            for t in range(300):
+                for tid, st in by_t[t]:
+                    if shown.get(tid) != st:
+                        libsumo.trafficlight.setRedYellowGreenState(tid, st)
+                        shown[tid] = st
+                libsumo.simulationStep()
+        finally:
+            libsumo.close()
+        a, b = trips(out / "tripinfo.xml"), trips(again)
+        assert len(a) > 0 and a == b, (net.name, len(a), len(b))
+

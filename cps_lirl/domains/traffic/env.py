@@ -94,8 +94,8 @@ from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
-    ACTUATED_ID, TELEPORTS, apply_sumocfg, captured_stderr, file_list, seconds, signal_programs, start_error,
-    sumo_arg_tokens, sumo_command,
+    ACTUATED_ID, TELEPORTS, apply_sumocfg, captured_stderr, file_list, read_tripinfo, seconds, signal_programs,
+    start_error, sumo_arg_tokens, sumo_command,
 )
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.io import atomic_write_json, atomic_write_text
@@ -289,56 +289,63 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         return halt, cnt
 
     def _advance(self, until: int) -> None:
-        """Run SUMO up to ``until`` (exclusive), applying the signal schedule.
+        """Run SUMO up to ``until`` (exclusive), applying the signal schedule; record per second the state shown.
 
-        SUMO steps several seconds at once (``simulationStep(t_end)``) over a run of seconds in
-        which no shown state can change: up to the next time this env sets a state, the next queue
-        sample, and the earliest next switch SUMO reports for any traffic light
-        (``getNextSwitch``: the program's next phase; 86,400 s for a state this env set).  The
-        states are read from SUMO at the start of every run and recorded for each of its seconds.
-        Actuated programs may switch before their reported next switch: they step second by second.
-        The env's clock counts from ``begin``; SUMO's is ``begin`` ahead.
-        """
-        ls = self._ls
-        tl = ls.trafficlight
-        ids = self.possible_agents
+        SUMO steps several seconds at once (``simulationStep(t_end)``) over a run of seconds in which no shown
+        state can change: up to the next time this env sets a state, the next queue sample, and the earliest next
+        switch SUMO reports for any traffic light (``getNextSwitch``).  A state this env sets at ``t`` is shown
+        from ``t`` (read before the step).  A program's switch due at ``t`` is applied at the start of SUMO's step
+        from ``t``, after a read at ``t``: program modes step one second, read what ran during ``[t, t+1)``, then
+        run on to the next switch (actuated programs, which may switch early, second by second).  The env's clock
+        counts from ``begin``; SUMO's is ``begin`` ahead."""
+        tl, ids = self._ls.trafficlight, self.possible_agents
         get_state, next_switch = self._get_state, self._get_next_switch
         agent = self.signals == "agent"
         per_second = self.signals == "actuated"
-        b = self.begin
         t = self.now
         try:
             while self.now < until:
                 t = self.now
-                if agent and t >= self._next_set:
-                    nxt = np.inf
-                    for sig in self.traffic_signals:
-                        for st in sig.pop_due(t):
-                            tl.setRedYellowGreenState(sig.tls_id, st)
-                        nxt = min(nxt, sig.next_change())
-                    self._next_set = nxt
-                states = list(map(get_state, ids))
-                end = t + 1
-                if not per_second:
-                    switch = min(map(next_switch, ids)) - b
-                    end = max(end, int(min(until, self._next_set if agent else np.inf,
-                                           (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S, np.floor(switch + 1e-6))))
-                self.monitor.observe_run(t, states, end - t)
-                self.signal_log.extend((u, states) for u in range(t, end))
                 if t % QUEUE_SAMPLE_S == 0:
                     self._sample(t)
-                w = time.perf_counter()
-                if end == t + 1:
-                    ls.simulationStep()
+                end = t + 1
+                if agent:
+                    if t >= self._next_set:
+                        nxt = np.inf
+                        for sig in self.traffic_signals:
+                            for st in sig.pop_due(t):
+                                tl.setRedYellowGreenState(sig.tls_id, st)
+                            nxt = min(nxt, sig.next_change())
+                        self._next_set = nxt
+                    states = list(map(get_state, ids))
+                    end = max(end, int(min(until, self._next_set, (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S)))
+                    self._record(t, states, end)  # shown from t: kept should SUMO fail in the step
+                    self._step(t, end)
                 else:
-                    ls.simulationStep(float(end + b))
-                self.sim_wall_s += time.perf_counter() - w
+                    self._step(t, t + 1)  # second t, with any switch due at t
+                    states = list(map(get_state, ids))
+                    if not per_second:  # the states hold up to the next switch (>= t + 1)
+                        switch = min(map(next_switch, ids)) - self.begin
+                        end = max(end, int(min(until, (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S,
+                                               np.floor(switch + 1e-6))))
+                        self._step(t + 1, end)
+                    self._record(t, states, end)
                 self.now = end
         except Exception as e:
             if isinstance(e, UserError):
                 raise
             self._stop()
             raise SumoRunError(f"SUMO failed at t={t} s on {self.net_path.name}: {e}") from None
+
+    def _step(self, t: int, end: int) -> None:  # SUMO's steps from t to end (none when end <= t), timed
+        if end > t:
+            w = time.perf_counter()
+            self._ls.simulationStep() if end == t + 1 else self._ls.simulationStep(float(end + self.begin))
+            self.sim_wall_s += time.perf_counter() - w
+
+    def _record(self, t: int, states: list[str], end: int) -> None:  # the states shown over [t, end)
+        self.monitor.observe_run(t, states, end - t)
+        self.signal_log.extend((u, states) for u in range(t, end))
 
     def _sample(self, t: int) -> None:
         """The ``QUEUE_SAMPLE_S`` sample at ``t`` (before the step from ``t``): the ``queue`` metric's halting
@@ -533,16 +540,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             self._stop()
             raise SumoRunError(f"SUMO gave no teleport statistics ({e})") from None
         self._stop()
-        delay, trip, wait, co2 = [], [], [], 0.0
         try:
-            root = ET.parse(self._tripinfo).getroot()
-            for ti in root.iter("tripinfo"):
-                delay.append(float(ti.get("timeLoss", 0)) + float(ti.get("departDelay", 0)))
-                trip.append(float(ti.get("duration", 0)))
-                wait.append(float(ti.get("waitingTime", 0)))
-                em = ti.find("emissions")
-                if em is not None:
-                    co2 += float(em.get("CO2_abs", 0))  # mg
+            delay, trip, wait, co2 = read_tripinfo(self._tripinfo)
         except (OSError, ET.ParseError) as e:
             raise SumoRunError(f"SUMO wrote no readable tripinfo ({e})") from None
         mean = lambda v: float(np.mean(v)) if v else 0.0  # noqa: E731

@@ -327,6 +327,20 @@ class SignalPrograms(NamedTuple):
     note: str | None
 
 
+def read_tripinfo(path: str | Path) -> tuple[list[float], list[float], list[float], float]:
+    """Per arrived vehicle of SUMO's ``tripinfo.xml``: delay (``timeLoss + departDelay``), trip time
+    (``duration``), ``waitingTime``; and the summed ``CO2_abs`` of their emission totals [mg]."""
+    delay, trip, wait, co2 = [], [], [], 0.0
+    for ti in ET.parse(path).getroot().iter("tripinfo"):
+        delay.append(float(ti.get("timeLoss", 0)) + float(ti.get("departDelay", 0)))
+        trip.append(float(ti.get("duration", 0)))
+        wait.append(float(ti.get("waitingTime", 0)))
+        em = ti.find("emissions")
+        if em is not None:
+            co2 += float(em.get("CO2_abs", 0))
+    return delay, trip, wait, co2
+
+
 def signal_programs(signals: str, net: Path, additional: str | Path | None, min_green: float, max_green: float,
                     folder: Path) -> SignalPrograms:
     """``actuated``: ``additional``, else ``<net stem>.actuated.add.xml``, else actuated programs built from the
@@ -361,5 +375,5 @@ def signal_programs(signals: str, net: Path, additional: str | Path | None, min_
 
 __all__ = ["ACTUATED_ID", "Program", "RESERVED", "STATIC_ID", "SUMO_DEFAULTS", "SignalPrograms", "SumoConfig",
            "TELEPORTS", "actuated_programs_xml", "apply_sumocfg", "captured_stderr", "file_list", "net_programs",
-           "option_names", "parse_time", "read_sumocfg", "seconds", "signal_programs", "split_files", "start_error",
-           "static_programs_xml", "sumo_arg_tokens", "sumo_command"]
+           "option_names", "parse_time", "read_sumocfg", "read_tripinfo", "seconds", "signal_programs", "split_files",
+           "start_error", "static_programs_xml", "sumo_arg_tokens", "sumo_command"]
