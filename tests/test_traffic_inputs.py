@@ -9,6 +9,7 @@ import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 pytest.importorskip("libsumo")
@@ -18,7 +19,9 @@ from cps_lirl.cli import main  # noqa: E402
 from cps_lirl.domains.traffic.env import SumoRunError, make_traffic  # noqa: E402
 from cps_lirl.domains.traffic.network import SumoInputError  # noqa: E402
 from cps_lirl.errors import ConfigError  # noqa: E402
-from cps_lirl.domains.traffic.sumocfg import parse_time, read_sumocfg  # noqa: E402
+from cps_lirl.domains.traffic.sumocfg import (  # noqa: E402
+    Program, actuated_programs_xml, longest_common_green, parse_time, read_sumocfg,
+)
 from cps_lirl.registry import SCENARIOS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -222,7 +225,9 @@ def test_actuated_without_an_add_file_builds_programs_from_the_net(tmp_path):
     logic = ET.parse(env.generated).getroot().findall("tlLogic")
     assert len(logic) == 15 and {t.get("type") for t in logic} == {"actuated"}
     greens = [p for t in logic for p in t.findall("phase") if p.get("minDur")]
-    assert greens and all((p.get("minDur"), p.get("maxDur")) == ("5", "60") for p in greens)
+    # maxDur kept within max_red 120 s: a link waits through 3 other greens and 4 yellows of 3 s: (120 - 12) / 3
+    assert greens and all((p.get("minDur"), p.get("maxDur")) == ("5", "36") for p in greens)
+    assert max(env.tables[0].inter.phase_max) == 36 and env.tables[0].rules.max_red <= 120  # rules from this program
     states = _states(env)
     out = tmp_path / "export"
     assert "actuated.generated.add.xml" in [p.name for p in env.export_record(out)]
@@ -230,6 +235,24 @@ def test_actuated_without_an_add_file_builds_programs_from_the_net(tmp_path):
     assert states != static  # the detectors change the timing
     with pytest.raises(SumoInputError, match="actuated programs file .* not found"):
         make_traffic(str(net), str(rou), signals="actuated", additional=str(tmp_path / "missing.add.xml"))
+
+
+def test_generated_actuated_greens_keep_max_red():
+    """maxDur = min(max_green, g): with every green at g a link waits at most max_red (hand-made programs)."""
+    two = ["Gr", "yr", "rG", "ry"]  # link 0 waits through "yr", "rG", "ry": 3 + g + 3 <= max_red
+    assert longest_common_green(two, [30, 3, 30, 3], 40) == 34
+    four = ["Grrr", "yrrr", "rGrr", "ryrr", "rrGr", "rryr", "rrrG", "rrry"]  # 3 other greens, 4 yellows of 3 s
+    assert longest_common_green(four, [30, 3] * 4, 120) == 36
+    assert longest_common_green(["GG", "yy"], [30, 3], 120) == np.inf  # nobody waits through a green
+    phases = tuple({"duration": str(d), "state": st} for d, st in zip([50, 3] * 4, four))
+    prog = {"A": Program("A", "0", "static", "0", phases)}
+    greens = [ph for ph in ET.fromstring(actuated_programs_xml(prog, 5, 60, 120).split("?>", 1)[1]).iter("phase")
+              if ph.get("minDur")]
+    assert [(g.get("duration"), g.get("minDur"), g.get("maxDur")) for g in greens] == [("36", "5", "36")] * 4
+    assert all(g.get("maxDur") == "60" for g in ET.fromstring(
+        actuated_programs_xml(prog, 5, 60).split("?>", 1)[1]).iter("phase") if g.get("minDur"))  # no max_red given
+    tight = ET.fromstring(actuated_programs_xml(prog, 5, 60, 14).split("?>", 1)[1])  # yellows alone: 12 s
+    assert {g.get("maxDur") for g in tight.iter("phase") if g.get("minDur")} == {"5"}
 
 
 def test_phases_option_reaches_the_phase_table():

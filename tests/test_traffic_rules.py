@@ -333,3 +333,27 @@ def test_the_record_replays_exactly_in_plain_sumo(generated, tmp_path):
         a, b = trips(out / "tripinfo.xml"), trips(again)
         assert len(a) > 0 and a == b, (net.name, len(a), len(b))
 
+
+@pytest.mark.parametrize("name", RESCO_MAPS)
+def test_resco_actuated_through_sumo_has_no_violation(name):
+    """``signals="actuated"`` on a RESCO map (no ``.actuated.add.xml``): the generated programs keep ``max_red``,
+    the rules are derived from them (:func:`~cps_lirl.domains.traffic.network.with_programs`), and what SUMO shows
+    over the first 300 s of the benchmark hour keeps every rule."""
+    resco_net(name)
+    pytest.importorskip("libsumo")
+    from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional
+
+    env = make_traffic(sumocfg=f"resco:{name}", horizon=300, signals="actuated")
+    try:
+        assert env.generated is not None
+        for tab in env.tables:
+            assert tab.inter.program_type == "actuated" and tab.inter.program_id == "actuated"
+            assert max(tab.inter.phase_max) <= env.rules.max_green and tab.rules.max_red <= env.rules.max_red
+        env.reset(seed=0)
+        while env.agents:
+            _, _, _, _, infos = env.step({})
+        m = next(iter(infos.values()))["episode_metrics"]
+        assert m["arrived"] > 0
+        assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
+    finally:
+        env.close()

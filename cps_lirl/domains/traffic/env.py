@@ -27,7 +27,8 @@ Raw mode (``projection="raw"``):
     view) is switched with the rules' yellow and all-red instead, and executed unprojected the same way.
 
 Program modes (``signals="fixed-time"`` or ``"actuated"``):
-    SUMO runs the network's own program or the actuated program of the ``.actuated.add.xml`` file; actions
+    SUMO runs the network's own program or the actuated program of the ``.actuated.add.xml`` file (whose
+    programs the rules are then derived from: :func:`~cps_lirl.domains.traffic.network.with_programs`); actions
     are ignored; a step is ``decision_s`` seconds. ``fixed-time`` always runs the net's program as static: a
     program of another type (``actuated``, ...) runs as a static copy with its phase durations (one log line).
     ``actuated`` without an ``.actuated.add.xml`` (and no ``additional``) builds actuated programs from the net's
@@ -90,7 +91,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mode
-from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network
+from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network, with_programs
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
@@ -169,10 +170,12 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.scenario_name = scenario_name
         self._tmp = tempfile.mkdtemp(prefix="cps_lirl_sumo_")
         progs = signal_programs(signals, self.net_path, additional, self.rules.min_green, self.rules.max_green,
-                                Path(self._tmp))
+                                Path(self._tmp), self.rules.max_red)
         self.additional, self.generated, self._programs = progs.additional, progs.generated, progs.programs
         if progs.note:
             log.info(progs.note)
+        if signals == "actuated":  # the rules are derived from the programs SUMO runs
+            self.network = with_programs(self.network, self.additional, ACTUATED_ID)
         self.tables = [PhaseTable(it, self.rules, phases=phases) for it in self.network.intersections]
         self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)

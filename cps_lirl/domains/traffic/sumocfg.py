@@ -8,8 +8,13 @@
 * :func:`static_programs_xml`: static copies (same phases, durations and offset) of the programs that are not
   static (``actuated``, ``delay_based``, ...), so that ``fixed-time`` runs the net's timing as written.
 * :func:`actuated_programs_xml`: actuated programs built from the net's own phases: every green phase
-  (a green link, no yellow) gets ``minDur = min_green`` and ``maxDur = max_green`` and a duration clipped into
-  ``[minDur, maxDur]``; yellow and red phases keep their durations. SUMO places the induction loops itself.
+  (a green link, no yellow) gets ``minDur = min_green`` and ``maxDur = min(max_green, g)`` and a duration clipped
+  into ``[minDur, maxDur]``; yellow and red phases keep their durations. ``g`` is the longest common green that
+  keeps ``max_red``: per link and per run ``r`` of phases in which the link is not green (cyclic),
+  ``fixed_r + n_r g <= max_red`` (``fixed_r``: the run's yellow/red seconds, ``n_r``: its green phases), so
+  ``g = min_r (max_red - fixed_r) / n_r`` (whole seconds, at least ``min_green``: a program whose yellows and reds
+  alone break ``max_red`` keeps ``min_green`` and the rules derived from it say so). SUMO places the induction
+  loops itself.
 * :func:`apply_sumocfg`: a configuration's inputs merged with what was given explicitly (explicit wins).
 * :func:`signal_programs`: the programs file a run needs (static copies for ``fixed-time``, generated actuated
   programs for ``actuated``) written into a folder, and which program each traffic light runs.
@@ -36,7 +41,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterator, NamedTuple
 
-from cps_lirl.domains.traffic.network import SumoInputError
+import numpy as np
+
+from cps_lirl.domains.traffic.network import MINOR, SumoInputError, classify
 from cps_lirl.domains.traffic.resco import map_name, resco_sumocfg
 from cps_lirl.errors import ConfigError
 from cps_lirl.io import atomic_write_text
@@ -180,19 +187,47 @@ def _is_green(state: str) -> bool:
     return any(c in "GgsoO" for c in state) and not any(c in "yY" for c in state)
 
 
-def actuated_programs_xml(programs: dict[str, Program], min_green: float, max_green: float) -> str:
+def longest_common_green(states: list[str], durations: list[float], max_red: float) -> float:
+    """The largest ``g`` with every link's longest red at most ``max_red`` when each green phase (:func:`_is_green`)
+    lasts ``g`` and the others their ``durations`` (module docstring); inf when no link waits through a green."""
+    is_green = np.array([_is_green(st) for st in states])
+    link_green = np.array([classify(st) >= MINOR for st in states])  # (phases, links)
+    fixed = np.where(is_green, 0.0, np.asarray(durations, dtype=np.float64))
+    best, P = np.inf, len(states)
+    for j in range(link_green.shape[1]):
+        red = ~link_green[:, j]
+        if red.all() or not red.any():
+            continue  # never green (nobody to serve) or never red
+        k0 = int(np.flatnonzero(~red)[0])
+        a = n = 0.0
+        for k in [*range(k0 + 1, P), *range(0, k0 + 1)]:  # from a green of link j, so no run wraps
+            if red[k]:
+                a, n = a + fixed[k], n + float(is_green[k])
+            else:
+                if n > 0:
+                    best = min(best, (max_red - a) / n)
+                a = n = 0.0
+    return best
+
+
+def actuated_programs_xml(programs: dict[str, Program], min_green: float, max_green: float,
+                          max_red: float = np.inf) -> str:
     """Actuated programs (program id :data:`ACTUATED_ID`) from each net program's phases: green phases get
-    ``minDur = min_green``, ``maxDur = max_green`` (duration clipped into them); the others keep their duration."""
+    ``minDur = min_green``, ``maxDur = min(max_green, g)`` with ``g`` the :func:`longest_common_green` that keeps
+    ``max_red`` (duration clipped into them); the others keep their duration."""
     logics = []
     for p in programs.values():
+        states = [ph.get("state", "") for ph in p.phases]
+        g = longest_common_green(states, [float(ph.get("duration", "0")) for ph in p.phases], max_red)
+        hi = max(min_green, min(max_green, math.floor(g + 1e-9) if math.isfinite(g) else max_green))
         phases = []
         for ph in p.phases:
             out = {"duration": ph.get("duration", "0"), "state": ph.get("state", "")}
             if "name" in ph:
                 out["name"] = ph["name"]
             if _is_green(out["state"]):
-                d = min(max(float(out["duration"]), min_green), max_green)
-                out.update(duration=f"{d:g}", minDur=f"{min_green:g}", maxDur=f"{max_green:g}")
+                d = min(max(float(out["duration"]), min_green), hi)
+                out.update(duration=f"{d:g}", minDur=f"{min_green:g}", maxDur=f"{hi:g}")
             phases.append(out)
         logics.append((p, "actuated", phases))
     return _programs_xml(logics)
@@ -342,7 +377,7 @@ def read_tripinfo(path: str | Path) -> tuple[list[float], list[float], list[floa
 
 
 def signal_programs(signals: str, net: Path, additional: str | Path | None, min_green: float, max_green: float,
-                    folder: Path) -> SignalPrograms:
+                    folder: Path, max_red: float = np.inf) -> SignalPrograms:
     """``actuated``: ``additional``, else ``<net stem>.actuated.add.xml``, else actuated programs built from the
     net's phases into ``folder``. ``fixed-time``: each traffic light's net program; the ones that are not static
     run as static copies written into ``folder``. ``agent``: nothing."""
@@ -354,10 +389,10 @@ def signal_programs(signals: str, net: Path, additional: str | Path | None, min_
             raise SumoInputError(f"actuated programs file {add} not found (give additional=PATH, or none to build "
                                  "them from the net's phases)")
         gen = atomic_write_text(folder / "actuated.generated.add.xml",
-                                actuated_programs_xml(net_programs(net), min_green, max_green))
+                                actuated_programs_xml(net_programs(net), min_green, max_green, max_red))
         return SignalPrograms(gen, gen, {}, f"actuated: no {add.name}; built actuated programs from the net's phases "
-                              f"(green phases minDur {min_green:g} s, maxDur {max_green:g} s) in {gen} (the export "
-                              "keeps a copy)")
+                              f"(green phases minDur {min_green:g} s, maxDur up to {max_green:g} s, kept within max_red "
+                              f"{max_red:g} s) in {gen} (the export keeps a copy)")
     if signals != "fixed-time":
         return SignalPrograms(None, None, {}, None)
     progs = net_programs(net)
@@ -374,6 +409,6 @@ def signal_programs(signals: str, net: Path, additional: str | Path | None, min_
 
 
 __all__ = ["ACTUATED_ID", "Program", "RESERVED", "STATIC_ID", "SUMO_DEFAULTS", "SignalPrograms", "SumoConfig",
-           "TELEPORTS", "actuated_programs_xml", "apply_sumocfg", "captured_stderr", "file_list", "net_programs",
-           "option_names", "parse_time", "read_sumocfg", "read_tripinfo", "seconds", "signal_programs", "split_files",
-           "start_error", "static_programs_xml", "sumo_arg_tokens", "sumo_command"]
+           "TELEPORTS", "actuated_programs_xml", "apply_sumocfg", "captured_stderr", "file_list", "longest_common_green",
+           "net_programs", "option_names", "parse_time", "read_sumocfg", "read_tripinfo", "seconds", "signal_programs",
+           "split_files", "start_error", "static_programs_xml", "sumo_arg_tokens", "sumo_command"]
