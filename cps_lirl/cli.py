@@ -18,7 +18,7 @@ from typing import Any, Sequence
 from cps_lirl.errors import UserError
 from cps_lirl.io import atomic_write_bytes
 from cps_lirl.options import format_options
-from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, check_policy_domain, load_entry
+from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, check_policy_domain, load_entry, make
 
 log = logging.getLogger("cps_lirl")
 
@@ -236,6 +236,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                       f"EDF {ep['offline/edf_revenue']:.4g}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
+    return 0
+
+
+def cmd_rules(args: argparse.Namespace) -> int:
+    """traffic: the rules a controller must keep on the scenario's network, per light (``spec.rules_report``)."""
+    from cps_lirl.domains.traffic.spec import format_rules_report, rules_report  # lazy: the traffic domain only
+
+    if SCENARIOS.entry(args.scenario).domain != "traffic":
+        raise UserError(f"rules {args.scenario!r}: expected a traffic scenario ({', '.join(SCENARIOS.names('traffic'))})")
+    env = make(args.scenario, **_checked_env_opts(args.scenario, _env_opts(args), None))  # SUMO is not started
+    par = getattr(env, "par", env)  # the central view wraps the per-light env
+    rows = rules_report(par.network, par.rules, par.phases)
+    env.close()
+    print(json.dumps(rows, indent=1) if args.json else format_rules_report(rows))
     return 0
 
 
@@ -590,6 +604,13 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
     _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
+
+    r = sub.add_parser("rules", help="traffic: the rules a controller must keep on a scenario's network, per light")
+    r.add_argument("scenario", help="a traffic scenario (with --net/--routes or --sumocfg for `traffic`)")
+    r.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="e.g. signals=actuated, max_red=90")
+    r.add_argument("--json", action="store_true", help="print the rows as JSON")
+    _traffic_args(r)
+    r.set_defaults(func=cmd_rules)
 
     wu = sub.add_parser("warmup", help="compile and cache the numba kernels once (scripts/setup.sh runs it)")
     wu.add_argument("--scenario", action="append", default=None, metavar="NAME",

@@ -35,3 +35,30 @@ def test_bad_traffic_input_is_one_line(tmp_path, capsys):
     assert "none.rou.xml" in err and "not found" in err and len(err.splitlines()) == 1
     rc = main(["evaluate", "traffic", "--policy", "fixed-time", "--horizon", "60"])
     assert rc == 2 and "net" in capsys.readouterr().err
+
+
+def test_rules_prints_the_report_of_the_programs_the_run_uses(capsys):
+    from cps_lirl.domains.traffic.spec import REPORT_FIELDS  # lazy: with the cli's import above
+
+    assert main(["rules", "traffic/spider"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split()[:len(REPORT_FIELDS) - 1] == list(REPORT_FIELDS[:-1])
+    assert main(["rules", "traffic/spider", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(lines) == 1 + len(rows) and all(list(r) == list(REPORT_FIELDS) for r in rows)
+    lights = {r["tls_id"] for r in rows}
+    assert len(rows) == 7 * len(lights) and {r["rule"] for r in rows} >= {"conflict", "max_red", "phases"}
+    assert all("static program" in r["note"] for r in rows if r["rule"] == "phases")
+    # actuated: spider.actuated.add.xml's programs (maxDur 50 s) are what the rules come from
+    assert main(["rules", "traffic/spider", "--env-opt", "signals=actuated", "--json"]) == 0
+    act = json.loads(capsys.readouterr().out)
+    assert all("actuated program 'actuated'" in r["note"] for r in act if r["rule"] == "phases")
+    assert [r["value"] for r in act if r["rule"] == "max_red"] != [r["value"] for r in rows if r["rule"] == "max_red"]
+    assert main(["rules", "traffic/spider", "--env-opt", "max_red=90", "--json"]) == 0
+    assert {r["declared"] for r in json.loads(capsys.readouterr().out) if r["rule"] == "max_red"} == {90}
+
+
+def test_rules_of_a_scenario_of_another_domain_is_one_line(capsys):
+    assert main(["rules", "assembly/J10R3"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "traffic scenario" in err and "traffic/spider" in err
