@@ -40,7 +40,10 @@ Observation (``Dict``, all parts in [0, 1] unless noted):
     (``(v - 0.9) / 0.1``), largest cable loading, from the exact flow.
 
 Reward:
-    the step's revenue: energy sold times (selling price - tariff), in currency units.
+    the step's revenue: energy sold times (selling price - tariff), plus the fees charged in the step, minus
+    the growth of the running demand charge (``demand_charge_per_kw`` x the growth of the day's peak import in
+    kW, steps simulated without a decision included), in currency units; the episode's rewards sum to
+    ``net_revenue`` (:mod:`cps_lirl.domains.evgrid.tariff`; the station file's charges default to 0).
 
 Episode end:
     terminated at the end of the day (``horizon`` steps); there is no truncation.
@@ -57,7 +60,9 @@ Metrics (``info["episode_metrics"]``):
     ``max_excess/<constraint>_<unit>`` (the largest excess: kW, kWh, A, kVA, pu; see
     :func:`~cps_lirl.domains.evgrid.spec.violation_excess`), ``violation_rate`` (fraction of the
     day's steps with at least one violation), ``peak_transformer_loading``, ``min_voltage_pu``,
-    ``max_line_loading`` (exact flow), ``return``, ``decisions``. Revenue is in the station's ``currency``
+    ``max_line_loading`` (exact flow), ``demand_charge``, ``peak_import_kw``, ``fees`` (``session_fees`` +
+    ``idle_fees``), ``net_revenue`` (revenue + fees - demand charge), ``return``, ``decisions``. Revenue is in
+    the station's ``currency``
     (``env.currency``; the file's ``currency`` field, default EUR). Per car: ``cars.csv`` of the export
     (:mod:`cps_lirl.domains.evgrid.outcomes`).
 
@@ -140,6 +145,7 @@ from cps_lirl.domains.evgrid.spec import (
     full_power,
     violation_excess,
 )
+from cps_lirl.domains.evgrid.tariff import TariffLedger
 from cps_lirl.domains.evgrid.station import (
     EMPTY_CAR_KWH,
     Sessions,
@@ -336,6 +342,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                    "peak_tr": 0.0, "v_min": np.inf, "line_max": 0.0, "completed": 0}
         self.ledger = ViolationLedger({n: 0 for n in self.checker.names})
         self._cars = CarLedger.new(T)
+        self._tariff = TariffLedger(st.charges, R, st.step_minutes, self.horizon)
         self._rec_violations: list[ViolationRow] = []
         self._rec_charging: list[tuple] = []
         self._rec_feeder: list[tuple] = []
@@ -406,7 +413,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         s, st = self.state, self.station
         info: dict[str, Any] = {}
         if s.t >= self.horizon:  # a day without any decision
-            return self._finish(0.0, {"cost": 0, "violations": dict(self.ledger.by_name)})
+            return self._finish(self._tariff.take(), {"cost": 0, "violations": dict(self.ledger.by_name)})
         if self.projects(action):
             res = self._project(action)
             pairs = res.action.pairs
@@ -436,7 +443,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         info.update({"cost": cost, "violations": violations, "revenue": reward, "power_kw": float(p.sum())})
         self._advance()
         self._skip()
-        return self._finish(reward, info)
+        return self._finish(reward + self._tariff.take(), info)
 
     def _finish(self, reward: float, info: dict[str, Any]):
         self._m["return"] += reward
@@ -464,8 +471,12 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             s.waiting[c] = False
             self._served[c] = True
             self._cars.plug(c, r, s.t)
+            self._tariff.fee(s.t, r, st.charges.session_fee, idle=False)
         has = s.car_at >= 0
+        for r in np.flatnonzero(has & (s.energy_rem[np.maximum(s.car_at, 0)] <= EMPTY_CAR_KWH)):
+            self._tariff.fee(s.t, int(r), st.charges.idle_fee_per_h * s.dt_h, idle=True)
         p = np.where(has & np.isfinite(p), p, 0.0)
+        self._tariff.energy(s.t, p, s.dt_h, st.sell_price, s.tariff)
         self._cars.deliver(s.car_at, p, s.dt_h, st.sell_price, s.tariff)
         c = s.car_at[has]
         e = p[has] * s.dt_h
@@ -493,6 +504,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         s = self.state
         lmax = float(np.nanmax(chk.line_loading)) if np.any(np.isfinite(chk.line_loading)) else 0.0
         self._rec_feeder.append(feeder_row(s.t, chk, self.station.grid.tb))
+        self._tariff.flow(s.t, chk.transformer_kw)
         m = self._m
         m["steps"] += 1
         m["occupied"] += float(np.count_nonzero(s.car_at >= 0)) / self.R
@@ -508,7 +520,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         for r in np.flatnonzero(s.car_at >= 0):
             c = s.car_at[r]
             full = s.energy_rem[c] <= EMPTY_CAR_KWH
-            if full or s.departure[c] <= t_next:
+            if (full and self.station.leave_when_full) or s.departure[c] <= t_next:
                 self._m["completed"] += int(full)
                 s.car_at[r] = -1
                 s.load[r] = 0
@@ -553,6 +565,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         for k, v in self.ledger.by_name.items():
             out[f"violations/{k}"] = float(v)
         out.update(excess_metrics(self._rec_violations, EXCESS_UNITS))
+        out.update(self._tariff.metrics(m["revenue"]))
         return {k: float(v) for k, v in out.items()}
 
     def car_rows(self):
@@ -620,7 +633,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         """Write ``charging.csv``, ``cars.csv`` (one row per car, :mod:`~cps_lirl.domains.evgrid.outcomes`),
         ``feeder.csv`` (clock time, transformer kW / kvar / kVA and its limit, the extreme voltages with their bus
         and the band), ``violations.csv`` (per step and constraint: count, largest excess, unit, where),
-        ``limits.json``, ``metrics.json``, ``sessions.csv`` and the station file (with any ``station_opt``
+        ``limits.json``, ``metrics.json``, ``sessions.csv``, ``revenue_by_hour.csv`` and ``revenue_by_charger.csv``
+        (:mod:`~cps_lirl.domains.evgrid.tariff`) and the station file (with any ``station_opt``
         applied) of the most recent episode. Everything is rendered first, then each file is written
         atomically (temp file + ``os.replace``)."""
         if self.state is None:
@@ -647,6 +661,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                                         "satisfied_tolerance_kwh": SATISFIED_TOL_KWH,
                                         "metrics": self.episode_metrics()}, indent=1) + "\n",
             "sessions.csv": self.sessions.to_csv(st.connector_types),
+            "revenue_by_hour.csv": self._tariff.hour_csv(),
+            "revenue_by_charger.csv": self._tariff.charger_csv([c.id for c in st.chargers]),
         }
         station_bytes = st.path.read_bytes() if st.path is not None else (json.dumps(st.raw, indent=1) + "\n").encode()
         directory = Path(directory)

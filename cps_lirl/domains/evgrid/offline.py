@@ -31,6 +31,10 @@ cars per group (charger exclusivity; connector compatibility and availability by
 (so no arrival is turned away; the bound drops these rows); and at every step the projection's
 LinDistFlow rows. Objective:
 revenue (energy sold times price minus tariff) plus ``START_BONUS`` per car served (a tie-break).
+The plan, its LP bound and the session bound are about ``revenue``, the energy margin: the station file's
+demand charge is left out (it only subtracts, so each bound is also an upper bound on ``net_revenue`` when the
+fees are 0), and so are the fees (with a session fee, ``net_revenue <= bound + session_fee x cars served``);
+a station with ``arrivals.leave_when_full: false`` is refused (the plan lets a full car leave early).
 
 The rows' right-hand sides carry the linearisation margins, and the simulator computes those from
 the bounds of the cars connected *now* (more cars, less room). Hence two versions of the model:
@@ -79,6 +83,7 @@ from cps_lirl.domains.evgrid.controllers import EDFPolicy
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.groups import central_env as _env
 from cps_lirl.domains.evgrid.groups import charger_groups
+from cps_lirl.errors import ConfigError
 from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kept importable from here too)
     CLOCK_CAP,  # noqa: F401
     CLOCK_STOPS,
@@ -181,6 +186,9 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     """
     e = _env(env)
     st = e.station
+    if not st.leave_when_full:  # the plan unplugs a full car early; the simulator would keep it plugged in
+        raise ConfigError(st.name, "arrivals.leave_when_full", "is false: the offline plan lets full cars leave",
+                          "true (the default) for offline-plan")
     grid = st.grid
     H = e.horizon
     S = grid.feeder.s_base_kva

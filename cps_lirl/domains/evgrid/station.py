@@ -17,6 +17,7 @@ import numpy as np
 from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
 from cps_lirl.domains.evgrid.sessions import SESSION_COLUMNS, Sessions, read_sessions, sample_sessions
+from cps_lirl.domains.evgrid.tariff import TARIFF_FIELDS, Charges, parse_charges
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.paths import scenario_file
 
@@ -78,6 +79,8 @@ class Station:
     lines: list[dict[str, Any]]
     path: Path | None = None
     raw: dict[str, Any] = field(default_factory=dict)
+    charges: Charges = field(default_factory=Charges)  # demand charge, session and idle fees (tariff.py)
+    leave_when_full: bool = True  # arrivals.leave_when_full: a full car unplugs at the end of its step
 
     @property
     def n_chargers(self) -> int:
@@ -248,6 +251,7 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
     base_q = base_p * math.tan(math.acos(base_pf))
     tf = _obj(where, "tariff", data["tariff"])
     tariff = _profile(where, "tariff.price_per_kwh_by_hour", tf.get("price_per_kwh_by_hour"), steps, step_minutes)
+    charges = parse_charges(where, tf)
     sp = data["selling_price_per_kwh"]
     if isinstance(sp, dict):
         prices = {}
@@ -265,6 +269,9 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
     max_wait_min = _num(where, "arrivals.max_wait_minutes", ar.get("max_wait_minutes", 15), lo=0.0)
     max_wait_steps = max(1, int(round(max_wait_min / step_minutes)))
     queue_size = _int(where, "arrivals.queue_size", ar.get("queue_size", R), 1, 10_000)
+    leave_full = ar.get("leave_when_full", True)
+    if not isinstance(leave_full, bool):
+        raise ConfigError(where, "arrivals.leave_when_full", f"is {leave_full!r}", "true or false")
     fleet = []
     fl_raw = ar.get("fleet", [])
     if not isinstance(fl_raw, list) or not fl_raw:
@@ -296,7 +303,7 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
     _check_capacity(where, grid, chargers, bus_names, step_minutes)
     return Station(name, step_minutes, steps, bus_names, feeder, kva, idx[lv_bus], v0, (v_lo, v_hi), chargers, base_p,
                    base_q, tariff, sell, connector_types, eligible, rate, max_wait_steps, queue_size, fleet, grid,
-                   lines, path, data)
+                   lines, path, data, charges, leave_full)
 
 
 def _row_name(grid: GridModel, k: int, bus_names: list[str]) -> str:
@@ -376,8 +383,8 @@ STATION_FIELDS: dict[str, tuple[str, ...]] = {
     "grid.lines[]": ("from", "to", "r_ohm", "x_ohm", "ampacity_a", "cable"),
     "chargers[]": ("id", "bus", "kind", "connectors", "max_power_kw", "max_current_a", "power_factor", "available"),
     "base_load": ("kw_by_hour", "power_factor", "bus_share"),
-    "tariff": ("price_per_kwh_by_hour", "currency"),
-    "arrivals": ("rate_per_hour", "max_wait_minutes", "queue_size", "fleet"),
+    "tariff": ("price_per_kwh_by_hour", "currency") + TARIFF_FIELDS,
+    "arrivals": ("rate_per_hour", "max_wait_minutes", "queue_size", "fleet", "leave_when_full"),
     "arrivals.fleet[]": ("name", "share", "connector", "max_power_kw", "energy_kwh", "dwell_hours"),
 }
 _NAME = r"[A-Za-z_][A-Za-z0-9_]*"
