@@ -100,14 +100,17 @@ class ReplayBuffer:
 
     def __init__(self, obs_dim: int, act_dim: int, size: int) -> None:
         self.size = int(size)
-        self.obs = np.zeros((self.size, obs_dim), np.float32)
-        self.next_obs = np.zeros((self.size, obs_dim), np.float32)
-        self.latent = np.zeros((self.size, act_dim), np.float32)
-        self.executed = np.zeros((self.size, act_dim), np.float32)
-        self.reward = np.zeros(self.size, np.float32)
-        self.done = np.zeros(self.size, np.float32)
-        self.ret = np.zeros(self.size, np.float32)
-        self.has_ret = np.zeros(self.size, np.float32)
+        o, a = int(obs_dim), int(act_dim)
+        # one row per transition, the fields side by side, so that a minibatch is one gather (see :meth:`sample`);
+        # the fields are views of their columns
+        cols = {"obs": o, "next_obs": o, "latent": a, "executed": a, "reward": 0, "done": 0, "ret": 0, "has_ret": 0}
+        self._rows = np.zeros((self.size, sum(max(w, 1) for w in cols.values())), np.float32)
+        self._cols: dict[str, slice | int] = {}
+        lo = 0
+        for k, w in cols.items():
+            self._cols[k] = slice(lo, lo + w) if w else lo  # width 0: a scalar column
+            setattr(self, k, self._rows[:, self._cols[k]])
+            lo += max(w, 1)
         self.ptr = 0
         self.full = False
 
@@ -134,10 +137,13 @@ class ReplayBuffer:
             self.ret[i], self.has_ret[i] = g, 1.0
 
     def sample(self, n: int, rng: np.random.Generator, device: torch.device) -> ReplayBatch:
+        """``n`` rows drawn uniformly with replacement: one gather of whole rows, one transfer to ``device``; the
+        batch's fields are views of that copy's columns (the same values as gathering field by field)."""
         idx = rng.integers(0, len(self), size=n)
-        f = lambda a: torch.as_tensor(a[idx], device=device)  # noqa: E731
-        return ReplayBatch(f(self.obs), f(self.latent), f(self.reward), f(self.next_obs), f(self.done),
-                           f(self.executed), idx, f(self.ret), f(self.has_ret))
+        rows = torch.from_numpy(np.take(self._rows, idx, axis=0)).to(device)
+        f = lambda k: rows[:, self._cols[k]]  # noqa: E731
+        return ReplayBatch(f("obs"), f("latent"), f("reward"), f("next_obs"), f("done"), f("executed"), idx,
+                           f("ret"), f("has_ret"))
 
     ROWS = ("obs", "next_obs", "latent", "executed", "reward", "done")
 

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import torch
 from torch import nn
+from torch.nn import functional as F
 
 from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
@@ -105,30 +106,49 @@ class DDPGConfig:
 NOISE_TYPES = ("gaussian", "ou", "episode")
 
 
+def _linears(*mods: nn.Module) -> list[nn.Linear]:
+    return [m for mod in mods for m in mod.modules() if isinstance(m, nn.Linear)]
+
+
 class Actor(nn.Module):
+    """``tanh(mlp(s))`` with ReLU hidden layers. :meth:`forward_pre` runs the layers as ``F.linear`` / ``relu`` /
+    ``tanh`` calls on the same weights (the ops ``nn.Sequential`` runs, in its order, so the same numbers) without
+    the per-module call overhead, which at these sizes is a fair part of an update."""
+
     def __init__(self, obs_dim: int, act_dim: int, hidden: tuple[int, ...]) -> None:
         super().__init__()
         self.net = mlp([obs_dim, *hidden, act_dim], out_act=nn.Tanh)
+        self._lin = _linears(self.net)  # a plain list: not registered again, the state_dict keys stay net.*
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.net(obs)
+        return self.forward_pre(obs)[0]
 
     def forward_pre(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """The action and its pre-tanh value."""
-        pre = self.net[:-1](obs)
+        x = obs
+        for lin in self._lin[:-1]:
+            x = torch.relu(F.linear(x, lin.weight, lin.bias))
+        last = self._lin[-1]
+        pre = F.linear(x, last.weight, last.bias)
         return torch.tanh(pre), pre
 
 
 class Critic(nn.Module):
+    """``Q(s, z) = W_q2 relu(W_q1 [relu(W_s s), relu(W_a z)])``, run as functional calls (see :class:`Actor`)."""
+
     def __init__(self, obs_dim: int, act_dim: int, cfg: DDPGConfig) -> None:
         super().__init__()
         self.s = nn.Sequential(nn.Linear(obs_dim, cfg.critic_state), nn.ReLU())
         self.a = nn.Sequential(nn.Linear(act_dim, cfg.critic_action), nn.ReLU())
         self.q = nn.Sequential(nn.Linear(cfg.critic_state + cfg.critic_action, cfg.critic_merge), nn.ReLU(),
                                nn.Linear(cfg.critic_merge, 1))
+        self._lin = _linears(self.s, self.a, self.q)
 
     def forward(self, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
-        return self.q(torch.cat([self.s(obs), self.a(act)], dim=-1)).squeeze(-1)
+        ls, la, l1, l2 = self._lin
+        h = torch.cat([torch.relu(F.linear(obs, ls.weight, ls.bias)), torch.relu(F.linear(act, la.weight, la.bias))],
+                      dim=-1)
+        return F.linear(torch.relu(F.linear(h, l1.weight, l1.bias)), l2.weight, l2.bias).squeeze(-1)
 
 
 class DDPGAgent(Agent):
@@ -166,6 +186,9 @@ class DDPGAgent(Agent):
             self.critic2_t.load_state_dict(self.critic2.state_dict())
             critic_params += list(self.critic2.parameters())
         self.opt_c = adam(critic_params, c.critic_lr)
+        self._pairs = [(self.actor, self.actor_t), (self.critic, self.critic_t)]  # Polyak-averaged after each update
+        if c.twin_critic:
+            self._pairs.append((self.critic2, self.critic2_t))
         self.n_updates = 0
         self._anchor = torch.zeros(act_dim, device=self.device)  # the start (anchor_penalty), saved with checkpoints
         self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
@@ -269,10 +292,7 @@ class DDPGAgent(Agent):
         self.opt_a.zero_grad()
         loss_a.backward(inputs=self._actor_params)  # the critic's weight gradients are not needed here
         self.opt_a.step()
-        pairs = [(self.actor, self.actor_t), (self.critic, self.critic_t)]
-        if self.critic2 is not None:
-            pairs.append((self.critic2, self.critic2_t))
-        soft_update(pairs, c.tau)
+        soft_update(self._pairs, c.tau)
         self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
 
