@@ -357,3 +357,26 @@ def test_resco_actuated_through_sumo_has_no_violation(name):
         assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
     finally:
         env.close()
+
+
+def test_a_run_in_progress_at_the_first_second_is_not_held_to_the_shortest_durations():
+    """A light that opens in the last second of a yellow (a program mid-phase at ``begin``: ingolstadt21's
+    243641585 at 57600 s) is not a short yellow; the same 1 s yellow after an observed green is."""
+    net = read_network(SHIPPED[0])
+    tab = PhaseTable(net.intersections[0], SignalRules())
+    prog = [st for _, st in tab.inter.program]
+    k = next(i for i, st in enumerate(prog) if "y" in st.lower())
+    green, yellow, after = prog[k - 1], prog[k], prog[(k + 1) % len(prog)]
+
+    def count(seq: list[str]) -> dict[str, int]:
+        mon = SignalMonitor([tab], SignalRules())
+        for t, st in enumerate(seq):
+            mon.observe(t, [st])
+            mon.check_running(t + 1)
+        return mon.counts
+
+    assert count([yellow] + [after] * 20)["yellow"] == 0
+    assert count([green] * 20 + [yellow] + [after] * 20)["yellow"] >= 1
+    opened_green = count([green] * 2 + [yellow] * 3 + [after] * 20)
+    assert opened_green["min_green"] == 0 and opened_green["yellow"] == 0
+    assert count([after] * 3 + [green] * 2 + [yellow] * 3 + [after] * 20)["min_green"] >= 1

@@ -16,6 +16,12 @@ the declared rules, or, where the network's own program needs more, the program'
 * ``min_green``: a link green for less than ``min_green`` s;
 * ``max_green``: the same green state shown longer than ``max_green`` s;
 * ``max_red``: a program-served link without green for longer than ``max_red`` s (once per wait).
+
+A run already shown at the first observed second (a program that is mid-phase when the episode
+begins: SUMO runs programs from time 0 with their offsets, so at ``begin > 0`` a light may open in
+the last second of a yellow) began before the record did: its length is unknown, so the two
+shortest-duration rules, ``yellow`` (how long it lasted) and ``min_green``, are not counted on it;
+the longest-duration rules still are (what was observed is a lower bound).
 """
 
 from __future__ import annotations
@@ -131,10 +137,10 @@ class SignalMonitor:
             self.red_flag[i][gain] = False
             self.yellow_since[i][~old_y & new_y] = t
             del prev
-        else:
-            self.green_since[i][:] = t
+        else:  # runs in progress at the first second began before the record: their start is unknown
+            self.green_since[i][:] = np.where(new >= MINOR, -np.inf, t)
             self.red_since[i][:] = t
-            self.yellow_since[i][new == YELLOW] = t
+            self.yellow_since[i][:] = np.where(new == YELLOW, -np.inf, t)
         self.last[i] = st
         self.last_cls[i] = new
         self.last_stop[i] = cached[2]
