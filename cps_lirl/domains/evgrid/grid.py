@@ -14,7 +14,9 @@ losses strictly below with every branch at its limit) / v_lo`` with the set-poin
   :meth:`~cps_lirl.domains.evgrid.feeder.Feeder.linearisation_error_bound` (``2 (r dP + x dQ)`` of the losses
   below each branch on the path, plus ``|z|^2 i_max^2``).  Only leaf buses need a row: with loads only,
   a child's linear voltage and margin are never better than its parent's.  The upper band needs no row:
-  the exact voltage is below the linear one, which is below the slack's.
+  the exact voltage is below the linear one, which is below the slack's.  With PV (a negative base load,
+  :mod:`~cps_lirl.domains.evgrid.der`) every bus gets a row, and the station check keeps the upper band with
+  every charger off, which charging only lowers.
 * line ``l``: ``|S_lin_l| <= v_lo * I_amp_l - |dS_down_l|`` (receiving-end power of the branch = loads
   below + losses below; its current is that over the child voltage, which the voltage rows keep
   ``>= v_lo``).
@@ -137,7 +139,7 @@ class GridModel:
             dev_angles[bus[i]].append(float(np.arctan(tphi[i])))
         bp, bq = self.base_p, self.base_q
         for j in range(f.n_bus):
-            on = (bp[:, j] > 0) | (bq[:, j] > 0)
+            on = (bp[:, j] != 0) | (bq[:, j] != 0)  # negative: PV at the bus (der.py)
             if on.any():
                 ang = np.arctan2(bq[on, j], bp[on, j])
                 dev_angles[j] += [float(ang.min()), float(ang.max())]
@@ -167,8 +169,9 @@ class GridModel:
                 rows_A.append(f.down[l] @ (np.cos(th) * Ep + np.sin(th) * Eq))
                 self.kind.append(("line", l, float(th)))
                 self._row_meta.append(("line", shrink, np.cos(th), np.sin(th), l))
-        # voltage lower band at the leaves
-        for j in f.leaves:
+        # voltage lower band at the leaves (with loads only, a bus is never lower than the leaves below it); with
+        # an injection (PV: negative base load) at every bus
+        for j in (f.leaves if not np.any(bp < 0) else range(1, f.n_bus)):
             rows_A.append(2.0 * (f.R[j] @ Ep + f.X[j] @ Eq))
             self.kind.append(("voltage", int(j)))
             self._row_meta.append(("volt", 1.0, 0.0, 0.0, int(j)))

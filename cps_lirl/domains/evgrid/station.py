@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.domains.evgrid.der import PV, PV_FIELDS, parse_pv
 from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
 from cps_lirl.domains.evgrid.sessions import SESSION_COLUMNS, Sessions, read_sessions, sample_sessions
@@ -81,6 +82,7 @@ class Station:
     raw: dict[str, Any] = field(default_factory=dict)
     charges: Charges = field(default_factory=Charges)  # demand charge, session and idle fees (tariff.py)
     leave_when_full: bool = True  # arrivals.leave_when_full: a full car unplugs at the end of its step
+    pv: PV | None = None  # the pv block (der.py); base_p_kw / base_q_kvar are net of its output
 
     @property
     def n_chargers(self) -> int:
@@ -249,6 +251,10 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
         raise ConfigError(where, "base_load.bus_share", f"sums to {share_vec.sum():g}", "shares summing to 1")
     base_p = base_kw[:, None] * share_vec[None, :]
     base_q = base_p * math.tan(math.acos(base_pf))
+    pv = parse_pv(where, data.get("pv"), bus_names, steps, step_minutes)
+    if pv is not None:  # a negative load at its bus (der.py)
+        base_p[:, idx[pv.bus]] -= pv.power_kw
+        base_q[:, idx[pv.bus]] += pv.q_kvar
     tf = _obj(where, "tariff", data["tariff"])
     tariff = _profile(where, "tariff.price_per_kwh_by_hour", tf.get("price_per_kwh_by_hour"), steps, step_minutes)
     charges = parse_charges(where, tf)
@@ -301,9 +307,11 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
                       np.array([c.max_power_kw for c in chargers]), np.array([c.max_current_a for c in chargers]))
     grid = GridModel(feeder, chd, idx[lv_bus], kva, v0, (v_lo, v_hi), base_p, base_q)
     _check_capacity(where, grid, chargers, bus_names, step_minutes)
+    if pv is not None:
+        _check_overvoltage(where, grid, bus_names, step_minutes)
     return Station(name, step_minutes, steps, bus_names, feeder, kva, idx[lv_bus], v0, (v_lo, v_hi), chargers, base_p,
                    base_q, tariff, sell, connector_types, eligible, rate, max_wait_steps, queue_size, fleet, grid,
-                   lines, path, data, charges, leave_full)
+                   lines, path, data, charges, leave_full, pv)
 
 
 def _row_name(grid: GridModel, k: int, bus_names: list[str]) -> str:
@@ -349,6 +357,17 @@ def _check_capacity(where: str, grid: GridModel, chargers: list[Charger], bus_na
                               f"at most {best:.1f} kW, or a stronger feeder")
 
 
+def _check_overvoltage(where: str, grid: GridModel, bus_names: list[str], step_minutes: float) -> None:
+    """With PV and every charger off, every bus must stay at or below the band's top (charging only lowers it)."""
+    for t in range(grid.steps):
+        chk = grid.check(t, np.zeros(grid.R))
+        if chk.v_max > grid.v_hi:
+            j = 1 + int(np.argmax(chk.flow.v_mag[1:]))
+            raise ConfigError(where, "pv.kwp", f"raises bus {bus_names[j]} to {chk.v_max:.4f} pu at "
+                              f"{t * step_minutes / 60.0:05.2f} h with every charger off",
+                              f"a plant that keeps the voltage at most {grid.v_hi:g} pu")
+
+
 def load_station(path: str | Path) -> Station:
     path = Path(path)
     try:
@@ -376,13 +395,14 @@ def resolve_station(scenario: str | Path | Station) -> Station:
 #: not named here (``connectors``, ``selling_price_per_kwh``, ``base_load.bus_share``) takes any key
 STATION_FIELDS: dict[str, tuple[str, ...]] = {
     "": ("name", "description", "time", "grid", "chargers", "base_load", "tariff", "selling_price_per_kwh",
-         "connectors", "arrivals", "currency"),
+         "connectors", "arrivals", "currency", "pv"),
     "time": ("step_minutes", "steps"),
     "grid": ("voltage_kv", "base_kva", "slack_voltage_pu", "voltage_band_pu", "transformer", "lines"),
     "grid.transformer": ("kva", "uk_percent", "r_percent", "lv_bus"),
     "grid.lines[]": ("from", "to", "r_ohm", "x_ohm", "ampacity_a", "cable"),
     "chargers[]": ("id", "bus", "kind", "connectors", "max_power_kw", "max_current_a", "power_factor", "available"),
     "base_load": ("kw_by_hour", "power_factor", "bus_share"),
+    "pv": PV_FIELDS,
     "tariff": ("price_per_kwh_by_hour", "currency") + TARIFF_FIELDS,
     "arrivals": ("rate_per_hour", "max_wait_minutes", "queue_size", "fleet", "leave_when_full"),
     "arrivals.fleet[]": ("name", "share", "connector", "max_power_kw", "energy_kwh", "dwell_hours"),
