@@ -94,3 +94,10 @@ def test_a_plant_that_lifts_the_voltage_above_the_band_is_refused():
     st["pv"] = {"bus": "ac", "kwp": 150}
     with pytest.raises(ConfigError, match=r"field 'pv.kwp' raises bus ac to 1\.0[5-9]\d* pu at \d\d\.00 h"):
         parse_station(st)
+
+
+def test_a_plant_that_exports_more_than_the_transformer_carries_is_refused():
+    st = hourly_station(kva=15.0)
+    st["pv"] = {"bus": "ac", "kwp": 20}
+    with pytest.raises(ConfigError, match=r"net of the pv block's output\) leaves no room on the transformer"):
+        parse_station(st)

@@ -81,6 +81,8 @@ def test_demand_charge_and_session_fee_enter_the_reward(tmp_path):
     assert rewards[0] == pytest.approx(m["net_revenue"], abs=1e-9)
     text = "\n".join(summary_lines(m, {"currency": "CHF", "charger_limits": []}))
     assert f"demand charge {m['demand_charge']:.2f}" in text and f"net revenue {m['net_revenue']:.2f} CHF" in text
+    assert "tariff:" not in "\n".join(summary_lines(dict(m, fees=0.0, demand_charge=0.0), {"currency": "CHF",
+                                                                                        "charger_limits": []}))
 
 
 def test_running_peak_charges_each_growth_once(tmp_path):

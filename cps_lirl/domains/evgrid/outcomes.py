@@ -269,10 +269,10 @@ def summary_lines(mean: dict[str, float], station: dict[str, Any]) -> list[str]:
     out = [f"cars: {g('satisfied_cars', 0):.4g} of {g('arrivals', 0):.4g} got their energy (success_rate "
            f"{g('success_rate', 0):.3f}, within {SATISFIED_TOL_KWH:g} kWh), {g('unsatisfied_cars', 0):.4g} "
            f"unsatisfied, started_rate {g('started_rate', 0):.3f}; energy delivered {g('energy_delivered_kwh', 0):.1f} kWh, unmet "
-           f"{g('energy_unmet_kwh', 0):.1f} kWh; revenue {g('revenue', 0):.2f} {station['currency']}",
-           f"tariff: fees {g('fees', 0):.2f}, demand charge {g('demand_charge', 0):.2f} (peak import "
-           f"{g('peak_import_kw', 0):.1f} kW), net revenue {g('net_revenue', g('revenue', 0)):.2f} "
-           f"{station['currency']}"]
+           f"{g('energy_unmet_kwh', 0):.1f} kWh; revenue {g('revenue', 0):.2f} {station['currency']}"]
+    if g("fees", 0.0) or g("demand_charge", 0.0):  # a station with charges (tariff.py)
+        out.append(f"tariff: fees {g('fees', 0):.2f}, demand charge {g('demand_charge', 0):.2f} (peak import "
+                   f"{g('peak_import_kw', 0):.1f} kW), net revenue {g('net_revenue', 0):.2f} {station['currency']}")
     sized = []
     for name, unit in EXCESS_UNITS.items():
         n = g(f"violations/{name}", 0.0)

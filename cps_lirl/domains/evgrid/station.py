@@ -334,8 +334,10 @@ def _check_capacity(where: str, grid: GridModel, chargers: list[Charger], bus_na
         if np.any(b <= 0):
             k = int(np.argmin(b))
             hour = t * step_minutes / 60.0
-            raise ConfigError(where, "base_load", f"at {hour:05.2f} h leaves no room on {_row_name(grid, k, bus_names)} "
-                              "once the linearisation margins for every charger at full power are kept")
+            net = " (net of the pv block's output)" if np.any(grid.base_p[t] < 0) else ""
+            raise ConfigError(where, "base_load", f"at {hour:05.2f} h{net} leaves no room on "
+                              f"{_row_name(grid, k, bus_names)} once the linearisation margins for every charger at "
+                              "full power are kept")
     for i, ch in enumerate(chargers):
         ub = np.zeros(R)
         ub[i] = grid.p_limit_kw[i]
