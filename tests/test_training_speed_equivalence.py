@@ -4,10 +4,10 @@ networks' functional forward passes and the cached Polyak pairs change the cost,
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
-import pytest
 import torch
 
 from cps_lirl.agents.base import ReplayBatch, ReplayBuffer, Transition
@@ -87,10 +87,9 @@ def _params(run_dir: Path) -> dict[str, torch.Tensor]:
     return {f"{k}.{n}": p for k in ("actor", "actor_t", "critic", "critic_t") for n, p in st[k].items()}
 
 
-@pytest.mark.slow  # two runs through train(): 50 s on the loaded 2-core machine
 def test_two_seeded_trainings_give_identical_parameters(tmp_path):
-    cfg = lambda: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=2, seed=7,  # noqa: E731
-                            agent_options={"learning_starts": 16, "batch_size": 16}, checkpoint_every=2)
+    cfg = lambda: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=1, seed=7,  # noqa: E731
+                            agent_options={"learning_starts": 16, "batch_size": 16}, checkpoint_every=1)
     a, b = _params(train(cfg(), out=tmp_path / "a", progress=False)), _params(train(cfg(), out=tmp_path / "b",
                                                                                       progress=False))
     assert a.keys() == b.keys()
@@ -98,3 +97,14 @@ def test_two_seeded_trainings_give_identical_parameters(tmp_path):
         assert torch.equal(a[k], b[k]), k
     # and the runs updated (the equality is not of two untrained networks)
     assert torch.load(tmp_path.glob("a/*/final.pt").__next__(), weights_only=True)["state"]["n_updates"] > 0
+
+
+def test_training_benchmark_clocks_every_step_and_update():
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from bench_training import bench  # lazy: a script, importable once scripts/ is on the path
+
+    out = bench("lirl-ddpg", "assembly/J10R3", episodes=2, seed=0, threads=1, env_options={},
+                agent_options={"learning_starts": 16})
+    assert out["env_steps"] == out["transitions"] > 16  # one agent: a transition per step
+    assert out["updates"] == out["transitions"] - 16 + 1  # one update per transition from the 16th on
+    assert min(out["split_cpu_s"][k] for k in ("env", "act", "update", "setup")) > 0
