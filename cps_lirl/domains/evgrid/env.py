@@ -4,8 +4,9 @@ Description:
     A day of ``steps`` (288) steps of ``step_minutes`` (5). Cars arrive (a seeded Poisson process with
     a time-of-day rate, or a replayed session log) and join a FIFO queue; each step, waiting cars
     are plugged into compatible free chargers (several at once: a linear assignment) and every
-    plugged-in car gets a power set-point. A car leaves when its requested energy is delivered or at
-    its departure; a waiting car leaves unserved after ``max_wait_minutes`` (or at its departure).
+    plugged-in car gets a power set-point. A car leaves when its requested energy is delivered (unless
+    ``arrivals.leave_when_full`` is false) or at its departure; a waiting car leaves unserved after
+    ``max_wait_minutes`` (or at its departure).
     The chargers hang on a radial feeder behind one transformer (:mod:`cps_lirl.domains.evgrid.feeder`);
     the limits -- transformer kVA, charger current, cable ampacity, bus voltage band, the car's own
     maximum power and remaining energy -- are declared in :mod:`cps_lirl.domains.evgrid.spec`, enforced by
@@ -96,10 +97,12 @@ Station file (JSON, ``scenarios/evgrid/*.json``)::
      "chargers": [{"id": "AC1", "bus": "ac", "kind": "AC", "connectors": ["type2"], "max_power_kw": 22,
                    "max_current_a": 32, "power_factor": 0.99}, ...],
      "base_load": {"kw_by_hour": [24 numbers], "power_factor": 0.95, "bus_share": {"lv": 1.0}},
-     "tariff": {"price_per_kwh_by_hour": [24 numbers]},
+     "tariff": {"price_per_kwh_by_hour": [24 numbers], "demand_charge_per_kw": 0, "session_fee": 0,
+                "idle_fee_per_h": 0},                                # optional charges (tariff.py), default 0
+     "pv": {"bus": "lv", "kwp": 60, "profile": "clear_sky"},          # optional (der.py)
      "selling_price_per_kwh": {"AC": 0.45, "DC": 0.65},
      "connectors": {"type2": ["type2"], "ccs": ["ccs", "type2"]},      # car inlet -> charger connectors
-     "arrivals": {"rate_per_hour": [24 numbers], "max_wait_minutes": 15, "queue_size": 10,
+     "arrivals": {"rate_per_hour": [24 numbers], "max_wait_minutes": 15, "queue_size": 10, "leave_when_full": true,
                   "fleet": [{"name": "city", "share": 0.4, "connector": "type2", "max_power_kw": [7.4, 11],
                              "energy_kwh": [8, 25], "dwell_hours": [1, 6]}, ...]}}
 """
