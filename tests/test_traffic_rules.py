@@ -4,8 +4,10 @@ and shipped network, and through SUMO on the RESCO maps)."""
 
 from __future__ import annotations
 
+import csv
 import importlib.util
 import subprocess
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -285,9 +287,6 @@ def test_the_record_replays_exactly_in_plain_sumo(generated, tmp_path):
     no program), it gives every vehicle the same trip as the program run (tripinfo equal). Cologne8's light
     32319828 opens with its 78 s green, its max_green: exactly at the limit, not a second over."""
     pytest.importorskip("libsumo")
-    import csv
-    import xml.etree.ElementTree as ET
-
     import libsumo  # lazy: optional extra [sumo]
 
     from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional

@@ -4,8 +4,8 @@
   projected; the monitor still counts what SUMO shows against the rules); a program of another type
   (``actuated``, ...) runs as a static copy with its phase durations.
 * ``actuated``: SUMO's actuated control, the programs of ``<net>.actuated.add.xml``, else programs built from
-  the net's own phases (green phases between the minimum and maximum green;
-  :func:`~cps_lirl.domains.traffic.sumocfg.actuated_programs_xml`).
+  the net's own phases (green phases between the minimum green and the longest green, at most the maximum, that
+  keeps every link's wait within ``max_red``; :func:`~cps_lirl.domains.traffic.sumocfg.actuated_programs_xml`).
 * ``max-pressure``: at each decision the phase with the largest pressure (sum over its green
   links of vehicles on the incoming lane minus vehicles on the outgoing lane), held for the
   minimum green and then re-decided (keeping the phase is an extension), as in Varaiya's
