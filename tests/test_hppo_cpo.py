@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
-from scipy.optimize import minimize
+from scipy.optimize import LinearConstraint, NonlinearConstraint, minimize
 
 from cps_lirl.agents.cpo import CPOAgent, Trial, conjugate_gradient, cpo_direction, hybrid_kl, line_search
 from cps_lirl.agents.base import gae
@@ -177,6 +177,14 @@ def test_cpo_direction_solves_the_linearised_problem():
             ref = minimize(lambda x: -g @ x, start, method="SLSQP", options={"ftol": 1e-14, "maxiter": 500},
                            constraints=[{"type": "ineq", "fun": lambda x: -(c + b @ x)},
                                         {"type": "ineq", "fun": lambda x: delta - 0.5 * x @ H @ x}])
+            if not ref.success:  # SLSQP's line search can stall here (status 8, e.g. under a single-threaded
+                # BLAS): that says nothing about cpo_direction, so ask the same question another solver
+                ref = minimize(lambda x: -g @ x, start, jac=lambda x: -g, hess=lambda x: np.zeros((len(x), len(x))),
+                               method="trust-constr", options={"gtol": 1e-12, "xtol": 1e-14, "maxiter": 5000},
+                               constraints=[LinearConstraint(b[None, :], -np.inf, -c),
+                                            NonlinearConstraint(lambda x: 0.5 * x @ H @ x, -np.inf, delta,
+                                                                jac=lambda x: (H @ x)[None, :],
+                                                                hess=lambda x, v: v[0] * H)])
             assert ref.success
             assert c + b @ d <= 1e-7
             assert g @ d == pytest.approx(g @ ref.x, abs=1e-6)
