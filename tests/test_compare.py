@@ -234,3 +234,23 @@ def test_a_masked_form_is_its_own_method_beside_the_agent():
     assert {c[0] for c in plan(cfg, quiet=True)} == {"pdqn", "pdqn+mask", "random"}
     with pytest.raises(ConfigError, match=r"'lirl-ppo\+mask' \(lirl-ppo has no mask option\)"):
         validate(CompareConfig([MethodConfig("lirl-ppo+mask")], ["assembly/J10R3"], seeds=1))
+
+
+def test_an_axis_over_a_station_field(tmp_path):
+    """A station study as a comparison: ``--axis station_opt=transformer.kva=A,transformer.kva=B`` runs every
+    method under each transformer size; each cell's export states the size its env was built with, and its feeder
+    never exceeds it."""
+    out = tmp_path / "cmp"
+    args = ["compare", "--methods", "edf", "--scenarios", "evgrid/default", "--seeds", "1", "--eval-episodes", "1",
+            "--env-opt", "horizon=24", "--env-opt", "arrival_scale=8", "--no-progress", "--no-reference",
+            "--axis", "station_opt=transformer.kva=200,transformer.kva=315", "--out", str(out)]
+    assert cli.main(args) == 0
+    rows = _csv(out / "results.csv")
+    assert {r["setting"] for r in rows if r["method"] == "edf"} == {"station_opt=transformer.kva=200",
+                                                                     "station_opt=transformer.kva=315"}
+    for kva in (200, 315):
+        cell = out / "exports" / f"evgrid-default__station_opt=transformer.kva={kva}__edf__s0"
+        assert json.loads((cell / "limits.json").read_text())["transformer_kva"] == kva
+        feeder = _csv(cell / "feeder.csv")
+        assert {float(r["transformer_kva_limit"]) for r in feeder} == {kva}
+        assert max(float(r["transformer_kva"]) for r in feeder) <= kva * (1 + 1e-6)
