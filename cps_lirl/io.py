@@ -1,4 +1,5 @@
-"""Atomic writes: a result file is either the old one or the complete new one, never half-written.
+"""Atomic writes: a result file is either the old one or the complete new one, never half-written; and the one
+reader of a user's JSON file (:func:`read_json_file`), whose every failure is one line naming the file.
 
 The temporary file is created with mode 0666 less the user's umask (as ``open(path, "w")`` would), not
 ``mkstemp``'s 0600, so a file renamed into place is as readable as any other file the user writes.
@@ -15,6 +16,8 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 import numpy as np
+
+from cps_lirl.errors import UserError
 
 
 def _tmp_near(path: Path) -> tuple[int, str]:
@@ -68,3 +71,17 @@ def atomic_write_csv(path: str | Path, header: Sequence[str], rows: Iterable[Seq
     w.writerow(header)
     w.writerows(rows)
     return atomic_write_text(path, buf.getvalue())
+
+
+def read_json_file(path: str | Path, what: str) -> Any:
+    """The JSON value in a user's file; a missing file or bad JSON is one line (``{what} file PATH not found``,
+    ``PATH: malformed JSON at line L column C: why``)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise UserError(f"{what} file {path} not found") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as e:
+        raise UserError(f"{path}: malformed JSON at line {e.lineno} column {e.colno}: {e.msg}") from None

@@ -41,14 +41,14 @@ Generalisations (the elevator door-header lines use them; the reducer files use 
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from cps_lirl.errors import ConfigError, UserError, check_alpha
+from cps_lirl.errors import ConfigError, check_alpha
+from cps_lirl.io import read_json_file
 
 N_OPS = 5  #: operations per job of the reducer scenario files
 MAX_OPS = 20
@@ -309,12 +309,6 @@ def parse_scenario(data: Any, where: str = "scenario") -> AssemblyScenario:
 
 def load_scenario(path: str | Path) -> AssemblyScenario:
     path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise UserError(f"scenario file {path} not found") from None
-    except json.JSONDecodeError as e:
-        raise UserError(f"{path}: malformed JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
-    sc = parse_scenario(data, where=str(path))
+    sc = parse_scenario(read_json_file(path, "scenario"), where=str(path))
     sc.path = path
     return sc

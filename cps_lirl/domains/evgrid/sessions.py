@@ -58,6 +58,7 @@ from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.io import read_json_file
 
 if TYPE_CHECKING:
     from cps_lirl.domains.evgrid.station import Charger, Station
@@ -224,12 +225,7 @@ def read_station_map(path: str | Path, station: Station) -> dict[str, _Placement
     """``station_map=FILE.json``: ACN ``stationID``/``spaceID`` -> the station's charger (and inlet)."""
     path = Path(path)
     where = f"station_map {path}"
-    try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise UserError(f"station_map file {path} not found") from None
-    except json.JSONDecodeError as e:
-        raise UserError(f"{path}: not valid JSON ({e})") from None
+    data = read_json_file(path, "station_map")
     if not isinstance(data, dict) or not data:
         raise ConfigError(where, "<root>", "is not a non-empty JSON object",
                           '{"<stationID or spaceID>": "<charger id>" | {"charger": id, "connector": inlet}}')

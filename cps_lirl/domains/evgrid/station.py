@@ -19,7 +19,8 @@ from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
 from cps_lirl.domains.evgrid.sessions import SESSION_COLUMNS, Sessions, read_sessions, sample_sessions
 from cps_lirl.domains.evgrid.tariff import TARIFF_FIELDS, Charges, parse_charges
-from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.errors import ConfigError
+from cps_lirl.io import read_json_file
 from cps_lirl.paths import scenario_file
 
 SLACK_BUS = "grid"
@@ -372,13 +373,7 @@ def _check_overvoltage(where: str, grid: GridModel, bus_names: list[str], step_m
 
 def load_station(path: str | Path) -> Station:
     path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise UserError(f"station file {path} not found") from None
-    except json.JSONDecodeError as e:
-        raise UserError(f"{path}: not valid JSON ({e})") from None
-    return parse_station(data, where=str(path), path=path)
+    return parse_station(read_json_file(path, "station"), where=str(path), path=path)
 
 
 def resolve_station(scenario: str | Path | Station) -> Station:
