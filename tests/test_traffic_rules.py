@@ -20,7 +20,8 @@ from cps_lirl.domains.traffic.network import (  # noqa: E402
 )
 from cps_lirl.domains.traffic.program import program_timing  # noqa: E402
 from cps_lirl.domains.traffic.spec import (  # noqa: E402
-    REPORT_FIELDS, PhaseTable, SignalMonitor, SignalRules, format_rules_report, intersection_rules, rules_report,
+    REPORT_FIELDS, PhaseTable, SignalMonitor, SignalRules, SignalState, format_rules_report, intersection_rules,
+    rules_report,
 )
 from cps_lirl.errors import ConfigError  # noqa: E402
 
@@ -379,3 +380,84 @@ def test_a_run_in_progress_at_the_first_second_is_not_held_to_the_shortest_durat
     opened_green = count([green] * 2 + [yellow] * 3 + [after] * 20)
     assert opened_green["min_green"] == 0 and opened_green["yellow"] == 0
     assert count([after] * 3 + [green] * 2 + [yellow] * 3 + [after] * 20)["min_green"] >= 1
+
+
+# -- lights with a single green (issue 23) ------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def single_green(tmp_path_factory):
+    """A 2x2 grid where every junction is a light, the fringe ones with one link: program ``G`` 82 s, ``y``, ``r``."""
+    tmp = tmp_path_factory.mktemp("single")
+    return netgenerate(tmp, "single", "--tls.guess", "--tls.guess.threshold", "0", "--sidewalks.guess",
+                       "--crossings.guess", "-j", "traffic_light")
+
+
+def _fringe_tables(net_path: Path, phases: str = "all") -> list[PhaseTable]:
+    tabs = [PhaseTable(it, SignalRules(), phases) for it in read_network(net_path).intersections]
+    return [t for t in tabs if len(t.inter.greens) == 1]
+
+
+@pytest.mark.parametrize("phases", ["all", "program"])
+def test_a_single_green_light_gets_all_red_to_end_its_green(single_green, phases):
+    from cps_lirl.domains.traffic.spec import TrafficSpec  # lazy: only these tests build decision states
+
+    tabs = _fringe_tables(single_green, phases)
+    assert tabs, "the generated grid has no light with a single green"
+    spec = TrafficSpec(SignalRules())
+    for t in tabs:
+        assert t.phases[-1] == "r" * t.n and int((t.conflicts == 0).sum()) == 2 and "phases" in t.notes
+        assert not t.program[-1] and not t.green[-1].any()  # no max-red deadline of its own, not a program green
+        g = t.prog_order[0]
+        r = t.rules
+        # at the maximum green: keeping is masked, all-red is the only feasible phase and the fallback's choice
+        s = SignalState(t, 500.0, g, r.max_green - 1, np.full(t.n, 500.0), t.green[g].copy(),
+                        np.zeros(len(t.in_lanes)), np.zeros(len(t.in_lanes)), np.zeros(len(t.out_lanes)))
+        ok = spec.feasible_mask(s, spec.candidates(s))
+        assert ok.tolist() == [q == t.k - 1 for q in range(t.k)]
+        assert spec.fallback(s) == t.k - 1
+        # after all-red the fallback goes back to the green (all-red is never held by it)
+        s2 = SignalState(t, 515.0, t.k - 1, 0.0, np.full(t.n, 500.0), np.zeros(t.n, bool),
+                         np.zeros(len(t.in_lanes)), np.zeros(len(t.in_lanes)), np.zeros(len(t.out_lanes)))
+        assert spec.fallback(s2) == g
+
+
+def test_projected_random_on_single_green_lights_cycles_and_keeps_every_rule(single_green, tmp_path):
+    """Issue 23: the projection kept a one-green light's ``G`` for the whole run (a max_green violation per light);
+    now it ends each green within max_green through yellow and red, as the light's program does."""
+    pytest.importorskip("libsumo")
+    from cps_lirl.domains.traffic.env import make_traffic  # lazy: libsumo is optional
+
+    env = make_traffic(single_green, _routes_for(single_green, tmp_path), horizon=400)
+    fringe = {t.inter.tls_id: t for t in _fringe_tables(single_green)}
+    rng = np.random.default_rng(0)
+    try:
+        env.reset(seed=0)
+        info: dict = {}
+        while env.agents:
+            acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+            _, _, _, _, infos = env.step(acts)
+            info = next(iter(infos.values()))
+        m = info["episode_metrics"]
+        assert m["decisions"] > 0 and m["arrived"] > 0
+        assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
+        for i, tid in enumerate(env.possible_agents):
+            if tid not in fringe:
+                continue
+            seq = "".join(states[i] for _, states in env.signal_log)
+            runs = [len(x) for x in seq.replace("y", " ").replace("r", " ").split()]
+            assert "y" in seq and "r" in seq and max(runs) <= fringe[tid].rules.max_green, (tid, runs)
+    finally:
+        env.close()
+
+
+def test_rules_report_lists_every_light_and_needs_no_routes(single_green):
+    from cps_lirl.domains.traffic.env import TrafficEnv  # lazy: the env module, SUMO is not started
+
+    env = TrafficEnv(single_green, None)
+    try:
+        rows = rules_report(env.network, env.rules, env.phases)
+        assert list(dict.fromkeys(r["tls_id"] for r in rows)) == env.possible_agents
+        assert set(_fringe_tables(single_green, "all")[0].notes) >= {"phases", "max_green"}
+        with pytest.raises(ConfigError, match="routes"):
+            env.reset(seed=0)
+    finally:
+        env.close()

@@ -58,7 +58,7 @@ which equal the sum of ``simulation.getStartingTeleportNumber`` over the run); `
 
 Arguments:
     net, routes: ``.net.xml`` and ``.rou.xml`` paths (any network with traffic lights); ``routes`` may be
-    several files (a comma list or a sequence).
+    several files (a comma list or a sequence), or None for an env that only reads its rules (reset refuses).
     additional: actuated programs (``signals="actuated"``; default ``<net stem>.actuated.add.xml``).
     additional_files: SUMO additional files loaded in every mode (comma list; vehicle types, detectors, ...).
     horizon: episode length in simulated seconds (None: 3600).  begin: SUMO's begin time [s].
@@ -95,8 +95,8 @@ from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
-    ACTUATED_ID, TELEPORTS, apply_sumocfg, captured_stderr, file_list, read_tripinfo, seconds, signal_programs,
-    start_error, sumo_arg_tokens, sumo_command,
+    ACTUATED_ID, NEED_PATHS, TELEPORTS, apply_sumocfg, captured_stderr, file_list, read_tripinfo, seconds,
+    signal_programs, start_error, sumo_arg_tokens, sumo_command,
 )
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.io import atomic_write_json, atomic_write_text
@@ -142,13 +142,12 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
-        if net is None or routes is None:
-            raise ConfigError("env", "net" if net is None else "routes", "is missing",
-                              "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml, or --sumocfg X)")
+        if net is None:
+            raise ConfigError("env", "net", "is missing", NEED_PATHS)
         horizon, begin = seconds("horizon", 3600 if horizon is None else horizon, 1), seconds("begin", begin or 0, 0)
         self.net_path = Path(net).resolve()
         self.routes_paths = [Path(r).resolve() for r in file_list(routes)]
-        self.routes_path = self.routes_paths[0]
+        self.routes_path = self.routes_paths[0] if self.routes_paths else None
         self.additional_files = [Path(a).resolve() for a in file_list(additional_files)]
         for a in self.additional_files:
             if not a.is_file():
@@ -233,6 +232,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     # -- simulator boundary (every libsumo call is in these methods) ---------------------------------
     def _start(self, seed: int) -> None:
         global _LIVE
+        if not self.routes_paths:
+            raise ConfigError("env", "routes", "is missing", NEED_PATHS)
         owner = _LIVE() if _LIVE is not None else None
         if owner is not None and owner is not self and owner._running:
             raise RuntimeError("libsumo runs one simulation per process and another TrafficEnv is live; "

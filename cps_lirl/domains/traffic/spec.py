@@ -11,6 +11,12 @@ Declared once here, read by the projector (masks, the green-time block) and by t
   :class:`SignalMonitor` verifies it on the states SUMO shows.
 * ``min_green`` / ``max_green``: a green lasts ``[min_green, max_green]`` seconds (default 5, 60);
   keeping the current phase is allowed only while another minimum green fits under the maximum.
+  A light with a single conflict-free green (a fringe light whose program is ``G``, ``y``, ``r``)
+  gets the all-red phase as a second candidate (:class:`PhaseTable`), so that at ``max_green`` its
+  green ends as the program's does: yellow, all-red, red for at least ``min_green`` (rounded so the
+  decision falls on the grid: 3 + 5 + 7 s with a 3 s yellow and 5 s all-red), then green again.  The
+  alternative, a ``max_green`` derived as unbounded for such a light, would let a controller show
+  one green for the whole run, which is not what the program or a traffic engineer does.
 * decisions fall on a grid of ``decision_s`` seconds (default 5, as in sumo-rl's ``delta_time``):
   a green time is executed so that transition + green ends on the grid, and the green-time
   interval ``[lb, ub]`` of each phase is made of grid-compatible values inside
@@ -150,7 +156,10 @@ class PhaseTable:
     keeps a controller to the movements the network was designed to serve together (conflict-free
     under the junction's right of way, where a union of two greens can put a ``G`` against a foe)
     and is the action set of sumo-rl / RESCO: choose it to compare with those benchmarks.  The
-    max-red schedule and the fallback use the program greens in either set.
+    max-red schedule and the fallback use the program greens in either set.  In either set, a light
+    with fewer than two conflict-free phases also gets the all-red phase ``"r" * n`` (serving no link,
+    so no max-red deadline and not a program green): with none, it is the always-feasible fallback;
+    with one, it is what the green switches to at ``max_green`` (see the module docstring; noted).
 
     ``rules``: the light's own rules (:func:`intersection_rules`), read by the spec and the monitor;
     ``notes`` says where they differ from the declared ones.  Yellow and all-red: the executed
@@ -174,11 +183,16 @@ class PhaseTable:
         self.phases: list[str] = cands
         self.green = np.array([green_of(p) for p in self.phases], dtype=bool)  # (k, n)
         self.conflicts = np.array([inter.conflicts(p) for p in self.phases], dtype=np.int64)
-        if not (self.conflicts == 0).any():  # the always-feasible fallback needs one conflict-free phase
+        n_free = int((self.conflicts == 0).sum())
+        if n_free < 2:  # the fallback needs a conflict-free phase, and one to leave it for at max_green
             self.phases.append("r" * self.n)
             self.green = np.vstack([self.green, np.zeros(self.n, bool)])
             self.conflicts = np.append(self.conflicts, 0)
-            self.notes["conflict"] = "every program green conflicts; all-red added as the fallback phase"
+            if n_free == 0:
+                self.notes["conflict"] = "every program green conflicts; all-red added as the fallback phase"
+            else:
+                self.notes["phases"] = ("one conflict-free green; all-red added so that it ends at max_green "
+                                        "(green, yellow, red, green, as the program cycles)")
         self.k = len(self.phases)
         self.program = np.array([p in inter.greens for p in self.phases], dtype=bool)
         self.served = self.green[self.program].any(axis=0)  # links the program serves (max-red applies)
@@ -374,11 +388,12 @@ class TrafficSpec(HybridSpec):
     def fallback(self, s: SignalState) -> int:
         """The phase shown when no candidate satisfies every rule (always conflict-free).
 
-        In order: keep the current phase if it is conflict-free and another minimum green fits under
-        the maximum; else the program's next green after the current one (the transition the program
-        itself makes; after a non-program phase, the program green serving the link that has waited
-        longest); else the first conflict-free phase (all-red where the program has none, see
-        :class:`PhaseTable`).  Why this order: the rules can only all fail through ``max_red`` (a
+        In order: keep the current phase if it is conflict-free, serves a link and another minimum
+        green fits under the maximum; else the program's next green after the current one (the
+        transition the program itself makes; after a non-program phase, the program green serving the
+        link that has waited longest); else the first conflict-free phase other than the current one
+        (all-red where the program has a single green or none, see :class:`PhaseTable`: the fallback
+        never holds a green past ``max_green``).  Why this order: the rules can only all fail through ``max_red`` (a
         movement past its deadline, e.g. after a raw or foreign controller starved it, or a declared
         ``max_red`` the derivation did not raise); then the round the program makes is the schedule
         that serves every waiting movement soonest without breaking the conflict and max-green
@@ -389,7 +404,7 @@ class TrafficSpec(HybridSpec):
         r = t.rules
         free = t.conflicts == 0
         cur = s.current
-        if cur >= 0 and free[cur] and s.elapsed + float(r.up(r.min_green)) <= r.max_green + 1e-9:
+        if cur >= 0 and free[cur] and t.green[cur].any() and s.elapsed + float(r.up(r.min_green)) <= r.max_green + 1e-9:
             return cur
         order = [q for q in t.prog_order if free[q]]
         if order:
@@ -401,7 +416,8 @@ class TrafficSpec(HybridSpec):
             else:
                 wait = np.where(s.green_now, -np.inf, s.now - s.red_since)
                 return max(order, key=lambda q: (float(np.max(np.where(t.green[q], wait, -np.inf))), -order.index(q)))
-        return int(np.flatnonzero(free)[0])
+        other = [int(q) for q in np.flatnonzero(free) if q != cur]
+        return other[0] if other else int(np.flatnonzero(free)[0])
 
     def feasible_mask(self, state: SignalState, cands: Candidates) -> np.ndarray:
         """The rules' mask (AND of every discrete constraint's); where it is empty, only :meth:`fallback`."""
@@ -568,7 +584,8 @@ def rules_report(network: Any, rules: SignalRules | None = None, phases: str = "
             src = "program" if rule in t.notes else "declared"
             row(rule, val, None, dec, src, t.notes.get(rule, ""))
         row("phases", t.k, None, None, "network", f"{phases}: {int(t.program.sum())} program greens, "
-            f"{int((t.conflicts == 0).sum())} conflict-free ({inter.program_type} program {inter.program_id!r})")
+            f"{int((t.conflicts == 0).sum())} conflict-free ({inter.program_type} program {inter.program_id!r})"
+            + _note(t, "phases"))
     return rows
 
 

@@ -307,6 +307,10 @@ def seconds(name: str, value: Any, low: int) -> int:
     return int(round(v))
 
 
+#: what a missing net or routes path should be (the env's one-line error)
+NEED_PATHS = "a path (cps-lirl train traffic --net X.net.xml --routes Y.rou.xml, or --sumocfg X)"
+
+
 def file_list(value: Any) -> list[str]:
     """A comma list (``"a.rou.xml,b.rou.xml"``), a sequence of paths, a path, or None as a list of paths."""
     if value is None:
@@ -408,7 +412,9 @@ def signal_programs(signals: str, net: Path, additional: str | Path | None, min_
                           f"have {kinds} programs; run as static with their phase durations ({gen})")
 
 
-__all__ = ["ACTUATED_ID", "Program", "RESERVED", "STATIC_ID", "SUMO_DEFAULTS", "SignalPrograms", "SumoConfig",
-           "TELEPORTS", "actuated_programs_xml", "apply_sumocfg", "captured_stderr", "file_list", "longest_common_green",
-           "net_programs", "option_names", "parse_time", "read_sumocfg", "read_tripinfo", "seconds", "signal_programs",
-           "split_files", "start_error", "static_programs_xml", "sumo_arg_tokens", "sumo_command"]
+__all__ = [
+    "ACTUATED_ID", "NEED_PATHS", "Program", "RESERVED", "STATIC_ID", "SUMO_DEFAULTS", "SignalPrograms", "SumoConfig",
+    "TELEPORTS", "actuated_programs_xml", "apply_sumocfg", "captured_stderr", "file_list", "longest_common_green",
+    "net_programs", "option_names", "parse_time", "read_sumocfg", "read_tripinfo", "seconds", "signal_programs",
+    "split_files", "start_error", "static_programs_xml", "sumo_arg_tokens", "sumo_command",
+]
