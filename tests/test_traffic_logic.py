@@ -66,8 +66,9 @@ def test_monitor_counts_each_rule(table):
     union = "GGGGrrrrGGGGrrrr"
     c = play(table, [(g0, 10), (union, 4)])
     assert c["conflict"] == 4 * table.inter.conflicts(union) > 0
-    # a green shorter than min green (3 s) then a proper yellow
-    c = play(table, [(g0, 3), (y02, 3), (g2, 10)])
+    # a green shorter than min green (3 s) then a proper yellow (after an all-red: a run already showing at the
+    # first recorded second is not held to min_green, its start is unknown)
+    c = play(table, [("r" * len(g0), 5), (g0, 3), (y02, 3), (g2, 10)])
     assert c["min_green"] == n_lost and c["yellow"] == 0
     # the same green shown 61 s
     c = play(table, [(g0, 61), (y02, 3), (g2, 10)])
