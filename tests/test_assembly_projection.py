@@ -10,6 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cps_lirl.domains.assembly import modes
 from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.projection.projector import decode_block, sanitize_latent
 
@@ -108,6 +109,12 @@ def test_pareto_decoding_ends_are_the_time_and_energy_optima(decode):
         assert info["cost"] == 0 and len(res.action.pairs)
         for (task, r), x, blk in zip(res.action.pairs, res.action.x, res.action.blocks):
             path = spec.path(int(r), int(blk.label[1]), int(blk.label[2]))
-            want = np.concatenate([s.time_optimal() if end < 0 else s.energy_optimal() for s in path.segments])
+            # +1: the energy mode the env's tables hold (shipped or cached; modes.segment_modes), which is an energy
+            # optimum: within 1e-5 of this process's own (tests/test_shipped_modes.py says why not to the bit)
+            want = np.concatenate([s.time_optimal() if end < 0 else modes.segment_modes(s, "energy")[0]
+                                   for s in path.segments])
             assert np.max(np.abs(x - want)) <= 1e-6, (end, x, want)
+            if end > 0:
+                for s in path.segments:
+                    assert s.energy(modes.segment_modes(s, "energy")[0]) <= s.energy(s.energy_optimal()) * (1 + 1e-5)
             assert path.energy(path.time_optimal()) >= path.energy(path.energy_optimal()) - 1e-9
