@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any, Iterable
 
 
@@ -19,6 +20,24 @@ class ConfigError(UserError):
             msg += f" (allowed: {allowed_s})"
         self.where, self.field = where, field
         super().__init__(msg)
+
+
+def check_number(where: str, name: str, value: Any, lo: float | None = None, hi: float | None = None,
+                 lo_open: bool = False) -> float:
+    """``value`` as a finite float in ``[lo, hi]`` (``(lo, hi]`` with ``lo_open``; a bound left out is infinite);
+    otherwise a :class:`ConfigError` naming ``name`` and the interval. A bool is not a number."""
+    try:
+        if isinstance(value, bool):
+            raise TypeError
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ConfigError(where, name, f"is {value!r}, not a number") from None
+    bad = not math.isfinite(v) or (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi)
+    if bad:
+        lo_s = "-inf" if lo is None else f"{lo:g}"
+        hi_s = "inf" if hi is None else f"{hi:g}"
+        raise ConfigError(where, name, f"is {v:g}", f"a number in {'(' if lo_open else '['}{lo_s}, {hi_s}]")
+    return v
 
 
 def check_alpha(alpha: Any, where: str = "option") -> float:

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from cps_lirl.errors import ConfigError
+from cps_lirl.errors import ConfigError, check_number
 
 #: the named PV profiles (24 hourly per-unit values)
 PV_PROFILES: dict[str, np.ndarray] = {
@@ -66,33 +66,21 @@ def parse_pv(where: str, raw: Any, buses: list[str], steps: int, step_minutes: f
     bus = str(raw.get("bus", ""))
     if bus not in buses[1:]:
         raise ConfigError(where, "pv.bus", f"is {bus!r}", buses[1:])
-    kwp = _number(where, "pv.kwp", raw.get("kwp"), 0.0, math.inf)
-    pf = _number(where, "pv.power_factor", raw.get("power_factor", 1.0), 0.5, 1.0)
+    kwp = check_number(where, "pv.kwp", raw.get("kwp"), lo=0.0, hi=math.inf)
+    pf = check_number(where, "pv.power_factor", raw.get("power_factor", 1.0), lo=0.5, hi=1.0)
     prof = raw.get("profile", "clear_sky")
     if isinstance(prof, str):
         if prof not in PV_PROFILES:
             raise ConfigError(where, "pv.profile", f"is {prof!r}", sorted(PV_PROFILES) + ["a list of values"])
         values = PV_PROFILES[prof]
     elif isinstance(prof, list) and len(prof) in (24, steps):
-        values = np.array([_number(where, f"pv.profile[{i}]", v, 0.0, 1.0) for i, v in enumerate(prof)])
+        values = np.array([check_number(where, f"pv.profile[{i}]", v, lo=0.0, hi=1.0) for i, v in enumerate(prof)])
     else:
         raise ConfigError(where, "pv.profile", f"has {len(prof) if isinstance(prof, list) else 'no'} entries",
                           f"a named profile {sorted(PV_PROFILES)}, 24 hourly values or {steps} per-step values")
     if not (isinstance(prof, list) and len(prof) == steps):  # 24 hourly values -> one per step
         values = values[(np.arange(steps) * step_minutes / 60.0).astype(np.int64) % 24]
     return PV(bus, kwp, kwp * np.asarray(values, dtype=np.float64), pf)
-
-
-def _number(where: str, name: str, v: Any, lo: float, hi: float) -> float:
-    try:
-        if isinstance(v, bool):
-            raise TypeError
-        x = float(v)
-    except (TypeError, ValueError):
-        raise ConfigError(where, name, f"is {v!r}, not a number") from None
-    if not (math.isfinite(x) and lo <= x <= hi):
-        raise ConfigError(where, name, f"is {x:g}", f"a number in [{lo:g}, {hi:g}]")
-    return x
 
 
 __all__ = ["PV", "PV_FIELDS", "PV_PROFILES", "parse_pv"]

@@ -57,7 +57,7 @@ from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
 import numpy as np
 
-from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.errors import ConfigError, UserError, check_number
 from cps_lirl.io import read_json_file
 
 if TYPE_CHECKING:
@@ -289,18 +289,6 @@ def _file_zone(where: str, names: set[str], option_tz: str | None, field_name: s
     return ZoneInfo("UTC"), "UTC", "no zone given"
 
 
-def _positive(where: str, name: str, value: Any) -> float:
-    try:
-        if isinstance(value, bool):
-            raise TypeError
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError(where, name, f"is {value!r}, not a number") from None
-    if not (math.isfinite(v) and v > 0):
-        raise ConfigError(where, name, f"is {v:g}", "a number in (0, inf]")
-    return v
-
-
 def _read_csv(path: Path, text: str, station: Station, tz_option: str | None) -> _Read:
     reader = csv.DictReader(io.StringIO(text))
     cols = [c.strip() for c in (reader.fieldnames or [])]
@@ -339,8 +327,8 @@ def _read_csv(path: Path, text: str, station: Station, tz_option: str | None) ->
             stay = _stay(a_dt, d_dt, tz)
         if stay.departure_min <= stay.arrival_min:
             raise ConfigError(w, "departure", f"({row['departure']}) is not after arrival ({row['arrival']})")
-        e = _positive(w, "energy_kwh", row["energy_kwh"])
-        p = _positive(w, "max_power_kw", row["max_power_kw"])
+        e = check_number(w, "energy_kwh", row["energy_kwh"], lo=0.0, lo_open=True)
+        p = check_number(w, "max_power_kw", row["max_power_kw"], lo=0.0, lo_open=True)
         c = row["connector"]
         if c not in ctype:
             raise ConfigError(w, "connector", f"is {c!r}", station.connector_types)

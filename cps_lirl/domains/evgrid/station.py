@@ -20,6 +20,7 @@ from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
 from cps_lirl.domains.evgrid.sessions import SESSION_COLUMNS, Sessions, read_sessions, sample_sessions
 from cps_lirl.domains.evgrid.tariff import TARIFF_FIELDS, Charges, parse_charges
 from cps_lirl.errors import ConfigError
+from cps_lirl.errors import check_number as _num
 from cps_lirl.io import read_json_file
 from cps_lirl.paths import scenario_file
 
@@ -92,22 +93,6 @@ class Station:
     @property
     def dt_h(self) -> float:
         return self.step_minutes / 60.0
-
-
-def _num(where: str, name: str, value: Any, lo: float | None = None, hi: float | None = None,
-         lo_open: bool = False) -> float:
-    try:
-        if isinstance(value, bool):
-            raise TypeError
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError(where, name, f"is {value!r}, not a number") from None
-    bad = not math.isfinite(v) or (lo is not None and (v <= lo if lo_open else v < lo)) or (hi is not None and v > hi)
-    if bad:
-        lo_s = "-inf" if lo is None else f"{lo:g}"
-        hi_s = "inf" if hi is None else f"{hi:g}"
-        raise ConfigError(where, name, f"is {v:g}", f"a number in {'(' if lo_open else '['}{lo_s}, {hi_s}]")
-    return v
 
 
 def _int(where: str, name: str, value: Any, lo: int, hi: int) -> int:
