@@ -223,7 +223,9 @@ class SignalNetwork:
 # ------------------------------------------------------------------------------------------------
 # reading
 # ------------------------------------------------------------------------------------------------
-def _check_xml(path: Path, kind: str, root_tags: tuple[str, ...]) -> ET.Element:
+def check_xml(path: Path, kind: str, root_tags: tuple[str, ...]) -> ET.Element:
+    """The root element of a SUMO XML input (``kind`` names it in errors): missing file, malformed XML and an
+    unexpected root tag are each a one-line :class:`SumoInputError`."""
     if not path.is_file():
         raise SumoInputError(f"{kind} file {path} not found")
     try:
@@ -242,7 +244,7 @@ def check_routes(path: str | Path, edges: set[str] | None = None) -> int:
     vehicle / trip / flow, and (when ``edges`` is given) every edge it names is in the network.
     """
     path = Path(path)
-    root = _check_xml(path, "route", ("routes",))
+    root = check_xml(path, "route", ("routes",))
     n = 0
     for el in root.iter():
         if el.tag in ("vehicle", "trip", "flow", "person"):
@@ -316,7 +318,7 @@ def read_network(net_file: str | Path, approach_m: float = 200.0) -> SignalNetwo
     import sumolib  # lazy: optional extra [sumo]
 
     path = Path(net_file)
-    root = _check_xml(path, "net", ("net",))
+    root = check_xml(path, "net", ("net",))
     if root.find("tlLogic") is None:
         raise SumoInputError(f"net file {path} has no traffic lights (no <tlLogic>); signal control needs at least one")
     try:
@@ -453,7 +455,7 @@ def with_programs(network: SignalNetwork, additional: str | Path, program_id: st
     a program whose state length does not match the light's links raises :class:`SumoInputError`.
     """
     path = Path(additional)
-    root = _check_xml(path, "additional", ("additional", "add"))
+    root = check_xml(path, "additional", ("additional", "add"))
     found: dict[str, ET.Element] = {}
     for tl in root.iter("tlLogic"):
         tid = tl.get("id")

@@ -43,7 +43,7 @@ from typing import Any, Iterator, NamedTuple
 
 import numpy as np
 
-from cps_lirl.domains.traffic.network import MINOR, SumoInputError, classify
+from cps_lirl.domains.traffic.network import MINOR, SumoInputError, check_xml, classify
 from cps_lirl.domains.traffic.resco import map_name, resco_sumocfg
 from cps_lirl.errors import ConfigError
 from cps_lirl.io import atomic_write_text
@@ -105,14 +105,7 @@ def split_files(value: str) -> list[str]:
 def read_sumocfg(path: str | Path) -> SumoConfig:
     """The inputs and period of a SUMO configuration file; paths relative to its folder, each checked to exist."""
     path = Path(path)
-    if not path.is_file():
-        raise SumoInputError(f"sumocfg file {path} not found")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as e:
-        raise SumoInputError(f"sumocfg file {path} is not well-formed XML ({e})") from None
-    if root.tag not in ("configuration", "sumoConfiguration"):
-        raise SumoInputError(f"sumocfg file {path} has root <{root.tag}>, expected <configuration>")
+    root = check_xml(path, "sumocfg", ("configuration", "sumoConfiguration"))
     values: dict[str, str] = {}
     for el in root.iter():
         if el.tag in ("net-file", "route-files", "additional-files", "begin", "end") and el.get("value") is not None:
