@@ -23,6 +23,7 @@ from cps_lirl.domains.traffic.sumocfg import (  # noqa: E402
     Program, actuated_programs_xml, longest_common_green, parse_time, read_sumocfg,
 )
 from cps_lirl.registry import SCENARIOS  # noqa: E402
+from tests.test_traffic_resco import _run  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 GRID = ROOT / "scenarios" / "sumo" / "grid3x5"
@@ -54,17 +55,6 @@ def cfg_dir(tmp_path_factory) -> Path:
         '    <route-files value="a.rou.xml, b.rou.xml"/>\n    <additional-files value="types.add.xml"/>\n'
         '  </input>\n  <time>\n    <begin value="0:01:40"/>\n    <end value="400"/>\n  </time>\n</configuration>\n')
     return d
-
-
-def _run(env, seed: int = 0) -> dict[str, float]:
-    try:
-        env.reset(seed=seed)
-        info = {}
-        while env.agents:
-            _, _, _, _, info = env.step({})
-        return info[env.possible_agents[0]]["episode_metrics"]
-    finally:
-        env.close()
 
 
 # -- reading a .sumocfg ------------------------------------------------------------------------------------------

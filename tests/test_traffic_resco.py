@@ -56,9 +56,10 @@ def test_cologne8_from_its_begin_with_fixed_time():
     assert early["arrived"] == 0
 
 
-def _run(env) -> dict[str, float]:
+def _run(env, seed: int = 0) -> dict[str, float]:
+    """The episode metrics of one episode of ``env`` with nobody acting (its programs run), the env closed after."""
     try:
-        env.reset(seed=0)
+        env.reset(seed=seed)
         info = {}
         while env.agents:
             _, _, _, _, info = env.step({})
