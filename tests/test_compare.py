@@ -8,6 +8,7 @@ import csv
 import json
 import logging
 import math
+import os
 import re
 from pathlib import Path
 
@@ -254,3 +255,22 @@ def test_an_axis_over_a_station_field(tmp_path):
         feeder = _csv(cell / "feeder.csv")
         assert {float(r["transformer_kva_limit"]) for r in feeder} == {kva}
         assert max(float(r["transformer_kva"]) for r in feeder) <= kva * (1 + 1e-6)
+
+
+def test_each_cell_records_its_wall_and_cpu_seconds_and_the_tables_show_their_mean(grid):
+    """A learner cell trains and evaluates in its process: CPU seconds are positive and cannot exceed what the
+    cell's threads could use in its wall time; the tables' cost row is the mean over the seeds."""
+    table = _csv(grid / "tables.csv")
+    for method, scenario, seed in CELLS:
+        cell = json.loads((grid / "cells" / f"{compare.cell_name(method, scenario, None, None, seed)}.json").read_text())
+        assert cell["cpu_s"] > 0 and cell["wall_s"] > 0
+        if method == "lirl-ddpg":
+            assert cell["cpu_s"] <= cell["wall_s"] * (os.cpu_count() or 1) + 1.0
+    for method, scenario in {(m, s) for m, s, _ in CELLS}:
+        cs = [json.loads((grid / "cells" / f"{compare.cell_name(method, scenario, None, None, sd)}.json").read_text())
+              for m, s, sd in CELLS if (m, s) == (method, scenario)]
+        for key in ("wall_s", "cpu_s"):
+            row = next(r for r in table if (r["method"], r["scenario"], r["phase"], r["metric"])
+                       == (method, scenario, "cell", key))
+            assert float(row["mean"]) == pytest.approx(np.mean([c[key] for c in cs]), rel=1e-12)
+    assert "| wall s | CPU s |" in (grid / "tables.md").read_text()

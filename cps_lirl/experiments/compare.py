@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import json
 import logging
+import resource
 import time
 import tomllib
 from dataclasses import asdict, dataclass, field
@@ -434,10 +435,17 @@ def train_metrics(run_dir: Path) -> dict[str, float]:
     return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows), "episodes": float(len(rows))}
 
 
+def cpu_seconds() -> float:
+    """User + system CPU seconds of this process and of its children that have ended (a learner's env processes,
+    SUMO run in-process through libsumo is in the first): a cell's cost that does not depend on the machine's load."""
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str | None, value: Any,
              seed: int) -> dict[str, Any]:
     name = cell_name(method, scenario, key, value, seed)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), cpu_seconds()
     env_opts = env_options_of(cfg, scenario)
     alpha = None
     if key == "alpha":
@@ -471,7 +479,7 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
            "reference": method in reference_cells(cfg, scenario),
            "run": run_rel,
            "export": str(export.relative_to(out)), "eval_seed": eval_seed,
-           "wall_s": time.perf_counter() - t0, "train": train_m, "eval": eval_m}
+           "wall_s": time.perf_counter() - t0, "cpu_s": cpu_seconds() - c0, "train": train_m, "eval": eval_m}
     return row  # the runner adds the cell's identity and writes it as cells/{name}.json (presets.run_grid)
 
 

@@ -96,7 +96,14 @@ def _group(cells: list[dict[str, Any]], *keys: str) -> dict[tuple, list[dict[str
     return out
 
 
+#: a cell's own cost, read from the cell's top level (phase ``"cell"`` in the table rows): wall and CPU seconds
+#: of training and evaluation together (cells written before ``cpu_s`` was recorded have only ``wall_s``)
+COST_KEYS = ("wall_s", "cpu_s")
+
+
 def _phase_values(cs: list[dict[str, Any]], phase: str, metric: str) -> list[float]:
+    if phase == "cell":
+        return [float(c[metric]) for c in cs if c.get(metric) is not None]
     return [float(c[phase][metric]) for c in cs if c.get(phase) and metric in c[phase]]
 
 
@@ -108,8 +115,8 @@ def table_rows(cells: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for (domain, scenario, setting, method), cs in sorted(groups.items()):
         metric, _ = domain_metric(domain)
         ref = any(c.get("reference") for c in cs)
-        for phase in ("eval", "train"):
-            for m in (metric, VIOL_KEY):
+        for phase, metrics in (("eval", (metric, VIOL_KEY)), ("train", (metric, VIOL_KEY)), ("cell", COST_KEYS)):
+            for m in metrics:
                 vals = _phase_values(cs, phase, m)
                 if not vals:
                     continue
@@ -132,20 +139,25 @@ def tables_markdown(rows: list[dict[str, Any]]) -> str:
     lines = ["# Comparison tables", "",
              "Mean ± half-width of the 95 % Student-t interval over seeds. *train*: the final 10 % of the training "
              "episodes (violations: all of them); *eval*: the greedy / policy evaluation episodes. "
-             "violations/1k: violations per 1,000 env steps. *(reference)*: a reference cell the comparison adds "
+             "violations/1k: violations per 1,000 env steps. wall / CPU s: one cell's seconds, training and evaluation "
+             "(CPU: user + system, of the cell's process and its children; wall depends on the machine's load). "
+             "*(reference)*: a reference cell the comparison adds "
              f"(the normalised score's 0 or 1), not among its methods; {BOUND}: an upper bound, no controller.", ""]
     by = {(r["domain"], r["scenario"], r["setting"], r["method"], r["phase"], r["metric"]): r for r in rows}
     for domain in sorted({r["domain"] for r in rows}):
         metric, sign = domain_metric(domain)
         lines += [f"## {domain} ({metric}, {'higher' if sign > 0 else 'lower'} is better)", "",
                   f"| scenario | setting | method | seeds | {metric} (eval) | {metric} (train) | violations/1k (eval) "
-                  "| violations/1k (train) |", "|---|---|---|---|---|---|---|---|"]
+                  "| violations/1k (train) | wall s | CPU s |", "|---|---|---|---|---|---|---|---|---|---|"]
         keys = sorted({k[1:4] for k in by if k[0] == domain})
         for scenario, setting, method in keys:
             cells = []
             for phase, m in (("eval", metric), ("train", metric), ("eval", VIOL_KEY), ("train", VIOL_KEY)):
                 r = by.get((domain, scenario, setting, method, phase, m))
                 cells.append(_fmt(r["mean"], r["ci95_half_width"]) if r else "-")
+            for m in COST_KEYS:
+                r = by.get((domain, scenario, setting, method, "cell", m))
+                cells.append(f"{r['mean']:.0f}" if r else "-")
             n = by[(domain, scenario, setting, method, "eval", metric)]["n"]
             label = method + (" *(reference)*" if by[(domain, scenario, setting, method, "eval", metric)]["reference"]
                               else "")

@@ -37,7 +37,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from cps_lirl.errors import UserError
-from cps_lirl.experiments.compare_tables import REFERENCE, VIOL_KEY, aggregate, domain_metric, table_rows
+from cps_lirl.experiments.compare_tables import COST_KEYS, REFERENCE, VIOL_KEY, aggregate, domain_metric, table_rows
 from cps_lirl.experiments.plots import _pyplot, png_bytes
 from cps_lirl.experiments.run import code_version
 from cps_lirl.experiments.rundir import iter_rows
@@ -332,6 +332,11 @@ def _poi_matrix(agg: dict[str, Any]) -> str:
     return _table(["P(row > column)"] + methods, rows)
 
 
+def _seconds(row: dict[str, Any] | None) -> str:
+    """A cell's mean seconds over its seeds, whole seconds ("-": not recorded)."""
+    return "-" if row is None else f"{row['mean']:.0f}"
+
+
 def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None,
            plan: dict[str, Any] | None = None) -> str:
     """The report's HTML; ``agg``: :func:`~cps_lirl.experiments.compare_tables.aggregate` of ``cells`` (computed
@@ -345,7 +350,8 @@ def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = 
              f"<h1>Comparison {html.escape(out.name)}</h1>", header(out, cells, agg, plan),
              "<p class='note'>Tables: mean ± half-width of the 95 % Student-t interval over seeds; <i>train</i>: the "
              "final 10 % of the training episodes (violations: all of them); <i>eval</i>: the evaluation episodes; "
-             "violations per 1,000 env steps.</p>"]
+             "violations per 1,000 env steps; wall and CPU seconds of one cell (training and evaluation), mean over "
+             "seeds.</p>"]
     for domain in sorted({c["domain"] for c in cells}):
         metric, sign = domain_metric(domain)
         parts.append(f"<h2>{html.escape(domain)}: {html.escape(metric)} ({'higher' if sign > 0 else 'lower'} "
@@ -356,9 +362,10 @@ def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = 
             n = by[(domain, scenario, setting, method, "eval", metric)]["n"]
             trs.append([scenario, setting or "-", method, n] +
                        [_ci(by.get((domain, scenario, setting, method, ph, m)))
-                        for ph, m in (("eval", metric), ("train", metric), ("eval", VIOL_KEY), ("train", VIOL_KEY))])
+                        for ph, m in (("eval", metric), ("train", metric), ("eval", VIOL_KEY), ("train", VIOL_KEY))] +
+                       [_seconds(by.get((domain, scenario, setting, method, "cell", m))) for m in COST_KEYS])
         parts.append(_table(["scenario", "setting", "method", "seeds", f"{metric} (eval)", f"{metric} (train)",
-                             "violations/1k (eval)", "violations/1k (train)"], trs))
+                             "violations/1k (eval)", "violations/1k (train)", "wall s", "CPU s"], trs))
         scen = {c["scenario"] for c in cells if c["domain"] == domain}
         dom_curves = {k: v for k, v in curves.items() if k[0] in scen}
         if dom_curves:
