@@ -148,7 +148,7 @@ from cps_lirl.domains.evgrid.spec import (
     full_power,
     violation_excess,
 )
-from cps_lirl.domains.evgrid.tariff import TariffLedger
+from cps_lirl.domains.evgrid.tariff import TariffLedger, charging_price
 from cps_lirl.domains.evgrid.station import (
     EMPTY_CAR_KWH,
     Sessions,
@@ -479,13 +479,15 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         for r in np.flatnonzero(has & (s.energy_rem[np.maximum(s.car_at, 0)] <= EMPTY_CAR_KWH)):
             self._tariff.fee(s.t, int(r), st.charges.idle_fee_per_h * s.dt_h, idle=True)
         p = np.where(has & np.isfinite(p), p, 0.0)
-        self._tariff.energy(s.t, p, s.dt_h, st.sell_price, s.tariff)
-        self._cars.deliver(s.car_at, p, s.dt_h, st.sell_price, s.tariff)
+        # per kWh charged: the tariff, less what a station-owned PV plant covers (tariff.py)
+        price = charging_price(s.tariff, p, float(st.pv.station_kw[s.t]) if st.pv is not None else 0.0)
+        self._tariff.energy(s.t, p, s.dt_h, st.sell_price, price)
+        self._cars.deliver(s.car_at, p, s.dt_h, st.sell_price, price)
         c = s.car_at[has]
         e = p[has] * s.dt_h
         s.energy_rem[c] = np.maximum(s.energy_rem[c] - e, 0.0)
         sales = float(np.sum(p * st.sell_price) * s.dt_h)
-        cost_e = float(np.sum(p) * s.tariff * s.dt_h)
+        cost_e = float(np.sum(p) * price * s.dt_h)
         m = self._m
         m["sales"] += sales
         m["energy_cost"] += cost_e

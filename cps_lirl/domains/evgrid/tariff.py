@@ -14,6 +14,12 @@ they were):
   of the step in which it became full unless ``arrivals.leave_when_full`` is ``false`` (then it stays until its
   departure, blocking the charger, as drivers do in ACN-Data's sessions); with the default there is no idle time.
 
+Energy cost (:func:`charging_price`): a step's charging ``P`` kW (all chargers) costs ``tariff x P x dt``, or, with a
+PV plant the station owns (``pv.owner: station``, :mod:`~cps_lirl.domains.evgrid.der`) making ``pv`` kW at that
+step, ``tariff x max(0, P - pv) x dt``: the plant covers the station's own charging first, the station buys the
+rest, a surplus earns nothing. Every charger's (and car's) kWh of the step is priced at the same
+``tariff x max(0, P - pv) / P``, so the per-charger and per-car costs add up to the station's.
+
 Reward (:class:`TariffLedger`): a step's reward is its energy margin plus the fees charged in it minus the
 growth of the running demand charge, ``price x (peak after - peak before)``, where "after" includes the steps
 simulated without a decision that follow it (and the first step's reward also those before the first decision).
@@ -70,6 +76,16 @@ def parse_charges(where: str, tariff: dict[str, Any]) -> Charges:
             raise ConfigError(where, f"tariff.{name}", f"is {x:g}", "a number in [0, inf)")
         vals[name] = x
     return Charges(**vals)
+
+
+def charging_price(tariff: float, p_kw: np.ndarray, pv_kw: float = 0.0) -> float:
+    """The price per kWh of the step's charging ``p_kw`` (kW per charger): the ``tariff``, less the share that the
+    station's own PV output ``pv_kw`` covers, ``tariff x max(0, P - pv) / P`` with ``P = sum(p_kw)`` (the tariff
+    where ``P`` is 0 or there is no station-owned output)."""
+    total = float(np.sum(p_kw))
+    if pv_kw <= 0.0 or total <= 0.0:
+        return float(tariff)
+    return float(tariff) * max(total - float(pv_kw), 0.0) / total
 
 
 HOUR_COLUMNS = ("hour", "energy_kwh", "sales", "energy_cost", "fees", "demand_charge", "net_revenue")
@@ -158,4 +174,5 @@ class TariffLedger:
         return buf.getvalue()
 
 
-__all__ = ["CHARGER_COLUMNS", "HOUR_COLUMNS", "TARIFF_FIELDS", "Charges", "TariffLedger", "parse_charges"]
+__all__ = ["CHARGER_COLUMNS", "HOUR_COLUMNS", "TARIFF_FIELDS", "Charges", "TariffLedger", "charging_price",
+           "parse_charges"]
