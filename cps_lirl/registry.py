@@ -175,6 +175,10 @@ class ScenarioRegistry(Registry):
                     return Entry(str(path), target, {"scenario": str(path)}, f"{domain} scenario file", domain, options)
             raise UserError(f"scenario file {path}: cannot tell its domain; an assembly file has the keys "
                             f"'operations' and 'workcells', an evgrid station file 'chargers' and 'grid'")
+        if path.suffix == ".json" and name not in self._entries:
+            where = "is a directory" if path.is_dir() else "not found"
+            raise UserError(f"scenario file {path}: {where} (from {Path.cwd()}); a scenario is a file of an "
+                            f"assembly line or an EV station, or one of: {', '.join(self.names())}")
         return super().entry(name)
 
     def __contains__(self, name: str) -> bool:

@@ -39,6 +39,8 @@ def learning_columns(rs: list[dict[str, str]]) -> list[tuple]:
     (["evaluate", "assembly/J10R3", "--policy", "random", "--episodes", "1", "--time-limit", "5"], "time_limit"),
     (["train", "evgrid/default", "--agent", "lirl-ppo", "--episodes", "1", "--select-initial"], "select_initial"),
     (["sweep", "alpha", "--scales", "J10R3", "--episodes", "100,J99R9=5"], "episodes"),
+    (["evaluate", "no/such/station.json", "--policy", "random"], "no/such/station.json: not found"),
+    (["train", "no_line.json", "--agent", "lirl-ddpg", "--episodes", "1"], "no_line.json: not found"),
 ])
 def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle, tmp_path, capsys):
     code = main(argv + (["--out", str(tmp_path)] if argv[0] in ("train", "sweep") else []))
