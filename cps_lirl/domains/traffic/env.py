@@ -91,7 +91,10 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mode
+from cps_lirl.domains.traffic.lanes import LaneData, LaneLayout
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network, with_programs
+from cps_lirl.domains.traffic.observe import ObsContext, Observer
+from cps_lirl.domains.traffic.reward import reward as reward_named
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
@@ -104,7 +107,6 @@ from cps_lirl.logic.spec import HybridAction
 from cps_lirl.paths import scenarios_dir
 
 SIGNALS = ("agent", "fixed-time", "actuated")
-REWARD_SCALE = 1.0 / 1000.0
 QUEUE_SAMPLE_S = 10
 
 log = logging.getLogger(__name__)
@@ -181,36 +183,19 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.possible_agents = list(self.network.tls_ids)
         self.agents: list[str] = []
         self._idx = {a: i for i, a in enumerate(self.possible_agents)}
-        # padded sizes and lane bookkeeping
-        self.L = max(len(it.approach_lanes) for it in self.network.intersections)
+        # padded sizes and lane bookkeeping (cps_lirl.domains.traffic.lanes)
+        self.layout = lay = LaneLayout.of(self.network)
+        self.lanes, self.L = lay.lanes, lay.L
         self.K = max(t.k for t in self.tables)
         self.N = max(t.n for t in self.tables)
-        lanes: list[str] = []
-        for it in self.network.intersections:
-            for ln in (*it.approach_lanes, *it.in_lanes, *it.out_lanes):
-                if ln not in lanes:
-                    lanes.append(ln)
-        self.lanes = lanes
-        lane_ix = {ln: k for k, ln in enumerate(lanes)}
-        self.cap = np.array([self.network.capacity(ln) for ln in lanes])
-        self.app_ix = [np.array([lane_ix[x] for x in it.approach_lanes]) for it in self.network.intersections]
-        self.in_ix = [np.array([lane_ix[x] for x in it.in_lanes]) for it in self.network.intersections]
-        self.out_ix = [np.array([lane_ix[x] for x in it.out_lanes]) for it in self.network.intersections]
-        self.app_flat = np.concatenate(self.app_ix)  # every intersection's approach lanes, one after another
-        self.app_lanes = [lanes[k] for k in self.app_flat]  # the same, by lane id (a lane in two is counted twice)
         self.traffic_signals = [TrafficSignal(tid, tab, app, inc, out) for tid, tab, app, inc, out in
-                                zip(self.possible_agents, self.tables, self.app_ix, self.in_ix, self.out_ix)]
-        self._app_pad = np.full((len(self.app_ix), self.L), -1, dtype=np.int64)
-        for i, ix in enumerate(self.app_ix):
-            self._app_pad[i, : len(ix)] = ix
-        self._app_none = self._app_pad < 0
-        obs = spaces.Dict({
-            "queue": spaces.Box(0.0, 1.0, (self.L,), np.float32),
-            "density": spaces.Box(0.0, 1.0, (self.L,), np.float32),
-            "phase": spaces.Box(0.0, 1.0, (self.K,), np.float32),
-            "elapsed": spaces.Box(0.0, 1.0, (1,), np.float32),
-            "red_age": spaces.Box(0.0, 1.0, (self.N,), np.float32),
-        })
+                                zip(self.possible_agents, self.tables, lay.app_ix, lay.in_ix, lay.out_ix)]
+        reward, observation = "queue", "default"
+        self.reward_fn = reward_named(reward)
+        self.observer = Observer(observation, ObsContext(lay, self.tables, self.traffic_signals, self.rules, self.K,
+                                                         self.N, signals == "agent"), self.possible_agents)
+        self.reward_name, self.observation_name = reward, observation
+        obs = self.observer.space
         dim = self.spec_logic.latent_dim if projection == "lirl" else 3
         act = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self._obs_spaces = {a: obs for a in self.possible_agents}
@@ -286,11 +271,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             if _LIVE is not None and _LIVE() is self:
                 _LIVE = None
 
-    def _lane_data(self) -> tuple[np.ndarray, np.ndarray]:
+    def _lane_data(self) -> LaneData:
         n = len(self.lanes)
         halt = np.fromiter(map(self._get_halt, self.lanes), float, n)
         cnt = np.fromiter(map(self._get_count, self.lanes), float, n)
-        return halt, cnt
+        return LaneData(halt, cnt)
 
     def _advance(self, until: int) -> None:
         """Run SUMO up to ``until`` (exclusive), applying the signal schedule; record per second the state shown.
@@ -354,19 +339,20 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     def _sample(self, t: int) -> None:
         """The ``QUEUE_SAMPLE_S`` sample at ``t`` (before the step from ``t``): the ``queue`` metric's halting
         vehicles per intersection and a ``timeseries.csv`` row (read-only getters: the simulation is unchanged)."""
-        app = self.app_lanes
+        app = self.layout.app_lanes
         halt = float(sum(map(self._get_halt, app)))
         cnt = float(sum(map(self._get_count, app)))
         wait = float(sum(map(self._get_wait, app)))
-        self._queue_samples.append(halt / len(self.app_ix))
-        self._series.append((t, int(self._get_vehicles()), cnt, halt, halt / len(self.app_ix),
+        n = len(self.traffic_signals)
+        self._queue_samples.append(halt / n)
+        self._series.append((t, int(self._get_vehicles()), cnt, halt, halt / n,
                              wait / cnt if cnt > 0 else 0.0))
 
     # -- state ------------------------------------------------------------------------------------------
     def decision_state(self, agent: str | None = None) -> SignalState:
         """The :class:`SignalState` of ``agent`` (default: the first agent) now."""
         i = self._idx[agent if agent is not None else self.possible_agents[0]]
-        return self.traffic_signals[i].state(self.now, *self._lanes)
+        return self.traffic_signals[i].state(self.now, self._lanes.halt, self._lanes.count)
 
     def at_decision(self, agent: str) -> bool:
         return self.signals == "agent" and self.traffic_signals[self._idx[agent]].due(self.now)
@@ -391,29 +377,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         return HybridAction(np.array([[int(k), 0]]), [np.asarray(x, dtype=np.float64).reshape(-1)[:1]])
 
     def _all_obs(self) -> dict[str, dict[str, np.ndarray]]:
-        halt, cnt = self._lanes
-        pad = self._app_pad  # (agents, L) lane index per approach slot, -1 past an intersection's lanes
-        halt_n = np.clip(halt / self.cap, 0.0, 1.0)[pad].astype(np.float32)
-        cnt_n = np.clip(cnt / self.cap, 0.0, 1.0)[pad].astype(np.float32)
-        halt_n[self._app_none] = 0.0
-        cnt_n[self._app_none] = 0.0
-        n = len(self.possible_agents)
-        ph = np.zeros((n, self.K), np.float32)
-        el = np.zeros((n, 1), np.float32)
-        ra = np.zeros((n, self.N), np.float32)
-        if self.signals == "agent":
-            now, max_green, max_red = self.now, self.rules.max_green, self.rules.max_red
-            for i, sig in enumerate(self.traffic_signals):
-                if sig.current >= 0:
-                    ph[i, sig.current] = 1.0
-                el[i, 0], ra[i, : sig.table.n] = sig.timers(now, max_green, max_red)
-        elif self.signal_log:
-            for i, tab in enumerate(self.tables):
-                st = self.signal_log[-1][1][i]
-                if st in tab.phases:
-                    ph[i, tab.index(st)] = 1.0
-        return {a: {"queue": halt_n[i], "density": cnt_n[i], "phase": ph[i], "elapsed": el[i], "red_age": ra[i]}
-                for i, a in enumerate(self.possible_agents)}
+        return self.observer(self._lanes, self.now, self.signal_log[-1][1] if self.signal_log else None)
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
@@ -439,7 +403,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         if self.signals == "agent":
             for i, tid in enumerate(self.possible_agents):
                 self._ls.trafficlight.setRedYellowGreenState(tid, "r" * self.tables[i].n)
-        self._lanes = (np.zeros(len(self.lanes)), np.zeros(len(self.lanes)))
+        self._lanes = LaneData(np.zeros(len(self.lanes)), np.zeros(len(self.lanes)))
         obs = self._all_obs()
         infos = {a: {"decision": self.at_decision(a)} for a in self.agents}
         return obs, infos
@@ -502,15 +466,15 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             until = min(self.now + self.decision_s, self.horizon)
         self._advance(max(until, self.now + 1))
         self.monitor.check_running(self.now)
-        self._lanes = self._lane_data()
+        prev, self._lanes = self._lanes, self._lane_data()
         dt = self.now - t0
         total = self.monitor.total()
         step_cost = total - self._viol_seen
         self._viol_seen = total
         done = self.now >= self.horizon
         obs, rew = self._all_obs(), {}
-        for i, a in enumerate(self.possible_agents):
-            rew[a] = -float(self._lanes[0][self.app_ix[i]].sum()) * dt * REWARD_SCALE
+        for a, r in zip(self.possible_agents, self.reward_fn.fn(self.layout, prev, self._lanes, dt)):
+            rew[a] = float(r)
             self._return += rew[a]
         viol = dict(self.monitor.counts)
         for a in self.agents:
