@@ -43,7 +43,7 @@ def test_max_pressure_beats_random_and_fixed_time(results):
 def test_actuated_with_export(tmp_path):
     res = evaluate("traffic/grid3x5", policy="actuated", episodes=1, env_options={"horizon": 120}, export=tmp_path)
     names = sorted(p.rsplit("/", 1)[-1] for p in res.exported)
-    assert names == ["grid3x5.net.xml", "metrics.json", "signals.csv", "timeseries.csv"]
+    assert names == ["grid3x5.net.xml", "lanedata.xml", "metrics.json", "signals.csv", "timeseries.csv"]
     meta = json.loads((tmp_path / "metrics.json").read_text())
     assert meta["signals"] == "actuated" and meta["metrics"]["violations"] == 0
     rows = (tmp_path / "signals.csv").read_text().splitlines()

@@ -66,7 +66,8 @@ def test_random_latent_is_legal_and_export_rechecks(tmp_path):
         assert m["arrived"] > 50 and m["delay"] > 0 and m["throughput"] == m["arrived"] * 12
         assert m["decisions"] >= 15 * 300 / 65
         files = env.export_record(tmp_path)
-        assert sorted(p.name for p in files) == ["grid3x5.net.xml", "metrics.json", "signals.csv", "timeseries.csv"]
+        assert sorted(p.name for p in files) == ["grid3x5.net.xml", "lanedata.xml", "metrics.json", "signals.csv",
+                                                 "timeseries.csv"]
     finally:
         env.close()
     rows = list(csv.DictReader((tmp_path / "signals.csv").open()))

@@ -153,7 +153,7 @@ def test_tripinfo_and_emissions_kept_in_the_export(tmp_path):
                        signals="fixed-time", tripinfo=True, emissions=True)
     m = _run(env)
     names = sorted(p.name for p in env.export_record(tmp_path))
-    assert names == ["emissions.xml", "grid3x5.net.xml", "metrics.json", "signals.csv", "timeseries.csv",
+    assert names == ["emissions.xml", "grid3x5.net.xml", "lanedata.xml", "metrics.json", "signals.csv", "timeseries.csv",
                      "tripinfo.xml"]
     trips = ET.parse(tmp_path / "tripinfo.xml").getroot().findall("tripinfo")
     co2 = sum(float(t.find("emissions").get("CO2_abs")) for t in trips) / 1e6

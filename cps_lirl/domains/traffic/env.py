@@ -54,7 +54,9 @@ tripinfo timeLoss + departDelay of arrived vehicles), ``trip_time``, ``waiting_t
 SUMO shows every second) and one ``violations/<rule>`` per rule; ``teleports`` and ``teleports/<reason>``
 (``jam``, ``yield``, ``wrong_lane``: SUMO's own counts, ``simulation.getParameter("", "stats.teleports.*")``,
 which equal the sum of ``simulation.getStartingTeleportNumber`` over the run); ``begin_s``, ``horizon_s``;
-``co2_kg`` (the arrived vehicles' CO2, ``emissions=True``).
+``co2_kg`` (the arrived vehicles' CO2, ``emissions=True``); ``per_light``: per traffic light its delay, queue,
+throughput, green share per state and violations (:class:`~cps_lirl.domains.traffic.monitor.LightMetrics`, from
+SUMO's lane data of its approach lanes, exported as ``lanedata.xml``).
 
 Arguments:
     net, routes: ``.net.xml`` and ``.rou.xml`` paths (any network with traffic lights); ``routes`` may be
@@ -92,6 +94,7 @@ from pettingzoo import ParallelEnv
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mode
 from cps_lirl.domains.traffic.lanes import LaneData, LaneLayout
+from cps_lirl.domains.traffic.monitor import LightMetrics
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network, with_programs
 from cps_lirl.domains.traffic.observe import ObsContext, Observer
 from cps_lirl.domains.traffic.reward import reward as reward_named
@@ -180,6 +183,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.tables = [PhaseTable(it, self.rules, phases=phases) for it in self.network.intersections]
         self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
+        self.light_metrics = LightMetrics(self.network.intersections, self._tmp, self.begin, self.horizon)
         self.possible_agents = list(self.network.tls_ids)
         self.agents: list[str] = []
         self._idx = {a: i for i, a in enumerate(self.possible_agents)}
@@ -227,7 +231,9 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._ls = ls
         self._tripinfo = os.path.join(self._tmp, "tripinfo.xml")
         self._emission_file = os.path.join(self._tmp, "emissions.xml")
-        adds = [*self.additional_files, *{p: None for p in (self.additional, self.generated) if p is not None}]
+        adds = [*self.additional_files, *{p: None for p in (self.additional, self.generated) if p is not None},
+                self.light_metrics.additional]
+        self.sumo_seed = int(seed)
         args = sumo_command(self.net_path, self.routes_paths, self.begin, int(seed), self._tripinfo,
                             self._emission_file if self.emissions else None, adds, self._sumo_tokens)
         with captured_stderr() as err:
@@ -340,7 +346,9 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         """The ``QUEUE_SAMPLE_S`` sample at ``t`` (before the step from ``t``): the ``queue`` metric's halting
         vehicles per intersection and a ``timeseries.csv`` row (read-only getters: the simulation is unchanged)."""
         app = self.layout.app_lanes
-        halt = float(sum(map(self._get_halt, app)))
+        per_lane = np.fromiter(map(self._get_halt, app), float, len(app))
+        self.light_metrics.sample(per_lane)  # per light (metrics["per_light"])
+        halt = float(per_lane.sum())
         cnt = float(sum(map(self._get_count, app)))
         wait = float(sum(map(self._get_wait, app)))
         n = len(self.traffic_signals)
@@ -392,6 +400,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             sig.reset()
         self._next_set = 0
         self._queue_samples: list[float] = []
+        self.light_metrics.reset()
         self._series: list[tuple[int, int, float, float, float, float]] = []  #: timeseries.csv rows
         self._return = 0.0
         self._decisions = 0
@@ -524,6 +533,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             m["co2_kg"] = co2 / 1e6
         for k in MONITORED:
             m[f"violations/{k}"] = float(self.monitor.counts[k])
+        m["per_light"] = self.light_metrics.finish(self.signal_log, self.monitor, self.horizon)
         self.last_metrics = m
         return m
 
@@ -561,6 +571,9 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                           "max_red": self.rules.max_red,
                           "yellow_s": {t.inter.tls_id: t.yellow_s for t in self.tables},
                           "allred_s": {t.inter.tls_id: t.allred_s for t in self.tables}},
+                "sumo": {"net": str(self.net_path), "routes": [str(r) for r in self.routes_paths],
+                         "additional_files": [str(a) for a in self.additional_files],
+                         "seed": getattr(self, "sumo_seed", None)},  # what replays it (traffic.gui)
                 "metrics": self.last_metrics}
         p2 = atomic_write_json(directory / "metrics.json", meta)
         tmp = directory / (self.net_path.name + ".tmp")
@@ -573,6 +586,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         kept = [Path(self._tripinfo)] if self.tripinfo else []
         kept += [Path(self._emission_file)] if self.emissions else []
         kept += [self.generated] if self.generated is not None else []
+        kept += [self.light_metrics.output]  # SUMO's lane data behind metrics["per_light"]
         out = [p1, p2, p3, p4]
         for src in kept:  # SUMO's own outputs asked for, and the programs this env built
             if src.is_file():
