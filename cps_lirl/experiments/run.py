@@ -402,7 +402,8 @@ def _search_start(cfg: RunConfig, env: Any, agent: Agent, run_dir: Path, progres
 
 
 def _log_episode(elog: EpisodeLog, bar: Any, agent: Agent, ep: int, m: dict[str, float]) -> None:
-    elog.append({"episode": ep, **m, **agent.last_losses, "charts/steps": agent.steps})
+    scalars = {k: v for k, v in m.items() if not isinstance(v, dict)}  # traffic's per_light stays out of the CSV
+    elog.append({"episode": ep, **scalars, **agent.last_losses, "charts/steps": agent.steps})
     if hasattr(bar, "set_postfix"):
         bar.set_postfix(ret=f"{m['charts/episodic_return']:.3f}", viol=int(m.get("violations", m["cost/episode"])))
 
