@@ -173,7 +173,7 @@ def test_traffic_waiting_queue_and_phases(traffic_export):
     assert n_tls == 11 and halt.mean() / n_tls == pytest.approx(meta["metrics"]["queue"], rel=1e-12)
     assert [float(r["queue"]) for r in ts] == pytest.approx(halt / n_tls, rel=1e-5)
     figs = _by_title(figures(traffic_export))
-    assert list(figs) == ["Waiting and queue", "Signal phases"]
+    assert list(figs) == ["Waiting and queue", "Signal phases", "Per intersection", "Phase timeline"]
     wait_ax, queue_ax = figs["Waiting and queue"].axes
     halting = _line(queue_ax, "halting (approach lanes)")
     assert list(halting.get_ydata()) == [float(r["halting"]) for r in ts] and max(halting.get_ydata()) > 0

@@ -11,7 +11,10 @@ made without pyplot (no global state, nothing to close).
 * traffic (``signals.csv``, ``metrics.json``, ``timeseries.csv``): the mean waiting time of the vehicles on the
   approach lanes and the halting / approach / network vehicles over the simulated time (one sample per 10 s);
   the signal states per controlled link and second of up to ``max_intersections`` intersections, in SUMO's
-  colours (``G`` / ``g`` green, ``y`` yellow, ``r`` red, ``u`` red-yellow, ``s`` green right-turn, ``o`` / ``O`` off).
+  colours (``G`` / ``g`` green, ``y`` yellow, ``r`` red, ``u`` red-yellow, ``s`` green right-turn, ``o`` / ``O`` off);
+  per intersection (``metrics.json``'s ``per_light``) its delay and its mean and largest queue as bars; and the
+  phase timeline, the network's ``queue`` over time above one row per light with one bar per run of equal states
+  (each green state in its own colour, yellow and all-red clearance).
 * evgrid (``feeder.csv``, ``charging.csv``, ``sessions.csv``, ``limits.json``, ``station.json``): the transformer's
   active power ``P`` and apparent power ``S = sqrt(P^2 + Q^2)`` against its rating (kVA); the lowest (and highest)
   bus voltage against the band; the power per charger, stacked; per car that arrived in the episode the energy
@@ -56,12 +59,16 @@ STATE_NAMES = {"G": "green (priority)", "g": "green (yield)", "s": "green right-
 CHARGED_TOL_KWH = 1e-3
 
 
-def _figure(width: float, height: float, rows: int = 1, sharex: bool = True) -> tuple["Figure", list]:
+def _blank(width: float, height: float) -> "Figure":
     try:
         from matplotlib.figure import Figure  # lazy: optional extra [plot]
     except ImportError:
         raise UserError("plotting needs matplotlib: pip install 'cps-lirl[plot]'") from None
-    fig = Figure(figsize=(width, height), layout="constrained")
+    return Figure(figsize=(width, height), layout="constrained")
+
+
+def _figure(width: float, height: float, rows: int = 1, sharex: bool = True) -> tuple["Figure", list]:
+    fig = _blank(width, height)
     axes = fig.subplots(rows, 1, sharex=sharex, squeeze=False)[:, 0]
     return fig, list(axes)
 
@@ -251,7 +258,110 @@ def traffic_figures(d: Path, max_intersections: int = 4) -> list[tuple[str, "Fig
                         if c in seen], fontsize=7, ncol=4, loc="outside lower center")
     _clock_axis(axes[-1], t_end, "simulated time")
     out.append(("Signal phases", fig))
+    per_light = m.get("per_light")
+    if isinstance(per_light, dict) and per_light:
+        out.append(("Per intersection", _per_light_figure(name, per_light)))
+    else:
+        log.info("%s/metrics.json has no per_light metrics (an export before they were added): no per-intersection "
+                 "figure", d)
+    out.append(("Phase timeline", _timeline_figure(name, by_tls, d, ts_path)))
     return out
+
+
+#: the colours of a light's green states in the phase timeline, its most shown state first
+PHASE_COLOURS = ("#1f77b4", "#2ca02c", "#9467bd", "#17becf", "#8c564b", "#e377c2", "#bcbd22", "#7f7f7f",
+                 "#aec7e8", "#98df8a", "#c5b0d5", "#9edae5")
+#: clearance in the phase timeline: a state with a yellow (``y``, ``u``), and one with neither yellow nor green
+CLEARANCE_COLOURS = {"yellow": "#ffd700", "red": "#d62728"}
+
+
+def state_kind(state: str) -> str:
+    """``green`` (some link ``G``, ``g`` or ``s`` and none yellow), ``yellow`` (some ``y``, ``Y``, ``u``) or ``red``."""
+    if any(c in "yYu" for c in state):
+        return "yellow"
+    return "green" if any(c in "Ggs" for c in state) else "red"
+
+
+def state_runs(series: list[tuple[int, str]]) -> list[tuple[int, int, str]]:
+    """``(start, seconds, state)`` per run of equal states of one light's ``(time, state)`` rows."""
+    runs: list[tuple[int, int, str]] = []
+    for t, st in series:
+        if runs and runs[-1][2] == st and runs[-1][0] + runs[-1][1] == t:
+            runs[-1] = (runs[-1][0], runs[-1][1] + 1, st)
+        else:
+            runs.append((t, 1, st))
+    return runs
+
+
+def _per_light_figure(name: str, per_light: dict[str, dict[str, Any]]) -> "Figure":
+    """Per light: its delay (time lost on its approaches per vehicle through it) and its mean and largest queue."""
+    ids = list(per_light)
+    x = np.arange(len(ids))
+    fig, (a1, a2) = _figure(max(6.0, 0.45 * len(ids) + 2), 5.5, rows=2)
+    delay = [float(per_light[i].get("delay", 0.0)) for i in ids]
+    a1.bar(x, delay, color="#d62728", label="delay (time loss on the approaches per vehicle served)")
+    a1.set_ylabel("delay [s/veh]")
+    a1.set_title(f"{name}: per intersection", fontsize=10)
+    w = 0.4
+    a2.bar(x - w / 2, [float(per_light[i].get("queue", 0.0)) for i in ids], w, color="#1f77b4", label="mean queue")
+    a2.bar(x + w / 2, [float(per_light[i].get("queue_max", 0.0)) for i in ids], w, color="#aec7e8",
+           label="largest queue")
+    a2.set_ylabel("halting vehicles")
+    a2.set_xticks(x, ids, rotation=60 if len(ids) > 8 else 0, ha="right" if len(ids) > 8 else "center", fontsize=7)
+    for ax in (a1, a2):
+        ax.grid(alpha=0.3, axis="y")
+        ax.legend(fontsize=8, loc="upper left")
+    return fig
+
+
+def _timeline_figure(name: str, by_tls: dict[str, list[tuple[int, str]]], d: Path, ts_path: Path) -> "Figure":
+    """The network's queue over time (``timeseries.csv``, when there) above each light's phases: one row per light,
+    one bar per run of equal states, its green states coloured by how much they were shown, clearance in yellow /
+    red (see :func:`state_kind`)."""
+    from matplotlib.patches import Patch  # lazy: optional extra [plot]
+
+    ids = list(by_tls)
+    has_ts = ts_path.is_file()
+    fig = _blank(10, 2.2 + 0.28 * len(ids) + (1.8 if has_ts else 0))
+    grid = fig.add_gridspec(2 if has_ts else 1, 1, height_ratios=[1.8, 0.28 * len(ids) + 0.6] if has_ts else [1])
+    qa = fig.add_subplot(grid[0]) if has_ts else None
+    ax = fig.add_subplot(grid[-1], sharex=qa)
+    t_end = max(t for series in by_tls.values() for t, _ in series) + 1
+    if qa is not None:
+        rows = _rows(ts_path)
+        qa.plot(_col(rows, "time", ts_path), _col(rows, "queue", ts_path), color="#d62728",
+                label="queue (halting on the approach lanes per intersection)")
+        qa.set_ylabel("veh / intersection")
+        qa.grid(alpha=0.3)
+        qa.legend(fontsize=8, loc="upper left")
+        qa.set_title(f"{name}: queue and phases", fontsize=10)
+        qa.tick_params(labelbottom=False)
+    else:
+        ax.set_title(f"{name}: phases", fontsize=10)
+    for row, tid in enumerate(ids):
+        runs = state_runs(by_tls[tid])
+        shown: dict[str, int] = {}
+        for _, n, st in runs:
+            if state_kind(st) == "green":
+                shown[st] = shown.get(st, 0) + n
+        rank = {st: k for k, st in enumerate(sorted(shown, key=lambda s: -shown[s]))}
+        for kind in ("green", "yellow", "red"):
+            segs = [(t0, n) for t0, n, st in runs if state_kind(st) == kind]
+            if not segs:
+                continue
+            colours = ([PHASE_COLOURS[rank[st] % len(PHASE_COLOURS)] for _, _, st in runs if state_kind(st) == kind]
+                       if kind == "green" else CLEARANCE_COLOURS[kind])
+            ax.broken_barh(segs, (row - 0.4, 0.8), facecolors=colours, label=f"{tid} {kind}")
+    ax.set_yticks(range(len(ids)), ids, fontsize=7)
+    ax.set_ylim(len(ids) - 0.5, -0.5)
+    ax.set_xlim(0, t_end)
+    _clock_axis(ax, t_end, "simulated time")
+    fig.legend(handles=[Patch(color=PHASE_COLOURS[0], label="green: the light's most shown green state"),
+                        Patch(color=PHASE_COLOURS[1], label="its second, ..."),
+                        Patch(color=CLEARANCE_COLOURS["yellow"], label="yellow / red-yellow"),
+                        Patch(color=CLEARANCE_COLOURS["red"], label="all red")],
+               fontsize=7, ncol=4, loc="outside lower center")
+    return fig
 
 
 # -- evgrid -------------------------------------------------------------------------------------------------------
@@ -460,4 +570,4 @@ def figures(export_dir: Path, max_intersections: int = 4) -> list[tuple[str, "Fi
     return platform_figures(d)
 
 
-__all__ = ["FORMATS", "RECORDS", "figure_bytes", "figures", "record_domain", "slug"]
+__all__ = ["FORMATS", "RECORDS", "figure_bytes", "figures", "record_domain", "slug", "state_kind", "state_runs"]
