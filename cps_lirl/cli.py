@@ -210,6 +210,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
         cfg = load_run_config(Path(args.source))
         env_options = _checked_env_opts(cfg.scenario, env_options, args.alpha)
+    if args.gui:
+        args.export = _gui_export(args.source if args.policy is not None or args.source in SCENARIOS else cfg.scenario,
+                                  args.export)
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                    export=args.export, env_options=env_options, policy_options=popts)
     s = res.summary()
@@ -236,7 +239,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                       f"EDF {ep['offline/edf_revenue']:.4g}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
+    if args.gui:  # after the evaluation is written (exit status 0 with or without a display)
+        from cps_lirl.domains.traffic.gui import show  # lazy: the traffic domain, for --gui only
+
+        print(show(args.export), file=sys.stderr if args.json else sys.stdout)
     return 0
+
+
+def _gui_export(scenario: str, export: str | None) -> str:
+    """``evaluate --gui``: traffic scenarios only (checked before anything runs); the export the replay is made
+    from, a new temporary directory without ``--export``."""
+    if SCENARIOS.entry(scenario).domain != "traffic":
+        raise UserError(f"--gui: {scenario!r} is not a traffic scenario (sumo-gui shows traffic episodes; allowed: "
+                        f"{', '.join(SCENARIOS.names('traffic'))})")
+    return export if export is not None else tempfile.mkdtemp(prefix="cps_lirl_gui_")
 
 
 def cmd_rules(args: argparse.Namespace) -> int:
@@ -602,6 +618,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--env-opt", action="append", metavar="KEY=VALUE")
     e.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
+    e.add_argument("--gui", action="store_true",
+                   help="traffic: show the first episode in sumo-gui, replayed from its export (--export, else a "
+                        "temporary directory); with no display, write the replay and print how to open it")
     _traffic_args(e)
     e.set_defaults(func=cmd_evaluate)
 

@@ -1,0 +1,90 @@
+"""``cps-lirl evaluate ... --gui`` (:mod:`cps_lirl.domains.traffic.gui`): the replay written next to the export runs
+in plain ``sumo`` and reproduces the evaluated episode's trips; with no display the command says so in one line,
+writes the files and exits 0; with one it opens sumo-gui on them; other domains are refused before anything runs."""
+
+from __future__ import annotations
+
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+pytest.importorskip("libsumo")
+
+from cps_lirl.cli import main  # noqa: E402
+from cps_lirl.domains.traffic.gui import (  # noqa: E402
+    REPLAY_ID, has_display, programs_xml, recorded_runs, show, sumo_binary, write_replay,
+)
+from cps_lirl.errors import UserError  # noqa: E402
+
+
+def _trips(path: Path) -> dict[str, float]:
+    return {t.get("id"): float(t.get("duration")) for t in ET.parse(path).getroot().iter("tripinfo")}
+
+
+@pytest.mark.parametrize("policy, begin", [("max-pressure", 60), ("fixed-time", 0)])
+def test_no_display_writes_a_replay_that_plain_sumo_reproduces(policy, begin, tmp_path, monkeypatch, capsys):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    out = tmp_path / "export"
+    rc = main(["evaluate", "traffic/grid3x5", "--policy", policy, "--episodes", "1", "--horizon", "240",
+               "--begin", str(begin), "--env-opt", "tripinfo=true", "--export", str(out), "--gui"])
+    assert rc == 0
+    said = [ln for ln in capsys.readouterr().out.splitlines() if "sumo-gui" in ln]
+    assert len(said) == 1 and said[0].startswith("no display (DISPLAY and WAYLAND_DISPLAY unset)")
+    cfg, add = out / "replay.sumocfg", out / "replay.add.xml"
+    assert cfg.is_file() and add.is_file() and (out / "evaluation.json").is_file()
+    assert f"sumo-gui -c {cfg}" in said[0]
+    logics = ET.parse(add).getroot().findall("tlLogic")
+    assert len(logics) == 15 and {t.get("programID") for t in logics} == {REPLAY_ID}
+    assert {sum(int(p.get("duration")) for p in t.iter("phase")) for t in logics} == {240}
+    # the replay, in plain sumo, gives every vehicle the evaluated episode's trip
+    done = subprocess.run([str(sumo_binary()), "-c", str(cfg)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    ran, again = _trips(out / "tripinfo.xml"), _trips(out / "replay.tripinfo.xml")
+    assert len(ran) > 50 and set(ran) == set(again)
+    assert max(abs(ran[v] - again[v]) for v in ran) <= 1.0
+
+
+def test_runs_of_equal_states_become_phases(tmp_path):
+    csv_path = tmp_path / "signals.csv"
+    rows = ["time,tls_id,state"]
+    for t in range(8):  # as the env writes it: every light at t, then t + 1
+        rows += [f"{t},a,{'Gr' if t < 3 else 'yr' if t < 5 else 'rG'}", f"{t},b,G"]
+    csv_path.write_text("\n".join(rows) + "\n")
+    runs = recorded_runs(csv_path)
+    assert runs == {"a": [("Gr", 3), ("yr", 2), ("rG", 3)], "b": [("G", 8)]}
+    root = ET.fromstring(programs_xml(runs, 25200))
+    a = root.find("tlLogic[@id='a']")
+    assert a.get("offset") == "25200" and a.get("type") == "static"
+    assert [(p.get("state"), p.get("duration")) for p in a.iter("phase")] == [("Gr", "3"), ("yr", "2"), ("rG", "3")]
+    csv_path.write_text("time,tls_id,state\n0,a,G\n2,a,G\n")
+    with pytest.raises(UserError, match="expected t=1"):
+        recorded_runs(csv_path)
+
+
+def test_with_a_display_sumo_gui_opens_the_replay(tmp_path, monkeypatch):
+    from cps_lirl.experiments.run import evaluate  # lazy: only here
+
+    out = tmp_path / "export"
+    evaluate("traffic/grid3x5", policy="fixed-time", episodes=1, export=out, env_options={"horizon": 60})
+    calls = []
+    line = show(out, environ={"DISPLAY": ":0"}, run=lambda cmd: calls.append(cmd) or SimpleNamespace(returncode=0))
+    assert len(calls) == 1 and Path(calls[0][0]).name == "sumo-gui" and calls[0][1:3] == ["-c", str(out / "replay.sumocfg")]
+    assert "sumo-gui closed" in line
+    with pytest.raises(UserError, match="sumo-gui exited with status 1"):
+        show(out, environ={"WAYLAND_DISPLAY": "wayland-0"}, run=lambda cmd: SimpleNamespace(returncode=1))
+    assert has_display({"DISPLAY": ":1"}) and not has_display({"DISPLAY": ""})
+    (out / "metrics.json").write_text('{"horizon_s": 60}')
+    with pytest.raises(UserError, match="no 'sumo' inputs"):
+        write_replay(out)
+
+
+def test_gui_refuses_another_domain_before_anything_runs(tmp_path, capsys):
+    rc = main(["evaluate", "assembly/elevator-pilot", "--policy", "line0-first", "--episodes", "1", "--gui",
+               "--export", str(tmp_path / "x")])
+    assert rc == 2 and not (tmp_path / "x").exists()
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--gui" in err and "not a traffic scenario" in err
