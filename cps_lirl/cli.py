@@ -233,10 +233,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         _print_ev(ev, s["mean"])
         for i, ep in enumerate(s["episodes"]):  # the offline reference's result per day: status, bounds, gap
             if "offline/status" in ep:
-                print(f"  day {i}: offline plan {ep['offline/status']}, revenue {ep['offline/plan_revenue']:.4g}, "
+                obj = ep.get("offline/objective", "revenue")  # what the plan and its bounds maximise
+                value = (f"net_revenue {ep['offline/plan_value']:.4g} (revenue {ep['offline/plan_revenue']:.4g}, "
+                         f"peak import {ep['offline/plan_peak_import_kw']:.4g} kW)" if obj == "net_revenue"
+                         else f"revenue {ep['offline/plan_revenue']:.4g}")
+                print(f"  day {i}: offline plan {ep['offline/status']}, {value}, "
                       f"bound {ep['offline/bound_revenue']:.4g} (LP {ep['offline/lp_bound_revenue']:.4g}, sessions "
                       f"{ep['offline/session_bound_revenue']:.4g}), gap {100 * ep['offline/gap']:.2f}%, "
-                      f"EDF {ep['offline/edf_revenue']:.4g}")
+                      f"EDF {ep.get('offline/edf_value', ep['offline/edf_revenue']):.4g}")
         if res.exported:
             print(f"exported: {', '.join(res.exported)}")
     if args.gui:  # after the evaluation is written (exit status 0 with or without a display)

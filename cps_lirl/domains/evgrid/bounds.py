@@ -28,6 +28,22 @@ the LP over the convex hull of each car's sessions, never weaker than the compac
 
 The queue-size rows are dropped (as in the compact bound): a policy that turns cars away is still a
 choice of sessions.
+
+What it bounds (``objective``, as the offline plan's, :mod:`~cps_lirl.domains.evgrid.offline_model`):
+
+* ``revenue`` (the default): the energy margin. With a PV plant the station owns (``pv.owner: station``) a
+  kW at a step with output ``pv_t > 0`` is worth ``sell dt`` and the kW bought, ``y_t >= sum p_t - pv_t``
+  (``y_t >= 0``), cost ``tariff_t dt``: the row ``sum p_t - y_t <= pv_t`` couples the cars; its multiplier
+  ``nu_t`` lies in ``[0, tariff_t dt]`` (above it ``y_t`` would be worth buying without end), lowers the
+  value of a kW at ``t`` by ``nu_t`` and adds ``nu_t pv_t`` to ``L``.
+* ``net_revenue``: also ``session_fee`` per session (a constant of its value) and the demand charge: the rows
+  ``sum p_t - peak <= -base_t`` at every step (``base_t`` the base load's import without losses, which never
+  exceeds the exact import: the bound stays valid under the env's exact peak), ``peak >= 0`` at
+  ``demand_charge_per_kw`` per kW; their multipliers ``rho_t >= 0`` with ``sum rho <= demand_charge_per_kw``
+  lower a kW at ``t`` by ``rho_t`` and add ``- rho_t base_t`` to ``L``.
+
+Both are columns of the master LP from its first round (``y_t``, ``peak``); the multipliers read from its duals
+are clipped to the sets above, so every round's ``L`` stays a valid bound.
 """
 
 from __future__ import annotations
@@ -71,12 +87,13 @@ def _top_sum(buf: np.ndarray, n: int, q: float, clip: bool) -> float:
 
 @njit
 def _best_session(a: int, d: int, s_end: int, g_ok: np.ndarray, pm: np.ndarray, q: np.ndarray, marg: np.ndarray,
-                  lam: np.ndarray) -> tuple[float, int, int, int]:
+                  lam: np.ndarray, fee: float) -> tuple[float, int, int, int]:
     """The best session of one car under the multipliers: ``(value, g, s, l)``, ``g = -1`` for none.
 
     ``marg[g, t]`` is the value of one kW at step ``t`` on group ``g`` (revenue minus the grid rows'
     multipliers), ``lam[g, t]`` the price of occupying a charger of ``g`` at ``t``, ``pm[g]`` the car's
-    power bound there and ``q[g] = E / (dt pm[g])`` the steps at full power that deliver the request.
+    power bound there and ``q[g] = E / (dt pm[g])`` the steps at full power that deliver the request;
+    ``fee`` the value of a session beyond its energy (the session fee).
     """
     best, bg, bs, bl = 0.0, -1, -1, -1
     buf = np.empty(max(d - a, 1))
@@ -98,9 +115,9 @@ def _best_session(a: int, d: int, s_end: int, g_ok: np.ndarray, pm: np.ndarray, 
                 if l < d:
                     if n + FULL_TOL < q[g]:
                         continue  # cannot be full by l: it may not leave yet
-                    val = pm[g] * _top_sum(buf, n, q[g], False) - occ
+                    val = pm[g] * _top_sum(buf, n, q[g], False) - occ + fee
                 else:
-                    val = pm[g] * _top_sum(buf, n, q[g], True) - occ
+                    val = pm[g] * _top_sum(buf, n, q[g], True) - occ + fee
                 if val > best:
                     best, bg, bs, bl = val, g, s, l
     return best, bg, bs, bl
@@ -121,9 +138,15 @@ class _Day:
     A: np.ndarray  # (m, G) kW of grid row per kW of the group
     rhs: np.ndarray  # (H, m) kW
     dt: float
+    pv_steps: np.ndarray  # steps with station-owned PV output (their kW are bought through y_t)
+    pv_kw: np.ndarray  # (len(pv_steps),) that output
+    buy: np.ndarray  # (len(pv_steps),) tariff_t dt: the cost of a kW bought for one step
+    fee: float  # value of a session beyond its energy (net_revenue: the session fee)
+    demand: float  # price per kW of the peak (net_revenue: the demand charge; 0: no peak rows)
+    base_kw: np.ndarray  # (H,) the base load's import without losses [kW]
 
 
-def _day(e) -> _Day:  # noqa: ANN001 - the EVGridEnv
+def _day(e, objective: str = "revenue") -> _Day:  # noqa: ANN001 - the EVGridEnv
     st, s = e.station, e.state
     grid = st.grid
     H, W, dt = e.horizon, st.max_wait_steps, st.dt_h
@@ -143,10 +166,19 @@ def _day(e) -> _Day:  # noqa: ANN001 - the EVGridEnv
             if st.chargers[rep[g]].available and st.eligible[s.task_type[c], rep[g]]:
                 pm[i, g] = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
                 g_ok[i, g] = pm[i, g] > 0.0 and depart[i] > arrival[i]
-    value = (st.sell_price[rep][:, None] - st.tariff[:H][None, :]) * dt
+    credit = st.pv.station_kw[:H] if st.pv is not None else np.zeros(H)
+    pv_steps = np.flatnonzero(credit > 0)
+    tariff = st.tariff[:H].copy()
+    sold = tariff.copy()
+    sold[pv_steps] = 0.0  # bought through y_t
+    value = (st.sell_price[rep][:, None] - sold[None, :]) * dt
     rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S
+    net = objective == "net_revenue"
     return _Day(arrival, depart, np.minimum(arrival + W, depart), energy, g_ok, pm,
-                np.bincount(grp, minlength=G).astype(np.float64), value, grid.A_full[:, rep] * S, rhs, dt)
+                np.bincount(grp, minlength=G).astype(np.float64), value, grid.A_full[:, rep] * S, rhs, dt,
+                pv_steps, credit[pv_steps].astype(np.float64), tariff[pv_steps] * dt,
+                float(st.charges.session_fee) if net else 0.0, float(st.charges.demand_charge_per_kw) if net else 0.0,
+                grid.base_p[:H].sum(axis=1) * S)
 
 
 @dataclass
@@ -196,23 +228,40 @@ def _master(n_rows: int, row_ub: np.ndarray):  # noqa: ANN202 - a highspy.Highs
     return h
 
 
-def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float = 120.0) -> SessionBound:  # noqa: ANN001
-    """The session (Dantzig-Wolfe) upper bound on the revenue of the env's current day (after ``reset``).
+def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float = 120.0,  # noqa: ANN001
+                  objective: str = "revenue") -> SessionBound:
+    """The session (Dantzig-Wolfe) upper bound on the ``objective`` (``revenue`` or ``net_revenue``, see the
+    module docstring) of the env's current day (after ``reset``).
 
     Column generation for at most ``rounds`` rounds or ``time_limit`` seconds; the bound is valid
     whenever it stops (``converged`` says whether it reached the Dantzig-Wolfe bound).
     """
     t0 = time.perf_counter()
-    d = _day(central_env(env))
+    d = _day(central_env(env), objective)
     C, G = d.g_ok.shape
     H, m = d.rhs.shape
     q = np.where(d.pm > 0, d.energy[:, None] / (d.dt * np.maximum(d.pm, 1e-300)), 0.0)
     lam = np.zeros((G, H))
     mu = np.zeros((H, m))
     pi = np.zeros(C)
+    K = len(d.pv_steps)
+    nu = np.zeros(K)  # the PV rows' multipliers, in [0, tariff dt]
+    n_peak = H if d.demand > 0 else 0
+    rho = np.zeros(n_peak)  # the peak rows' multipliers, sum <= demand charge
+    pv_pos = np.full(H, -1, dtype=np.int64)
+    pv_pos[d.pv_steps] = np.arange(K)
     seen: set[tuple[int, int, int, int, bytes]] = set()
-    n_rows = C + G * H + H * m
-    h = _master(n_rows, np.concatenate([np.ones(C), np.repeat(d.n_g, H), d.rhs.reshape(-1)]))
+    r_pv = C + G * H + H * m  # first PV row, then the peak rows
+    r_peak = r_pv + K
+    n_rows = r_peak + n_peak
+    h = _master(n_rows, np.concatenate([np.ones(C), np.repeat(d.n_g, H), d.rhs.reshape(-1), d.pv_kw,
+                                        -d.base_kw[:n_peak]]))
+    if K:  # y_t: kW bought at the tariff, -1 in its PV row
+        h.addCols(K, -d.buy, np.zeros(K), np.full(K, np.inf), K, np.arange(K, dtype=np.int32),
+                  np.arange(r_pv, r_peak, dtype=np.int32), -np.ones(K))
+    if n_peak:  # the peak [kW]: -1 in every peak row
+        h.addCols(1, np.array([-d.demand]), np.zeros(1), np.full(1, np.inf), n_peak, np.zeros(1, dtype=np.int32),
+                  np.arange(r_peak, n_rows, dtype=np.int32), -np.ones(n_peak))
     best_bound = math.inf
     history: list[float] = []
     master = 0.0
@@ -220,8 +269,12 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     n_cols = 0
     r = 0
     for r in range(1, rounds + 1):
-        marg = d.value - (mu @ d.A).T  # (G, H)
-        total = float(np.sum(lam * d.n_g[:, None]) + np.sum(mu * d.rhs))
+        per_kw = np.zeros(H)  # what the PV and peak rows' multipliers charge one kW at each step
+        per_kw[d.pv_steps] += nu
+        per_kw[:n_peak] += rho
+        marg = d.value - (mu @ d.A).T - per_kw[None, :]  # (G, H)
+        total = float(np.sum(lam * d.n_g[:, None]) + np.sum(mu * d.rhs) + np.dot(nu, d.pv_kw)
+                      - np.dot(rho, d.base_kw[:n_peak]))
         vals: list[float] = []
         starts: list[int] = []
         idx: list[np.ndarray] = []
@@ -229,7 +282,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         nnz = 0
         for i in range(C):
             val, g, s, l = _best_session(int(d.arrival[i]), int(d.depart[i]), int(d.s_end[i]), d.g_ok[i], d.pm[i],
-                                         q[i], marg, lam)
+                                         q[i], marg, lam, d.fee)
             total += val
             if g < 0 or val <= pi[i] + tol:
                 continue
@@ -241,13 +294,18 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
             steps = np.arange(s, l)
             A_p = d.A[:, g][None, :] * p[:, None]  # (steps, m): the session's load on every grid row
             nz = np.nonzero(A_p)
-            rows = np.concatenate([[i], C + g * H + steps, C + G * H + steps[nz[0]] * m + nz[1]])
+            on = p > 0
+            pv_k = pv_pos[steps[on]]
+            in_pv = pv_k >= 0
+            rows = np.concatenate([[i], C + g * H + steps, C + G * H + steps[nz[0]] * m + nz[1], r_pv + pv_k[in_pv],
+                                   r_peak + steps[on] if n_peak else np.zeros(0, dtype=np.int64)])
             order = np.argsort(rows, kind="stable")
             starts.append(nnz)
             idx.append(rows[order].astype(np.int32))
-            coef.append(np.concatenate([[1.0], np.ones(l - s), A_p[nz]])[order])
+            coef.append(np.concatenate([[1.0], np.ones(l - s), A_p[nz], p[on][in_pv],
+                                        p[on] if n_peak else np.zeros(0)])[order])
             nnz += len(rows)
-            vals.append(float(np.dot(d.value[g, s:l], p)))
+            vals.append(float(np.dot(d.value[g, s:l], p)) + d.fee)
         best_bound = min(best_bound, total)
         history.append(total)
         if not vals:
@@ -267,7 +325,11 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         y = np.maximum(np.asarray(h.getSolution().row_dual), 0.0)  # duals of the <= rows of the maximisation
         pi = y[:C]
         lam = y[C:C + G * H].reshape(G, H)
-        mu = y[C + G * H:].reshape(H, m)
+        mu = y[C + G * H:r_pv].reshape(H, m)
+        nu = np.minimum(y[r_pv:r_peak], d.buy)  # within [0, tariff dt]: L stays a bound
+        rho = y[r_peak:]
+        if rho.sum() > d.demand:  # sum rho <= demand charge: L stays a bound
+            rho = rho * (d.demand / rho.sum())
         log.debug("session bound: round %d, %d columns, master %.3f, L %.3f", r, n_cols, master, total)
     return SessionBound(best_bound, master, r, n_cols, converged, time.perf_counter() - t0, history)
 

@@ -29,12 +29,22 @@ gaps; unplugged before departure only when full (``E (o[t-1] - o[t]) <= e[t-1]``
 cars per group (charger exclusivity; connector compatibility and availability by construction);
 ``p <= min(car max, charger limit) o``; ``e <= E`` requested; the queue never holds more than its size
 (so no arrival is turned away; the bound drops these rows); and at every step the projection's
-LinDistFlow rows. Objective:
-revenue (energy sold times price minus tariff) plus ``START_BONUS`` per car served (a tie-break).
-The plan, its LP bound and the session bound are about ``revenue``, the energy margin: the station file's
-demand charge is left out (it only subtracts, so each bound is also an upper bound on ``net_revenue`` when the
-fees are 0), and so are the fees (with a session fee, ``net_revenue <= bound + session_fee x cars served``);
-a station with ``arrivals.leave_when_full: false`` is refused (the plan lets a full car leave early).
+LinDistFlow rows. Objective (``objective``, :data:`~cps_lirl.domains.evgrid.offline_model.OBJECTIVES`):
+``revenue`` (energy sold times price minus tariff) or ``net_revenue`` (the default wherever the station file sets
+a demand charge or a session fee): the revenue plus ``session_fee`` per plug-in minus
+``demand_charge_per_kw x peak``, with ``peak >= import_t`` at every step (``import_t`` = base load net of PV plus
+every charger's kW, at the transformer), each plus ``START_BONUS`` per car served (a tie-break). The idle fee
+needs no term (the plan's full cars leave); a station-owned PV plant's output is credited in the energy cost of
+both (:mod:`~cps_lirl.domains.evgrid.offline_model`). The plan, its LP bound and the session bound all maximise
+the same objective (:attr:`OfflinePlan.objective`, in the output as ``offline/objective``); with ``revenue`` on a
+station with charges, ``net_revenue <= bound + session_fee x cars served`` (the demand charge only subtracts).
+A station with ``arrivals.leave_when_full: false`` is refused (the plan lets a full car leave early).
+
+The env prices the peak on the exact flow, losses included. The model's ``import_t`` leaves out the losses the
+chargers add: the bounds take the base load's import without losses too (the exact import is never below the
+lossless sum, so each stays an upper bound on ``net_revenue``), the plan the base load's exact import (its own
+losses included); the plan's ``net_revenue`` (:attr:`OfflinePlan.objective_value`) is then computed on the exact
+flow of every step along it, as its replay computes it, and the plan is compared with EDF and its bound on it.
 
 The rows' right-hand sides carry the linearisation margins, and the simulator computes those from
 the bounds of the cars connected *now* (more cars, less room). Hence two versions of the model:
@@ -71,7 +81,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -83,6 +93,7 @@ from cps_lirl.domains.evgrid.controllers import EDFPolicy
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.groups import central_env as _env
 from cps_lirl.domains.evgrid.groups import charger_groups
+from cps_lirl.domains.evgrid.tariff import charging_price
 from cps_lirl.errors import ConfigError
 from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kept importable from here too)
     CLOCK_CAP,  # noqa: F401
@@ -90,8 +101,10 @@ from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kep
     EMPTY_KWH,  # noqa: F401
     MIN_NODES,  # noqa: F401
     NODES_PER_S,  # noqa: F401
+    OBJECTIVES,
     START_BONUS,
     _build_model,
+    _fill_aux,
     _highs,
     _Model,  # noqa: F401
     _plan_from,
@@ -115,12 +128,14 @@ class OfflinePlan:
     """A day's integral plan and what is known about the optimum.
 
     ``plug`` maps a car to ``(charger group, step)`` of its plug-in; ``power`` maps ``(car, step)`` to kW.
-    ``objective_revenue`` is the plan's revenue under the model (the replay reproduces it), ``bound_revenue``
-    an upper bound on the revenue of *any* controller on this day (the lower of the relaxed model's LP value
-    and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
+    ``objective`` is what the plan maximises (``revenue`` or ``net_revenue``), ``objective_value`` the plan's
+    value of it as its replay computes it; ``objective_revenue`` is the plan's revenue (energy margin; the replay
+    reproduces it), ``net_revenue``, ``fees`` and ``peak_import_kw`` the replay's (exact flow). ``bound_revenue``
+    is an upper bound on the ``objective`` of *any* controller on this day (the lower of the relaxed model's LP
+    value and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
     ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.domains.evgrid.bounds`
-    (``nan`` when not computed), ``gap`` the relative gap ``(bound - plan) / bound``. ``status`` is one of
-    :data:`STATUSES`.
+    (``nan`` when not computed), ``gap`` the relative gap ``(bound - objective_value) / bound``. ``edf_revenue``
+    is EDF's revenue, ``edf_value`` its ``objective``. ``status`` is one of :data:`STATUSES`.
     """
 
     plug: dict[int, tuple[int, int]]
@@ -140,11 +155,55 @@ class OfflinePlan:
     edf_revenue: float = float("nan")  # the fallback controller's own day on the same sessions
     detail: str = ""  # how the plan was found (starts, LNS windows, repairs), or why the fallback was taken
     clock_stops: int = 0  # HiGHS solves of this plan stopped by the wall clock (0: the same plan on every run)
+    objective: str = "revenue"  # what the plan and its bounds maximise (OBJECTIVES)
+    objective_value: float = float("nan")  # the plan's objective (revenue or net_revenue) as its replay has it
+    net_revenue: float = float("nan")  # revenue + fees - demand charge of the plan (exact flow)
+    fees: float = 0.0  # session fees of the plan
+    peak_import_kw: float = float("nan")  # the plan's peak import at the transformer (exact flow, kW)
+    edf_value: float = float("nan")  # EDF's day's objective
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.objective_value) and self.objective == "revenue":
+            self.objective_value = self.objective_revenue
 
     @property
     def gap(self) -> float:
         b = self.bound_revenue
-        return float((b - self.objective_revenue) / abs(b)) if b and np.isfinite(b) else float("nan")
+        return float((b - self.objective_value) / abs(b)) if b and np.isfinite(b) else float("nan")
+
+
+class PlanMoney(NamedTuple):
+    """A plan's money as the env computes it along its replay."""
+
+    revenue: float  # sales - energy cost (the station-owned PV credited: tariff.charging_price)
+    fees: float  # session fees
+    peak_import_kw: float  # the highest step-mean import at the transformer (exact flow, >= 0)
+    net_revenue: float  # revenue + fees - demand_charge_per_kw x peak_import_kw
+
+
+def _plan_money(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> PlanMoney:
+    """The plan's money, each step's powers put on its cars' charger groups and the exact flow solved at every step
+    of the day (the chargers of a group share bus and power factor, so which member a car takes is immaterial)."""
+    st = e.station
+    grid, H, dt = st.grid, e.horizon, st.dt_h
+    plug, power, _ = plan
+    members = {g: list(np.flatnonzero(grp == g)) for g in range(int(grp.max()) + 1)}
+    P = np.zeros((H, grid.R))
+    used: dict[tuple[int, int], int] = {}
+    for (c, t), p in sorted(power.items()):
+        g = plug[c][0]
+        k = used.get((t, g), 0)
+        used[(t, g)] = k + 1
+        P[t, members[g][k]] = p
+    credit = st.pv.station_kw if st.pv is not None else np.zeros(H)
+    revenue = 0.0
+    peak = 0.0
+    for t in range(H):
+        price = charging_price(float(st.tariff[t]), P[t], float(credit[t]))
+        revenue += float(np.sum(P[t] * st.sell_price) * dt) - float(np.sum(P[t]) * price * dt)
+        peak = max(peak, float(grid.check(t, P[t]).transformer_kw))
+    fees = st.charges.session_fee * len(plug)
+    return PlanMoney(revenue, fees, peak, revenue + fees - st.charges.demand_charge_per_kw * peak)
 
 
 
@@ -177,27 +236,43 @@ def _policy_day(e: Any, policy: Policy) -> EVGridEnv:
     return sim
 
 
-def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> OfflinePlan:
+def default_objective(station: Any) -> str:
+    """``net_revenue`` where the station file sets a demand charge or a session fee, else ``revenue``."""
+    ch = station.charges
+    return "net_revenue" if ch.demand_charge_per_kw > 0 or ch.session_fee > 0 else "revenue"
+
+
+def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5,
+                  objective: str | None = None) -> OfflinePlan:
     """The perfect-knowledge optimum of the env's current day (call after ``reset``), see the module docstring.
 
     ``time_limit`` [s] bounds the MILP solves (``RESTRICTED_SHARE`` of it for the restricted model, the rest
     shared by the LNS windows, each as a node limit, :func:`_highs`); the LPs (bound, power re-optimisation)
-    run to optimality on top, the session bound for at least :data:`SESSION_MIN_S`.
+    run to optimality on top, the session bound for at least :data:`SESSION_MIN_S`. ``objective``
+    (:data:`~cps_lirl.domains.evgrid.offline_model.OBJECTIVES`, default :func:`default_objective`): what the plan
+    and its bounds maximise.
     """
     e = _env(env)
     st = e.station
     if not st.leave_when_full:  # the plan unplugs a full car early; the simulator would keep it plugged in
         raise ConfigError(st.name, "arrivals.leave_when_full", "is false: the offline plan lets full cars leave",
                           "true (the default) for offline-plan")
+    objective = default_objective(st) if objective is None else objective
+    if objective not in OBJECTIVES:
+        raise ConfigError("offline-plan", "objective", f"is {objective!r}", OBJECTIVES)
     grid = st.grid
     H = e.horizon
     S = grid.feeder.s_base_kva
     grp = charger_groups(e)
     t0 = time.perf_counter()
-    mdl = _build_model(e, grp)
+    mdl = _build_model(e, grp, objective)
     nv = len(mdl.cost)
-    if nv == 0:
-        return OfflinePlan({}, {}, 0.0, 0.0, 0.0, "empty", 0.0, 0.0, 0, 0, grp, edf_revenue=0.0)
+    if not mdl.idx_o:  # no car can be served (the model's only column may be the peak)
+        empty = _plan_money(e, ({}, {}, {}), grp)
+        value = empty.net_revenue if objective == "net_revenue" else 0.0
+        return OfflinePlan({}, {}, 0.0, value, value, "empty", 0.0, 0.0, 0, 0, grp, edf_revenue=0.0,
+                           objective=objective, objective_value=value, net_revenue=empty.net_revenue,
+                           peak_import_kw=empty.peak_import_kw, edf_value=value)
     tt = np.array([t for t, _ in mdl.grid_rows], dtype=np.int64)
     kk = np.array([k for _, k in mdl.grid_rows], dtype=np.int64)
     relaxed_rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S  # the widest rows
@@ -208,9 +283,15 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     A_kw = grid.A_full * S
     is_int = mdl.integrality.astype(bool)
     no_int = np.zeros(nv)
+    # the peak rows: the bounds keep the model's lossless base import, the plan takes the base load's exact one
+    plan_base = np.zeros(H)
+    hi_plan = mdl.hi.copy()
+    if mdl.peak_col >= 0:
+        plan_base = np.array([grid.check(t, np.zeros(grid.R)).transformer_kw for t in range(H)])
+        hi_plan[mdl.peak_rows] = -plan_base
 
-    def grid_hi(rhs: np.ndarray) -> np.ndarray:
-        hi = mdl.hi.copy()
+    def grid_hi(rhs: np.ndarray, base: np.ndarray = hi_plan) -> np.ndarray:
+        hi = base.copy()
         hi[mdl.n_fixed_rows:] = rhs[tt, kk] - PLAN_SLACK_KW
         return hi
 
@@ -228,27 +309,32 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     # its solutions
     lo_bound = mdl.lo.copy()
     lo_bound[mdl.queue_rows] = -np.inf
-    lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs), LP_GUARD_S, mip_rel_gap)
+    lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs, mdl.hi), LP_GUARD_S, mip_rel_gap)
     lp_bound = -lp.objective if lp.x is not None else float("inf")
     # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
-    sb = session_bound(e, time_limit=max(time_limit, SESSION_MIN_S))
+    sb = session_bound(e, time_limit=max(time_limit, SESSION_MIN_S), objective=objective)
     bound = min(lp_bound, sb.bound)
     log.debug("offline-plan: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
               "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
     # the fallback: EDF's own day on the simulator (feasible by construction); the plan starts from it and is
     # never worse
     edf_sim = _policy_day(e, EDFPolicy())
-    edf_revenue = float(edf_sim._m["revenue"])
-    x_edf = _warm_start(e, mdl, grp, edf_sim)
+    edf_m = edf_sim.episode_metrics()
+    edf_revenue = float(edf_m["revenue"])
+    edf_value = float(edf_m[objective])
+    x_edf = _warm_start(e, mdl, grp, edf_sim, plan_base)
     clock0 = CLOCK_STOPS[0]
 
     def fallback(why: str) -> OfflinePlan:
-        log.info("offline-plan: fallback-edf: %s; the plan is EDF's own day: revenue %.3f, upper bound %.3f (LP %.3f, "
-                 "sessions %.3f)", why, edf_revenue, max(bound, edf_revenue), lp_bound, sb.bound)
+        log.info("offline-plan: fallback-edf: %s; the plan is EDF's own day: %s %.3f, upper bound %.3f (LP %.3f, "
+                 "sessions %.3f)", why, objective, edf_value, max(bound, edf_value), lp_bound, sb.bound)
         plug, power, leave = _plan_from(e, mdl, x_edf, grp) if x_edf is not None else ({}, {}, {})
-        return OfflinePlan(plug, power, edf_revenue, max(bound, edf_revenue), lp_bound, "fallback-edf", float("nan"),
+        return OfflinePlan(plug, power, edf_revenue, max(bound, edf_value), lp_bound, "fallback-edf", float("nan"),
                            time.perf_counter() - t0, int(mdl.integrality.sum()), 0, grp, leave, sb.bound,
-                           sb.converged, edf_revenue=edf_revenue, detail=why, clock_stops=CLOCK_STOPS[0] - clock0)
+                           sb.converged, edf_revenue=edf_revenue, detail=why, clock_stops=CLOCK_STOPS[0] - clock0,
+                           objective=objective, objective_value=edf_value, net_revenue=float(edf_m["net_revenue"]),
+                           fees=float(edf_m["fees"]), peak_import_kw=float(edf_m["peak_import_kw"]),
+                           edf_value=edf_value)
 
     # starts: EDF's day with re-optimised powers; the restricted model (no unplugging before departure)
     starts: list[tuple[str, np.ndarray]] = []
@@ -347,20 +433,24 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         x, repaired = rep_.x, True
         detail += "; leaving steps and powers re-optimised under the worst-case rows"
     plan = _plan_from(e, mdl, x, grp)
-    revenue = revenue_of(x) - START_BONUS * float(sum(x[j] for j in mdl.idx_s.values()))
-    if revenue < edf_revenue - 1e-6:
-        return fallback(f"{detail}: the plan fitted to the simulator's rows earns {revenue:.3f}, less than EDF")
-    bound = max(bound, revenue)  # a bound below a feasible plan would be solver rounding
-    gap = (bound - revenue) / abs(bound) if bound else 0.0
+    money = _plan_money(e, plan, grp)
+    value = money.net_revenue if objective == "net_revenue" else money.revenue
+    if value < edf_value - 1e-6:
+        return fallback(f"{detail}: the plan fitted to the simulator's rows earns {objective} {value:.3f}, less than "
+                        "EDF")
+    bound = max(bound, value)  # a bound below a feasible plan would be solver rounding
+    gap = (bound - value) / abs(bound) if bound else 0.0
     status = "optimal" if gap <= OPTIMAL_GAP else ("repaired" if repaired else "feasible")
     solve_s = time.perf_counter() - t0
-    log.info("offline-plan: %d cars, %d variables (%d binary), %s (%s), %d round(s), %.1f s: plan revenue %.3f, "
-             "upper bound %.3f (LP %.3f, sessions %.3f), gap %.2f%%, EDF %.3f", len(mdl.cars), nv,
-             int(mdl.integrality.sum()), status, detail, rounds, solve_s, revenue, bound, lp_bound, sb.bound,
-             100 * gap, edf_revenue)
-    return OfflinePlan(plan[0], plan[1], revenue, bound, lp_bound, status, float("nan"), solve_s,
+    log.info("offline-plan: %d cars, %d variables (%d binary), %s (%s), %d round(s), %.1f s: plan %s %.3f "
+             "(revenue %.3f, peak import %.2f kW), upper bound %.3f (LP %.3f, sessions %.3f), gap %.2f%%, EDF %.3f",
+             len(mdl.cars), nv, int(mdl.integrality.sum()), status, detail, rounds, solve_s, objective, value,
+             money.revenue, money.peak_import_kw, bound, lp_bound, sb.bound, 100 * gap, edf_value)
+    return OfflinePlan(plan[0], plan[1], money.revenue, bound, lp_bound, status, float("nan"), solve_s,
                        int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged,
-                       edf_revenue=edf_revenue, detail=detail, clock_stops=CLOCK_STOPS[0] - clock0)
+                       edf_revenue=edf_revenue, detail=detail, clock_stops=CLOCK_STOPS[0] - clock0,
+                       objective=objective, objective_value=value, net_revenue=money.net_revenue, fees=money.fees,
+                       peak_import_kw=money.peak_import_kw, edf_value=edf_value)
 
 
 class OfflinePlanPolicy(Policy):
@@ -377,12 +467,18 @@ class OfflinePlanPolicy(Policy):
         time_limit: HiGHS time limit [s] per day (shared by the solves of the rounds).
         mip_rel_gap: relative MIP gap at which HiGHS stops.
         max_rounds: margin-tightening rounds before the worst-case margins and the repair.
+        objective: ``revenue`` or ``net_revenue`` (what the plan maximises); ``None``: ``net_revenue`` where the
+            station file sets a demand charge or a session fee, else ``revenue`` (:func:`default_objective`).
     """
 
-    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> None:
+    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5,
+                 objective: str | None = None) -> None:
+        if objective is not None and objective not in OBJECTIVES:
+            raise ConfigError("offline-plan", "objective", f"is {objective!r}", OBJECTIVES)
         self.time_limit = float(time_limit)
         self.mip_rel_gap = float(mip_rel_gap)
         self.max_rounds = int(max_rounds)
+        self.objective = objective
         self.plan: OfflinePlan | None = None
         self.plans: list[OfflinePlan] = []
         self._day: Any = None
@@ -390,18 +486,21 @@ class OfflinePlanPolicy(Policy):
 
     def _ensure_plan(self, env: Any) -> OfflinePlan:
         if self._day is not env.sessions or self.plan is None:
-            self.plan = solve_offline(env, self.time_limit, self.mip_rel_gap, self.max_rounds)
+            self.plan = solve_offline(env, self.time_limit, self.mip_rel_gap, self.max_rounds, self.objective)
             self.plans.append(self.plan)
             self._day = env.sessions
             self._edf.reset(env, 0)
         return self.plan
 
     def episode_info(self) -> dict[str, Any]:
-        """The plan's revenue, its bounds (the lower of LP and session bound; each) and gap, EDF's day, status."""
+        """The plan's objective (its name and value), revenue, net revenue and peak, its bounds on the objective (the
+        lower of LP and session bound; each) and gap, EDF's day, status."""
         p = self.plan
         if p is None:
             return {}
-        return {"offline/status": p.status, "offline/plan_revenue": p.objective_revenue,
+        return {"offline/status": p.status, "offline/objective": p.objective, "offline/plan_value": p.objective_value,
+                "offline/plan_revenue": p.objective_revenue, "offline/plan_net_revenue": p.net_revenue,
+                "offline/plan_peak_import_kw": p.peak_import_kw, "offline/edf_value": p.edf_value,
                 "offline/bound_revenue": p.bound_revenue, "offline/lp_bound_revenue": p.lp_bound_revenue,
                 "offline/session_bound_revenue": p.session_bound_revenue, "offline/gap": p.gap,
                 "offline/edf_revenue": p.edf_revenue, "offline/solve_s": p.solve_s, "offline/rounds": float(p.rounds),
@@ -431,10 +530,12 @@ class OfflinePlanPolicy(Policy):
 class OfflineOptimalPolicy(OfflinePlanPolicy):
     """``offline-optimal``: the deprecated name of ``offline-plan`` (the plan is optimal only when its status says so)."""
 
-    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5) -> None:
+    def __init__(self, time_limit: float = 60.0, mip_rel_gap: float = 1e-3, max_rounds: int = 5,
+                 objective: str | None = None) -> None:
         log.warning("the policy name offline-optimal is deprecated: use offline-plan (the same plan; its status says "
                     "whether it is optimal)")
-        super().__init__(time_limit, mip_rel_gap, max_rounds)
+        super().__init__(time_limit, mip_rel_gap, max_rounds, objective)
 
 
-__all__ = ["OfflineOptimalPolicy", "OfflinePlan", "OfflinePlanPolicy", "STATUSES", "solve_offline"]
+__all__ = ["OfflineOptimalPolicy", "OfflinePlan", "OfflinePlanPolicy", "PlanMoney", "STATUSES", "default_objective",
+           "solve_offline"]

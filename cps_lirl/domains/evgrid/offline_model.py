@@ -6,6 +6,17 @@ rows last with their rhs set per solve; :func:`_highs` solves one such model (or
 deterministic node budget; :func:`_plan_from` reads a solution as plug-ins, powers and leaving steps;
 :func:`_simulator_rhs` recomputes the rows the simulator will build along a plan (its margins from the
 connected cars' bounds); :func:`_warm_start` writes a simulated day as a point of the model (a MIP start).
+
+The objective (:data:`OBJECTIVES`): ``revenue`` is the energy margin, each kW of a car on group ``g`` at step ``t``
+worth ``(sell_g - tariff_t) dt``. ``net_revenue`` adds what the station file's charges make of the plan:
+``session_fee`` per plug-in (on ``s``), and the demand charge through one variable ``peak`` [kW] with
+``peak >= import_t`` at every step of the day, ``import_t = base_t + sum p[., ., t]`` (kW at the transformer:
+the base load net of PV, plus every charger; the chargers' own losses left out, see the offline module),
+``peak >= 0``, objective ``- demand_charge_per_kw x peak``. The idle fee needs no term: the plan's full cars
+leave (``leave_when_full``), so none idles. A PV plant the station owns (``pv.owner: station``) changes the
+energy cost in both objectives: at a step with output ``pv_t > 0`` a kW is worth ``sell_g dt`` and a variable
+``y_t >= sum p[., ., t] - pv_t``, ``y_t >= 0`` (the kW bought) costs ``tariff_t dt``: the station pays
+``tariff x max(0, charging - pv)`` (:func:`~cps_lirl.domains.evgrid.tariff.charging_price`).
 The search that drives them (starts, LNS windows, repairs, bounds) is :func:`~cps_lirl.domains.evgrid.offline.solve_offline`.
 """
 
@@ -21,6 +32,8 @@ from cps_lirl.domains.evgrid._highs import quiet_highs
 
 #: objective bonus per car plugged in (currency units), only to break ties in favour of serving
 START_BONUS = 1e-3
+#: what the plan maximises: the energy margin, or the net revenue (with the station file's demand charge and fees)
+OBJECTIVES = ("revenue", "net_revenue")
 
 
 #: a car with less than this still to go has finished (the simulator's threshold)
@@ -54,10 +67,17 @@ class _Model:
     cars: list[int]
     M_stay: Any = None  # rows o[t] = o[t-1] + s[t] (no unplugging before departure): the restricted model
     queue_rows: Any = None  # indices of the queue-size rows
+    objective: str = "revenue"  # one of OBJECTIVES
+    idx_y: dict[int, int] | None = None  # step -> kW bought at the tariff (a station-owned PV plant's steps)
+    credit_kw: Any = None  # (H,) the station-owned PV output of every step (0 without one)
+    peak_col: int = -1  # the peak import [kW] (net_revenue with a demand charge), -1 for none
+    peak_rows: Any = None  # (H,) row of ``sum p[t] - peak <= -base_t`` for every step t (empty without a peak)
+    base_import_kw: Any = None  # (H,) the base load's import at every step without losses: the rows' default rhs
 
 
 
-def _build_model(e: Any, grp: np.ndarray) -> _Model:
+def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
+    """The day's model for ``objective`` (:data:`OBJECTIVES`; see the module docstring)."""
     st, s = e.station, e.state
     grid = st.grid
     H, W, dt, Q = e.horizon, st.max_wait_steps, st.dt_h, st.queue_size
@@ -70,6 +90,9 @@ def _build_model(e: Any, grp: np.ndarray) -> _Model:
     A_g = grid.A_full[:, rep] * S  # kW of row per kW of a group's charger
     price_g = st.sell_price[rep]
     tariff = st.tariff[:H]
+    credit = st.pv.station_kw[:H].copy() if st.pv is not None else np.zeros(H)
+    net = objective == "net_revenue"
+    fee = st.charges.session_fee if net else 0.0
     cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
     idx_o: dict[tuple[int, int, int], int] = {}
     idx_p: dict[tuple[int, int, int], int] = {}
@@ -94,9 +117,10 @@ def _build_model(e: Any, grp: np.ndarray) -> _Model:
             pmax[(c, g)] = pm
             for t in range(a, d):
                 idx_o[(c, g, t)] = new(1.0, 0.0, True)
-                idx_p[(c, g, t)] = new(pm, -(price_g[g] - tariff[t]) * dt, False)
+                # with station-owned PV output at t the energy is bought through y_t (below)
+                idx_p[(c, g, t)] = new(pm, -(price_g[g] - (tariff[t] if credit[t] <= 0 else 0.0)) * dt, False)
                 if t < a + W:
-                    idx_s[(c, g, t)] = new(1.0, -START_BONUS, True)
+                    idx_s[(c, g, t)] = new(1.0, -(START_BONUS + fee), True)
     rows: list[int] = []
     cols: list[int] = []
     vals: list[float] = []
@@ -162,10 +186,26 @@ def _build_model(e: Any, grp: np.ndarray) -> _Model:
             ent = [(j, 1.0) for c in in_win for (cc, g, tt), j in idx_s.items() if cc == c and tt < t]
             row(ent, float(len(in_win) - Q), np.inf)
     queue_rows = np.arange(q_first, r_[0])
-    n_fixed = r_[0]
     flows: dict[int, list[tuple[int, int]]] = {}
     for (c, g, t), j in idx_p.items():
         flows.setdefault(t, []).append((j, g))
+    # a station-owned PV plant: the kW bought at t, y_t >= sum p[t] - pv_t (y_t >= 0)
+    idx_y: dict[int, int] = {}
+    for t in sorted(flows):
+        if credit[t] > 0:
+            idx_y[t] = new(np.inf, float(tariff[t]) * dt, False)
+            row([(j, 1.0) for j, _ in flows[t]] + [(idx_y[t], -1.0)], -np.inf, float(credit[t]))
+    # the demand charge: peak >= base_t + sum p[t] at every step (rhs -base_t, the lossless default; set per solve)
+    base_import = grid.base_p[:H].sum(axis=1) * S
+    peak_col = -1
+    peak_rows = np.zeros(0, dtype=np.int64)
+    if net and st.charges.demand_charge_per_kw > 0:
+        peak_col = new(np.inf, float(st.charges.demand_charge_per_kw), False)
+        first = r_[0]
+        for t in range(H):
+            row([(j, 1.0) for j, _ in flows.get(t, [])] + [(peak_col, -1.0)], -np.inf, -float(base_import[t]))
+        peak_rows = np.arange(first, r_[0])
+    n_fixed = r_[0]
     grid_rows: list[tuple[int, int]] = []
     for t in sorted(flows):
         for k in range(A_g.shape[0]):
@@ -185,7 +225,23 @@ def _build_model(e: Any, grp: np.ndarray) -> _Model:
             srows.append(k_), scols.append(j), svals.append(v)
     M_stay = sp.csr_matrix((svals, (srows, scols)), shape=(len(idx_o), len(ub)))
     return _Model(np.asarray(cost), np.asarray(integ), np.asarray(ub), M, np.asarray(lo), np.asarray(hi), n_fixed,
-                  grid_rows, idx_o, idx_p, idx_s, pmax, cars, M_stay, queue_rows)
+                  grid_rows, idx_o, idx_p, idx_s, pmax, cars, M_stay, queue_rows, objective, idx_y, credit, peak_col,
+                  peak_rows, base_import)
+
+
+def _fill_aux(mdl: _Model, x: np.ndarray, base_import: np.ndarray) -> np.ndarray:
+    """``x`` with its kW bought (``y``) and its peak set to the least its powers need (a feasible MIP start);
+    ``base_import`` [kW] per step is the peak rows' rhs (negated) of the solves it starts."""
+    if not mdl.idx_y and mdl.peak_col < 0:
+        return x
+    P = np.zeros(len(mdl.credit_kw))
+    for (_, _, t), j in mdl.idx_p.items():
+        P[t] += x[j]
+    for t, j in mdl.idx_y.items():
+        x[j] = max(P[t] - mdl.credit_kw[t], 0.0)
+    if mdl.peak_col >= 0:
+        x[mdl.peak_col] = max(float(np.max(P + base_import)), 0.0)
+    return x
 
 
 @dataclass
@@ -299,9 +355,11 @@ def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np
     return out
 
 
-def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: Any) -> np.ndarray | None:
+def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: Any, base_import: np.ndarray | None = None
+                ) -> np.ndarray | None:
     """A simulated day ``sim`` (:func:`_policy_day`) written as a point of the model (a MIP start); ``None``
-    where the day is not a point of the model (a car on a charger or at a step the model has no column for)."""
+    where the day is not a point of the model (a car on a charger or at a step the model has no column for).
+    ``base_import``: the peak rows' base import [kW] per step (default the model's own, lossless)."""
     car_of = {sid: k for k, sid in enumerate(e.sessions.ids)}
     rid = {ch.id: r for r, ch in enumerate(e.station.chargers)}
     x = np.zeros(len(mdl.cost))
@@ -328,7 +386,7 @@ def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: Any) -> np.ndarray | 
         short = float(e.state.energy_req[c]) - got
         if 0.0 < short <= 10 * EMPTY_KWH:
             x[j] = min(x[j] + short / dt, mdl.ub[j])
-    return x
+    return _fill_aux(mdl, x, mdl.base_import_kw if base_import is None else base_import)
 
 
-__all__ = ["CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "MIN_NODES", "NODES_PER_S", "START_BONUS"]
+__all__ = ["CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "MIN_NODES", "NODES_PER_S", "OBJECTIVES", "START_BONUS"]

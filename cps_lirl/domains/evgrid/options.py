@@ -64,6 +64,9 @@ class OfflineOptimalOptions:
     """Relative MIP gap at which HiGHS stops."""
     max_rounds: int = option(5, low=1)
     """Margin-tightening rounds before falling back to the worst-case margins."""
+    objective: str | None = option(None, choices=("revenue", "net_revenue"))  # offline_model.OBJECTIVES
+    """What the plan and its bounds maximise: revenue (the energy margin) or net_revenue (revenue + session fees -
+    demand charge); none: net_revenue where the station file sets a demand charge or a session fee, else revenue."""
 
 
 __all__ = ["EVGridEnvOptions", "EVGridParallelEnvOptions", "OfflineOptimalOptions"]
