@@ -88,3 +88,26 @@ def test_gui_refuses_another_domain_before_anything_runs(tmp_path, capsys):
     assert rc == 2 and not (tmp_path / "x").exists()
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "--gui" in err and "not a traffic scenario" in err
+
+
+def test_sumo_gui_replays_the_episode_under_a_virtual_display(tmp_path):
+    """Where Xvfb is installed (``apt-get install xvfb``): the command ``show`` runs, in a virtual X display, at no
+    delay and quitting at the end, gives the episode's trips."""
+    import shutil  # lazy: only here
+
+    if shutil.which("xvfb-run") is None:
+        pytest.skip("xvfb-run not installed (apt-get install xvfb)")
+    from cps_lirl.experiments.run import evaluate  # lazy: only here
+
+    out = tmp_path / "export"
+    evaluate("traffic/grid3x5", policy="max-pressure", episodes=1, export=out,
+             env_options={"horizon": 120, "begin": 30, "tripinfo": True})
+
+    def in_xvfb(cmd: list[str]):
+        fast = [c if c != "100" else "0" for c in cmd]  # GUI_OPTIONS' --delay 100 -> 0
+        return subprocess.run(["xvfb-run", "-a", *fast, "--quit-on-end"], capture_output=True, timeout=300)
+
+    line = show(out, environ={"DISPLAY": ":virtual"}, run=in_xvfb)
+    assert line.startswith("sumo-gui closed")
+    ran, again = _trips(out / "tripinfo.xml"), _trips(out / "replay.tripinfo.xml")
+    assert len(ran) > 20 and set(ran) == set(again) and max(abs(ran[v] - again[v]) for v in ran) <= 1.0
