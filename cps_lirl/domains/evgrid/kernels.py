@@ -67,24 +67,25 @@ def _margins_kernel(s_down: np.ndarray, i_cap: np.ndarray, loss_cap_below: np.nd
 def pack_block_static(p_limit_kw: np.ndarray, sell_price: np.ndarray, A_full: np.ndarray, K_ub: np.ndarray,
                       i_cap: np.ndarray, loss_cap_below: np.ndarray, shrink: np.ndarray, Mp: np.ndarray,
                       Mq: np.ndarray) -> np.ndarray:
-    """The block kernel's constant arrays (``R`` chargers, ``m`` rows, ``B`` branches: ``(R,) (R,) (m, R) (B, R)
-    (B,) (B,) (m,) (m, B) (m, B)``) in one float64 buffer, row-major, in this order (:func:`_unpack_static`)."""
+    """The block kernel's constant arrays (``R`` chargers, ``C`` columns of the rows -- ``R``, or ``R + 1`` with a
+    battery --, ``m`` rows, ``B`` branches: ``(R,) (R,) (m, C) (B, C) (B,) (B,) (m,) (m, B) (m, B)``) in one float64
+    buffer, row-major, in this order (:func:`_unpack_static`)."""
     return np.concatenate([np.asarray(a, dtype=np.float64).ravel() for a in
                            (p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq)])
 
 
 @njit
-def _unpack_static(static: np.ndarray, R: int, m: int, B: int):
+def _unpack_static(static: np.ndarray, R: int, C: int, m: int, B: int):
     """Views of :func:`pack_block_static`'s buffer."""
     o = 0
     p_limit_kw = static[o:o + R]
     o += R
     sell_price = static[o:o + R]
     o += R
-    A_full = static[o:o + m * R].reshape((m, R))
-    o += m * R
-    K_ub = static[o:o + B * R].reshape((B, R))
-    o += B * R
+    A_full = static[o:o + m * C].reshape((m, C))
+    o += m * C
+    K_ub = static[o:o + B * C].reshape((B, C))
+    o += B * C
     i_cap = static[o:o + B]
     o += B
     loss_cap_below = static[o:o + B]
@@ -139,7 +140,8 @@ _FIRST_PATHS_NOT_RUN = -1
 def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiting: np.ndarray, pairs: np.ndarray,
                    energy_rem: np.ndarray, max_power: np.ndarray, energy_req: np.ndarray, departure: np.ndarray,
                    rhs_base: np.ndarray, base_abs_down: np.ndarray, static: np.ndarray, m: int, B: int, v_lo: float,
-                   laxity_scale_h: float, z_c: np.ndarray, gain: float, dual_iter: int):
+                   laxity_scale_h: float, z_c: np.ndarray, gain: float, dual_iter: int, C: int, bat_lb: float,
+                   bat_ub: float):
     """The numbers of :meth:`EVSpec.block_for` for the ``n`` chargers with a car once ``pairs`` are executed
     (:func:`cars_after`), packed (every returned array costs a microsecond to hand back):
     ``(ints, floats, bad, viol, ok, path, pull)`` with ``ints = [cols; cars]`` (``(2, n)``: the chargers and the
@@ -153,14 +155,20 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     Compiled: it runs every step, where unboxing each array argument costs about a microsecond too, so the
     station's constant arrays come packed in ``static`` (:func:`pack_block_static`); ``rhs_base`` and
     ``base_abs_down`` are :class:`GridModel`'s ``(steps, m)`` / ``(steps, B)`` tables, read at row ``t``.
+
+    With a battery (``C = R + 1`` columns) the block's last variable is its power, column ``R`` (car ``-1``), in
+    ``[bat_lb, bat_ub]``, with a zero ``phi`` row; its ``|S|`` bound in the margins is ``max(ub, -lb)``, and its
+    decoded point is :func:`_decode_battery` of ``z_c[N_CONTINUOUS]``.
     """
     R = car_at.shape[0]
-    p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq = _unpack_static(static, R, m, B)
+    p_limit_kw, sell_price, A_full, K_ub, i_cap, loss_cap_below, shrink, Mp, Mq = _unpack_static(static, R, C, m, B)
     rhs_base_t, base_abs_down_t = rhs_base[t], base_abs_down[t]
     car = _cars_after(car_at, waiting, pairs)
     n = 0
     for r in range(R):
         n += car[r] >= 0
+    n_car = n
+    n += C - R  # the battery, last
     ints = np.empty((2, n), dtype=np.int64)
     out = np.empty(_block_buffer_size(n, m))
     lb, ub, anchor, b, A, phi, v, x = _unpack_block(out, n, m)
@@ -172,14 +180,21 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
             lb[c] = 0.0
             ub[c] = max(min(p_limit_kw[r], min(max_power[car[r]], energy_rem[car[r]] / dt_h)), 0.0)
             c += 1
+    if n > n_car:
+        ints[0, n_car] = R
+        ints[1, n_car] = -1
+        lb[n_car] = bat_lb
+        ub[n_car] = bat_ub
     cols, cars = ints[0], ints[1]
     for k in range(m):
         for c in range(n):
             A[k, c] = A_full[k, cols[c]]
     s_down = base_abs_down_t.copy()  # + K_ub @ ub over the connected chargers only
     for j in range(B):
-        for c in range(n):
+        for c in range(n_car):
             s_down[j] += K_ub[j, cols[c]] * ub[c]
+        if n > n_car:
+            s_down[j] += K_ub[j, R] * max(bat_ub, -bat_lb)
     margin = _margins_kernel(s_down, i_cap, loss_cap_below, v_lo, shrink, Mp, Mq)
     for k in range(m):
         b[k] = rhs_base_t[k] - margin[k]
@@ -193,7 +208,7 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     tau *= 0.5
     for c in range(n):
         anchor[c] = tau * ub[c]
-    for c in range(n):
+    for c in range(n_car):
         d = departure[cars[c]]
         rem = energy_rem[cars[c]]
         lax = (d - t) * dt_h - rem / max(ub[c], 1e-9)
@@ -202,24 +217,31 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
         price = sell_price[cols[c]]
         phi[c, 2] = 2.0 * (price - tariff) / max(price, 1e-9) - 1.0  # the sale's margin over the tariff
         phi[c, 3] = 2.0 * rem / max(energy_req[cars[c]], 1e-9) - 1.0
-        if n > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
+        if n_car > 1:  # departure rank: +1 earliest .. -1 latest (ties share the mean rank)
             less = 0
             same = 0  # cars at the same departure step, this one included
-            for e in range(n):
+            for e in range(n_car):
                 de = departure[cars[e]]
                 if de < d:
                     less += 1
                 elif de == d:
                     same += 1
-            phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n - 1)
+            phi[c, 4] = 1.0 - (less + 0.5 * (same - 1)) / (n_car - 1)
         else:
             phi[c, 4] = 1.0
         for j in range(N_CONTINUOUS):
             phi[c, j] = min(max(phi[c, j], -1.0), 1.0)
+    for c in range(n_car, n):
+        for j in range(N_CONTINUOUS):
+            phi[c, j] = 0.0
     bad = _bounds_error(lb, ub)
     viol, ok, path, pull = np.inf, False, _FIRST_PATHS_NOT_RUN, 0.0
-    if z_c.shape[0] >= N_CONTINUOUS:
-        v[:] = _decode_powers(phi, ub, gain, z_c)
+    if z_c.shape[0] >= N_CONTINUOUS + n - n_car:
+        if n == n_car:
+            v[:] = _decode_powers(phi, ub, gain, z_c)
+        else:
+            v[:n_car] = _decode_powers(phi[:n_car], ub[:n_car], gain, z_c)
+            v[n_car] = _decode_battery(bat_lb, bat_ub, z_c[N_CONTINUOUS])
         if dual_iter > 0 and bad == 0 and n > 0:
             xf, viol, ok, path, pull = first_paths_kernel(v, A, b, lb, ub, anchor, dual_iter)
             x[:] = xf
@@ -293,6 +315,14 @@ def _decode_powers(phi: np.ndarray, ub: np.ndarray, gain: float, z_c: np.ndarray
         hi = ub[i] + gain
         v[i] = 0.0 if x < 0.0 else (hi if x > hi else x)
     return v
+
+
+@njit
+def _decode_battery(lb: float, ub: float, w: float) -> float:
+    """The battery's preliminary power from its latent entry ``w`` in [-1, 1]: ``w ub`` for ``w >= 0`` (towards full
+    charging), ``-w lb`` for ``w < 0`` (towards full discharging); ``0`` is idle."""
+    w = min(max(w, -1.0), 1.0)
+    return w * ub if w >= 0.0 else -w * lb
 
 
 __all__ = ["N_CONTINUOUS", "N_FEATURES", "pack_block_static"]

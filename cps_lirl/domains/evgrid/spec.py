@@ -12,7 +12,10 @@ Continuous (one block over the power set-points of every connected car, in kW, g
     ``car_power`` (the car's own maximum, and 0 where no car is plugged in), ``car_energy`` (no more than
     the energy still requested), ``charger_power`` (rated power), ``charger_current`` (rated current at
     the bus voltage), ``transformer`` (apparent power <= kVA), ``line_ampacity`` (every cable's thermal
-    current), ``voltage`` (every bus within the band, default [0.95, 1.05] pu).
+    current), ``voltage`` (every bus within the band, default [0.95, 1.05] pu). With a stationary battery
+    (:mod:`cps_lirl.domains.evgrid.battery`) its signed power is one more variable of the block, in the same grid
+    rows at its bus, and the checker adds ``battery_power`` (``|p_b| <= power_kw``) and ``battery_soc`` (the state
+    of charge after the step within ``[soc_min, soc_max]``).
 
 The projection caps a charger at ``min(rated kW, sqrt(3) V_nom v_lo I_max pf)`` (its current at the band's
 lowest voltage, the only one it can guarantee), while the checker allows ``I_max`` at the exact bus voltage:
@@ -45,6 +48,7 @@ from cps_lirl.logic.spec import (
     SlotTable,
     as_vector,
 )
+from cps_lirl.domains.evgrid.battery import BATTERY_EXCESS_UNITS, Battery
 from cps_lirl.domains.evgrid.feeder import SQRT3
 from cps_lirl.domains.evgrid.grid import REL_TOL, GridCheck, GridModel
 from cps_lirl.domains.evgrid.kernels import (
@@ -54,6 +58,7 @@ from cps_lirl.domains.evgrid.kernels import (
     _block_numbers,
     _candidate_numbers,
     _cars_after,
+    _decode_battery,
     _decode_powers,
     _unpack_block_py,
 )
@@ -88,6 +93,7 @@ class EVState:
     tariff: float  # price of energy bought now [per kWh]
     base_p: np.ndarray  # (B,) base load now [pu]
     base_q: np.ndarray  # (B,) [pu]
+    battery_kwh: float = 0.0  # energy stored in the station's battery now (0 without one)
 
 
 def cars_after(state: EVState, pairs: np.ndarray) -> np.ndarray:
@@ -116,23 +122,31 @@ class Waiting(DiscreteConstraint):
 
 
 class _PowerConstraint(ContinuousConstraint):
-    """A limit on the executed set-points ``action.x[0]`` (kW per charger, full vector)."""
+    """A limit on the executed set-points ``action.x[0]`` (kW per charger, full vector; with a battery its power
+    after the chargers')."""
 
     def __init__(self, spec: "EVSpec") -> None:
         self.spec = spec
 
     @staticmethod
-    def power(state: EVState, action: HybridAction) -> np.ndarray:
+    def power(state: EVState, action: HybridAction, nb: int = 0) -> np.ndarray:
         R = len(state.car_at)
         if not action.x:
-            return np.zeros(R)
+            return np.zeros(R + nb)
         return np.asarray(action.x[0], dtype=np.float64).reshape(-1)
+
+    def chargers(self, state: EVState, action: HybridAction) -> np.ndarray | None:
+        """The chargers' set-points, None when ``action.x[0]`` is not one entry per charger (and the battery's)."""
+        p = self.power(state, action, self.spec.nb)
+        if p.shape[0] != len(state.car_at) + self.spec.nb:
+            return None
+        return p[:len(state.car_at)] if self.spec.nb else p
 
     def per_car(self, state: EVState, action: HybridAction) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """``(p, has, car)``: the set-points, which chargers hold a car once the action's plug-ins are made, and
         that car's index (0 where none); None when ``p`` is not one entry per charger."""
-        p = self.power(state, action)
-        if p.shape != state.car_at.shape:
+        p = self.chargers(state, action)
+        if p is None:
             return None
         car = cars_after(state, action.pairs)
         return p, car >= 0, np.maximum(car, 0)
@@ -174,8 +188,8 @@ class ChargerPower(_PowerConstraint):
     name = "charger_power"
 
     def violations(self, state: EVState, action: HybridAction) -> int:
-        p = self.power(state, action)
-        if p.shape != state.car_at.shape:
+        p = self.chargers(state, action)
+        if p is None:
             return 1
         lim = self.spec.grid.ch.max_power_kw
         return int(np.sum(~np.isfinite(p) | (p > lim * (1 + REL_TOL) + CHECK_TOL)))
@@ -183,10 +197,9 @@ class ChargerPower(_PowerConstraint):
 
 class _GridConstraint(_PowerConstraint):
     def violations(self, state: EVState, action: HybridAction) -> int:
-        p = self.power(state, action)
-        if p.shape != state.car_at.shape:
+        if self.chargers(state, action) is None:
             return 1
-        return self.spec.grid_check(state, p).counts[self.name]
+        return self.spec.grid_check(state, self.power(state, action, self.spec.nb)).counts[self.name]
 
 
 class ChargerCurrent(_GridConstraint):
@@ -211,6 +224,41 @@ class VoltageBand(_GridConstraint):
     """Every bus voltage (exact flow) within the band."""
 
     name = "voltage"
+
+
+class _BatteryConstraint(_PowerConstraint):
+    def battery_power(self, state: EVState, action: HybridAction) -> float | None:
+        """The executed battery power [kW] (NaN stays NaN), None when the vector has the wrong length."""
+        if self.chargers(state, action) is None:
+            return None
+        return float(self.power(state, action, 1)[len(state.car_at)])
+
+
+class BatteryPower(_BatteryConstraint):
+    """The battery's power within ``[-power_kw, power_kw]``."""
+
+    name = "battery_power"
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.battery_power(state, action)
+        if p is None or not np.isfinite(p):
+            return 1
+        return int(abs(p) > self.spec.battery.power_kw * (1 + REL_TOL) + CHECK_TOL)
+
+
+class BatterySoc(_BatteryConstraint):
+    """The battery's stored energy after the step (its efficiency applied) within ``[soc_min, soc_max]``."""
+
+    name = "battery_soc"
+
+    def violations(self, state: EVState, action: HybridAction) -> int:
+        p = self.battery_power(state, action)
+        if p is None or not np.isfinite(p):
+            return 1
+        b = self.spec.battery
+        e = b.energy_after(state.battery_kwh, p, state.dt_h)
+        tol = REL_TOL * b.energy_kwh + CHECK_TOL
+        return int(e < b.e_min - tol or e > b.e_max + tol)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -250,6 +298,11 @@ class EVSpec(HybridSpec):
     car on it by the same amount (``x_i = min(ub_i, v_i - lambda a_i)``), so an overshoot ``v_i - ub_i``
     is a priority -- a car whose overshoot is larger by more than another's ``ub`` is served first.
 
+    With a battery the continuous latent has a 6th entry ``w_b``: the battery's preferred power, ``w_b ub_b``
+    for ``w_b >= 0`` and ``-w_b lb_b`` below (``[lb_b, ub_b]`` this step's range, :mod:`~.battery`; 0 idle,
+    its prior entry 0). It is the block's last variable; where a row binds the projection moves it with the cars
+    (a discharge frees the transformer, cable and voltage rows it shares with them).
+
     The latent is a correction to a default (:attr:`LATENT_PRIOR`, applied by
     :meth:`effective_latent` before the projection): ``z = 0`` plugs a waiting car into a compatible
     charger where the pair scores above 0 (large charger power, acceptance delivered, waited long;
@@ -271,12 +324,23 @@ class EVSpec(HybridSpec):
     #: overshoot of the preliminary set-point per unit of ``phi . w``, in units of the largest charger limit
     PRIORITY_GAIN = 4.0
 
-    def __init__(self, grid: GridModel, info: StationLogic) -> None:
+    def __init__(self, grid: GridModel, info: StationLogic, battery: Battery | None = None) -> None:
         self.grid = grid
         self.info = info
+        self.battery = battery
+        self.nb = nb = 0 if battery is None else 1
+        if nb != grid.nb:
+            raise ValueError("EVSpec: the battery and the grid's battery column must come together")
         self.discrete = (Capacity(), Eligibility(), Availability(), Waiting())
         self.continuous = (CarPower(self), CarEnergy(self), ChargerPower(self), ChargerCurrent(self),
                            TransformerLimit(self), LineAmpacity(self), VoltageBand(self))
+        #: the continuous constraints' size units (:data:`EXCESS_UNITS`, and the battery's with one)
+        self.excess_units = dict(EXCESS_UNITS)
+        if nb:  # the battery's preferred power is one more latent entry, 0 (idle) by default
+            self.continuous += (BatteryPower(self), BatterySoc(self))
+            self.excess_units.update(BATTERY_EXCESS_UNITS)
+            self.n_continuous = N_CONTINUOUS + 1
+            self.latent_prior = np.append(self.LATENT_PRIOR, 0.0)
         self._p_lim_max = float(np.max(grid.p_limit_kw))
         self._gain = self.PRIORITY_GAIN * self._p_lim_max
         self._tables = grid.block_tables(info.sell_price)  # the block kernel's constant arguments
@@ -348,13 +412,14 @@ class EVSpec(HybridSpec):
         paths at it (None unless ``dual_iter`` > 0), from one kernel call."""
         if not (type(pairs) is np.ndarray and pairs.dtype == np.int64 and pairs.ndim == 2):
             pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
-        rhs_base, base_abs_down, static, m, B, v_lo = self._tables
+        rhs_base, base_abs_down, static, m, B, v_lo, C = self._tables
         if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
             raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
+        bat_lb, bat_ub = self.battery.bounds(state.battery_kwh, state.dt_h) if self.nb else (0.0, 0.0)
         ints, floats, bad, viol, ok, path, pull = _block_numbers(
             state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, state.energy_rem, state.max_power,
             state.energy_req, state.departure, rhs_base, base_abs_down, static, m, B, v_lo, self.info.laxity_scale_h,
-            z_c, self._gain, dual_iter)
+            z_c, self._gain, dual_iter, C, bat_lb, bat_ub)
         n = ints.shape[1]
         if n == 0:
             return None, None, None
@@ -362,13 +427,22 @@ class EVSpec(HybridSpec):
             raise ValueError(f"EV block at step {state.t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
         lb, ub, anchor, b, A, phi, v, x = _unpack_block_py(floats, n, m)
         gain = self._gain
+        if self.nb:  # the cars' variables, then the battery's (label "battery": its index in the block)
+            k = n - 1
 
-        def decoder(z: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
-            return _decode_powers(_phi, _ub, _g, as_vector(z))
+            def decoder(z: np.ndarray, _phi=phi[:k], _ub=ub[:k], _g=gain, _lo=bat_lb, _hi=bat_ub) -> np.ndarray:
+                z = as_vector(z)
+                return np.append(_decode_powers(_phi, _ub, _g, z), _decode_battery(_lo, _hi, z[N_CONTINUOUS]))
 
-        # views of the packed numbers (see _block_numbers)
-        blk = Block.from_kernel(("evgrid", n), lb, ub, A, b, anchor, decoder,
-                                {"chargers": ints[0], "cars": ints[1], "phi": phi})
+            blk = Block.from_kernel(("evgrid+battery", n), lb, ub, A, b, anchor, decoder,
+                                    {"chargers": ints[0], "cars": ints[1][:k], "phi": phi, "battery": k})
+        else:
+            def decoder(z: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
+                return _decode_powers(_phi, _ub, _g, as_vector(z))
+
+            # views of the packed numbers (see _block_numbers)
+            blk = Block.from_kernel(("evgrid", n), lb, ub, A, b, anchor, decoder,
+                                    {"chargers": ints[0], "cars": ints[1], "phi": phi})
         if not z_c.shape[0]:
             return blk, None, None
         first = None if path == _FIRST_PATHS_NOT_RUN else FirstPaths.from_kernel(x, viol, ok, path, pull)
@@ -383,14 +457,15 @@ class EVSpec(HybridSpec):
         """:meth:`blocks` with the decoded point (equal to ``Block.decode``) and, with ``dual_iter`` > 0, the QP's
         first paths, computed in the same kernel call."""
         z_c = as_vector(z_c)
-        if z_c.shape[0] < N_CONTINUOUS:
-            raise ValueError(f"EV block needs {N_CONTINUOUS} continuous latent entries, latent has {z_c.shape[0]}")
+        if z_c.shape[0] < self.n_continuous:
+            raise ValueError(f"EV block needs {self.n_continuous} continuous latent entries, latent has {z_c.shape[0]}")
         blk, v, first = self._block(state, pairs, z_c, int(dual_iter))
         return [] if blk is None else [DecodedBlock(blk, v, first)]
 
     # -- the exact check ----------------------------------------------------------------------------------
     def grid_check(self, state: EVState, p_kw: np.ndarray) -> GridCheck:
-        """Nonlinear flow and grid violation counts of executed set-points (cached for the last call)."""
+        """Nonlinear flow and grid violation counts of executed set-points (cached for the last call); with a
+        battery, its power after the chargers' (left out: 0)."""
         key = (id(state), state.t, np.asarray(p_kw, dtype=np.float64).tobytes())
         if self._check_cache is not None and self._check_cache[0] == key:
             return self._check_cache[1]
@@ -430,18 +505,34 @@ def violation_excess(spec: EVSpec, state: EVState, action: HybridAction, names: 
     exact bus voltage, ``transformer`` ``|S| - kVA`` [kVA] (exact flow, losses included), ``line_ampacity``
     ``|I| - ampacity`` [A], ``voltage`` ``max(v_lo - v, v - v_hi)`` [pu]. Only the constraints in ``names`` (all
     of :data:`EXCESS_UNITS` when None) are sized; an amount <= 0 means the limit holds (the caller asks for the
-    constraints the checker counted)."""
-    names = EXCESS_UNITS if names is None else [n for n in names if n in EXCESS_UNITS]
+    constraints the checker counted). With a battery (its power after the chargers' in ``action.x[0]``) also
+    ``battery_power`` ``|p_b| - power_kw`` [kW] and ``battery_soc`` the stored energy after the step outside
+    ``[E_min, E_max]`` [kWh]."""
+    units = spec.excess_units
+    names = units if names is None else [n for n in names if n in units]
     out: dict[str, Excess] = {}
-    p = _PowerConstraint.power(state, action)
-    if p.shape != state.car_at.shape:
-        return {n: Excess(float("inf"), EXCESS_UNITS[n], -1) for n in names}
+    p_all = _PowerConstraint.power(state, action, spec.nb)
+    R = len(state.car_at)
+    if p_all.shape[0] != R + spec.nb:
+        return {n: Excess(float("inf"), units[n], -1) for n in names}
+    p = p_all[:R]
     g = spec.grid
     car = cars_after(state, action.pairs)
     has, c = car >= 0, np.maximum(car, 0)
-    chk = spec.grid_check(state, np.where(np.isfinite(p), p, 0.0)) if any(
+    chk = spec.grid_check(state, np.where(np.isfinite(p_all), p_all, 0.0)) if any(
         n in ("charger_current", "transformer", "line_ampacity", "voltage") for n in names) else None
     for n in names:
+        if n in BATTERY_EXCESS_UNITS:
+            b, pb = spec.battery, float(p_all[R])
+            if not np.isfinite(pb):
+                amount = float("inf")
+            elif n == "battery_power":
+                amount = abs(pb) - b.power_kw
+            else:
+                e = b.energy_after(state.battery_kwh, pb, state.dt_h)
+                amount = max(b.e_min - e, e - b.e_max)
+            out[n] = Excess(amount, units[n], -1)
+            continue
         if n == "car_power":
             lim = np.where(has, state.max_power[c], 0.0)
             amount, k = _worst(np.maximum(p - lim, -p))
@@ -464,7 +555,7 @@ def violation_excess(spec: EVSpec, state: EVState, action: HybridAction, names: 
             ex = np.maximum(g.v_lo - vm, vm - g.v_hi)
             ex[0] = -np.inf  # the slack
             amount, k = _worst(ex)
-        out[n] = Excess(amount, EXCESS_UNITS[n], k)
+        out[n] = Excess(amount, units[n], k)
     return out
 
 
@@ -523,7 +614,8 @@ def charger_power_limits(grid: GridModel, ids: Any = None) -> list[ChargerLimit]
 
 
 def full_power(block: Block, x: np.ndarray, n_chargers: int) -> np.ndarray:
-    """A block point scattered into the vector of every charger's set-point (0 where no car)."""
+    """A block point scattered into the vector of every charger's set-point (0 where no car); with a battery pass
+    ``n_chargers + 1``: its power is the last entry."""
     p = np.zeros(n_chargers)
     p[block.label["chargers"]] = x
     return p

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.domains.evgrid.battery import BATTERY_FIELDS, Battery, parse_battery
 from cps_lirl.domains.evgrid.der import PV, PV_FIELDS, parse_pv
 from cps_lirl.domains.evgrid.feeder import Feeder
 from cps_lirl.domains.evgrid.grid import ChargerData, GridModel
@@ -85,6 +86,7 @@ class Station:
     charges: Charges = field(default_factory=Charges)  # demand charge, session and idle fees (tariff.py)
     leave_when_full: bool = True  # arrivals.leave_when_full: a full car unplugs at the end of its step
     pv: PV | None = None  # the pv block (der.py); base_p_kw / base_q_kvar are net of its output
+    battery: Battery | None = None  # the battery block (battery.py); its power is the grid's last column
 
     @property
     def n_chargers(self) -> int:
@@ -291,13 +293,20 @@ def parse_station(data: Any, where: str = "station", path: Path | None = None) -
     # -- the grid model and what it can carry -------------------------------------------------------------
     chd = ChargerData(np.array([idx[c.bus] for c in chargers]), np.array([c.power_factor for c in chargers]),
                       np.array([c.max_power_kw for c in chargers]), np.array([c.max_current_a for c in chargers]))
-    grid = GridModel(feeder, chd, idx[lv_bus], kva, v0, (v_lo, v_hi), base_p, base_q)
-    _check_capacity(where, grid, chargers, bus_names, step_minutes)
+    battery = parse_battery(where, data.get("battery"), bus_names)
+    try:
+        grid = GridModel(feeder, chd, idx[lv_bus], kva, v0, (v_lo, v_hi), base_p, base_q,
+                         battery_bus=None if battery is None else idx[battery.bus],
+                         battery_pf=1.0 if battery is None else battery.power_factor)
+    except ValueError as e:  # only a battery's angles can leave the half-plane
+        raise ConfigError(where, "battery.power_factor", f"is {battery.power_factor:g}: {e} with the loads and the pv "
+                          "block", "1.0, or a factor whose kvar keep every device's angle within a half-plane") from None
+    _check_capacity(where, grid, chargers, bus_names, step_minutes, battery)
     if pv is not None:
         _check_overvoltage(where, grid, bus_names, step_minutes)
     return Station(name, step_minutes, steps, bus_names, feeder, kva, idx[lv_bus], v0, (v_lo, v_hi), chargers, base_p,
                    base_q, tariff, sell, connector_types, eligible, rate, max_wait_steps, queue_size, fleet, grid,
-                   lines, path, data, charges, leave_full, pv)
+                   lines, path, data, charges, leave_full, pv, battery)
 
 
 def _row_name(grid: GridModel, k: int, bus_names: list[str]) -> str:
@@ -308,13 +317,17 @@ def _row_name(grid: GridModel, k: int, bus_names: list[str]) -> str:
         l = kind[1]
         amp = grid.feeder.ampacity_a[l]
         return f"line {bus_names[grid.feeder.parent[l]]}-{bus_names[l]} ({amp:g} A)"
+    if kind[0] == "voltage_high":
+        return f"the voltage band's top at bus {bus_names[kind[1]]} (<= {grid.v_hi:g} pu, battery discharging)"
     return f"the voltage band at bus {bus_names[kind[1]]} (>= {grid.v_lo:g} pu)"
 
 
-def _check_capacity(where: str, grid: GridModel, chargers: list[Charger], bus_names: list[str], step_minutes: float) -> None:
-    """The base load alone must fit everywhere; every charger alone must reach its limit somewhere in the day."""
+def _check_capacity(where: str, grid: GridModel, chargers: list[Charger], bus_names: list[str], step_minutes: float,
+                    battery: Battery | None = None) -> None:
+    """The base load alone must fit everywhere (the margins with every charger, and a battery, at full power); every
+    charger alone must reach its limit somewhere in the day."""
     R = len(chargers)
-    worst = grid.p_limit_kw.copy()
+    worst = grid.p_limit_kw.copy() if battery is None else np.append(grid.p_limit_kw, battery.power_kw)
     for t in range(grid.steps):
         b = grid.rhs(t, worst)
         if np.any(b <= 0):
@@ -377,7 +390,7 @@ def resolve_station(scenario: str | Path | Station) -> Station:
 #: not named here (``connectors``, ``selling_price_per_kwh``, ``base_load.bus_share``) takes any key
 STATION_FIELDS: dict[str, tuple[str, ...]] = {
     "": ("name", "description", "time", "grid", "chargers", "base_load", "tariff", "selling_price_per_kwh",
-         "connectors", "arrivals", "currency", "pv"),
+         "connectors", "arrivals", "currency", "pv", "battery"),
     "time": ("step_minutes", "steps"),
     "grid": ("voltage_kv", "base_kva", "slack_voltage_pu", "voltage_band_pu", "transformer", "lines"),
     "grid.transformer": ("kva", "uk_percent", "r_percent", "lv_bus"),
@@ -385,6 +398,7 @@ STATION_FIELDS: dict[str, tuple[str, ...]] = {
     "chargers[]": ("id", "bus", "kind", "connectors", "max_power_kw", "max_current_a", "power_factor", "available"),
     "base_load": ("kw_by_hour", "power_factor", "bus_share"),
     "pv": PV_FIELDS,
+    "battery": BATTERY_FIELDS,
     "tariff": ("price_per_kwh_by_hour", "currency") + TARIFF_FIELDS,
     "arrivals": ("rate_per_hour", "max_wait_minutes", "queue_size", "fleet", "leave_when_full"),
     "arrivals.fleet[]": ("name", "share", "connector", "max_power_kw", "energy_kwh", "dwell_hours"),
