@@ -22,6 +22,9 @@ Hybrid action (lirl mode):
     plug a waiting car into a charger where the pair scores above 0 -- large charger power, acceptance
     delivered, waited long -- and ask every connected car for more than full power, earliest departure
     first; a constant latent fitted on training days, see the spec), added before the projection. A :class:`~cps_lirl.projection.Preference` (baselines) is projected the same way.
+    With a ``battery`` block the latent has a 13th entry, the battery's preferred power (``[-1, 1]`` of this
+    step's range, 0 idle; :mod:`cps_lirl.domains.evgrid.battery`), its power is one more variable of the same
+    QP block, and every step is a decision step (the battery can act without cars).
 
 Raw mode (``projection="raw"``):
     ``a in [-1, 1]^(Q + R)`` (Q queue slots, R chargers): ``a[q]`` picks the charger of the q-th
@@ -29,7 +32,7 @@ Raw mode (``projection="raw"``):
     power as a fraction of its rated power. Executed unprojected: a plug-in onto a busy,
     incompatible or out-of-service charger is rejected (the car keeps waiting); powers are drawn as
     commanded, except that the car itself takes no more than its maximum power and remaining
-    energy. Every violation is counted.
+    energy. Every violation is counted. A battery stays idle in raw mode.
 
 Observation (``Dict``, all parts in [0, 1] unless noted):
     ``chargers`` (R, 5): plugged in, remaining energy / energy scale, time to departure / 12 h, the
@@ -38,7 +41,8 @@ Observation (``Dict``, all parts in [0, 1] unless noted):
     departure / 12 h; ``queue_compat`` (Q, R): the slot's car may use the charger (and it is free);
     ``time`` (4,) in [-1, 1]: sin and cos of the time of day, tariff / highest tariff, base load /
     transformer rating; ``grid`` (3,) in [0, 2]: last step's transformer loading, minimum voltage
-    (``(v - 0.9) / 0.1``), largest cable loading, from the exact flow.
+    (``(v - 0.9) / 0.1``), largest cable loading, from the exact flow; with a battery only, ``battery`` (2,):
+    its state of charge and its last power as ``(p / power_kw + 1) / 2``.
 
 Reward:
     the step's revenue: energy sold times (selling price - tariff), plus the fees charged in the step, minus
@@ -62,7 +66,9 @@ Metrics (``info["episode_metrics"]``):
     :func:`~cps_lirl.domains.evgrid.spec.violation_excess`), ``violation_rate`` (fraction of the
     day's steps with at least one violation), ``peak_transformer_loading``, ``min_voltage_pu``,
     ``max_line_loading`` (exact flow), ``demand_charge``, ``peak_import_kw``, ``fees`` (``session_fees`` +
-    ``idle_fees``), ``net_revenue`` (revenue + fees - demand charge), ``return``, ``decisions``. Revenue is in
+    ``idle_fees``), ``net_revenue`` (revenue + fees - demand charge), ``return``, ``decisions``; with a battery
+    ``battery_kwh_in``, ``battery_kwh_out`` (grid side), ``battery_soc_end``, ``battery_savings`` (its discharge
+    offsets the station's purchase at the step's tariff, never beyond it; part of ``revenue``). Revenue is in
     the station's ``currency``
     (``env.currency``; the file's ``currency`` field, default EUR). Per car: ``cars.csv`` of the export
     (:mod:`cps_lirl.domains.evgrid.outcomes`).
@@ -100,6 +106,8 @@ Station file (JSON, ``scenarios/evgrid/*.json``)::
      "tariff": {"price_per_kwh_by_hour": [24 numbers], "demand_charge_per_kw": 0, "session_fee": 0,
                 "idle_fee_per_h": 0},                                # optional charges (tariff.py), default 0
      "pv": {"bus": "lv", "kwp": 60, "profile": "clear_sky"},          # optional (der.py)
+     "battery": {"bus": "lv", "power_kw": 50, "energy_kwh": 100, "soc_initial": 0.5, "soc_min": 0.1,
+                 "soc_max": 0.9, "efficiency": 0.95, "power_factor": 1.0},   # optional (battery.py)
      "selling_price_per_kwh": {"AC": 0.45, "DC": 0.65},
      "connectors": {"type2": ["type2"], "ccs": ["ccs", "type2"]},      # car inlet -> charger connectors
      "arrivals": {"rate_per_hour": [24 numbers], "max_wait_minutes": 15, "queue_size": 10, "leave_when_full": true,
@@ -122,12 +130,13 @@ import numpy as np
 from gymnasium import spaces
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
+from cps_lirl.domains.evgrid.battery import BATTERY_EXCESS_UNITS, BatteryLedger, hour_of
 from cps_lirl.domains.evgrid.sessions import SessionLog, read_session_file
-from cps_lirl.domains.evgrid.grid import REL_TOL, SAFETY_PU
 from cps_lirl.domains.evgrid.outcomes import (
     SATISFIED_TOL_KWH,
     CarLedger,
     ViolationRow,
+    battery_charger_row,
     car_metrics,
     car_rows,
     cars_csv,
@@ -136,15 +145,14 @@ from cps_lirl.domains.evgrid.outcomes import (
     feeder_csv,
     feeder_row,
     line_name,
+    station_limits,
     violations_csv,
 )
 from cps_lirl.domains.evgrid.spec import (
-    EXCESS_UNITS,
     EVSpec,
     EVState,
     StationLogic,
     cars_after,
-    charger_power_limits,
     full_power,
     violation_excess,
 )
@@ -203,7 +211,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.e_scale = e_scale
         info = StationLogic(st.sell_price, float(np.max(st.tariff)), e_scale, laxity_scale_h=2.0,
                             max_wait_steps=st.max_wait_steps)
-        self._init_projection(EVSpec(st.grid, info), projection, qp_backend)
+        self._init_projection(EVSpec(st.grid, info, st.battery), projection, qp_backend)
+        self.nb = self.spec_logic.nb  # 1 with a battery: its power follows the chargers' in the executed vector
         self.qp_backend = qp_backend
         self.p_limit = st.grid.p_limit_kw
         self.observation_space = spaces.Dict({
@@ -212,6 +221,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             "queue_compat": spaces.Box(0.0, 1.0, (Q, R), np.float32),
             "time": spaces.Box(-1.0, 1.0, (4,), np.float32),
             "grid": spaces.Box(0.0, 2.0, (3,), np.float32),
+            **({"battery": spaces.Box(0.0, 1.0, (2,), np.float32)} if self.nb else {}),
         })
         dim = self.spec_logic.latent_dim if projection == "lirl" else Q + R
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
@@ -275,7 +285,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self._cands = (cands, feas)
 
     def _has_decision(self) -> bool:
-        return bool(np.any(self.state.car_at >= 0)) or bool(self._cands[1].any())
+        return bool(self.nb) or bool(np.any(self.state.car_at >= 0)) or bool(self._cands[1].any())
 
     def _obs(self) -> dict[str, np.ndarray]:
         s, st = self.state, self.station
@@ -306,8 +316,12 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         tm = np.array([np.sin(hour), np.cos(hour), st.tariff[t] / max(np.max(st.tariff), 1e-9),
                        min(base_kva / st.transformer_kva, 1.0)], dtype=np.float32)
         gr = np.clip(np.array([self._last_grid[0], (self._last_grid[1] - 0.9) / 0.1, self._last_grid[2]]), 0, 2)
-        return {"chargers": ch, "queue": qu, "queue_compat": comp, "time": np.clip(tm, -1, 1),
-                "grid": gr.astype(np.float32)}
+        out = {"chargers": ch, "queue": qu, "queue_compat": comp, "time": np.clip(tm, -1, 1),
+               "grid": gr.astype(np.float32)}
+        if self.nb:  # state of charge, last power in [0, 1]
+            out["battery"] = np.clip(np.array([self._battery.soc, (self._last_pb / st.battery.power_kw + 1.0) / 2.0],
+                                              dtype=np.float32), 0, 1)
+        return out
 
     # -- gym API --------------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -333,8 +347,10 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             eligible=st.eligible, waiting=np.zeros(T, dtype=bool), car_at=np.full(R, -1, dtype=np.int64),
             arrival=a, departure=d, energy_req=ses.energy_kwh.copy(), energy_rem=ses.energy_kwh.copy(),
             max_power=ses.max_power_kw.copy(), tariff=float(st.tariff[0]), base_p=st.grid.base_p[0],
-            base_q=st.grid.base_q[0],
+            base_q=st.grid.base_q[0], battery_kwh=st.battery.e_initial if self.nb else 0.0,
         )
+        self._battery = BatteryLedger.new(st.battery) if self.nb else None
+        self._last_pb = 0.0
         self._served = np.zeros(T, dtype=bool)
         self._arrivals = 0
         self._balked = 0
@@ -420,7 +436,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         if self.projects(action):
             res = self._project(action)
             pairs = res.action.pairs
-            p = full_power(res.action.blocks[0], res.action.x[0], self.R) if res.action.blocks else np.zeros(self.R)
+            n_p = self.R + self.nb
+            p = full_power(res.action.blocks[0], res.action.x[0], n_p) if res.action.blocks else np.zeros(n_p)
             # timings stay off info (deterministic); the full result is on last_projection
             info["projection"] = projection_info(res)
             self.proj_times.append(res.solve_time_s)
@@ -437,13 +454,17 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             cc = np.maximum(car, 0)
             # the car's own battery management takes no more than it accepts / still wants
             p = np.where(has, np.minimum(p_cmd, np.minimum(s.max_power[cc], s.energy_rem[cc] / s.dt_h)), 0.0)
+            if self.nb:  # the battery stays idle in raw mode
+                p = np.append(p, 0.0)
         action_exec = HybridAction(pairs, [p])
         violations = self.checker.violations(s, action_exec)
         cost = self.ledger.add(violations)
         if cost:
             self._record_violations(action_exec, violations)
         reward = self._execute(executed_pairs, p, cost)
-        info.update({"cost": cost, "violations": violations, "revenue": reward, "power_kw": float(p.sum())})
+        info.update({"cost": cost, "violations": violations, "revenue": reward, "power_kw": float(p[:self.R].sum())})
+        if self.nb:
+            info["battery_kw"] = self._last_pb
         self._advance()
         self._skip()
         return self._finish(reward + self._tariff.take(), info)
@@ -465,8 +486,11 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         return not np.any(earlier[:, 1] == r) if len(earlier) else True
 
     def _execute(self, pairs: np.ndarray, p: np.ndarray, cost: int) -> float:
-        """Plug in, deliver one step of energy, record the exact flow; returns the step's revenue."""
+        """Plug in, deliver one step of energy (and run the battery), record the exact flow; returns the step's
+        revenue."""
         s, st = self.state, self.station
+        p_all = p
+        p = p_all[:self.R]
         for c, r in pairs:
             c, r = int(c), int(r)
             s.car_at[r] = c
@@ -479,6 +503,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         for r in np.flatnonzero(has & (s.energy_rem[np.maximum(s.car_at, 0)] <= EMPTY_CAR_KWH)):
             self._tariff.fee(s.t, int(r), st.charges.idle_fee_per_h * s.dt_h, idle=True)
         p = np.where(has & np.isfinite(p), p, 0.0)
+        pb = float(p_all[self.R]) if self.nb and np.isfinite(p_all[self.R]) else 0.0
         # per kWh charged: the tariff, less what a station-owned PV plant covers (tariff.py)
         price = charging_price(s.tariff, p, float(st.pv.station_kw[s.t]) if st.pv is not None else 0.0)
         self._tariff.energy(s.t, p, s.dt_h, st.sell_price, price)
@@ -488,6 +513,12 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         s.energy_rem[c] = np.maximum(s.energy_rem[c] - e, 0.0)
         sales = float(np.sum(p * st.sell_price) * s.dt_h)
         cost_e = float(np.sum(p) * price * s.dt_h)
+        if self.nb:  # the chargers and the battery buy together; a discharge offsets, never beyond (battery.py)
+            pv_kw = float(st.pv.station_kw[s.t]) if st.pv is not None else 0.0
+            delta = self._battery.execute(s.t, pb, float(np.sum(p)) - pv_kw, s.dt_h, s.tariff)
+            tl = self._tariff
+            tl.by_hour[hour_of(s.t, st.step_minutes, tl.by_hour.shape[0]), 2] += delta
+            cost_e += delta
         m = self._m
         m["sales"] += sales
         m["energy_cost"] += cost_e
@@ -496,7 +527,10 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         m["decisions"] += 1
         m["violations"] += cost
         m["viol_steps"] += int(cost > 0)
-        chk = self.spec_logic.grid_check(s, p)
+        chk = self.spec_logic.grid_check(s, np.append(p, pb) if self.nb else p)
+        if self.nb:
+            s.battery_kwh = self._battery.e_kwh
+            self._last_pb = pb
         for r in range(self.R):
             car = s.car_at[r]
             self._rec_charging.append((s.t, st.chargers[r].id, self.sessions.ids[car] if car >= 0 else "",
@@ -569,8 +603,10 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         }
         for k, v in self.ledger.by_name.items():
             out[f"violations/{k}"] = float(v)
-        out.update(excess_metrics(self._rec_violations, EXCESS_UNITS))
+        out.update(excess_metrics(self._rec_violations, self.spec_logic.excess_units))
         out.update(self._tariff.metrics(m["revenue"]))
+        if self.nb:
+            out.update(self._battery.metrics())
         return {k: float(v) for k, v in out.items()}
 
     def car_rows(self):
@@ -596,43 +632,15 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                 where = f"line {line_name(st.bus_names, st.feeder.parent, ex.index)}"
             elif n == "transformer":
                 where = "transformer"
+            elif n in BATTERY_EXCESS_UNITS:
+                where = "battery"
             else:
                 where = f"charger {ids[ex.index]}" if 0 <= ex.index < len(ids) else ""
             self._rec_violations.append(ViolationRow(t, n, int(violations[n]), ex.amount, ex.unit, where))
 
     def limits(self) -> dict[str, Any]:
-        """Every limit the projection and the checker use (``limits.json``), with the chargers' power limits and
-        why a charger's falls short of its rating (:func:`~cps_lirl.domains.evgrid.spec.charger_power_limits`)."""
-        st = self.station
-        cl = charger_power_limits(st.grid, [c.id for c in st.chargers])
-        return {
-            "transformer_kva": st.transformer_kva,
-            "voltage_pu": list(st.v_band),
-            "slack_voltage_pu": st.v0,
-            "chargers": [{"id": c.id, "bus": c.bus, "kind": c.kind, "max_current_a": c.max_current_a,
-                          "max_power_kw": c.max_power_kw, "power_factor": c.power_factor,
-                          "power_limit_kw": lim.limit_kw, "power_at_max_current_kw": {
-                              "slack_voltage": lim.kw_at_slack, "band_low_voltage": lim.kw_at_band_low},
-                          "voltage_for_max_power_pu": lim.v_needed_pu, "max_power_reachable": lim.reachable,
-                          "available": c.available, "power_limit_note": lim.note}
-                         for c, lim in zip(st.chargers, cl)],
-            "lines": [{"from": ln["from"], "to": ln["to"], "ampacity_a": ln["ampacity_a"]} for ln in st.lines],
-            "nominal_voltage_kv": st.feeder.v_base_kv,
-            "cars": {"max_power_kw": "each car's own (sessions.csv max_power_kw)",
-                     "energy_kwh": "each car's request (sessions.csv energy_kwh)",
-                     "satisfied_tolerance_kwh": SATISFIED_TOL_KWH},
-            "queue_size": st.queue_size,
-            "max_wait_minutes": st.max_wait_steps * st.step_minutes,
-            "step_minutes": st.step_minutes,
-            "checker_relative_tolerance": REL_TOL,
-            "projection_row_safety_pu": SAFETY_PU,
-            "currency": self.currency,
-            "notes": ("limits checked on the nonlinear backward/forward sweep; the projection uses LinDistFlow rows "
-                      "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/grid.py); "
-                      "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor), the "
-                      "checker allows max_current_a at the exact bus voltage (power_limit_note says where a "
-                      "charger cannot reach max_power_kw, and why)"),
-        }
+        """Every limit the projection and the checker use (``limits.json``, :func:`~.outcomes.station_limits`)."""
+        return station_limits(self.station, self.currency)
 
     def export_record(self, directory: str | Path) -> list[Path]:
         """Write ``charging.csv``, ``cars.csv`` (one row per car, :mod:`~cps_lirl.domains.evgrid.outcomes`),
@@ -659,7 +667,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                                      lambda r: (r[0], r[1], r[2], f"{r[3]:.6f}", f"{r[4]:.6f}")),
             "cars.csv": cars_csv(self.car_rows(), self.currency),
             "feeder.csv": feeder_csv(self._rec_feeder, st.step_minutes, st.transformer_kva, st.v_band, st.bus_names,
-                                     st.feeder.parent),
+                                     st.feeder.parent, self._battery.records if self.nb else None),
             "violations.csv": violations_csv(self._rec_violations, st.step_minutes),
             "limits.json": json.dumps(self.limits(), indent=1) + "\n",
             "metrics.json": json.dumps({"scenario": self.scenario_name, "mode": self.mode, "currency": self.currency,
@@ -667,7 +675,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
                                         "metrics": self.episode_metrics()}, indent=1) + "\n",
             "sessions.csv": self.sessions.to_csv(st.connector_types),
             "revenue_by_hour.csv": self._tariff.hour_csv(),
-            "revenue_by_charger.csv": self._tariff.charger_csv([c.id for c in st.chargers]),
+            "revenue_by_charger.csv": self._tariff.charger_csv([c.id for c in st.chargers]) + (
+                battery_charger_row(self._battery) if self.nb else ""),
         }
         station_bytes = st.path.read_bytes() if st.path is not None else (json.dumps(st.raw, indent=1) + "\n").encode()
         directory = Path(directory)

@@ -33,6 +33,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from cps_lirl.domains.evgrid.battery import BATTERY_EXCESS_UNITS
+from cps_lirl.domains.evgrid.grid import REL_TOL, SAFETY_PU
 from cps_lirl.domains.evgrid.spec import EXCESS_UNITS, charger_power_limits
 from cps_lirl.domains.evgrid.station import apply_station_opts, resolve_station
 from cps_lirl.errors import ConfigError
@@ -203,17 +205,78 @@ def line_name(bus_names: list[str], parent: Any, child: int) -> str:
     return f"{bus_names[int(parent[child])]}-{bus_names[child]}" if child >= 0 else ""
 
 
+#: the columns ``feeder.csv`` adds after :data:`FEEDER_COLUMNS` for a station with a battery: its executed power
+#: (kW, + charging) and its state of charge at the end of the step
+BATTERY_FEEDER_COLUMNS = ("battery_kw", "battery_soc")
+
+
 def feeder_csv(rows: list[FeederRow], step_minutes: float, kva: float, v_band: tuple[float, float],
-               bus_names: list[str], parent: Any) -> str:
+               bus_names: list[str], parent: Any, battery: dict[int, tuple[float, float]] | None = None) -> str:
+    """``feeder.csv``; with ``battery`` (step -> (kW, soc after), :class:`~.battery.BatteryLedger`) also
+    :data:`BATTERY_FEEDER_COLUMNS`."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(FEEDER_COLUMNS)
+    w.writerow(FEEDER_COLUMNS + (BATTERY_FEEDER_COLUMNS if battery is not None else ()))
     for r in rows:
         m = r.step * step_minutes
-        w.writerow((r.step, clock(m), f"{m:g}", f"{r.kw:.6f}", f"{r.kvar:.6f}", f"{r.kva:.6f}", f"{kva:g}",
-                    f"{r.v_min:.8f}", bus_names[r.v_min_bus], f"{r.v_max:.8f}", bus_names[r.v_max_bus],
-                    f"{v_band[0]:g}", f"{v_band[1]:g}", f"{r.line_loading:.8f}", line_name(bus_names, parent, r.line)))
+        row = (r.step, clock(m), f"{m:g}", f"{r.kw:.6f}", f"{r.kvar:.6f}", f"{r.kva:.6f}", f"{kva:g}",
+               f"{r.v_min:.8f}", bus_names[r.v_min_bus], f"{r.v_max:.8f}", bus_names[r.v_max_bus],
+               f"{v_band[0]:g}", f"{v_band[1]:g}", f"{r.line_loading:.8f}", line_name(bus_names, parent, r.line))
+        if battery is not None:
+            pb, soc = battery.get(r.step, (0.0, math.nan))
+            row += (f"{pb:.6f}", _opt(soc, ".8f"))
+        w.writerow(row)
     return buf.getvalue()
+
+
+def battery_charger_row(ledger: Any) -> str:
+    """The ``battery`` row appended to ``revenue_by_charger.csv`` (its columns): ``energy_kwh`` the grid-side energy
+    it took less what it gave back, ``energy_cost`` minus its savings, ``revenue`` and ``net_revenue`` its savings
+    (so the ``net_revenue`` column still sums to the episode's)."""
+    e, sv = ledger.kwh_in - ledger.kwh_out, ledger.savings
+    return f"battery,{e:.6f},{0.0:.6f},{-sv:.6f},{sv:.6f},{0.0:.6f},{sv:.6f}\n"
+
+
+def station_limits(st: Any, currency: str) -> dict[str, Any]:
+    """Every limit the projection and the checker use (``limits.json``) of station ``st``, with the chargers' power
+    limits and why a charger's falls short of its rating (:func:`~cps_lirl.domains.evgrid.spec.charger_power_limits`),
+    and the battery's where the station has one."""
+    cl = charger_power_limits(st.grid, [c.id for c in st.chargers])
+    return {
+        "transformer_kva": st.transformer_kva,
+        "voltage_pu": list(st.v_band),
+        "slack_voltage_pu": st.v0,
+        "chargers": [{"id": c.id, "bus": c.bus, "kind": c.kind, "max_current_a": c.max_current_a,
+                      "max_power_kw": c.max_power_kw, "power_factor": c.power_factor,
+                      "power_limit_kw": lim.limit_kw, "power_at_max_current_kw": {
+                          "slack_voltage": lim.kw_at_slack, "band_low_voltage": lim.kw_at_band_low},
+                      "voltage_for_max_power_pu": lim.v_needed_pu, "max_power_reachable": lim.reachable,
+                      "available": c.available, "power_limit_note": lim.note}
+                     for c, lim in zip(st.chargers, cl)],
+        "lines": [{"from": ln["from"], "to": ln["to"], "ampacity_a": ln["ampacity_a"]} for ln in st.lines],
+        "nominal_voltage_kv": st.feeder.v_base_kv,
+        "cars": {"max_power_kw": "each car's own (sessions.csv max_power_kw)",
+                 "energy_kwh": "each car's request (sessions.csv energy_kwh)",
+                 "satisfied_tolerance_kwh": SATISFIED_TOL_KWH},
+        "queue_size": st.queue_size,
+        "max_wait_minutes": st.max_wait_steps * st.step_minutes,
+        "step_minutes": st.step_minutes,
+        "checker_relative_tolerance": REL_TOL,
+        "projection_row_safety_pu": SAFETY_PU,
+        "currency": currency,
+        **({"battery": {"bus": st.battery.bus, "power_kw": st.battery.power_kw,
+                        "energy_kwh": st.battery.energy_kwh, "soc_min": st.battery.soc_min,
+                        "soc_max": st.battery.soc_max, "soc_initial": st.battery.soc_initial,
+                        "efficiency_round_trip": st.battery.efficiency, "efficiency_one_way": st.battery.eta,
+                        "power_factor": st.battery.power_factor}} if st.battery is not None else {}),
+        "notes": ("limits checked on the nonlinear backward/forward sweep; the projection uses LinDistFlow rows "
+                  "with margins from a bound on the dropped loss terms (cps_lirl/domains/evgrid/grid.py); "
+                  "power_limit_kw = min(max_power_kw, sqrt(3) V_nom v_low max_current_a power_factor), the "
+                  "checker allows max_current_a at the exact bus voltage (power_limit_note says where a "
+                  "charger cannot reach max_power_kw, and why)"),
+    }
+
+
 
 
 # -- violation sizes -------------------------------------------------------------------------------------
@@ -263,8 +326,8 @@ def station_summary(scenario: Any, station_opt: Any = None) -> dict[str, Any]:
 
 def summary_lines(mean: dict[str, float], station: dict[str, Any]) -> list[str]:
     """The EV lines of the printed evaluation summary (means over the episodes): cars satisfied and short, energy
-    delivered and unmet, revenue with its currency, fees, demand charge and net revenue, violations with their
-    largest excess, charger limits."""
+    delivered and unmet, revenue with its currency, fees, demand charge and net revenue, the battery's energy and
+    savings, violations with their largest excess, charger limits."""
     g = mean.get
     out = [f"cars: {g('satisfied_cars', 0):.4g} of {g('arrivals', 0):.4g} got their energy (success_rate "
            f"{g('success_rate', 0):.3f}, within {SATISFIED_TOL_KWH:g} kWh), {g('unsatisfied_cars', 0):.4g} "
@@ -273,20 +336,24 @@ def summary_lines(mean: dict[str, float], station: dict[str, Any]) -> list[str]:
     if g("fees", 0.0) or g("demand_charge", 0.0):  # a station with charges (tariff.py)
         out.append(f"tariff: fees {g('fees', 0):.2f}, demand charge {g('demand_charge', 0):.2f} (peak import "
                    f"{g('peak_import_kw', 0):.1f} kW), net revenue {g('net_revenue', 0):.2f} {station['currency']}")
+    if "battery_soc_end" in mean:  # a station with a battery (battery.py)
+        out.append(f"battery: charged {g('battery_kwh_in', 0):.1f} kWh, discharged {g('battery_kwh_out', 0):.1f} kWh "
+                   f"(grid side), state of charge at the end {g('battery_soc_end', 0):.3f}, saved "
+                   f"{g('battery_savings', 0):.2f} {station['currency']} (in the revenue)")
     sized = []
-    for name, unit in EXCESS_UNITS.items():
+    for name, unit in {**EXCESS_UNITS, **BATTERY_EXCESS_UNITS}.items():
         n = g(f"violations/{name}", 0.0)
         if n:
             sized.append(f"{name} {n:.4g} (largest {g(f'max_excess/{name}_{unit.lower()}', 0.0):.4g} {unit} over)")
-    others = [f"{k.split('/', 1)[1]} {v:.4g}" for k, v in mean.items()
-              if k.startswith("violations/") and v and k.split("/", 1)[1] not in EXCESS_UNITS]
+    others = [f"{k.split('/', 1)[1]} {v:.4g}" for k, v in mean.items() if k.startswith("violations/") and v
+              and k.split("/", 1)[1] not in EXCESS_UNITS and k.split("/", 1)[1] not in BATTERY_EXCESS_UNITS]
     if sized or others:
         out.append("violations: " + ", ".join(sized + others))
     out += [f"charger power limit: {line}" for line in station["charger_limits"]]
     return out
 
 
-__all__ = ["CAR_COLUMNS", "DEFAULT_CURRENCY", "FEEDER_COLUMNS", "SATISFIED_TOL_KWH", "VIOLATION_COLUMNS", "CarLedger",
-           "CarRow", "FeederRow", "ViolationRow", "car_metrics", "car_rows", "cars_csv", "clock", "currency_of",
-           "excess_metrics", "feeder_csv", "feeder_row", "line_name", "station_summary", "summary_lines",
-           "violations_csv"]
+__all__ = ["BATTERY_FEEDER_COLUMNS", "CAR_COLUMNS", "DEFAULT_CURRENCY", "FEEDER_COLUMNS", "SATISFIED_TOL_KWH",
+           "VIOLATION_COLUMNS", "CarLedger", "CarRow", "FeederRow", "ViolationRow", "battery_charger_row", "car_metrics",
+           "car_rows", "cars_csv", "clock", "currency_of", "excess_metrics", "feeder_csv", "feeder_row", "line_name",
+           "station_limits", "station_summary", "summary_lines", "violations_csv"]
