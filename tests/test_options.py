@@ -214,11 +214,14 @@ def test_copied_choices_match_their_sources() -> None:
     from cps_lirl.domains.evgrid import options as eo
     from cps_lirl.domains.traffic import options as to
     from cps_lirl.domains.traffic.env import SIGNALS
+    from cps_lirl.domains.traffic.observe import OBSERVATIONS
+    from cps_lirl.domains.traffic.reward import REWARDS
     from cps_lirl.projection.qp import BACKENDS
 
     assert ao.TRAJECTORY_DECODES == TRAJECTORY_DECODES and ao.SETUPS == SETUPS and ao.SPEEDS == SPEEDS
     assert ao.QP_BACKENDS == eo.QP_BACKENDS == to.QP_BACKENDS == BACKENDS
     assert to.SIGNALS == SIGNALS
+    assert to.REWARDS == tuple(REWARDS) and to.OBSERVATIONS == tuple(OBSERVATIONS)
     assert rule_of(DDPGConfig.__dataclass_fields__["noise_type"]).choices == NOISE_TYPES
 
 

@@ -35,17 +35,23 @@ Program modes (``signals="fixed-time"`` or ``"actuated"``):
     phases (:func:`~cps_lirl.domains.traffic.sumocfg.actuated_programs_xml`) in the env's temp folder; the export
     keeps a copy.
 
-Observation (``Dict`` per agent, padded to the largest intersection):
-    ``queue`` (L,) halting vehicles / lane capacity and ``density`` (L,) vehicles / capacity on the
-    approach lanes; ``phase`` (K,) one-hot of the current candidate phase; ``elapsed`` (1,) green
-    time of the current phase / max_green; ``red_age`` (N,) time each link has waited / max_red.
+Observation (``Dict`` per agent, padded to the largest intersection; ``observation=NAME``,
+:mod:`~cps_lirl.domains.traffic.observe`): ``default``: ``queue`` (L,) halting vehicles / lane capacity and
+    ``density`` (L,) vehicles / capacity on the approach lanes; ``phase`` (K,) one-hot of the current candidate
+    phase; ``elapsed`` (1,) green time of the current phase / max_green; ``red_age`` (N,) time each link has waited
+    / max_red. ``pressure`` adds per-link from-lane minus to-lane density, ``wait`` per-lane waiting time.
 
-Reward:
-    per agent ``-(halting vehicles on its approach lanes at the step end) * step seconds / 1000``.
+Reward (per agent; ``reward=NAME``, :mod:`~cps_lirl.domains.traffic.reward`): ``queue`` (default)
+    ``-(halting vehicles on its approach lanes at the step end) * step seconds / 1000``; ``delay``, ``pressure``,
+    ``wait``, ``speed`` as that module's docstring writes them.
+
+Start (:mod:`~cps_lirl.domains.traffic.start`): SUMO starts at ``begin + u``, ``u`` drawn from ``{0..start_window}``
+    by the reset's seed, runs ``warmup`` s with its programs, then the episode starts at ``begin_s = begin + u +
+    warmup`` (``info[agent]["begin_s"]`` at reset); the warm-up's arrivals and teleports are left out of the metrics.
 
 Episode end:
-    truncated for every agent when the simulation reaches ``begin + horizon`` seconds (SUMO starts at
-    ``begin``; the env's clock, ``info["time"]`` and the exported ``time`` columns count from ``begin``).
+    truncated for every agent when the simulation reaches ``begin_s + horizon`` seconds (the env's clock,
+    ``info["time"]`` and the exported ``time`` columns count from ``begin_s``, ``begin`` without a window or warm-up).
 
 Metrics (RESCO conventions, ``info[agent]["episode_metrics"]`` at the end): ``delay`` (mean
 tripinfo timeLoss + departDelay of arrived vehicles), ``trip_time``, ``waiting_time``, ``queue``
@@ -67,6 +73,7 @@ Arguments:
     sumo_args: further SUMO options (a shell-quoted string); SUMO's own rejection is a one-line error at reset.
     tripinfo, emissions: keep SUMO's ``tripinfo.xml`` / ``emissions.xml`` in the export.
     phases: the candidate phases, ``"all"`` (program greens, splits, compositions) or ``"program"``.
+    reward, observation: by name (above).  start_window, warmup: seconds (above; default 0).
     projection: ``"lirl"`` or ``"raw"``.  signals: ``"agent"``, ``"fixed-time"``, ``"actuated"``.
     min_green, max_green, max_red, yellow, allred: rules (seconds; yellow/allred None: the network's).
     decision_s: decision period (s).  qp_backend: ``"osqp"`` or ``"piqp"``.
@@ -96,16 +103,17 @@ from cps_lirl.domains.base import ParamSlots, ProjectedEnv, check_projection_mod
 from cps_lirl.domains.traffic.lanes import LaneData, LaneLayout
 from cps_lirl.domains.traffic.monitor import LightMetrics
 from cps_lirl.domains.traffic.network import SumoInputError, check_routes, read_network, with_programs
-from cps_lirl.domains.traffic.observe import ObsContext, Observer
+from cps_lirl.domains.traffic.observe import Observer, obs_context
 from cps_lirl.domains.traffic.reward import reward as reward_named
 from cps_lirl.domains.traffic.signal import TrafficSignal
+from cps_lirl.domains.traffic.record import write_record
+from cps_lirl.domains.traffic.start import check_demand, draw_offset, first_trips_co2, takeover
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
     ACTUATED_ID, NEED_PATHS, TELEPORTS, apply_sumocfg, captured_stderr, file_list, read_tripinfo, seconds,
     signal_programs, start_error, sumo_arg_tokens, sumo_command,
 )
 from cps_lirl.errors import ConfigError, UserError
-from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.logic.spec import HybridAction
 from cps_lirl.paths import scenarios_dir
 
@@ -143,7 +151,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                  signals: str = "agent", min_green: float = 5.0, max_green: float = 60.0, max_red: float = 120.0,
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
                  decision_s: int = 5, sumo_args: str | None = None, tripinfo: bool = False, emissions: bool = False,
-                 phases: str = "all", scenario_name: str = "traffic") -> None:
+                 phases: str = "all", reward: str = "queue", observation: str = "default",
+                 start_window: float = 0, warmup: float = 0, scenario_name: str = "traffic") -> None:
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
@@ -168,6 +177,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         for r in self.routes_paths:
             check_routes(r, edges)
         self.horizon, self.begin = horizon, begin
+        self.start_window, self.warmup = seconds("start_window", start_window, 0), seconds("warmup", warmup, 0)
+        if self.routes_paths:
+            check_demand(self.routes_paths, begin, self.start_window, self.warmup, horizon)
+        self.episode_begin = begin  # SUMO's time at the env's clock 0 (begin + the drawn offset + warmup)
+        self.start_offset = 0
         self.signals = signals
         self.tripinfo, self.emissions, self.phases = bool(tripinfo), bool(emissions), phases
         self.decision_s = int(decision_s)
@@ -184,6 +198,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
         self.light_metrics = LightMetrics(self.network.intersections, self._tmp, self.begin, self.horizon)
+        self._lane_data_begin = self.begin
         self.possible_agents = list(self.network.tls_ids)
         self.agents: list[str] = []
         self._idx = {a: i for i, a in enumerate(self.possible_agents)}
@@ -194,11 +209,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self.N = max(t.n for t in self.tables)
         self.traffic_signals = [TrafficSignal(tid, tab, app, inc, out) for tid, tab, app, inc, out in
                                 zip(self.possible_agents, self.tables, lay.app_ix, lay.in_ix, lay.out_ix)]
-        reward, observation = "queue", "default"
         self.reward_fn = reward_named(reward)
-        self.observer = Observer(observation, ObsContext(lay, self.tables, self.traffic_signals, self.rules, self.K,
-                                                         self.N, signals == "agent"), self.possible_agents)
+        self.observer = Observer(observation, obs_context(lay, self.tables, self.traffic_signals, self.rules,
+                                                          signals == "agent"), self.possible_agents)
         self.reward_name, self.observation_name = reward, observation
+        self._needs = set(self.reward_fn.needs) | set(self.observer.needs)  # the optional lane readings
         obs = self.observer.space
         dim = self.spec_logic.latent_dim if projection == "lirl" else 3
         act = spaces.Box(-1.0, 1.0, (dim,), np.float32)
@@ -219,7 +234,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         return self._act_spaces[agent]
 
     # -- simulator boundary (every libsumo call is in these methods) ---------------------------------
-    def _start(self, seed: int) -> None:
+    def _start(self, seed: int, sumo_begin: int) -> None:
         global _LIVE
         if not self.routes_paths:
             raise ConfigError("env", "routes", "is missing", NEED_PATHS)
@@ -234,7 +249,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         adds = [*self.additional_files, *{p: None for p in (self.additional, self.generated) if p is not None},
                 self.light_metrics.additional]
         self.sumo_seed = int(seed)
-        args = sumo_command(self.net_path, self.routes_paths, self.begin, int(seed), self._tripinfo,
+        args = sumo_command(self.net_path, self.routes_paths, sumo_begin, int(seed), self._tripinfo,
                             self._emission_file if self.emissions else None, adds, self._sumo_tokens)
         with captured_stderr() as err:
             try:
@@ -259,6 +274,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._get_next_switch = getattr(lib, "trafficlight_getNextSwitch", ls.trafficlight.getNextSwitch)
         self._get_wait = getattr(lib, "lane_getWaitingTime", ls.lane.getWaitingTime)
         self._get_vehicles = getattr(lib, "vehicle_getIDCount", ls.vehicle.getIDCount)
+        self._get_speed = getattr(lib, "lane_getLastStepMeanSpeed", ls.lane.getLastStepMeanSpeed)
+        self._max_speed = np.array([ls.lane.getMaxSpeed(ln) for ln in self.lanes]) if "speed" in self._needs else None
         if self.signals == "actuated":
             for tid in self.possible_agents:
                 ls.trafficlight.setProgram(tid, ACTUATED_ID)
@@ -281,7 +298,11 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         n = len(self.lanes)
         halt = np.fromiter(map(self._get_halt, self.lanes), float, n)
         cnt = np.fromiter(map(self._get_count, self.lanes), float, n)
-        return LaneData(halt, cnt)
+        if not self._needs:
+            return LaneData(halt, cnt)
+        wait = np.fromiter(map(self._get_wait, self.lanes), float, n) if "wait" in self._needs else None
+        speed = np.fromiter(map(self._get_speed, self.lanes), float, n) if "speed" in self._needs else None
+        return LaneData(halt, cnt, wait, speed, self._max_speed)
 
     def _advance(self, until: int) -> None:
         """Run SUMO up to ``until`` (exclusive), applying the signal schedule; record per second the state shown.
@@ -320,7 +341,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                     self._step(t, t + 1)  # second t, with any switch due at t
                     states = list(map(get_state, ids))
                     if not per_second:  # the states hold up to the next switch (>= t + 1)
-                        switch = min(map(next_switch, ids)) - self.begin
+                        switch = min(map(next_switch, ids)) - self.episode_begin
                         end = max(end, int(min(until, (t // QUEUE_SAMPLE_S + 1) * QUEUE_SAMPLE_S,
                                                np.floor(switch + 1e-6))))
                         self._step(t + 1, end)
@@ -335,7 +356,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
     def _step(self, t: int, end: int) -> None:  # SUMO's steps from t to end (none when end <= t), timed
         if end > t:
             w = time.perf_counter()
-            self._ls.simulationStep() if end == t + 1 else self._ls.simulationStep(float(end + self.begin))
+            self._ls.simulationStep() if end == t + 1 else self._ls.simulationStep(float(end + self.episode_begin))
             self.sim_wall_s += time.perf_counter() - w
 
     def _record(self, t: int, states: list[str], end: int) -> None:  # the states shown over [t, end)
@@ -392,7 +413,15 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         if seed is not None:
             self.np_random = np.random.default_rng(seed)
         self._stop()
-        self._start(int(self.np_random.integers(0, 2**31 - 1)))
+        sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
+        self.start_offset = draw_offset(self.np_random, self.start_window)  # the same seed, the same offset
+        sumo_begin = self.begin + self.start_offset
+        self.episode_begin = sumo_begin + self.warmup
+        if self.episode_begin != self._lane_data_begin:  # per-light laneData over this episode's period
+            self.light_metrics = LightMetrics(self.network.intersections, self._tmp, self.episode_begin, self.horizon)
+            self._lane_data_begin = self.episode_begin
+        self._start(sumo_seed, sumo_begin)
+        self._warm_up()
         self.agents = list(self.possible_agents)
         self.now = 0
         self.sim_wall_s = 0.0  # wall seconds inside SUMO's simulationStep this episode (benchmarks)
@@ -412,10 +441,31 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         if self.signals == "agent":
             for i, tid in enumerate(self.possible_agents):
                 self._ls.trafficlight.setRedYellowGreenState(tid, "r" * self.tables[i].n)
-        self._lanes = LaneData(np.zeros(len(self.lanes)), np.zeros(len(self.lanes)))
+                if self.warmup:  # the program's state cleared through yellow and all-red, then the first decision
+                    sig, tab = self.traffic_signals[i], self.tables[i]
+                    sig.schedule, end = takeover(self._warm_states[i], tab.yellow_s, tab.allred_s)
+                    sig.green_end = int(self.rules.up(end))
+        self._lanes = self._lane_data()  # before SUMO's first step (no vehicle yet) or after the warm-up
         obs = self._all_obs()
-        infos = {a: {"decision": self.at_decision(a)} for a in self.agents}
+        infos = {a: {"decision": self.at_decision(a), "begin_s": self.episode_begin} for a in self.agents}
         return obs, infos
+
+    def _warm_up(self) -> None:
+        """SUMO runs ``warmup`` seconds with the programs it started with, second by second, counting the vehicles
+        that arrive (the first ones of tripinfo.xml) and the teleports, which the episode's metrics leave out."""
+        self._warm_arrived = 0
+        self._warm_teleports: dict[str, float] = {}
+        if not self.warmup:
+            return
+        try:
+            for _ in range(self.warmup):
+                self._ls.simulationStep()
+                self._warm_arrived += self._ls.simulation.getArrivedNumber()
+            self._warm_teleports = self._teleports()
+            self._warm_states = list(map(self._get_state, self.possible_agents))
+        except Exception as e:
+            self._stop()
+            raise SumoRunError(f"SUMO failed in the warm-up on {self.net_path.name}: {e}") from None
 
     def _decide(self, i: int, agent: str, action: Any) -> dict[str, Any]:
         tab = self.tables[i]
@@ -517,8 +567,14 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             self._stop()
             raise SumoRunError(f"SUMO gave no teleport statistics ({e})") from None
         self._stop()
+        for k, v in self._warm_teleports.items():  # the warm-up's are not the episode's
+            teleports[k] -= v
+        n_warm = self._warm_arrived
         try:
             delay, trip, wait, co2 = read_tripinfo(self._tripinfo)
+            if n_warm:  # the vehicles that arrived during the warm-up: the file's first (arrival order)
+                delay, trip, wait = delay[n_warm:], trip[n_warm:], wait[n_warm:]
+                co2 -= first_trips_co2(self._tripinfo, n_warm) if self.emissions else 0.0
         except (OSError, ET.ParseError) as e:
             raise SumoRunError(f"SUMO wrote no readable tripinfo ({e})") from None
         mean = lambda v: float(np.mean(v)) if v else 0.0  # noqa: E731
@@ -526,8 +582,9 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
             "delay": mean(delay), "trip_time": mean(trip), "waiting_time": mean(wait),
             "queue": mean(self._queue_samples), "throughput": len(delay) * 3600.0 / self.horizon,
             "arrived": float(len(delay)), "violations": float(self.monitor.total()), "return": self._return,
-            "decisions": float(self._decisions), "horizon_s": float(self.horizon), "begin_s": float(self.begin),
-            **teleports,
+            "decisions": float(self._decisions), "horizon_s": float(self.horizon),
+            "begin_s": float(self.episode_begin), "start_offset_s": float(self.start_offset),
+            "warmup_s": float(self.warmup), "warmup_arrived": float(n_warm), **teleports,
         }
         if self.emissions:
             m["co2_kg"] = co2 / 1e6
@@ -549,52 +606,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
 
     # -- record ------------------------------------------------------------------------------------------
     def export_record(self, directory: str | Path) -> list[Path]:
-        """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json``, the network and
-        ``timeseries.csv``: every ``QUEUE_SAMPLE_S`` s ``time`` [s], ``vehicles`` in the network, ``approach_vehicles``
-        and ``halting`` (speed < 0.1 m/s) on the intersections' approach lanes, ``queue`` = halting / intersections
-        (the samples the ``queue`` metric averages) and ``mean_waiting_s`` = the approach lanes' summed current
-        waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none); the ``time`` columns count from
-        ``begin``. Also SUMO's ``tripinfo.xml`` / ``emissions.xml`` when ``tripinfo`` / ``emissions`` are set, and the
-        programs file the env built (``static.generated.add.xml`` / ``actuated.generated.add.xml``)."""
-        directory = Path(directory)
-        directory.mkdir(parents=True, exist_ok=True)
-        ids = self.possible_agents
-        lines = ["time,tls_id,state"]
-        for t, states in self.signal_log:
-            lines.extend(f"{t},{tid},{st}" for tid, st in zip(ids, states))
-        p1 = atomic_write_text(directory / "signals.csv", "\n".join(lines) + "\n")
-        meta = {"scenario": self.scenario_name, "net": self.net_path.name,
-                "routes": ",".join(r.name for r in self.routes_paths), "signals": self.signals,
-                "projection": self.mode, "begin_s": self.begin, "horizon_s": self.horizon,
-                "sumo_args": self.sumo_args, "programs": self.generated.name if self.generated else None,
-                "rules": {"min_green": self.rules.min_green, "max_green": self.rules.max_green,
-                          "max_red": self.rules.max_red,
-                          "yellow_s": {t.inter.tls_id: t.yellow_s for t in self.tables},
-                          "allred_s": {t.inter.tls_id: t.allred_s for t in self.tables}},
-                "sumo": {"net": str(self.net_path), "routes": [str(r) for r in self.routes_paths],
-                         "additional_files": [str(a) for a in self.additional_files],
-                         "seed": getattr(self, "sumo_seed", None)},  # what replays it (traffic.gui)
-                "metrics": self.last_metrics}
-        p2 = atomic_write_json(directory / "metrics.json", meta)
-        tmp = directory / (self.net_path.name + ".tmp")
-        shutil.copyfile(self.net_path, tmp)
-        p3 = directory / self.net_path.name
-        os.replace(tmp, p3)
-        rows = ["time,vehicles,approach_vehicles,halting,queue,mean_waiting_s"]
-        rows.extend(f"{t},{v},{c:g},{h:g},{q:.6g},{w:.6g}" for t, v, c, h, q, w in self._series)
-        p4 = atomic_write_text(directory / "timeseries.csv", "\n".join(rows) + "\n")
-        kept = [Path(self._tripinfo)] if self.tripinfo else []
-        kept += [Path(self._emission_file)] if self.emissions else []
-        kept += [self.generated] if self.generated is not None else []
-        kept += [self.light_metrics.output]  # SUMO's lane data behind metrics["per_light"]
-        out = [p1, p2, p3, p4]
-        for src in kept:  # SUMO's own outputs asked for, and the programs this env built
-            if src.is_file():
-                tmp = directory / (src.name + ".tmp")
-                shutil.copyfile(src, tmp)
-                os.replace(tmp, directory / src.name)
-                out.append(directory / src.name)
-        return out
+        """The episode's record (:func:`~cps_lirl.domains.traffic.record.write_record` lists the files)."""
+        return write_record(self, directory)
 
 
 class TrafficGymEnv(gym.Env):
@@ -622,7 +635,7 @@ class TrafficGymEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         obs, _ = self.par.reset(seed=int(self.np_random.integers(0, 2**31 - 1)))
-        return obs, {}
+        return obs, {"begin_s": self.par.episode_begin}
 
     def step(self, action: Any):
         agents = self.par.possible_agents

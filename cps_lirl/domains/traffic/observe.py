@@ -10,6 +10,13 @@ timers. An observation never calls SUMO; its ``needs`` say which optional lane q
 * ``phase`` (K,): one-hot of the current candidate phase (program modes: of the state shown, when it is one);
 * ``elapsed`` (1,): ``min(green seconds of the current phase / max_green, 1)``;
 * ``red_age`` (N,): ``min(seconds each link has been red / max_red, 1)`` (0 for links green now).
+
+``pressure``: ``default`` and ``pressure`` (N,), per link ``density(from lane) - density(to lane)`` in ``[-1, 1]``
+(``density = min(vehicles / cap, 1)``; 0 for a pedestrian crossing, an unused link index, padding): max-pressure's
+per-movement quantity, lane-normalised, in the link order of ``red_age``.
+
+``wait``: ``default`` and ``wait`` (L,), per approach lane ``min(waiting_l / (cap_l * max_red), 1)``, the lane's
+summed waiting seconds (SUMO ``lane.getWaitingTime``) over what a jammed lane waiting ``max_red`` would show.
 """
 
 from __future__ import annotations
@@ -26,7 +33,7 @@ from cps_lirl.errors import ConfigError
 
 
 class ObsContext(NamedTuple):
-    """What an observation reads besides the lanes, fixed for the env's life."""
+    """What an observation reads besides the lanes, fixed for the env's life (:func:`obs_context`)."""
 
     layout: LaneLayout
     tables: list[PhaseTable]
@@ -35,6 +42,23 @@ class ObsContext(NamedTuple):
     K: int  # noqa: N815 (the padded sizes' names in the docs)
     N: int  # noqa: N815
     agent_mode: bool
+    link_from: np.ndarray
+    """``(agents, N)``: each vehicle link's incoming lane (index into the layout's lanes), -1 for a crossing,
+    an unused link index or padding; ``link_to``: its outgoing lane, the same way."""
+    link_to: np.ndarray
+
+
+def obs_context(layout: LaneLayout, tables: list[PhaseTable], signals: list[TrafficSignal], rules: SignalRules,
+                agent_mode: bool) -> ObsContext:
+    K, N = max(t.k for t in tables), max(t.n for t in tables)  # noqa: N806
+    ix = {ln: k for k, ln in enumerate(layout.lanes)}
+    frm, to = np.full((len(tables), N), -1, np.int64), np.full((len(tables), N), -1, np.int64)
+    for i, t in enumerate(tables):
+        it = t.inter
+        for j, (a, b, veh) in enumerate(zip(it.link_from, it.link_to, it.vehicle)):
+            if veh and a in ix and b in ix:
+                frm[i, j], to[i, j] = ix[a], ix[b]
+    return ObsContext(layout, tables, signals, rules, K, N, agent_mode, frm, to)
 
 
 def _default_space(ctx: ObsContext) -> dict[str, spaces.Box]:
@@ -74,6 +98,31 @@ def _default(ctx: ObsContext, lanes: LaneData, now: int, shown: list[str] | None
     return {"queue": halt_n, "density": cnt_n, "phase": ph, "elapsed": el, "red_age": ra}
 
 
+def _pressure_space(ctx: ObsContext) -> dict[str, spaces.Box]:
+    return {**_default_space(ctx), "pressure": spaces.Box(-1.0, 1.0, (ctx.N,), np.float32)}
+
+
+def _pressure(ctx: ObsContext, lanes: LaneData, now: int, shown: list[str] | None) -> dict[str, np.ndarray]:
+    """``default`` and per link ``density(from lane) - density(to lane)`` (0 where no vehicle link)."""
+    dens = np.clip(lanes.count / ctx.layout.cap, 0.0, 1.0)
+    none = ctx.link_from < 0
+    p = (dens[ctx.link_from] - dens[ctx.link_to]).astype(np.float32)
+    p[none] = 0.0
+    return {**_default(ctx, lanes, now, shown), "pressure": p}
+
+
+def _wait_space(ctx: ObsContext) -> dict[str, spaces.Box]:
+    return {**_default_space(ctx), "wait": spaces.Box(0.0, 1.0, (ctx.layout.L,), np.float32)}
+
+
+def _wait(ctx: ObsContext, lanes: LaneData, now: int, shown: list[str] | None) -> dict[str, np.ndarray]:
+    """``default`` and per approach lane ``min(waiting_l / (cap_l * max_red), 1)``."""
+    lay = ctx.layout
+    w = np.clip(lanes.wait / (lay.cap * ctx.rules.max_red), 0.0, 1.0)[lay.app_pad].astype(np.float32)
+    w[lay.app_none] = 0.0
+    return {**_default(ctx, lanes, now, shown), "wait": w}
+
+
 class Observation(NamedTuple):
     """A named observation: its parts' spaces, the builder of its parts and the optional lane quantities it reads."""
 
@@ -84,6 +133,8 @@ class Observation(NamedTuple):
 
 OBSERVATIONS: dict[str, Observation] = {
     "default": Observation(_default_space, _default, ()),
+    "pressure": Observation(_pressure_space, _pressure, ()),
+    "wait": Observation(_wait_space, _wait, ("wait",)),
 }
 
 

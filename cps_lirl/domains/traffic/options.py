@@ -17,6 +17,10 @@ from cps_lirl.options import option
 SIGNALS = ("agent", "fixed-time", "actuated")
 #: the env's ``phases`` values
 PHASES = ("all", "program")
+#: the env's ``reward`` names (``cps_lirl.domains.traffic.reward.REWARDS``)
+REWARDS = ("queue", "delay", "pressure", "wait", "speed")
+#: the env's ``observation`` names (``cps_lirl.domains.traffic.observe.OBSERVATIONS``)
+OBSERVATIONS = ("default", "pressure", "wait")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 
@@ -69,6 +73,20 @@ class TrafficEnvOptions:
     """SUMO's emissions device on every vehicle: ``emissions.xml`` kept in the export, ``co2_kg`` in the metrics."""
     phases: str = option("all", choices=PHASES)
     """Candidate phases: ``all`` (program greens, splits, compositions) or ``program`` (the program's greens)."""
+    reward: str = option("queue", choices=REWARDS)
+    """Per-agent reward (``cps_lirl/domains/traffic/reward.py``, higher is better): ``queue`` -halting vehicles x
+    step s / 1000 (default: the reward every earlier run used), ``delay`` the fall of the approaches' waiting time
+    (sumo-rl's diff-waiting-time), ``pressure`` -|incoming - outgoing vehicles|, ``wait`` -waiting time, ``speed``
+    mean speed / limit - 1."""
+    observation: str = option("default", choices=OBSERVATIONS)
+    """Per-agent observation (``cps_lirl/domains/traffic/observe.py``): ``default`` (queue, density, phase, elapsed,
+    red_age); ``pressure`` adds per-link from-lane minus to-lane density; ``wait`` adds per-lane waiting time."""
+    start_window: float = option(0, low=0)
+    """Each reset begins SUMO at a random whole second in ``[begin, begin + start_window]``, drawn from the reset's
+    seed (training on parts of a long demand with a short horizon; 0: at ``begin``)."""
+    warmup: float = option(0, low=0)
+    """Seconds SUMO runs with the net's programs before the agents take over (the episode's clock, metrics and
+    rules start after it; ``begin_s`` is the take-over time)."""
     scenario_name: str = option("traffic", set_by="the SCENARIO argument")
     """The scenario's name in results."""
 
