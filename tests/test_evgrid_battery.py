@@ -252,3 +252,27 @@ def test_the_checker_counts_battery_violations():
     ex = violation_excess(env.spec_logic, s, over, ["battery_power", "battery_soc"])
     assert ex["battery_power"].amount == pytest.approx(10.0) and ex["battery_power"].unit == "kW"
     assert ex["battery_soc"].amount == pytest.approx(89.5 + 60 / 12 * math.sqrt(0.95) - 90.0)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_random_latents_on_a_weak_feeder_with_pv_and_battery(tmp_path, seed):
+    """A weak cable (0.35 ohm, 32 A), a 20 kVA transformer, a PV plant and a 20 kW battery at the chargers' bus,
+    two cars at noon: every random latent's step has zero violations under the exact flow, with the voltage
+    driven close to both ends of the band (the battery's discharge lifts it, charging lowers it)."""
+    st = hourly_station(kva=20.0)
+    st["grid"]["lines"][0].update(r_ohm=0.35, x_ohm=0.05, ampacity_a=32)
+    st["pv"] = {"bus": "ac", "kwp": 10}
+    st["battery"] = {**BATTERY, "bus": "ac", "power_kw": 20, "energy_kwh": 30}
+    path = tmp_path / "station.json"
+    path.write_text(json.dumps(st))
+    env = EVGridEnv(path, sessions=write_sessions(tmp_path / "day.csv", NOON))
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    done, pbs = False, []
+    while not done:
+        _, _, done, _, info = env.step(rng.uniform(-1, 1, env.action_space.shape))
+        assert info["cost"] == 0, info["violations"]
+        pbs.append(info["battery_kw"])
+    m = info["episode_metrics"]
+    assert m["violations"] == 0 and m["energy_delivered_kwh"] > 0 and min(pbs) < 0 < max(pbs)
+    assert m["min_voltage_pu"] < 0.97 and max(r.v_max for r in env._rec_feeder) > 1.03
