@@ -13,6 +13,7 @@ import libsumo  # noqa: E402
 
 import cps_lirl  # noqa: E402
 from cps_lirl.domains.traffic.env import make_traffic  # noqa: E402
+from cps_lirl.domains.traffic.lanes import LaneData, LaneLayout  # noqa: E402
 from cps_lirl.domains.traffic.reward import REWARD_SCALE, REWARDS, SPEED_SCALE, WAIT_S  # noqa: E402
 from cps_lirl.errors import ConfigError  # noqa: E402
 
@@ -61,6 +62,29 @@ def expected(env, name: str, dt: int, prev_wait: np.ndarray | None) -> tuple[np.
     if name == "delay":
         out = (prev_wait - waits) * REWARD_SCALE
     return np.array(out, float), waits
+
+
+def test_each_reward_on_a_hand_made_two_light_situation():
+    """Two lights: the first's approaches a, b (in: a, out: c), the second's c (in: c, out: d); a 5 s step."""
+    ix = np.array
+    lay = LaneLayout(["a", "b", "c", "d"], ix([10.0] * 4), [ix([0, 1]), ix([2])], [ix([0]), ix([2])],
+                     [ix([2]), ix([3])], ix([0, 1, 2]), ["a", "b", "c"], ix([[0, 1], [2, -1]]),
+                     ix([[False, False], [False, True]]))
+    speed_limit = ix([10.0] * 4)
+    prev = LaneData(ix([0.0] * 4), ix([0.0] * 4), ix([10.0, 0, 20, 0]), ix([0.0] * 4), speed_limit)
+    cur = LaneData(ix([2.0, 1, 3, 0]), ix([4.0, 2, 5, 1]), ix([30.0, 10, 60, 0]), ix([2.0, 5, 0, 10]), speed_limit)
+    want = {
+        "queue": [-(2 + 1) * 5 / 1000, -3 * 5 / 1000],
+        "delay": [((10 + 0) - (30 + 10)) / 1000, (20 - 60) / 1000],
+        "pressure": [-abs(4 - 5) * 5 / 1000, -abs(5 - 1) * 5 / 1000],
+        "wait": [-(30 + 10) * 5 / 30_000, -60 * 5 / 30_000],
+        # (4 vehicles at 2/10 + 2 at 5/10) / 6 = 0.3; 5 vehicles standing: 0
+        "speed": [(0.3 - 1) * 5 / 100, (0 - 1) * 5 / 100],
+    }
+    for name, w in want.items():
+        np.testing.assert_allclose(REWARDS[name].fn(lay, prev, cur, 5), w, rtol=1e-12, err_msg=name)
+    empty = LaneData(*(ix([0.0] * 4) for _ in range(4)), speed_limit)
+    np.testing.assert_array_equal(REWARDS["speed"].fn(lay, empty, empty, 5), [0.0, 0.0])  # nobody there: the best
 
 
 @pytest.mark.parametrize("name", sorted(REWARDS))
