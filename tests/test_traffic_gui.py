@@ -4,6 +4,7 @@ writes the files and exits 0; with one it opens sumo-gui on them; other domains 
 
 from __future__ import annotations
 
+import json
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -24,19 +25,22 @@ def _trips(path: Path) -> dict[str, float]:
     return {t.get("id"): float(t.get("duration")) for t in ET.parse(path).getroot().iter("tripinfo")}
 
 
-@pytest.mark.parametrize("policy, begin", [("max-pressure", 60), ("fixed-time", 0)])
-def test_no_display_writes_a_replay_that_plain_sumo_reproduces(policy, begin, tmp_path, monkeypatch, capsys):
+@pytest.mark.parametrize("policy, begin, extra", [("max-pressure", 60, []), ("fixed-time", 0, ["start_window=200"])])
+def test_no_display_writes_a_replay_that_plain_sumo_reproduces(policy, begin, extra, tmp_path, monkeypatch, capsys):
+    """max-pressure from begin 60; fixed-time from a start drawn in a 200 s window (SUMO begins there)."""
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     out = tmp_path / "export"
     rc = main(["evaluate", "traffic/grid3x5", "--policy", policy, "--episodes", "1", "--horizon", "240",
-               "--begin", str(begin), "--env-opt", "tripinfo=true", "--export", str(out), "--gui"])
+               "--begin", str(begin), "--env-opt", "tripinfo=true", *[f"--env-opt={x}" for x in extra],
+               "--export", str(out), "--gui"])
     assert rc == 0
     said = [ln for ln in capsys.readouterr().out.splitlines() if "sumo-gui" in ln]
     assert len(said) == 1 and said[0].startswith("no display (DISPLAY and WAYLAND_DISPLAY unset)")
     cfg, add = out / "replay.sumocfg", out / "replay.add.xml"
     assert cfg.is_file() and add.is_file() and (out / "evaluation.json").is_file()
     assert f"sumo-gui -c {cfg}" in said[0]
+    assert json.loads((out / "metrics.json").read_text())["begin_s"] > 0  # the replay starts where the episode did
     logics = ET.parse(add).getroot().findall("tlLogic")
     assert len(logics) == 15 and {t.get("programID") for t in logics} == {REPLAY_ID}
     assert {sum(int(p.get("duration")) for p in t.iter("phase")) for t in logics} == {240}
@@ -88,6 +92,11 @@ def test_gui_refuses_another_domain_before_anything_runs(tmp_path, capsys):
     assert rc == 2 and not (tmp_path / "x").exists()
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "--gui" in err and "not a traffic scenario" in err
+    rc = main(["evaluate", "traffic/grid3x5", "--policy", "fixed-time", "--episodes", "1", "--env-opt", "warmup=30",
+               "--gui", "--export", str(tmp_path / "y")])
+    assert rc == 2 and not (tmp_path / "y").exists()
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "warmup=30" in err
 
 
 def test_sumo_gui_replays_the_episode_under_a_virtual_display(tmp_path):

@@ -18,7 +18,10 @@ simulated second; the GUI's delay box changes it). Where no display exists (``DI
 unset) nothing is opened and the command to open it later is returned.
 
 The inputs are read from the export's ``metrics.json`` (``sumo``: the absolute paths of the net, route and
-additional files and the SUMO seed of the exported episode; ``begin_s``, ``horizon_s``, ``sumo_args``).
+additional files and the SUMO seed of the exported episode; ``begin_s``, the episode's begin with its drawn start
+offset, ``horizon_s``, ``sumo_args``). An episode after a warm-up (``warmup > 0``) is not replayed: SUMO ran the
+programs during the warm-up and ``signals.csv`` starts at the take-over, so the replay would start from other
+traffic (a one-line error says so).
 """
 
 from __future__ import annotations
@@ -134,8 +137,11 @@ def _inputs(export_dir: Path) -> dict[str, Any]:
     for p in [sumo["net"], *sumo["routes"], *sumo.get("additional_files", [])]:
         if not Path(p).is_file():
             raise UserError(f"replay: {p} (named in {path}) not found")
-    return {**sumo, "begin": float(meta.get("begin_s") or 0), "horizon": float(meta["horizon_s"]),
-            "sumo_args": meta.get("sumo_args")}
+    if float(sumo.get("warmup_s") or 0) > 0:
+        raise UserError(f"replay: the episode of {path} began after a {float(sumo['warmup_s']):g} s warm-up, whose "
+                        "signal states are not recorded; evaluate with --env-opt warmup=0 to replay it")
+    begin = float(meta.get("begin_s") or 0)  # the take-over time: SUMO's begin when there is no warm-up
+    return {**sumo, "begin": begin, "horizon": float(meta["horizon_s"]), "sumo_args": meta.get("sumo_args")}
 
 
 def write_replay(export_dir: str | Path, sumo: Path | None = None) -> Replay:
