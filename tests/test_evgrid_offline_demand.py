@@ -144,3 +144,25 @@ def test_objective_is_validated_and_printed(tmp_path, capsys):
                  "--env-opt", f"sessions={ses}", "--env-opt", "horizon=6"]) == 0
     line = next(ln for ln in capsys.readouterr().out.splitlines() if "offline plan" in ln)
     assert "net_revenue 4.12" in line and "peak import 8.2" in line and "bound 4.12" in line
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["user-12"] + [f"family-{k}" for k in range(6)])
+def test_priced_plan_on_the_family(tmp_path, case):
+    """The analyst's station and generated ones (12 sessions each) with a demand charge of 5 per kW and a session fee
+    of 1: the plan returns, its replay has zero violations and earns the plan's net revenue, at least EDF's, never
+    more than its bound. (Measured: 20-36 s a case, gaps 1.1-2.7%, the plan's peak 73 kW against EDF's 74-161.)"""
+    from tests.test_evgrid_offline import _files, mus  # lazy: the family generator lives with the offline tests
+
+    station, rows = mus.user_case(seed=1, n_sessions=12) if case == "user-12" else mus.family_case(int(case[7:]))
+    station["tariff"].update({"demand_charge_per_kw": 5.0, "session_fee": 1.0})
+    sp, cp = _files(tmp_path, station, rows[:12], case)
+    pol = POLICIES.build("offline-plan", time_limit=5)
+    m = day(EVGridEnv(sp, sessions=str(cp)), pol, 0)
+    edf = day(EVGridEnv(sp, sessions=str(cp)), POLICIES.build("edf"), 0)
+    plan = pol.plan
+    assert plan.status in P.STATUSES and plan.objective == "net_revenue"
+    assert m["violations"] == 0
+    assert m["net_revenue"] == pytest.approx(plan.objective_value, rel=1e-7, abs=1e-6)
+    assert edf["net_revenue"] - 1e-6 <= m["net_revenue"] <= plan.bound_revenue + 1e-9
+    assert 0.0 <= plan.gap <= 1.0

@@ -186,15 +186,17 @@ def _plan_money(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> PlanM
     of the day (the chargers of a group share bus and power factor, so which member a car takes is immaterial)."""
     st = e.station
     grid, H, dt = st.grid, e.horizon, st.dt_h
-    plug, power, _ = plan
+    plug, power, leave = plan
     members = {g: list(np.flatnonzero(grp == g)) for g in range(int(grp.max()) + 1)}
     P = np.zeros((H, grid.R))
     used: dict[tuple[int, int], int] = {}
     for (c, t), p in sorted(power.items()):
-        g = plug[c][0]
+        g, t0 = plug[c]
+        if not t0 <= t < leave.get(c, H):  # the replay connects a car from its plug-in to its leaving step only
+            continue
         k = used.get((t, g), 0)
         used[(t, g)] = k + 1
-        P[t, members[g][k]] = p
+        P[t, members[g][min(k, len(members[g]) - 1)]] += p
     credit = st.pv.station_kw if st.pv is not None else np.zeros(H)
     revenue = 0.0
     peak = 0.0
