@@ -102,9 +102,8 @@ from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kep
     MIN_NODES,  # noqa: F401
     NODES_PER_S,  # noqa: F401
     OBJECTIVES,
-    START_BONUS,
+    START_BONUS,  # noqa: F401
     _build_model,
-    _fill_aux,
     _highs,
     _Model,  # noqa: F401
     _plan_from,
