@@ -146,13 +146,14 @@ def test_demand_span_and_the_warnings(tmp_path, caplog):
                    '<flow id="f" route="r" begin="300" end="900" period="10"/></routes>')
     assert demand_span([rou]) == (60, 900)
     with caplog.at_level(logging.WARNING):
-        assert check_demand([rou], 0, 300, 100, 500) is None  # ends at 900
-        msg = check_demand([rou], 0, 300, 101, 500)
-        assert msg and "= 901 s is past the route files' last departure at 900 s" in msg
+        assert check_demand([rou], 0, 300, 160, 500) is None  # ends at 960: within the minute's slack
+        assert check_demand([rou], 0, 0, 0, 2000) is None  # no window nor warm-up: the period is the user's
+        msg = check_demand([rou], 0, 300, 161, 500)
+        assert msg and "= 961 s is past the route files' last departure at 900 s" in msg
         early = check_demand([rou], 0, 0, 0, 60)
         assert early and "before the route files' first departure at 60 s" in early
     assert [r.getMessage() for r in caplog.records] == [msg, early]
     caplog.clear()
     with caplog.at_level(logging.WARNING):  # the env checks at construction (grid3x5's demand: 0-3600 s)
-        make_traffic(NET, ROU, horizon=3000, start_window=600, warmup=1).close()
-    assert any("3601 s is past the route files' last departure at 3600 s" in r.getMessage() for r in caplog.records)
+        make_traffic(NET, ROU, horizon=3000, start_window=600, warmup=61).close()
+    assert any("3661 s is past the route files' last departure at 3600 s" in r.getMessage() for r in caplog.records)

@@ -6,8 +6,8 @@ nothing, so the default runs' random streams are unchanged). SUMO then runs ``W`
 starts with (the net's own program; ``fixed-time`` / ``actuated``: the run's programs) before the env's clock starts
 and the agents take over at ``t0 = begin + u + W`` (``begin_s`` in ``info`` at reset and in the metrics). Over the
 episode SUMO runs ``[begin + u, t0 + horizon]``; the route files' demand should cover it:
-:func:`check_demand` warns (it does not fail) when ``begin + S + W + horizon`` is past the last departure or the
-run ends before the first one.
+:func:`check_demand` warns (it does not fail) when, with a window or a warm-up, ``begin + S + W + horizon`` is more
+than a minute past the last departure, or when the run ends before the first one.
 
 What the metrics count of a warm-up: SUMO simulates it in full (its vehicles depart, queue and arrive), but the
 episode's trip metrics (``delay``, ``trip_time``, ``waiting_time``, ``arrived``, ``throughput``, ``co2_kg``) are
@@ -34,6 +34,8 @@ from cps_lirl.domains.traffic.sumocfg import parse_time
 
 log = logging.getLogger(__name__)
 
+#: seconds an episode may run past the last departure without a warning (the gaps between departures)
+DEMAND_SLACK_S = 60
 _FLOWS = ("flow", "personFlow", "containerFlow")
 _SINGLE = ("vehicle", "trip", "person", "container")
 
@@ -68,14 +70,19 @@ def demand_span(paths: list[Path]) -> Demand | None:
 
 
 def check_demand(paths: list[Path], begin: int, start_window: int, warmup: int, horizon: int) -> str | None:
-    """The warning (logged, and returned) when an episode may run past the demand, or None."""
+    """The warning (logged, and returned) when an episode may run past the demand, or None.
+
+    Past the last departure: checked with a window or a warm-up (the training options that move the episode; a
+    plain ``begin`` and ``horizon`` are the user's or the scenario's period, e.g. a RESCO benchmark hour whose
+    demand stops 106 s (grid4x4) or 608 s (arterial4x4) before its end), allowing ``DEMAND_SLACK_S`` for the gap
+    between departures. Before the first one: always (a begin of 0 on a demand from 7 am)."""
     span = demand_span(paths)
     if span is None:
         return None
     end = begin + start_window + warmup + horizon
     parts = f"begin {begin} + start_window {start_window} + warmup {warmup} + horizon {horizon} = {end} s"
     msg = None
-    if end > span.last:
+    if (start_window or warmup) and end > span.last + DEMAND_SLACK_S:
         msg = (f"{parts} is past the route files' last departure at {span.last:g} s: the end of an episode may see "
                "no new vehicles (shorten the horizon, start_window or warmup, or give later begin/demand)")
     elif begin + warmup + horizon <= span.first:
