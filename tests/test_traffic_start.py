@@ -157,3 +157,13 @@ def test_demand_span_and_the_warnings(tmp_path, caplog):
     with caplog.at_level(logging.WARNING):  # the env checks at construction (grid3x5's demand: 0-3600 s)
         make_traffic(NET, ROU, horizon=3000, start_window=600, warmup=61).close()
     assert any("3661 s is past the route files' last departure at 3600 s" in r.getMessage() for r in caplog.records)
+
+
+def test_parallel_api_with_a_window_and_a_warmup():
+    from pettingzoo.test import parallel_api_test
+
+    env = make_traffic(NET, ROU, horizon=60, start_window=600, warmup=30, observation="wait", reward="speed")
+    try:
+        parallel_api_test(env, num_cycles=30)
+    finally:
+        env.close()
