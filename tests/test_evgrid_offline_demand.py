@@ -166,3 +166,12 @@ def test_priced_plan_on_the_family(tmp_path, case):
     assert m["net_revenue"] == pytest.approx(plan.objective_value, rel=1e-7, abs=1e-6)
     assert edf["net_revenue"] - 1e-6 <= m["net_revenue"] <= plan.bound_revenue + 1e-9
     assert 0.0 <= plan.gap <= 1.0
+
+
+def test_a_battery_station_is_refused_in_one_line():
+    env = EVGridEnv("evgrid/default", horizon=12,
+                    station_opt=['battery={"bus": "lv", "power_kw": 50, "energy_kwh": 100}'])
+    env.reset(seed=0)
+    with pytest.raises(ConfigError, match="field 'battery' is set") as err:
+        P.solve_offline(env, time_limit=5)
+    assert "\n" not in str(err.value)

@@ -258,6 +258,9 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     if not st.leave_when_full:  # the plan unplugs a full car early; the simulator would keep it plugged in
         raise ConfigError(st.name, "arrivals.leave_when_full", "is false: the offline plan lets full cars leave",
                           "true (the default) for offline-plan")
+    if st.battery is not None:  # its power is no variable of the model (yet)
+        raise ConfigError(st.name, "battery", "is set: the offline plan does not model a stationary battery",
+                          "a station without the battery block for offline-plan")
     objective = default_objective(st) if objective is None else objective
     if objective not in OBJECTIVES:
         raise ConfigError("offline-plan", "objective", f"is {objective!r}", OBJECTIVES)
