@@ -177,6 +177,9 @@ def show(export_dir: str | Path, environ: Mapping[str, str] | None = None,
     if not has_display(environ):
         return (f"no display (DISPLAY and WAYLAND_DISPLAY unset): sumo-gui not opened; wrote {rep.sumocfg} and "
                 f"{rep.additional}; open it later with: {rep.command_line()}")
+    if not Path(rep.command[0]).is_file():
+        raise UserError(f"sumo-gui not found at {rep.command[0]} (the eclipse-sumo package ships it); the replay is "
+                        f"written: {rep.sumocfg}")
     done = run(rep.command)
     if done.returncode != 0:
         raise UserError(f"sumo-gui exited with status {done.returncode} ({rep.command_line()})")

@@ -262,7 +262,7 @@ class LightMetrics:
                 "time_loss_s": loss, "served": served, "throughput": served * 3600.0 / horizon,
                 "queue": float(q[:, i].mean()), "queue_max": float(q[:, i].max()),
                 "violations": float(sum(counts.values())), **{f"violations/{k}": float(counts[k]) for k in MONITORED},
-                "green_share": green, "clearance_share": 1.0 - sum(green.values()),
+                "green_share": green, "clearance_share": max(0.0, 1.0 - sum(green.values())),
             }
         return out
 
