@@ -91,6 +91,9 @@ def test_the_plan_prices_the_peak(tmp_path):
     assert 0.0 <= new.plan.gap < 2e-3  # only the losses the model leaves out of the peak
     # the energy-margin plan's bounds are on revenue
     assert old.plan.bound_revenue == pytest.approx(6.6, abs=1e-6)
+    again, _ = _plan_day(path, ses)  # deterministic
+    assert again.plan.plug == new.plan.plug and again.plan.power.keys() == new.plan.power.keys()
+    assert all(again.plan.power[k] == pytest.approx(v, abs=1e-9) for k, v in new.plan.power.items())
 
 
 def test_no_charge_leaves_the_plan_unchanged(tmp_path):
