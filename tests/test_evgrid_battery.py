@@ -276,3 +276,10 @@ def test_random_latents_on_a_weak_feeder_with_pv_and_battery(tmp_path, seed):
     m = info["episode_metrics"]
     assert m["violations"] == 0 and m["energy_delivered_kwh"] > 0 and min(pbs) < 0 < max(pbs)
     assert m["min_voltage_pu"] < 0.97 and max(r.v_max for r in env._rec_feeder) > 1.03
+
+
+def test_the_per_charger_view_refuses_a_battery_station_in_one_line():
+    from cps_lirl.domains.evgrid.parallel import EVGridParallelEnv
+
+    with pytest.raises(ConfigError, match="battery.*per-charger view"):
+        EVGridParallelEnv("evgrid/default", horizon=12, station_opt=[f"battery={json.dumps(BATTERY)}"])

@@ -82,6 +82,11 @@ class EVGridParallelEnv(ParallelEnv):
                                  sessions=sessions, arrival_scale=arrival_scale, timezone=timezone,
                                  station_map=station_map, days=days)
         c = self.central
+        if c.station.battery is not None:
+            c.close()
+            raise ConfigError(c.station.name, "battery", "is set: the per-charger view has one agent per charger and "
+                              "none for the battery", "a station without a battery block, or the central env "
+                              "(evgrid/<station> or the station file) that decides the battery with the cars")
         self.possible_agents = [AGENT_PREFIX + ch.id for ch in c.station.chargers]
         self.agents: list[str] = []
         self._idx = {a: i for i, a in enumerate(self.possible_agents)}
