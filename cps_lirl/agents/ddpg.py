@@ -9,7 +9,9 @@ through the differentiable projection of the continuous part
 (:func:`cps_lirl.projection.torch_layer.project_torch`) when the env reports the blocks, and
 straight through for the discrete weights. The critic's target is the one-step
 ``y = r + gamma (1 - d) Q'(s', mu'(s'))``, or, with ``mc_mix = beta > 0``, ``(1 - beta) y + beta G`` where the
-transition's episode has terminated (``G``: its discounted return to the episode's end, kept in the replay buffer).
+transition's episode has terminated (``G``: its discounted return to the episode's end, kept in the replay buffer),
+or, with ``n_step = n > 1``, ``y = sum_{k<m} gamma^k r_{t+k} + gamma^m (1 - d) Q'(s_{t+m}, mu'(s_{t+m}))``,
+``m = min(n, steps left in the episode)`` (the buffer's rows are rewritten to their windows).
 
 Defaults from the LIRL paper: actor 128-64, critic 64 (state) + 64 (action) -> 32, learning rates
 5e-4 / 1e-3, gamma 0.98, batch 128, tau 0.005, updates start after 500 transitions.
@@ -25,7 +27,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBuffer, Transition, adam, config_from_options,
+from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBatch, ReplayBuffer, Transition, adam, config_from_options,
                                   init_output_layer, mlp, soft_update, start_output_layer)
 from cps_lirl.agents.checkpoint import _key_in, _key_out, as_numpy
 from cps_lirl.errors import ConfigError
@@ -56,6 +58,12 @@ class DDPGConfig:
     """Replay buffer capacity (transitions)."""
     learning_starts: int = option(500, low=0)
     """Transitions collected before the first update."""
+    warmup: str = option("step", choices=("step", "episode"))
+    """The latents of the random phase (the first ``learning_starts`` transitions): ``step`` draws a uniform latent
+    at every decision, ``episode`` draws one per episode and holds it (a constant-latent policy per episode), so
+    that the phase's returns depend on its latents: at J10R3 one decision's latent moves the objective by about
+    0.02 (std), a held latent by about 1 (issue 21). With ``num_envs > 1`` (or several agents sharing the learner)
+    the envs share the held latent, redrawn when one of their episodes ends."""
     updates_per_step: int = option(1, low=0)
     """Gradient steps (actor and critic) per environment step once learning has started."""
     noise_std: float = option(0.3, low=0)
@@ -97,6 +105,14 @@ class DDPGConfig:
     (until then, and for a truncated episode, ``y = y_TD``). ``G`` carries a late reward (the assembly
     objective's terms on an episode's last step) back to every decision of the episode at once, where the
     one-step target needs about one target-network time constant (``1 / tau`` updates) per decision."""
+
+    n_step: int = option(1, low=1)
+    """Decisions ``n`` in the critic's target: ``y = sum_{k<m} gamma^k r_{t+k} + gamma^m (1 - d) Q'(s_{t+m},
+    mu'(s_{t+m}))`` with ``m = min(n, steps to the episode's end)`` (1: the one-step target). Each transition
+    enters the buffer at once as a one-step row and is rewritten to its ``n``-step window when the window has
+    been seen (or the episode ended), so a later reward reaches a decision ``n`` times faster than through the
+    one-step target; the window's rewards come from the behaviour policy (no off-policy correction). Not with
+    ``mc_mix``, whose return is summed over the one-step rewards."""
 
     actor_out_init: float = option(0.0, low=0)
     """If > 0, the actor's final layer starts in ``U(-actor_out_init, actor_out_init)`` (the DDPG paper: 3e-3),
@@ -164,6 +180,12 @@ class DDPGAgent(Agent):
             raise ConfigError(f"agent {self.name}", "noise_type", f"is {self.cfg.noise_type!r}", NOISE_TYPES)
         if int(self.cfg.policy_delay) < 1:
             raise ConfigError(f"agent {self.name}", "policy_delay", f"is {self.cfg.policy_delay!r}", "an integer >= 1")
+        if int(self.cfg.n_step) > 1 and self.cfg.mc_mix > 0:
+            raise ConfigError(f"agent {self.name}", "n_step", f"is {self.cfg.n_step} with mc_mix {self.cfg.mc_mix}",
+                              "n_step 1 with mc_mix > 0, or mc_mix 0 with n_step > 1")
+        if int(self.cfg.n_step) > int(self.cfg.buffer_size):
+            raise ConfigError(f"agent {self.name}", "n_step", f"is {self.cfg.n_step} > buffer_size "
+                              f"{self.cfg.buffer_size}", "an integer <= buffer_size")
         if int(self.cfg.buffer_size) < int(self.cfg.learning_starts):
             raise ConfigError(f"agent {self.name}", "buffer_size", f"is {self.cfg.buffer_size} < learning_starts "
                               f"{self.cfg.learning_starts} (it would never learn)", "an integer >= learning_starts")
@@ -190,11 +212,17 @@ class DDPGAgent(Agent):
         if c.twin_critic:
             self._pairs.append((self.critic2, self.critic2_t))
         self.n_updates = 0
+        #: changes whenever the greedy policy may have changed (an actor step, a start, a load); greedy selection
+        #: (:mod:`cps_lirl.experiments.selection`) does not play an unchanged policy again
+        self.policy_version = 0
         self._anchor = torch.zeros(act_dim, device=self.device)  # the start (anchor_penalty), saved with checkpoints
         self._noise = np.zeros(act_dim)  # OU state / the episode's draw (unit std), saved with checkpoints
         self._noise_fresh = True
+        self._warm: np.ndarray | None = None  # warmup="episode": the running episode's latent (None between episodes)
         self.buffer = ReplayBuffer(obs_dim, act_dim, c.buffer_size)
-        self._open: dict[Any, list[int]] = {}  # stream -> buffer rows of its running episode (mc_mix)
+        self._open: dict[Any, list[int]] = {}  # stream -> rows of its running episode (mc_mix) / open windows (n_step)
+        # n_step: each row's discount of its bootstrap, gamma^m for an m-step window (saved with checkpoints)
+        self._disc = np.full(c.buffer_size, c.gamma, np.float32) if c.n_step > 1 else None
         self.projection_hook = None  # set by the trainer for critic_input="projected" (see module doc)
 
     def noise_std(self) -> float:
@@ -208,7 +236,11 @@ class DDPGAgent(Agent):
         z = self.actor(o)[0].cpu().numpy()
         if explore:
             if len(self.buffer) < self.cfg.learning_starts:  # (a prefilled buffer skips the random phase)
-                return self.rng.uniform(-1.0, 1.0, self.act_dim).astype(np.float32)
+                if self.cfg.warmup == "step":
+                    return self.rng.uniform(-1.0, 1.0, self.act_dim).astype(np.float32)
+                if self._warm is None:  # the episode's held latent
+                    self._warm = self.rng.uniform(-1.0, 1.0, self.act_dim).astype(np.float32)
+                return self._warm.copy()
             z = z + self.noise_std() * self._draw_noise()
         return np.clip(z, -1.0, 1.0).astype(np.float32)
 
@@ -232,8 +264,12 @@ class DDPGAgent(Agent):
         return self._noise
 
     def _store(self, t: Transition, stream: Any) -> None:
-        """Into the buffer (reward scaled); with ``mc_mix`` a terminated episode's rows get their returns."""
+        """Into the buffer (reward scaled); with ``mc_mix`` a terminated episode's rows get their returns, with
+        ``n_step`` each row is rewritten to its ``n``-step window once the window is complete."""
         row = self.buffer.add(t._replace(reward=t.reward * self.cfg.reward_scale))
+        if self._disc is not None:
+            self._store_nstep(row, t, stream)
+            return
         if self.cfg.mc_mix <= 0:
             return
         rows = self._open.setdefault(stream, [])
@@ -243,11 +279,37 @@ class DDPGAgent(Agent):
         elif t.truncated:  # the return beyond the cut is unknown: these rows keep the one-step target
             del self._open[stream]
 
+    def _store_nstep(self, row: int, t: Transition, stream: Any) -> None:
+        """``n_step``: the stream's oldest open row is rewritten once ``n`` rows follow from it; at the episode's
+        end every open row is, over the rows left (oldest first: a window reads its later rows' one-step data)."""
+        self._disc[row] = self.cfg.gamma
+        rows = self._open.setdefault(stream, [])
+        rows.append(row)
+        n = int(self.cfg.n_step)
+        if t.terminated or t.truncated:
+            for k in range(len(rows) - 1):
+                self._rewrite(rows[k:])
+            del self._open[stream]
+        elif len(rows) == n:
+            self._rewrite(rows)
+            rows.pop(0)
+
+    def _rewrite(self, window: list[int]) -> None:
+        """Row ``window[0]`` becomes the ``m``-step transition over the rows ``window`` (one-step rows, in order):
+        reward ``sum_k gamma^k r_k``, the last row's next observation and end flag, bootstrap discount gamma^m."""
+        b, g = self.buffer, float(self.cfg.gamma)
+        head, last = window[0], window[-1]
+        b.reward[head] = sum(g ** k * float(b.reward[j]) for k, j in enumerate(window))
+        b.next_obs[head] = b.next_obs[last]
+        b.done[head] = b.done[last]
+        self._disc[head] = g ** len(window)
+
     def observe(self, t: Transition, stream: Any = 0) -> None:
         self._store(t, stream)
         self.steps += 1
         if t.terminated or t.truncated:
             self._noise_fresh = True  # temporally correlated noise restarts with the next episode
+            self._warm = None
         if len(self.buffer) >= self.cfg.learning_starts:
             for _ in range(self.cfg.updates_per_step):
                 self.update()
@@ -256,18 +318,7 @@ class DDPGAgent(Agent):
         c = self.cfg
         b = self.buffer.sample(c.batch_size, self.rng, self.device)
         act_in = b.executed if c.critic_input == "projected" else b.latent
-        with torch.no_grad():
-            z_next = self.actor_t(b.next_obs)
-            if c.target_noise > 0:
-                eps = torch.as_tensor(self.rng.normal(0.0, c.target_noise, tuple(z_next.shape)), dtype=z_next.dtype,
-                                      device=self.device)
-                z_next = (z_next + eps.clamp(-c.target_noise_clip, c.target_noise_clip)).clamp(-1.0, 1.0)
-            q_next = self.critic_t(b.next_obs, z_next)
-            if self.critic2_t is not None:
-                q_next = torch.minimum(q_next, self.critic2_t(b.next_obs, z_next))
-            target = b.reward + c.gamma * (1.0 - b.done) * q_next
-            if c.mc_mix > 0:
-                target = target + c.mc_mix * b.has_return * (b.mc_return - target)
+        target = self.critic_target(b)
         q = self.critic(b.obs, act_in)
         loss_c = nn.functional.mse_loss(q, target)
         if self.critic2 is not None:
@@ -292,9 +343,28 @@ class DDPGAgent(Agent):
         self.opt_a.zero_grad()
         loss_a.backward(inputs=self._actor_params)  # the critic's weight gradients are not needed here
         self.opt_a.step()
+        self.policy_version += 1
         soft_update(self._pairs, c.tau)
         self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
+
+    @torch.no_grad()
+    def critic_target(self, b: ReplayBatch) -> torch.Tensor:
+        """The critic's regression target of batch ``b`` (see the module doc: one-step, ``mc_mix``, ``n_step``)."""
+        c = self.cfg
+        z_next = self.actor_t(b.next_obs)
+        if c.target_noise > 0:
+            eps = torch.as_tensor(self.rng.normal(0.0, c.target_noise, tuple(z_next.shape)), dtype=z_next.dtype,
+                                  device=self.device)
+            z_next = (z_next + eps.clamp(-c.target_noise_clip, c.target_noise_clip)).clamp(-1.0, 1.0)
+        q_next = self.critic_t(b.next_obs, z_next)
+        if self.critic2_t is not None:
+            q_next = torch.minimum(q_next, self.critic2_t(b.next_obs, z_next))
+        disc = c.gamma if self._disc is None else torch.from_numpy(self._disc[b.index]).to(self.device)
+        target = b.reward + disc * (1.0 - b.done) * q_next
+        if c.mc_mix > 0:
+            target = target + c.mc_mix * b.has_return * (b.mc_return - target)
+        return target
 
     def start_at(self, latent: np.ndarray) -> None:
         """The actor (and its target) start at the constant ``latent``: final bias ``atanh(latent)`` (clipped to
@@ -302,6 +372,7 @@ class DDPGAgent(Agent):
         z = np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -START_LIMIT, START_LIMIT)
         start_output_layer(self.actor.net, np.arctanh(z))
         self.actor_t.load_state_dict(self.actor.state_dict())
+        self.policy_version += 1
         self._anchor = torch.as_tensor(z, dtype=torch.float32, device=self.device)
 
     def prefill(self, transitions: list[Transition]) -> None:
@@ -320,11 +391,14 @@ class DDPGAgent(Agent):
                 "noise_fresh": self._noise_fresh, "anchor": self._anchor.detach().cpu().clone(),
                 **({"mc_open": {"keys": [_key_out(k) for k in self._open],
                                 "rows": [torch.tensor(v, dtype=torch.int64) for v in self._open.values()]}}
-                   if self._open else {})}  # only while an episode runs (a checkpoint falls between episodes)
+                   if self._open else {}),  # only while an episode runs (a checkpoint falls between episodes)
+                **({"nstep_disc": torch.from_numpy(self._disc[:len(self.buffer)].copy())} if self._disc is not None
+                   else {})}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
             getattr(self, k).load_state_dict(st[k])
+        self.policy_version += 1
         self.buffer.load(st["buffer"])
         self.n_updates = int(st.get("n_updates", 0))
         self._noise = as_numpy(st.get("noise", np.zeros(self.act_dim)), np.float64)
@@ -333,6 +407,11 @@ class DDPGAgent(Agent):
                                        device=self.device)
         mc = st.get("mc_open", {"keys": [], "rows": []})
         self._open = {_key_in(k): [int(i) for i in as_numpy(v).tolist()] for k, v in zip(mc["keys"], mc["rows"])}
+        if self._disc is not None:  # a checkpoint without discounts (n_step 1) holds one-step rows
+            self._disc[:] = self.cfg.gamma
+            if "nstep_disc" in st:
+                d = as_numpy(st["nstep_disc"], np.float32)
+                self._disc[:len(d)] = d
 
 
 class TD3Agent(DDPGAgent):
