@@ -17,6 +17,23 @@ per-movement quantity, lane-normalised, in the link order of ``red_age``.
 
 ``wait``: ``default`` and ``wait`` (L,), per approach lane ``min(waiting_l / (cap_l * max_red), 1)``, the lane's
 summed waiting seconds (SUMO ``lane.getWaitingTime``) over what a jammed lane waiting ``max_red`` would show.
+
+``portable``: the same 25 numbers on every intersection of every network (nothing padded, nothing indexed by lane,
+link or phase), so that a policy trained on one network acts on another (``cps-lirl evaluate RUN --scenario
+OTHER``). Over the intersection's approach lanes ``l`` and its vehicle links ``j`` that its program serves:
+
+* ``queue`` (2,): mean and max over ``l`` of ``min(halting_l / cap_l, 1)``;
+* ``density`` (2,): mean and max over ``l`` of ``min(vehicles_l / cap_l, 1)``;
+* ``red_age`` (2,): mean and max over ``j`` of ``min(seconds j has been red / max_red, 1)`` (0 for links green now);
+* ``elapsed`` (1,): ``min(green seconds of the current phase / max_green, 1)``;
+* ``current`` (6,): the current phase's candidate features, the ones the latent's first 6 entries weigh
+  (:data:`~cps_lirl.domains.traffic.spec.FEATURES`: ``queue_share``, ``pressure``, ``is_current``, ``red_age``,
+  ``slack``, ``served_share``, each in ``[-1, 1]``, ``TrafficSpec.phase_features``); 0 before the first decision;
+* ``phase_mean``, ``phase_max`` (6,) each: those features' mean and max over every candidate phase.
+
+The features are those of the decision state the projection reads (``TrafficSpec.phase_features``, computed at
+every step end for every light). In program modes (``signals=fixed-time`` / ``actuated``) the env keeps no timers:
+``red_age``, ``elapsed`` and the three feature parts are 0, as ``default``'s timers are.
 """
 
 from __future__ import annotations
@@ -28,7 +45,7 @@ from gymnasium import spaces
 
 from cps_lirl.domains.traffic.lanes import LaneData, LaneLayout
 from cps_lirl.domains.traffic.signal import TrafficSignal
-from cps_lirl.domains.traffic.spec import PhaseTable, SignalRules
+from cps_lirl.domains.traffic.spec import FEATURES, PhaseTable, SignalRules, TrafficSpec
 from cps_lirl.errors import ConfigError
 
 
@@ -46,6 +63,8 @@ class ObsContext(NamedTuple):
     """``(agents, N)``: each vehicle link's incoming lane (index into the layout's lanes), -1 for a crossing,
     an unused link index or padding; ``link_to``: its outgoing lane, the same way."""
     link_to: np.ndarray
+    spec: TrafficSpec
+    """The rules' spec, whose ``phase_features`` the ``portable`` observation reads."""
 
 
 def obs_context(layout: LaneLayout, tables: list[PhaseTable], signals: list[TrafficSignal], rules: SignalRules,
@@ -58,7 +77,7 @@ def obs_context(layout: LaneLayout, tables: list[PhaseTable], signals: list[Traf
         for j, (a, b, veh) in enumerate(zip(it.link_from, it.link_to, it.vehicle)):
             if veh and a in ix and b in ix:
                 frm[i, j], to[i, j] = ix[a], ix[b]
-    return ObsContext(layout, tables, signals, rules, K, N, agent_mode, frm, to)
+    return ObsContext(layout, tables, signals, rules, K, N, agent_mode, frm, to, TrafficSpec(rules))
 
 
 def _default_space(ctx: ObsContext) -> dict[str, spaces.Box]:
@@ -123,6 +142,45 @@ def _wait(ctx: ObsContext, lanes: LaneData, now: int, shown: list[str] | None) -
     return {**_default(ctx, lanes, now, shown), "wait": w}
 
 
+#: ``portable``'s parts and their sizes, in the order of the module docstring
+PORTABLE_PARTS = {"queue": 2, "density": 2, "red_age": 2, "elapsed": 1, "current": len(FEATURES),
+                  "phase_mean": len(FEATURES), "phase_max": len(FEATURES)}
+
+
+def _portable_space(ctx: ObsContext) -> dict[str, spaces.Box]:
+    feat = ("current", "phase_mean", "phase_max")  # candidate features lie in [-1, 1] (pressure may be negative)
+    return {k: spaces.Box(-1.0 if k in feat else 0.0, 1.0, (n,), np.float32) for k, n in PORTABLE_PARTS.items()}
+
+
+def _mean_max(x: np.ndarray) -> tuple[float, float]:
+    return (float(x.mean()), float(x.max())) if x.size else (0.0, 0.0)
+
+
+def _portable(ctx: ObsContext, lanes: LaneData, now: int, shown: list[str] | None) -> dict[str, np.ndarray]:
+    """Per intersection the size-free summaries of the module docstring, each part ``(agents, size)``."""
+    lay = ctx.layout
+    halt_n = np.clip(lanes.halt / lay.cap, 0.0, 1.0)
+    cnt_n = np.clip(lanes.count / lay.cap, 0.0, 1.0)
+    out = {k: np.zeros((len(ctx.signals), n), np.float32) for k, n in PORTABLE_PARTS.items()}
+    max_green, max_red = ctx.rules.max_green, ctx.rules.max_red
+    for i, sig in enumerate(ctx.signals):
+        app = lay.app_ix[i]
+        out["queue"][i] = _mean_max(halt_n[app])
+        out["density"][i] = _mean_max(cnt_n[app])
+        if not ctx.agent_mode:
+            continue
+        tab = sig.table
+        el, ra = sig.timers(now, max_green, max_red)
+        out["red_age"][i] = _mean_max(ra[tab.vehicle & tab.served])
+        out["elapsed"][i, 0] = el
+        f = ctx.spec.phase_features(sig.state(now, lanes.halt, lanes.count))  # (k, features)
+        if sig.current >= 0:
+            out["current"][i] = f[sig.current]
+        out["phase_mean"][i] = f.mean(axis=0)
+        out["phase_max"][i] = f.max(axis=0)
+    return out
+
+
 class Observation(NamedTuple):
     """A named observation: its parts' spaces, the builder of its parts and the optional lane quantities it reads."""
 
@@ -135,6 +193,7 @@ OBSERVATIONS: dict[str, Observation] = {
     "default": Observation(_default_space, _default, ()),
     "pressure": Observation(_pressure_space, _pressure, ()),
     "wait": Observation(_wait_space, _wait, ("wait",)),
+    "portable": Observation(_portable_space, _portable, ()),
 }
 
 
@@ -159,4 +218,4 @@ class Observer:
         return {a: {k: v[i] for k, v in parts.items()} for i, a in enumerate(self.agents)}
 
 
-__all__ = ["OBSERVATIONS", "ObsContext", "Observation", "Observer", "observation"]
+__all__ = ["OBSERVATIONS", "PORTABLE_PARTS", "ObsContext", "Observation", "Observer", "observation"]

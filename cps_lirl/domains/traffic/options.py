@@ -20,7 +20,7 @@ PHASES = ("all", "program")
 #: the env's ``reward`` names (``cps_lirl.domains.traffic.reward.REWARDS``)
 REWARDS = ("queue", "delay", "pressure", "wait", "speed")
 #: the env's ``observation`` names (``cps_lirl.domains.traffic.observe.OBSERVATIONS``)
-OBSERVATIONS = ("default", "pressure", "wait")
+OBSERVATIONS = ("default", "pressure", "wait", "portable")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 
@@ -80,7 +80,10 @@ class TrafficEnvOptions:
     mean speed / limit - 1."""
     observation: str = option("default", choices=OBSERVATIONS)
     """Per-agent observation (``cps_lirl/domains/traffic/observe.py``): ``default`` (queue, density, phase, elapsed,
-    red_age); ``pressure`` adds per-link from-lane minus to-lane density; ``wait`` adds per-lane waiting time."""
+    red_age); ``pressure`` adds per-link from-lane minus to-lane density; ``wait`` adds per-lane waiting time;
+    ``portable`` 25 per-intersection summaries of the same size on every network (mean/max queue, density and red
+    age, elapsed green, the current and the pooled candidate-phase features), for a policy that runs on another
+    network (``cps-lirl evaluate RUN --scenario OTHER``)."""
     start_window: float = option(0, low=0)
     """Each reset begins SUMO at a random whole second in ``[begin, begin + start_window]``, drawn from the reset's
     seed (training on parts of a long demand with a short horizon; 0: at ``begin``)."""
