@@ -5,9 +5,9 @@ in the loop, the nonlinear sweep as checker) until ``--steps`` decision steps ha
 Measured side by side in the same process, so that ratios hold on a noisy machine:
 
 * ``steps_per_s``: decision steps / wall time of ``env.step`` (projection + checker + simulation);
-* ``projection_us_p50`` / ``_p99``: wall time of the whole projection ``Pi_s`` per decision step
-  (assignment of waiting cars + the power QP over every connected car with its exact finish), from
-  the env's own timer;
+* ``projection_us_p50`` / ``_p90`` / ``_p99``: wall time of the whole projection ``Pi_s`` per decision step
+  (assignment of waiting cars + the power QP over every connected car with its exact finish), around the env's
+  call of it (``env.project``; the env's own timer reads the same call);
 * ``qp_us_p50``: the power QP (ours) per step that has one, from its own timer: where the EV block kernel
   has already run the QP's first paths (interior, box, certified dual) in the same compiled call, this is
   only what follows them (``qp_us_p50_on_reference_steps`` times the whole QP on its own);
@@ -30,6 +30,15 @@ Measured side by side in the same process, so that ratios hold on a noisy machin
   both) and ``reference_failures`` (SLSQP reports failure or returns an infeasible point);
 * ``qp_status``: how often each path of the continuous projection was taken.
 
+CPU time: on a shared, loaded machine the wall times above include the time the thread waited for a core, so each
+is also read from the thread's CPU clock (``time.thread_time_ns``; the ``*_cpu_us_*`` keys): ``projection_cpu_us_p50``
+/ ``_p90`` / ``_p99`` around the env's call of the projection (a wrapper on ``env.project``; its wall clock, read
+inside the CPU clock's, gives ``projection_us_*``), ``qp_cpu_us_p50_on_reference_steps`` / ``slsqp_cpu_us_p50``
+for the QPs on the reference steps and ``reference_cpu_us_p50`` / ``reference_cpu_speedup`` for the whole reference
+projection (our projection's CPU time less our QP's own timer, plus SLSQP's CPU time). ``thread_clock_us`` is what one
+reading of that clock costs here (the CPU times include about one reading), ``load_avg`` the machine's 1-minute
+load when the scenario started.
+
 Usage::
 
     python scripts/bench_evgrid.py [--scenarios evgrid/default,evgrid/large] [--steps 3000] [--reference 300]
@@ -41,6 +50,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import time
 from collections import Counter
 
@@ -53,43 +63,84 @@ from cps_lirl.projection.reference import slsqp_projection as slsqp
 from benchutil import warm_up
 
 
+def _pct(xs: list, q: float) -> float | None:
+    return round(float(np.percentile(xs, q)), 1) if xs else None
+
+
+def _clock_cost_us(n: int = 2000) -> float:
+    """The median cost of one ``time.thread_time_ns`` reading, in microseconds."""
+    clk = time.thread_time_ns
+    d = []
+    for _ in range(n):
+        t0 = clk()
+        d.append(clk() - t0)
+    return round(float(np.median(d)) / 1e3, 2)
+
+
 def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     env = EVGridEnv(scenario)
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
     warm_up(env, np.random.default_rng(seed + 1))
     qp_alone = Projector(spec).qp
+    load = os.getloadavg()[0]
+    clk, wall = time.thread_time_ns, time.perf_counter_ns
+    timed: list[tuple[int, int]] = []  # (wall ns, CPU ns) of the projection of this step
+    project = env.project
+
+    def timed_project(*args, **kwargs):  # the env's call of the projection, between two readings of each clock
+        c0 = clk()
+        w0 = wall()
+        res = project(*args, **kwargs)
+        w1 = wall()
+        timed.append((w1 - w0, clk() - c0))
+        return res
+
+    env.project = timed_project
     env.reset(seed=seed)
-    step_s, proj_us, qp_us, ref_us = [], [], [], []
-    ref_active, ours_active, slsqp_us, ours_qp = [], [], [], []
+    step_s, step_cpu, proj_us, proj_cpu, qp_us, ref_us, ref_cpu = [], [], [], [], [], [], []
+    ref_active, ours_active, slsqp_us, ours_qp, slsqp_cpu, ours_qp_cpu = [], [], [], [], [], []
     statuses: Counter = Counter()
     max_diff, ref_fail, days, blocks = 0.0, 0, 0, []
     while len(step_s) < steps:
         z = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+        timed.clear()
+        c0 = clk()
         t0 = time.perf_counter()
         _, _, term, trunc, info = env.step(z)
         step_s.append(time.perf_counter() - t0)
+        step_cpu.append((clk() - c0) / 1e3)
         if info["cost"] != 0:
             raise AssertionError(f"{scenario}: a projected step has violations {info['violations']}")
         res = env.last_projection
-        proj_us.append(res.solve_time_s * 1e6)
+        w_ns, c_ns = timed[0]
+        proj_us.append(w_ns / 1e3)
+        proj_cpu.append(c_ns / 1e3)
         for q in res.qp:
             qp_us.append(q.solve_time_s * 1e6)
             statuses[q.status] += 1
         if len(ref_us) < n_ref and res.action.blocks:
             z_c = spec.effective_latent(z)[spec.n_features:]  # what the env decoded: the prior plus z
             # the rest of this step's projection (assignment, rows, margins) is shared with the reference
-            rest_s = res.solve_time_s - sum(q.solve_time_s for q in res.qp)
+            rest_s = w_ns / 1e9 - sum(q.solve_time_s for q in res.qp)
             ref_s = rest_s
+            ref_c = c_ns / 1e3 - sum(q.solve_time_s for q in res.qp) * 1e6
             for b, q in zip(res.action.blocks, res.qp):
                 v = decode_block(b, z_c)
+                c_q = clk()
                 t_q = time.perf_counter()
                 qp_alone.project(b, v)  # the whole QP on its own, in the loop like SLSQP
                 ours_s = time.perf_counter() - t_q
+                ours_c = (clk() - c_q) / 1e3
+                c_r = clk()
                 x_ref, ok, dt = slsqp(b, v)  # outside env.step's timer, before the next step's projection
+                sl_c = (clk() - c_r) / 1e3
                 ref_s += dt
+                ref_c += sl_c
                 slsqp_us.append(dt * 1e6)
+                slsqp_cpu.append(sl_c)
                 ours_qp.append(ours_s * 1e6)
+                ours_qp_cpu.append(ours_c)
                 if q.status != "interior":
                     ref_active.append(dt * 1e6)
                     ours_active.append(ours_s * 1e6)
@@ -98,6 +149,7 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
                     max_diff = max(max_diff, float(np.max(np.abs(x_ref - q.x))))
                 blocks.append((b, v))
             ref_us.append(ref_s * 1e6)
+            ref_cpu.append(ref_c)
         if term or trunc:
             days += 1
             env.reset(seed=seed + days)
@@ -111,23 +163,28 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     for b, v in blocks:
         slsqp_warm.append(slsqp(b, v)[2] * 1e6)
     n_qp = sum(statuses.values())
-    p50 = float(np.percentile(proj_us, 50))
+    p50, c50 = float(np.percentile(proj_us, 50)), float(np.percentile(proj_cpu, 50))
     ref50 = float(np.percentile(ref_us, 50)) if ref_us else float("nan")
+    refc50 = float(np.percentile(ref_cpu, 50)) if ref_cpu else float("nan")
     return {
         "steps": len(step_s), "days_finished": days, "chargers": env.R, "grid_rows": spec.grid.m,
+        "load_avg": round(load, 2), "thread_clock_us": _clock_cost_us(),
         "steps_per_s": round(len(step_s) / float(np.sum(step_s)), 1),
-        "step_us_p50": round(float(np.percentile(step_s, 50)) * 1e6, 1),
-        "projection_us_p50": round(p50, 1), "projection_us_p99": round(float(np.percentile(proj_us, 99)), 1),
-        "qp_us_p50": round(float(np.percentile(qp_us, 50)), 1) if qp_us else None,
+        "steps_per_cpu_s": round(len(step_cpu) / (float(np.sum(step_cpu)) / 1e6), 1),
+        "step_us_p50": round(float(np.percentile(step_s, 50)) * 1e6, 1), "step_cpu_us_p50": _pct(step_cpu, 50),
+        "projection_us_p50": round(p50, 1), "projection_us_p90": _pct(proj_us, 90),
+        "projection_us_p99": _pct(proj_us, 99),
+        "projection_cpu_us_p50": round(c50, 1), "projection_cpu_us_p90": _pct(proj_cpu, 90),
+        "projection_cpu_us_p99": _pct(proj_cpu, 99),
+        "qp_us_p50": _pct(qp_us, 50), "qp_us_p90": _pct(qp_us, 90),
         "reference_us_p50": round(ref50, 1), "reference_speedup": round(ref50 / p50, 2),
-        "qp_us_p50_on_reference_steps": round(float(np.percentile(ours_qp, 50)), 1) if ours_qp else None,
-        "slsqp_us_p50": round(float(np.percentile(slsqp_us, 50)), 1) if slsqp_us else None,
-        "qp_us_p50_warm": round(float(np.percentile(ours_warm, 50)), 1) if ours_warm else None,
-        "slsqp_us_p50_warm": round(float(np.percentile(slsqp_warm, 50)), 1) if slsqp_warm else None,
+        "reference_cpu_us_p50": round(refc50, 1), "reference_cpu_speedup": round(refc50 / c50, 2),
+        "qp_us_p50_on_reference_steps": _pct(ours_qp, 50), "qp_cpu_us_p50_on_reference_steps": _pct(ours_qp_cpu, 50),
+        "slsqp_us_p50": _pct(slsqp_us, 50), "slsqp_cpu_us_p50": _pct(slsqp_cpu, 50),
+        "qp_us_p50_warm": _pct(ours_warm, 50), "slsqp_us_p50_warm": _pct(slsqp_warm, 50),
         "reference_steps": len(ref_us), "reference_failures": ref_fail,
         "active_steps": len(ref_active),
-        "qp_us_p50_active": round(float(np.percentile(ours_active, 50)), 1) if ours_active else None,
-        "slsqp_us_p50_active": round(float(np.percentile(ref_active, 50)), 1) if ref_active else None,
+        "qp_us_p50_active": _pct(ours_active, 50), "slsqp_us_p50_active": _pct(ref_active, 50),
         "reference_max_abs_diff": max_diff,
         "qp_status": {k: round(v / n_qp, 4) for k, v in sorted(statuses.items())},
     }
