@@ -5,9 +5,10 @@ Every ``select_every`` episodes the greedy policy plays ``select_episodes`` epis
 the best one's checkpoint to ``best.pt`` and its score to ``best.json``. Selection never touches the
 agent's random state.
 
-Selection is not free: its greedy episodes are env steps that training does not count (``charts/steps`` in
-``episodes.csv``). ``selection.csv`` gives each score's env steps (``env_steps``, the sum of its episodes'
-``charts/length``) and ``best.json`` the steps spent on selection up to and including the best score
+Selection is not free: its greedy episodes are env steps that training does not count (``episodes.csv`` has
+training's: ``charts/length`` per episode; ``charts/steps`` counts the learner's transitions, one per agent and
+decision in a multi-agent env). ``selection.csv`` gives each score's env steps (``env_steps``, the sum of its
+episodes' ``charts/length``) and ``best.json`` the steps spent on selection up to and including the best score
 (``selection_env_steps``) and in all (``selection_env_steps_total``, updated at every score), so that a
 comparison at equal budget can add them to training's. An agent with a ``policy_version`` (lirl-ddpg and the
 agents built on it: a counter that changes whenever its greedy policy may have changed) is not played again while
