@@ -163,7 +163,7 @@ def _day(e, objective: str = "revenue") -> _Day:  # noqa: ANN001 - the EVGridEnv
     energy = np.array([float(s.energy_req[c]) for c in cars])
     for i, c in enumerate(cars):
         for g in range(G):
-            if st.chargers[rep[g]].available and st.eligible[s.task_type[c], rep[g]]:
+            if st.chargers[rep[g]].available and s.eligible[s.task_type[c], rep[g]]:  # the state's: pins
                 pm[i, g] = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
                 g_ok[i, g] = pm[i, g] > 0.0 and depart[i] > arrival[i]
     credit = st.pv.station_kw[:H] if st.pv is not None else np.zeros(H)

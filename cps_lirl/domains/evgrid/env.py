@@ -45,10 +45,12 @@ Observation (``Dict``, all parts in [0, 1] unless noted):
     its state of charge and its last power as ``(p / power_kw + 1) / 2``.
 
 Reward:
-    the step's revenue: energy sold times (selling price - tariff), plus the fees charged in the step, minus
-    the growth of the running demand charge (``demand_charge_per_kw`` x the growth of the day's peak import in
-    kW, steps simulated without a decision included), in currency units; the episode's rewards sum to
-    ``net_revenue`` (:mod:`cps_lirl.domains.evgrid.tariff`; the station file's charges default to 0).
+    the step's money in currency units: the sales (each charger's kWh times its selling price) less the energy
+    bought, ``tariff dt max(0, P - pv + p_b)`` (``P`` the chargers' kW, ``pv`` a station-owned PV plant's output,
+    ``p_b`` the battery's power; each 0 without one: PV and a discharge offset the purchase, never beyond it), plus
+    the fees charged in the step, minus the growth of the running demand charge (``demand_charge_per_kw`` x the
+    growth of the day's peak import in kW, steps simulated without a decision included); the episode's rewards sum
+    to ``net_revenue`` (:mod:`~cps_lirl.domains.evgrid.tariff`, :mod:`~cps_lirl.domains.evgrid.battery`).
 
 Episode end:
     terminated at the end of the day (``horizon`` steps); there is no truncation.
@@ -90,7 +92,10 @@ Arguments:
         own ``timezone`` field, else UTC).
     station_map: JSON file mapping ACN ``stationID``/``spaceID`` onto the station's chargers (their inlet and
         ``max_power_kw``); without it every ACN car gets the station's AC connector type and fastest AC charger's
-        power. Cars are never pinned to a charger.
+        power.
+    pin: a replayed car may take only the charger its session names (the map's, the charger whose id is its
+        ACN ``stationID``/``spaceID``, a CSV ``charger`` column) and waits for it; default False (any compatible
+        free charger; :mod:`~cps_lirl.domains.evgrid.sessions` says why).
     days: which days of the session file to replay, in order: ``all``, ``2019-05-01``,
         ``2019-05-01:2019-05-03``, or day indices (``0,2``).
 
@@ -131,7 +136,7 @@ from gymnasium import spaces
 
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.domains.evgrid.battery import BATTERY_EXCESS_UNITS, BatteryLedger, hour_of
-from cps_lirl.domains.evgrid.sessions import SessionLog, read_session_file
+from cps_lirl.domains.evgrid.sessions import SessionLog, pinned_types, read_session_file
 from cps_lirl.domains.evgrid.outcomes import (
     SATISFIED_TOL_KWH,
     CarLedger,
@@ -185,7 +190,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
-                 days: Any = "all", station_opt: Any = None) -> None:
+                 days: Any = "all", station_opt: Any = None, pin: bool = False) -> None:
         super().__init__()
         check_projection_mode(projection)
         self.station = st = apply_station_opts(resolve_station(scenario), station_opt)
@@ -196,12 +201,13 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self._sessions_path = Path(sessions) if sessions is not None else None
         self._replay: SessionLog | None = None
         self._next_day = 0
+        self.pin = bool(pin)
         if sessions is not None:
-            self._replay = read_session_file(sessions, st, timezone, station_map, days)
+            self._replay = read_session_file(sessions, st, timezone, station_map, days, pin=self.pin)
             self._log_after_horizon()
         else:
             for name, val, unset in (("timezone", timezone, None), ("station_map", station_map, None),
-                                     ("days", days, "all")):
+                                     ("days", days, "all"), ("pin", self.pin, False)):
                 if val != unset:
                     raise ConfigError("env", name, f"is {val!r} without a session file", "set sessions=FILE too")
         R, Q = st.n_chargers, st.queue_size
@@ -330,7 +336,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         options = options or {}
         if "sessions" in options:
             ses = options["sessions"]
-            ses = ses if isinstance(ses, Sessions) else read_sessions(ses, st)
+            ses = ses if isinstance(ses, Sessions) else read_sessions(ses, st, pin=self.pin)
         elif self._replay is not None:
             ses = self._replay_day(options)
         else:
@@ -341,10 +347,11 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.projector = Projector(self.spec_logic, backend=self.qp_backend)
         a, d = ses.steps(st.step_minutes)
         T, R = len(ses), self.R
+        task_type, eligible = pinned_types(st.eligible, ses.connector, ses.pinned)  # a pinned car: its charger
         self.state = EVState(
             t=0, dt_h=self.dt_h, load=np.zeros(R, dtype=np.int64), capacity=np.ones(R, dtype=np.int64),
-            available=np.array([c.available for c in st.chargers], dtype=bool), task_type=ses.connector.copy(),
-            eligible=st.eligible, waiting=np.zeros(T, dtype=bool), car_at=np.full(R, -1, dtype=np.int64),
+            available=np.array([c.available for c in st.chargers], dtype=bool), task_type=task_type,
+            eligible=eligible, waiting=np.zeros(T, dtype=bool), car_at=np.full(R, -1, dtype=np.int64),
             arrival=a, departure=d, energy_req=ses.energy_kwh.copy(), energy_rem=ses.energy_kwh.copy(),
             max_power=ses.max_power_kw.copy(), tariff=float(st.tariff[0]), base_p=st.grid.base_p[0],
             base_q=st.grid.base_q[0], battery_kwh=st.battery.e_initial if self.nb else 0.0,
@@ -665,7 +672,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         files = {
             "charging.csv": csv_text(("step", "charger", "vehicle", "power_kw", "current_a"), self._rec_charging,
                                      lambda r: (r[0], r[1], r[2], f"{r[3]:.6f}", f"{r[4]:.6f}")),
-            "cars.csv": cars_csv(self.car_rows(), self.currency),
+            "cars.csv": cars_csv(self.car_rows(), self.currency, self.pin),
             "feeder.csv": feeder_csv(self._rec_feeder, st.step_minutes, st.transformer_kva, st.v_band, st.bus_names,
                                      st.feeder.parent, self._battery.records if self.nb else None),
             "violations.csv": violations_csv(self._rec_violations, st.step_minutes),
@@ -673,7 +680,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             "metrics.json": json.dumps({"scenario": self.scenario_name, "mode": self.mode, "currency": self.currency,
                                         "satisfied_tolerance_kwh": SATISFIED_TOL_KWH,
                                         "metrics": self.episode_metrics()}, indent=1) + "\n",
-            "sessions.csv": self.sessions.to_csv(st.connector_types),
+            "sessions.csv": self.sessions.to_csv(st.connector_types, [c.id for c in st.chargers]),
             "revenue_by_hour.csv": self._tariff.hour_csv(),
             "revenue_by_charger.csv": self._tariff.charger_csv([c.id for c in st.chargers]) + (
                 battery_charger_row(self._battery) if self.nb else ""),

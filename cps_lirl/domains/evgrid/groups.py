@@ -23,11 +23,15 @@ def central_env(env: Any) -> EVGridEnv:
 
 
 def charger_groups(env: Any) -> np.ndarray:
-    """Group index of every charger: identical bus, power factor, limit, connectors and price."""
+    """Group index of every charger: identical bus, power factor, limit, connectors and price; a charger that a car
+    of the day is pinned to (``pin=True``) is a group of its own (its cars may take no other)."""
     st = env.station
     keys: dict[tuple, int] = {}
     out = np.zeros(env.R, dtype=np.int64)
+    ses = getattr(env, "sessions", None)
+    pinned = set(ses.pinned[ses.pinned >= 0].tolist()) if ses is not None and len(ses.pinned) else set()
     for r, c in enumerate(st.chargers):
-        k = (c.bus, c.power_factor, round(float(env.p_limit[r]), 9), c.connectors, float(st.sell_price[r]), c.available)
+        k = (c.bus, c.power_factor, round(float(env.p_limit[r]), 9), c.connectors, float(st.sell_price[r]), c.available,
+             r if r in pinned else -1)
         out[r] = keys.setdefault(k, len(keys))
     return out

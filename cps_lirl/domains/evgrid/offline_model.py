@@ -86,7 +86,7 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
     rep = np.array([int(np.flatnonzero(grp == g)[0]) for g in range(G)])
     n_g = np.bincount(grp, minlength=G)
     avail_g = np.array([st.chargers[r].available for r in rep])
-    elig_g = st.eligible[:, rep]
+    elig_g = s.eligible[:, rep]  # the state's: a pinned car's type allows its own charger only
     A_g = grid.A_full[:, rep] * S  # kW of row per kW of a group's charger
     price_g = st.sell_price[rep]
     tariff = st.tariff[:H]

@@ -1,4 +1,4 @@
-"""Options of the EV station envs (``--env-opt``) and of the offline-plan policy (``--policy-opt``).
+"""Options of the EV station envs (``--env-opt``) and of the edf, llf and offline-plan policies (``--policy-opt``).
 
 One dataclass per constructor, field for field (``tests/test_options.py`` keeps the names equal to the
 constructor's parameters); :mod:`cps_lirl.options` checks type, range and allowed values before anything
@@ -40,6 +40,10 @@ class EVGridEnvOptions:
     connector type and the fastest AC charger's power)."""
     days: Any = option("all")
     """Days of the session file replayed, in order: all, a date YYYY-MM-DD, FIRST:LAST, or day indices such as 0,2."""
+    pin: bool = option(False)
+    """A replayed car takes only the charger its session names (station_map's, the charger whose id is its ACN
+    stationID/spaceID, a CSV charger column) and waits for it; false: any compatible free charger (a map often folds
+    many parking spaces onto fewer chargers; results stay as they were)."""
     station_opt: Any = option(None)
     """Overrides of the station file's fields: a list of KEY=VALUE strings (transformer.kva=200,
     chargers[2].max_power_kw=22), one such string, or a KEY -> VALUE object; checked by the station file's parser
@@ -52,6 +56,15 @@ class EVGridParallelEnvOptions(EVGridEnvOptions):
 
     projection: str = option("lirl", choices=("lirl",))
     """The per-charger view is projected only (the raw mode is the central env's)."""
+
+
+@dataclass
+class RulePolicyOptions:
+    """``edf`` and ``llf`` (:mod:`~cps_lirl.domains.evgrid.controllers`)."""
+
+    battery: str = option("idle", choices=("idle", "price"))  # controllers.BATTERY_RULES
+    """What a stationary battery does: idle (stays at 0, results as before) or price (charges in the day's cheapest
+    third of step tariffs, discharges up to the station's purchase in the dearest third, through the projection)."""
 
 
 @dataclass
@@ -69,4 +82,4 @@ class OfflineOptimalOptions:
     demand charge); none: net_revenue where the station file sets a demand charge or a session fee, else revenue."""
 
 
-__all__ = ["EVGridEnvOptions", "EVGridParallelEnvOptions", "OfflineOptimalOptions"]
+__all__ = ["EVGridEnvOptions", "EVGridParallelEnvOptions", "OfflineOptimalOptions", "RulePolicyOptions"]

@@ -106,6 +106,7 @@ class CarRow(NamedTuple):
     waiting_min: float  # nan: never plugged in
     revenue: float
     outcome: str
+    pinned_to: str = ""  # the charger a pinned car may take (pin=True), empty: any
 
 
 def car_rows(ledger: CarLedger, state: Any, sessions: Any, charger_ids: list[str], step_minutes: float,
@@ -129,9 +130,11 @@ def car_rows(ledger: CarLedger, state: Any, sessions: Any, charger_ids: list[str
                        else "gave up waiting")
         plug_min = max(ledger.plug_step[c] * step_minutes, float(sessions.arrival_min[c])) if plugged else math.nan
         wait = plug_min - float(sessions.arrival_min[c]) if plugged else math.nan
+        pin = int(sessions.pinned[c]) if len(sessions.pinned) else -1
         rows.append(CarRow(sessions.ids[c], float(sessions.arrival_min[c]), float(sessions.departure_min[c]), req, got,
                            short, short <= SATISFIED_TOL_KWH, charger_ids[ledger.charger[c]] if plugged else "",
-                           float(plug_min), float(wait), float(ledger.revenue[c]), outcome))
+                           float(plug_min), float(wait), float(ledger.revenue[c]), outcome,
+                           charger_ids[pin] if pin >= 0 else ""))
     return rows
 
 
@@ -157,16 +160,19 @@ def _opt(v: float, fmt: str) -> str:
     return "" if math.isnan(v) else format(v, fmt)
 
 
-def cars_csv(rows: list[CarRow], currency: str) -> str:
+def cars_csv(rows: list[CarRow], currency: str, pinned: bool = False) -> str:
+    """``cars.csv``; with ``pinned`` (the env's ``pin``) a last column ``pinned_to``: the charger a pinned car may
+    take (also where it waited for it and never got it), empty for a car that may take any."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(CAR_COLUMNS)
+    w.writerow(CAR_COLUMNS + (("pinned_to",) if pinned else ()))
     for r in rows:
         plug_in = "" if math.isnan(r.plug_in_min) else clock(r.plug_in_min)
         w.writerow((r.session_id, clock(r.arrival_min), f"{r.arrival_min:.3f}", clock(r.departure_min),
                     f"{r.departure_min:.3f}", f"{r.requested_kwh:.6f}", f"{r.delivered_kwh:.6f}",
                     f"{r.shortfall_kwh:.6f}", "yes" if r.satisfied else "no", r.charger, plug_in,
-                    _opt(r.waiting_min, ".3f"), f"{r.revenue:.6f}", currency, r.outcome))
+                    _opt(r.waiting_min, ".3f"), f"{r.revenue:.6f}", currency, r.outcome)
+                   + ((r.pinned_to,) if pinned else ()))
     return buf.getvalue()
 
 

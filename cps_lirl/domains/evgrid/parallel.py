@@ -41,7 +41,7 @@ Info (per agent):
 
 Arguments:
     as :class:`~cps_lirl.domains.evgrid.env.EVGridEnv` (``scenario``, ``qp_backend``, ``horizon``,
-    ``sessions``, ``arrival_scale``, ``timezone``, ``station_map``, ``days``, ``station_opt``); the view is
+    ``sessions``, ``arrival_scale``, ``timezone``, ``station_map``, ``days``, ``station_opt``, ``pin``); the view is
     projected only (``projection="lirl"``).
 """
 
@@ -73,14 +73,14 @@ class EVGridParallelEnv(ParallelEnv):
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
-                 days: Any = "all", station_opt: Any = None) -> None:
+                 days: Any = "all", station_opt: Any = None, pin: bool = False) -> None:
         if projection != "lirl":
             raise ConfigError("env", "projection", f"is {projection!r}; the per-charger view is projected only "
                               "(the raw mode is the central env's)", ("lirl",))
         self.central = EVGridEnv(scenario, projection="lirl", qp_backend=qp_backend, horizon=horizon,
                                  station_opt=station_opt,
                                  sessions=sessions, arrival_scale=arrival_scale, timezone=timezone,
-                                 station_map=station_map, days=days)
+                                 station_map=station_map, days=days, pin=pin)
         c = self.central
         if c.station.battery is not None:
             c.close()

@@ -32,13 +32,27 @@ runs past its day's end is kept in its arrival's day with its departure as given
 car still at the station (it is not carried into the next day); such stays are counted. A car arriving
 after the station's day (``steps * step_minutes``) is dropped, counted.
 
-Stations (ACN): sessions are not pinned to chargers; the env plugs a waiting car into any compatible free
-charger, as for sampled and CSV cars. Without ``station_map``, every ACN car gets the station's AC
+Stations (ACN): without ``pin``, sessions are not pinned to chargers; the env plugs a waiting car into any
+compatible free charger, as for sampled and CSV cars. Without ``station_map``, every ACN car gets the station's AC
 connector type (the inlet of the first AC charger, see :func:`charger_inlet`) and, as its maximum power
 (ACN does not give the car's), the ``max_power_kw`` of the fastest AC charger that inlet can use. With
 ``station_map=FILE.json`` -- ``{"<stationID or spaceID>": "<charger id>" | {"charger": id, "connector":
 inlet}}``, ``stationID`` looked up first -- a car gets its mapped charger's inlet (or the one given) and
 that charger's ``max_power_kw``; a session whose station is not in the map is dropped, counted.
+
+Pinned cars (``pin=True``; default False): a car may only take the charger its session names -- an ACN session
+the charger its ``stationID``/``spaceID`` is mapped to by ``station_map``, or, without a map, the charger whose
+``id`` is its ``stationID`` (looked up first) or ``spaceID`` (it then gets that charger's inlet and
+``max_power_kw``); a CSV row the charger id in its optional ``charger`` column (the row's ``connector`` must be
+one that charger serves). Everything else is as without ``pin``: a session the map does not name is dropped, one
+whose station is no charger id (no map) or a CSV row with an empty ``charger`` follows the unpinned rule (one
+note in the log line counts them). A pinned car waits in the queue (FIFO, ``max_wait_minutes``) for its own
+charger while that one is busy. The pin enters the discrete constraints through the car's type
+(:func:`pinned_types`): the projection masks, the raw mode rejects and the checker counts (``eligibility``) a
+pinned car on another charger. Default False because a map usually folds many parking spaces onto fewer
+chargers (ACN's Caltech garage has 54 spaces): pinned, those cars queue for one charger while others stand
+idle, a different study from the dispatcher's (any compatible free charger), and results without ``pin`` stay
+as they were.
 """
 
 from __future__ import annotations
@@ -88,6 +102,8 @@ class Sessions:
     connector: np.ndarray  # index into the station's connector types
     source: list[str] = field(default_factory=list)  # per car, one of SOURCES (empty: all "sampled")
     day: str = ""  # the day's label (a date, ``day<k>``; empty for a sampled day)
+    #: per car, the charger (index) it is pinned to, -1 none; empty: pinning off (``pin=False``, sampled days)
+    pinned: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -97,16 +113,36 @@ class Sessions:
         d = np.maximum(a + 1, np.floor(self.departure_min / step_minutes).astype(np.int64))
         return a, d
 
-    def to_csv(self, connector_types: list[str]) -> str:
-        """The replayed day as a session CSV (readable by :func:`read_sessions`) with its ``source`` and ``day``."""
+    def to_csv(self, connector_types: list[str], charger_ids: list[str] | None = None) -> str:
+        """The replayed day as a session CSV (readable by :func:`read_sessions`) with its ``source`` and ``day``;
+        with pinning on, a ``charger`` column (the pinned charger's id, empty where none; read back with
+        ``pin=True``)."""
+        pinned = len(self.pinned) > 0 and charger_ids is not None
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        w.writerow(("session_id",) + SESSION_COLUMNS + ("source", "day"))
+        w.writerow(("session_id",) + SESSION_COLUMNS + ("source", "day") + (("charger",) if pinned else ()))
         for k in range(len(self)):
+            pin = (charger_ids[self.pinned[k]] if self.pinned[k] >= 0 else "",) if pinned else ()
             w.writerow((self.ids[k], f"{self.arrival_min[k]:.3f}", f"{self.departure_min[k]:.3f}",
                         f"{self.energy_kwh[k]:.6f}", f"{self.max_power_kw[k]:.6f}", connector_types[self.connector[k]],
-                        self.source[k] if self.source else "sampled", self.day))
+                        self.source[k] if self.source else "sampled", self.day) + pin)
         return buf.getvalue()
+
+
+def pinned_types(eligible: np.ndarray, connector: np.ndarray, pinned: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The cars' types and the eligibility matrix the discrete constraints read, pins included.
+
+    Without a pinned car: ``connector`` and the station's ``eligible`` (``(n_types, R)``) unchanged. Otherwise R
+    rows follow the station's, row ``n_types + r`` true at charger ``r`` only, and a car pinned to ``r`` has type
+    ``n_types + r``: the generic eligibility constraint then allows it that charger alone (its own inlet serves it,
+    :func:`read_session_file` checks), the projection masks every other one and the checker counts it."""
+    connector = np.asarray(connector, dtype=np.int64)
+    pinned = np.asarray(pinned, dtype=np.int64)
+    if not len(pinned) or not np.any(pinned >= 0):
+        return connector.copy(), eligible
+    n, R = eligible.shape
+    out = np.vstack([eligible, np.eye(R, dtype=bool)])
+    return np.where(pinned >= 0, n + pinned, connector), out
 
 
 def sample_sessions(station: Station, rng: np.random.Generator, scale: float = 1.0) -> Sessions:
@@ -203,10 +239,12 @@ def charger_inlet(station: Station, r: int) -> int:
 
 @dataclass(frozen=True)
 class _Placement:
-    """What an ACN session gets from the station: a car inlet and a maximum power."""
+    """What an ACN session gets from the station: a car inlet, a maximum power and the charger it is pinned to
+    (-1: none)."""
 
     connector: int
     max_power_kw: float
+    charger: int = -1
 
 
 def _default_placement(station: Station) -> tuple[_Placement, str]:
@@ -245,8 +283,14 @@ def read_station_map(path: str | Path, station: Station) -> dict[str, _Placement
             if inlet not in usable:
                 raise ConfigError(where, f"{key}.connector", f"is {inlet!r}, not an inlet charger {cid} serves", usable)
             k = station.connector_types.index(inlet)
-        out[str(key)] = _Placement(k, station.chargers[r].max_power_kw)
+        out[str(key)] = _Placement(k, station.chargers[r].max_power_kw, r)
     return out
+
+
+def _charger_placements(station: Station) -> dict[str, _Placement]:
+    """``pin=True`` without a map: every charger by its own ``id``, with its inlet and ``max_power_kw``."""
+    return {c.id: _Placement(charger_inlet(station, r), c.max_power_kw, r) for r, c in enumerate(station.chargers)
+            if any(station.eligible[:, r])}
 
 
 # ------------------------------------------------------------------------------------------------
@@ -260,6 +304,7 @@ class _Car:
     pmax: float
     connector: int
     source: str
+    charger: int = -1  # pinned to (pin=True), -1 none
 
 
 @dataclass
@@ -289,13 +334,17 @@ def _file_zone(where: str, names: set[str], option_tz: str | None, field_name: s
     return ZoneInfo("UTC"), "UTC", "no zone given"
 
 
-def _read_csv(path: Path, text: str, station: Station, tz_option: str | None) -> _Read:
+def _read_csv(path: Path, text: str, station: Station, tz_option: str | None, pin: bool = False) -> _Read:
     reader = csv.DictReader(io.StringIO(text))
     cols = [c.strip() for c in (reader.fieldnames or [])]
     missing = [c for c in SESSION_COLUMNS if c not in cols]
     if missing:
         raise ConfigError(str(path), ",".join(missing), "is missing (column)",
-                          ", ".join(SESSION_COLUMNS) + " [, session_id, timezone]")
+                          ", ".join(SESSION_COLUMNS) + " [, session_id, timezone, charger]")
+    if pin and "charger" not in cols:
+        raise ConfigError(str(path), "charger", "is missing (column), and pin=true pins a CSV row to its charger",
+                          "a charger column (a charger id per row, empty: not pinned), or pin=false")
+    charger_ids = {c.id: r for r, c in enumerate(station.chargers)}
     rows = [{k.strip(): (v or "").strip() for k, v in row.items() if k is not None} for row in reader]
     tz, tz_name, tz_from = _file_zone(str(path), {r.get("timezone", "") for r in rows}, tz_option, "timezone")
     ctype = {c: k for k, c in enumerate(station.connector_types)}
@@ -332,9 +381,22 @@ def _read_csv(path: Path, text: str, station: Station, tz_option: str | None) ->
         c = row["connector"]
         if c not in ctype:
             raise ConfigError(w, "connector", f"is {c!r}", station.connector_types)
-        out.cars.append(_Car(sid, stay, e, p, ctype[c], "file"))
+        r = -1
+        if pin and row.get("charger"):
+            cid = row["charger"]
+            if cid not in charger_ids:
+                raise ConfigError(w, "charger", f"is {cid!r}", sorted(charger_ids))
+            r = charger_ids[cid]
+            if not station.eligible[ctype[c], r]:
+                raise ConfigError(w, "connector", f"is {c!r}, not an inlet charger {cid} serves",
+                                  [t for k, t in enumerate(station.connector_types) if station.eligible[k, r]])
+        out.cars.append(_Car(sid, stay, e, p, ctype[c], "file", r))
     if kinds == {"minutes"}:
         out.zone_name, out.zone_from = "-", "minute times"
+    if pin:
+        n = sum(car.charger >= 0 for car in out.cars)
+        out.notes.append(f"pinned {n} cars to the charger of their row's charger column, {len(out.cars) - n} "
+                         "rows without one not pinned (any compatible free charger)")
     return out
 
 
@@ -378,7 +440,8 @@ def _acn_time(where: str, item: dict[str, Any], name: str) -> datetime:
         raise ConfigError(where, name, f"is {item.get(name)!r}", "RFC 1123 or ISO 8601 date-times") from None
 
 
-def _read_acn(path: Path, data: Any, station: Station, tz_option: str | None, station_map: str | Path | None) -> _Read:
+def _read_acn(path: Path, data: Any, station: Station, tz_option: str | None, station_map: str | Path | None,
+              pin: bool = False) -> _Read:
     items = data.get("_items") if isinstance(data, dict) else data
     if not isinstance(items, list):
         raise ConfigError(str(path), "_items", "is missing or not a list",
@@ -392,21 +455,23 @@ def _read_acn(path: Path, data: Any, station: Station, tz_option: str | None, st
         placements = read_station_map(station_map, station)
         default, placed = None, f"connector and max power from station_map {station_map}"
     else:
-        placements = {}
+        placements = _charger_placements(station) if pin else {}
         d, text = _default_placement(station)
         default, placed = d, text
     out = _Read([], tz_name, tz_from, notes=[placed])
+    by_id = 0  # pin=True without a map: sessions whose station is a charger id
     for i, it in enumerate(items):
         sid = str(it.get("sessionID") or it.get("_id") or f"item{i}")
         w = f"{path}: _items[{i}] (session {sid})"
         arr, obs_dep = _acn_time(w, it, "connectionTime"), _acn_time(w, it, "disconnectTime")
-        if default is None:
-            pl = placements.get(str(it.get("stationID")), placements.get(str(it.get("spaceID"))))
-            if pl is None:
-                out.drop("station not in station_map")
-                continue
-        else:
+        pl = placements.get(str(it.get("stationID")), placements.get(str(it.get("spaceID"))))
+        if default is None and pl is None:
+            out.drop("station not in station_map")
+            continue
+        if pl is None:
             pl = default
+        elif default is not None:
+            by_id += 1
         inputs = it.get("userInputs")
         if inputs is not None and not isinstance(inputs, list):
             raise ConfigError(w, "userInputs", f"is {type(inputs).__name__}", "a list of entries or null")
@@ -425,8 +490,20 @@ def _read_acn(path: Path, data: Any, station: Station, tz_option: str | None, st
         if stay.departure_min <= stay.arrival_min:
             out.drop("disconnects before it connects")
             continue
-        out.cars.append(_Car(sid, stay, energy, pl.max_power_kw, pl.connector, source))
-    out.notes.append("not pinned to chargers (the env plugs a car into any compatible free charger)")
+        out.cars.append(_Car(sid, stay, energy, pl.max_power_kw, pl.connector, source, pl.charger if pin else -1))
+    if not pin:
+        out.notes.append("not pinned to chargers (the env plugs a car into any compatible free charger)")
+    elif default is None:
+        out.notes.append(f"pinned {len(out.cars)} cars to their station_map charger (sessions not in the map "
+                         "dropped, as without pin)")
+    else:
+        if not by_id and out.cars:
+            raise ConfigError(str(path), "stationID/spaceID", "names no charger id of the station, and pin=true "
+                              "without station_map pins a session to the charger of that id",
+                              "station_map=FILE.json, chargers named by ACN stationID or spaceID, or pin=false")
+        out.notes.append(f"pinned {by_id} cars to the charger named by their stationID/spaceID, "
+                         f"{len(out.cars) - by_id} whose station is no charger id not pinned (any compatible free "
+                         "charger, the connector and max power above)")
     return out
 
 
@@ -488,9 +565,11 @@ class SessionLog:
 
 
 def read_session_file(path: str | Path, station: Station, timezone: str | None = None,
-                      station_map: str | Path | None = None, days: Any = "all", where: str = "env") -> SessionLog:
+                      station_map: str | Path | None = None, days: Any = "all", where: str = "env",
+                      pin: bool = False) -> SessionLog:
     """Read a session CSV or an ACN-Data JSON export (see the module docstring), split it by local day and pick
-    ``days``; logs one line with the counts (sources, stays past the day's end, drops and why)."""
+    ``days``; logs one line with the counts (sources, stays past the day's end, drops and why, pins). ``pin``:
+    every car the file ties to a charger may take that charger alone (``Sessions.pinned``)."""
     path = Path(path)
     if timezone is not None:
         zone(timezone, where)
@@ -503,13 +582,13 @@ def read_session_file(path: str | Path, station: Station, timezone: str | None =
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise UserError(f"{path}: not valid JSON ({e})") from None
-        got = _read_acn(path, data, station, timezone, station_map)
+        got = _read_acn(path, data, station, timezone, station_map, pin)
         kind = "ACN-Data JSON"
     else:
         if station_map is not None:
             raise ConfigError(where, "station_map", f"is given, but {path} is a CSV (its rows name their connector "
                               "and max_power_kw)", "station_map with an ACN-Data JSON file only")
-        got = _read_csv(path, text, station, timezone)
+        got = _read_csv(path, text, station, timezone, pin)
         kind = "CSV"
     day_len = station.steps * station.step_minutes
     cars = []
@@ -540,7 +619,8 @@ def read_session_file(path: str | Path, station: Station, timezone: str | None =
                             np.array([c.energy for c in day_cars], dtype=float),
                             np.array([c.pmax for c in day_cars], dtype=float),
                             np.array([c.connector for c in day_cars], dtype=np.int64),
-                            [c.source for c in day_cars], labels[k]))
+                            [c.source for c in day_cars], labels[k],
+                            np.array([c.charger for c in day_cars], dtype=np.int64) if pin else np.zeros(0, np.int64)))
     replayed = [c for k in picked for c in by_day[keys[k]]]
     src = {s: sum(c.source == s for c in replayed) for s in SOURCES}
     past = sum(c.stay.departure_min > day_len for c in replayed)
@@ -561,10 +641,10 @@ def read_session_file(path: str | Path, station: Station, timezone: str | None =
 
 
 def read_sessions(path: str | Path, station: Station, timezone: str | None = None,
-                  station_map: str | Path | None = None, days: Any = "all") -> Sessions:
+                  station_map: str | Path | None = None, days: Any = "all", pin: bool = False) -> Sessions:
     """The cars of a one-day session file (or of the one day ``days`` picks); see :func:`read_session_file`.
     A file of several days is an error here: the env's ``sessions=`` option replays them one episode each."""
-    got = read_session_file(path, station, timezone, station_map, days)
+    got = read_session_file(path, station, timezone, station_map, days, pin=pin)
     if len(got.days) != 1:
         raise UserError(f"session file {path}: {len(got.days)} days picked ({', '.join(got.labels[k] for k in got.picked)}); "
                         "pick one with days=DAY, or replay them all with the env option sessions=")
@@ -572,4 +652,5 @@ def read_sessions(path: str | Path, station: Station, timezone: str | None = Non
 
 
 __all__ = ["DAY_MINUTES", "SESSION_COLUMNS", "SOURCES", "SessionLog", "Sessions", "charger_inlet", "parse_datetime",
-           "read_session_file", "read_sessions", "read_station_map", "sample_sessions", "select_days", "zone"]
+           "pinned_types", "read_session_file", "read_sessions", "read_station_map", "sample_sessions", "select_days",
+           "zone"]
