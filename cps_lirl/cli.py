@@ -207,15 +207,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         env_options = _checked_env_opts(args.source, env_options, args.alpha)
     elif args.source not in SCENARIOS:
         from cps_lirl.experiments.run import load_run_config  # lazy: start-up (torch: +3.5 s)
+        from cps_lirl.experiments.transfer import transfer_options  # lazy: start-up (gymnasium; run directories only)
 
         cfg = load_run_config(Path(args.source))
-        env_options = _checked_env_opts(cfg.scenario, env_options, args.alpha)
+        target, kept, _ = transfer_options(cfg.scenario, args.scenario, cfg.env_options, env_options)
+        env_options = _checked_env_opts(target, env_options, args.alpha)
+    if args.scenario is not None and (args.policy is not None or args.source in SCENARIOS):
+        raise UserError(f"--scenario {args.scenario}: for a run directory (a policy is evaluated on SOURCE, "
+                        f"{args.source!r})")
     if args.gui:
-        run_opts = {} if args.policy is not None or args.source in SCENARIOS else cfg.env_options
-        args.export = _gui_export(args.source if args.policy is not None or args.source in SCENARIOS else cfg.scenario,
+        run_opts = {} if args.policy is not None or args.source in SCENARIOS else kept
+        args.export = _gui_export(args.source if args.policy is not None or args.source in SCENARIOS else target,
                                   args.export, {**run_opts, **env_options})
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
-                   export=args.export, env_options=env_options, policy_options=popts)
+                   export=args.export, env_options=env_options, policy_options=popts, scenario=args.scenario)
     s = res.summary()
     if args.policy is not None:
         ev = _ev_summary(args.source, env_options)
@@ -626,6 +631,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--env-opt", action="append", metavar="KEY=VALUE")
     e.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     e.add_argument("--json", action="store_true", help="print the summary as JSON")
+    e.add_argument("--scenario", default=None, metavar="SCENARIO",
+                   help="RUN_DIR: evaluate on this scenario of the run's domain, the run's env options kept but its "
+                        "network inputs (traffic: a run trained with --env-opt observation=portable)")
     e.add_argument("--gui", action="store_true",
                    help="traffic: show the first episode in sumo-gui, replayed from its export (--export, else a "
                         "temporary directory); with no display, write the replay and print how to open it")

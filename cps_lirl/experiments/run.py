@@ -50,6 +50,7 @@ from cps_lirl.experiments.rollout import Flattener, run_episode, run_episodes
 from cps_lirl.experiments.rundir import check_scenario, is_run_dir, latest_checkpoint, save_checkpoint, scenario_hash
 from cps_lirl.experiments.selection import Selector
 from cps_lirl.experiments.subproc import SubprocEnvs
+from cps_lirl.experiments.transfer import check_spaces, transfer_options
 from cps_lirl.experiments.views import acts_on_slots, agent_act, agent_dims, make_agent_env
 from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, load_entry, make_env
 
@@ -441,11 +442,13 @@ class EvalResult:
 
 def evaluate(source: str, policy: str | None = None, episodes: int | None = 5, seed: int = 10_000,
              alpha: float | None = None, export: str | Path | None = None, env_options: dict[str, Any] | None = None,
-             policy_options: dict[str, Any] | None = None) -> EvalResult:
+             policy_options: dict[str, Any] | None = None, scenario: str | None = None) -> EvalResult:
     """Evaluate a trained run (``source`` = run directory) or a named policy on a scenario.
 
     ``episodes=None``: one per day of a replayed session file of several days (the env's ``n_days``), else 5.
-    The first episode's checkable record is exported to ``export`` when given.
+    The first episode's checkable record is exported to ``export`` when given. ``scenario`` (run directories): evaluate
+    on another scenario of the run's domain, the run's env options kept but its network inputs
+    (:mod:`cps_lirl.experiments.transfer`; spaces that differ are one UserError line).
     """
     if episodes is not None and episodes < 1:
         raise ConfigError("evaluate", "episodes", f"is {episodes}", "a positive integer")
@@ -459,8 +462,18 @@ def evaluate(source: str, policy: str | None = None, episodes: int | None = 5, s
                             "or a run directory")
         cfg = load_run_config(src)
         configure_torch(cfg.torch_threads)
-        env = make_agent_env(cfg.scenario, cfg.agent, cfg.alpha if alpha is None else alpha,
-                             **{**cfg.env_options, **env_options})
+        run_alpha = cfg.alpha if alpha is None else alpha
+        target, run_opts, moved = transfer_options(cfg.scenario, scenario, cfg.env_options, env_options)
+        env = make_agent_env(target, cfg.agent, run_alpha, **{**run_opts, **env_options})
+        if moved:  # the policy's networks are sized by the trained spaces (the trained env is built, not run)
+            trained_env = make_agent_env(cfg.scenario, cfg.agent, run_alpha, **cfg.env_options)
+            try:
+                check_spaces(trained_env, env, cfg.scenario, target)
+            except UserError:
+                env.close()
+                raise
+            finally:
+                trained_env.close()
         agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options, cfg.device)
         ck = src / "final.pt"
         if cfg.select_every and (src / "best.pt").is_file():
@@ -472,8 +485,12 @@ def evaluate(source: str, policy: str | None = None, episodes: int | None = 5, s
             ck = latest[1]
         agent.load(ck)
         act = agent_act(agent, explore=False)
-        scenario, controller = cfg.scenario, f"{cfg.agent} ({src.name})"
+        scenario, controller = target, f"{cfg.agent} ({src.name})"
+        if target != cfg.scenario:
+            controller = f"{cfg.agent} ({src.name}, trained on {cfg.scenario})"
     else:
+        if scenario is not None:
+            raise UserError(f"evaluate {source}: --scenario is for run directories (a policy is evaluated on SOURCE)")
         SCENARIOS.entry(source)
         pol = POLICIES.build(policy, **(policy_options or {}))
         env = build_env(source, alpha, **{**getattr(pol, "env_options", {}), **env_options})
@@ -496,15 +513,18 @@ def evaluate(source: str, policy: str | None = None, episodes: int | None = 5, s
         if i == 0 and export is not None:
             target = env.unwrapped if hasattr(env, "unwrapped") else env
             exported = [str(p) for p in target.export_record(Path(export))]
-    res = EvalResult(str(source), scenario, controller, rows, exported,
-                     {"seed": int(seed), "episodes": int(episodes), "alpha": alpha, "env_options": env_options},
+    settings = {"seed": int(seed), "episodes": int(episodes), "alpha": alpha, "env_options": env_options}
+    if policy is None and scenario != cfg.scenario:
+        settings["trained_on"] = cfg.scenario
+    res = EvalResult(str(source), scenario, controller, rows, exported, settings,
                      getattr(env.unwrapped if hasattr(env, "unwrapped") else env, "objective_normalisation", None))
     if export is not None:
         atomic_write_json(Path(export) / "evaluation.json", res.summary())
     if policy is None:
         # the latest evaluation, and one file per setting that is never overwritten by another setting
         atomic_write_json(src / "evaluation.json", res.summary())
-        atomic_write_json(src / "evaluations" / f"{evaluation_name(seed, episodes, alpha, env_options)}.json",
+        on = {"scenario": scenario} if scenario != cfg.scenario else {}  # another scenario: its own file
+        atomic_write_json(src / "evaluations" / f"{evaluation_name(seed, episodes, alpha, {**on, **env_options})}.json",
                           res.summary())
     return res
 

@@ -10,6 +10,7 @@ checks type, range and allowed values before anything is built. Rules that relat
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 from cps_lirl.options import option
 
@@ -28,6 +29,13 @@ QP_BACKENDS = ("osqp", "piqp")
 @dataclass
 class TrafficEnvOptions:
     """``make_traffic``'s keyword arguments (and through it ``TrafficEnv``'s)."""
+
+    #: the options that say which network and demand an env runs: evaluating a run on another scenario
+    #: (``cps-lirl evaluate RUN --scenario OTHER``, :mod:`cps_lirl.experiments.transfer`) drops the run's, keeps the rest
+    scenario_inputs: ClassVar[tuple[str, ...]] = ("sumocfg", "net", "routes", "additional", "additional_files", "begin")
+    #: said when a run's observation does not fit another network
+    transfer_hint: ClassVar[str] = ("train with --env-opt observation=portable for a policy that runs on any network "
+                                    "(docs/traffic.md, 'On another network')")
 
     sumocfg: str | None = option(None)
     """SUMO configuration (also ``--sumocfg``; ``resco:<map>`` for a RESCO map): net, route and additional files,
