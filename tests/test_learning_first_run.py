@@ -103,11 +103,11 @@ def test_n_step_refuses_mc_mix():
 
 def test_selection_keeps_the_best_checkpoint_and_counts_its_env_steps(tmp_path):
     cfg = lambda n: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=n, seed=1, alpha=0.5,  # noqa: E731
-                              checkpoint_every=2, select_every=2, select_initial=True,
+                              checkpoint_every=1, select_every=1, select_initial=True,
                               agent_options={"learning_starts": 40, "batch_size": 32})
-    run = train(cfg(4), tmp_path / "a", progress=False)
+    run = train(cfg(3), tmp_path / "a", progress=False)
     sel = [(int(r["episodes_done"]), float(r["score"]), int(r["env_steps"])) for r in iter_rows(run / "selection.csv")]
-    assert [e for e, _, _ in sel] == [0, 2, 4]
+    assert [e for e, _, _ in sel] == [0, 1, 2, 3] and all(n > 0 for _, _, n in sel)  # updates from the first episode
     best = json.loads((run / "best.json").read_text())
     k = max(range(len(sel)), key=lambda i: (sel[i][1], -i))  # the first of the best scores
     assert (best["episodes_done"], best["score"]) == sel[k][:2]
@@ -117,12 +117,12 @@ def test_selection_keeps_the_best_checkpoint_and_counts_its_env_steps(tmp_path):
     m = evaluate(str(run), episodes=1).summary()["mean"]
     assert m["return"] == pytest.approx(best["score"], abs=1e-9)
     assert m["charts/length"] == sel[k][2] > 0
-    # the training's own step count leaves the selection out: 4 training episodes' steps
+    # the training's own step count leaves the selection out: 3 training episodes' steps
     steps = [int(float(r["charts/steps"])) for r in iter_rows(run / "episodes.csv")]
     assert steps[-1] == sum(int(float(r["charts/length"])) for r in iter_rows(run / "episodes.csv"))
     # resumed from episode 2, the count goes on from the kept rows
     train(cfg(2), tmp_path / "b", progress=False)
-    resumed = train(cfg(4), tmp_path / "b", resume=True, progress=False)
+    resumed = train(cfg(3), tmp_path / "b", resume=True, progress=False)
     assert (resumed / "selection.csv").read_text() == (run / "selection.csv").read_text()
     assert json.loads((resumed / "best.json").read_text()) == best
 
