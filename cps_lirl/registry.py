@@ -277,9 +277,11 @@ POLICIES.register("uncontrolled", "cps_lirl.domains.evgrid.controllers:Uncontrol
 POLICIES.register("equal-share", "cps_lirl.domains.evgrid.controllers:EqualSharePolicy", domain="evgrid",
                   description="plug in every car that fits, max-min fair power (projected)")
 POLICIES.register("edf", "cps_lirl.domains.evgrid.controllers:EDFPolicy", domain="evgrid",
-                  description="earliest departure first (projected)")
+                  options="cps_lirl.domains.evgrid.options:RulePolicyOptions",
+                  description="earliest departure first (projected; --policy-opt battery=idle|price)")
 POLICIES.register("llf", "cps_lirl.domains.evgrid.controllers:LLFPolicy", domain="evgrid",
-                  description="least laxity first (projected)")
+                  options="cps_lirl.domains.evgrid.options:RulePolicyOptions",
+                  description="least laxity first (projected; --policy-opt battery=idle|price)")
 POLICIES.register("offline-plan", "cps_lirl.domains.evgrid.offline:OfflinePlanPolicy", domain="evgrid",
                   options="cps_lirl.domains.evgrid.options:OfflineOptimalOptions",
                   description="perfect knowledge of the day: MILP plan (HiGHS), replayed; status, bounds, gap")

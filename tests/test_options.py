@@ -286,8 +286,10 @@ def test_cli_lists_options(capsys: pytest.CaptureFixture) -> None:
     assert main(["agents", "--options", "lirl-ddpg"]) == 0
     out = capsys.readouterr().out
     assert "actor_lr (float, default 0.0005): a number > 0" in out and "Actor learning rate." in out
-    assert main(["policies", "--options", "edf"]) == 0
+    assert main(["policies", "--options", "equal-share"]) == 0
     assert "(no options)" in capsys.readouterr().out
+    assert main(["policies", "--options", "edf"]) == 0
+    assert "battery (str, default idle): one of idle, price" in capsys.readouterr().out
     assert main(["scenarios", "--options", "evgrid/default"]) == 0
     out = capsys.readouterr().out
     assert "arrival_scale (float, default 1.0): a number >= 0" in out and "--env-opt" in out
