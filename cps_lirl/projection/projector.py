@@ -48,9 +48,9 @@ _FLOATS = (np.dtype(np.float64), np.dtype(np.float32))
 
 
 @njit
-def _latent_choice(z: np.ndarray, offset: np.ndarray, n_features: int, feasible: np.ndarray, tasks: np.ndarray,
-                   resources: np.ndarray, features: np.ndarray, scores_in: np.ndarray, keys: np.ndarray,
-                   vals: np.ndarray, allow_unassigned: bool, shortcut: bool):
+def latent_choice(z: np.ndarray, offset: np.ndarray, n_features: int, feasible: np.ndarray, tasks: np.ndarray,
+                  resources: np.ndarray, features: np.ndarray, scores_in: np.ndarray, keys: np.ndarray,
+                  vals: np.ndarray, allow_unassigned: bool, shortcut: bool):
     """The projection's discrete front in one compiled call (it runs every step): the sanitised latent
     (:func:`sanitize_latent`), then :func:`~cps_lirl.projection.discrete.scored_choice` with ``w`` its discrete
     part. Returns ``(z, n_feasible, chosen, pairs, done)``; where not ``done``, the caller runs the full
@@ -150,11 +150,21 @@ class Projector:
         spec: the domain's declaration.
         backend: QP backend, ``"osqp"`` or ``"piqp"``.
         eps: QP solver tolerance before the exact finish.
+
+    A spec may fuse the discrete front with its blocks: a method ``choice_and_blocks(state, z, offset, cands,
+    feasible, scores_in, keys, vals, shortcut, dual_iter)`` returns what :func:`latent_choice` returns on those
+    arguments (``n_features`` the spec's, ``allow_unassigned`` the candidates') followed by
+    :meth:`~cps_lirl.logic.spec.HybridSpec.decoded_blocks` of its pairs at the sanitised latent's continuous part
+    where ``done`` (None elsewhere): one compiled call per step instead of two (the EV spec's; a compiled call costs
+    several microseconds between two steps of a simulation). Its numbers must equal the two calls'
+    (``tests/test_evgrid_env.py`` checks the EV spec's bit for bit).
     """
 
     def __init__(self, spec: HybridSpec, backend: str = "osqp", eps: float = 1e-3) -> None:
         self.spec = spec
         self.qp = QPProjector(backend=backend, eps=eps)
+        #: the spec's fused front, where it has one (see the class docstring)
+        self._fused = getattr(spec, "choice_and_blocks", None)
 
     @property
     def latent_dim(self) -> int:
@@ -193,9 +203,16 @@ class Projector:
         keys, vals = slot_table(cands)
         if not (type(feasible) is np.ndarray and feasible.dtype == np.bool_ and feasible.ndim == 1):
             feasible = np.asarray(feasible, dtype=np.bool_).reshape(-1)
-        z, n_feasible, chosen, pairs, done = _latent_choice(
-            z, _NO_OFFSET if spec.latent_prior is None else spec.latent_prior, spec.n_features, feasible, cands.tasks,
-            cands.resources, cands.features, scores_in, keys, vals, bool(cands.allow_unassigned), discrete.SHORTCUT)
+        offset = _NO_OFFSET if spec.latent_prior is None else spec.latent_prior
+        decoded = None  # the fused front's blocks (None: the spec's decoded_blocks below)
+        fused = self._fused if preference is None or preference.continuous is None else None
+        if fused is not None:
+            z, n_feasible, chosen, pairs, done, decoded = fused(
+                state, z, offset, cands, feasible, scores_in, keys, vals, discrete.SHORTCUT, self.qp.dual_iter)
+        else:
+            z, n_feasible, chosen, pairs, done = latent_choice(
+                z, offset, spec.n_features, feasible, cands.tasks, cands.resources, cands.features, scores_in, keys,
+                vals, bool(cands.allow_unassigned), discrete.SHORTCUT)
         z_c = z[spec.n_features:]
         if n_feasible == 0 and not spec.blocks_without_pairs:
             return ProjectionResult(HybridAction(pairs), chosen, "empty", solve_time_s=time.perf_counter() - t0,
@@ -213,7 +230,10 @@ class Projector:
             vs = preference.continuous(blocks) if blocks else []
             qps = [self.qp.project(b, v) for b, v in zip(blocks, vs)]
         else:  # the blocks, their decoded points and perhaps the QP's first paths (one call where the spec can)
-            decoded = spec.decoded_blocks(state, pairs, z_c, self.qp.dual_iter) if opens else []
+            if not opens:
+                decoded = []
+            elif decoded is None:  # no fused front, or the full assignment chose the pairs
+                decoded = spec.decoded_blocks(state, pairs, z_c, self.qp.dual_iter)
             blocks = [d.block for d in decoded]
             qps = [self.qp.project(d.block, d.v, d.first) for d in decoded]
         action = HybridAction(pairs, [r.x for r in qps], blocks)

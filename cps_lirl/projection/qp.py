@@ -216,9 +216,16 @@ class QPProjector:
 
         ``first``: the result of :func:`first_paths` at ``(v, block, self.dual_iter)`` where the caller's compiled
         kernel has already run them (a spec's block builder, one compiled call fewer per step); their time is
-        then the caller's, not in ``solve_time_s``.
+        then the caller's, not in ``solve_time_s``, and where they end the projection (``INTERIOR``,
+        ``DUAL_EXACT``) ``v`` is not read again.
         """
         t0 = time.perf_counter()
+        if first is not None:  # the caller's kernel ran steps 1-3 at v (and checked it): most steps end here
+            p = first.path
+            if p is QPPath.DUAL_EXACT:
+                return QPResult(first.x, "exact", "dual", 0.0, 0.0, time.perf_counter() - t0, block, self.active_tol)
+            if p is QPPath.INTERIOR:
+                return QPResult(first.x, "interior", "", 0.0, 0.0, time.perf_counter() - t0, block, self.active_tol)
         v = as_vector(v)
         lb, ub, A, b = block.lb, block.ub, block.A, block.b
         n, m = lb.shape[0], b.shape[0]

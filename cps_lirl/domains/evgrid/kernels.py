@@ -1,5 +1,8 @@
 """The EV spec's compiled kernels: the candidates' features, the QP block's numbers, the decoded set-points.
 
+:func:`_front_numbers` runs the projector's discrete front and the block's numbers in one call (the projection's
+only compiled call on most steps).
+
 They run every decision step, where a Python loop or a dozen small numpy calls cost more than the
 arithmetic, so each is one ``njit`` call over plain arrays. Each has a definition written with numpy
 beside the code that calls it (:meth:`~cps_lirl.domains.evgrid.spec.EVSpec.candidates_reference`,
@@ -14,6 +17,7 @@ import numpy as np
 from cps_lirl._jit import njit
 from cps_lirl.logic.spec import _bounds_error
 from cps_lirl.projection.first_paths import first_paths_kernel
+from cps_lirl.projection.projector import latent_choice
 
 #: features of a (car, charger) pair, the columns of ``Candidates.features`` (see ``EVSpec``)
 N_FEATURES = 7
@@ -250,6 +254,34 @@ def _block_numbers(t: int, dt_h: float, tariff: float, car_at: np.ndarray, waiti
     if path == _FIRST_PATHS_NOT_RUN:
         x[:] = v
     return ints, out, bad, viol, ok, path, pull
+
+
+@njit
+def _front_numbers(z: np.ndarray, offset: np.ndarray, n_features: int, feasible: np.ndarray, tasks: np.ndarray,
+                   resources: np.ndarray, features: np.ndarray, scores_in: np.ndarray, keys: np.ndarray,
+                   vals: np.ndarray, allow_unassigned: bool, shortcut: bool, t: int, dt_h: float, tariff: float,
+                   car_at: np.ndarray, waiting: np.ndarray, energy_rem: np.ndarray, max_power: np.ndarray,
+                   energy_req: np.ndarray, departure: np.ndarray, rhs_base: np.ndarray, base_abs_down: np.ndarray,
+                   static: np.ndarray, m: int, B: int, v_lo: float, laxity_scale_h: float, gain: float,
+                   dual_iter: int, C: int, bat_lb: float, bat_ub: float):
+    """The projection's discrete front and the power block in one compiled call (it runs every step, and a compiled
+    call costs several microseconds between two steps of the simulation): the projector's
+    :func:`~cps_lirl.projection.projector.latent_choice` on ``z`` (the first twelve arguments), then, where its
+    shortcut decided the pairs (``done``), :func:`_block_numbers` of those pairs at the sanitised latent's continuous
+    part (the other arguments). Returns ``latent_choice``'s ``(z, n_feasible, chosen, pairs, done)`` followed by
+    ``_block_numbers``' ``(ints, floats, bad, viol, ok, path, pull)``; where not ``done`` the block's part is empty
+    (``ints`` ``(2, 0)``) and the caller builds the block of the full assignment's pairs itself. The same
+    functions in the same order as the two calls: the same numbers, bit for bit (``tests/test_evgrid_env.py``)."""
+    zz, n_feasible, chosen, pairs, done = latent_choice(z, offset, n_features, feasible, tasks, resources, features,
+                                                         scores_in, keys, vals, allow_unassigned, shortcut)
+    if done:
+        ints, out, bad, viol, ok, path, pull = _block_numbers(
+            t, dt_h, tariff, car_at, waiting, pairs, energy_rem, max_power, energy_req, departure, rhs_base,
+            base_abs_down, static, m, B, v_lo, laxity_scale_h, zz[n_features:], gain, dual_iter, C, bat_lb, bat_ub)
+    else:
+        ints, out = np.empty((2, 0), dtype=np.int64), np.empty(0)
+        bad, viol, ok, path, pull = 0, np.inf, False, _FIRST_PATHS_NOT_RUN, 0.0
+    return zz, n_feasible, chosen, pairs, done, ints, out, bad, viol, ok, path, pull
 
 
 @njit

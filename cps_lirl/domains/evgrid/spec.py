@@ -60,6 +60,7 @@ from cps_lirl.domains.evgrid.kernels import (
     _cars_after,
     _decode_battery,
     _decode_powers,
+    _front_numbers,
     _unpack_block_py,
 )
 from cps_lirl.projection.projector import sanitize_latent
@@ -416,16 +417,24 @@ class EVSpec(HybridSpec):
         if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
             raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
         bat_lb, bat_ub = self.battery.bounds(state.battery_kwh, state.dt_h) if self.nb else (0.0, 0.0)
-        ints, floats, bad, viol, ok, path, pull = _block_numbers(
+        numbers = _block_numbers(
             state.t, state.dt_h, state.tariff, state.car_at, state.waiting, pairs, state.energy_rem, state.max_power,
             state.energy_req, state.departure, rhs_base, base_abs_down, static, m, B, v_lo, self.info.laxity_scale_h,
             z_c, self._gain, dual_iter, C, bat_lb, bat_ub)
+        return self._made_block(state.t, numbers, z_c.shape[0] > 0, bat_lb, bat_ub)
+
+    def _made_block(self, t: int, numbers: tuple, decoded: bool, bat_lb: float,
+                    bat_ub: float) -> tuple[Block | None, np.ndarray | None, FirstPaths | None]:
+        """The block, its decoded point and first paths (as :meth:`_block` returns them) from
+        :func:`_block_numbers`' ``(ints, floats, bad, viol, ok, path, pull)`` at step ``t`` (``decoded``: a latent
+        was given)."""
+        ints, floats, bad, viol, ok, path, pull = numbers
         n = ints.shape[1]
         if n == 0:
             return None, None, None
         if bad:
-            raise ValueError(f"EV block at step {state.t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
-        lb, ub, anchor, b, A, phi, v, x = _unpack_block_py(floats, n, m)
+            raise ValueError(f"EV block at step {t}: " + ("a bound is not finite" if bad == 1 else "lb > ub"))
+        lb, ub, anchor, b, A, phi, v, x = _unpack_block_py(floats, n, self._tables[3])
         gain = self._gain
         if self.nb:  # the cars' variables, then the battery's (label "battery": its index in the block)
             k = n - 1
@@ -443,10 +452,33 @@ class EVSpec(HybridSpec):
             # views of the packed numbers (see _block_numbers)
             blk = Block.from_kernel(("evgrid", n), lb, ub, A, b, anchor, decoder,
                                     {"chargers": ints[0], "cars": ints[1], "phi": phi})
-        if not z_c.shape[0]:
+        if not decoded:
             return blk, None, None
         first = None if path == _FIRST_PATHS_NOT_RUN else FirstPaths.from_kernel(x, viol, ok, path, pull)
         return blk, v, first
+
+    def choice_and_blocks(self, state: EVState, z: np.ndarray, offset: np.ndarray, cands: Candidates,
+                          feasible: np.ndarray, scores_in: np.ndarray, keys: np.ndarray, vals: np.ndarray,
+                          shortcut: bool, dual_iter: int) -> tuple:
+        """The projector's fused front (see :class:`~cps_lirl.projection.projector.Projector`): its
+        :func:`~cps_lirl.projection.projector.latent_choice` on these arguments and, where the shortcut decided the
+        pairs, :meth:`decoded_blocks` of them at the sanitised latent, in one compiled call
+        (:func:`~cps_lirl.domains.evgrid.kernels._front_numbers`). Returns ``(z, n_feasible, chosen, pairs, done,
+        decoded)``: ``latent_choice``'s numbers, and the decoded blocks (None where not ``done``)."""
+        rhs_base, base_abs_down, static, m, B, v_lo, C = self._tables
+        if not 0 <= state.t < rhs_base.shape[0]:  # the kernel reads row t unchecked
+            raise IndexError(f"EV block: step {state.t} outside the day's {rhs_base.shape[0]} steps")
+        bat_lb, bat_ub = self.battery.bounds(state.battery_kwh, state.dt_h) if self.nb else (0.0, 0.0)
+        out = _front_numbers(
+            z, offset, N_FEATURES, feasible, cands.tasks, cands.resources, cands.features, scores_in, keys, vals,
+            bool(cands.allow_unassigned), shortcut, state.t, state.dt_h, state.tariff, state.car_at, state.waiting,
+            state.energy_rem, state.max_power, state.energy_req, state.departure, rhs_base, base_abs_down, static, m,
+            B, v_lo, self.info.laxity_scale_h, self._gain, dual_iter, C, bat_lb, bat_ub)
+        zz, n_feasible, chosen, pairs, done = out[:5]
+        if not done:
+            return zz, n_feasible, chosen, pairs, done, None
+        blk, v, first = self._made_block(state.t, out[5:], True, bat_lb, bat_ub)
+        return zz, n_feasible, chosen, pairs, done, [] if blk is None else [DecodedBlock(blk, v, first)]
 
     def blocks(self, state: EVState, pairs: np.ndarray) -> list[Block]:
         blk = self.block_for(state, pairs)
