@@ -39,9 +39,12 @@ projection (our projection's CPU time less our QP's own timer, plus SLSQP's CPU 
 reading of that clock costs here (the CPU times include about one reading), ``load_avg`` the machine's 1-minute
 load when the scenario started.
 
+``--profile`` prints instead where the projection's CPU time goes in the env loop (:func:`profile`).
+
 Usage::
 
     python scripts/bench_evgrid.py [--scenarios evgrid/default,evgrid/large] [--steps 3000] [--reference 300]
+    python scripts/bench_evgrid.py --profile [--scenarios evgrid/large] [--steps 3000]
 
 Prints one JSON object keyed by scenario.
 """
@@ -190,14 +193,83 @@ def bench(scenario: str, steps: int, n_ref: int, seed: int) -> dict:
     }
 
 
+def profile(scenario: str, steps: int, seed: int) -> dict:
+    """Where a projection's CPU time goes inside the env loop (``--profile``): ``steps`` random-latent steps with the
+    thread's CPU clock around the env's call of the projection, the spec's fused front
+    (``EVSpec.choice_and_blocks``: the discrete choice, the block's numbers and the QP's first paths in one compiled
+    call, plus the block's Python objects), the QP (``QPProjector.project``) and the rest (the projector's own Python:
+    checks, the result objects); ``front_again``: the same fused call repeated at once, i.e. its cost with warm
+    caches (the gap to ``front`` is what the step's simulation and check between two projections cost it). Each
+    inner clock adds a reading (``thread_clock_us``) to the total."""
+    env = EVGridEnv(scenario)
+    spec = env.spec_logic
+    rng = np.random.default_rng(seed)
+    warm_up(env, np.random.default_rng(seed + 1))
+    clk = time.thread_time_ns
+    cur: dict[str, int] = {}
+    rows: list[tuple[int, int, int, int]] = []
+    front = spec.choice_and_blocks
+    project = env.project
+
+    def timed_front(*args):
+        c0 = clk()
+        out = front(*args)
+        c1 = clk()
+        front(*args)
+        cur["again"] = clk() - c1
+        cur["front"] = c1 - c0
+        return out
+
+    def timed_project(*args, **kwargs):
+        cur.clear()
+        qp = env.projector.qp
+        qp_project = qp.project
+
+        def timed_qp(*a):
+            c = clk()
+            r = qp_project(*a)
+            cur["qp"] = cur.get("qp", 0) + clk() - c
+            return r
+
+        qp.project = timed_qp
+        c0 = clk()
+        res = project(*args, **kwargs)
+        total = clk() - c0 - cur["again"]
+        del qp.project
+        rows.append((total, cur["front"], cur.get("qp", 0), cur["again"]))
+        return res
+
+    spec.choice_and_blocks = timed_front
+    env.project = timed_project
+    env.reset(seed=seed)
+    try:
+        for _ in range(steps):
+            z = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+            _, _, term, trunc, _ = env.step(z)
+            if term or trunc:
+                env.reset(seed=seed + len(rows))
+    finally:
+        del spec.choice_and_blocks
+    a = np.array(rows, dtype=np.float64) / 1e3
+    rest = a[:, 0] - a[:, 1] - a[:, 2]
+    parts = {"total": a[:, 0], "front": a[:, 1], "qp": a[:, 2], "rest": rest, "front_again": a[:, 3]}
+    return {"steps": len(rows), "load_avg": round(os.getloadavg()[0], 2), "thread_clock_us": _clock_cost_us(),
+            **{f"{k}_cpu_us_p50": _pct(list(v), 50) for k, v in parts.items()},
+            **{f"{k}_cpu_us_p90": _pct(list(v), 90) for k, v in parts.items()}}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scenarios", default="evgrid/default,evgrid/large")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--reference", type=int, default=300, help="steps whose QP is also solved by the SLSQP reference")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--profile", action="store_true",
+                    help="instead of the benchmark: where a projection's CPU time goes (profile(): front, QP, rest)")
     args = ap.parse_args()
-    out = {s: bench(s, args.steps, args.reference, args.seed) for s in args.scenarios.split(",")}
+    run = (lambda s: profile(s, args.steps, args.seed)) if args.profile else (
+        lambda s: bench(s, args.steps, args.reference, args.seed))
+    out = {s: run(s) for s in args.scenarios.split(",")}
     print(json.dumps(out, indent=1))
 
 
