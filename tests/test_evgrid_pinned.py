@@ -236,3 +236,20 @@ def test_the_offline_plan_and_its_bounds_keep_the_pins(tmp_path):
                 assert not r.charger or p < 0 or ids[p] == r.charger
         out[pin] = m["revenue"]
     assert out[True] < out[False]
+
+
+def test_the_per_charger_view_keeps_the_pins(tmp_path):
+    from cps_lirl.domains.evgrid.parallel import EVGridParallelEnv  # lazy: the PettingZoo view is this test's alone
+
+    env, _ = _busy_day(tmp_path)
+    par = EVGridParallelEnv(env.station, sessions=env._sessions_path, pin=True)
+    par.reset(seed=0)
+    c = par.central
+    rng = np.random.default_rng(0)
+    while par.agents:
+        _, _, _, _, infos = par.step({a: rng.uniform(-1, 1, par.action_space(a).shape) for a in par.agents})
+        assert all(i["cost"] == 0 for i in infos.values())
+    ids = [ch.id for ch in c.station.chargers]
+    index = {sid: k for k, sid in enumerate(c.sessions.ids)}
+    got = [(c.sessions.pinned[index[r.session_id]], ids.index(r.charger)) for r in c.car_rows() if r.charger]
+    assert any(p >= 0 for p, _ in got) and all(p < 0 or p == r for p, r in got)
