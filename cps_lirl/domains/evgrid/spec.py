@@ -3,7 +3,9 @@
 Declared once, read by the projector (masks, rows) and by the independent checker (``violations``).
 
 Discrete (per decision step, a linear assignment of waiting cars to chargers):
-    ``capacity`` (a charger holds one car), ``eligibility`` (connector compatibility), ``availability``
+    ``capacity`` (a charger holds one car), ``eligibility`` (connector compatibility; a car pinned to its charger,
+    ``pin=True``, has a type of its own that allows that charger alone:
+    :func:`~cps_lirl.domains.evgrid.sessions.pinned_types`), ``availability``
     (a charger out of service takes nothing) -- the generic constraints of :mod:`cps_lirl.logic.constraints`
     reading ``load``/``capacity``/``available``/``task_type``/``eligible`` from :class:`EVState` -- and
     ``waiting`` (only a car that is waiting now may be plugged in, once).
