@@ -43,6 +43,7 @@ from typing import Any
 
 import numpy as np
 
+from cps_lirl.domains.evgrid.der import block_bus
 from cps_lirl.errors import ConfigError, check_number
 
 BATTERY_FIELDS = ("bus", "power_kw", "energy_kwh", "soc_initial", "soc_min", "soc_max", "efficiency", "power_factor")
@@ -104,14 +105,7 @@ def parse_battery(where: str, raw: Any, buses: list[str]) -> Battery | None:
     """The ``battery`` block (``None`` when absent), each field checked with a one-line :class:`ConfigError`."""
     if raw is None:
         return None
-    if not isinstance(raw, dict):
-        raise ConfigError(where, "battery", f"is {raw!r}", "an object with bus, power_kw, energy_kwh")
-    for k in raw:
-        if k not in BATTERY_FIELDS:
-            raise ConfigError(where, f"battery.{k}", "is not a field of battery", BATTERY_FIELDS)
-    bus = str(raw.get("bus", ""))
-    if bus not in buses[1:]:
-        raise ConfigError(where, "battery.bus", f"is {bus!r}", buses[1:])
+    bus = block_bus(where, "battery", raw, BATTERY_FIELDS, "bus, power_kw, energy_kwh", buses)
     power = check_number(where, "battery.power_kw", raw.get("power_kw"), lo=0.0, lo_open=True)
     energy = check_number(where, "battery.energy_kwh", raw.get("energy_kwh"), lo=0.0, lo_open=True)
     soc_min = check_number(where, "battery.soc_min", raw.get("soc_min", 0.1), lo=0.0, hi=1.0)

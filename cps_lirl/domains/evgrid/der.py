@@ -73,18 +73,25 @@ class PV:
         return self.power_kw * math.tan(math.acos(self.power_factor))
 
 
+def block_bus(where: str, name: str, raw: Any, fields: tuple[str, ...], shape: str, buses: list[str]) -> str:
+    """A device block's common checks (an object, only its ``fields``, a ``bus`` below the slack: ``buses[1:]``),
+    each a one-line :class:`ConfigError`; returns the bus. ``shape`` says what the object holds."""
+    if not isinstance(raw, dict):
+        raise ConfigError(where, name, f"is {raw!r}", f"an object with {shape}")
+    for k in raw:
+        if k not in fields:
+            raise ConfigError(where, f"{name}.{k}", f"is not a field of {name}", fields)
+    bus = str(raw.get("bus", ""))
+    if bus not in buses[1:]:
+        raise ConfigError(where, f"{name}.bus", f"is {bus!r}", buses[1:])
+    return bus
+
+
 def parse_pv(where: str, raw: Any, buses: list[str], steps: int, step_minutes: float) -> PV | None:
     """The ``pv`` block (``None`` when absent), each field checked with a one-line :class:`ConfigError`."""
     if raw is None:
         return None
-    if not isinstance(raw, dict):
-        raise ConfigError(where, "pv", f"is {raw!r}", "an object with bus, kwp, profile")
-    for k in raw:
-        if k not in PV_FIELDS:
-            raise ConfigError(where, f"pv.{k}", "is not a field of pv", PV_FIELDS)
-    bus = str(raw.get("bus", ""))
-    if bus not in buses[1:]:
-        raise ConfigError(where, "pv.bus", f"is {bus!r}", buses[1:])
+    bus = block_bus(where, "pv", raw, PV_FIELDS, "bus, kwp, profile", buses)
     kwp = check_number(where, "pv.kwp", raw.get("kwp"), lo=0.0, hi=math.inf)
     pf = check_number(where, "pv.power_factor", raw.get("power_factor", 1.0), lo=0.5, hi=1.0)
     owner = raw.get("owner", "feeder")
