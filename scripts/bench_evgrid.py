@@ -200,7 +200,10 @@ def profile(scenario: str, steps: int, seed: int) -> dict:
     call, plus the block's Python objects), the QP (``QPProjector.project``) and the rest (the projector's own Python:
     checks, the result objects); ``front_again``: the same fused call repeated at once, i.e. its cost with warm
     caches (the gap to ``front`` is what the step's simulation and check between two projections cost it). Each
-    inner clock adds a reading (``thread_clock_us``) to the total."""
+    inner clock adds a reading (``thread_clock_us``) to the total. Those are one step in three; of the other two, one
+    is projected as it runs (``fused_cpu_us_*``, no inner clocks) and one without the fused front (the projector's
+    ``latent_choice`` call, then ``EVSpec.decoded_blocks``: two compiled calls, the same numbers;
+    ``two_calls_cpu_us_*``), in turn, so that both see the same load (``two_calls_over_fused_p50``: their ratio)."""
     env = EVGridEnv(scenario)
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
@@ -220,8 +223,20 @@ def profile(scenario: str, steps: int, seed: int) -> dict:
         cur["front"] = c1 - c0
         return out
 
+    plain: list[float] = []  # the fused front without the inner clocks
+    two_calls: list[float] = []
+    k = [0]
+
     def timed_project(*args, **kwargs):
         cur.clear()
+        k[0] += 1
+        if k[0] % 3 != 0:  # two steps in three: the whole projection alone, fused and as two calls, in turn
+            env.projector._fused = None if k[0] % 3 == 2 else front
+            c0 = clk()
+            res = project(*args, **kwargs)
+            (two_calls if k[0] % 3 == 2 else plain).append((clk() - c0) / 1e3)
+            env.projector._fused = timed_front
+            return res
         qp = env.projector.qp
         qp_project = qp.project
 
@@ -253,9 +268,13 @@ def profile(scenario: str, steps: int, seed: int) -> dict:
     a = np.array(rows, dtype=np.float64) / 1e3
     rest = a[:, 0] - a[:, 1] - a[:, 2]
     parts = {"total": a[:, 0], "front": a[:, 1], "qp": a[:, 2], "rest": rest, "front_again": a[:, 3]}
-    return {"steps": len(rows), "load_avg": round(os.getloadavg()[0], 2), "thread_clock_us": _clock_cost_us(),
+    return {"steps": len(rows) + len(two_calls) + len(plain), "load_avg": round(os.getloadavg()[0], 2),
+            "thread_clock_us": _clock_cost_us(),
             **{f"{k}_cpu_us_p50": _pct(list(v), 50) for k, v in parts.items()},
-            **{f"{k}_cpu_us_p90": _pct(list(v), 90) for k, v in parts.items()}}
+            **{f"{k}_cpu_us_p90": _pct(list(v), 90) for k, v in parts.items()},
+            "fused_cpu_us_p50": _pct(plain, 50), "fused_cpu_us_p90": _pct(plain, 90),
+            "two_calls_cpu_us_p50": _pct(two_calls, 50), "two_calls_cpu_us_p90": _pct(two_calls, 90),
+            "two_calls_over_fused_p50": round(float(np.percentile(two_calls, 50) / np.percentile(plain, 50)), 3)}
 
 
 def main() -> None:
