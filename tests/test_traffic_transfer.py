@@ -114,3 +114,11 @@ def test_the_default_observation_is_refused_in_one_line(tmp_path, capsys):
     net, rou = (str(scenarios_dir() / "sumo" / "spider" / f) for f in ("spider.net.xml", "spider.rou.xml"))
     assert main(["evaluate", str(run), "--net", net, "--routes", rou, "--episodes", "1"]) == 2
     assert "observation=portable" in capsys.readouterr().err
+
+
+def test_an_agent_on_the_phase_slots_is_refused_by_its_action(tmp_path):
+    run = train(RunConfig(scenario="traffic/grid3x5", agent="pdqn", episodes=1, seed=0,
+                          env_options={"observation": "portable", "horizon": 20}), tmp_path, progress=False)
+    with pytest.raises(UserError, match=r"the action part 'params' is Box\(-1.0, 1.0, \(14, 1\).*\(20, 1\)") as e:
+        evaluate(str(run), episodes=1, scenario="traffic/spider")
+    assert "observation=portable" not in str(e.value)

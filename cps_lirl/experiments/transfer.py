@@ -82,22 +82,24 @@ def space_difference(a: spaces.Space, b: spaces.Space, what: str, on_a: str, on_
 
 
 def check_spaces(trained_env: Any, env: Any, trained: str, target: str) -> None:
-    """One UserError line when the policy trained on ``trained_env`` cannot act on ``env`` (its spaces differ);
-    an observation that differs carries the domain's ``transfer_hint``."""
+    """One UserError line when the policy trained on ``trained_env`` cannot act on ``env`` (its spaces differ): the
+    action first (an agent on a network's own slots, the parameterised baselines), then the observation, which
+    carries the domain's ``transfer_hint``."""
     (obs_a, act_a), (obs_b, act_b) = agent_spaces(trained_env), agent_spaces(env)
     on_a = f"{trained} (trained)"
     if is_multiagent(trained_env) != is_multiagent(env):
         kind = {True: "one policy per agent (PettingZoo)", False: "one joint policy (Gymnasium)"}
         raise UserError(f"evaluate on {target}: the run acts as {kind[is_multiagent(trained_env)]}, {target} needs "
                         f"{kind[is_multiagent(env)]}")
+    d = space_difference(act_a, act_b, "the action", on_a, target)  # first: no observation makes it portable
+    if d is not None:
+        raise UserError(f"evaluate on {target}: {d} (this agent's action is sized by the scenario; no "
+                        "observation option changes that)")
     d = space_difference(obs_a, obs_b, "the observation", on_a, target)
     if d is not None:
         cls = SCENARIOS.options_class(trained)
         hint = getattr(cls, "transfer_hint", None) if cls is not None else None
         raise UserError(f"evaluate on {target}: {d}" + (f"; {hint}" if hint else ""))
-    d = space_difference(act_a, act_b, "the action", on_a, target)
-    if d is not None:
-        raise UserError(f"evaluate on {target}: {d}")
 
 
 __all__ = ["NETWORK_FLAGS", "agent_spaces", "check_spaces", "scenario_inputs", "space_difference", "transfer_options"]
