@@ -36,7 +36,8 @@ def _same_result(a, b) -> None:
 @pytest.mark.parametrize("scenario,opts,seed", [("evgrid/large", [], 5), ("evgrid/default", [], 6),
                                                 ("evgrid/default", [f"battery={json.dumps(BATTERY)}"], 7)])
 def test_fused_front_equals_the_two_calls(scenario, opts, seed):
-    env = EVGridEnv(scenario, horizon=96, station_opt=opts)
+    env = EVGridEnv(scenario, station_opt=opts) if scenario == "evgrid/large" else EVGridEnv(
+        scenario, horizon=96, station_opt=opts)  # large: the whole day (its queues need the full assignment)
     spec = env.spec_logic
     rng = np.random.default_rng(seed)
     env.reset(seed=seed)
@@ -89,3 +90,5 @@ def test_fused_front_equals_the_two_calls(scenario, opts, seed):
         assert info["cost"] == 0
         done = done or trunc
     assert ("done", True) in seen and ("done", False) in seen  # plug-ins and steps without one
+    if scenario == "evgrid/large":  # and steps whose pairs the full assignment chose (the block built after it)
+        assert any(kind == "full assignment" for kind, _ in seen)
