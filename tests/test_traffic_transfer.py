@@ -122,3 +122,21 @@ def test_an_agent_on_the_phase_slots_is_refused_by_its_action(tmp_path):
     with pytest.raises(UserError, match=r"the action part 'params' is Box\(-1.0, 1.0, \(14, 1\).*\(20, 1\)") as e:
         evaluate(str(run), episodes=1, scenario="traffic/spider")
     assert "observation=portable" not in str(e.value)
+
+
+def test_portable_passes_the_parallel_api_test_and_runs_in_program_modes():
+    from pettingzoo.test import parallel_api_test
+
+    env = make_env("traffic/spider", None, observation="portable", horizon=60)
+    try:
+        parallel_api_test(env, num_cycles=30)
+    finally:
+        env.close()
+    env = make_env("traffic/spider", None, observation="portable", horizon=30, signals="fixed-time")
+    obs, _ = env.reset(seed=0)
+    while env.agents:
+        obs, *_ = env.step({a: np.zeros(7, np.float32) for a in env.agents})
+    o = obs[env.possible_agents[0]]
+    assert env.observation_space(env.possible_agents[0]).contains(o)
+    assert all(not o[k].any() for k in ("red_age", "elapsed", "current", "phase_mean", "phase_max"))  # no timers
+    env.close()
