@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.agents.search import cem_search
-from cps_lirl.cli import _kv
+from cps_lirl.cliargs import _kv
 from cps_lirl.errors import UserError
 from cps_lirl.experiments.run import build_env
 from cps_lirl.registry import SCENARIOS

@@ -215,7 +215,7 @@ def test_makespan_plan_is_reused_across_alpha_and_only_for_its_settings(tmp_path
 
 
 def test_alpha_sweep_options_are_validated():
-    from cps_lirl.cli import _episodes
+    from cps_lirl.cli_experiments import _episodes
     from cps_lirl.errors import ConfigError, UserError
     from cps_lirl.experiments.sweep import SweepConfig, _cells, _order, validate
 
