@@ -19,22 +19,13 @@ from cps_lirl.domains.evgrid.station import apply_station_opts, parse_station, r
 from cps_lirl.errors import ConfigError
 from cps_lirl.logic.spec import HybridAction
 from tests.test_evgrid_env import day, write_sessions
+from tests.test_evgrid_der import NOON, noon_env
 from tests.test_evgrid_outcomes import hourly_station
 
 BATTERY = {"bus": "lv", "power_kw": 50, "energy_kwh": 100, "soc_initial": 0.5, "soc_min": 0.1, "soc_max": 0.9,
            "efficiency": 0.95, "power_factor": 1.0}
-#: two cars 12:00-14:00 wanting 22 kWh each (2 h at 11 kW) on the two 11 kW chargers
-NOON = [{"session_id": k, "arrival": 720, "departure": 840, "energy_kwh": 22.0, "max_power_kw": 11,
-         "connector": "type2"} for k in "AB"]
-
-
 def _noon_env(tmp_path, battery=None, kva: float = 15.0) -> EVGridEnv:
-    st = hourly_station(kva=kva)
-    if battery is not None:
-        st["battery"] = battery
-    path = tmp_path / "station.json"
-    path.write_text(json.dumps(st))
-    return EVGridEnv(path, sessions=write_sessions(tmp_path / "day.csv", NOON))
+    return noon_env(tmp_path, kva, battery=battery)
 
 
 # -- the block ---------------------------------------------------------------------------------------------

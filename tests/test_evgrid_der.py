@@ -23,13 +23,18 @@ NOON = [{"session_id": k, "arrival": 720, "departure": 840, "energy_kwh": 22.0, 
          "connector": "type2"} for k in "AB"]
 
 
-def _env(tmp_path, pv=None, kva: float = 15.0) -> EVGridEnv:
+def noon_env(tmp_path, kva: float = 15.0, **blocks) -> EVGridEnv:
+    """The hourly test station at ``kva`` with the optional blocks given (``pv=...``, ``battery=...``; None: left
+    out), replaying the two :data:`NOON` cars."""
     st = hourly_station(kva=kva)
-    if pv is not None:
-        st["pv"] = pv
+    st.update({k: v for k, v in blocks.items() if v is not None})
     path = tmp_path / "station.json"
     path.write_text(json.dumps(st))
     return EVGridEnv(path, sessions=write_sessions(tmp_path / "day.csv", NOON))
+
+
+def _env(tmp_path, pv=None, kva: float = 15.0) -> EVGridEnv:
+    return noon_env(tmp_path, kva, pv=pv)
 
 
 def test_clear_sky_profile():
