@@ -228,6 +228,33 @@ def test_sac_lambda_is_the_sum_of_its_episode_updates():
         assert agent.lagrange.value == pytest.approx(expect, abs=1e-6)
 
 
+def test_sac_interleaved_streams_each_sum_their_own_episode_cost():
+    """Two streams (two agents sharing the learner, or two envs) interleaved, ending at different steps: each end
+    updates the multiplier on that stream's own summed cost, and a checkpoint keeps the open sums."""
+    agent = sac(lambda_optimiser="sgd", lambda_lr=0.01, cost_limit=1.0)
+    rng = np.random.default_rng(1)
+    obs, mask = rng.normal(size=OBS).astype(np.float32), random_mask(rng)
+    costs = {"A": [2.0, 0.0, 1.0, 3.0], "B": [1.0, 1.0, 0.0, 0.0, 0.0, 4.0]}
+    order = ["A", "B", "B", "A", "B", "A", "B", "A", "B", "B"]
+    seen = {k: 0 for k in costs}
+    expect = 0.0
+    for i, k in enumerate(order):
+        if i == 5:  # mid-episode for both streams: a checkpoint round trip keeps what each has summed
+            st = agent.state_dict()
+            assert st["episode_cost"] == {'"A"': 2.0, '"B"': 2.0}
+            agent.load_state_dict(st)
+        c = costs[k][seen[k]]
+        seen[k] += 1
+        end = seen[k] == len(costs[k])
+        a = agent.act(obs, True, mask)
+        agent.observe(ParamTransition(obs, a["slot"], a["params"], 0.0, obs, end, False, c, mask, mask), k)
+        if end:
+            expect = max(expect + 0.01 * (sum(costs[k]) - 1.0), 0.0)
+            assert agent.last_losses["charts/lagrange_episode_cost"] == sum(costs[k])
+        assert agent.lagrange.value == pytest.approx(expect, abs=1e-6)
+    assert "cost/episode" not in agent.last_losses  # the run's own count of the episode is not overwritten
+
+
 @pytest.mark.parametrize("make", [sac, raw])
 def test_same_seed_same_actions_and_losses(make):
     a, b = make(mask=True), make(mask=True)

@@ -18,7 +18,10 @@ sampled inside an update; it is an expectation over the categorical:
 The Lagrangian part (:mod:`cps_lirl.agents.lagrange`): a cost critic of the critics' shape learns the per-step
 cost ``info["cost"]`` (``yc = c + gamma (1 - done) sum_k pi(k|s') Qct(s', x')_k``), the actor adds
 ``lambda * Qc``, and the multiplier is updated once per finished episode on that episode's summed cost against
-``cost_limit``.
+``cost_limit``, summed per stream (each env of a vector; with parameter sharing each agent, whose transitions
+each carry the whole network's cost of their steps, so every agent's J_c is the network's episode cost and the
+multiplier takes one step per agent and network episode). The J_c used is logged as
+``charts/lagrange_episode_cost``; ``cost/episode`` stays the run's count of the episode's violations.
 
 With ``mask=True`` a masked slot gets probability 0 when acting, in the critic targets (at the next state's
 mask) and in the actor loss (at the state's mask), and greedy evaluation takes the masked argmax of
@@ -41,6 +44,7 @@ import torch
 from torch import nn
 
 from cps_lirl.agents.base import adam, config_from_options, mlp, soft_update
+from cps_lirl.agents.checkpoint import _key_in, _key_out
 from cps_lirl.agents.lagrange import LAMBDA_OPTIMISERS, Lagrange
 from cps_lirl.agents.param import ParamAgent, ParamBatch, ParamReplayBuffer, ParamTransition, masked_argmax, param_action
 from cps_lirl.errors import ConfigError
@@ -168,7 +172,7 @@ class SACLagAgent(ParamAgent):
         self.gen = torch.Generator(device="cpu").manual_seed(seed)  # the updates' reparameterisation noise
         self.buffer = ParamReplayBuffer(obs_dim, K, P, c.buffer_size)
         self.n_updates = 0
-        self.episode_cost = 0.0  # cost of the episode in progress (the multiplier's J_c when it ends)
+        self.episode_cost: dict[Any, float] = {}  # stream -> cost of its episode in progress (J_c when it ends)
         self.last_losses = {"charts/lambda": self.lagrange.value}
 
     def _pairs(self) -> list[tuple[nn.Module, nn.Module]]:
@@ -207,11 +211,12 @@ class SACLagAgent(ParamAgent):
     def observe(self, t: ParamTransition, stream: Any = 0) -> None:  # type: ignore[override]
         self.buffer.add(t)
         self.steps += 1
-        self.episode_cost += float(t.cost)
+        self.episode_cost[stream] = self.episode_cost.get(stream, 0.0) + float(t.cost)
         if t.terminated or t.truncated:
-            self.last_losses["charts/lambda"] = self.lagrange.update(self.episode_cost)
-            self.last_losses["cost/episode"] = self.episode_cost
-            self.episode_cost = 0.0
+            jc = self.episode_cost.pop(stream)
+            self.last_losses["charts/lambda"] = self.lagrange.update(jc)
+            # the J_c the multiplier was updated on; the run's cost/episode stays the checker's count of the episode
+            self.last_losses["charts/lagrange_episode_cost"] = jc
         if len(self.buffer) >= self.cfg.learning_starts:
             for _ in range(self.cfg.updates_per_step):
                 self.update()
@@ -287,7 +292,7 @@ class SACLagAgent(ParamAgent):
         return {**{k: getattr(self, k).state_dict() for k in self._nets()},
                 "log_alpha": self.log_alpha.detach().cpu().clone(), "lagrange": self.lagrange.state_dict(),
                 "buffer": self.buffer.state(), "gen": self.gen.get_state(), "n_updates": self.n_updates,
-                "episode_cost": float(self.episode_cost)}
+                "episode_cost": {_key_out(k): float(v) for k, v in self.episode_cost.items()}}
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         for k in self._nets():
@@ -298,4 +303,6 @@ class SACLagAgent(ParamAgent):
         self.buffer.load(st["buffer"])
         self.gen.set_state(torch.as_tensor(st["gen"]).cpu())
         self.n_updates = int(st["n_updates"])
-        self.episode_cost = float(st["episode_cost"])
+        ec = st["episode_cost"]  # a float in checkpoints before the per-stream costs: stream 0's
+        self.episode_cost = ({_key_in(k): float(v) for k, v in ec.items()} if isinstance(ec, dict)
+                             else ({0: float(ec)} if float(ec) else {}))
