@@ -3,7 +3,6 @@ on every shipped and RESCO network (both candidate sets), and a projected SUMO r
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -15,17 +14,8 @@ from cps_lirl.domains.traffic.network import read_network  # noqa: E402
 from cps_lirl.domains.traffic.spec import PhaseTable, SignalRules, SignalState, TrafficSpec  # noqa: E402
 from cps_lirl.logic.spec import Checker, DiscreteConstraint  # noqa: E402
 from cps_lirl.projection.projector import Projector  # noqa: E402
+from tests.test_traffic_rules import RESCO_MAPS, SHIPPED, random_latent_episode, resco_net  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-SHIPPED = [ROOT / "scenarios/sumo/grid3x5/grid3x5.net.xml", ROOT / "scenarios/sumo/spider/spider.net.xml"]
-RESCO_MAPS = ("grid4x4", "arterial4x4", "cologne1", "cologne3", "cologne8", "ingolstadt1", "ingolstadt7", "ingolstadt21")
-
-
-def resco_net(name: str) -> Path:
-    spec = importlib.util.find_spec("sumo_rl")
-    if spec is None or not spec.submodule_search_locations:
-        pytest.skip("sumo-rl's RESCO maps are not installed")
-    return Path(list(spec.submodule_search_locations)[0]) / "nets" / "RESCO" / name / f"{name}.net.xml"
 
 
 def make_state(tab: PhaseTable, now: float, current: int, elapsed: float, age: np.ndarray, rng) -> SignalState:
@@ -146,15 +136,8 @@ def test_projected_run_on_grid4x4_completes():
 
     net = resco_net("grid4x4")
     env = make_traffic(net, net.parent / "grid4x4_1.rou.xml", horizon=300)
-    rng = np.random.default_rng(0)
     try:
-        env.reset(seed=0)
-        info: dict = {}
-        while env.agents:
-            acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
-            _, _, _, _, infos = env.step(acts)
-            info = next(iter(infos.values()))
-        m = info["episode_metrics"]
+        m = random_latent_episode(env)
         assert m["horizon_s"] == 300 and m["decisions"] > 0
         assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
     finally:
@@ -170,21 +153,18 @@ def test_projected_random_on_arterial4x4_keeps_max_red():
 
     net = resco_net("arterial4x4")
     env = make_traffic(net, net.parent / "arterial4x4_1.rou.xml", horizon=1200)
-    rng = np.random.default_rng(0)
     spec = env.spec_logic
     fallbacks = 0
+
+    def count_fallbacks() -> None:
+        nonlocal fallbacks
+        for a in env.agents:
+            if env.at_decision(a):
+                s = env.decision_state(a)
+                fallbacks += int(not strict_mask(spec, s, spec.candidates(s)).any())
+
     try:
-        env.reset(seed=0)
-        info: dict = {}
-        while env.agents:
-            for a in env.agents:
-                if env.at_decision(a):
-                    s = env.decision_state(a)
-                    fallbacks += int(not strict_mask(spec, s, spec.candidates(s)).any())
-            acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
-            _, _, _, _, infos = env.step(acts)
-            info = next(iter(infos.values()))
-        m = info["episode_metrics"]
+        m = random_latent_episode(env, before_step=count_fallbacks)
         assert fallbacks == 0 and m["violations"] == 0, (fallbacks, {k: v for k, v in m.items()
                                                                      if k.startswith("violations/") and v})
     finally:

@@ -45,6 +45,21 @@ def resco_net(name: str) -> Path:
     return d / name / f"{name}.net.xml"
 
 
+def random_latent_episode(env, seed: int = 0, before_step=None) -> dict:
+    """One episode of uniform random latents (rng seeded ``seed``, env reset with ``seed``) on a live traffic env;
+    ``before_step()`` runs before every step. Returns the episode metrics."""
+    rng = np.random.default_rng(seed)
+    env.reset(seed=seed)
+    info: dict = {}
+    while env.agents:
+        if before_step is not None:
+            before_step()
+        acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+        _, _, _, _, infos = env.step(acts)
+        info = next(iter(infos.values()))
+    return info["episode_metrics"]
+
+
 def netgenerate(tmp: Path, name: str, *args: str) -> Path:
     sumo = pytest.importorskip("sumo")
     exe = Path(sumo.SUMO_HOME) / "bin" / "netgenerate"
@@ -428,15 +443,8 @@ def test_projected_random_on_single_green_lights_cycles_and_keeps_every_rule(sin
 
     env = make_traffic(single_green, _routes_for(single_green, tmp_path), horizon=400)
     fringe = {t.inter.tls_id: t for t in _fringe_tables(single_green)}
-    rng = np.random.default_rng(0)
     try:
-        env.reset(seed=0)
-        info: dict = {}
-        while env.agents:
-            acts = {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
-            _, _, _, _, infos = env.step(acts)
-            info = next(iter(infos.values()))
-        m = info["episode_metrics"]
+        m = random_latent_episode(env)
         assert m["decisions"] > 0 and m["arrived"] > 0
         assert m["violations"] == 0, {k: v for k, v in m.items() if k.startswith("violations/") and v}
         for i, tid in enumerate(env.possible_agents):
