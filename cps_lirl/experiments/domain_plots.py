@@ -226,7 +226,9 @@ def traffic_figures(d: Path, max_intersections: int = 4) -> list[tuple[str, "Fig
     by_tls: dict[str, list[tuple[int, str]]] = {}
     for r in rows:
         try:
-            by_tls.setdefault(r["tls_id"], []).append((int(r["time"]), r["state"]))
+            t = int(r["time"])
+            if t >= 0:  # rows before 0: a warm-up's programs, before the episode's begin_s (the figures' time 0)
+                by_tls.setdefault(r["tls_id"], []).append((t, r["state"]))
         except (KeyError, ValueError):
             raise UserError(f"plot: {sig_path} needs columns time (integer seconds), tls_id, state") from None
     if not by_tls:

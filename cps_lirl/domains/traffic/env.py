@@ -107,7 +107,7 @@ from cps_lirl.domains.traffic.observe import Observer, obs_context
 from cps_lirl.domains.traffic.reward import reward as reward_named
 from cps_lirl.domains.traffic.signal import TrafficSignal
 from cps_lirl.domains.traffic.record import write_record
-from cps_lirl.domains.traffic.start import check_demand, draw_offset, first_trips_co2, takeover
+from cps_lirl.domains.traffic.start import check_demand, draw_offset, first_trips_co2, takeover, warm_up
 from cps_lirl.domains.traffic.spec import MONITORED, PhaseTable, SignalMonitor, SignalRules, SignalState, TrafficSpec
 from cps_lirl.domains.traffic.sumocfg import (
     ACTUATED_ID, NEED_PATHS, TELEPORTS, apply_sumocfg, captured_stderr, file_list, read_tripinfo, seconds,
@@ -222,6 +222,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         self._running = False
         self.np_random = np.random.default_rng()
         self.signal_log: list[tuple[int, list[str]]] = []
+        self.warmup_log: list[list[str]] = []  # the states shown in each warm-up second (start.warm_up)
         self._series: list[tuple[int, int, float, float, float, float]] = []
         self.last_metrics: dict[str, float] = {}
         self.now = 0
@@ -452,15 +453,14 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
 
     def _warm_up(self) -> None:
         """SUMO runs ``warmup`` seconds with the programs it started with, second by second, counting the vehicles
-        that arrive (the first ones of tripinfo.xml) and the teleports, which the episode's metrics leave out."""
-        self._warm_arrived = 0
+        that arrive (the first ones of tripinfo.xml) and the teleports, which the episode's metrics leave out, and
+        recording the states shown (``warmup_log``, the record's seconds before ``begin_s``)."""
+        self._warm_arrived, self.warmup_log = 0, []
         self._warm_teleports: dict[str, float] = {}
         if not self.warmup:
             return
         try:
-            for _ in range(self.warmup):
-                self._ls.simulationStep()
-                self._warm_arrived += self._ls.simulation.getArrivedNumber()
+            self._warm_arrived, self.warmup_log = warm_up(self._ls, self._get_state, self.possible_agents, self.warmup)
             self._warm_teleports = self._teleports()
             self._warm_states = list(map(self._get_state, self.possible_agents))
         except Exception as e:

@@ -12,18 +12,22 @@ from cps_lirl.io import atomic_write_json, atomic_write_text
 
 
 def write_record(env: Any, directory: str | Path) -> list[Path]:
-    """``signals.csv`` (time, tls_id, state every simulated second), ``metrics.json``, the network and
-    ``timeseries.csv``: every ``QUEUE_SAMPLE_S`` s ``time`` [s], ``vehicles`` in the network, ``approach_vehicles``
-    and ``halting`` (speed < 0.1 m/s) on the intersections' approach lanes, ``queue`` = halting / intersections
-    (the samples the ``queue`` metric averages) and ``mean_waiting_s`` = the approach lanes' summed current
-    waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none); the ``time`` columns count from
-    ``begin_s``. Also SUMO's ``tripinfo.xml`` / ``emissions.xml`` when ``tripinfo`` / ``emissions`` are set, and the
-    programs file the env built (``static.generated.add.xml`` / ``actuated.generated.add.xml``)."""
+    """``signals.csv`` (time, tls_id, state: what SUMO showed during ``[time, time + 1)``, every simulated second
+    from SUMO's begin; after a warm-up of ``W`` s its seconds are the rows at ``time = -W .. -1``, the programs'
+    states before the take-over at ``begin_s``, :mod:`~cps_lirl.domains.traffic.start`), ``metrics.json``, the
+    network and ``timeseries.csv``: every ``QUEUE_SAMPLE_S`` s ``time`` [s], ``vehicles`` in the network,
+    ``approach_vehicles`` and ``halting`` (speed < 0.1 m/s) on the intersections' approach lanes, ``queue`` =
+    halting / intersections (the samples the ``queue`` metric averages) and ``mean_waiting_s`` = the approach
+    lanes' summed current waiting times / approach_vehicles (SUMO ``lane.getWaitingTime``; 0 with none); the
+    ``time`` columns count from ``begin_s``. Also SUMO's ``tripinfo.xml`` / ``emissions.xml`` when ``tripinfo`` /
+    ``emissions`` are set, and the programs file the env built (``static.generated.add.xml`` /
+    ``actuated.generated.add.xml``)."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     ids = env.possible_agents
     lines = ["time,tls_id,state"]
-    for t, states in env.signal_log:
+    warm = [(k - len(env.warmup_log), states) for k, states in enumerate(env.warmup_log)]
+    for t, states in [*warm, *env.signal_log]:
         lines.extend(f"{t},{tid},{st}" for tid, st in zip(ids, states))
     p1 = atomic_write_text(directory / "signals.csv", "\n".join(lines) + "\n")
     meta = {"scenario": env.scenario_name, "net": env.net_path.name,

@@ -15,6 +15,12 @@ over the vehicles that arrive after ``t0`` (a vehicle that departed during the w
 ``warmup_arrived`` says how many arrived during it and were left out; teleports during it are left out too; the
 signal rules are monitored from ``t0`` (the warm-up is the programs', not the agents').
 
+What the record keeps of a warm-up: :func:`warm_up` reads each light's state after every one of its seconds, the
+state SUMO showed during ``[s, s + 1)`` (a program's switch due at ``s`` is applied at the start of the step from
+``s``, as the env's program modes read it), and the export writes these ``W`` seconds into ``signals.csv`` at
+times ``-W .. -1`` (the time column counts from ``t0``), so the record covers SUMO's run from its begin and the
+episode replays from it (:mod:`cps_lirl.domains.traffic.gui`).
+
 At the take-over (agents, ``warmup > 0``) each light clears what its program was showing: links green or yellow
 at ``t0`` show yellow for the light's yellow time, then every link is red for its all-red time, and the light's
 first decision falls on the first grid time after that (:func:`takeover`); without a warm-up the lights start
@@ -27,7 +33,7 @@ import logging
 import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, Callable, NamedTuple
 
 from cps_lirl.domains.traffic.network import YELLOW, SumoInputError, classify
 from cps_lirl.domains.traffic.sumocfg import parse_time
@@ -98,6 +104,22 @@ def draw_offset(rng, start_window: int) -> int:
     return int(rng.integers(0, start_window + 1)) if start_window > 0 else 0
 
 
+class WarmUp(NamedTuple):
+    """What a warm-up leaves: the vehicles that arrived during it, and per second each light's state shown."""
+
+    arrived: int
+    shown: list[list[str]]  #: ``shown[k][i]``: light ``i``'s state during ``[begin + k, begin + k + 1)``
+
+
+def warm_up(ls: Any, get_state: Callable[[str], str], ids: list[str], seconds: int) -> WarmUp:
+    """Run SUMO (libsumo ``ls``) ``seconds`` one-second steps with the programs it has, reading after each step the
+    arrivals and the state each light of ``ids`` showed during it (read-only: the simulation is unchanged)."""
+    arrived, shown = 0, []
+    for _ in range(seconds):
+        ls.simulationStep()
+        arrived += ls.simulation.getArrivedNumber()
+        shown.append(list(map(get_state, ids)))
+    return WarmUp(arrived, shown)
 
 
 def takeover(state: str, yellow_s: int, allred_s: int) -> tuple[list[tuple[int, str]], int]:
@@ -124,4 +146,4 @@ def first_trips_co2(tripinfo: str | Path, n: int) -> float:
     return co2
 
 
-__all__ = ["Demand", "check_demand", "demand_span", "draw_offset", "first_trips_co2", "takeover"]
+__all__ = ["Demand", "WarmUp", "check_demand", "demand_span", "draw_offset", "first_trips_co2", "takeover", "warm_up"]
