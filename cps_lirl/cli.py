@@ -195,15 +195,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         from cps_lirl.experiments.transfer import transfer_options  # lazy: start-up (gymnasium; run directories only)
 
         cfg = load_run_config(Path(args.source))
-        target, kept, _ = transfer_options(cfg.scenario, args.scenario, cfg.env_options, env_options)
+        target, _, _ = transfer_options(cfg.scenario, args.scenario, cfg.env_options, env_options)
         env_options = _checked_env_opts(target, env_options, args.alpha)
     if args.scenario is not None and (args.policy is not None or args.source in SCENARIOS):
         raise UserError(f"--scenario {args.scenario}: for a run directory (a policy is evaluated on SOURCE, "
                         f"{args.source!r})")
     if args.gui:
-        run_opts = {} if args.policy is not None or args.source in SCENARIOS else kept
         args.export = _gui_export(args.source if args.policy is not None or args.source in SCENARIOS else target,
-                                  args.export, {**run_opts, **env_options})
+                                  args.export)
     res = evaluate(args.source, policy=args.policy, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                    export=args.export, env_options=env_options, policy_options=popts, scenario=args.scenario)
     s = res.summary()
@@ -241,15 +240,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _gui_export(scenario: str, export: str | None, env_options: dict[str, Any]) -> str:
-    """``evaluate --gui``: traffic scenarios without a warm-up only (checked before anything runs); the export the
-    replay is made from, a new temporary directory without ``--export``."""
+def _gui_export(scenario: str, export: str | None) -> str:
+    """``evaluate --gui``: traffic scenarios only (checked before anything runs); the export the replay is made
+    from, a new temporary directory without ``--export``."""
     if SCENARIOS.entry(scenario).domain != "traffic":
         raise UserError(f"--gui: {scenario!r} is not a traffic scenario (sumo-gui shows traffic episodes; allowed: "
                         f"{', '.join(SCENARIOS.names('traffic'))})")
-    if float(env_options.get("warmup") or 0) > 0:
-        raise UserError(f"--gui: warmup={env_options['warmup']} (the warm-up's signal states are not recorded, so the "
-                        "episode cannot be replayed); evaluate with --env-opt warmup=0")
     return export if export is not None else tempfile.mkdtemp(prefix="cps_lirl_gui_")
 
 

@@ -3,14 +3,16 @@
 libsumo cannot drive a GUI, so the episode is replayed from its export (``evaluate --export DIR``):
 
 * ``replay.add.xml``: per light, the states it showed (``signals.csv``: one row per light and simulated second,
-  what SUMO showed during ``[t, t + 1)``) as a static program ``cps_lirl_replay``: one phase per run of equal
-  states, its duration the run's length in seconds, ``offset = begin`` (SUMO starts a program with offset ``o``
-  at cycle position ``(now - o) mod cycle``, so the first phase starts at the episode's begin; the phases add up
-  to the horizon, one cycle). Loaded after the episode's own additional files, it is the active program.
+  what SUMO showed during ``[t, t + 1)``, from SUMO's begin: after a warm-up of ``W`` s from ``t = -W``, the
+  programs' states before the take-over) as a static program ``cps_lirl_replay``: one phase per run of equal
+  states, its duration the run's length in seconds, ``offset`` = SUMO's begin ``b = begin_s - W`` (SUMO starts a
+  program with offset ``o`` at cycle position ``(now - o) mod cycle``, so the first phase starts at ``b``; the
+  phases add up to ``W + horizon``, one cycle). Loaded after the episode's own additional files, it is the
+  active program.
 * ``replay.sumocfg``: the env's own SUMO command line (:func:`~cps_lirl.domains.traffic.sumocfg.sumo_command`:
-  the net, route and additional files, ``--begin``, the episode's SUMO seed, the env's SUMO defaults and the
-  run's ``--sumo-args``) with ``--end begin + horizon`` and ``--tripinfo-output replay.tripinfo.xml``, written by
-  SUMO itself (``--save-configuration``), so every option is spelt as SUMO reads it.
+  the net, route and additional files, ``--begin b``, the episode's SUMO seed, the env's SUMO defaults and the
+  run's ``--sumo-args``) with ``--end begin_s + horizon`` and ``--tripinfo-output replay.tripinfo.xml``, written
+  by SUMO itself (``--save-configuration``), so every option is spelt as SUMO reads it.
 
 ``sumo -c replay.sumocfg`` reproduces the episode's trips (``tests/test_traffic_gui.py``: the same arrived
 vehicles, the same tripinfo durations); ``sumo-gui -c replay.sumocfg --start --delay 100`` shows it (0.1 s per
@@ -18,10 +20,11 @@ simulated second; the GUI's delay box changes it). Where no display exists (``DI
 unset) nothing is opened and the command to open it later is returned.
 
 The inputs are read from the export's ``metrics.json`` (``sumo``: the absolute paths of the net, route and
-additional files and the SUMO seed of the exported episode; ``begin_s``, the episode's begin with its drawn start
-offset, ``horizon_s``, ``sumo_args``). An episode after a warm-up (``warmup > 0``) is not replayed: SUMO ran the
-programs during the warm-up and ``signals.csv`` starts at the take-over, so the replay would start from other
-traffic (a one-line error says so).
+additional files, the SUMO seed of the exported episode, SUMO's begin ``b`` and the warm-up ``W``; ``begin_s``,
+the take-over ``b + W``, ``horizon_s``, ``sumo_args``). The replay's tripinfo holds every vehicle SUMO saw arrive,
+the warm-up's too (the episode's metrics leave those out; the export's ``tripinfo.xml`` holds them as well). An
+export made before the warm-up's states were recorded (``signals.csv`` from ``t = 0`` after a warm-up) is refused
+in one line.
 """
 
 from __future__ import annotations
@@ -76,17 +79,17 @@ def has_display(environ: Mapping[str, str] | None = None) -> bool:
     return bool(env.get("DISPLAY") or env.get("WAYLAND_DISPLAY"))
 
 
-def recorded_runs(signals_csv: Path) -> dict[str, list[tuple[str, int]]]:
+def recorded_runs(signals_csv: Path, first: int = 0) -> dict[str, list[tuple[str, int]]]:
     """Light id -> its runs of equal states ``(state, seconds)`` in time order, from an exported ``signals.csv``
-    (every light must have one row per second from 0)."""
+    (every light must have one row per second from ``first``: ``-W`` after a warm-up of ``W`` s, else 0)."""
     states: dict[str, list[str]] = {}
     gap = None
     try:
         with Path(signals_csv).open(newline="") as f:
             for k, r in enumerate(csv.DictReader(f)):
                 seq = states.setdefault(r["tls_id"], [])
-                if int(r["time"]) != len(seq):
-                    gap = (k + 2, r["tls_id"], r["time"], len(seq))
+                if int(r["time"]) != first + len(seq):
+                    gap = (k + 2, r["tls_id"], r["time"], first + len(seq))
                     break
                 seq.append(r["state"])
     except OSError as e:
@@ -95,7 +98,7 @@ def recorded_runs(signals_csv: Path) -> dict[str, list[tuple[str, int]]]:
         raise UserError(f"replay: {signals_csv} needs columns time (integer seconds), tls_id, state") from None
     if gap is not None:
         raise UserError(f"replay: {signals_csv} row {gap[0]}: light {gap[1]} at t={gap[2]}, expected t={gap[3]} "
-                        "(one row per light and second from 0)")
+                        f"(one row per light and second from {first})")
     if not states:
         raise UserError(f"replay: {signals_csv} has no signal states")
     out: dict[str, list[tuple[str, int]]] = {}
@@ -137,23 +140,37 @@ def _inputs(export_dir: Path) -> dict[str, Any]:
     for p in [sumo["net"], *sumo["routes"], *sumo.get("additional_files", [])]:
         if not Path(p).is_file():
             raise UserError(f"replay: {p} (named in {path}) not found")
-    if float(sumo.get("warmup_s") or 0) > 0:
-        raise UserError(f"replay: the episode of {path} began after a {float(sumo['warmup_s']):g} s warm-up, whose "
-                        "signal states are not recorded; evaluate with --env-opt warmup=0 to replay it")
     begin = float(meta.get("begin_s") or 0)  # the take-over time: SUMO's begin when there is no warm-up
-    return {**sumo, "begin": begin, "horizon": float(meta["horizon_s"]), "sumo_args": meta.get("sumo_args")}
+    warmup = int(float(sumo.get("warmup_s") or 0))
+    return {**sumo, "begin": begin - warmup, "warmup": warmup, "horizon": float(meta["horizon_s"]),
+            "sumo_args": meta.get("sumo_args")}
+
+
+def _first_time(signals_csv: Path) -> int | None:  # the time of the first row (None: no row, or unreadable)
+    try:
+        with signals_csv.open(newline="") as f:
+            row = next(csv.DictReader(f), None)
+        return int(row["time"]) if row is not None else None
+    except (OSError, KeyError, ValueError, TypeError):
+        return None  # recorded_runs says what is wrong
 
 
 def write_replay(export_dir: str | Path, sumo: Path | None = None) -> Replay:
     """Write ``replay.add.xml`` and ``replay.sumocfg`` into ``export_dir`` (module docstring)."""
     d = Path(export_dir)
     inp = _inputs(d)
-    begin, end = inp["begin"], inp["begin"] + inp["horizon"]
-    runs = recorded_runs(d / "signals.csv")
+    begin, warmup = inp["begin"], inp["warmup"]  # SUMO's begin, and the seconds to the take-over
+    end = begin + warmup + inp["horizon"]
+    sig = d / "signals.csv"
+    if warmup and _first_time(sig) == 0:
+        raise UserError(f"replay: {sig} starts at the take-over, without the {warmup} s warm-up's signal states (an "
+                        "export of an older cps-lirl); evaluate again with --export")
+    runs = recorded_runs(sig, -warmup)
     recorded = {sum(n for _, n in rs) for rs in runs.values()}
-    if recorded != {int(inp["horizon"])}:
-        raise UserError(f"replay: {d / 'signals.csv'} records {sorted(recorded)} s, the episode {inp['horizon']:g} s "
-                        "(an export of an unfinished episode?)")
+    if recorded != {warmup + int(inp["horizon"])}:
+        had = f"the warm-up {warmup} s + the episode {inp['horizon']:g} s" if warmup else \
+            f"the episode {inp['horizon']:g} s"
+        raise UserError(f"replay: {sig} records {sorted(recorded)} s, {had} (an export of an unfinished episode?)")
     add = atomic_write_text(d / ADDITIONAL, programs_xml(runs, begin))
     cfg, tripinfo = d / SUMOCFG, d / TRIPINFO
     args = sumo_command(Path(inp["net"]), [Path(r) for r in inp["routes"]], int(begin), int(inp["seed"]),
