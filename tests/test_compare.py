@@ -79,7 +79,7 @@ def test_tables_mean_and_t_interval_over_seeds(grid):
         assert not any(r["method"] == "random" and r["phase"] == "train" for r in table)
     md = (grid / "tables.md").read_text()
     assert "## assembly (objective, higher is better)" in md and "## evgrid (revenue, higher is better)" in md
-    assert "violations/1k (train)" in md
+    assert "violations/1k steps (train)" in md and "violations/episode (eval)" in md
 
 
 def test_aggregate_random_is_zero_and_best_is_one_on_each_scenario(grid):

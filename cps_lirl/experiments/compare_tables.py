@@ -1,10 +1,14 @@
 """The tables and the cross-domain aggregate of a comparison, from its cell files.
 
 * ``tables.md`` / ``tables.csv``: per domain, per scenario x setting x method, the mean and the 95 % Student-t
-  interval over seeds of the domain metric (assembly ``objective``, evgrid ``revenue``, traffic ``delay``;
-  another domain: the episodic return) and of the violations per 1,000 env steps, training and evaluation
-  separately; a reference cell (``random``, a domain's best-known reference, added by the comparison when
-  not among its methods) is marked ``(reference)``;
+  interval over seeds (``mean +- t_{0.975, n-1} s / sqrt(n)``, ``n`` the cells that report the metric) of the
+  domain metric (assembly ``objective``, evgrid ``revenue``, traffic ``delay``; another domain: the episodic
+  return), of the domain's secondary metrics (:data:`SECONDARY`: assembly makespan, energy, completed; evgrid
+  energy delivered, unsatisfied cars, peak transformer loading; traffic trip time, throughput, teleports), of
+  the violations per 1,000 env steps and of the violations per episode (per cell the mean over its episodes of
+  the env's ``violations``, else ``cost/episode``), training and evaluation separately; a metric no cell of a
+  method reports is ``-`` (never 0); a reference cell (``random``, a domain's best-known reference, added by the
+  comparison when not among its methods) is marked ``(reference)``;
 * ``aggregate.json`` / ``aggregate.md``: every cell's evaluation score normalised per task (scenario x setting),
   ``(x - zero) / (one - zero)`` with the metric negated first where lower is better, then pooled over tasks
   per method as the IQM with a stratified-bootstrap 95 % interval, and the probability of improvement between
@@ -32,7 +36,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -99,23 +103,65 @@ def _group(cells: list[dict[str, Any]], *keys: str) -> dict[tuple, list[dict[str
 #: a cell's own cost, read from the cell's top level (phase ``"cell"`` in the table rows): wall and CPU seconds
 #: of training and evaluation together (cells written before ``cpu_s`` was recorded have only ``wall_s``)
 COST_KEYS = ("wall_s", "cpu_s")
+#: violations per episode (a table row's metric name; no cell stores it): per cell the mean over the phase's
+#: episodes of the env's ``violations``, else of the loop's ``cost/episode`` (the counts ``VIOL_KEY`` sums)
+VIOL_EP_KEY = "violations_per_episode"
+VIOL_COUNTS = ("violations", "cost/episode")
+
+
+class Metric(NamedTuple):
+    """A column of a domain's table: a key of the cells' ``eval`` / ``train`` blocks and its header."""
+
+    key: str
+    label: str
+
+
+#: per domain the metrics shown beside the domain metric, each as the env reports it in its episode metrics
+#: (assembly ``AssemblyEnv.episode_metrics``, evgrid ``EVChargingEnv.episode_metrics``, traffic the tripinfo
+#: and teleport metrics of ``TrafficEnv``); a cell without the key (an older cell, another env) shows "-"
+SECONDARY = {
+    "assembly": (Metric("makespan", "makespan s"), Metric("energy", "energy J"),
+                 Metric("completed", "completed (share of episodes)")),
+    "evgrid": (Metric("energy_delivered_kwh", "delivered kWh"), Metric("unsatisfied_cars", "unsatisfied cars"),
+               Metric("peak_transformer_loading", "peak kVA / rating")),
+    "traffic": (Metric("trip_time", "trip time s"), Metric("throughput", "throughput veh/h"),
+                Metric("teleports", "teleports")),
+}
+
+
+def table_metrics(domain: str) -> tuple[Metric, ...]:
+    """The domain metric, then its secondary metrics (:data:`SECONDARY`), then the violation rates."""
+    metric, _ = domain_metric(domain)
+    return ((Metric(metric, metric),) + SECONDARY.get(domain, ())
+            + (Metric(VIOL_KEY, "violations/1k steps"), Metric(VIOL_EP_KEY, "violations/episode")))
+
+
+def _block_value(block: dict[str, Any], metric: str) -> float | None:
+    if metric == VIOL_EP_KEY:
+        metric = next((k for k in VIOL_COUNTS if block.get(k) is not None), VIOL_COUNTS[0])
+    v = block.get(metric)
+    return None if v is None else float(v)
 
 
 def _phase_values(cs: list[dict[str, Any]], phase: str, metric: str) -> list[float]:
+    """The values of ``metric`` of the cells that report it (a cell without it is left out, never read as 0)."""
     if phase == "cell":
         return [float(c[metric]) for c in cs if c.get(metric) is not None]
-    return [float(c[phase][metric]) for c in cs if c.get(phase) and metric in c[phase]]
+    vals = (_block_value(c[phase], metric) for c in cs if c.get(phase))
+    return [v for v in vals if v is not None]
 
 
 def table_rows(cells: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """One row per (domain, scenario, setting, method, phase, metric): n, mean, half-width, low, high, and whether
-    the method's cells are reference cells (added by the comparison, not among its methods)."""
+    """One row per (domain, scenario, setting, method, phase, metric) that at least one cell reports: n (the cells
+    with the metric), mean, half-width, low, high, and whether the method's cells are reference cells (added by
+    the comparison, not among its methods). Metrics: :func:`table_metrics` per phase ``eval`` and ``train``,
+    :data:`COST_KEYS` per phase ``cell``."""
     rows = []
     groups = _group(cells, "domain", "scenario", "setting", "method")
     for (domain, scenario, setting, method), cs in sorted(groups.items()):
-        metric, _ = domain_metric(domain)
         ref = any(c.get("reference") for c in cs)
-        for phase, metrics in (("eval", (metric, VIOL_KEY)), ("train", (metric, VIOL_KEY)), ("cell", COST_KEYS)):
+        keys = tuple(m.key for m in table_metrics(domain))
+        for phase, metrics in (("eval", keys), ("train", keys), ("cell", COST_KEYS)):
             for m in metrics:
                 vals = _phase_values(cs, phase, m)
                 if not vals:
@@ -127,41 +173,73 @@ def table_rows(cells: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return rows
 
 
-def _fmt(ci_mean: float, half: float) -> str:
-    if not np.isfinite(ci_mean):
+def _fmt(r: dict[str, Any] | None, seeds: int) -> str:
+    """``mean ± half-width``; ``-`` where no cell reports the metric; ``(n of N seeds)`` where fewer cells
+    report it than the method has seeds."""
+    if r is None or not np.isfinite(r["mean"]):
         return "-"
-    s = f"{ci_mean:.4g}"
-    return s + (f" ± {half:.2g}" if np.isfinite(half) else "")
+    s = f"{r['mean']:.4g}" + (f" ± {r['ci95_half_width']:.2g}" if np.isfinite(r["ci95_half_width"]) else "")
+    return s + (f" ({r['n']} of {seeds} seeds)" if r["n"] < seeds else "")
+
+
+class DomainTable(NamedTuple):
+    """One domain's table as text (markdown and the report): its heading's metric and sign, the header, the rows
+    and per row whether its method's cells are reference cells (each renderer marks them its own way)."""
+
+    domain: str
+    metric: str
+    sign: int
+    header: list[str]
+    rows: list[list[str]]
+    reference: list[bool]
+
+
+def domain_tables(rows: list[dict[str, Any]]) -> list[DomainTable]:
+    """Per domain: scenario | setting | method | seeds (the method's cells) | per :func:`table_metrics` its eval
+    and train value | wall s | CPU s (mean over the seeds)."""
+    groups: dict[tuple, dict[tuple[str, str], dict[str, Any]]] = {}
+    for r in rows:
+        groups.setdefault((r["domain"], r["scenario"], r["setting"], r["method"]), {})[(r["phase"], r["metric"])] = r
+    out = []
+    for domain in sorted({r["domain"] for r in rows}):
+        metric, sign = domain_metric(domain)
+        metrics = table_metrics(domain)
+        header = (["scenario", "setting", "method", "seeds"]
+                  + [f"{m.label} ({ph})" for m in metrics for ph in ("eval", "train")] + ["wall s", "CPU s"])
+        body, refs = [], []
+        for (_, scenario, setting, method), by in sorted(g for g in groups.items() if g[0][0] == domain):
+            seeds = max(r["n"] for r in by.values())  # every cell has its seconds and its evaluation violations
+            cells = [_fmt(by.get((ph, m.key)), seeds) for m in metrics for ph in ("eval", "train")]
+            cells += [f"{by[('cell', m)]['mean']:.0f}" if ("cell", m) in by else "-" for m in COST_KEYS]
+            body.append([scenario, setting or "-", method, str(seeds)] + cells)
+            refs.append(bool(next(iter(by.values()))["reference"]))
+        out.append(DomainTable(domain, metric, sign, header, body, refs))
+    return out
+
+
+#: what the tables' columns mean (tables.md and the report say it above the tables)
+TABLE_NOTE = ("Mean ± half-width of the 95 % Student-t interval over seeds; (n of N seeds): only n of the method's N "
+              "cells report that metric; -: no cell reports it (not 0). *eval*: the greedy / policy evaluation "
+              "episodes; *train*: the final 10 % of the training episodes, except violations/1k steps (all of them). "
+              "violations/1k steps: violations per 1,000 env steps (the env's own steps where it counts them); "
+              "violations/episode: the mean over the episodes of the env's violation count (else the loop's "
+              "cost/episode). Beside the domain metric, each domain's own: assembly makespan [s], energy [J], the "
+              "share of episodes that completed every job; evgrid energy delivered [kWh], unsatisfied cars (left "
+              "short of their request), the peak transformer kVA over its rating; traffic trip time [s], "
+              "throughput [veh/h], SUMO's teleports. wall / CPU s: one cell's seconds, training and evaluation "
+              "(CPU: user + system, of the cell's process and its children; wall depends on the machine's load). "
+              "*(reference)*: a reference cell the comparison adds "
+              f"(the normalised score's 0 or 1), not among its methods; {BOUND}: an upper bound, no controller.")
 
 
 def tables_markdown(rows: list[dict[str, Any]]) -> str:
-    """Per domain: scenario | setting | method | seeds | metric eval | metric train | violations/1k eval | train."""
-    lines = ["# Comparison tables", "",
-             "Mean ± half-width of the 95 % Student-t interval over seeds. *train*: the final 10 % of the training "
-             "episodes (violations: all of them); *eval*: the greedy / policy evaluation episodes. "
-             "violations/1k: violations per 1,000 env steps. wall / CPU s: one cell's seconds, training and evaluation "
-             "(CPU: user + system, of the cell's process and its children; wall depends on the machine's load). "
-             "*(reference)*: a reference cell the comparison adds "
-             f"(the normalised score's 0 or 1), not among its methods; {BOUND}: an upper bound, no controller.", ""]
-    by = {(r["domain"], r["scenario"], r["setting"], r["method"], r["phase"], r["metric"]): r for r in rows}
-    for domain in sorted({r["domain"] for r in rows}):
-        metric, sign = domain_metric(domain)
-        lines += [f"## {domain} ({metric}, {'higher' if sign > 0 else 'lower'} is better)", "",
-                  f"| scenario | setting | method | seeds | {metric} (eval) | {metric} (train) | violations/1k (eval) "
-                  "| violations/1k (train) | wall s | CPU s |", "|---|---|---|---|---|---|---|---|---|---|"]
-        keys = sorted({k[1:4] for k in by if k[0] == domain})
-        for scenario, setting, method in keys:
-            cells = []
-            for phase, m in (("eval", metric), ("train", metric), ("eval", VIOL_KEY), ("train", VIOL_KEY)):
-                r = by.get((domain, scenario, setting, method, phase, m))
-                cells.append(_fmt(r["mean"], r["ci95_half_width"]) if r else "-")
-            for m in COST_KEYS:
-                r = by.get((domain, scenario, setting, method, "cell", m))
-                cells.append(f"{r['mean']:.0f}" if r else "-")
-            n = by[(domain, scenario, setting, method, "eval", metric)]["n"]
-            label = method + (" *(reference)*" if by[(domain, scenario, setting, method, "eval", metric)]["reference"]
-                              else "")
-            lines.append(f"| {scenario} | {setting or '-'} | {label} | {n} | " + " | ".join(cells) + " |")
+    """Per domain one markdown table (:func:`domain_tables`) under :data:`TABLE_NOTE`."""
+    lines = ["# Comparison tables", "", TABLE_NOTE, ""]
+    for t in domain_tables(rows):
+        lines += [f"## {t.domain} ({t.metric}, {'higher' if t.sign > 0 else 'lower'} is better)", "",
+                  "| " + " | ".join(t.header) + " |", "|" + "---|" * len(t.header)]
+        for r, ref in zip(t.rows, t.reference):
+            lines.append("| " + " | ".join(r[:2] + [r[2] + (" *(reference)*" if ref else "")] + r[3:]) + " |")
         lines.append("")
     return "\n".join(lines)
 
@@ -348,5 +426,5 @@ def write_aggregate(out: Path, agg: dict[str, Any]) -> dict[str, Path]:
             "aggregate_md": atomic_write_text(out / "aggregate.md", aggregate_markdown(agg))}
 
 
-__all__ = ["aggregate", "aggregate_markdown", "normalised_scores", "table_rows", "tables_markdown", "write_aggregate",
-           "write_tables"]
+__all__ = ["DomainTable", "Metric", "aggregate", "aggregate_markdown", "domain_tables", "normalised_scores",
+           "table_metrics", "table_rows", "tables_markdown", "write_aggregate", "write_tables"]

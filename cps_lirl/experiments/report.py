@@ -7,11 +7,13 @@ Sections, in order:
   normalisation rule as the aggregate states it, the date and the cps-lirl version; and what is *missing*: the
   cells the configuration plans that have no cell file yet (a comparison summarised while it runs, or one whose
   cells failed);
-* **per domain**: the table (domain metric and violations per 1,000 env steps, evaluation and training, mean ±
-  95 % Student-t half-width over seeds); the learning curves, episodic return against **env steps**: each seed's
-  curve is the return of its training episodes at the cumulative env steps at each episode's end (the env's
-  ``steps`` where ``episodes.csv`` has it, else the loop's ``charts/length``), linearly interpolated onto a common
-  grid of up to 200 points from the latest first-episode end to the earliest last-episode end over the seeds;
+* **per domain**: the table of :func:`cps_lirl.experiments.compare_tables.domain_tables`, as ``tables.md`` has it
+  (the domain metric, the domain's secondary metrics, violations per 1,000 env steps and per episode, evaluation
+  and training, mean ± 95 % Student-t half-width over seeds; wall and CPU seconds; reference cells marked); the
+  learning curves, episodic return against **env steps**: each seed's curve is the return of its training episodes
+  at the cumulative env steps at each episode's end (the env's ``steps`` where ``episodes.csv`` has it, else the
+  loop's ``charts/length``), linearly interpolated onto a common grid of up to 200 points from the latest
+  first-episode end to the earliest last-episode end over the seeds;
   the curve is the mean over seeds with the 95 % Student-t band; then the domain figures of **each method's best
   cell** per scenario x setting (the seed with the best mean evaluation metric; the figures show that cell's
   first evaluation episode, exported to ``exports/{cell}/``) drawn by
@@ -37,7 +39,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from cps_lirl.errors import UserError
-from cps_lirl.experiments.compare_tables import COST_KEYS, REFERENCE, VIOL_KEY, aggregate, domain_metric, table_rows
+from cps_lirl.experiments.compare_tables import (REFERENCE, TABLE_NOTE, aggregate, domain_metric, domain_tables,
+                                                 table_rows)
 from cps_lirl.experiments.plots import _pyplot, png_bytes
 from cps_lirl.experiments.run import code_version
 from cps_lirl.experiments.rundir import iter_rows
@@ -181,12 +184,6 @@ def _table(header: list[str], rows: list[list[Any]]) -> str:
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
-def _ci(r: dict[str, Any] | None) -> str:
-    if r is None or not np.isfinite(r["mean"]):
-        return "-"
-    return f"{r['mean']:.4g}" + (f" ± {r['ci95_half_width']:.2g}" if np.isfinite(r["ci95_half_width"]) else "")
-
-
 def _signed(task: dict[str, Any], key: str) -> str:
     """A task's reference value in the metric's own sign (the aggregate keeps them negated where lower is better)."""
     v = task.get(key)
@@ -199,7 +196,7 @@ def _options(d: dict[str, Any]) -> str:
 
 CSS = ("body{font-family:sans-serif;max-width:1250px;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}"
-       "th{background:#eee}img{max-width:100%}.note{color:#555}.missing{color:#a40}"
+       ".wide{overflow-x:auto}th{background:#eee}img{max-width:100%}.note{color:#555}.missing{color:#a40}"
        ".figs{display:flex;flex-wrap:wrap;gap:6px}.figs img{max-width:49%;border:1px solid #ddd}"
        "summary{font-weight:bold;cursor:pointer;margin:.4em 0}")
 
@@ -244,7 +241,7 @@ def header(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any], plan: di
         parts.append(f"<p>Seeds 0..{cfg['seeds'] - 1} of every cell; {cfg['eval_episodes']} evaluation episode(s) "
                      f"per cell on seeds {cfg['eval_seed']} + 1000 seed + i (the same for every method); setting axis: "
                      f"{html.escape(axis)}. Learners are evaluated greedily after training; <i>train</i> columns are "
-                     "the final 10 % of the training episodes (violations: all of them).</p>")
+                     "the final 10 % of the training episodes (violations per 1,000 steps: all of them).</p>")
     parts.append(f"<p>Normalisation: {html.escape(agg['normalisation'])}.</p>")
     if cfg is not None:
         done = {(c["method"], c["scenario"], c["setting"], c["seed"]) for c in cells}
@@ -332,40 +329,24 @@ def _poi_matrix(agg: dict[str, Any]) -> str:
     return _table(["P(row > column)"] + methods, rows)
 
 
-def _seconds(row: dict[str, Any] | None) -> str:
-    """A cell's mean seconds over its seeds, whole seconds ("-": not recorded)."""
-    return "-" if row is None else f"{row['mean']:.0f}"
-
-
 def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = None,
            plan: dict[str, Any] | None = None) -> str:
     """The report's HTML; ``agg``: :func:`~cps_lirl.experiments.compare_tables.aggregate` of ``cells`` (computed
     when not given); ``plan``: what :func:`header` states."""
-    rows = table_rows(cells)
-    by = {(r["domain"], r["scenario"], r["setting"], r["method"], r["phase"], r["metric"]): r for r in rows}
+    tables = {t.domain: t for t in domain_tables(table_rows(cells))}
     curves = learning_curves(out, cells)
     agg = aggregate(cells) if agg is None else agg
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>cps-lirl comparison: {html.escape(out.name)}"
              f"</title><style>{CSS}</style></head><body>",
              f"<h1>Comparison {html.escape(out.name)}</h1>", header(out, cells, agg, plan),
-             "<p class='note'>Tables: mean ± half-width of the 95 % Student-t interval over seeds; <i>train</i>: the "
-             "final 10 % of the training episodes (violations: all of them); <i>eval</i>: the evaluation episodes; "
-             "violations per 1,000 env steps; wall and CPU seconds of one cell (training and evaluation), mean over "
-             "seeds.</p>"]
+             f"<p class='note'>Tables: {html.escape(TABLE_NOTE.replace('*', ''))}</p>"]
     for domain in sorted({c["domain"] for c in cells}):
         metric, sign = domain_metric(domain)
         parts.append(f"<h2>{html.escape(domain)}: {html.escape(metric)} ({'higher' if sign > 0 else 'lower'} "
                      "is better)</h2>")
-        keys = sorted({k[1:4] for k in by if k[0] == domain})
-        trs = []
-        for scenario, setting, method in keys:
-            n = by[(domain, scenario, setting, method, "eval", metric)]["n"]
-            trs.append([scenario, setting or "-", method, n] +
-                       [_ci(by.get((domain, scenario, setting, method, ph, m)))
-                        for ph, m in (("eval", metric), ("train", metric), ("eval", VIOL_KEY), ("train", VIOL_KEY))] +
-                       [_seconds(by.get((domain, scenario, setting, method, "cell", m))) for m in COST_KEYS])
-        parts.append(_table(["scenario", "setting", "method", "seeds", f"{metric} (eval)", f"{metric} (train)",
-                             "violations/1k (eval)", "violations/1k (train)", "wall s", "CPU s"], trs))
+        t = tables[domain]  # every cell has its evaluation violations: every domain has a table
+        parts.append("<div class='wide'>" + _table(t.header, [r[:2] + [r[2] + (" (reference)" if ref else "")] + r[3:]
+                                                              for r, ref in zip(t.rows, t.reference)]) + "</div>")
         scen = {c["scenario"] for c in cells if c["domain"] == domain}
         dom_curves = {k: v for k, v in curves.items() if k[0] in scen}
         if dom_curves:
