@@ -196,7 +196,7 @@ def _options(d: dict[str, Any]) -> str:
 
 CSS = ("body{font-family:sans-serif;max-width:1250px;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}"
-       ".wide{overflow-x:auto}th{background:#eee}img{max-width:100%}.note{color:#555}.missing{color:#a40}"
+       ".wide{overflow-x:auto}.wide td{white-space:nowrap}th{background:#eee}img{max-width:100%}.note{color:#555}.missing{color:#a40}"
        ".figs{display:flex;flex-wrap:wrap;gap:6px}.figs img{max-width:49%;border:1px solid #ddd}"
        "summary{font-weight:bold;cursor:pointer;margin:.4em 0}")
 
