@@ -171,10 +171,13 @@ def test_priced_plan_on_the_family(tmp_path, case):
     assert 0.0 <= plan.gap <= 1.0
 
 
-def test_a_battery_station_is_refused_in_one_line():
+def test_a_battery_station_gets_a_plan():
+    """Once refused ("the offline plan does not model a stationary battery"); now the battery is in the plan and
+    its bounds (tests/test_evgrid_offline_battery.py), here with the demand charge priced on a short day."""
     env = EVGridEnv("evgrid/default", horizon=12,
-                    station_opt=['battery={"bus": "lv", "power_kw": 50, "energy_kwh": 100}'])
+                    station_opt=['battery={"bus": "lv", "power_kw": 50, "energy_kwh": 100}',
+                                 "tariff.demand_charge_per_kw=5"])
     env.reset(seed=0)
-    with pytest.raises(ConfigError, match="field 'battery' is set") as err:
-        P.solve_offline(env, time_limit=5)
-    assert "\n" not in str(err.value)
+    plan = P.solve_offline(env, time_limit=5)
+    assert plan.status in P.STATUSES and plan.objective == "net_revenue"
+    assert plan.objective_value <= plan.bound_revenue + 1e-9 and np.isfinite(plan.battery_savings)

@@ -44,6 +44,25 @@ What it bounds (``objective``, as the offline plan's, :mod:`~cps_lirl.domains.ev
 
 Both are columns of the master LP from its first round (``y_t``, ``peak``); the multipliers read from its duals
 are clipped to the sets above, so every round's ``L`` stays a valid bound.
+
+A stationary battery (:mod:`~cps_lirl.domains.evgrid.battery`) is the one resource shared across steps: its state
+of charge links every step of the day, so it is no session of a car and is not relaxed. It is a block of its own,
+an LP over the whole day (the plan's variables, :mod:`~cps_lirl.domains.evgrid.offline_model`): per step a charge
+``bc_t`` and a discharge ``bd_t`` in ``[0, power_kw]`` and the stored energy ``bu_t`` above ``E_min`` in
+``[0, E_max - E_min]``, ``bu_t = bu_{t-1} + eta dt bc_t - dt bd_t / eta``. Its signed power ``bc - bd`` is in the
+coupling rows of its step: the grid rows (its column of ``A``, margins at its least bound
+:func:`~cps_lirl.domains.evgrid.offline_model.battery_margin_kw`, the widest the simulator builds with it), the
+peak rows, and the purchase rows, which with a battery exist at every step (``y_t >= sum p_t + bc_t - bd_t -
+pv_t``, ``pv_t`` 0 without a station-owned plant: the env's ``max(0, charging - pv + p_b)``; a car's kW is then
+worth ``sell dt`` and ``y_t`` costs ``tariff_t dt``). Under the multipliers a kW of the battery's signed power at
+``t`` is worth ``w_t = -(mu_t A_b + nu_t + rho_t)``, and ``L`` adds the battery block's best value
+``B(w) = max sum_t w_t (bc_t - bd_t)`` over its polytope, an LP solved exactly each round (HiGHS); ``B >= 0`` (idle
+is in it). Every env trajectory of the battery is a point of the polytope (``bc, bd`` the positive and negative
+parts of its power, the env's energy rule), so ``L`` stays an upper bound on any violation-free controller's
+objective: weak duality, as for the cars. The relaxation lets ``bc`` and ``bd`` be positive at once, which only
+enlarges the polytope. In the master LP the battery's variables are explicit columns with their energy rows (the
+master holds its polytope exactly), so the master's value and its duals converge to the Dantzig-Wolfe bound with
+the battery in it. With a battery the first round's ``nu`` is ``tariff dt`` (the no-battery value of a kW).
 """
 
 from __future__ import annotations
@@ -58,6 +77,7 @@ import numpy as np
 from cps_lirl._jit import njit
 from cps_lirl.domains.evgrid._highs import quiet_highs
 from cps_lirl.domains.evgrid.groups import central_env, charger_groups
+from cps_lirl.domains.evgrid.offline_model import relaxed_rows
 
 log = logging.getLogger(__name__)
 
@@ -144,6 +164,8 @@ class _Day:
     fee: float  # value of a session beyond its energy (net_revenue: the session fee)
     demand: float  # price per kW of the peak (net_revenue: the demand charge; 0: no peak rows)
     base_kw: np.ndarray  # (H,) the base load's import without losses [kW]
+    battery: object = None  # the station's Battery, or None
+    A_b: np.ndarray | None = None  # (m,) kW of grid row per kW of the battery's signed power
 
 
 def _day(e, objective: str = "revenue") -> _Day:  # noqa: ANN001 - the EVGridEnv
@@ -167,18 +189,20 @@ def _day(e, objective: str = "revenue") -> _Day:  # noqa: ANN001 - the EVGridEnv
                 pm[i, g] = float(min(s.max_power[c], grid.p_limit_kw[rep[g]], s.energy_req[c] / dt))
                 g_ok[i, g] = pm[i, g] > 0.0 and depart[i] > arrival[i]
     credit = st.pv.station_kw[:H] if st.pv is not None else np.zeros(H)
-    pv_steps = np.flatnonzero(credit > 0)
+    # with a battery every step's kW are bought through y_t (the battery's discharge offsets, never beyond)
+    pv_steps = np.flatnonzero(credit > 0) if st.battery is None else np.arange(H)
     tariff = st.tariff[:H].copy()
     sold = tariff.copy()
     sold[pv_steps] = 0.0  # bought through y_t
     value = (st.sell_price[rep][:, None] - sold[None, :]) * dt
-    rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S
+    rhs = relaxed_rows(st, H)  # the base load's margins (and the battery's least bound): the widest rows
     net = objective == "net_revenue"
     return _Day(arrival, depart, np.minimum(arrival + W, depart), energy, g_ok, pm,
                 np.bincount(grp, minlength=G).astype(np.float64), value, grid.A_full[:, rep] * S, rhs, dt,
                 pv_steps, credit[pv_steps].astype(np.float64), tariff[pv_steps] * dt,
                 float(st.charges.session_fee) if net else 0.0, float(st.charges.demand_charge_per_kw) if net else 0.0,
-                grid.base_p[:H].sum(axis=1) * S)
+                grid.base_p[:H].sum(axis=1) * S, st.battery,
+                grid.A_full[:, grid.R] * S if st.battery is not None else None)
 
 
 @dataclass
@@ -228,6 +252,66 @@ def _master(n_rows: int, row_ub: np.ndarray):  # noqa: ANN202 - a highspy.Highs
     return h
 
 
+def _battery_lp(d: _Day, H: int):  # noqa: ANN202 - a highspy.Highs
+    """The battery block's LP over the day, ``max w.(bc - bd)`` over its polytope (module docstring), columns
+    ``bc_0..bc_{H-1}, bd_0.., bu_0..``; the costs are set per round (:func:`_battery_value`)."""
+    import highspy  # lazy: optional extra [planners]
+
+    b = d.battery
+    h = quiet_highs()
+    h.setOptionValue("threads", 1)
+    h.setOptionValue("random_seed", 0)
+    h.changeObjectiveSense(highspy.ObjSense.kMaximize)
+    rhs = np.zeros(H)
+    rhs[0] = b.e_initial - b.e_min
+    h.addRows(H, rhs, rhs, 0, np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0))
+    cols = _battery_columns(d, H, row0=0, coupling=False)
+    for lo, hi, idx, val in cols:
+        h.addCols(1, np.zeros(1), np.array([lo]), np.array([hi]), len(idx), np.zeros(1, dtype=np.int32),
+                  np.asarray(idx, dtype=np.int32), np.asarray(val, dtype=np.float64))
+    return h
+
+
+def _battery_columns(d: _Day, H: int, row0: int, coupling: bool, r_grid: int = 0, r_pv: int = 0,
+                     r_peak: int = -1) -> list[tuple[float, float, list[int], list[float]]]:
+    """The battery's columns ``(lower, upper, rows, values)`` in the order ``bc_t, bd_t, bu_t`` (each ``t``):
+    its energy row of step ``t`` is ``row0 + t``; with ``coupling`` also its signed power in the grid rows (from
+    ``r_grid``, ``m`` per step), the purchase row ``r_pv + t`` and the peak row ``r_peak + t`` (``r_peak < 0``:
+    none)."""
+    b = d.battery
+    eta, dt = b.eta, d.dt
+    m = d.rhs.shape[1]
+    nz = np.flatnonzero(d.A_b) if coupling else np.zeros(0, dtype=np.int64)
+    out: list[tuple[float, float, list[int], list[float]]] = []
+    for sign, soc in ((1.0, -eta * dt), (-1.0, dt / eta)):
+        for t in range(H):
+            rows = [row0 + t]
+            vals = [soc]
+            if coupling:
+                rows += [r_grid + t * m + int(k) for k in nz] + [r_pv + t] + ([r_peak + t] if r_peak >= 0 else [])
+                vals += [sign * float(d.A_b[k]) for k in nz] + [sign] + ([sign] if r_peak >= 0 else [])
+            order = np.argsort(rows, kind="stable")
+            out.append((0.0, float(b.power_kw), [rows[i] for i in order], [vals[i] for i in order]))
+    for t in range(H):
+        rows, vals = [row0 + t], [1.0]
+        if t + 1 < H:
+            rows.append(row0 + t + 1)
+            vals.append(-1.0)
+        out.append((0.0, float(b.e_max - b.e_min), rows, vals))
+    return out
+
+
+def _battery_value(h, w: np.ndarray) -> float:  # noqa: ANN001 - a highspy.Highs from _battery_lp
+    """``B(w)``: the battery block's best value when a kW of its signed power at step ``t`` is worth ``w[t]``."""
+    H = len(w)
+    h.changeColsCost(2 * H, np.arange(2 * H, dtype=np.int32), np.concatenate([w, -w]).astype(np.float64))
+    h.run()
+    status = h.modelStatusToString(h.getModelStatus())
+    if status != "Optimal":
+        raise RuntimeError(f"session bound: the battery's LP {status}")
+    return max(float(h.getInfo().objective_function_value), 0.0)
+
+
 def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float = 120.0,  # noqa: ANN001
                   objective: str = "revenue") -> SessionBound:
     """The session (Dantzig-Wolfe) upper bound on the ``objective`` (``revenue`` or ``net_revenue``, see the
@@ -245,7 +329,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     mu = np.zeros((H, m))
     pi = np.zeros(C)
     K = len(d.pv_steps)
-    nu = np.zeros(K)  # the PV rows' multipliers, in [0, tariff dt]
+    nu = np.zeros(K) if d.battery is None else d.buy.copy()  # the PV (purchase) rows' multipliers, in [0, tariff dt]
     n_peak = H if d.demand > 0 else 0
     rho = np.zeros(n_peak)  # the peak rows' multipliers, sum <= demand charge
     pv_pos = np.full(H, -1, dtype=np.int64)
@@ -256,6 +340,15 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     n_rows = r_peak + n_peak
     h = _master(n_rows, np.concatenate([np.ones(C), np.repeat(d.n_g, H), d.rhs.reshape(-1), d.pv_kw,
                                         -d.base_kw[:n_peak]]))
+    h_bat = None
+    if d.battery is not None:  # its energy rows (after the coupling rows) and its explicit columns
+        e0 = np.zeros(H)
+        e0[0] = d.battery.e_initial - d.battery.e_min
+        h.addRows(H, e0, e0, 0, np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0))
+        for lo, hi, idx, val in _battery_columns(d, H, n_rows, True, C + G * H, r_pv, r_peak if n_peak else -1):
+            h.addCols(1, np.zeros(1), np.array([lo]), np.array([hi]), len(idx), np.zeros(1, dtype=np.int32),
+                      np.asarray(idx, dtype=np.int32), np.asarray(val, dtype=np.float64))
+        h_bat = _battery_lp(d, H)
     if K:  # y_t: kW bought at the tariff, -1 in its PV row
         h.addCols(K, -d.buy, np.zeros(K), np.full(K, np.inf), K, np.arange(K, dtype=np.int32),
                   np.arange(r_pv, r_peak, dtype=np.int32), -np.ones(K))
@@ -275,6 +368,8 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         marg = d.value - (mu @ d.A).T - per_kw[None, :]  # (G, H)
         total = float(np.sum(lam * d.n_g[:, None]) + np.sum(mu * d.rhs) + np.dot(nu, d.pv_kw)
                       - np.dot(rho, d.base_kw[:n_peak]))
+        if h_bat is not None:  # the battery block's best value under the same multipliers
+            total += _battery_value(h_bat, -(mu @ d.A_b) - per_kw)
         vals: list[float] = []
         starts: list[int] = []
         idx: list[np.ndarray] = []
@@ -327,7 +422,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         lam = y[C:C + G * H].reshape(G, H)
         mu = y[C + G * H:r_pv].reshape(H, m)
         nu = np.minimum(y[r_pv:r_peak], d.buy)  # within [0, tariff dt]: L stays a bound
-        rho = y[r_peak:]
+        rho = y[r_peak:n_rows]  # (the battery's energy rows follow: their duals are no multipliers of L)
         if rho.sum() > d.demand:  # sum rho <= demand charge: L stays a bound
             rho = rho * (d.demand / rho.sum())
         log.debug("session bound: round %d, %d columns, master %.3f, L %.3f", r, n_cols, master, total)

@@ -40,6 +40,19 @@ the same objective (:attr:`OfflinePlan.objective`, in the output as ``offline/ob
 station with charges, ``net_revenue <= bound + session_fee x cars served`` (the demand charge only subtracts).
 A station with ``arrivals.leave_when_full: false`` is refused (the plan lets a full car leave early).
 
+A stationary battery (the station file's ``battery`` block) is in the model: per step its charge and discharge
+(the env's signed power is their difference) and its stored energy under the env's efficiency rule, its power in
+the step's grid rows at its bus, in the peak rows and in the purchase ``max(0, charging - pv + p_b)``
+(:mod:`~cps_lirl.domains.evgrid.offline_model`; the session bound's battery block,
+:mod:`~cps_lirl.domains.evgrid.bounds`). The relaxed rows take the battery's least margin bound
+(:func:`~cps_lirl.domains.evgrid.offline_model.battery_margin_kw`), the simulator's rows along a plan its bound
+at the energy the plan leaves it, the worst-case rows its full power. The plan's battery charges or discharges
+at each step, never both (``one_way``: where a solve's split variables do both, the direction of their net is
+fixed and the powers re-optimised). The replay hands it to the env as the block's battery entry (its preferred
+power, clipped to the step's range, which the plan's stored energy keeps it inside to rounding); the plan's money
+is computed on that clipped power (:func:`~cps_lirl.domains.evgrid.offline_model.battery_path`), so the replay
+earns it. With a battery EDF's fallback day is the better of its two battery rules (``idle``, ``price``).
+
 The env prices the peak on the exact flow, losses included. The model's ``import_t`` leaves out the losses the
 chargers add: the bounds take the base load's import without losses too (the exact import is never below the
 lossless sum, so each stays an upper bound on ``net_revenue``), the plan the base load's exact import (its own
@@ -96,6 +109,8 @@ from cps_lirl.domains.evgrid.groups import charger_groups
 from cps_lirl.domains.evgrid.tariff import charging_price
 from cps_lirl.errors import ConfigError
 from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kept importable from here too)
+    BATTERY,
+    BATTERY_BOTH_KW,
     CLOCK_CAP,  # noqa: F401
     CLOCK_STOPS,
     EMPTY_KWH,  # noqa: F401
@@ -110,6 +125,10 @@ from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kep
     _simulator_rhs,  # solve_offline looks it up here: a monkeypatch on offline._simulator_rhs takes effect
     _Solved,  # noqa: F401
     _warm_start,
+    battery_path,
+    plan_battery_kw,
+    relaxed_rows,
+    worst_rows,
 )
 from cps_lirl.projection.projector import Preference
 
@@ -126,7 +145,8 @@ STATUSES = ("optimal", "feasible", "repaired", "fallback-edf", "empty")
 class OfflinePlan:
     """A day's integral plan and what is known about the optimum.
 
-    ``plug`` maps a car to ``(charger group, step)`` of its plug-in; ``power`` maps ``(car, step)`` to kW.
+    ``plug`` maps a car to ``(charger group, step)`` of its plug-in; ``power`` maps ``(car, step)`` to kW, and
+    with a battery ``(BATTERY, step)`` (car ``-1``) to its signed kW (+ charging).
     ``objective`` is what the plan maximises (``revenue`` or ``net_revenue``), ``objective_value`` the plan's
     value of it as its replay computes it; ``objective_revenue`` is the plan's revenue (energy margin; the replay
     reproduces it), ``net_revenue``, ``fees`` and ``peak_import_kw`` the replay's (exact flow). ``bound_revenue``
@@ -134,7 +154,9 @@ class OfflinePlan:
     value and the session bound, never below the plan), ``lp_bound_revenue`` the LP value itself,
     ``session_bound_revenue`` the session (Dantzig-Wolfe) bound of :mod:`cps_lirl.domains.evgrid.bounds`
     (``nan`` when not computed), ``gap`` the relative gap ``(bound - objective_value) / bound``. ``edf_revenue``
-    is EDF's revenue, ``edf_value`` its ``objective``. ``status`` is one of :data:`STATUSES`.
+    is EDF's revenue, ``edf_value`` its ``objective`` (with a battery EDF's better rule, ``edf_battery``).
+    ``battery_savings`` is the plan's (the env's metric; ``nan`` without a battery). ``status`` is one of
+    :data:`STATUSES`.
     """
 
     plug: dict[int, tuple[int, int]]
@@ -160,6 +182,8 @@ class OfflinePlan:
     fees: float = 0.0  # session fees of the plan
     peak_import_kw: float = float("nan")  # the plan's peak import at the transformer (exact flow, kW)
     edf_value: float = float("nan")  # EDF's day's objective
+    edf_battery: str = "idle"  # EDF's battery rule of the fallback day (with a battery the better of idle, price)
+    battery_savings: float = float("nan")  # the plan's battery_savings as its replay has it (nan without a battery)
 
     def __post_init__(self) -> None:
         if not np.isfinite(self.objective_value) and self.objective == "revenue":
@@ -178,11 +202,14 @@ class PlanMoney(NamedTuple):
     fees: float  # session fees
     peak_import_kw: float  # the highest step-mean import at the transformer (exact flow, >= 0)
     net_revenue: float  # revenue + fees - demand_charge_per_kw x peak_import_kw
+    battery_savings: float = 0.0  # what the battery changed in the energy cost (the env's battery_savings)
 
 
 def _plan_money(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> PlanMoney:
     """The plan's money, each step's powers put on its cars' charger groups and the exact flow solved at every step
-    of the day (the chargers of a group share bus and power factor, so which member a car takes is immaterial)."""
+    of the day (the chargers of a group share bus and power factor, so which member a car takes is immaterial).
+    With a battery its planned power, clipped as the replay clips it (:func:`battery_path`), joins the purchase
+    ``tariff dt max(0, charging - pv + p_b)`` and the flow, as in the env."""
     st = e.station
     grid, H, dt = st.grid, e.horizon, st.dt_h
     plug, power, leave = plan
@@ -190,6 +217,8 @@ def _plan_money(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> PlanM
     P = np.zeros((H, grid.R))
     used: dict[tuple[int, int], int] = {}
     for (c, t), p in sorted(power.items()):
+        if c == BATTERY:
+            continue
         g, t0 = plug[c]
         if not t0 <= t < leave.get(c, H):  # the replay connects a car from its plug-in to its leaving step only
             continue
@@ -197,14 +226,22 @@ def _plan_money(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> PlanM
         used[(t, g)] = k + 1
         P[t, members[g][min(k, len(members[g]) - 1)]] += p
     credit = st.pv.station_kw if st.pv is not None else np.zeros(H)
+    pb = battery_path(st.battery, plan_battery_kw(power, H), dt)[0] if st.battery is not None else None
     revenue = 0.0
     peak = 0.0
+    saved = 0.0
     for t in range(H):
         price = charging_price(float(st.tariff[t]), P[t], float(credit[t]))
-        revenue += float(np.sum(P[t] * st.sell_price) * dt) - float(np.sum(P[t]) * price * dt)
-        peak = max(peak, float(grid.check(t, P[t]).transformer_kw))
+        cost = float(np.sum(P[t]) * price * dt)
+        if pb is not None:  # the chargers and the battery buy together (battery.py)
+            demand = float(np.sum(P[t])) - float(credit[t])
+            delta = float(st.tariff[t]) * dt * (max(demand + pb[t], 0.0) - max(demand, 0.0))
+            cost += delta
+            saved -= delta
+        revenue += float(np.sum(P[t] * st.sell_price) * dt) - cost
+        peak = max(peak, float(grid.check(t, P[t] if pb is None else np.append(P[t], pb[t])).transformer_kw))
     fees = st.charges.session_fee * len(plug)
-    return PlanMoney(revenue, fees, peak, revenue + fees - st.charges.demand_charge_per_kw * peak)
+    return PlanMoney(revenue, fees, peak, revenue + fees - st.charges.demand_charge_per_kw * peak, saved)
 
 
 
@@ -258,9 +295,6 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     if not st.leave_when_full:  # the plan unplugs a full car early; the simulator would keep it plugged in
         raise ConfigError(st.name, "arrivals.leave_when_full", "is false: the offline plan lets full cars leave",
                           "true (the default) for offline-plan")
-    if st.battery is not None:  # its power is no variable of the model (yet)
-        raise ConfigError(st.name, "battery", "is set: the offline plan does not model a stationary battery",
-                          "a station without the battery block for offline-plan")
     objective = default_objective(st) if objective is None else objective
     if objective not in OBJECTIVES:
         raise ConfigError("offline-plan", "objective", f"is {objective!r}", OBJECTIVES)
@@ -271,7 +305,9 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     t0 = time.perf_counter()
     mdl = _build_model(e, grp, objective)
     nv = len(mdl.cost)
-    if not mdl.idx_o:  # no car can be served (the model's only column may be the peak)
+    bat = st.battery
+    cost_plan = mdl.cost + mdl.tie_cost  # the plan's solves: a battery that charges and discharges at once costs
+    if not mdl.idx_o and bat is None:  # no car can be served (the model's only column may be the peak)
         empty = _plan_money(e, ({}, {}, {}), grp)
         value = empty.net_revenue if objective == "net_revenue" else 0.0
         return OfflinePlan({}, {}, 0.0, value, value, "empty", 0.0, 0.0, 0, 0, grp, edf_revenue=0.0,
@@ -279,8 +315,8 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
                            peak_import_kw=empty.peak_import_kw, edf_value=value)
     tt = np.array([t for t, _ in mdl.grid_rows], dtype=np.int64)
     kk = np.array([k for _, k in mdl.grid_rows], dtype=np.int64)
-    relaxed_rhs = np.stack([grid.rhs(t, np.zeros(grid.R)) for t in range(H)]) * S  # the widest rows
-    worst_rhs = np.stack([grid.rhs(t, grid.p_limit_kw) for t in range(H)]) * S  # every charger at its limit
+    relaxed_rhs = relaxed_rows(st, H)  # the widest rows
+    worst_rhs = worst_rows(st, H)  # every charger (and the battery) at its limit
     n_stay = mdl.M_stay.shape[0]
     M_restricted = sp.vstack([mdl.M, mdl.M_stay]).tocsr()
     lo_restricted = np.concatenate([mdl.lo, np.zeros(n_stay)])
@@ -302,12 +338,32 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     def revenue_of(x: np.ndarray | None) -> float:
         return -np.inf if x is None else float(-(mdl.cost @ x))
 
-    def powers_for(x: np.ndarray, rhs: np.ndarray) -> np.ndarray | None:
-        """The best powers for ``x``'s plug-in schedule (its binaries fixed) under the rows ``rhs``: an LP."""
+    def powers_for(x: np.ndarray, rhs: np.ndarray, ub0: np.ndarray | None = None) -> np.ndarray | None:
+        """The best powers for ``x``'s plug-in schedule (its binaries fixed) under the rows ``rhs``: an LP
+        (``ub0``: the columns' upper bounds, default the model's)."""
         lb = np.zeros(nv)
-        ub = mdl.ub.copy()
+        ub = (mdl.ub if ub0 is None else ub0).copy()
         lb[is_int] = ub[is_int] = np.round(x[is_int])
-        return _highs(mdl.cost, no_int, ub, mdl.M, mdl.lo, grid_hi(rhs), LP_GUARD_S, mip_rel_gap, lb=lb).x
+        xx = _highs(cost_plan, no_int, ub, mdl.M, mdl.lo, grid_hi(rhs), LP_GUARD_S, mip_rel_gap, lb=lb).x
+        return xx if ub0 is not None else one_way(xx, rhs)
+
+    def one_way(x: np.ndarray | None, rhs: np.ndarray) -> np.ndarray | None:
+        """``x`` with the battery charging or discharging at each step, never both (the env's battery has one
+        signed power): at a step where the split variables do both beyond rounding, the direction of their net is
+        fixed (the other's bound set to 0) and the powers re-optimised under ``rhs`` (an LP, the plug-in schedule
+        fixed); ``None`` where that leaves no powers."""
+        if x is None or bat is None:
+            return x
+        c, d = x[mdl.bat_c], x[mdl.bat_d]
+        both = np.minimum(c, d) > BATTERY_BOTH_KW
+        if not both.any():
+            return x
+        ub = mdl.ub.copy()
+        ub[mdl.bat_d[both & (c >= d)]] = 0.0
+        ub[mdl.bat_c[both & (c < d)]] = 0.0
+        log.debug("offline-plan: the battery charges and discharges at once at %d step(s): refitted one way",
+                  int(both.sum()))
+        return powers_for(x, rhs, ub)
 
     # the bound: LP relaxation of the relaxed model (no queue rows) -- every simulator trajectory is one of
     # its solutions
@@ -321,8 +377,12 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     log.debug("offline-plan: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
               "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
     # the fallback: EDF's own day on the simulator (feasible by construction); the plan starts from it and is
-    # never worse
-    edf_sim = _policy_day(e, EDFPolicy())
+    # never worse. With a battery, the better of EDF's two battery rules (idle, price)
+    edf_rule, edf_sim = "idle", _policy_day(e, EDFPolicy())
+    if bat is not None:
+        priced = _policy_day(e, EDFPolicy(battery="price"))
+        if priced.episode_metrics()[objective] > edf_sim.episode_metrics()[objective]:
+            edf_rule, edf_sim = "price", priced
     edf_m = edf_sim.episode_metrics()
     edf_revenue = float(edf_m["revenue"])
     edf_value = float(edf_m[objective])
@@ -338,7 +398,8 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
                            sb.converged, edf_revenue=edf_revenue, detail=why, clock_stops=CLOCK_STOPS[0] - clock0,
                            objective=objective, objective_value=edf_value, net_revenue=float(edf_m["net_revenue"]),
                            fees=float(edf_m["fees"]), peak_import_kw=float(edf_m["peak_import_kw"]),
-                           edf_value=edf_value)
+                           edf_value=edf_value, edf_battery=edf_rule,
+                           battery_savings=float(edf_m.get("battery_savings", float("nan"))))
 
     # starts: EDF's day with re-optimised powers; the restricted model (no unplugging before departure)
     starts: list[tuple[str, np.ndarray]] = []
@@ -348,10 +409,11 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         starts += [("edf", x_edf)] + ([("edf+lp", x_edf_lp)] if x_edf_lp is not None else [])
     hi = grid_hi(relaxed_rhs)
     ta = time.perf_counter()
-    a = _highs(mdl.cost, mdl.integrality, mdl.ub, M_restricted, lo_restricted, np.concatenate([hi, np.zeros(n_stay)]),
+    a = _highs(cost_plan, mdl.integrality, mdl.ub, M_restricted, lo_restricted, np.concatenate([hi, np.zeros(n_stay)]),
                RESTRICTED_SHARE * time_limit, mip_rel_gap, nodes_for=RESTRICTED_SHARE * time_limit)
-    if a.x is not None:
-        starts.append(("restricted", a.x))
+    x_a = one_way(a.x, relaxed_rhs)
+    if x_a is not None:
+        starts.append(("restricted", x_a))
     log.debug("offline-plan: restricted model %s %.3f in %.1f s", a.status, revenue_of(a.x), time.perf_counter() - ta)
     if not starts:
         return fallback(f"HiGHS found no plan ({a.status}) and EDF's day is not a point of the model")
@@ -373,11 +435,12 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         ub = mdl.ub.copy()
         fix = is_int & ~free
         lb[fix] = ub[fix] = np.round(x[fix])
-        sub = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb, nodes_for=per)
+        sub = _highs(cost_plan, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb, nodes_for=per)
+        x_sub = one_way(sub.x, relaxed_rhs)
         log.debug("offline-plan: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
-                  int(free.sum()), sub.status, revenue_of(sub.x), -sub.dual_bound)
-        if sub.x is not None and revenue_of(sub.x) > revenue_of(x) + 1e-6:
-            x = sub.x
+                  int(free.sum()), sub.status, revenue_of(x_sub), -sub.dual_bound)
+        if x_sub is not None and revenue_of(x_sub) > revenue_of(x) + 1e-6:
+            x = x_sub
             improved += 1
     log.debug("offline-plan: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
               len(windows), revenue_of(x), time.perf_counter() - ta)
@@ -389,7 +452,10 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         sim = _simulator_rhs(e, cand, grp)
         load = np.zeros((H, grid.m))
         for (c, t), p in cand[1].items():
-            load[t] += A_kw[:, np.flatnonzero(grp == cand[0][c][0])[0]] * p
+            if c != BATTERY:
+                load[t] += A_kw[:, np.flatnonzero(grp == cand[0][c][0])[0]] * p
+        if bat is not None:  # the battery as the replay runs it (clipped to each step's range)
+            load += battery_path(bat, plan_battery_kw(cand[1], H), st.dt_h)[0][:, None] * A_kw[:, grid.R][None, :]
         return sim, load > sim
 
     # the simulator's margins read the connected cars' bounds: where they are wider than the model's
@@ -427,14 +493,15 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         for (c, g, t), j in mdl.idx_o.items():
             if plug.get(c, (-1,))[0] != g:
                 ub[j] = ub[mdl.idx_p[(c, g, t)]] = 0.0
-        rep_ = _highs(mdl.cost, mdl.integrality, ub, mdl.M, mdl.lo, grid_hi(np.minimum(relaxed_rhs, worst_rhs)),
+        rep_ = _highs(cost_plan, mdl.integrality, ub, mdl.M, mdl.lo, grid_hi(np.minimum(relaxed_rhs, worst_rhs)),
                       RESTRICTED_SHARE * time_limit, mip_rel_gap, lb=lb, nodes_for=RESTRICTED_SHARE * time_limit)
+        x_rep = one_way(rep_.x, np.minimum(relaxed_rhs, worst_rhs))
         log.debug("offline-plan: repair of the plug-in schedule under the worst-case rows: %s %.3f", rep_.status,
-                  revenue_of(rep_.x))
-        if rep_.x is None or misfit(rep_.x)[1].any():
+                  revenue_of(x_rep))
+        if x_rep is None or misfit(x_rep)[1].any():
             return fallback(f"{detail}; no powers fit the plan's schedule under the simulator's rows after {rounds} "
                             f"round(s), and the repair under the worst-case rows found none ({rep_.status})")
-        x, repaired = rep_.x, True
+        x, repaired = x_rep, True
         detail += "; leaving steps and powers re-optimised under the worst-case rows"
     plan = _plan_from(e, mdl, x, grp)
     money = _plan_money(e, plan, grp)
@@ -454,7 +521,8 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
                        int(mdl.integrality.sum()), rounds, grp, plan[2], sb.bound, sb.converged,
                        edf_revenue=edf_revenue, detail=detail, clock_stops=CLOCK_STOPS[0] - clock0,
                        objective=objective, objective_value=value, net_revenue=money.net_revenue, fees=money.fees,
-                       peak_import_kw=money.peak_import_kw, edf_value=edf_value)
+                       peak_import_kw=money.peak_import_kw, edf_value=edf_value, edf_battery=edf_rule,
+                       battery_savings=money.battery_savings if bat is not None else float("nan"))
 
 
 class OfflinePlanPolicy(Policy):
@@ -462,10 +530,12 @@ class OfflinePlanPolicy(Policy):
 
     At each decision step a car the plan plugs in now (or earlier, if it still waits) scores positive
     on the free chargers of its planned group, every other pair negative; each connected car's
-    preliminary set-point is its planned power (clipped to its bound). The plan lies inside the
+    preliminary set-point is its planned power (clipped to its bound), and a battery's its planned power (clipped
+    to the step's range). The plan lies inside the
     simulator's rows at every step (see :func:`solve_offline`), so the projection returns it unchanged
     and the replay earns the plan's revenue; the simulator's checker still grades every step. With the
-    status ``fallback-edf`` the day is EDF's own (this policy acts as :class:`EDFPolicy`).
+    status ``fallback-edf`` the day is EDF's own (this policy acts as :class:`EDFPolicy`, with the plan's
+    ``edf_battery`` rule).
 
     Args:
         time_limit: HiGHS time limit [s] per day (shared by the solves of the rounds).
@@ -493,6 +563,7 @@ class OfflinePlanPolicy(Policy):
             self.plan = solve_offline(env, self.time_limit, self.mip_rel_gap, self.max_rounds, self.objective)
             self.plans.append(self.plan)
             self._day = env.sessions
+            self._edf = EDFPolicy(battery=self.plan.edf_battery)  # the fallback day's own battery rule
             self._edf.reset(env, 0)
         return self.plan
 
@@ -508,7 +579,8 @@ class OfflinePlanPolicy(Policy):
                 "offline/bound_revenue": p.bound_revenue, "offline/lp_bound_revenue": p.lp_bound_revenue,
                 "offline/session_bound_revenue": p.session_bound_revenue, "offline/gap": p.gap,
                 "offline/edf_revenue": p.edf_revenue, "offline/solve_s": p.solve_s, "offline/rounds": float(p.rounds),
-                "offline/clock_stops": float(p.clock_stops)}
+                "offline/clock_stops": float(p.clock_stops),
+                **({"offline/plan_battery_savings": p.battery_savings} if np.isfinite(p.battery_savings) else {})}
 
     def act(self, env: Any, obs: Any, agent: Any = None) -> Preference:
         e = _env(env)
@@ -526,7 +598,13 @@ class OfflinePlanPolicy(Policy):
                 sc[k] = 1.0
 
         def power(blocks: list[Block]) -> list[np.ndarray]:
-            return [np.minimum([plan.power.get((int(c), t), 0.0) for c in b.label["cars"]], b.ub) for b in blocks]
+            out = []
+            for b in blocks:  # the cars' planned kW, then (with a battery) its planned kW, each within its bounds
+                x = [plan.power.get((int(c), t), 0.0) for c in b.label["cars"]]
+                if "battery" in b.label:
+                    x.append(plan.power.get((BATTERY, t), 0.0))
+                out.append(np.clip(x, b.lb, b.ub))
+            return out
 
         return Preference(scores=sc, continuous=power)
 

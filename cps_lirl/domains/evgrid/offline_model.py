@@ -17,6 +17,22 @@ leave (``leave_when_full``), so none idles. A PV plant the station owns (``pv.ow
 energy cost in both objectives: at a step with output ``pv_t > 0`` a kW is worth ``sell_g dt`` and a variable
 ``y_t >= sum p[., ., t] - pv_t``, ``y_t >= 0`` (the kW bought) costs ``tariff_t dt``: the station pays
 ``tariff x max(0, charging - pv)`` (:func:`~cps_lirl.domains.evgrid.tariff.charging_price`).
+
+A stationary battery (:mod:`~cps_lirl.domains.evgrid.battery`, the station file's ``battery`` block) adds per step
+``t`` a charge ``bc_t`` and a discharge ``bd_t`` (kW, grid side, each in ``[0, power_kw]``; the env's signed power
+is ``p_b = bc - bd``) and the stored energy above the floor ``bu_t = E_t - E_min`` after the step (in
+``[0, E_max - E_min]``), with the env's efficiency rule split over the two, ``bu_t = bu_{t-1} + eta dt bc_t -
+dt bd_t / eta`` (``bu_{-1} = E_initial - E_min``). Its signed power enters, at its bus, every grid row of the step
+(the rows' battery column), the peak rows (``import_t`` includes it) and the purchase: with a battery the kW bought
+``y_t >= sum p[., ., t] + bc_t - bd_t - pv_t``, ``y_t >= 0`` exists at every step (``pv_t`` 0 without a
+station-owned plant), so a car's kW is worth ``sell_g dt`` and ``y_t`` costs ``tariff_t dt``: the station pays
+``tariff x max(0, charging - pv + p_b)`` as the env does, a discharge beyond the purchase earns nothing. Every env
+trajectory is a point (``bc, bd`` its positive and negative parts), so the LP stays a relaxation; a point that
+charges and discharges in one step (which the env cannot) is steered off by :data:`BATTERY_TIE_COST` on ``bc``
+and ``bd`` in the plan's solves (:attr:`_Model.tie_cost`, never in the bounds'), and removed by the plan's
+``one_way`` step (:func:`~cps_lirl.domains.evgrid.offline.solve_offline`). In a plan's powers the battery is the
+"car" :data:`BATTERY` (as in the block, whose battery column is car ``-1``); :func:`battery_path` replays the env's
+clipping of it to each step's range.
 The search that drives them (starts, LNS windows, repairs, bounds) is :func:`~cps_lirl.domains.evgrid.offline.solve_offline`.
 """
 
@@ -30,6 +46,14 @@ import scipy.sparse as sp
 
 from cps_lirl.domains.evgrid._highs import quiet_highs
 
+#: the battery's "car" in a plan's ``power`` dict (``(BATTERY, t)``: its signed kW at step ``t``; the block's label
+#: says car ``-1`` at the battery column too)
+BATTERY = -1
+#: cost per kW and step of the battery's charge and of its discharge in the plan's solves (a tie-break: the env's
+#: battery charges or discharges, never both at once); the bounds' solves leave it out
+BATTERY_TIE_COST = 1e-6
+#: kW below which a step's charge and discharge at once count as rounding (above it the plan's ``one_way`` refits)
+BATTERY_BOTH_KW = 1e-7
 #: objective bonus per car plugged in (currency units), only to break ties in favour of serving
 START_BONUS = 1e-3
 #: what the plan maximises: the energy margin, or the net revenue (with the station file's demand charge and fees)
@@ -73,6 +97,62 @@ class _Model:
     peak_col: int = -1  # the peak import [kW] (net_revenue with a demand charge), -1 for none
     peak_rows: Any = None  # (H,) row of ``sum p[t] - peak <= -base_t`` for every step t (empty without a peak)
     base_import_kw: Any = None  # (H,) the base load's import at every step without losses: the rows' default rhs
+    bat_c: Any = None  # (H,) columns of the battery's charge [kW] per step (empty without a battery)
+    bat_d: Any = None  # (H,) its discharge [kW]
+    bat_u: Any = None  # (H,) its stored energy above E_min after each step [kWh]
+    tie_cost: Any = None  # added to ``cost`` in the plan's solves (BATTERY_TIE_COST on bat_c, bat_d; else 0)
+
+
+def battery_margin_kw(battery: Any, dt_h: float) -> float:
+    """The least ``|S|`` bound the simulator's margins ever give the battery: its block's ``max(ub, -lb)``
+    (:meth:`~cps_lirl.domains.evgrid.battery.Battery.bounds`) minimised over the stored energy ``E`` in
+    ``[E_min, E_max]``, where ``(E_max - E) / (eta dt) = (E - E_min) eta / dt``:
+    ``min(power_kw, (E_max - E_min) / (dt (eta + 1 / eta)))``. The margins grow with every bound, so the rows with
+    the battery at this bound are the widest the simulator builds with it."""
+    eta = battery.eta
+    return float(min(battery.power_kw, (battery.e_max - battery.e_min) / (dt_h * (eta + 1.0 / eta))))
+
+
+def relaxed_rows(station: Any, horizon: int) -> np.ndarray:
+    """``(horizon, m)`` rhs [kW] of the grid rows with the base load's margins alone (and a battery's least bound,
+    :func:`battery_margin_kw`): the widest rows the simulator ever builds, those of both bounds."""
+    grid = station.grid
+    ub = np.zeros(grid.R)
+    if station.battery is not None:
+        ub = np.append(ub, battery_margin_kw(station.battery, station.dt_h))
+    return np.stack([grid.rhs(t, ub) for t in range(horizon)]) * grid.feeder.s_base_kva
+
+
+def worst_rows(station: Any, horizon: int) -> np.ndarray:
+    """``(horizon, m)`` rhs [kW] with every charger (and the battery) at its limit: the tightest the simulator
+    ever builds."""
+    grid = station.grid
+    ub = grid.p_limit_kw if station.battery is None else np.append(grid.p_limit_kw, station.battery.power_kw)
+    return np.stack([grid.rhs(t, ub) for t in range(horizon)]) * grid.feeder.s_base_kva
+
+
+def battery_path(battery: Any, planned_kw: np.ndarray, dt_h: float) -> tuple[np.ndarray, np.ndarray]:
+    """The env's battery along planned signed powers ``planned_kw`` (H,): ``(executed kW, stored energy before each
+    step)``, each step's power clipped to that step's range at the energy the env has then (as the replay's block
+    clips it, :class:`~cps_lirl.domains.evgrid.offline.OfflinePlanPolicy`)."""
+    e = battery.e_initial
+    done = np.zeros(len(planned_kw))
+    before = np.zeros(len(planned_kw))
+    for t, p in enumerate(planned_kw):
+        lb, ub = battery.bounds(e, dt_h)
+        before[t] = e
+        done[t] = min(max(float(p), lb), ub)
+        e = battery.energy_after(e, done[t], dt_h)
+    return done, before
+
+
+def plan_battery_kw(power: dict, horizon: int) -> np.ndarray:
+    """The battery's planned signed kW per step from a plan's ``power`` dict (``(BATTERY, t)`` entries; 0 elsewhere)."""
+    out = np.zeros(horizon)
+    for (c, t), p in power.items():
+        if c == BATTERY and 0 <= t < horizon:
+            out[t] = p
+    return out
 
 
 
@@ -94,6 +174,8 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
     net = objective == "net_revenue"
     fee = st.charges.session_fee if net else 0.0
     cars = [c for c in range(len(s.arrival)) if s.arrival[c] < H]
+    bat = st.battery
+    buys = (credit > 0) | (bat is not None)  # steps whose kW are bought through y_t (below), not in p's cost
     idx_o: dict[tuple[int, int, int], int] = {}
     idx_p: dict[tuple[int, int, int], int] = {}
     idx_s: dict[tuple[int, int, int], int] = {}
@@ -117,10 +199,17 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
             pmax[(c, g)] = pm
             for t in range(a, d):
                 idx_o[(c, g, t)] = new(1.0, 0.0, True)
-                # with station-owned PV output at t the energy is bought through y_t (below)
-                idx_p[(c, g, t)] = new(pm, -(price_g[g] - (tariff[t] if credit[t] <= 0 else 0.0)) * dt, False)
+                # with station-owned PV output at t (or a battery) the energy is bought through y_t (below)
+                idx_p[(c, g, t)] = new(pm, -(price_g[g] - (0.0 if buys[t] else tariff[t])) * dt, False)
                 if t < a + W:
                     idx_s[(c, g, t)] = new(1.0, -(START_BONUS + fee), True)
+    # the battery: charge, discharge [kW] and stored energy above its floor [kWh] after each step
+    no_cols = np.zeros(0, dtype=np.int64)
+    bat_c = bat_d = bat_u = no_cols
+    if bat is not None:
+        bat_c = np.array([new(bat.power_kw, 0.0, False) for _ in range(H)], dtype=np.int64)
+        bat_d = np.array([new(bat.power_kw, 0.0, False) for _ in range(H)], dtype=np.int64)
+        bat_u = np.array([new(bat.e_max - bat.e_min, 0.0, False) for _ in range(H)], dtype=np.int64)
     rows: list[int] = []
     cols: list[int] = []
     vals: list[float] = []
@@ -189,12 +278,20 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
     flows: dict[int, list[tuple[int, int]]] = {}
     for (c, g, t), j in idx_p.items():
         flows.setdefault(t, []).append((j, g))
-    # a station-owned PV plant: the kW bought at t, y_t >= sum p[t] - pv_t (y_t >= 0)
+    # the battery's signed power at t: +1 on its charge, -1 on its discharge (none without a battery)
+    bat_at = (lambda t_: [(int(bat_c[t_]), 1.0), (int(bat_d[t_]), -1.0)]) if bat is not None else (lambda t_: [])
+    if bat is not None:  # stored energy: bu_t - bu_{t-1} - eta dt bc_t + dt bd_t / eta = 0 (bu_{-1} the initial)
+        eta = bat.eta
+        for t in range(H):
+            ent = [(int(bat_u[t]), 1.0), (int(bat_c[t]), -eta * dt), (int(bat_d[t]), dt / eta)]
+            u0 = bat.e_initial - bat.e_min if t == 0 else 0.0
+            row(ent + ([(int(bat_u[t - 1]), -1.0)] if t else []), u0, u0)
+    # a station-owned PV plant (or a battery): the kW bought at t, y_t >= sum p[t] + p_b,t - pv_t (y_t >= 0)
     idx_y: dict[int, int] = {}
-    for t in sorted(flows):
-        if credit[t] > 0:
+    for t in (range(H) if bat is not None else sorted(flows)):
+        if buys[t]:
             idx_y[t] = new(np.inf, float(tariff[t]) * dt, False)
-            row([(j, 1.0) for j, _ in flows[t]] + [(idx_y[t], -1.0)], -np.inf, float(credit[t]))
+            row([(j, 1.0) for j, _ in flows.get(t, [])] + bat_at(t) + [(idx_y[t], -1.0)], -np.inf, float(credit[t]))
     # the demand charge: peak >= base_t + sum p[t] at every step (rhs -base_t, the lossless default; set per solve)
     base_import = grid.base_p[:H].sum(axis=1) * S
     peak_col = -1
@@ -203,13 +300,17 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
         peak_col = new(np.inf, float(st.charges.demand_charge_per_kw), False)
         first = r_[0]
         for t in range(H):
-            row([(j, 1.0) for j, _ in flows.get(t, [])] + [(peak_col, -1.0)], -np.inf, -float(base_import[t]))
+            row([(j, 1.0) for j, _ in flows.get(t, [])] + bat_at(t) + [(peak_col, -1.0)], -np.inf,
+                -float(base_import[t]))
         peak_rows = np.arange(first, r_[0])
     n_fixed = r_[0]
     grid_rows: list[tuple[int, int]] = []
-    for t in sorted(flows):
+    A_b = grid.A_full[:, grid.R] * S if bat is not None else np.zeros(A_g.shape[0])  # kW of row per kW of battery
+    for t in (range(H) if bat is not None else sorted(flows)):
         for k in range(A_g.shape[0]):
-            ent = [(j, float(A_g[k, g])) for j, g in flows[t] if A_g[k, g] != 0.0]
+            ent = [(j, float(A_g[k, g])) for j, g in flows.get(t, []) if A_g[k, g] != 0.0]
+            if A_b[k] != 0.0:
+                ent += [(j, float(A_b[k]) * v) for j, v in bat_at(t)]
             if ent:
                 row(ent, -np.inf, 0.0)  # rhs set per solve
                 grid_rows.append((t, k))
@@ -224,9 +325,11 @@ def _build_model(e: Any, grp: np.ndarray, objective: str = "revenue") -> _Model:
         for j, v in ent:
             srows.append(k_), scols.append(j), svals.append(v)
     M_stay = sp.csr_matrix((svals, (srows, scols)), shape=(len(idx_o), len(ub)))
+    tie = np.zeros(len(ub))
+    tie[bat_c] = tie[bat_d] = BATTERY_TIE_COST
     return _Model(np.asarray(cost), np.asarray(integ), np.asarray(ub), M, np.asarray(lo), np.asarray(hi), n_fixed,
                   grid_rows, idx_o, idx_p, idx_s, pmax, cars, M_stay, queue_rows, objective, idx_y, credit, peak_col,
-                  peak_rows, base_import)
+                  peak_rows, base_import, bat_c, bat_d, bat_u, tie)
 
 
 def _fill_aux(mdl: _Model, x: np.ndarray, base_import: np.ndarray) -> np.ndarray:
@@ -237,6 +340,8 @@ def _fill_aux(mdl: _Model, x: np.ndarray, base_import: np.ndarray) -> np.ndarray
     P = np.zeros(len(mdl.credit_kw))
     for (_, _, t), j in mdl.idx_p.items():
         P[t] += x[j]
+    if len(mdl.bat_c):  # the battery's signed power joins the purchase and the import
+        P += x[mdl.bat_c] - x[mdl.bat_d]
     for t, j in mdl.idx_y.items():
         x[j] = max(P[t] - mdl.credit_kw[t], 0.0)
     if mdl.peak_col >= 0:
@@ -319,6 +424,9 @@ def _plan_from(e: Any, mdl: _Model, x: np.ndarray, grp: np.ndarray) -> tuple[dic
     for (c, g, t), j in mdl.idx_p.items():
         if c in plug and plug[c][0] == g and x[j] > 1e-9:
             power[(c, t)] = float(x[j])
+    for t, (jc, jd) in enumerate(zip(mdl.bat_c, mdl.bat_d)):  # the battery: its signed kW (car BATTERY)
+        if abs(x[jc] - x[jd]) > 1e-9:
+            power[(BATTERY, t)] = float(x[jc] - x[jd])
     leave: dict[int, int] = {}
     for c, (g, t0) in plug.items():
         t = t0
@@ -338,6 +446,9 @@ def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np
     delivered = {c: 0.0 for c in plug}
     out = np.zeros((H, grid.m))
     members = {g: list(np.flatnonzero(grp == g)) for g in range(int(grp.max()) + 1)}
+    bat = st.battery
+    if bat is not None:  # the battery's |S| bound in the margins: max(ub, -lb) at the energy the env has then
+        e_before = battery_path(bat, plan_battery_kw(power, H), dt)[1]
     for t in range(H):
         ub = np.zeros(grid.R)
         used = {g: 0 for g in members}
@@ -349,6 +460,9 @@ def _simulator_rhs(e: Any, plan: tuple[dict, dict, dict], grp: np.ndarray) -> np
                 r = members[g][used[g]]
                 used[g] += 1
                 ub[r] = max(0.0, min(grid.p_limit_kw[r], float(s.max_power[c]), rem / dt))
+        if bat is not None:
+            lb_b, ub_b = bat.bounds(float(e_before[t]), dt)
+            ub = np.append(ub, max(ub_b, -lb_b))
         out[t] = grid.rhs(t, ub) * S
         for c in plug:
             delivered[c] += power.get((c, t), 0.0) * dt
@@ -386,7 +500,19 @@ def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: Any, base_import: np.
         short = float(e.state.energy_req[c]) - got
         if 0.0 < short <= 10 * EMPTY_KWH:
             x[j] = min(x[j] + short / dt, mdl.ub[j])
+    bat = e.station.battery
+    if bat is not None:  # the battery's executed powers (its ledger's records), its energy by the model's rows
+        rec = sim._battery.records
+        u = bat.e_initial - bat.e_min
+        eta = bat.eta
+        for t, (jc, jd, ju) in enumerate(zip(mdl.bat_c, mdl.bat_d, mdl.bat_u)):
+            pb = float(rec[t][0]) if t in rec else 0.0
+            x[jc], x[jd] = max(pb, 0.0), max(-pb, 0.0)
+            u += (eta * x[jc] - x[jd] / eta) * dt
+            x[ju] = u
     return _fill_aux(mdl, x, mdl.base_import_kw if base_import is None else base_import)
 
 
-__all__ = ["CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "MIN_NODES", "NODES_PER_S", "OBJECTIVES", "START_BONUS"]
+__all__ = ["BATTERY", "BATTERY_BOTH_KW", "BATTERY_TIE_COST", "CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "MIN_NODES",
+           "NODES_PER_S", "OBJECTIVES", "START_BONUS", "battery_margin_kw", "battery_path", "plan_battery_kw",
+           "relaxed_rows", "worst_rows"]
