@@ -66,7 +66,8 @@ Metrics (``info["episode_metrics"]``):
     ``completed`` (cars unplugged full), ``violations`` (total count), ``violations/<constraint>`` (counts),
     ``max_excess/<constraint>_<unit>`` (the largest excess: kW, kWh, A, kVA, pu; see
     :func:`~cps_lirl.domains.evgrid.spec.violation_excess`), ``violation_rate`` (fraction of the
-    day's steps with at least one violation), ``peak_transformer_loading``, ``min_voltage_pu``,
+    day's steps with at least one violation), ``peak_transformer_loading`` (its largest kVA / rating),
+    ``peak_transformer_kva``, ``min_voltage_pu``,
     ``max_line_loading`` (exact flow), ``demand_charge``, ``peak_import_kw``, ``fees`` (``session_fees`` +
     ``idle_fees``), ``net_revenue`` (revenue + fees - demand charge), ``return``, ``decisions``; with a battery
     ``battery_kwh_in``, ``battery_kwh_out`` (grid side), ``battery_soc_end``, ``battery_savings`` (its discharge
@@ -586,7 +587,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
 
     # -- metrics and export ---------------------------------------------------------------------------------
     def episode_metrics(self) -> dict[str, float]:
-        m, s = self._m, self.state
+        m, s, st = self._m, self.state, self.station
         steps = max(m["steps"], 1)
         arrivals = max(self._arrivals, 0)
         arrived = s.arrival < min(s.t, self.horizon)
@@ -603,7 +604,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
             "completed": float(m["completed"]), "balked": float(self._balked),
             "violations": float(m["violations"]), "violation_rate": m["viol_steps"] / steps,
             "rejected": float(self.ledger.rejected),
-            "peak_transformer_loading": m["peak_tr"],
+            "peak_transformer_loading": m["peak_tr"], "peak_transformer_kva": m["peak_tr"] * st.transformer_kva,
             "min_voltage_pu": m["v_min"] if np.isfinite(m["v_min"]) else 1.0,
             "max_line_loading": m["line_max"], "return": m["return"], "decisions": float(m["decisions"]),
             "steps": float(m["steps"]),
