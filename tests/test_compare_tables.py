@@ -115,17 +115,19 @@ def test_violations_per_episode_of_a_cell_built_as_compare_builds_it():
 
 def test_the_ev_table_has_revenue_energy_unsatisfied_cars_peak_and_violations():
     cells = [_cell("edf", s, {"revenue": 60.0 + s, "energy_delivered_kwh": 150.0, "unsatisfied_cars": float(s),
-                              "peak_transformer_loading": 0.9, "violations": 0.0, VIOL_KEY: 0.0}, domain="evgrid")
+                              "peak_transformer_kva": 180.0, "peak_transformer_loading": 0.9, "violations": 0.0,
+                              VIOL_KEY: 0.0}, domain="evgrid")
              for s in range(2)]
     cells.append(_cell("session-bound", 0, {"revenue": 70.0, "violations": 0.0, VIOL_KEY: float("nan")},
                        domain="evgrid", reference=True))
     (table,) = domain_tables(table_rows(cells))
     assert [h for h in table.header if h.endswith("(eval)")] == [
-        "revenue (eval)", "delivered kWh (eval)", "unsatisfied cars (eval)", "peak kVA / rating (eval)",
-        "violations/1k steps (eval)", "violations/episode (eval)"]
+        "revenue (eval)", "delivered kWh (eval)", "unsatisfied cars (eval)", "peak kVA (eval)",
+        "peak kVA / rating (eval)", "violations/1k steps (eval)", "violations/episode (eval)"]
     col = {h: i for i, h in enumerate(table.header)}
     edf, bound = table.rows
     assert edf[col["unsatisfied cars (eval)"]] == "0.5 ± 6.4"  # 0, 1: 12.706 x 0.7071 / sqrt 2
+    assert edf[col["peak kVA (eval)"]] == "180 ± 0"
     assert bound[col["delivered kWh (eval)"]] == "-" and bound[col["violations/1k steps (eval)"]] == "-"
     assert table.reference == [False, True]
     assert "| session-bound *(reference)* |" in tables_markdown(table_rows(cells))

@@ -123,7 +123,7 @@ SECONDARY = {
     "assembly": (Metric("makespan", "makespan s"), Metric("energy", "energy J"),
                  Metric("completed", "completed (share of episodes)")),
     "evgrid": (Metric("energy_delivered_kwh", "delivered kWh"), Metric("unsatisfied_cars", "unsatisfied cars"),
-               Metric("peak_transformer_loading", "peak kVA / rating")),
+               Metric("peak_transformer_kva", "peak kVA"), Metric("peak_transformer_loading", "peak kVA / rating")),
     "traffic": (Metric("trip_time", "trip time s"), Metric("throughput", "throughput veh/h"),
                 Metric("teleports", "teleports")),
 }
