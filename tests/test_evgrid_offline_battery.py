@@ -18,6 +18,8 @@ from cps_lirl.domains.evgrid.bounds import session_bound
 from cps_lirl.domains.evgrid.controllers import EDFPolicy
 from cps_lirl.domains.evgrid.env import EVGridEnv
 from cps_lirl.domains.evgrid.offline_model import BATTERY, battery_margin_kw, battery_path
+from cps_lirl.domains.evgrid.station import parse_station
+from cps_lirl.errors import ConfigError
 from cps_lirl.registry import POLICIES
 from tests.test_evgrid_battery import BATTERY as BATTERY_BLOCK
 from tests.test_evgrid_der import noon_env
@@ -95,6 +97,39 @@ def test_hand_worked_arbitrage_day(tmp_path):
     assert plan.bound_revenue == pytest.approx(3.34, abs=1e-6)
 
 
+def test_a_solve_that_charges_and_discharges_at_once_is_refitted_one_way(tmp_path, monkeypatch, caplog):
+    """The env's battery has one signed power per step; the model's split lets a solve charge and discharge at
+    once. Forced here: every solve but the refits comes back with 2 kW of charge and 1 kW of discharge added at
+    03:00 (its energy rows no longer hold; run as planned, the extra kW would cost 0.4 and leave 3.34 - 0.4). The
+    plan refits such a point one way (the net's direction fixed, the powers re-optimised) and ends at the
+    hand-worked optimum, its replay exact."""
+    seen: dict = {}
+    real_build, real_highs = P._build_model, P._highs
+
+    def build(*a, **k):
+        seen["mdl"] = real_build(*a, **k)
+        return seen["mdl"]
+
+    def highs(cost, integrality, ub, *a, **k):
+        r = real_highs(cost, integrality, ub, *a, **k)
+        mdl = seen["mdl"]
+        refit = ub[mdl.bat_c[3]] == 0.0 or ub[mdl.bat_d[3]] == 0.0  # one_way's LP: one direction closed at 03:00
+        if r.x is not None and not refit:
+            r.x = r.x.copy()
+            r.x[mdl.bat_c[3]] += 2.0
+            r.x[mdl.bat_d[3]] += 1.0
+        return r
+
+    monkeypatch.setattr(P, "_build_model", build)
+    monkeypatch.setattr(P, "_highs", highs)
+    with caplog.at_level("DEBUG", logger="cps_lirl.domains.evgrid.offline"):
+        m, plan, env = _replayed(_hand_env(tmp_path, HAND_BATTERY))
+    assert any("refitted one way" in r.getMessage() for r in caplog.records)
+    _check_replay(m, plan, env)
+    assert plan.objective_value == pytest.approx(3.34, abs=1e-7)
+    assert {t for (c, t) in plan.power if c == BATTERY} == {11, 12}
+
+
 def test_battery_path_clips_as_the_env_does():
     """The replay's battery: a planned power beyond the step's range (from the energy the env has then) is cut to
     it, and the energy follows the efficiency split each way."""
@@ -108,14 +143,19 @@ def test_battery_path_clips_as_the_env_does():
 
 
 # -- a transformer-limited day: the battery lets more energy through -----------------------------------------------
-def test_tight_transformer_day_replays_and_bounds_every_controller(tmp_path):
+def test_tight_transformer_day_replays_and_bounds_every_controller(tmp_path, monkeypatch):
     """15 kVA for two 11 kW chargers (tests/test_evgrid_der.py's noon day): the battery at the transformer's bus,
     discharging beside the cars, raises what they can draw. The plan's replay has zero violations and runs the
     planned battery powers; it earns at least EDF with either battery rule, and the bound is above the plan, EDF
-    and random latents."""
+    and random latents. The same input gives the same plan (the MILPs' clock cap lifted, as in
+    tests/test_evgrid_offline.py: node limits only)."""
+    monkeypatch.setattr(offline_model, "CLOCK_CAP", 1000.0)
     env = noon_env(tmp_path, 15.0, battery=BATTERY_BLOCK)
     m, plan, env = _replayed(env)
     _check_replay(m, plan, env)
+    again = _replayed(noon_env(tmp_path, 15.0, battery=BATTERY_BLOCK))[1]
+    assert again.plug == plan.plug and again.power.keys() == plan.power.keys()
+    assert all(again.power[k] == pytest.approx(v, abs=1e-9) for k, v in plan.power.items())
     m0, plan0, _ = _replayed(noon_env(tmp_path, 15.0))
     assert m["energy_delivered_kwh"] > m0["energy_delivered_kwh"] + 1.0  # the battery made room for the cars
     for rule in ("idle", "price"):
@@ -151,11 +191,26 @@ def test_session_bound_every_round_is_a_bound(tmp_path):
 
 def _family_battery(tmp_path: Path, k: int, n_rows: int | None) -> tuple[dict, list, Path, Path]:
     """Family member ``k`` with a battery (at the AC cable's end for odd ``k``, at the transformer otherwise; three
-    sizes in turn); every third with a demand charge and a session fee."""
+    sizes in turn); every third with a demand charge and a session fee. Where the station's base load no longer
+    fits beside every charger and the battery at full power (a battery widens the transformer's facet set), the
+    battery's power is halved, at most three times, then the base load scaled by 0.8 until it fits (as the
+    family's own builder scales it)."""
     station, rows = mus.family_case(k)
     bus = "ac" if k % 2 and any(ln["to"] == "ac" for ln in station["grid"]["lines"]) else "lv"
-    station["battery"] = {"bus": bus, "power_kw": [20, 50, 30][k % 3], "energy_kwh": [40, 100, 60][k % 3],
-                          "soc_initial": 0.5}
+    power = float([20, 50, 30][k % 3])
+    for _ in range(40):
+        station["battery"] = {"bus": bus, "power_kw": power, "energy_kwh": [40, 100, 60][k % 3], "soc_initial": 0.5}
+        try:
+            parse_station(station)
+            break
+        except ConfigError:
+            if power > [20, 50, 30][k % 3] / 8:
+                power /= 2
+            else:
+                load = station["base_load"]
+                load["kw_by_hour"] = [0.8 * v for v in load["kw_by_hour"]]
+    else:
+        raise AssertionError(f"family member {k} takes no battery")
     if k % 3 == 2:
         station["tariff"].update({"demand_charge_per_kw": 5.0, "session_fee": 1.0})
     rows = rows if n_rows is None else rows[:n_rows]
@@ -181,10 +236,11 @@ def _check_family(sp: Path, cp: Path, time_limit: float) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("case", ["user-40"] + [f"family-{k}" for k in range(8)])
+@pytest.mark.parametrize("case", ["user-40"] + [f"family-{k}" for k in range(12)])
 def test_battery_plan_on_the_family(tmp_path, case):
     """Full-size days: the analyst's station of 40 sessions with a 50 kW / 100 kWh battery at its transformer,
-    and 8 generated stations and days with one; every property of the fast tests."""
+    and 12 generated stations and days (weak cables, tight transformers, few chargers) with one; every property
+    of the fast tests."""
     if case == "user-40":
         station, rows = mus.user_case(seed=0)
         station["battery"] = dict(BATTERY_BLOCK, bus=station["grid"]["transformer"]["lv_bus"])

@@ -302,13 +302,15 @@ def _battery_columns(d: _Day, H: int, row0: int, coupling: bool, r_grid: int = 0
 
 
 def _battery_value(h, w: np.ndarray) -> float:  # noqa: ANN001 - a highspy.Highs from _battery_lp
-    """``B(w)``: the battery block's best value when a kW of its signed power at step ``t`` is worth ``w[t]``."""
+    """``B(w)``: the battery block's best value when a kW of its signed power at step ``t`` is worth ``w[t]``;
+    ``inf`` where HiGHS does not report it optimal (that round's ``L`` then bounds nothing)."""
     H = len(w)
     h.changeColsCost(2 * H, np.arange(2 * H, dtype=np.int32), np.concatenate([w, -w]).astype(np.float64))
     h.run()
     status = h.modelStatusToString(h.getModelStatus())
     if status != "Optimal":
-        raise RuntimeError(f"session bound: the battery's LP {status}")
+        log.warning("session bound: the battery's LP ended %s; this round's L is no bound", status)
+        return math.inf
     return max(float(h.getInfo().objective_function_value), 0.0)
 
 
