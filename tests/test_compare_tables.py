@@ -174,3 +174,38 @@ def test_every_table_metric_is_a_key_the_env_reports(scenario, policy, opts):
             continue  # compare adds it to each cell
         key = "violations" if m.key == VIOL_EP_KEY else m.key
         assert key in mean, (domain, m.key)
+
+
+def test_only_feasible_finished_cells_are_pooled_in_the_aggregate(tmp_path):
+    """An unprojected baseline's cells with evaluation violations, and an assembly cell whose schedule did not
+    finish (its makespan and energy are the part done only, so its objective is above every complete one), keep
+    their scores and rows but stay out of the IQM and the probabilities of improvement."""
+    from cps_lirl.experiments.compare_tables import aggregate, aggregate_markdown, unpooled_reason
+
+    def ev(obj: float, viol: float = 0.0, completed: float = 1.0) -> dict:
+        return {"objective": obj, "violations": viol, VIOL_KEY: 20.0 * viol, "completed": completed}
+
+    cells = []
+    for s in range(3):
+        cells.append(_cell("random", s, ev(8.0 + 0.1 * s)))
+        cells.append(_cell("cpsat-ref", s, ev(10.0), reference=True))
+        cells.append(_cell("lirl", s, ev(9.0 + 0.1 * s), train={}))
+        cells.append(_cell("raw", s, ev(26.0, viol=400.0, completed=0.0), train={}))  # rejected, cut at the cap
+        cells.append(_cell("cut", s, ev(20.0, completed=0.0), train={}))  # no violation but unfinished
+    assert unpooled_reason(cells[3], "assembly") == "evaluation violations"
+    assert unpooled_reason(cells[4], "assembly") == "unfinished (completed 0)"
+    assert unpooled_reason(cells[2], "assembly") is None
+    # evgrid's "completed" counts cars unplugged full: not a finished-episode flag there
+    assert unpooled_reason(_cell("edf", 0, {"revenue": 5.0, "completed": 3.0}, domain="evgrid"), "evgrid") is None
+    agg = aggregate(cells, reps=200)
+    assert set(agg["iqm"]) == {"random", "cpsat-ref", "lirl"}
+    assert agg["unpooled"] == {"raw": {"evaluation violations": 3}, "cut": {"unfinished": 3}}
+    # the scores are still there (random 0, cpsat-ref 1: zero = 8.1, one = 10): raw's is (26 - 8.1) / 1.9
+    raw = [x for x in agg["scores"] if x["method"] == "raw"]
+    assert len(raw) == 3 and raw[0]["score"] == pytest.approx((26.0 - 8.1) / 1.9)
+    assert all("raw" not in (p["x"], p["y"]) for p in agg["probability_of_improvement"])
+    assert agg["iqm"]["lirl"]["iqm"] == pytest.approx((9.1 - 8.1) / 1.9)  # IQM of 3 runs: the middle one
+    md = aggregate_markdown(agg)
+    assert "## Not pooled" in md and "| raw | 3 | evaluation violations: 3 |" in md
+    page = report.render(tmp_path, cells, agg)
+    assert "<h3>Not pooled</h3>" in page and "unfinished: 3" in page

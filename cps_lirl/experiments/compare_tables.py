@@ -12,7 +12,9 @@
 * ``aggregate.json`` / ``aggregate.md``: every cell's evaluation score normalised per task (scenario x setting),
   ``(x - zero) / (one - zero)`` with the metric negated first where lower is better, then pooled over tasks
   per method as the IQM with a stratified-bootstrap 95 % interval, and the probability of improvement between
-  every pair of methods over the tasks both ran (:mod:`cps_lirl.experiments.stats`).
+  every pair of methods over the tasks both ran (:mod:`cps_lirl.experiments.stats`). Only feasible cells are
+  pooled (:func:`unpooled_reason`: no evaluation violation, and in assembly a finished schedule); the others
+  are counted per method under ``unpooled``.
 
 The 0 is the ``random`` policy's mean on the task. The 1 is the domain's best-known reference
 (:data:`REFERENCES`), a cell of its own run on the same evaluation seeds:
@@ -70,7 +72,8 @@ REFERENCES = {"assembly": Reference("cpsat-ref", "best-of", {"time_limit": 10.0}
               "evgrid": Reference(BOUND, "bound", {"rounds": 300, "time_limit": 60.0}),
               "traffic": Reference("max-pressure", "best-of")}
 NORMALISATION = ("score normalised per task (scenario x setting): 0 = the random policy's mean; 1 = assembly: the "
-                 "best mean of cpsat-ref (10 s time limit) and the methods without evaluation violations, evgrid: "
+                 "best mean of cpsat-ref (10 s time limit) and the methods without evaluation violations whose "
+                 "schedules finished, evgrid: "
                  "the session (Dantzig-Wolfe) upper bound on the revenue of the same evaluation days (a cell scores "
                  "1 - (its days' bound - its revenue) / random's mean gap to the bound; never above 1), traffic: the "
                  "best mean of max-pressure and the methods without evaluation violations, other domains: the best "
@@ -290,10 +293,11 @@ def normalised_scores(cells: list[dict[str, Any]], references: bool = True
             tasks.append({**task, "excluded": f"no {REFERENCE} cell"})
             continue
         controllers = {m: v for m, v in means.items() if m != BOUND}
-        # only a method that violated nothing in evaluation can be "the best": an unprojected baseline whose
-        # infeasible actions were rejected may score above every feasible method on the objective alone
+        # only a method that violated nothing in evaluation (and finished, :func:`unpooled_reason`) can be "the
+        # best": an unprojected baseline whose infeasible actions were rejected may score above every feasible
+        # method on the objective alone, and an assembly schedule cut at the step cap above every complete one
         feasible = {m: v for m, v in controllers.items()
-                    if all(float(c["eval"].get(VIOL_KEY, 0.0) or 0.0) == 0.0 for c in cs if c["method"] == m)}
+                    if all(unpooled_reason(c, domain) is None for c in cs if c["method"] == m)}
         best_method = max(feasible or controllers, key=lambda m: controllers[m])
         zero = means[REFERENCE]
         note = None
@@ -342,7 +346,7 @@ def normalised_scores(cells: list[dict[str, Any]], references: bool = True
             else:
                 score = normalise(x, zero, one)
             scores.append({"method": c["method"], "domain": domain, "scenario": scenario, "setting": setting,
-                           "seed": c["seed"], "score": score})
+                           "seed": c["seed"], "score": score, "unpooled": unpooled_reason(c, domain)})
         if rule == "bound":
             task["above_bound"] = above_bound
             if above_bound:
@@ -353,6 +357,29 @@ def normalised_scores(cells: list[dict[str, Any]], references: bool = True
     return tasks, scores
 
 
+#: per domain the evaluation metric that says the episode did its job, and the value that means it did (assembly:
+#: every operation scheduled; a schedule cut at the step cap has a makespan and an energy of the part done only)
+FINISHED = {"assembly": ("completed", 1.0)}
+
+
+def unpooled_reason(cell: dict[str, Any], domain: str) -> str | None:
+    """Why a cell's score stays out of the IQM and the probabilities of improvement (None: it is pooled).
+
+    A cell whose evaluation broke a constraint (its actions would not run on the plant: the raw mode rejected
+    them or executed them against the rules) or, in assembly, did not finish its schedule, has a domain metric
+    of another kind than the feasible cells': an unfinished schedule's makespan and energy are the part done
+    only, so it "scores" above every complete one. Its score is kept in the ``scores`` list, its table row
+    shows its metric and violations; it is not pooled."""
+    ev = cell.get("eval") or {}
+    viol = ev.get("violations", ev.get("cost/episode", 0.0))
+    if float(viol or 0.0) > 0 or float(ev.get(VIOL_KEY, 0.0) or 0.0) > 0:
+        return "evaluation violations"
+    key, done = FINISHED.get(domain, (None, None))
+    if key is not None and key in ev and float(ev[key]) < done:
+        return f"unfinished ({key} {float(ev[key]):.3g})"
+    return None
+
+
 def _matrix(scores: list[dict[str, Any]], method: str, tasks: list[tuple[str, str]]) -> np.ndarray:
     """runs x tasks of ``method`` (the first n seeds of each task, n the fewest any task has)."""
     cols = [[s["score"] for s in sorted(scores, key=lambda s: s["seed"])
@@ -361,10 +388,22 @@ def _matrix(scores: list[dict[str, Any]], method: str, tasks: list[tuple[str, st
     return np.array([c[:n] for c in cols], dtype=float).T
 
 
+POOLING = ("pooled: the cells whose evaluation broke no constraint and (assembly) finished its schedule; a cell "
+           "with evaluation violations or an unfinished schedule keeps its score in scores and its row in the "
+           "tables, but is left out of the IQM and the probabilities of improvement (counted per method under "
+           "'not pooled')")
+
+
 def aggregate(cells: list[dict[str, Any]], reps: int = 2000, seed: int = 0, references: bool = True) -> dict[str, Any]:
     """Normalised scores, IQMs and probabilities of improvement (module docstring); ``references=False``: the 1 is
     the best method measured on every task (``compare --no-reference``)."""
-    tasks, scores = normalised_scores(cells, references)
+    tasks, all_scores = normalised_scores(cells, references)
+    scores = [x for x in all_scores if not x["unpooled"]]
+    unpooled: dict[str, dict[str, int]] = {}
+    for x in all_scores:
+        if x["unpooled"]:
+            why = unpooled.setdefault(x["method"], {})
+            why[x["unpooled"].split(" (")[0]] = why.get(x["unpooled"].split(" (")[0], 0) + 1
     kept = [(t["scenario"], t["setting"]) for t in tasks if not t["excluded"]]
     methods = sorted({s["method"] for s in scores})
     tasks_of = {m: [t for t in kept if any(s["method"] == m and (s["scenario"], s["setting"]) == t for s in scores)]
@@ -392,7 +431,8 @@ def aggregate(cells: list[dict[str, Any]], reps: int = 2000, seed: int = 0, refe
                           "or reference) 1, except under the bound, which no method reaches unless it earns the bound "
                           "on every day (the IQM trims, so it need not be); a method is pooled over the tasks it ran "
                           "(a domain's own policy over that domain's), so compare IQMs across equal task counts",
-            "tasks": tasks, "iqm": iqm, "probability_of_improvement": poi, "scores": scores}
+            "pooling": POOLING, "tasks": tasks, "iqm": iqm, "probability_of_improvement": poi, "scores": all_scores,
+            "unpooled": unpooled}
 
 
 def aggregate_markdown(agg: dict[str, Any]) -> str:
@@ -412,6 +452,12 @@ def aggregate_markdown(agg: dict[str, Any]) -> str:
     for m, r in sorted(agg["iqm"].items(), key=lambda kv: -kv[1]["iqm"]):
         lines.append(f"| {m} | {r['iqm']:.3f} | [{r['ci95_low']:.3f}, {r['ci95_high']:.3f}] | {r['tasks']} | "
                      f"{r['runs_per_task']} |")
+    if agg.get("unpooled"):
+        lines += ["", "## Not pooled", "", agg.get("pooling", POOLING) + ".", "", "| method | cells | why |",
+                  "|---|---|---|"]
+        for m, why in sorted(agg["unpooled"].items()):
+            lines.append(f"| {m} | {sum(why.values())} | "
+                         + ", ".join(f"{w}: {n}" for w, n in sorted(why.items())) + " |")
     lines += ["", "## Probability of improvement P(X > Y)", "", "| X | Y | P(X > Y) | 95 % CI | tasks |",
               "|---|---|---|---|---|"]
     for p in agg["probability_of_improvement"]:
@@ -427,4 +473,4 @@ def write_aggregate(out: Path, agg: dict[str, Any]) -> dict[str, Path]:
 
 
 __all__ = ["DomainTable", "Metric", "aggregate", "aggregate_markdown", "domain_tables", "normalised_scores",
-           "table_metrics", "table_rows", "tables_markdown", "write_aggregate", "write_tables"]
+           "table_metrics", "table_rows", "tables_markdown", "unpooled_reason", "write_aggregate", "write_tables"]

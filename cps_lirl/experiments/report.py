@@ -141,6 +141,7 @@ def aggregate_figure(agg: dict[str, Any]) -> bytes:
 def _runs_by_task(scores: list[dict[str, Any]], method: str) -> np.ndarray:
     """runs x tasks of ``method``'s normalised scores over the tasks it ran (seed order; the first n seeds of each
     task, n the fewest any task has: the matrix the aggregate's IQM uses)."""
+    scores = [s for s in scores if not s.get("unpooled")]  # the pooled cells only, as the IQM
     tasks = sorted({(s["scenario"], s["setting"]) for s in scores if s["method"] == method})
     cols = [[s["score"] for s in sorted(scores, key=lambda s: s["seed"])
              if s["method"] == method and (s["scenario"], s["setting"]) == t] for t in tasks]
@@ -375,6 +376,11 @@ def render(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any] | None = 
         parts.append(_table(["method", "IQM", "95 % CI", "tasks", "runs per task"],
                             [[m, f"{r['iqm']:.3f}", f"[{r['ci95_low']:.3f}, {r['ci95_high']:.3f}]", r["tasks"],
                               r["runs_per_task"]] for m, r in ranked]))
+        if agg.get("unpooled"):
+            parts.append("<h3>Not pooled</h3><p class='note'>" + html.escape(agg.get("pooling", "")) + ".</p>")
+            parts.append(_table(["method", "cells", "why"],
+                                [[m, sum(w.values()), ", ".join(f"{k}: {n}" for k, n in sorted(w.items()))]
+                                 for m, w in sorted(agg["unpooled"].items())]))
         parts.append("<h3>Probability of improvement</h3><p class='note'>Row X, column Y: P(X &gt; Y) over the tasks "
                      "both ran, with its 95 % stratified-bootstrap interval; below the diagonal 1 - P(Y &gt; X) "
                      "(ties count one half, so the two add to 1).</p>")
