@@ -48,9 +48,10 @@ the step's grid rows at its bus, in the peak rows and in the purchase ``max(0, c
 (:func:`~cps_lirl.domains.evgrid.offline_model.battery_margin_kw`), the simulator's rows along a plan its bound
 at the energy the plan leaves it, the worst-case rows its full power. The plan's battery charges or discharges
 at each step, never both (``one_way``: where a solve's split variables do both, the direction of their net is
-fixed and the powers re-optimised). The replay hands it to the env as the block's battery entry (its preferred
-power, clipped to the step's range, which the plan's stored energy keeps it inside to rounding); the plan's money
-is computed on that clipped power (:func:`~cps_lirl.domains.evgrid.offline_model.battery_path`), so the replay
+fixed and the powers re-optimised). Its powers are free in every LP and MILP of the plan, so the tightening
+rounds and the repair re-optimise them with the cars' (the misfit check counts its load and its margin bound).
+The replay hands it to the env as the block's battery entry (its preferred power, clipped to the step's range,
+which the plan's stored energy keeps it inside to rounding); the plan's money is computed on that clipped power (:func:`~cps_lirl.domains.evgrid.offline_model.battery_path`), so the replay
 earns it. With a battery EDF's fallback day is the better of its two battery rules (``idle``, ``price``).
 
 The env prices the peak on the exact flow, losses included. The model's ``import_t`` leaves out the losses the
