@@ -9,9 +9,10 @@ Steps, all resumable (a rerun skips what is done):
    its one recorded day ``DIR/station/day.csv`` (40 sessions);
 2. ``cps-lirl compare``'s runner (:func:`cps_lirl.experiments.compare.run_compare`) on both stations with
    :func:`study_config`: the controllers ``edf``, ``llf``, ``offline-plan``, ``zero-latent``, ``random``, the learners
-   ``lirl-ppo`` and ``lirl-ddpg`` at their default settings (:data:`EPISODES` training episodes each), :data:`SEEDS`
-   seeds, :data:`EVAL_EPISODES` evaluation days per seed, and compare's ``session-bound`` reference cell (the
-   session upper bound of every evaluation day). Every cell of seed ``s`` is evaluated on the days drawn with
+   ``lirl-ppo`` and ``lirl-ddpg`` at their default settings (:data:`EPISODES`: lirl-ppo ``cps-lirl train``'s default
+   200 training days, lirl-ddpg 50, its updates cost more per step), :data:`SEEDS` seeds, :data:`EVAL_EPISODES`
+   evaluation days per seed, and compare's ``session-bound`` reference cell (the session upper bound of every
+   evaluation day). Every cell of seed ``s`` is evaluated on the days drawn with
    ``EVAL_SEED + 1000 s + i`` (compare's held-out days; training draws its days from the training seed). The
    analyst's station is trained and evaluated on days drawn by *its own session sampler* (the station file's
    ``arrivals`` block): replayed with ``sessions=day.csv`` every episode would be the same recorded day (a one-day
@@ -68,7 +69,7 @@ POLICIES = ("edf", "llf", "offline-plan", "zero-latent", "random")
 LEARNERS = ("lirl-ppo", "lirl-ddpg")
 #: the budget: seeds of every cell, training episodes (whole days) of each learner, evaluation days per seed
 SEEDS = 3
-EPISODES = 40
+EPISODES = {"lirl-ppo": 200, "lirl-ddpg": 50}
 EVAL_EPISODES = 3
 #: within this share of the session bound counts as "within 5 %" (issue 20's Done means)
 TARGET = 0.95
@@ -94,12 +95,13 @@ def make_station(out: Path, seed: int = STATION_SEED) -> tuple[Path, Path]:
     return station, day
 
 
-def study_config(station: str | Path, seeds: int = SEEDS, episodes: int = EPISODES,
+def study_config(station: str | Path, seeds: int = SEEDS, episodes: int | None = None,
                  eval_episodes: int = EVAL_EPISODES, jobs: int = 2, horizon: int | None = None,
                  methods: list[str] | None = None, scenarios: list[str] | None = None,
                  env_options: dict[str, Any] | None = None) -> CompareConfig:
     """The study's comparison (validated): both stations, every controller and learner at default settings.
-    ``horizon``: steps of every day (None: the whole day, 288 five-minute steps); ``methods`` / ``scenarios``: a
+    ``episodes``: every learner's training days (None: :data:`EPISODES`); ``horizon``: steps of every day (None:
+    the whole day, 288 five-minute steps); ``methods`` / ``scenarios``: a
     subset (None: all); ``env_options``: further env options of both stations (the smoke test's ``arrival_scale``)."""
     names = list(methods) if methods is not None else [*POLICIES, *LEARNERS]
     unknown = [m for m in names if m not in POLICIES + LEARNERS]
@@ -108,7 +110,9 @@ def study_config(station: str | Path, seeds: int = SEEDS, episodes: int = EPISOD
     all_scenarios = [DEFAULT_STATION, str(station)]
     scen = (all_scenarios if scenarios is None
             else [s for s in all_scenarios if s in scenarios or Path(s).stem in scenarios])
-    cfg = CompareConfig(methods=[MethodConfig(m) for m in names], scenarios=scen, seeds=seeds, episodes=episodes,
+    budget = {m: EPISODES[m] if episodes is None else int(episodes) for m in LEARNERS}
+    cfg = CompareConfig(methods=[MethodConfig(m, budget.get(m)) for m in names], scenarios=scen, seeds=seeds,
+                        episodes=max(budget.values()),
                         eval_episodes=eval_episodes, jobs=jobs,
                         env_options={"*": {**({"horizon": int(horizon)} if horizon is not None else {}),
                                            **(env_options or {})}})
@@ -139,7 +143,8 @@ def day_rows(out: Path, cfg: CompareConfig) -> list[dict[str, Any]]:
                           "plan_revenue": off.get("revenue", math.nan),
                           "lp_bound": off.get("offline/lp_bound_revenue", math.nan),
                           "plan_session_bound": off.get("offline/session_bound_revenue", math.nan),
-                          "plan_gap": off.get("offline/gap", math.nan)})
+                          "plan_gap": off.get("offline/gap", math.nan),
+                          "plan_clock_stops": off.get("offline/clock_stops", math.nan)})
                 b = eps.get(BOUND)
                 r["session_bound"] = b[i]["revenue"] if b else math.nan
                 r["bound_converged"] = bool(b[i]["bound/converged"]) if b else None
@@ -184,17 +189,20 @@ def _label(s: str) -> str:
 
 def days_markdown(rows: list[dict[str, Any]], cfg: CompareConfig, sh: list[dict[str, Any]]) -> str:
     others = [m.name for m in cfg.methods if m.name not in ("offline-plan", "random", "llf")]
-    head = (["station", "day", "offline-plan status", "plan revenue", "LP bound", "plan's session bound", "gap",
-             "session bound (cell)"] + [f"{m}" + (" (% of bound)" if is_learner(m) else "") for m in others])
+    head = (["station", "day", "offline-plan status (clock stops)", "plan revenue", "LP bound", "plan's session bound",
+             "gap", "session bound (cell)"] + [f"{m}" + (" (% of bound)" if is_learner(m) else "") for m in others])
     lines = ["# Per evaluation day", "",
              "Revenue per day (the station's currency). `offline-plan`: its replayed revenue, its LP bound, its own "
-             "session bound, its gap to the lower of the two and its status; `session bound (cell)`: compare's "
+             "session bound, its gap to the lower of the two and its status (with its MILP solves stopped by the "
+             "wall clock, `offline/clock_stops`: where > 0 the plan can differ under another machine load); "
+             "`session bound (cell)`: compare's "
              "session-bound reference cell of the same day (what the shares below divide by). A learner's cell of "
              "seed s is its run trained with seed s, evaluated on the days of seed s.", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         gap = "-" if math.isnan(r["plan_gap"]) else f"{100 * r['plan_gap']:.2f}%"
-        cells = [_label(r["scenario"]), str(r["day"]), r["plan_status"] or "-", _f(r["plan_revenue"]),
+        status = f"{r['plan_status']} ({_f(r['plan_clock_stops'], '.0f')})" if r["plan_status"] else "-"
+        cells = [_label(r["scenario"]), str(r["day"]), status, _f(r["plan_revenue"]),
                  _f(r["lp_bound"]), _f(r["plan_session_bound"]), gap,
                  _f(r["session_bound"]) + ("" if r["bound_converged"] in (True, None) else " (not converged)")]
         for m in others:
@@ -253,10 +261,11 @@ def analyst_day(out: Path, cfg: CompareConfig, station: Path, day: Path) -> list
             e = res.episodes[0]
             rows.append({"method": m.name, "seed": "", **{k: e.get(k) for k in ANALYST_KEYS},
                          **({"status": e["offline/status"], "gap": e["offline/gap"],
-                             "lp_bound": e["offline/lp_bound_revenue"]} if "offline/status" in e else {})})
+                             "lp_bound": e["offline/lp_bound_revenue"], "clock_stops": e["offline/clock_stops"]}
+                            if "offline/status" in e else {})})
     b = bound_evaluation(str(station), 1, EVAL_SEED, opts).episodes[0]
     rows.append({"method": BOUND, "seed": "", "revenue": b["revenue"], "converged": bool(b["bound/converged"])})
-    cols = ["method", "seed", *ANALYST_KEYS, "status", "gap", "lp_bound", "converged"]
+    cols = ["method", "seed", *ANALYST_KEYS, "status", "gap", "lp_bound", "clock_stops", "converged"]
     atomic_write_csv(out / "analyst-day.csv", cols, [[r.get(c, "") for c in cols] for r in rows])
     bound = b["revenue"]
     lines = ["# The analyst's recorded day", "",
@@ -266,8 +275,8 @@ def analyst_day(out: Path, cfg: CompareConfig, station: Path, day: Path) -> list
              "| violations |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        extra = (f" ({r['status']}, gap {_f(100 * r['gap'])}%, LP bound {_f(r['lp_bound'])})" if "status" in r
-                 else "")
+        extra = (f" ({r['status']}, gap {_f(100 * r['gap'])}%, LP bound {_f(r['lp_bound'])}, clock stops "
+                 f"{_f(r['clock_stops'], '.0f')})" if "status" in r else "")
         extra += "" if r["method"] != BOUND else (" (converged)" if r["converged"] else " (not converged)")
         share = f"{100 * r['revenue'] / bound:.1f}%" if bound > 0 else "-"
         lines.append(f"| {r['method']}{extra} | {r['seed']} | {_f(r['revenue'])} | {share} | "
@@ -289,8 +298,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, required=True, help="the study's folder (a rerun resumes it)")
     ap.add_argument("--seeds", type=int, default=SEEDS, help=f"seeds of every cell (default {SEEDS})")
-    ap.add_argument("--episodes", type=int, default=EPISODES,
-                    help=f"training days of each learner (default {EPISODES})")
+    ap.add_argument("--episodes", type=int, default=None,
+                    help="training days of every learner (default: lirl-ppo 200, lirl-ddpg 50)")
     ap.add_argument("--eval-episodes", type=int, default=EVAL_EPISODES,
                     help=f"evaluation days per seed (default {EVAL_EPISODES})")
     ap.add_argument("--jobs", type=int, default=2, help="cells at once, each in its own process (default 2)")

@@ -54,7 +54,8 @@ def test_config_is_valid_and_builds_every_cell(station):
     methods = [*evs.POLICIES, *evs.LEARNERS, BOUND]
     assert len(cells) == 2 * len(methods) * evs.SEEDS
     assert {c[0] for c in cells} == set(methods)
-    assert cfg.budget("lirl-ppo") == evs.EPISODES and cfg.budget("edf") is None
+    assert cfg.budget("lirl-ppo") == 200 and cfg.budget("lirl-ddpg") == 50 and cfg.budget("edf") is None
+    assert evs.study_config(st, episodes=3).budget("lirl-ddpg") == 3
     with pytest.raises(SystemExit, match="allowed"):
         evs.study_config(st, methods=["edf", "pdqn"])
 
