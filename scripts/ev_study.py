@@ -1,6 +1,6 @@
 """Issue 20's EV revenue study in one command: every controller on evgrid/default and on the analyst's station.
 
-    python scripts/ev_study.py --out ev-study/          # about 30 min on 2 idle cores (docs/evgrid.md, "Revenue study")
+    python scripts/ev_study.py --out ev-study/     # ~1,400 CPU s: about 12 min on 2 idle cores (docs/evgrid.md)
 
 Steps, all resumable (a rerun skips what is done):
 
