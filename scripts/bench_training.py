@@ -29,6 +29,12 @@ Usage::
     python scripts/bench_training.py [--agents lirl-ddpg,lirl-ppo]
         [--scenarios assembly/J10R3,assembly/J100R5,evgrid/default,traffic/grid3x5]
         [--episodes N] [--ddpg-learning-starts 128] [--traffic-horizon 600] [--seed 0] [--threads 1]
+        [--num-envs 1,2]
+
+``--num-envs 1,2`` runs each pair once per count (keys ``agent@scenario@num_envs=K``): with more than one, the
+episodes run in lockstep in env processes (``RunConfig.num_envs``), so the env's time is in the wall seconds and
+``children_cpu_s`` only (no per-span split), and the env steps are the run's episodes' lengths. Traffic rows carry
+``wall_s_per_simulated_hour`` (the run's wall seconds per hour of simulated traffic).
 
 Prints one JSON object keyed ``agent@scenario``. A scenario whose simulator is not installed (SUMO) is
 reported with its error instead of numbers.
@@ -39,6 +45,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import resource
 import tempfile
 import time
 from typing import Any, Callable
@@ -46,6 +53,7 @@ from typing import Any, Callable
 import numpy as np
 
 import cps_lirl.experiments.run as run
+from cps_lirl.experiments.rundir import iter_rows
 from cps_lirl.registry import make
 
 from benchutil import warm_up
@@ -89,7 +97,7 @@ class Clocks:
 
 
 def bench(agent: str, scenario: str, episodes: int, seed: int, threads: int, env_options: dict[str, Any],
-          agent_options: dict[str, Any]) -> dict:
+          agent_options: dict[str, Any], num_envs: int = 1) -> dict:
     clocks = Clocks()
     make_env, build_agent = run.make_agent_env, run.build_agent
 
@@ -112,28 +120,52 @@ def bench(agent: str, scenario: str, episodes: int, seed: int, threads: int, env
         return a
 
     cfg = run.RunConfig(scenario=scenario, agent=agent, episodes=episodes, seed=seed, env_options=env_options,
-                        agent_options=agent_options, checkpoint_every=max(episodes, 1), torch_threads=threads)
+                        agent_options=agent_options, checkpoint_every=max(episodes, 1), torch_threads=threads,
+                        num_envs=num_envs)
     run.make_agent_env, run.build_agent = timed_env, timed_agent
     try:
         with tempfile.TemporaryDirectory(prefix="bench_training_") as out:
+            kids0 = _children_cpu()
             c0, t0 = time.process_time(), time.perf_counter()
-            run.train(cfg, out=out, progress=False)
+            run_dir = run.train(cfg, out=out, progress=False)
             wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            kids_cpu = _children_cpu() - kids0
             first = clocks.first or (time.process_time(), time.perf_counter())
+            lengths = [float(r["charts/length"]) for r in iter_rows(run_dir / "episodes.csv")]
     finally:
         run.make_agent_env, run.build_agent = make_env, build_agent
-    steps, updates = clocks.calls["env"], clocks.calls["update"]
+    updates = clocks.calls["update"]
+    # the env steps of the run's episodes (with num_envs > 1 the envs step in their own processes, where the
+    # parent's clock on env.step never runs: their time is in the wall and the children's CPU seconds only)
+    steps = int(sum(lengths)) if num_envs > 1 else clocks.calls["env"]
+    horizon = env_options.get("horizon")
+    per_hour = ({"wall_s_per_simulated_hour": round(wall / (episodes * float(horizon) / 3600.0), 2)}
+                if scenario.startswith("traffic/") and horizon else {})
+    if num_envs > 1:
+        return {"episodes": episodes, "num_envs": num_envs, "env_steps": steps, "transitions": clocks.transitions,
+                "updates": updates, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
+                "children_cpu_s": round(kids_cpu, 3), "env_steps_per_s": round(steps / wall, 1),
+                "updates_per_s": round(updates / wall, 2), **per_hour,
+                "update_cpu_ms_p50": (round(float(np.median(clocks.update_cpu)) * 1e3, 3) if updates else None),
+                "env_options": env_options, "agent_options": agent_options}
     split_wall = {k: round(v, 3) for k, v in clocks.wall.items()}
     split_cpu = {k: round(v, 3) for k, v in clocks.cpu.items()}
     split_wall["setup"], split_cpu["setup"] = round(first[1] - t0, 3), round(first[0] - c0, 3)
     split_wall["other"] = round(wall - sum(clocks.wall.values()) - split_wall["setup"], 3)
     split_cpu["other"] = round(cpu - sum(clocks.cpu.values()) - split_cpu["setup"], 3)
-    return {"episodes": episodes, "env_steps": steps, "transitions": clocks.transitions, "updates": updates, "wall_s": round(wall, 3),
-            "cpu_s": round(cpu, 3), "env_steps_per_s": round(steps / wall, 1),
+    return {"episodes": episodes, "num_envs": 1, "env_steps": steps, "transitions": clocks.transitions,
+            "updates": updates, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3), **per_hour,
+            "env_steps_per_s": round(steps / wall, 1),
             "env_steps_per_cpu_s": round(steps / cpu, 1), "updates_per_s": round(updates / wall, 2),
             "update_cpu_ms_p50": (round(float(np.median(clocks.update_cpu)) * 1e3, 3) if updates else None),
             "split_wall_s": split_wall, "split_cpu_s": split_cpu, "env_options": env_options,
             "agent_options": agent_options}
+
+
+def _children_cpu() -> float:
+    """User + system CPU seconds of this process's ended children (the subprocess envs of ``num_envs > 1``)."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def main() -> None:
@@ -146,7 +178,12 @@ def main() -> None:
     ap.add_argument("--traffic-horizon", type=float, default=600.0, help="simulated seconds of a traffic episode")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--threads", type=int, default=1, help="torch threads of the run (RunConfig.torch_threads)")
+    ap.add_argument("--num-envs", default="1", help="comma-separated env process counts to run each pair with "
+                    "(RunConfig.num_envs; e.g. 1,2: the same run in this process and over two env processes)")
     args = ap.parse_args()
+    num_envs = [int(x) for x in args.num_envs.split(",")]
+    if any(n < 1 for n in num_envs):
+        ap.error(f"--num-envs: {args.num_envs!r} (allowed: positive integers, comma-separated)")
     logging.basicConfig(level=logging.WARNING)
     out: dict[str, Any] = {}
     for scenario in args.scenarios.split(","):
@@ -163,8 +200,10 @@ def main() -> None:
         for agent in args.agents.split(","):
             n = args.episodes or EPISODES.get(scenario, 2)
             a_opts = {"learning_starts": args.ddpg_learning_starts} if agent in ("lirl-ddpg", "lirl-td3") else {}
-            out[f"{agent}@{scenario}"] = bench(agent, scenario, n, args.seed, args.threads, opts, a_opts)
-            log.warning("%s@%s done", agent, scenario)
+            for k in num_envs:
+                key = f"{agent}@{scenario}" + (f"@num_envs={k}" if len(num_envs) > 1 else "")
+                out[key] = bench(agent, scenario, n, args.seed, args.threads, opts, a_opts, k)
+                log.warning("%s done", key)
     print(json.dumps(out, indent=1))
 
 
