@@ -209,3 +209,24 @@ def test_only_feasible_finished_cells_are_pooled_in_the_aggregate(tmp_path):
     assert "## Not pooled" in md and "| raw | 3 | evaluation violations: 3 |" in md
     page = report.render(tmp_path, cells, agg)
     assert "<h3>Not pooled</h3>" in page and "unfinished: 3" in page
+
+
+def test_training_violations_per_episode_cover_every_training_episode(tmp_path):
+    """compare.train_metrics: the metric columns are the final 10 % of the episodes, the violation columns all of
+    them (20 episodes: the tail is the last 2; the env's count wins over the loop's cost/episode, which an
+    episode without the env's count falls back to)."""
+    from cps_lirl.experiments.run import EpisodeLog
+
+    log = EpisodeLog(tmp_path / "episodes.csv", None)
+    for ep in range(20):
+        row = {"episode": ep, "objective": float(ep), "cost/episode": 100.0, "charts/length": 50.0,
+               "violations": float(ep)}
+        if ep == 0:
+            row["violations"] = ""  # counted by the loop only: cost/episode
+        log.append(row)
+    m = compare.train_metrics(tmp_path)
+    assert m["objective"] == pytest.approx(18.5)  # episodes 18 and 19
+    assert m[VIOL_EP_KEY] == pytest.approx((100.0 + sum(range(1, 20))) / 20)
+    assert m[VIOL_KEY] == pytest.approx(1000.0 * (100.0 + sum(range(1, 20))) / (20 * 50.0))
+    rows = table_rows([_cell("m", 0, {"objective": 1.0}, train=m)])
+    assert _row(rows, "m", "train", VIOL_EP_KEY)["mean"] == pytest.approx(m[VIOL_EP_KEY])

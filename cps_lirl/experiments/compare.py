@@ -49,8 +49,8 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
-from cps_lirl.experiments.compare_tables import (BOUND, REFERENCE, VIOL_KEY, aggregate, domain_metric, reference_of,
-                                                 write_aggregate, write_tables)
+from cps_lirl.experiments.compare_tables import (BOUND, REFERENCE, VIOL_EP_KEY, VIOL_KEY, aggregate, domain_metric,
+                                                 reference_of, write_aggregate, write_tables)
 from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.ray_backend import check_backend
 from cps_lirl.experiments.report import write_report
@@ -429,10 +429,13 @@ def _violation_rate(rows: list[dict[str, Any]]) -> float:
 
 
 def train_metrics(run_dir: Path) -> dict[str, float]:
-    """Mean of the final 10 % of the training episodes (at least one); violations per 1k steps over all."""
+    """Mean of the final 10 % of the training episodes (at least one); violations per 1k steps and per episode
+    over all of them."""
     rows = list(iter_rows(run_dir / "episodes.csv"))
     tail = rows[-max(1, len(rows) // 10):]
-    return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows), "episodes": float(len(rows))}
+    per_ep = [float(r["violations"] if r.get("violations") not in (None, "") else r["cost/episode"]) for r in rows]
+    return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows), VIOL_EP_KEY: float(np.mean(per_ep)),
+            "episodes": float(len(rows))}
 
 
 def cpu_seconds() -> float:

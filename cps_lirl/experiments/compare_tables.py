@@ -140,7 +140,7 @@ def table_metrics(domain: str) -> tuple[Metric, ...]:
 
 
 def _block_value(block: dict[str, Any], metric: str) -> float | None:
-    if metric == VIOL_EP_KEY:
+    if metric == VIOL_EP_KEY and block.get(VIOL_EP_KEY) is None:  # a training block stores it over every episode
         metric = next((k for k in VIOL_COUNTS if block.get(k) is not None), VIOL_COUNTS[0])
     v = block.get(metric)
     return None if v is None else float(v)
@@ -223,7 +223,8 @@ def domain_tables(rows: list[dict[str, Any]]) -> list[DomainTable]:
 #: what the tables' columns mean (tables.md and the report say it above the tables)
 TABLE_NOTE = ("Mean ± half-width of the 95 % Student-t interval over seeds; (n of N seeds): only n of the method's N "
               "cells report that metric; -: no cell reports it (not 0). *eval*: the greedy / policy evaluation "
-              "episodes; *train*: the final 10 % of the training episodes, except violations/1k steps (all of them). "
+              "episodes; *train*: the final 10 % of the training episodes, except the violations (all of them; "
+              "violations/episode of cells written before that: the final 10 %). "
               "violations/1k steps: violations per 1,000 env steps (the env's own steps where it counts them); "
               "violations/episode: the mean over the episodes of the env's violation count (else the loop's "
               "cost/episode). Beside the domain metric, each domain's own: assembly makespan [s], energy [J], the "
