@@ -8,6 +8,9 @@ from __future__ import annotations
 import importlib.util
 import json
 import logging
+import multiprocessing
+import os
+import time
 from pathlib import Path
 
 import numpy as np
@@ -74,11 +77,45 @@ def test_user_station_files_are_deterministic_and_load(tmp_path):
         assert 10 <= len(e.sessions) <= 60
 
 
+def _busy(seconds: float) -> None:
+    """A CPU hog: spins for ``seconds``."""
+    end = time.perf_counter() + seconds
+    while time.perf_counter() < end:
+        pass
+
+
+def test_offline_plan_is_the_same_under_a_cpu_hog(tmp_path):
+    """The plan depends on the input and ``time_limit`` only, not on the machine's load: every solve that can stop
+    early stops on a node, iteration or round count (the wall clock is only a far guard, never reached here), so
+    a second solve with busy loops in other processes (more of them than cores) returns the same plan and
+    revenue. Nothing is monkeypatched."""
+    station, rows = mus.user_case(seed=1, n_sessions=12)
+    sp, cp = _files(tmp_path, station, rows, "hog")
+    plan, m = _check_case(sp, cp, time_limit=10.0)
+    ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
+    hogs = [ctx.Process(target=_busy, args=(120.0,), daemon=True) for _ in range((os.cpu_count() or 1) + 1)]
+    for h in hogs:
+        h.start()
+    try:
+        again, m2 = _check_case(sp, cp, time_limit=10.0)
+    finally:
+        for h in hogs:
+            h.terminate()
+            h.join()
+    assert plan.clock_stops == 0 and again.clock_stops == 0
+    assert (again.status, again.detail) == (plan.status, plan.detail)
+    assert again.plug == plan.plug
+    assert again.power.keys() == plan.power.keys()
+    assert all(again.power[k] == pytest.approx(v, abs=1e-9) for k, v in plan.power.items())
+    assert again.objective_value == pytest.approx(plan.objective_value, abs=1e-9)
+    assert m2["revenue"] == pytest.approx(m["revenue"], abs=1e-9)
+
+
 @pytest.mark.parametrize("case", ["user-12", "family-5", "family-0"])
 def test_offline_plan_returns_fits_and_is_deterministic(tmp_path, case, monkeypatch):
     """Small days: all properties, and the same plan twice. The MILPs' node limits are what makes a plan
-    reproducible; their wall-clock cap (``CLOCK_CAP`` times the share) only guards against a root that is too long,
-    and on a loaded machine it can fire first, so it is lifted here: every solve ends on its gap or its nodes."""
+    reproducible; their far wall-clock guard is lifted here all the same, so that every solve ends on its gap or
+    its nodes whatever the load."""
     monkeypatch.setattr(offline_model, "CLOCK_CAP", 1000.0)
     if case == "user-12":
         station, rows = mus.user_case(seed=1, n_sessions=12)
@@ -126,8 +163,8 @@ def test_offline_optimal_is_a_deprecated_alias(caplog):
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["user-40"] + [f"family-{k}" for k in range(8)])
 def test_offline_plan_on_the_family(tmp_path, case):
-    """The analyst's day of 40 sessions and 8 generated stations and days, full size: every property but the
-    exact repetition (solves stopped by the clock may end elsewhere; docs/experiments.md)."""
+    """The analyst's day of 40 sessions and 8 generated stations and days, full size: every property (the exact
+    repetition is checked on the small days and under a CPU hog above)."""
     station, rows = mus.user_case(seed=0) if case == "user-40" else mus.family_case(int(case.split("-")[1]))
     sp, cp = _files(tmp_path, station, rows, case)
     _check_case(sp, cp, time_limit=5.0)

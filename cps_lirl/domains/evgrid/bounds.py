@@ -216,6 +216,7 @@ class SessionBound:
     converged: bool  # no session priced out positive: bound == Dantzig-Wolfe bound (to tolerance)
     solve_s: float
     history: list[float]
+    clock_stopped: bool = False  # stopped by the wall-clock guard (``time_limit``), not its rounds or convergence
 
 
 def _profile(d: _Day, i: int, g: int, s: int, l: int, marg: np.ndarray) -> np.ndarray:
@@ -319,8 +320,9 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     """The session (Dantzig-Wolfe) upper bound on the ``objective`` (``revenue`` or ``net_revenue``, see the
     module docstring) of the env's current day (after ``reset``).
 
-    Column generation for at most ``rounds`` rounds or ``time_limit`` seconds; the bound is valid
-    whenever it stops (``converged`` says whether it reached the Dantzig-Wolfe bound).
+    Column generation for at most ``rounds`` rounds (the same bound on every run), with ``time_limit`` seconds as
+    a wall-clock guard (``clock_stopped``); the bound is valid whenever it stops (``converged`` says whether it
+    reached the Dantzig-Wolfe bound).
     """
     t0 = time.perf_counter()
     d = _day(central_env(env), objective)
@@ -360,7 +362,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
     best_bound = math.inf
     history: list[float] = []
     master = 0.0
-    converged = False
+    converged = clock_stopped = False
     n_cols = 0
     r = 0
     for r in range(1, rounds + 1):
@@ -408,7 +410,8 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         if not vals:
             converged = True
             break
-        if time.perf_counter() - t0 > time_limit:
+        if time.perf_counter() - t0 > time_limit:  # a far guard: rounds and convergence are the deterministic stops
+            clock_stopped = True
             break
         k = len(vals)
         h.addCols(k, np.asarray(vals), np.zeros(k), np.full(k, np.inf), nnz, np.asarray(starts, dtype=np.int32),
@@ -428,7 +431,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
         if rho.sum() > d.demand:  # sum rho <= demand charge: L stays a bound
             rho = rho * (d.demand / rho.sum())
         log.debug("session bound: round %d, %d columns, master %.3f, L %.3f", r, n_cols, master, total)
-    return SessionBound(best_bound, master, r, n_cols, converged, time.perf_counter() - t0, history)
+    return SessionBound(best_bound, master, r, n_cols, converged, time.perf_counter() - t0, history, clock_stopped)
 
 
 __all__ = ["SessionBound", "session_bound"]

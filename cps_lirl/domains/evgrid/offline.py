@@ -10,13 +10,18 @@ to the bound is at most :data:`OPTIMAL_GAP`, ``feasible`` (a MILP plan that fits
 plan fitted, or it earned less than EDF), ``empty``. The plan starts from EDF's day and is never worse.
 The rule-based controllers are :mod:`cps_lirl.domains.evgrid.controllers`.
 
-Determinism: HiGHS runs with ``random_seed = 0`` and ``threads = 1``; it offers no deterministic work limit
-(work units), so each MILP's share of ``time_limit`` becomes a node limit (:data:`NODES_PER_S` per second,
-the same on every machine) under a wall-clock cap of :data:`CLOCK_CAP` times the share. A solve that ends on
-its gap, its node limit or its infeasibility is the same on every run; one stopped by the clock (a root node
-longer than the cap; counted in ``offline/clock_stops``) can end elsewhere under another machine load, and the
-plan with it. The LPs run to optimality (the time limit only as a guard). The session bound stops at its round limit or the same clock
-(``session_converged``); either way it is a valid bound.
+Determinism: the plan is the same on every run for a given input and ``time_limit``. HiGHS runs with
+``random_seed = 0`` and ``threads = 1``; it offers no work-unit limit, so every solve that can stop early stops
+on a deterministic count: each MILP's share of ``time_limit`` becomes a node limit (:data:`NODES_PER_S` per
+second) and a limit on HiGHS's own limit checks (``CHECKS_PER_S``, counted in its MIP interrupt callback, which
+also bounds a long root node); the LNS windows run in order until their simplex iterations reach
+:data:`LNS_ITERS_PER_S` per second of their share; the session bound stops at its round limit or convergence;
+the LPs run to optimality. The wall clock is only a far guard (``GUARD_MIN_S`` + ``CLOCK_CAP`` x the share for a
+MILP, :data:`LP_GUARD_S` for an LP, :data:`SESSION_MIN_S` or ``CLOCK_CAP`` x ``time_limit`` for the session
+bound); a solve it stops is counted in ``offline/clock_stops`` (where > 0 the plan can differ under another
+machine load). ``time_limit`` is thus a work budget: the wall time follows it on an idle machine and grows with
+the load. An LNS window's improvement is kept only where it fits the simulator's rows (as solved, or repaired;
+see :func:`solve_offline`), so one schedule that only the relaxed rows carry does not end the day on EDF's.
 
 The offline model (:mod:`cps_lirl.domains.evgrid.offline_model`)
 -----------------------------------------------------------------
@@ -112,7 +117,7 @@ from cps_lirl.errors import ConfigError
 from cps_lirl.domains.evgrid.offline_model import (  # the model part (names kept importable from here too)
     BATTERY,
     BATTERY_BOTH_KW,
-    CLOCK_CAP,  # noqa: F401
+    CLOCK_CAP,
     CLOCK_STOPS,
     EMPTY_KWH,  # noqa: F401
     MIN_NODES,  # noqa: F401
@@ -257,8 +262,12 @@ PLAN_SLACK_KW = 1e-4
 #: wall-clock guard [s] of the LPs (bound, power re-optimisation): they run to optimality, not to ``time_limit``
 #: (an LP stopped early would leave no bound, or no powers, for a reason that is only the machine's load)
 LP_GUARD_S = 600.0
-#: the session bound's column generation runs at least this long [s] (or to its round limit / convergence)
-SESSION_MIN_S = 30.0
+#: the LNS's deterministic work budget: simplex iterations per second of its share of ``time_limit`` (the windows
+#: run in order until their iterations reach it; a window's own solve is bounded by its node limit)
+LNS_ITERS_PER_S = 1000
+#: the session bound stops at its round limit or convergence; its wall clock is a far guard of this many seconds
+#: (at least), or ``CLOCK_CAP`` times ``time_limit``; a stop by it is counted in ``clock_stops``
+SESSION_MIN_S = 60.0
 #: relative gap below which the plan is reported ``optimal`` (HiGHS's own default ``mip_rel_gap``)
 OPTIMAL_GAP = 1e-4
 
@@ -373,7 +382,7 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     lp = _highs(mdl.cost, no_int, mdl.ub, mdl.M, lo_bound, grid_hi(relaxed_rhs, mdl.hi), LP_GUARD_S, mip_rel_gap)
     lp_bound = -lp.objective if lp.x is not None else float("inf")
     # the session bound: each car's rules integral, only the charger counts and the grid rows relaxed
-    sb = session_bound(e, time_limit=max(time_limit, SESSION_MIN_S), objective=objective)
+    sb = session_bound(e, time_limit=max(CLOCK_CAP * time_limit, SESSION_MIN_S), objective=objective)
     bound = min(lp_bound, sb.bound)
     log.debug("offline-plan: LP bound %.3f, session bound %.3f (%s, %d rounds, %.1f s)", lp_bound, sb.bound,
               "converged" if sb.converged else "stopped", sb.rounds, sb.solve_s)
@@ -388,7 +397,7 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     edf_revenue = float(edf_m["revenue"])
     edf_value = float(edf_m[objective])
     x_edf = _warm_start(e, mdl, grp, edf_sim, plan_base)
-    clock0 = CLOCK_STOPS[0]
+    clock0 = CLOCK_STOPS[0] - int(sb.clock_stopped)  # the session bound's guard counts as a clock stop
 
     def fallback(why: str) -> OfflinePlan:
         log.info("offline-plan: fallback-edf: %s; the plan is EDF's own day: %s %.3f, upper bound %.3f (LP %.3f, "
@@ -419,34 +428,6 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
     if not starts:
         return fallback(f"HiGHS found no plan ({a.status}) and EDF's day is not a point of the model")
     best_name, x = max(starts, key=lambda kv: revenue_of(kv[1]))
-    # large-neighbourhood search: the binaries of the cars arriving in one window are free, the rest fixed
-    # to the incumbent; a small MILP each, from the incumbent, windows sliding over the day
-    car_of_col = np.full(nv, -1, dtype=np.int64)
-    arr_of_col = np.full(nv, -1, dtype=np.int64)
-    for (c, g, t), j in (*mdl.idx_o.items(), *mdl.idx_s.items()):
-        car_of_col[j], arr_of_col[j] = c, int(e.state.arrival[c])
-    windows = list(range(0, H, LNS_STRIDE))
-    per = (1.0 - RESTRICTED_SHARE) * time_limit / max(len(windows), 1)
-    improved = 0
-    for w in windows:
-        free = is_int & (arr_of_col >= w) & (arr_of_col < w + LNS_WINDOW)
-        if not free.any():
-            continue
-        lb = np.zeros(nv)
-        ub = mdl.ub.copy()
-        fix = is_int & ~free
-        lb[fix] = ub[fix] = np.round(x[fix])
-        sub = _highs(cost_plan, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb, nodes_for=per)
-        x_sub = one_way(sub.x, relaxed_rhs)
-        log.debug("offline-plan: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
-                  int(free.sum()), sub.status, revenue_of(x_sub), -sub.dual_bound)
-        if x_sub is not None and revenue_of(x_sub) > revenue_of(x) + 1e-6:
-            x = x_sub
-            improved += 1
-    log.debug("offline-plan: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
-              len(windows), revenue_of(x), time.perf_counter() - ta)
-    detail = f"LNS from {best_name}: {improved} improving windows"
-
     def misfit(xx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The simulator's rows along ``xx``'s plan and where the plan's load exceeds them (steps x rows)."""
         cand = _plan_from(e, mdl, xx, grp)
@@ -459,33 +440,32 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
             load += battery_path(bat, plan_battery_kw(cand[1], H), st.dt_h)[0][:, None] * A_kw[:, grid.R][None, :]
         return sim, load > sim
 
-    # the simulator's margins read the connected cars' bounds: where they are wider than the model's
-    # along the plan, tighten the rows and re-optimise the plan's powers (its plug-in schedule fixed)
-    rhs = relaxed_rhs.copy()
-    rounds = 0
-    fits = False
-    for rounds in range(1, max_rounds + 2):
-        sim, bad = misfit(x)
-        if not bad.any():
-            fits = True
-            break
-        if rounds > max_rounds:
-            break
-        log.debug("offline-plan: round %d: the simulator's margins are wider at %d step(s); tightening", rounds,
-                  int(bad.any(axis=1).sum()))
-        rhs = np.minimum(rhs, sim) if rounds < max_rounds else np.minimum(rhs, worst_rhs)
-        x_new = powers_for(x, rhs)
-        if x_new is None:  # the schedule needs more than the tightened rows give: the worst-case rows
-            rhs = np.minimum(rhs, worst_rhs)
-            x_new = powers_for(x, rhs)
-            if x_new is None:
+    def fit(x: np.ndarray) -> tuple[np.ndarray, bool, int, str] | str:
+        """``x`` fitted to the simulator's rows: (plan, repaired, rounds, note), or why no fit was found.
+
+        The simulator's margins read the connected cars' bounds: where they are wider than the model's along the
+        plan, tighten the rows and re-optimise the plan's powers (its plug-in schedule fixed); failing that, the
+        repair: the plan's plug-ins (charger group, step) kept, when each car leaves and its powers re-optimised
+        (a MILP) under the worst-case rows (every charger at its limit: the tightest margins the simulator ever
+        builds, so whatever fits them fits the simulator's rows)."""
+        rhs = relaxed_rhs.copy()
+        rounds = 0
+        for rounds in range(1, max_rounds + 2):
+            sim, bad = misfit(x)
+            if not bad.any():
+                return x, rounds > 1, rounds, ""
+            if rounds > max_rounds:
                 break
-        x = x_new
-    repaired = rounds > 1
-    if not fits:
-        # repair: the plan's plug-ins (charger group, step) kept, when each car leaves and its powers
-        # re-optimised (a MILP) under the worst-case rows (every charger at its limit: the tightest margins
-        # the simulator ever builds, so whatever fits them fits the simulator's rows)
+            log.debug("offline-plan: round %d: the simulator's margins are wider at %d step(s); tightening", rounds,
+                      int(bad.any(axis=1).sum()))
+            rhs = np.minimum(rhs, sim) if rounds < max_rounds else np.minimum(rhs, worst_rhs)
+            x_new = powers_for(x, rhs)
+            if x_new is None:  # the schedule needs more than the tightened rows give: the worst-case rows
+                rhs = np.minimum(rhs, worst_rhs)
+                x_new = powers_for(x, rhs)
+                if x_new is None:
+                    break
+            x = x_new
         plug = _plan_from(e, mdl, x, grp)[0]
         lb = np.zeros(nv)
         ub = mdl.ub.copy()
@@ -500,16 +480,80 @@ def solve_offline(env: Any, time_limit: float = 60.0, mip_rel_gap: float = 1e-3,
         log.debug("offline-plan: repair of the plug-in schedule under the worst-case rows: %s %.3f", rep_.status,
                   revenue_of(x_rep))
         if x_rep is None or misfit(x_rep)[1].any():
-            return fallback(f"{detail}; no powers fit the plan's schedule under the simulator's rows after {rounds} "
-                            f"round(s), and the repair under the worst-case rows found none ({rep_.status})")
-        x, repaired = x_rep, True
-        detail += "; leaving steps and powers re-optimised under the worst-case rows"
-    plan = _plan_from(e, mdl, x, grp)
-    money = _plan_money(e, plan, grp)
-    value = money.net_revenue if objective == "net_revenue" else money.revenue
-    if value < edf_value - 1e-6:
-        return fallback(f"{detail}: the plan fitted to the simulator's rows earns {objective} {value:.3f}, less than "
-                        "EDF")
+            return (f"no powers fit the plan's schedule under the simulator's rows after {rounds} round(s), and the "
+                    f"repair under the worst-case rows found none ({rep_.status})")
+        return x_rep, True, rounds, "; leaving steps and powers re-optimised under the worst-case rows"
+
+    def fitted(xx: np.ndarray) -> tuple | str:
+        """``fit(xx)`` with the fitted plan's money, or why it has none (no fit, or less than EDF's day)."""
+        got = fit(xx)
+        if isinstance(got, str):
+            return got
+        plan_ = _plan_from(e, mdl, got[0], grp)
+        money_ = _plan_money(e, plan_, grp)
+        value_ = money_.net_revenue if objective == "net_revenue" else money_.revenue
+        if value_ < edf_value - 1e-6:
+            return f"the plan fitted to the simulator's rows earns {objective} {value_:.3f}, less than EDF"
+        return (*got, plan_, money_, value_)
+
+    # large-neighbourhood search: the binaries of the cars arriving in one window are free, the rest fixed
+    # to the incumbent; a small MILP each, from the incumbent, windows sliding over the day
+    car_of_col = np.full(nv, -1, dtype=np.int64)
+    arr_of_col = np.full(nv, -1, dtype=np.int64)
+    for (c, g, t), j in (*mdl.idx_o.items(), *mdl.idx_s.items()):
+        car_of_col[j], arr_of_col[j] = c, int(e.state.arrival[c])
+    windows = list(range(0, H, LNS_STRIDE))
+    per = (1.0 - RESTRICTED_SHARE) * time_limit / max(len(windows), 1)
+    budget = LNS_ITERS_PER_S * (1.0 - RESTRICTED_SHARE) * time_limit
+    improved = used = visited = unfit = 0
+    why: list[str] = []
+    best = fitted(x)  # the incumbent fitted to the simulator's rows (its plan, money and value)
+    if isinstance(best, str):
+        why.append(f"{best_name}: {best}")
+        best = None
+    for w in windows:
+        free = is_int & (arr_of_col >= w) & (arr_of_col < w + LNS_WINDOW)
+        if not free.any():
+            continue
+        if used >= budget:
+            break
+        visited += 1
+        lb = np.zeros(nv)
+        ub = mdl.ub.copy()
+        fix = is_int & ~free
+        lb[fix] = ub[fix] = np.round(x[fix])
+        sub = _highs(cost_plan, mdl.integrality, ub, mdl.M, mdl.lo, hi, per, mip_rel_gap, x0=x, lb=lb, nodes_for=per)
+        used += sub.iterations
+        x_sub = one_way(sub.x, relaxed_rhs)
+        log.debug("offline-plan: LNS window %d: %d free binaries, %s %.3f (window bound %.3f)", w,
+                  int(free.sum()), sub.status, revenue_of(x_sub), -sub.dual_bound)
+        if x_sub is not None and revenue_of(x_sub) > revenue_of(x) + 1e-6:
+            # an improvement counts only where it fits the simulator's rows (as solved or repaired), unless
+            # nothing has yet: a schedule only the relaxed rows carry would end the day on EDF's
+            got = fitted(x_sub)
+            if isinstance(got, str) and best is not None:
+                unfit += 1
+                log.debug("offline-plan: LNS window %d: its improvement does not fit (%s); kept the incumbent", w,
+                          got)
+                continue
+            if isinstance(got, str):
+                why.append(f"window {w}: {got}")
+            elif best is None or got[-1] >= best[-1] - 1e-9:
+                best = got
+            x = x_sub
+            improved += 1
+    log.debug("offline-plan: from %s, %d of %d windows improved the plan to %.3f (%.1f s)", best_name, improved,
+              len(windows), revenue_of(x), time.perf_counter() - ta)
+    n_win = sum(bool((is_int & (arr_of_col >= w) & (arr_of_col < w + LNS_WINDOW)).any()) for w in windows)
+    detail = f"LNS from {best_name}: {improved} improving windows" + (
+        f" ({visited} of {n_win} windows within the iteration budget)" if visited < n_win else "") + (
+        f", {unfit} improvement(s) that fit the simulator's rows neither as solved nor repaired left out" if unfit
+        else "")
+
+    if best is None:
+        return fallback(f"{detail}; " + "; ".join(why))
+    x, repaired, rounds, note, plan, money, value = best
+    detail += note
     bound = max(bound, value)  # a bound below a feasible plan would be solver rounding
     gap = (bound - value) / abs(bound) if bound else 0.0
     status = "optimal" if gap <= OPTIMAL_GAP else ("repaired" if repaired else "feasible")

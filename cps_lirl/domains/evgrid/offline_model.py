@@ -66,10 +66,19 @@ EMPTY_KWH = 1e-6
 #: whose solves all ended on their own is the same on every run, one with clock stops can vary with the load
 CLOCK_STOPS = [0]
 #: the MILPs' deterministic budget (:func:`_highs`): nodes per second of their share of ``time_limit``, at least
-#: ``MIN_NODES``, and the wall-clock cap (a multiple of the share) that stops a solve whose root alone is too long
+#: ``MIN_NODES``; the wall clock is only a far guard, ``GUARD_MIN_S`` plus ``CLOCK_CAP`` times the share, that no
+#: solve of evgrid/default or the analyst's station reaches (a root node takes at most a few seconds there, even
+#: on a loaded machine); its hits are counted in ``CLOCK_STOPS``
 NODES_PER_S = 50
 MIN_NODES = 20
-CLOCK_CAP = 4.0
+CLOCK_CAP = 10.0
+GUARD_MIN_S = 30.0
+#: a MILP's work limit besides its nodes: HiGHS's limit checks (its MIP interrupt callback, which it calls at
+#: deterministic points of the search, the root's cut rounds and heuristics included) per second of its share;
+#: a root node that alone exceeds it ends there (HiGHS's ``simplex_iteration_limit`` does not bound a MIP)
+CHECKS_PER_S = 100
+#: the limit checks of the MILPs solved in this process (how much of their work budget they used)
+CHECKS = [0]
 
 
 @dataclass
@@ -356,6 +365,7 @@ class _Solved:
     dual_bound: float
     gap: float
     status: str
+    iterations: int = 0  # simplex iterations (deterministic for a given model and options)
 
 
 def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo: np.ndarray, hi: np.ndarray,
@@ -365,8 +375,12 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
     optionally from the MIP start ``x0``.
 
     ``nodes_for`` [s]: a MILP's deterministic budget, :data:`NODES_PER_S` branch-and-bound nodes per second of
-    it (at least :data:`MIN_NODES`), under a wall-clock cap of :data:`CLOCK_CAP` times it; without it
-    ``time_limit`` is the wall-clock limit."""
+    it (at least :data:`MIN_NODES`), under the far wall-clock guard :data:`GUARD_MIN_S` + :data:`CLOCK_CAP` times
+    it; without it ``time_limit`` is the wall-clock guard. With ``threads = 1`` and ``random_seed = 0`` HiGHS's
+    branch and bound is the same on every run up to a clock stop (it reads the clock only for ``time_limit``), so
+    a solve that ends on its gap, node limit or infeasibility returns the same point. ``iterations``: the
+    simplex iterations it took (a deterministic work count, :func:`~cps_lirl.domains.evgrid.offline.solve_offline`'s
+    LNS budget)."""
     import highspy  # lazy: optional solver (HiGHS)
 
     inf = highspy.kHighsInf
@@ -388,9 +402,18 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
         lp.integrality_ = [highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
                            for v in integrality]
     h = quiet_highs()
+    checks = [0]
     if nodes_for is not None and is_mip:
         h.setOptionValue("mip_max_nodes", max(MIN_NODES, int(NODES_PER_S * nodes_for)))
-        time_limit = CLOCK_CAP * nodes_for
+        time_limit = GUARD_MIN_S + CLOCK_CAP * nodes_for
+        max_checks = max(MIN_NODES, int(CHECKS_PER_S * nodes_for))
+
+        def work(ev: Any) -> None:
+            checks[0] += 1
+            if checks[0] >= max_checks:
+                ev.interrupt()
+
+        h.cbMipInterrupt.subscribe(work)
     h.setOptionValue("time_limit", max(float(time_limit), 1.0))
     h.setOptionValue("mip_rel_gap", float(mip_rel_gap))
     h.setOptionValue("random_seed", 0)
@@ -402,17 +425,19 @@ def _highs(cost: np.ndarray, integrality: np.ndarray, ub: np.ndarray, M: Any, lo
         sol.value_valid = True
         h.setSolution(sol)
     h.run()
+    CHECKS[0] += checks[0]
     status = h.modelStatusToString(h.getModelStatus())
     if h.getModelStatus() == highspy.HighsModelStatus.kTimeLimit:
         CLOCK_STOPS[0] += 1
     info = h.getInfo()
+    iterations = max(int(info.simplex_iteration_count), 0)
     if info.primal_solution_status < 1:  # no feasible point
-        return _Solved(None, float("nan"), float("nan"), float("nan"), status)
+        return _Solved(None, float("nan"), float("nan"), float("nan"), status, iterations)
     x = np.asarray(h.getSolution().col_value)
     obj = float(info.objective_function_value)
     db = float(info.mip_dual_bound) if is_mip else obj
     gap = float(info.mip_gap) if is_mip else 0.0
-    return _Solved(x, obj, db, gap, status)
+    return _Solved(x, obj, db, gap, status, iterations)
 
 
 def _plan_from(e: Any, mdl: _Model, x: np.ndarray, grp: np.ndarray) -> tuple[dict, dict, dict]:
@@ -513,6 +538,6 @@ def _warm_start(e: Any, mdl: _Model, grp: np.ndarray, sim: Any, base_import: np.
     return _fill_aux(mdl, x, mdl.base_import_kw if base_import is None else base_import)
 
 
-__all__ = ["BATTERY", "BATTERY_BOTH_KW", "BATTERY_TIE_COST", "CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "MIN_NODES",
-           "NODES_PER_S", "OBJECTIVES", "START_BONUS", "battery_margin_kw", "battery_path", "plan_battery_kw",
+__all__ = ["BATTERY", "BATTERY_BOTH_KW", "BATTERY_TIE_COST", "CLOCK_CAP", "CLOCK_STOPS", "EMPTY_KWH", "GUARD_MIN_S",
+           "MIN_NODES", "NODES_PER_S", "OBJECTIVES", "START_BONUS", "battery_margin_kw", "battery_path", "plan_battery_kw",
            "relaxed_rows", "worst_rows"]
