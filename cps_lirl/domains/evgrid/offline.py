@@ -264,7 +264,7 @@ PLAN_SLACK_KW = 1e-4
 LP_GUARD_S = 600.0
 #: the LNS's deterministic work budget: simplex iterations per second of its share of ``time_limit`` (the windows
 #: run in order until their iterations reach it; a window's own solve is bounded by its node limit)
-LNS_ITERS_PER_S = 1000
+LNS_ITERS_PER_S = 4000
 #: the session bound stops at its round limit or convergence; its wall clock is a far guard of this many seconds
 #: (at least), or ``CLOCK_CAP`` times ``time_limit``; a stop by it is counted in ``clock_stops``
 SESSION_MIN_S = 60.0

@@ -76,7 +76,7 @@ GUARD_MIN_S = 30.0
 #: a MILP's work limit besides its nodes: HiGHS's limit checks (its MIP interrupt callback, which it calls at
 #: deterministic points of the search, the root's cut rounds and heuristics included) per second of its share;
 #: a root node that alone exceeds it ends there (HiGHS's ``simplex_iteration_limit`` does not bound a MIP)
-CHECKS_PER_S = 100
+CHECKS_PER_S = 10
 #: the limit checks of the MILPs solved in this process (how much of their work budget they used)
 CHECKS = [0]
 
