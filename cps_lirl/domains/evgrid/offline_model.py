@@ -66,9 +66,9 @@ EMPTY_KWH = 1e-6
 #: whose solves all ended on their own is the same on every run, one with clock stops can vary with the load
 CLOCK_STOPS = [0]
 #: the MILPs' deterministic budget (:func:`_highs`): nodes per second of their share of ``time_limit``, at least
-#: ``MIN_NODES``; the wall clock is only a far guard, ``GUARD_MIN_S`` plus ``CLOCK_CAP`` times the share, that no
-#: solve of evgrid/default or the analyst's station reaches (a root node takes at most a few seconds there, even
-#: on a loaded machine); its hits are counted in ``CLOCK_STOPS``
+#: ``MIN_NODES``; the wall clock is only a far guard, ``GUARD_MIN_S`` plus ``CLOCK_CAP`` times the share (measured:
+#: no hit on evgrid/default or the analyst's station at ``time_limit`` 60 on a loaded machine, docs/evgrid.md);
+#: its hits are counted in ``CLOCK_STOPS``
 NODES_PER_S = 50
 MIN_NODES = 20
 CLOCK_CAP = 10.0
