@@ -139,6 +139,16 @@ def _backend_flags(p: argparse.ArgumentParser) -> None:
                    help="--backend ray: the Ray cluster (default: a local Ray instance of --jobs CPUs)")
 
 
+def _preset_tail(p: argparse.ArgumentParser, func: Any, what: str) -> None:
+    """The flags every preset ends with (its output folder, the summary-only rerun, progress, the backend) and
+    the command it runs."""
+    p.add_argument("--out", required=True, help=f"{what} directory (rerun to resume)")
+    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
+    p.add_argument("--no-progress", action="store_true")
+    _backend_flags(p)
+    p.set_defaults(func=func)
+
+
 def _alpha_flags(p: argparse.ArgumentParser) -> None:
     """The flags of ``sweep alpha`` / ``compare --preset alpha``."""
     p.add_argument("--scales", default="J10R3,J20R3", help="assembly scenarios, comma-separated")
@@ -156,11 +166,7 @@ def _alpha_flags(p: argparse.ArgumentParser) -> None:
                    help="learners: search episodes for a constant-latent start, as --episodes (0: off)")
     p.add_argument("--jobs", type=int, default=1, help="cells run at once, each in its own process")
     p.add_argument("--torch-threads", type=int, default=1, help="torch threads of each learner cell")
-    p.add_argument("--out", required=True, help="sweep directory (rerun to resume)")
-    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    p.add_argument("--no-progress", action="store_true")
-    _backend_flags(p)
-    p.set_defaults(func=cmd_sweep)
+    _preset_tail(p, cmd_sweep, "sweep")
 
 
 def _robustness_flags(p: argparse.ArgumentParser) -> None:
@@ -176,11 +182,7 @@ def _robustness_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
     p.add_argument("--jobs", type=int, default=1,
                    help="cells (trainings, then evaluations) run at once, one process each")
-    p.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
-    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    p.add_argument("--no-progress", action="store_true")
-    _backend_flags(p)
-    p.set_defaults(func=cmd_robustness)
+    _preset_tail(p, cmd_robustness, "experiment")
 
 
 def _curves_flags(p: argparse.ArgumentParser) -> None:
@@ -200,11 +202,7 @@ def _curves_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--terminal-episodes", type=int, default=10,
                    help="K: the terminal (initial) return is the mean of the last (first) K episodes")
     p.add_argument("--fraction", type=float, default=0.95, help="'episodes to reach FRACTION of the final return'")
-    p.add_argument("--out", required=True, help="experiment directory (rerun to resume)")
-    p.add_argument("--summarise-only", action="store_true", help="only rebuild the tables and figure")
-    p.add_argument("--no-progress", action="store_true")
-    _backend_flags(p)
-    p.set_defaults(func=cmd_curves)
+    _preset_tail(p, cmd_curves, "experiment")
 
 
 PRESET_FLAGS = {
