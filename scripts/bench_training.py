@@ -141,25 +141,20 @@ def bench(agent: str, scenario: str, episodes: int, seed: int, threads: int, env
     horizon = env_options.get("horizon")
     per_hour = ({"wall_s_per_simulated_hour": round(wall / (episodes * float(horizon) / 3600.0), 2)}
                 if scenario.startswith("traffic/") and horizon else {})
-    if num_envs > 1:
-        return {"episodes": episodes, "num_envs": num_envs, "env_steps": steps, "transitions": clocks.transitions,
-                "updates": updates, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3),
-                "children_cpu_s": round(kids_cpu, 3), "env_steps_per_s": round(steps / wall, 1),
-                "updates_per_s": round(updates / wall, 2), **per_hour,
-                "update_cpu_ms_p50": (round(float(np.median(clocks.update_cpu)) * 1e3, 3) if updates else None),
-                "env_options": env_options, "agent_options": agent_options}
+    out = {"episodes": episodes, "num_envs": num_envs, "env_steps": steps, "transitions": clocks.transitions,
+           "updates": updates, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3), **per_hour,
+           "env_steps_per_s": round(steps / wall, 1), "updates_per_s": round(updates / wall, 2),
+           "update_cpu_ms_p50": (round(float(np.median(clocks.update_cpu)) * 1e3, 3) if updates else None),
+           "env_options": env_options, "agent_options": agent_options}
+    if num_envs > 1:  # no per-span split: the env's spans ran in the children
+        return {**out, "children_cpu_s": round(kids_cpu, 3)}
     split_wall = {k: round(v, 3) for k, v in clocks.wall.items()}
     split_cpu = {k: round(v, 3) for k, v in clocks.cpu.items()}
     split_wall["setup"], split_cpu["setup"] = round(first[1] - t0, 3), round(first[0] - c0, 3)
     split_wall["other"] = round(wall - sum(clocks.wall.values()) - split_wall["setup"], 3)
     split_cpu["other"] = round(cpu - sum(clocks.cpu.values()) - split_cpu["setup"], 3)
-    return {"episodes": episodes, "num_envs": 1, "env_steps": steps, "transitions": clocks.transitions,
-            "updates": updates, "wall_s": round(wall, 3), "cpu_s": round(cpu, 3), **per_hour,
-            "env_steps_per_s": round(steps / wall, 1),
-            "env_steps_per_cpu_s": round(steps / cpu, 1), "updates_per_s": round(updates / wall, 2),
-            "update_cpu_ms_p50": (round(float(np.median(clocks.update_cpu)) * 1e3, 3) if updates else None),
-            "split_wall_s": split_wall, "split_cpu_s": split_cpu, "env_options": env_options,
-            "agent_options": agent_options}
+    return {**out, "env_steps_per_cpu_s": round(steps / cpu, 1), "split_wall_s": split_wall,
+            "split_cpu_s": split_cpu}
 
 
 def _children_cpu() -> float:
