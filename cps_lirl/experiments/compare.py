@@ -50,7 +50,7 @@ import numpy as np
 
 from cps_lirl.errors import ConfigError, UserError, check_alpha
 from cps_lirl.experiments.compare_tables import (BOUND, REFERENCE, VIOL_EP_KEY, VIOL_KEY, aggregate, domain_metric,
-                                                 reference_of, write_aggregate, write_tables)
+                                                 reference_of, violation_count, write_aggregate, write_tables)
 from cps_lirl.experiments.presets import Cell, Preset, run_grid
 from cps_lirl.experiments.ray_backend import check_backend
 from cps_lirl.experiments.report import write_report
@@ -424,7 +424,7 @@ def _numeric_means(rows: list[dict[str, Any]]) -> dict[str, float]:
 def _violation_rate(rows: list[dict[str, Any]]) -> float:
     """Violations per 1,000 env steps: the env's ``steps`` where it counts them, else the loop's steps."""
     steps = sum(float(r["steps"] if r.get("steps") not in (None, "") else r["charts/length"]) for r in rows)
-    viol = sum(float(r["violations"] if r.get("violations") not in (None, "") else r["cost/episode"]) for r in rows)
+    viol = sum(violation_count(r) for r in rows)
     return 1000.0 * viol / steps if steps > 0 else float("nan")
 
 
@@ -433,8 +433,8 @@ def train_metrics(run_dir: Path) -> dict[str, float]:
     over all of them."""
     rows = list(iter_rows(run_dir / "episodes.csv"))
     tail = rows[-max(1, len(rows) // 10):]
-    per_ep = [float(r["violations"] if r.get("violations") not in (None, "") else r["cost/episode"]) for r in rows]
-    return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows), VIOL_EP_KEY: float(np.mean(per_ep)),
+    return {**_numeric_means(tail), VIOL_KEY: _violation_rate(rows),
+            VIOL_EP_KEY: float(np.mean([violation_count(r) for r in rows])),
             "episodes": float(len(rows))}
 
 

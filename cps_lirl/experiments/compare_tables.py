@@ -139,9 +139,16 @@ def table_metrics(domain: str) -> tuple[Metric, ...]:
             + (Metric(VIOL_KEY, "violations/1k steps"), Metric(VIOL_EP_KEY, "violations/episode")))
 
 
+def violation_count(row: dict[str, Any]) -> float | None:
+    """An episode's (or a block's mean) violations: the env's count, else the loop's ``cost/episode``
+    (:data:`VIOL_COUNTS`; an empty CSV field counts as absent); None where neither is there."""
+    v = next((row[k] for k in VIOL_COUNTS if row.get(k) not in (None, "")), None)
+    return None if v is None else float(v)
+
+
 def _block_value(block: dict[str, Any], metric: str) -> float | None:
     if metric == VIOL_EP_KEY and block.get(VIOL_EP_KEY) is None:  # a training block stores it over every episode
-        metric = next((k for k in VIOL_COUNTS if block.get(k) is not None), VIOL_COUNTS[0])
+        return violation_count(block)
     v = block.get(metric)
     return None if v is None else float(v)
 
@@ -372,8 +379,7 @@ def unpooled_reason(cell: dict[str, Any], domain: str) -> str | None:
     only, so it "scores" above every complete one. Its score is kept in the ``scores`` list, its table row
     shows its metric and violations; it is not pooled."""
     ev = cell.get("eval") or {}
-    viol = ev.get("violations", ev.get("cost/episode", 0.0))
-    if float(viol or 0.0) > 0 or float(ev.get(VIOL_KEY, 0.0) or 0.0) > 0:
+    if (violation_count(ev) or 0.0) > 0 or float(ev.get(VIOL_KEY, 0.0) or 0.0) > 0:
         return "evaluation violations"
     key, done = FINISHED.get(domain, (None, None))
     if key is not None and key in ev and float(ev[key]) < done:
@@ -403,8 +409,8 @@ def aggregate(cells: list[dict[str, Any]], reps: int = 2000, seed: int = 0, refe
     unpooled: dict[str, dict[str, int]] = {}
     for x in all_scores:
         if x["unpooled"]:
-            why = unpooled.setdefault(x["method"], {})
-            why[x["unpooled"].split(" (")[0]] = why.get(x["unpooled"].split(" (")[0], 0) + 1
+            why, reason = unpooled.setdefault(x["method"], {}), x["unpooled"].split(" (")[0]
+            why[reason] = why.get(reason, 0) + 1
     kept = [(t["scenario"], t["setting"]) for t in tasks if not t["excluded"]]
     methods = sorted({s["method"] for s in scores})
     tasks_of = {m: [t for t in kept if any(s["method"] == m and (s["scenario"], s["setting"]) == t for s in scores)]
@@ -474,4 +480,5 @@ def write_aggregate(out: Path, agg: dict[str, Any]) -> dict[str, Path]:
 
 
 __all__ = ["DomainTable", "Metric", "aggregate", "aggregate_markdown", "domain_tables", "normalised_scores",
-           "table_metrics", "table_rows", "tables_markdown", "unpooled_reason", "write_aggregate", "write_tables"]
+           "table_metrics", "table_rows", "tables_markdown", "unpooled_reason", "violation_count", "write_aggregate",
+           "write_tables"]
