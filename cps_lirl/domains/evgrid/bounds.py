@@ -258,19 +258,23 @@ def _battery_lp(d: _Day, H: int):  # noqa: ANN202 - a highspy.Highs
     ``bc_0..bc_{H-1}, bd_0.., bu_0..``; the costs are set per round (:func:`_battery_value`)."""
     import highspy  # lazy: optional extra [planners]
 
-    b = d.battery
     h = quiet_highs()
     h.setOptionValue("threads", 1)
     h.setOptionValue("random_seed", 0)
     h.changeObjectiveSense(highspy.ObjSense.kMaximize)
-    rhs = np.zeros(H)
-    rhs[0] = b.e_initial - b.e_min
-    h.addRows(H, rhs, rhs, 0, np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0))
-    cols = _battery_columns(d, H, row0=0, coupling=False)
-    for lo, hi, idx, val in cols:
+    _add_battery(h, d, H, row0=0, coupling=False)
+    return h
+
+
+def _add_battery(h, d: _Day, H: int, row0: int, coupling: bool, **rows: int) -> None:  # noqa: ANN001 - highspy
+    """The battery's energy rows (rows ``row0 ..``, appended to ``h``'s) and its columns (:func:`_battery_columns`,
+    with ``rows``' coupling rows where ``coupling``), at cost 0."""
+    e0 = np.zeros(H)
+    e0[0] = d.battery.e_initial - d.battery.e_min
+    h.addRows(H, e0, e0, 0, np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0))
+    for lo, hi, idx, val in _battery_columns(d, H, row0, coupling, **rows):
         h.addCols(1, np.zeros(1), np.array([lo]), np.array([hi]), len(idx), np.zeros(1, dtype=np.int32),
                   np.asarray(idx, dtype=np.int32), np.asarray(val, dtype=np.float64))
-    return h
 
 
 def _battery_columns(d: _Day, H: int, row0: int, coupling: bool, r_grid: int = 0, r_pv: int = 0,
@@ -346,12 +350,7 @@ def session_bound(env, rounds: int = 300, tol: float = 1e-6, time_limit: float =
                                         -d.base_kw[:n_peak]]))
     h_bat = None
     if d.battery is not None:  # its energy rows (after the coupling rows) and its explicit columns
-        e0 = np.zeros(H)
-        e0[0] = d.battery.e_initial - d.battery.e_min
-        h.addRows(H, e0, e0, 0, np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0))
-        for lo, hi, idx, val in _battery_columns(d, H, n_rows, True, C + G * H, r_pv, r_peak if n_peak else -1):
-            h.addCols(1, np.zeros(1), np.array([lo]), np.array([hi]), len(idx), np.zeros(1, dtype=np.int32),
-                      np.asarray(idx, dtype=np.int32), np.asarray(val, dtype=np.float64))
+        _add_battery(h, d, H, n_rows, True, r_grid=C + G * H, r_pv=r_pv, r_peak=r_peak if n_peak else -1)
         h_bat = _battery_lp(d, H)
     if K:  # y_t: kW bought at the tariff, -1 in its PV row
         h.addCols(K, -d.buy, np.zeros(K), np.full(K, np.inf), K, np.arange(K, dtype=np.int32),
