@@ -462,7 +462,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         try:
             self._warm_arrived, self.warmup_log = warm_up(self._ls, self._get_state, self.possible_agents, self.warmup)
             self._warm_teleports = self._teleports()
-            self._warm_states = list(map(self._get_state, self.possible_agents))
+            self._warm_states = list(self.warmup_log[-1])  # what each light shows at the take-over
         except Exception as e:
             self._stop()
             raise SumoRunError(f"SUMO failed in the warm-up on {self.net_path.name}: {e}") from None
