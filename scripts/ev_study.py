@@ -90,7 +90,7 @@ def make_station(out: Path, seed: int = STATION_SEED) -> tuple[Path, Path]:
     d = out / "station"
     d.mkdir(parents=True, exist_ok=True)
     station = atomic_write_text(d / STATION_FILE, json.dumps(st, indent=1) + "\n")
-    cols = ("session_id", "arrival", "departure", "energy_kwh", "max_power_kw", "connector")
+    cols = mus.SESSION_COLUMNS
     day = atomic_write_csv(d / "day.csv", cols, [[r[c] for c in cols] for r in rows])
     return station, day
 

@@ -103,10 +103,13 @@ def day_rows(rng: np.random.Generator, n: int, ac_share: float = 0.55) -> list[d
     return rows
 
 
+#: the session CSV's columns (the format documented in cps_lirl/domains/evgrid/sessions.py)
+SESSION_COLUMNS = ("session_id", "arrival", "departure", "energy_kwh", "max_power_kw", "connector")
+
+
 def write_csv(path: Path, rows: list[dict[str, Any]]) -> Path:
-    cols = ("session_id", "arrival", "departure", "energy_kwh", "max_power_kw", "connector")
     with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=cols, lineterminator="\n")
+        w = csv.DictWriter(f, fieldnames=SESSION_COLUMNS, lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
     return path
