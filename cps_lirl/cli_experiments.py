@@ -114,11 +114,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
             kw["references"] = False
         if args.axis is not None:
             kw["axis"] = parse_axis(args.axis)
-        env_options: dict[str, dict[str, Any]] = {k: dict(v) for k, v in kw.get("env_options", {}).items()}
-        for key, val in _kv(args.env_opt, "--env-opt").items():
-            scenario, _, name = key.rpartition(":")
-            env_options.setdefault(scenario or "*", {})[name] = val
-        kw["env_options"] = env_options
+        for table, flag in (("env_options", "env_opt"), ("eval_env_options", "eval_env_opt")):
+            opts: dict[str, dict[str, Any]] = {k: dict(v) for k, v in kw.get(table, {}).items()}
+            for key, val in _kv(getattr(args, flag), "--" + flag.replace("_", "-")).items():
+                scenario, _, name = key.rpartition(":")
+                opts.setdefault(scenario or "*", {})[name] = val
+            kw[table] = opts
         agent_options = _kv(args.set, "--set")
         for m in kw["methods"]:
             if is_learner(m.name):  # an agent or its masked form (AGENT+mask)
@@ -257,6 +258,9 @@ def add_experiment_parsers(sub: Any) -> None:
     cp.add_argument("--set", action="append", metavar="KEY=VALUE", help="config override of every learner (repeatable)")
     cp.add_argument("--env-opt", action="append", metavar="[SCENARIO:]KEY=VALUE",
                     help="env option of one scenario, or of all without SCENARIO: (repeatable)")
+    cp.add_argument("--eval-env-opt", action="append", metavar="[SCENARIO:]KEY=VALUE",
+                    help="env option of the evaluation episodes only, over --env-opt (repeatable), e.g. "
+                         "train on 900 s windows, evaluate the whole hour: horizon=3600")
     cp.add_argument("--jobs", type=int, default=None, help="cells run at once, each in its own process (default 1)")
     _backend_flags(cp)
     cp.add_argument("--torch-threads", type=int, default=None, help="torch threads of each learner cell (default 1)")

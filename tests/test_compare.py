@@ -274,3 +274,35 @@ def test_each_cell_records_its_wall_and_cpu_seconds_and_the_tables_show_their_me
                        == (method, scenario, "cell", key))
             assert float(row["mean"]) == pytest.approx(np.mean([c[key] for c in cs]), rel=1e-12)
     assert "| wall s | CPU s |" in (grid / "tables.md").read_text()
+
+
+def test_evaluation_env_options_change_only_the_evaluation_episodes(tmp_path, capsys):
+    """``--eval-env-opt horizon=24`` over ``--env-opt horizon=12``: the learner trains on 12-step days and every
+    method (learner and policy) is evaluated on 24-step days; the cell's identity records the override, and the
+    report header shows it. A key of another scenario is one line, nothing written."""
+    out = tmp_path / "cmp"
+    base = ["compare", "--methods", "lirl-ppo,edf", "--scenarios", "evgrid/default", "--seeds", "1", "--episodes", "1",
+            "--eval-episodes", "1", "--env-opt", "horizon=12", "--env-opt", "arrival_scale=8", "--no-progress",
+            "--no-reference", "--set", "rollout_steps=12"]
+    assert cli.main(base + ["--eval-env-opt", "evgrid/default:horizon=24", "--out", str(out)]) == 0
+    cells = {c["method"]: c for c in compare.load_cells(out)}
+    assert cells["lirl-ppo"]["train"]["steps"] == 12  # the env's steps (charts/length: its decisions)
+    for method in ("lirl-ppo", "edf", "random"):
+        assert cells[method]["eval"]["steps"] == 24, method
+        assert cells[method]["identity"]["eval_env_options"] == {"horizon": 24}
+        assert cells[method]["identity"]["env_options"]["horizon"] == 12
+    assert "evaluation env options" in (out / "report.html").read_text()
+    bad = tmp_path / "bad"
+    assert cli.main(base + ["--eval-env-opt", "evgrid/large:horizon=24", "--out", str(bad)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "'eval_env_options' names 'evgrid/large', not among the scenarios" in err and len(err.splitlines()) == 1
+    assert not bad.exists()
+
+
+def test_a_comparison_without_evaluation_options_keeps_its_cells_identity():
+    """Cells of a comparison that sets no ``eval_env_options`` have the identity they had before the key existed
+    (so finished grids are reused, not refused)."""
+    cfg = CompareConfig(methods=[MethodConfig("edf")], scenarios=["evgrid/default"], seeds=1,
+                        env_options={"*": {"horizon": 24}})
+    cells = compare.grid_cells(cfg, quiet=True)
+    assert all(set(c.identity) == {"episodes", "eval_episodes", "options", "env_options", "setting"} for c in cells)

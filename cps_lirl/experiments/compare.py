@@ -107,6 +107,10 @@ class CompareConfig:
     """The setting axis: (``alpha`` or an env option, its values); None: one setting."""
     env_options: dict[str, dict[str, Any]] = field(default_factory=dict)
     """Env options per scenario name; the key ``*`` applies to every scenario."""
+    eval_env_options: dict[str, dict[str, Any]] = field(default_factory=dict)
+    """Env options of the evaluation episodes only, over ``env_options`` (same keys): e.g. learners trained on
+    15-minute windows of a demand (``horizon = 900``, ``start_window``) and every method evaluated over its whole
+    hour (``horizon = 3600``, ``start_window = 0``)."""
     jobs: int = 1
     """Cells run at once, each in its own process."""
     torch_threads: int = 1
@@ -173,6 +177,8 @@ def load_toml(path: str | Path) -> dict[str, Any]:
         axis = {alpha = [0.1, 0.9]}
         [env_options."evgrid/default"]
         horizon = 24
+        [eval_env_options."*"]   # optional: the evaluation episodes' options, over env_options
+        horizon = 48
         [methods.lirl-ddpg]
         episodes = 50
         options = {lr_actor = 1e-3}
@@ -188,7 +194,7 @@ def load_toml(path: str | Path) -> dict[str, Any]:
         raise UserError(f"--config {p}: cannot read ({e.strerror or e})") from None
     except tomllib.TOMLDecodeError as e:
         raise UserError(f"--config {p}: not valid TOML ({e})") from None
-    known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "jobs",
+    known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "eval_env_options", "jobs",
              "torch_threads", "checkpoint_every", "backend", "address", "references"}
     unknown = sorted(set(data) - known)
     if unknown:
@@ -262,11 +268,13 @@ def validate(cfg: CompareConfig) -> None:
             raise ConfigError(where, "methods", f"has {m.name!r}", AGENTS.names() + POLICIES.names())
     for s in cfg.scenarios:
         SCENARIOS.entry(s)
-    for key in cfg.env_options:
-        if key != "*" and key not in cfg.scenarios:
-            raise ConfigError(where, "env_options", f"names {key!r}, not among the scenarios", cfg.scenarios + ["*"])
+    for table in ("env_options", "eval_env_options"):
+        for key in getattr(cfg, table):
+            if key != "*" and key not in cfg.scenarios:
+                raise ConfigError(where, table, f"names {key!r}, not among the scenarios", cfg.scenarios + ["*"])
     for s in cfg.scenarios:
         SCENARIOS.parse(s, env_options_of(cfg, s))
+        SCENARIOS.parse(s, eval_env_options_of(cfg, s))
     if cfg.axis is not None:
         key, values = cfg.axis
         if not values or len(set(map(repr, values))) != len(values):
@@ -277,7 +285,7 @@ def validate(cfg: CompareConfig) -> None:
                               .get("__dataclass_fields__", {})} - {"scenario"})
             raise ConfigError(where, "axis", f"is {key!r}, an option of none of the scenarios", allowed)
         for s in fits:
-            if key in env_options_of(cfg, s):
+            if key in eval_env_options_of(cfg, s):
                 raise ConfigError(where, "axis", f"is {key!r}, also set as an env option of {s}", "one or the other")
             for v in values:
                 if key == "alpha":
@@ -287,7 +295,18 @@ def validate(cfg: CompareConfig) -> None:
 
 
 def env_options_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
+    """The scenario's env options (training, and evaluation unless ``eval_env_options`` overrides them)."""
     return {**cfg.env_options.get("*", {}), **cfg.env_options.get(scenario, {})}
+
+
+def eval_overrides_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
+    """What ``eval_env_options`` changes for the scenario's evaluation episodes (``*`` first, then the scenario)."""
+    return {**cfg.eval_env_options.get("*", {}), **cfg.eval_env_options.get(scenario, {})}
+
+
+def eval_env_options_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
+    """The env options of the scenario's evaluation episodes: its env options, then the evaluation overrides."""
+    return {**env_options_of(cfg, scenario), **eval_overrides_of(cfg, scenario)}
 
 
 # ------------------------------------------------------------------------------------------------
@@ -400,8 +419,12 @@ def _identity(cfg: CompareConfig, method: str, scenario: str, key: str | None, v
     """What a finished cell must match to be reused."""
     names = [m.name for m in cfg.methods]
     opts = cfg.method(method).options if method in names else reference_options(method, scenario)
-    return {"episodes": cfg.budget(method), "eval_episodes": cfg.eval_episodes, "options": opts,
-            "env_options": env_options_of(cfg, scenario), "setting": setting_label(key, value)}
+    ident = {"episodes": cfg.budget(method), "eval_episodes": cfg.eval_episodes, "options": opts,
+             "env_options": env_options_of(cfg, scenario), "setting": setting_label(key, value)}
+    overrides = eval_overrides_of(cfg, scenario)
+    if overrides:  # only where set, so the cells of comparisons without them keep their identity
+        ident["eval_env_options"] = overrides
+    return ident
 
 
 def _numeric_means(rows: list[dict[str, Any]]) -> dict[str, float]:
@@ -450,11 +473,13 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
     name = cell_name(method, scenario, key, value, seed)
     t0, c0 = time.perf_counter(), cpu_seconds()
     env_opts = env_options_of(cfg, scenario)
+    eval_over = eval_overrides_of(cfg, scenario)
     alpha = None
     if key == "alpha":
         alpha = float(value)
     elif key is not None:
         env_opts[key] = value
+    eval_opts = {**env_opts, **eval_over}
     eval_seed = EVAL_SEED + 1000 * seed
     export = out / "exports" / name  # the first evaluation episode's record, written before the cell file
     train_m: dict[str, float] | None = None
@@ -464,17 +489,17 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
                        env_options=env_opts, agent_options=dict(cfg.method(method).options),
                        checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads)
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
-        res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed, export=export)
+        res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed, export=export, env_options=eval_over)
         train_m = train_metrics(run_dir)
         run_rel = str(run_dir.relative_to(out))
     elif method == BOUND:
-        res = bound_evaluation(scenario, cfg.eval_episodes, eval_seed, env_opts, export,
+        res = bound_evaluation(scenario, cfg.eval_episodes, eval_seed, eval_opts, export,
                                **reference_options(method, scenario))
     else:
         names = [m.name for m in cfg.methods]
         popts = cfg.method(method).options if method in names else reference_options(method, scenario)
         res = evaluate(scenario, policy=method, episodes=cfg.eval_episodes, seed=eval_seed, alpha=alpha,
-                       env_options=env_opts, policy_options=dict(popts), export=export)
+                       env_options=eval_opts, policy_options=dict(popts), export=export)
     eval_m = {**res.summary()["mean"], VIOL_KEY: _violation_rate(res.episodes)}
     row = {"method": method, "scenario": scenario, "domain": domain_of(scenario), "seed": seed,
            "setting": setting_label(key, value), "kind": "learner" if is_learner(method) else "bound" if method == BOUND
@@ -540,7 +565,7 @@ def plan_summary(out: Path) -> dict[str, Any]:
     except (OSError, ValueError, TypeError, KeyError) as e:  # UserError is a ValueError
         return {"why": f"compare.json not readable ({e})"}
     return {"methods": [(m.name, cfg.budget(m.name), m.options) for m in cfg.methods],
-            "scenarios": [(s, domain_of(s), env_options_of(cfg, s)) for s in cfg.scenarios],
+            "scenarios": [(s, domain_of(s), env_options_of(cfg, s), eval_overrides_of(cfg, s)) for s in cfg.scenarios],
             "seeds": cfg.seeds, "eval_episodes": cfg.eval_episodes, "eval_seed": EVAL_SEED, "axis": cfg.axis,
             "planned": [(m, s, setting_label(k, v), seed) for m, s, k, v, seed in planned]}
 

@@ -236,8 +236,9 @@ def header(out: Path, cells: list[dict[str, Any]], agg: dict[str, Any], plan: di
             role = "the score's 0" if m == REFERENCE else "the score's 1"
             rows.append([m, f"reference ({role}, added by the comparison)", "-", _options(opts)])
         parts.append(_table(["method", "kind", "training budget", "options"], rows))
-        parts.append(_table(["scenario", "domain", "env options"],
-                            [[s, domain, _options(env_options)] for s, domain, env_options in cfg["scenarios"]]))
+        parts.append(_table(["scenario", "domain", "env options", "evaluation env options (over them)"],
+                            [[s, domain, _options(env_options), _options(ev) if ev else "-"]
+                             for s, domain, env_options, ev in cfg["scenarios"]]))
         axis = "none" if cfg["axis"] is None else f"{cfg['axis'][0]} = {', '.join(map(str, cfg['axis'][1]))}"
         parts.append(f"<p>Seeds 0..{cfg['seeds'] - 1} of every cell; {cfg['eval_episodes']} evaluation episode(s) "
                      f"per cell on seeds {cfg['eval_seed']} + 1000 seed + i (the same for every method); setting axis: "
