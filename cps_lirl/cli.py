@@ -175,6 +175,11 @@ def cmd_train(args: argparse.Namespace) -> int:
         if "normalisation" in s:
             print(f"objective normalisation: {s['normalisation']}")
         _print_ev(ev, s["mean"])
+        from cps_lirl.experiments.margins import margin_lines, reference_margins  # lazy: start-up (torch)
+
+        margins = reference_margins(args.scenario, res, args.alpha, env_options, args.margins, out=run_dir)
+        for line in margin_lines(args.scenario, margins):
+            print(line)
         print(f"exported: {', '.join(res.exported)}")
     return 0
 
@@ -363,6 +368,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="first search N episodes for the best constant latent and start the policy there (0: off)")
     t.add_argument("--init-search-pop", type=int, default=16, metavar="P", help="population per search iteration")
     t.add_argument("--eval-episodes", type=int, default=3, help="greedy evaluation episodes after training (0: none)")
+    t.add_argument("--margins", default="auto", choices=("auto", "on", "off"),
+                   help="after the evaluation, run the random feasible policy and the domain's rule (assembly: "
+                        "dispatch, evgrid: edf, traffic: max-pressure) on the same evaluation episodes (same seeds) "
+                        "and print the trained policy's margins over them (RUN/margins.json); auto: assembly and "
+                        "evgrid only (traffic's cost full simulations), on: every domain, off: none")
     t.add_argument("--device", default="auto")
     t.add_argument("--torch-threads", type=int, default=1, help="CPU threads of torch (small networks: 1 is fastest)")
     t.add_argument("--num-envs", type=int, default=1,
