@@ -19,8 +19,8 @@ from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.io import atomic_write_bytes
 from cps_lirl.options import validate
 
-__all__ = ["START_LIMIT", "Agent", "ReplayBatch", "ReplayBuffer", "Transition", "adam", "config_from_options",
-           "gae", "init_output_layer", "mlp", "soft_update", "start_output_layer"]
+__all__ = ["START_LIMIT", "Agent", "Polyak", "ReplayBatch", "ReplayBuffer", "Transition", "adam", "adam_step",
+           "config_from_options", "gae", "init_output_layer", "mlp", "soft_update", "start_output_layer"]
 
 
 class ReplayBatch(NamedTuple):
@@ -57,12 +57,65 @@ def adam(params: Any, lr: float) -> torch.optim.Adam:
     return torch.optim.Adam(params, lr=lr, fused=fused or None)
 
 
+def adam_step(opt: torch.optim.Adam, grads: list[torch.Tensor] | tuple[torch.Tensor, ...]) -> None:
+    """One step of ``opt`` (built by :func:`adam`) with ``grads``, its parameters' gradients in their order (what
+    ``torch.autograd.grad`` returns), without going through ``p.grad``: no ``zero_grad``, no gradient accumulation.
+
+    A fused Adam with one parameter group, plain settings (no amsgrad, maximize, weight decay or gradient scaler) and
+    its state in place runs what ``Optimizer.step`` would, ``step += 1`` then one ``torch._fused_adam_`` call with the
+    group's hyper-parameters, without that method's per-call Python (parameter loop, grouping by device, hooks,
+    profiler records): about half of a step's cost at DDPG's sizes. Anything else (the first step, which creates the
+    state, or other settings) goes through ``opt.step()`` with the gradients in ``p.grad`` (cleared afterwards). The
+    same kernel on the same arguments: bit-identical to ``zero_grad(); backward(); step()``
+    (``tests/test_ddpg_speed_equivalence.py``).
+    """
+    group = opt.param_groups[0]
+    params = group["params"]
+    state = [opt.state.get(p) for p in params]
+    if _plain_fused(opt) and all(state):
+        beta1, beta2 = group["betas"]
+        steps = [s["step"] for s in state]
+        with torch.no_grad():
+            torch._foreach_add_(steps, 1)
+            torch._fused_adam_(params, list(grads), [s["exp_avg"] for s in state], [s["exp_avg_sq"] for s in state],
+                               [], steps, amsgrad=False, lr=group["lr"], beta1=beta1, beta2=beta2, weight_decay=0.0,
+                               eps=group["eps"], maximize=False, grad_scale=None, found_inf=None)
+        return
+    for p, g in zip(params, grads, strict=True):
+        p.grad = g
+    opt.step()
+    for p in params:
+        p.grad = None
+
+
+def _plain_fused(opt: torch.optim.Adam) -> bool:
+    """Whether ``opt.step()`` is exactly one ``torch._fused_adam_`` call with its group's lr, betas and eps."""
+    if len(opt.param_groups) != 1 or opt._optimizer_step_pre_hooks or opt._optimizer_step_post_hooks:
+        return False
+    g = opt.param_groups[0]
+    off = ("amsgrad", "maximize", "weight_decay", "decoupled_weight_decay", "capturable", "differentiable")
+    return (bool(g["fused"]) and not any(g.get(k) for k in off) and not torch.is_tensor(g["lr"])
+            and getattr(opt, "grad_scale", None) is None and getattr(opt, "found_inf", None) is None)
+
+
 @torch.no_grad()
 def soft_update(pairs: list[tuple[nn.Module, nn.Module]], tau: float) -> None:
     """Polyak averaging ``target <- (1 - tau) target + tau net`` of every ``(net, target)`` pair, in one call."""
-    tgt = [p for _, target in pairs for p in target.parameters()]
-    src = [p for net, _ in pairs for p in net.parameters()]
-    torch._foreach_lerp_(tgt, src, float(tau))
+    Polyak(pairs)(tau)
+
+
+class Polyak:
+    """:func:`soft_update` over fixed ``(net, target)`` pairs with the two parameter lists gathered once (walking the
+    modules' parameters was most of the call's cost at DDPG's sizes). The lists hold the parameter tensors, which
+    ``load_state_dict`` and in-place edits keep: build it after the networks are on their device."""
+
+    def __init__(self, pairs: list[tuple[nn.Module, nn.Module]]) -> None:
+        self.targets = [p for _, target in pairs for p in target.parameters()]
+        self.sources = [p for net, _ in pairs for p in net.parameters()]
+
+    @torch.no_grad()
+    def __call__(self, tau: float) -> None:
+        torch._foreach_lerp_(self.targets, self.sources, float(tau))
 
 
 #: largest |latent| a tanh output layer is set to start at (atanh(0.995) ~ 3: still off the flat end)

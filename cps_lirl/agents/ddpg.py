@@ -27,8 +27,8 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from cps_lirl.agents.base import (START_LIMIT, Agent, ReplayBatch, ReplayBuffer, Transition, adam, config_from_options,
-                                  init_output_layer, mlp, soft_update, start_output_layer)
+from cps_lirl.agents.base import (START_LIMIT, Agent, Polyak, ReplayBatch, ReplayBuffer, Transition, adam, adam_step,
+                                  config_from_options, init_output_layer, mlp, start_output_layer)
 from cps_lirl.agents.checkpoint import _key_in, _key_out, as_numpy
 from cps_lirl.errors import ConfigError
 from cps_lirl.options import option
@@ -211,6 +211,7 @@ class DDPGAgent(Agent):
         self._pairs = [(self.actor, self.actor_t), (self.critic, self.critic_t)]  # Polyak-averaged after each update
         if c.twin_critic:
             self._pairs.append((self.critic2, self.critic2_t))
+        self._polyak = Polyak(self._pairs)
         self.n_updates = 0
         #: changes whenever the greedy policy may have changed (an actor step, a start, a load); greedy selection
         #: (:mod:`cps_lirl.experiments.selection`) does not play an unchanged policy again
@@ -323,9 +324,8 @@ class DDPGAgent(Agent):
         loss_c = nn.functional.mse_loss(q, target)
         if self.critic2 is not None:
             loss_c = loss_c + nn.functional.mse_loss(self.critic2(b.obs, act_in), target)
-        self.opt_c.zero_grad()
-        loss_c.backward()
-        self.opt_c.step()
+        critic_params = self.opt_c.param_groups[0]["params"]
+        adam_step(self.opt_c, torch.autograd.grad(loss_c, critic_params))  # (= zero_grad, backward, step)
         self.n_updates += 1
         self.last_losses = {"losses/critic": loss_c.item(), "losses/q": q.mean().item(),
                             "losses/actor": self.last_losses.get("losses/actor", float("nan"))}
@@ -340,11 +340,10 @@ class DDPGAgent(Agent):
             loss_a = loss_a + c.preact_penalty * pre.pow(2).mean()
         if c.anchor_penalty > 0:
             loss_a = loss_a + c.anchor_penalty * (z_actor - self._anchor).pow(2).sum(-1).mean()
-        self.opt_a.zero_grad()
-        loss_a.backward(inputs=self._actor_params)  # the critic's weight gradients are not needed here
-        self.opt_a.step()
+        # the actor's gradients only (not the critic's weights'), straight into the step
+        adam_step(self.opt_a, torch.autograd.grad(loss_a, self._actor_params))
         self.policy_version += 1
-        soft_update(self._pairs, c.tau)
+        self._polyak(c.tau)
         self.last_losses["losses/actor"] = loss_a.item()
         return self.last_losses
 
