@@ -2,9 +2,12 @@
 ``adam_step`` (gradients from ``torch.autograd.grad`` straight into one ``torch._fused_adam_`` call) against
 ``zero_grad(); backward(); step()``, and the cached :class:`Polyak` lists against :func:`soft_update`. Bit for bit,
 over whole updates of DDPG, TD3 and the n-step and projected-critic variants, and across a checkpoint's reload. No
-timings here (``scripts/bench_training.py`` measures them)."""
+timings here (``scripts/bench_training.py`` measures them; its per-episode seconds and medians are checked last)."""
 
 from __future__ import annotations
+
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -155,3 +158,19 @@ def test_polyak_lists_equal_soft_update():
     for a, b in zip(nets, copies):
         for pa, pb in zip(a.parameters(), b.parameters()):
             assert torch.equal(pa, pb)
+
+
+def test_training_benchmark_reports_seconds_per_episode_and_their_medians():
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from bench_training import _medians, bench  # lazy: a script, importable once scripts/ is on the path
+
+    out = bench("lirl-ddpg", "assembly/J10R3", episodes=2, seed=0, threads=1, env_options={},
+                agent_options={"learning_starts": 16})
+    per = out["s_per_episode"]
+    assert per["cpu"] == pytest.approx((out["cpu_s"] - out["split_cpu_s"]["setup"]) / 2, abs=2e-3)
+    assert per["wall"] == pytest.approx((out["wall_s"] - out["split_wall_s"]["setup"]) / 2, abs=2e-3)
+    slower = {**out, "s_per_episode": {k: 3 * v for k, v in per.items()}, "update_cpu_ms_p50": 99.0}
+    med = _medians([out, slower, out])  # the median of three runs is the middle one, key by key
+    assert med["s_per_episode_cpu"] == per["cpu"] and med["s_per_episode_wall"] == per["wall"]
+    assert med["update_cpu_ms_p50"] == out["update_cpu_ms_p50"]
+    assert med["split_cpu_s"] == out["split_cpu_s"]
