@@ -21,7 +21,8 @@ from cps_lirl.cliargs import _checked_agent_opts, _kv
 from cps_lirl.errors import UserError
 from cps_lirl.io import atomic_write_bytes
 from cps_lirl.options import format_options
-from cps_lirl.registry import AGENTS, POLICIES, SCENARIOS, check_policy_domain, load_entry, make
+from cps_lirl.registry import (AGENTS, POLICIES, SCENARIOS, TRAIN_DEFAULTS, check_policy_domain, load_entry, make,
+                               train_defaults)
 
 log = logging.getLogger("cps_lirl")
 
@@ -158,7 +159,11 @@ def cmd_train(args: argparse.Namespace) -> int:
     from cps_lirl.experiments.run import RunConfig, evaluate, train  # lazy: start-up (torch: +3.5 s)
 
     env_options = _checked_env_opts(args.scenario, _env_opts(args), args.alpha)
-    agent_options = _checked_agent_opts(args.agent, _kv(args.set, "--set"))
+    preset = train_defaults(args.scenario, args.agent)
+    agent_options = {**preset, **_checked_agent_opts(args.agent, _kv(args.set, "--set"))}
+    if preset and not args.resume:
+        print(f"{args.agent} on {SCENARIOS.entry(args.scenario).domain}: " + ", ".join(
+            f"{k}={agent_options[k]}" for k in preset) + " (the domain's train defaults; --set KEY=VALUE overrides)")
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                     env_options=env_options, agent_options=agent_options,
                     checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
@@ -354,7 +359,10 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--alpha", type=float, default=None, help="makespan weight in [0, 1] (assembly)")
     t.add_argument("--out", default="runs", help="parent directory of run directories (or a run directory with --resume)")
     t.add_argument("--resume", action="store_true", help="continue the newest matching run from its last checkpoint")
-    t.add_argument("--set", action="append", metavar="KEY=VALUE", help="agent config override (repeatable)")
+    t.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="agent config override (repeatable), also over a domain's train defaults: " + "; ".join(
+                       f"{a} on {d}: " + ", ".join(f"{k}={v}" for k, v in o.items())
+                       for (d, a), o in TRAIN_DEFAULTS.items()))
     t.add_argument("--env-opt", action="append", metavar="KEY=VALUE", help="environment option (repeatable)")
     t.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     _traffic_args(t)

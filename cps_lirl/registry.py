@@ -244,6 +244,13 @@ AGENTS.register("lirl-ddpg", "cps_lirl.agents.ddpg:DDPGAgent", options="cps_lirl
                 description="DDPG on the latent, projection in the loop")
 AGENTS.register("lirl-td3", "cps_lirl.agents.ddpg:TD3Agent", options="cps_lirl.agents.ddpg:DDPGConfig",
                 description="TD3 on the latent (twin critics, delayed actor, target smoothing), projection in the loop")
+#: (domain, agent) -> the agent options ``cps-lirl train`` starts from on that domain's scenarios; ``--set`` overrides
+#: any of them and the run's config.json records them as if set. Only where measured (docs/experiments.md, "The first
+#: run"): on assembly one decision's latent moves the objective by about 0.02 and a held latent by about 1, so
+#: lirl-ddpg holds its latent for a whole episode (the warm-up's uniform draw, then its exploration noise), learns
+#: from the episode's Monte-Carlo return, and keeps its actor off the flat ends of tanh
+TRAIN_DEFAULTS = {("assembly", "lirl-ddpg"): {"warmup": "episode", "noise_type": "episode", "noise_std": 0.5,
+                                              "mc_mix": 1.0, "preact_penalty": 0.01}}
 AGENTS.register("lirl-ppo", "cps_lirl.agents.ppo:PPOAgent", options="cps_lirl.agents.ppo:PPOConfig",
                 description="score-function policy gradient on the latent")
 AGENTS.register("hppo", "cps_lirl.agents.hppo:HPPOAgent", options="cps_lirl.agents.hppo:HPPOConfig",
@@ -317,6 +324,12 @@ def check_policy_domain(policy: str, scenario: str) -> None:
         fit = [n for n in POLICIES.names() if POLICIES.entry(n).domain in ("", sc.domain)]
         raise ConfigError("evaluate", "policy", f"is {policy!r}, a {pol.domain} policy, but scenario {scenario!r} "
                           f"is {sc.domain}", fit)
+
+
+def train_defaults(scenario: str, agent: str) -> dict[str, Any]:
+    """The agent options ``cps-lirl train`` starts ``agent`` from on ``scenario`` (:data:`TRAIN_DEFAULTS` of its
+    domain; empty elsewhere)."""
+    return dict(TRAIN_DEFAULTS.get((SCENARIOS.entry(scenario).domain, agent), {}))
 
 
 def make(name: str, **options: Any) -> Any:

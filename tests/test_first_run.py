@@ -8,10 +8,12 @@ import json
 import numpy as np
 import pytest
 
+from cps_lirl.agents.ddpg import DDPGAgent
 from cps_lirl.cli import main
 from cps_lirl.errors import ConfigError
 from cps_lirl.experiments.margins import margin_lines, margin_policies, reference_margins
 from cps_lirl.experiments.run import evaluate
+from cps_lirl.registry import TRAIN_DEFAULTS, train_defaults
 
 
 def _run_dir(tmp_path):
@@ -47,13 +49,29 @@ def test_train_summary_compares_random_and_dispatch_on_the_evaluation_seeds(tmp_
     assert "  makespan: " in out and "  energy: " in out
 
 
-def test_margins_off_prints_and_writes_none(tmp_path, capsys):
+def test_margins_off_prints_and_writes_none_and_set_overrides_the_train_defaults(tmp_path, capsys):
     assert main(["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--eval-episodes", "1",
-                 "--set", "learning_starts=1000", "--margins", "off", "--out", str(tmp_path), "--no-progress"]) == 0
+                 "--set", "learning_starts=1000", "--set", "mc_mix=0.5", "--margins", "off", "--out", str(tmp_path),
+                 "--no-progress"]) == 0
     out = capsys.readouterr().out
     assert "evaluation over 1 episodes" in out
     assert " over random" not in out and "on the same" not in out
-    assert not (_run_dir(tmp_path) / "margins.json").exists()
+    run = _run_dir(tmp_path)
+    assert not (run / "margins.json").exists()
+    # the domain's train defaults, recorded as if set, with --set's value over them
+    cfg = json.loads((run / "config.json").read_text())
+    assert cfg["run"]["agent_options"] == {**TRAIN_DEFAULTS[("assembly", "lirl-ddpg")], "mc_mix": 0.5,
+                                           "learning_starts": 1000}
+    assert cfg["agent_config"]["noise_type"] == "episode" and cfg["agent_config"]["warmup"] == "episode"
+    assert "lirl-ddpg on assembly: warmup=episode, noise_type=episode, noise_std=0.5, mc_mix=0.5" in out
+
+
+def test_train_defaults_only_where_measured():
+    assert train_defaults("assembly/J10R3", "lirl-ddpg") == TRAIN_DEFAULTS[("assembly", "lirl-ddpg")]
+    assert train_defaults("assembly/J10R3", "lirl-td3") == {}
+    assert train_defaults("evgrid/default", "lirl-ddpg") == {}
+    assert train_defaults("traffic/grid3x5", "lirl-ddpg") == {}
+    assert DDPGAgent(3, 2).cfg.noise_type == "gaussian"  # the agent's own defaults are unchanged
 
 
 def test_which_domains_are_compared():
@@ -78,3 +96,17 @@ def test_margin_lines_follow_the_metric_sense_and_a_chosen_seed():
     lines = margin_lines("assembly/J10R3", ms)
     assert lines[2] == (f"trained policy, objective (higher is better): {ms[0].diff['objective']:+.2f} over random, "
                         f"{ms[1].diff['objective']:+.2f} over dispatch")
+
+
+@pytest.mark.slow
+def test_the_readme_main_job_beats_random_and_dispatch(tmp_path, capsys):
+    """The README's main job (``cps-lirl train assembly/J10R3 --agent lirl-ddpg --episodes 150``, seed 0, the
+    domain's train defaults) against the random feasible policy and dispatch on its 3 evaluation episodes. Measured
+    2026-12-18: objective 10.18 against random 8.83 and dispatch 7.89 (+1.35 / +2.29); asked for: +0.5 and +1.5
+    (seeds 0-5 ranged 9.4-10.2, see docs/experiments.md). About 40-60 s on 2 loaded cores."""
+    assert main(["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "150", "--seed", "0",
+                 "--out", str(tmp_path), "--no-progress"]) == 0
+    mg = json.loads((_run_dir(tmp_path) / "margins.json").read_text())
+    assert mg["references"]["random"]["diff"]["objective"] > 0.5
+    assert mg["references"]["dispatch"]["diff"]["objective"] > 1.5
+    assert "over random" in capsys.readouterr().out

@@ -29,7 +29,8 @@ from cps_lirl.io import atomic_write_json
 from cps_lirl.registry import SCENARIOS
 
 #: per domain the reference policies of the summary: the random feasible policy and the domain's rule
-MARGIN_POLICIES = {"assembly": ("random", "dispatch"), "evgrid": ("random", "edf"), "traffic": ("random", "max-pressure")}
+MARGIN_POLICIES = {"assembly": ("random", "dispatch"), "evgrid": ("random", "edf"),
+                   "traffic": ("random", "max-pressure")}
 #: domains compared with ``mode="auto"``: where a reference episode costs about what a training episode does
 CHEAP_DOMAINS = ("assembly", "evgrid")
 #: per domain the metrics whose differences follow the domain metric's: (key, unit)
