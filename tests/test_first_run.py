@@ -103,7 +103,7 @@ def test_the_readme_main_job_beats_random_and_dispatch(tmp_path, capsys):
     """The README's main job (``cps-lirl train assembly/J10R3 --agent lirl-ddpg --episodes 150``, seed 0, the
     domain's train defaults) against the random feasible policy and dispatch on its 3 evaluation episodes. Measured
     2026-12-18: objective 10.18 against random 8.83 and dispatch 7.89 (+1.35 / +2.29); asked for: +0.5 and +1.5
-    (seeds 0-5 ranged 9.4-10.2, see docs/experiments.md). About 40-60 s on 2 loaded cores."""
+    (seeds 0-5 ranged 9.71-10.18, see docs/experiments.md). 45-80 s on 2 loaded cores."""
     assert main(["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "150", "--seed", "0",
                  "--out", str(tmp_path), "--no-progress"]) == 0
     mg = json.loads((_run_dir(tmp_path) / "margins.json").read_text())
