@@ -48,3 +48,21 @@ def test_actuated_with_export(tmp_path):
     assert meta["signals"] == "actuated" and meta["metrics"]["violations"] == 0
     rows = (tmp_path / "signals.csv").read_text().splitlines()
     assert rows[0] == "time,tls_id,state" and len(rows) == 1 + 120 * 15
+
+
+def test_the_greedy_prior_makes_the_zero_latent_the_greedy_controller():
+    """``prior=greedy``: the zero latent through the projection shows, second by second, the signal states the
+    ``greedy`` controller shows on the same seeded episode (the prior weighs the queue share, the greedy score
+    divided by the same positive total, and asks for the minimum green); ``prior=none`` does not. A bad name is one
+    line naming the field and the allowed values."""
+    opts = {"horizon": 200}
+    greedy = evaluate("traffic/spider", policy="greedy", episodes=1, seed=3, env_options=opts)
+    zero = evaluate("traffic/spider", policy="zero-latent", episodes=1, seed=3, env_options={**opts, "prior": "greedy"})
+    plain = evaluate("traffic/spider", policy="zero-latent", episodes=1, seed=3, env_options=opts)
+    g, z, p = (r.summary()["mean"] for r in (greedy, zero, plain))
+    for key in ("delay", "trip_time", "throughput", "queue", "waiting_time"):
+        assert z[key] == pytest.approx(g[key], rel=1e-12, abs=1e-12), key
+    assert z["violations"] == 0 and p["delay"] != pytest.approx(g["delay"], rel=1e-6)
+    from cps_lirl.errors import UserError  # lazy: only this check needs it
+    with pytest.raises(UserError, match=r"'prior' is 'max'.*allowed.*greedy"):
+        SCENARIOS.parse("traffic/spider", {"prior": "max"})

@@ -152,7 +152,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
                  decision_s: int = 5, sumo_args: str | None = None, tripinfo: bool = False, emissions: bool = False,
                  phases: str = "all", reward: str = "queue", observation: str = "default",
-                 start_window: float = 0, warmup: float = 0, scenario_name: str = "traffic") -> None:
+                 start_window: float = 0, warmup: float = 0, prior: str = "none", scenario_name: str = "traffic") -> None:
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
@@ -195,7 +195,7 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
         if signals == "actuated":  # the rules are derived from the programs SUMO runs
             self.network = with_programs(self.network, self.additional, ACTUATED_ID)
         self.tables = [PhaseTable(it, self.rules, phases=phases) for it in self.network.intersections]
-        self._init_projection(TrafficSpec(self.rules), projection, qp_backend)
+        self._init_projection(TrafficSpec(self.rules, prior), projection, qp_backend)
         self.monitor = SignalMonitor(self.tables, self.rules)
         self.light_metrics = LightMetrics(self.network.intersections, self._tmp, self.begin, self.horizon)
         self._lane_data_begin = self.begin

@@ -22,6 +22,8 @@ PHASES = ("all", "program")
 REWARDS = ("queue", "delay", "pressure", "wait", "speed")
 #: the env's ``observation`` names (``cps_lirl.domains.traffic.observe.OBSERVATIONS``)
 OBSERVATIONS = ("default", "pressure", "wait", "portable")
+#: the env's ``prior`` names (``cps_lirl.domains.traffic.spec.PRIORS``)
+PRIORS = ("none", "greedy", "pressure")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 
@@ -98,6 +100,10 @@ class TrafficEnvOptions:
     warmup: float = option(0, low=0)
     """Seconds SUMO runs with the net's programs before the agents take over (the episode's clock, metrics and
     rules start after it; ``begin_s`` is the take-over time)."""
+    prior: str = option("none", choices=PRIORS)
+    """The default latent every latent corrects (``cps_lirl/domains/traffic/spec.py`` ``PRIORS``): ``none``, ``greedy``
+    (the zero latent is the greedy controller: longest queue at the minimum green), ``pressure`` (max-pressure's
+    score at the minimum green). Controllers that give their own scores (greedy, max-pressure) are not affected."""
     scenario_name: str = option("traffic", set_by="the SCENARIO argument")
     """The scenario's name in results."""
 

@@ -58,6 +58,16 @@ from cps_lirl.errors import ConfigError
 #: scoring features of each candidate phase (columns of Candidates.features)
 FEATURES = ("queue_share", "pressure", "is_current", "red_age", "slack", "served_share")
 
+#: the default latents a policy's latent corrects (the env's ``prior`` option; the projection adds it to every latent,
+#: :attr:`HybridSpec.latent_prior`): per name the weights of :data:`FEATURES`, then the green-time latent (-1: the
+#: minimum green). ``none``: no default (the zero latent weighs no feature, so the first feasible phase wins ties,
+#: with the middle of the green-time range). ``greedy``: the zero latent is the ``greedy`` controller (the phase with
+#: the largest share of the halting vehicles, at the minimum green: on grid3x5, seed 20000, the same 31.55 s delay,
+#: 2,917 veh/h); ``pressure``: the same with the pressure feature (max-pressure's score, normalised).
+PRIORS = {"none": None,
+          "greedy": np.array([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0]),
+          "pressure": np.array([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0])}
+
 
 @dataclass(frozen=True)
 class SignalRules:
@@ -312,9 +322,12 @@ class TrafficSpec(HybridSpec):
     n_features = len(FEATURES)
     n_continuous = 1
 
-    def __init__(self, rules: SignalRules | None = None) -> None:
+    def __init__(self, rules: SignalRules | None = None, prior: str = "none") -> None:
         self.rules = rules or SignalRules()
         self.rules.validate()
+        if prior not in PRIORS:
+            raise ConfigError("env", "prior", f"is {prior!r}", list(PRIORS))
+        self.latent_prior = PRIORS[prior]
         self.discrete = [NoConflictingGreens(), KeepWithinMaxGreen(self), MaxRed(self)]
         self.continuous = [GreenTime(self)]
 
