@@ -110,3 +110,15 @@ def test_the_readme_main_job_beats_random_and_dispatch(tmp_path, capsys):
     assert mg["references"]["random"]["diff"]["objective"] > 0.5
     assert mg["references"]["dispatch"]["diff"]["objective"] > 1.5
     assert "over random" in capsys.readouterr().out
+
+
+def test_a_rule_that_does_not_run_on_the_env_is_said_and_the_others_still_compared():
+    # the EV rules are station-wide: on the per-charger env edf is refused (one line), random still runs
+    opts = {"horizon": 8}
+    trained = evaluate("evgrid/default-parallel", policy="random", episodes=1, seed=10_000, env_options=opts)
+    ms = reference_margins("evgrid/default-parallel", trained, None, opts)
+    assert [m.policy for m in ms] == ["random", "edf"]
+    assert not ms[0].skipped and ms[0].diff["revenue"] == pytest.approx(0.0, abs=1e-12)  # random against itself
+    assert "station-wide" in ms[1].skipped and ms[1].diff == {}
+    lines = margin_lines("evgrid/default-parallel", ms)
+    assert lines[1].startswith("edf: not compared (") and lines[2].endswith("+0.00 over random")

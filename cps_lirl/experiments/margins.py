@@ -22,7 +22,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from cps_lirl.errors import ConfigError
+from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.experiments.compare_tables import domain_metric
 from cps_lirl.experiments.run import EvalResult, evaluate
 from cps_lirl.io import atomic_write_json
@@ -53,6 +53,9 @@ class Margin(NamedTuple):
     """``trained mean - reference mean`` of the domain metric and each of :data:`MARGIN_METRICS`."""
     episodes: list[dict[str, float]]
     """Its per-episode values of those metrics, in seed order."""
+    skipped: str = ""
+    """Why it was not run (the policy's one-line error, e.g. a station-wide EV rule on the per-charger env); then
+    ``mean``, ``diff`` and ``episodes`` are empty."""
 
 
 def margin_policies(scenario: str, mode: str = "auto") -> tuple[str, ...]:
@@ -79,7 +82,11 @@ def reference_margins(scenario: str, trained: EvalResult, alpha: float | None, e
     mine = trained.summary()["mean"]
     out_rows = []
     for name in policies:
-        ref = evaluate(scenario, policy=name, episodes=n, seed=seed, alpha=alpha, env_options=env_options)
+        try:
+            ref = evaluate(scenario, policy=name, episodes=n, seed=seed, alpha=alpha, env_options=env_options)
+        except UserError as e:  # the reference does not run on this env: said, the others still compared
+            out_rows.append(Margin(name, {}, [seed + i for i in range(n)], {}, [], str(e)))
+            continue
         mean = ref.summary()["mean"]
         diff = {k: mine[k] - mean[k] for k in keys if k in mine and k in mean}
         eps = [{k: float(e[k]) for k in keys if k in e} for e in ref.episodes]
@@ -88,7 +95,8 @@ def reference_margins(scenario: str, trained: EvalResult, alpha: float | None, e
         atomic_write_json(Path(out) / "margins.json", {
             "scenario": scenario, "seeds": out_rows[0].seeds, "trained": {k: mine[k] for k in keys if k in mine},
             "trained_episodes": [{k: float(e[k]) for k in keys if k in e} for e in trained.episodes],
-            "references": {m.policy: {"mean": m.mean, "diff": m.diff, "episodes": m.episodes} for m in out_rows}})
+            "references": {m.policy: {"mean": m.mean, "diff": m.diff, "episodes": m.episodes}
+                           | ({"skipped": m.skipped} if m.skipped else {}) for m in out_rows}})
     return out_rows
 
 
@@ -106,12 +114,18 @@ def margin_lines(scenario: str, margins: list[Margin]) -> list[str]:
     units = dict(MARGIN_METRICS.get(domain, ()))
     lines = []
     for m in margins:
+        if m.skipped:
+            lines.append(f"{m.policy}: not compared ({m.skipped})")
+            continue
         parts = [f"{k} {m.mean[k]:.4g}" for k in (metric, *units) if k in m.mean]
         lines.append(f"{m.policy} on the same {len(m.seeds)} episodes ({_seeds(m.seeds)}): {', '.join(parts)}")
     better = "higher" if sense > 0 else "lower"
-    head = ", ".join(f"{m.diff[metric]:+.2f} over {m.policy}" for m in margins if metric in m.diff)
+    ran = [m for m in margins if not m.skipped]
+    if not ran:
+        return lines
+    head = ", ".join(f"{m.diff[metric]:+.2f} over {m.policy}" for m in ran if metric in m.diff)
     lines.append(f"trained policy, {metric} ({better} is better): {head}")
     for k, unit in units.items():
-        if all(k in m.diff for m in margins):
-            lines.append(f"  {k}: " + ", ".join(f"{m.diff[k]:+.4g} {unit} against {m.policy}" for m in margins))
+        if all(k in m.diff for m in ran):
+            lines.append(f"  {k}: " + ", ".join(f"{m.diff[k]:+.4g} {unit} against {m.policy}" for m in ran))
     return lines
