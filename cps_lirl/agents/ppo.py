@@ -6,6 +6,13 @@ sample, so the projection appears only in the return, never inside the score ter
 baseline, the PPO clipped surrogate for stable steps (``clip=0`` gives the plain score-function
 estimator). Transitions are grouped by ``stream`` so that agents sharing parameters (one per
 traffic light, say) keep separate trajectories.
+
+``anchor_penalty`` (as lirl-ddpg's) adds ``c_a E_s ||mu(s) - z_0||^2`` to the loss, ``z_0`` the start
+(:meth:`PPOAgent.start_at`; the zero latent, the domain's default, without one): a trust region around the start
+that the mean leaves only where the advantages pull it consistently. Without it, a rollout whose advantages carry
+no signal still moves the mean by about the learning rate per Adam step (Adam's step does not shrink with the
+gradient's signal-to-noise ratio); on evgrid/default that drift is what took the greedy policy below its start
+(docs/evgrid.md, "Why the learners do not beat the default latent").
 """
 
 from __future__ import annotations
@@ -55,6 +62,10 @@ class PPOConfig:
     mean_out_init: float = option(0.0, low=0)
     """If > 0, the mean network's final layer starts in ``U(-mean_out_init, mean_out_init)`` (a near-zero
     initial mean latent, the domain's default); 0 keeps PyTorch's default."""
+    anchor_penalty: float = option(0.0, low=0)
+    """Weight of the mean squared distance of the policy's mean latent from its start (``start_at``; the zero
+    latent without one) in the loss: a trust region that keeps the policy near its start unless the advantages
+    outweigh the penalty (0: off)."""
 
 
 class PPOAgent(Agent):
@@ -70,6 +81,8 @@ class PPOAgent(Agent):
         self.v = mlp([obs_dim, *c.hidden, 1], act=nn.Tanh).to(self.device)
         self.opt = adam([*self.mu.parameters(), self.log_std, *self.v.parameters()], c.lr)
         self.gen = torch.Generator(device="cpu").manual_seed(seed)
+        # the start (anchor_penalty): the zero latent until start_at sets one, which checkpoints then carry
+        self._anchor = torch.zeros(act_dim, device=self.device)
         self._streams: dict[Any, list[Transition]] = defaultdict(list)
         self._ready: list[list[Transition]] = []
         self._n = 0
@@ -144,6 +157,8 @@ class PPOAgent(Agent):
                 vloss = (self.v(d["obs"][idx]).squeeze(-1) - d["ret"][idx]).pow(2).mean()
                 ent = dist.entropy().sum(-1).mean()
                 loss = pg + c.vf_coef * vloss - c.ent_coef * ent
+                if c.anchor_penalty > 0:
+                    loss = loss + c.anchor_penalty * (dist.mean - self._anchor).pow(2).sum(-1).mean()
                 self.opt.zero_grad()
                 loss.backward()
                 nn.utils.clip_grad_norm_([*self.mu.parameters(), self.log_std, *self.v.parameters()], c.max_grad_norm)
@@ -154,12 +169,17 @@ class PPOAgent(Agent):
 
     def start_at(self, latent: np.ndarray) -> None:
         """The mean network starts at the constant ``latent`` (final bias; final weights scaled down)."""
-        start_output_layer(self.mu, np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -1.0, 1.0))
+        z = np.clip(np.asarray(latent, dtype=np.float64).reshape(self.act_dim), -1.0, 1.0)
+        start_output_layer(self.mu, z)
+        self._anchor = torch.as_tensor(z, dtype=torch.float32, device=self.device)
 
     def state_dict(self) -> dict[str, Any]:
-        return {"mu": self.mu.state_dict(), "v": self.v.state_dict(), "log_std": self.log_std.detach().clone(),
-                "opt": self.opt.state_dict(), "gen": self.gen.get_state(),
-                "pending": encode_pending(dict(self._streams), self._ready, self._n, self.obs_dim, self.act_dim)}
+        st = {"mu": self.mu.state_dict(), "v": self.v.state_dict(), "log_std": self.log_std.detach().clone(),
+              "opt": self.opt.state_dict(), "gen": self.gen.get_state(),
+              "pending": encode_pending(dict(self._streams), self._ready, self._n, self.obs_dim, self.act_dim)}
+        if bool(self._anchor.any()):  # a start other than the zero latent (older checkpoints have none: zero)
+            st["anchor"] = self._anchor.detach().cpu().clone()
+        return st
 
     def load_state_dict(self, st: dict[str, Any]) -> None:
         self.mu.load_state_dict(st["mu"])
@@ -168,5 +188,8 @@ class PPOAgent(Agent):
             self.log_std.copy_(torch.as_tensor(st["log_std"]))
         self.opt.load_state_dict(st["opt"])
         self.gen.set_state(torch.as_tensor(st["gen"]).cpu())
+        anchor = st.get("anchor")  # none: the zero latent
+        self._anchor = (torch.zeros(self.act_dim, device=self.device) if anchor is None
+                        else torch.as_tensor(np.asarray(anchor, dtype=np.float32), device=self.device))
         streams, self._ready, self._n = decode_pending(st["pending"])
         self._streams = defaultdict(list, streams)
