@@ -306,3 +306,29 @@ def test_a_comparison_without_evaluation_options_keeps_its_cells_identity():
                         env_options={"*": {"horizon": 24}})
     cells = compare.grid_cells(cfg, quiet=True)
     assert all(set(c.identity) == {"episodes", "eval_episodes", "options", "env_options", "setting"} for c in cells)
+
+
+def test_a_learner_with_selection_is_evaluated_with_its_best_policy(tmp_path):
+    """``[methods.X] selection = {every = 1, initial = true}``: the learner's run scores its greedy policy after
+    every episode and before the first (``selection.csv``, ``best.json``), the cell's identity records it, and the
+    evaluation reads ``best.pt``; a bad selection key or value is one line, nothing run."""
+    p = tmp_path / "c.toml"
+    p.write_text('scenarios = ["evgrid/default"]\nseeds = 1\nepisodes = 2\neval_episodes = 1\nreferences = false\n'
+                 '[env_options."evgrid/default"]\nhorizon = 12\narrival_scale = 8\n'
+                 '[methods.lirl-ppo]\noptions = {rollout_steps = 12}\nselection = {every = 1, initial = true}\n')
+    cfg = CompareConfig(**load_toml(p))
+    validate(cfg)
+    out = tmp_path / "cmp"
+    compare.run_compare(cfg, out, progress=False)
+    cell = next(c for c in compare.load_cells(out) if c["method"] == "lirl-ppo")
+    assert cell["identity"]["selection"] == {"every": 1, "initial": True}
+    run = out / cell["run"]
+    rows = _csv(run / "selection.csv")
+    assert len(rows) == 3  # the untrained policy, then after episodes 1 and 2
+    assert (run / "best.json").is_file() and (run / "best.pt").is_file()
+    for text, needle in (("{every = 0}", "'methods.lirl-ppo.selection.every' is 0"),
+                         ("{each = 2}", "'methods.lirl-ppo.selection.each' is not a key"),
+                         ("{initial = true}", "without every")):
+        p.write_text(p.read_text().rsplit("selection = ", 1)[0] + f"selection = {text}\n")
+        with pytest.raises(Exception, match=re.escape(needle)):
+            validate(CompareConfig(**load_toml(p)))

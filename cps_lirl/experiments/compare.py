@@ -87,6 +87,10 @@ class MethodConfig:
     """Learners: training episodes (None: the comparison's ``episodes``)."""
     options: dict[str, Any] = field(default_factory=dict)
     """Agent config overrides (``--set``) or policy options (``--policy-opt``)."""
+    selection: dict[str, Any] = field(default_factory=dict)
+    """Learners: greedy policy selection during training, ``train``'s ``--select-every`` / ``--select-episodes`` /
+    ``--select-initial`` as ``{every = N, episodes = K, initial = true}`` (empty: off); the cell is evaluated with
+    the best selected policy (:class:`~cps_lirl.experiments.run.RunConfig` ``select_every``)."""
 
 
 @dataclass
@@ -207,10 +211,12 @@ def load_toml(path: str | Path) -> dict[str, Any]:
         methods = []
         for name, spec in ms.items():
             spec = dict(spec or {})
-            bad = sorted(set(spec) - {"episodes", "options"})
+            keys = ["episodes", "options", "selection"]
+            bad = sorted(set(spec) - set(keys))
             if bad:
-                raise ConfigError(f"compare file {p}", f"methods.{name}.{bad[0]}", "is not a key", ["episodes", "options"])
-            methods.append(MethodConfig(name, spec.get("episodes"), dict(spec.get("options") or {})))
+                raise ConfigError(f"compare file {p}", f"methods.{name}.{bad[0]}", "is not a key", keys)
+            methods.append(MethodConfig(name, spec.get("episodes"), dict(spec.get("options") or {}),
+                                        dict(spec.get("selection") or {})))
         out["methods"] = methods
     if "axis" in data:
         ax = data["axis"]
@@ -229,6 +235,25 @@ def _positive(where: str, name: str, v: Any) -> None:
 def _has_option(scenario: str, key: str) -> bool:
     cls = SCENARIOS.options_class(scenario)
     return cls is not None and key in cls.__dataclass_fields__
+
+
+#: a learner's ``selection`` keys and their types (``every`` >= 1 episodes, ``episodes`` >= 1, ``initial``)
+SELECTION_KEYS = {"every": int, "episodes": int, "initial": bool}
+
+
+def _check_selection(where: str, m: MethodConfig) -> None:
+    for key, value in m.selection.items():
+        if key not in SELECTION_KEYS:
+            raise ConfigError(where, f"methods.{m.name}.selection.{key}", "is not a key", list(SELECTION_KEYS))
+        kind = SELECTION_KEYS[key]
+        if kind is bool:
+            if not isinstance(value, bool):
+                raise ConfigError(where, f"methods.{m.name}.selection.{key}", f"is {value!r}", ["true", "false"])
+        else:
+            _positive(where, f"methods.{m.name}.selection.{key}", value)
+    if m.selection and "every" not in m.selection:
+        raise ConfigError(where, f"methods.{m.name}.selection", f"is {m.selection!r} without every",
+                          "every = N (episodes between selections), with episodes and initial optional")
 
 
 def validate(cfg: CompareConfig) -> None:
@@ -259,7 +284,11 @@ def validate(cfg: CompareConfig) -> None:
                                       [a + MASK_SUFFIX for a in masked])
                 m.options = {**m.options, "mask": True}
             m.options = AGENTS.parse(agent, m.options)
+            _check_selection(where, m)
         elif m.name in POLICIES:
+            if m.selection:
+                raise ConfigError(where, f"methods.{m.name}.selection", "is set for a policy (it does not learn)",
+                                  "no selection for policies")
             if m.episodes is not None:
                 raise ConfigError(where, f"methods.{m.name}.episodes", "is set for a policy (it does not learn)",
                                   "no episodes for policies")
@@ -424,6 +453,8 @@ def _identity(cfg: CompareConfig, method: str, scenario: str, key: str | None, v
     overrides = eval_overrides_of(cfg, scenario)
     if overrides:  # only where set, so the cells of comparisons without them keep their identity
         ident["eval_env_options"] = overrides
+    if method in names and cfg.method(method).selection:  # the same
+        ident["selection"] = dict(cfg.method(method).selection)
     return ident
 
 
@@ -485,9 +516,12 @@ def run_cell(out: Path, cfg: CompareConfig, method: str, scenario: str, key: str
     train_m: dict[str, float] | None = None
     run_rel = None
     if is_learner(method):
+        sel = cfg.method(method).selection
         rc = RunConfig(scenario=scenario, agent=agent_of(method), episodes=cfg.budget(method), seed=seed, alpha=alpha,
                        env_options=env_opts, agent_options=dict(cfg.method(method).options),
-                       checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads)
+                       checkpoint_every=cfg.checkpoint_every, torch_threads=cfg.torch_threads,
+                       select_every=int(sel.get("every", 0)), select_episodes=int(sel.get("episodes", 1)),
+                       select_initial=bool(sel.get("initial", False)))
         run_dir = train(rc, out=out / "runs" / name, resume=True, progress=False)
         res = evaluate(str(run_dir), episodes=cfg.eval_episodes, seed=eval_seed, export=export, env_options=eval_over)
         train_m = train_metrics(run_dir)
