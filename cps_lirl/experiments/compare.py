@@ -198,8 +198,8 @@ def load_toml(path: str | Path) -> dict[str, Any]:
         raise UserError(f"--config {p}: cannot read ({e.strerror or e})") from None
     except tomllib.TOMLDecodeError as e:
         raise UserError(f"--config {p}: not valid TOML ({e})") from None
-    known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "eval_env_options", "jobs",
-             "torch_threads", "checkpoint_every", "backend", "address", "references"}
+    known = {"methods", "scenarios", "seeds", "episodes", "eval_episodes", "axis", "env_options", "eval_env_options",
+             "jobs", "torch_threads", "checkpoint_every", "backend", "address", "references"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ConfigError(f"compare file {p}", unknown[0], "is not a key", sorted(known))

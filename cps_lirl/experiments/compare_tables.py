@@ -4,8 +4,8 @@
   interval over seeds (``mean +- t_{0.975, n-1} s / sqrt(n)``, ``n`` the cells that report the metric) of the
   domain metric (assembly ``objective``, evgrid ``revenue``, traffic ``delay``; another domain: the episodic
   return), of the domain's secondary metrics (:data:`SECONDARY`: assembly makespan, energy, completed; evgrid
-  energy delivered, unsatisfied cars, peak transformer loading; traffic trip time, wait, queue, throughput, teleports), of
-  the violations per 1,000 env steps and of the violations per episode (per cell the mean over its episodes of
+  energy delivered, unsatisfied cars, peak transformer loading; traffic trip time, wait, queue, throughput,
+  teleports), of the violations per 1,000 env steps and of the violations per episode (per cell the mean over its episodes of
   the env's ``violations``, else ``cost/episode``), training and evaluation separately; a metric no cell of a
   method reports is ``-`` (never 0); a reference cell (``random``, a domain's best-known reference, added by the
   comparison when not among its methods) is marked ``(reference)``;
@@ -237,8 +237,9 @@ TABLE_NOTE = ("Mean ± half-width of the 95 % Student-t interval over seeds; (n 
               "cost/episode). Beside the domain metric, each domain's own: assembly makespan [s], energy [J], the "
               "share of episodes that completed every job; evgrid energy delivered [kWh], unsatisfied cars (left "
               "short of their request), the peak transformer kVA over its rating; traffic trip time [s], wait [s] "
-              "(tripinfo's waitingTime), queue [veh] (halting vehicles per intersection, sampled every 10 s: RESCO's four "
-              "metrics with delay), throughput [veh/h], SUMO's teleports. wall / CPU s: one cell's seconds, training and evaluation "
+              "(tripinfo's waitingTime), queue [veh] (halting vehicles per intersection, sampled every 10 s: "
+              "RESCO's four metrics with delay), throughput [veh/h], SUMO's teleports. wall / CPU s: one cell's "
+              "seconds, training and evaluation "
               "(CPU: user + system, of the cell's process and its children; wall depends on the machine's load). "
               "*(reference)*: a reference cell the comparison adds "
               f"(the normalised score's 0 or 1), not among its methods; {BOUND}: an upper bound, no controller.")

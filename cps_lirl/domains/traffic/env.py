@@ -152,7 +152,8 @@ class TrafficEnv(ProjectedEnv, ParallelEnv):
                  yellow: float | None = None, allred: float | None = None, qp_backend: str = "osqp",
                  decision_s: int = 5, sumo_args: str | None = None, tripinfo: bool = False, emissions: bool = False,
                  phases: str = "all", reward: str = "queue", observation: str = "default",
-                 start_window: float = 0, warmup: float = 0, prior: str = "none", scenario_name: str = "traffic") -> None:
+                 start_window: float = 0, warmup: float = 0, prior: str = "none",
+                 scenario_name: str = "traffic") -> None:
         check_projection_mode(projection)
         if signals not in SIGNALS:
             raise ConfigError("env", "signals", f"is {signals!r}", SIGNALS)
