@@ -11,8 +11,9 @@ traffic light, say) keep separate trajectories.
 (:meth:`PPOAgent.start_at`; the zero latent, the domain's default, without one): a trust region around the start
 that the mean leaves only where the advantages pull it consistently. Without it, a rollout whose advantages carry
 no signal still moves the mean by about the learning rate per Adam step (Adam's step does not shrink with the
-gradient's signal-to-noise ratio); on evgrid/default that drift is what took the greedy policy below its start
-(docs/evgrid.md, "Why the learners do not beat the default latent").
+gradient's signal-to-noise ratio), and at a large exploration std the mean also moves towards the noisy policy's
+own optimum; on evgrid/default that movement took the greedy policy 37 / day below its start, and
+``anchor_penalty=1`` keeps it there (docs/evgrid.md, "Why the learners do not beat the default latent").
 """
 
 from __future__ import annotations
