@@ -23,3 +23,13 @@ def test_a_failing_cell_raises_and_serial_runs_in_process():
     rows: list = []
     run_cells([("1",), ("2",)], 1, int, None, (), rows.append)
     assert rows == [1, 2]
+
+
+def test_each_worker_runs_one_cell_so_no_cell_follows_another_in_its_process():
+    """Four cells on two workers run in four processes (``max_tasks_per_child=1``): nothing a cell leaves in its
+    process (libsumo's state after a simulation) reaches the next cell."""
+    import os  # lazy: only this test reads process ids
+
+    pids: list[int] = []
+    run_cells([(), (), (), ()], 2, os.getpid, os.getpid, (), pids.append)
+    assert len(pids) == 4 and len(set(pids)) == 4 and os.getpid() not in pids

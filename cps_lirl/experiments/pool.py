@@ -20,7 +20,10 @@ def run_cells(todo: Sequence[tuple], jobs: int, here: Callable[..., dict[str, An
 
     With ``jobs == 1`` (or one cell) ``here(*cell)`` runs in this process; otherwise ``child(*child_args,
     *cell)`` runs in up to ``jobs`` spawned worker processes (``child`` must be a module-level function,
-    ``child_args`` picklable). The first failing cell raises here and the cells not yet started are
+    ``child_args`` picklable). Each worker runs one cell and exits (``max_tasks_per_child=1``), so a cell's result
+    does not depend on the cells that ran before it: libsumo (SUMO 1.28) does not always repeat a seeded run that
+    follows another in the same process, while the first run of a process, like the ``sumo`` binary, always does
+    (``scripts/check_sumo_determinism.py``). The first failing cell raises here and the cells not yet started are
     cancelled; finished cells have written their own files, so a rerun resumes.
 
     ``backend="ray"``: every cell is a Ray task ``child(*child_args, *cell)`` (at ``address``, or on a local
@@ -42,7 +45,7 @@ def run_cells(todo: Sequence[tuple], jobs: int, here: Callable[..., dict[str, An
                 bar.set_postfix_str(name(*c))
             done(here(*c))
         return
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as ex:
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"), max_tasks_per_child=1) as ex:
         futs = [ex.submit(child, *child_args, *c) for c in todo]
         try:
             pending = set(futs)
