@@ -6,9 +6,10 @@ interleaved update by update, so that the ratio holds on a noisy machine:
 
 * ``update_ms_p50``: :meth:`DDPGAgent.update` as configured (fused Adam, one-call Polyak averaging, the actor
   loss differentiated for the actor's weights only; see :func:`cps_lirl.agents.base.adam`);
-* ``reference_ms_p50``: the same agent with ``torch.optim.Adam``'s per-tensor loop, the target networks
-  averaged parameter by parameter and the actor loss differentiated for every weight (the textbook DDPG
-  update, and this code before Dec 17);
+* ``reference_ms_p50``: the same agent with ``torch.optim.Adam``'s per-tensor loop through ``Optimizer.step`` and
+  the target networks averaged parameter by parameter (the textbook DDPG update; before Dec 17 this code also
+  differentiated the actor loss for every weight, which the update, now ``torch.autograd.grad`` on the actor's
+  weights, no longer has a switch for);
 * ``speedup``: their ratio; ``max_param_diff_10``: the largest difference of any actor weight between the two
   after their first 10 updates from the same start on the same batches (float32 rounding, not another
   method; over hundreds of updates such differences grow, as any change of rounding does in training).
@@ -36,12 +37,13 @@ from cps_lirl.registry import make
 
 
 def _reference(agent: DDPGAgent) -> DDPGAgent:
-    """``agent``'s update the textbook way: the per-tensor Adam loop, the targets averaged one parameter at a
-    time and the actor's backward pass through every weight."""
+    """``agent``'s update the textbook way: the per-tensor Adam loop through ``Optimizer.step`` (the gradients set
+    in ``p.grad``: :func:`cps_lirl.agents.base.adam_step`'s fallback) and the targets averaged one parameter at a
+    time."""
     c = agent.cfg
-    agent.opt_a = torch.optim.Adam(agent.actor.parameters(), lr=c.actor_lr, foreach=False)
+    agent.opt_a = torch.optim.Adam(agent._actor_params, lr=c.actor_lr, foreach=False)
     agent.opt_c = torch.optim.Adam(agent.critic.parameters(), lr=c.critic_lr, foreach=False)
-    agent._actor_params = None  # backward(inputs=None): every leaf
+    agent._polyak = lambda tau: _loop_soft_update(agent._pairs, tau)  # the targets walked parameter by parameter
     return agent
 
 
@@ -53,8 +55,6 @@ def _loop_soft_update(pairs, tau: float) -> None:
 
 
 def bench(scale: str, updates: int, seed: int = 0) -> dict:
-    import cps_lirl.agents.ddpg as ddpg
-
     env = make(f"assembly/{scale}")
     obs_dim = Flattener(env.observation_space).dim  # what the trainer feeds the agent
     act_dim = int(np.prod(env.action_space.shape))
@@ -67,24 +67,18 @@ def bench(scale: str, updates: int, seed: int = 0) -> dict:
                        float(rng.normal()), rng.random(obs_dim, dtype=np.float32), False, False, 0.0)
         ours.buffer.add(t)
         ref.buffer.add(t)
-    new_soft = ddpg.soft_update
     t_ours, t_ref = [], []
     diff = None
-    try:
-        for i in range(updates + 50):  # the first 50 of each are warm-up
-            ddpg.soft_update = new_soft
-            t0 = time.perf_counter()
-            ours.update()
-            t_ours.append(time.perf_counter() - t0)
-            ddpg.soft_update = _loop_soft_update
-            t0 = time.perf_counter()
-            ref.update()
-            t_ref.append(time.perf_counter() - t0)
-            if i == 9:
-                with torch.no_grad():
-                    diff = max(float((p - q).abs().max()) for p, q in zip(ours.actor.parameters(), ref.actor.parameters()))
-    finally:
-        ddpg.soft_update = new_soft
+    for i in range(updates + 50):  # the first 50 of each are warm-up
+        t0 = time.perf_counter()
+        ours.update()
+        t_ours.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        ref.update()
+        t_ref.append(time.perf_counter() - t0)
+        if i == 9:
+            with torch.no_grad():
+                diff = max(float((p - q).abs().max()) for p, q in zip(ours.actor.parameters(), ref.actor.parameters()))
     a, b = np.percentile(t_ours[50:], 50) * 1e3, np.percentile(t_ref[50:], 50) * 1e3
     return {"obs_dim": obs_dim, "act_dim": act_dim, "batch": ours.cfg.batch_size, "updates": updates,
             "torch_threads": torch.get_num_threads(), "update_ms_p50": round(float(a), 3),
