@@ -323,14 +323,19 @@ def validate(cfg: CompareConfig) -> None:
                     SCENARIOS.parse(s, {key: v})
 
 
+def _of_scenario(table: dict[str, dict[str, Any]], scenario: str) -> dict[str, Any]:
+    """A per-scenario options table's options for ``scenario``: the ``*`` entry, then the scenario's own."""
+    return {**table.get("*", {}), **table.get(scenario, {})}
+
+
 def env_options_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
     """The scenario's env options (training, and evaluation unless ``eval_env_options`` overrides them)."""
-    return {**cfg.env_options.get("*", {}), **cfg.env_options.get(scenario, {})}
+    return _of_scenario(cfg.env_options, scenario)
 
 
 def eval_overrides_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
-    """What ``eval_env_options`` changes for the scenario's evaluation episodes (``*`` first, then the scenario)."""
-    return {**cfg.eval_env_options.get("*", {}), **cfg.eval_env_options.get(scenario, {})}
+    """What ``eval_env_options`` changes for the scenario's evaluation episodes."""
+    return _of_scenario(cfg.eval_env_options, scenario)
 
 
 def eval_env_options_of(cfg: CompareConfig, scenario: str) -> dict[str, Any]:
