@@ -50,6 +50,7 @@ import numpy as np
 from cps_lirl.logic.spec import (
     Block, Candidates, ContinuousConstraint, DiscreteConstraint, HybridAction, HybridSpec,
 )
+from cps_lirl.domains.traffic.kernels import phase_numbers
 from cps_lirl.domains.traffic.monitor import MONITORED, SignalMonitor
 from cps_lirl.domains.traffic.network import MAJOR, Intersection, SumoInputError, candidate_phases, green_of
 from cps_lirl.domains.traffic.program import ProgramTiming, program_timing
@@ -255,6 +256,9 @@ class PhaseTable:
         self.masks = [sum(1 << int(j) for j in np.flatnonzero(g)) for g in self.green]
         self.served_mask = sum(1 << int(j) for j in np.flatnonzero(self.served))
         self.cover = [[int(q) for q in np.flatnonzero(self.program) if self.green[q, j]] for j in range(self.n)]
+        #: ``cover`` as one array for the kernel: link ``j``'s program greens are ``cover_idx[cover_ptr[j]:cover_ptr[j+1]]``
+        self.cover_ptr = np.cumsum([0] + [len(c) for c in self.cover]).astype(np.int64)
+        self.cover_idx = np.array([q for c in self.cover for q in c], dtype=np.int64)
         leaves = self.green[:, None, :] & ~self.green[None, :, :]
         self.leaves = leaves.any(axis=2)  # (k, k): some link loses green from phase a to phase b
         # lanes: link -> incoming lane index, outgoing lane index (crossings and unused indices: none)
@@ -332,7 +336,29 @@ class TrafficSpec(HybridSpec):
         self.continuous = [GreenTime(self)]
 
     # -- the state-dependent bounds -----------------------------------------------------------------
+    def _numbers(self, s: SignalState) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(ok, lb, ub, features)`` of every candidate phase: :func:`~cps_lirl.domains.traffic.kernels.phase_numbers`
+        (the references' numbers, one compiled call), once per state."""
+        out = s._cache.get("numbers")
+        if out is None:
+            t = s.table
+            r = t.rules
+            out = phase_numbers(t.green, t.served, t.leaves, t.cover_ptr, t.cover_idx, t.phase_lanes, t.vehicle,
+                                t.link_in, t.link_out, int(s.current), float(s.elapsed), float(s.now),
+                                np.asarray(s.red_since, dtype=np.float64), np.asarray(s.green_now, dtype=np.bool_),
+                                np.asarray(s.lane_queue, dtype=np.float64), np.asarray(s.lane_count, dtype=np.float64),
+                                np.asarray(s.out_count, dtype=np.float64), float(t.switch_s), float(t.cycle_step),
+                                float(r.min_green), float(r.max_green), float(r.max_red), float(r.decision_s))
+            s._cache["numbers"] = out
+        return out
+
     def limits(self, s: SignalState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per candidate phase: admissible by the max-red rule, green-time lower and upper bound
+        (:meth:`limits_reference`'s numbers, compiled)."""
+        ok, lb, ub, _ = self._numbers(s)
+        return ok, lb, ub
+
+    def limits_reference(self, s: SignalState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Per candidate phase: admissible by the max-red rule, green-time lower and upper bound.
 
         Phase ``p`` shows after a transition of ``sw`` s; its green ``d`` ends on the decision grid.
@@ -343,8 +369,6 @@ class TrafficSpec(HybridSpec):
         arterial4x4 at 330 s, the random policy, 17 max-red breaches in 1,200 s).  The schedule's smallest
         slack, rounded down to the grid, is how much longer than its minimum ``p`` may stay green.
         """
-        if "limits" in s._cache:
-            return s._cache["limits"]
         t = s.table
         r = t.rules
         k = t.k
@@ -388,9 +412,7 @@ class TrafficSpec(HybridSpec):
         extra = np.where(np.isfinite(slack), r.down(np.where(np.isfinite(slack), slack, 0.0)), np.inf)
         ub = np.minimum(ub, lb + extra)
         ok = gain_ok & (slack >= -1e-9) & (ub >= lb - 1e-9)
-        out = (ok, lb, np.maximum(ub, lb))
-        s._cache["limits"] = out
-        return out
+        return ok, lb, np.maximum(ub, lb)
 
     def green_limit(self, s: SignalState, p: int) -> tuple[bool, float]:
         """(admissible by the max-red rule, largest green time) of phase ``p`` in state ``s``."""
@@ -447,6 +469,10 @@ class TrafficSpec(HybridSpec):
         return int(round(float(np.clip(d, lb[p], ub[p]))))
 
     def phase_features(self, s: SignalState) -> np.ndarray:
+        """The :data:`FEATURES` of every candidate phase (:meth:`phase_features_reference`'s numbers, compiled)."""
+        return self._numbers(s)[3]
+
+    def phase_features_reference(self, s: SignalState) -> np.ndarray:
         t, r = s.table.rules, s.table
         q = r.phase_lanes @ s.lane_queue
         q_share = q / max(1.0, float(s.lane_queue.sum()))
@@ -456,7 +482,7 @@ class TrafficSpec(HybridSpec):
         cur = (np.arange(r.k) == s.current).astype(np.float64)
         age = np.where(s.green_now, 0.0, s.now - s.red_since)
         red_age = np.where(r.green, age[None, :], 0.0).max(axis=1) / t.max_red
-        _, lb, ub = self.limits(s)
+        _, lb, ub = self.limits_reference(s)
         slack = (ub - lb) / max(t.max_green - t.min_green, 1.0)
         served = r.green.sum(axis=1) / r.n
         return np.clip(np.stack([q_share, press, cur, red_age, slack, served], axis=1), -1.0, 1.0)
