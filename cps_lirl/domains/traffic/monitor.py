@@ -83,7 +83,7 @@ class SignalMonitor:
         self._yellow = [float(getattr(t, "yellow_check_s", t.yellow_s)) for t in self.tables]
         self._allred = [float(getattr(t, "allred_check_s", t.allred_s)) for t in self.tables]
         self._exempt = [getattr(t, "yellow_exempt", np.zeros(t.n, bool)) for t in self.tables]
-        self._seen: list[dict[str, tuple[np.ndarray, int, np.ndarray]]] = [{} for _ in self.tables]
+        self._seen: list[dict[str, tuple[np.ndarray, int, np.ndarray, np.ndarray]]] = [{} for _ in self.tables]
         self.reset(0.0)
 
     def reset(self, t0: float) -> None:
@@ -137,7 +137,9 @@ class SignalMonitor:
             if cls.shape[0] != tab.n:
                 raise ValueError(f"traffic light {tab.inter.tls_id!r} shows {st!r}, expected {tab.n} links")
             stop = stop_of(st)
-            cached = (cls, int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, cls, stop, tab.merge_yields), 1))), stop)
+            n_conf = int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, cls, stop, tab.merge_yields), 1)))
+            # the foes each link of this state must wait for (those it does not give way to), for the all-red rule
+            cached = (cls, n_conf, stop, tab.foes & ~excused_by(tab.yields, cls, stop, tab.merge_yields))
             self._seen[i][st] = cached
         new = cached[0]
         old = self.last_cls[i]
@@ -165,7 +167,7 @@ class SignalMonitor:
                 wait = t - self.red_since[i]
                 late = gain & tab.served & (wait > r.max_red + 1e-9) & ~self.red_flag[i]
                 self._add(i, "max_red", int(np.count_nonzero(late)))
-                foes = tab.foes & ~excused_by(tab.yields, new, cached[2], tab.merge_yields)
+                foes = cached[3]
                 clear = (t - self.yellow_end[i]) < self._allred[i] - 1e-9
                 clear = clear | new_y
                 bad = gain & np.any(foes & clear[None, :], axis=1)
