@@ -6,15 +6,21 @@ the other in this process (libsumo: one simulation per process).  The env decide
 every step, so each decision is a full projection (phase scores, masks, max-red schedule, green
 time).  Prints one JSON object::
 
-    {"sumo_fixed_s": ..., "env_random_s": ..., "ratio": ...,  # ratio = env / SUMO alone (target <= 1.5)
+    {"sumo_fixed_s": ..., "env_random_s": ..., "ratio": ...,  # ratio = env / SUMO alone under its own program
      "horizon_s": ..., "scenario": ..., "decisions": ..., "env_steps": ..., "violations": ...,
      "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...,
      "env_fixed_s": ..., "env_fixed_ratio": ..., "sumo_fixed_cpu_s": ..., "env_random_cpu_s": ..., "cpu_ratio": ...,
-     "env_fixed_cpu_s": ..., "env_fixed_cpu_ratio": ...}
+     "env_fixed_cpu_s": ..., "env_fixed_cpu_ratio": ..., "sumo_same_plan_s": ..., "same_plan_ratio": ...,
+     "sumo_same_plan_cpu_s": ..., "same_plan_cpu_ratio": ..., "sumo_same_plan_arrived": ...}
 
 ``env_sumo_step_s`` is the part of ``env_random_s`` spent inside SUMO's own ``simulationStep``
 (a random signal plan congests the network, so SUMO itself runs slower than under fixed time);
-``env_overhead_s`` is the rest (Python: projection, monitor, observations).  ``env_fixed_s`` runs
+``env_overhead_s`` is the rest (Python: projection, monitor, observations).  ``sumo_same_plan_s`` is libsumo alone
+replaying the states the env's random episode showed, second by second (the same plan, so the same congestion; a
+state set where it changes, several seconds stepped at once between changes), and ``same_plan_ratio`` = env /
+that replay: the env's cost over SUMO's own under the plan the random policy makes (issue 22's target: at most
+1.5); ``sumo_same_plan_arrived`` beside ``env_arrived`` says whether the replay is exact (libsumo does not always
+repeat a seeded run in one process, ``scripts/check_sumo_determinism.py``).  ``env_fixed_s`` runs
 the env in ``signals="fixed-time"`` mode (SUMO's program, the same traffic as SUMO alone, every
 second still read and checked by the monitor), so ``env_fixed_ratio`` isolates the env loop's cost.
 The ``*_cpu_s`` fields are this process's CPU seconds (``time.process_time``) over the same spans:
@@ -55,8 +61,40 @@ def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) ->
     return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
 
 
+def sumo_replay(net: str, routes: str, seed: int, log: list[tuple[int, list[str]]], ids: list[str],
+                tripinfo: str) -> tuple[float, float, int]:
+    """Wall and CPU seconds of libsumo alone showing the states an env episode showed (``signal_log``: per second the
+    state of every light), and arrived vehicles: the same plan, so the same congestion, with no env around it. A
+    light's state is set where it changes; SUMO steps several seconds at once between changes."""
+    import libsumo
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    libsumo.start(["sumo", "-n", net, "-r", routes, "--begin", "0", "--seed", str(seed), "--no-step-log", "true",
+                   "--no-warnings", "true", "--duration-log.disable", "true", "--tripinfo-output", tripinfo,
+                   "--time-to-teleport", "300"])
+    set_state = libsumo.trafficlight.setRedYellowGreenState
+    shown: list[str | None] = [None] * len(ids)
+    i, n = 0, len(log)
+    while i < n:
+        t, states = log[i]
+        for k, st in enumerate(states):
+            if st != shown[k]:
+                set_state(ids[k], st)
+                shown[k] = st
+        j = i + 1
+        while j < n and log[j][1] == states:
+            j += 1
+        end = log[j][0] if j < n else log[-1][0] + 1
+        libsumo.simulationStep() if end == t + 1 else libsumo.simulationStep(float(end))
+        i = j
+    libsumo.close()
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
+
+
 def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float, float, dict[str, float], int]:
-    """Wall and CPU seconds of the env (construction excluded, reset included) under a random latent policy."""
+    """Wall and CPU seconds of the env (construction excluded, reset included) under a random latent policy;
+    the metrics hold ``sim_wall_s``, ``sumo_seed`` and the episode's ``signal_log`` (``ids``: the lights)."""
     env = make(scenario, horizon=horizon, **options)
     rng = np.random.default_rng(seed)
     t0, c0 = time.perf_counter(), time.process_time()
@@ -69,6 +107,10 @@ def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     metrics = dict(infos[env.possible_agents[0]]["episode_metrics"])
     metrics["sim_wall_s"] = env.sim_wall_s
+    metrics["sumo_seed"] = env.sumo_seed
+    metrics["signal_log"], metrics["ids"] = list(env.signal_log), list(env.possible_agents)
+    if getattr(env, "episode_begin", 0) or getattr(env, "warmup", 0):
+        metrics["signal_log"] = None  # the replay starts SUMO at 0 with no warm-up
     env.close()
     return wall, cpu, metrics, steps
 
@@ -90,6 +132,14 @@ def main() -> None:
         sumo_s, sumo_cpu, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
     env_s, env_cpu, m, steps = env_random(args.scenario, args.horizon, args.seed)
     fixed_s, fixed_cpu, mf, _ = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
+    same = {}
+    if m["signal_log"] is not None:
+        with tempfile.TemporaryDirectory() as tmp:
+            rep_s, rep_cpu, rep_arrived = sumo_replay(net, routes, m["sumo_seed"], m["signal_log"], m["ids"],
+                                                      f"{tmp}/tripinfo.xml")
+        same = {"sumo_same_plan_s": round(rep_s, 3), "same_plan_ratio": round(env_s / rep_s, 3),
+                "sumo_same_plan_cpu_s": round(rep_cpu, 3), "same_plan_cpu_ratio": round(env_cpu / rep_cpu, 3),
+                "sumo_same_plan_arrived": rep_arrived}
     print(json.dumps({
         "sumo_fixed_s": round(sumo_s, 3), "env_random_s": round(env_s, 3), "ratio": round(env_s / sumo_s, 3),
         "horizon_s": args.horizon, "scenario": args.scenario, "decisions": int(m["decisions"]), "env_steps": steps,
@@ -98,7 +148,7 @@ def main() -> None:
         "env_fixed_s": round(fixed_s, 3), "env_fixed_ratio": round(fixed_s / sumo_s, 3),
         "sumo_fixed_cpu_s": round(sumo_cpu, 3), "env_random_cpu_s": round(env_cpu, 3),
         "cpu_ratio": round(env_cpu / sumo_cpu, 3), "env_fixed_cpu_s": round(fixed_cpu, 3),
-        "env_fixed_cpu_ratio": round(fixed_cpu / sumo_cpu, 3),
+        "env_fixed_cpu_ratio": round(fixed_cpu / sumo_cpu, 3), **same,
     }))
 
 
