@@ -166,7 +166,8 @@ def cmd_train(args: argparse.Namespace) -> int:
             f"{k}={agent_options[k]}" for k in preset) + " (the domain's train defaults; --set KEY=VALUE overrides)")
     cfg = RunConfig(scenario=args.scenario, agent=args.agent, episodes=args.episodes, seed=args.seed, alpha=args.alpha,
                     env_options=env_options, agent_options=agent_options,
-                    checkpoint_every=args.checkpoint_every, device=args.device, torch_threads=args.torch_threads,
+                    checkpoint_every=args.checkpoint_every, keep_checkpoints=args.keep_checkpoints, device=args.device,
+                    torch_threads=args.torch_threads,
                     num_envs=args.num_envs, select_every=args.select_every, select_episodes=args.select_episodes,
                     select_initial=args.select_initial, init_search=args.init_search,
                     init_search_pop=args.init_search_pop)
@@ -367,6 +368,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--station-opt", action="append", metavar="KEY=VALUE", help=STATION_OPT_HELP)
     _traffic_args(t)
     t.add_argument("--checkpoint-every", type=int, default=10)
+    t.add_argument("--keep-checkpoints", type=int, default=2, metavar="N",
+                   help="checkpoints kept in checkpoints/, the newest N (each holds the replay buffer); 0: every one")
     t.add_argument("--select-every", type=int, default=0, metavar="N",
                    help="every N episodes score the greedy policy; evaluate uses the best (best.pt); 0: off")
     t.add_argument("--select-episodes", type=int, default=1, metavar="K", help="greedy episodes per selection score")

@@ -41,6 +41,10 @@ def learning_columns(rs: list[dict[str, str]]) -> list[tuple]:
     (["sweep", "alpha", "--scales", "J10R3", "--episodes", "100,J99R9=5"], "episodes"),
     (["evaluate", "no/such/station.json", "--policy", "random"], "no/such/station.json: not found"),
     (["train", "no_line.json", "--agent", "lirl-ddpg", "--episodes", "1"], "no_line.json: not found"),
+    (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--checkpoint-every", "0"],
+     "field 'checkpoint_every' is 0"),
+    (["train", "assembly/J10R3", "--agent", "lirl-ddpg", "--episodes", "1", "--keep-checkpoints", "-1"],
+     "field 'keep_checkpoints' is -1"),
 ])
 def test_bad_input_is_one_line_naming_the_field_and_writes_nothing(argv, needle, tmp_path, capsys):
     code = main(argv + (["--out", str(tmp_path)] if argv[0] in ("train", "sweep") else []))
@@ -68,6 +72,22 @@ def test_training_is_deterministic_and_resume_continues_exactly(tmp_path, agent)
     cfg_saved = json.loads((resumed / "config.json").read_text())
     assert cfg_saved["run"]["scenario"] == "assembly/J10R3" and cfg_saved["run"]["alpha"] == 0.5
     assert all(float(r["violations"]) == 0 for r in rows(resumed))
+
+
+def test_only_the_newest_checkpoints_are_kept_and_resume_reads_the_newest(tmp_path):
+    cfg = lambda n, keep: RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=n, seed=2,  # noqa: E731
+                                    checkpoint_every=1, keep_checkpoints=keep,
+                                    agent_options={"learning_starts": 40, "batch_size": 32})
+    names = lambda d: sorted(p.name for p in (d / "checkpoints").glob("ep*.pt"))  # noqa: E731
+    every = train(cfg(5, 0), tmp_path / "all", progress=False)
+    assert names(every) == [f"ep{i:06d}.pt" for i in range(1, 6)]
+    kept = train(cfg(3, 2), tmp_path / "kept", progress=False)
+    assert names(kept) == ["ep000002.pt", "ep000003.pt"]
+    resumed = train(cfg(5, 2), tmp_path / "kept", resume=True, progress=False)
+    assert names(resumed) == ["ep000004.pt", "ep000005.pt"]
+    assert json.loads((resumed / "checkpoints" / "latest.json").read_text())["file"] == "ep000005.pt"
+    assert (resumed / "final.pt").is_file()
+    assert learning_columns(rows(resumed)) == learning_columns(rows(every))  # pruning changes no number
 
 
 def test_selection_keeps_the_best_greedy_checkpoint_and_resumes_exactly(tmp_path):

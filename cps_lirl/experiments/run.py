@@ -6,8 +6,8 @@ A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
   that define the scenario (checked on evaluate and resume, :mod:`cps_lirl.experiments.rundir`);
 * ``episodes.csv``: one row per training episode (domain metrics, ``charts/``, ``cost/`` and
   ``losses/`` keys);
-* ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes and ``checkpoints/latest.json``
-  pointing at the newest; ``final.pt`` when training ends (data only: tensors, numbers, strings, lists
+* ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes (the newest ``keep_checkpoints`` kept) and
+  ``checkpoints/latest.json`` pointing at the newest; ``final.pt`` when training ends (data only: tensors, numbers, strings, lists
   and dicts, read without running code, :mod:`cps_lirl.agents.checkpoint`);
 * ``search.json`` with ``init_search``: the search for the start (its best latent, score, history);
 * ``evaluation.json`` after ``evaluate`` (the latest), and ``evaluations/seed{S}_n{N}[...].json`` per
@@ -77,6 +77,11 @@ class RunConfig:
     """Agent config overrides (see the agent's config dataclass)."""
     checkpoint_every: int = 10
     """Episodes between checkpoints."""
+    keep_checkpoints: int = 2
+    """Checkpoints kept in ``checkpoints/``: the newest ``keep_checkpoints`` (0: every one). A checkpoint holds the
+    whole training state, the replay buffer included (189 MB at J100R5 with DDPG's 100,000 transitions), so keeping
+    every one of a 1,000-episode run would take 19 GB; resume needs only the newest. ``final.pt`` and ``best.pt``
+    are kept regardless."""
     device: str = "auto"
     """torch device (``auto``: CUDA when present, else CPU)."""
     num_envs: int = 1
@@ -268,6 +273,10 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
         raise ConfigError("train", "episodes", f"is {cfg.episodes}", "a positive integer")
     if cfg.num_envs < 1:
         raise ConfigError("train", "num_envs", f"is {cfg.num_envs}", "a positive integer")
+    if not isinstance(cfg.checkpoint_every, int) or cfg.checkpoint_every < 1:
+        raise ConfigError("train", "checkpoint_every", f"is {cfg.checkpoint_every!r}", "a positive integer")
+    if not isinstance(cfg.keep_checkpoints, int) or cfg.keep_checkpoints < 0:
+        raise ConfigError("train", "keep_checkpoints", f"is {cfg.keep_checkpoints!r}", "an integer >= 0 (0: every one)")
     if cfg.select_every < 0 or cfg.select_episodes < 1:
         raise ConfigError("train", "select_every/select_episodes", f"are {cfg.select_every}/{cfg.select_episodes}",
                           "select_every >= 0 (0: off), select_episodes >= 1")
@@ -336,7 +345,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             if cfg.select_every and (ep + 1) % cfg.select_every == 0:
                 select(None, agent, ep + 1)  # in the selector's own env: the training env is mid-episode
             if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-                save_checkpoint(run_dir, agent, ep + 1)
+                save_checkpoint(run_dir, agent, ep + 1, cfg.keep_checkpoints)
 
         if start < cfg.episodes:
             agent.learn(env, start, cfg.episodes, lambda ep: episode_seed(cfg.seed, ep), episode_done)
@@ -349,7 +358,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
             if cfg.select_every and (ep + 1) % cfg.select_every == 0:
                 select(env, agent, ep + 1)
             if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-                save_checkpoint(run_dir, agent, ep + 1)
+                save_checkpoint(run_dir, agent, ep + 1, cfg.keep_checkpoints)
     else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
         env.close()
         with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:
@@ -364,7 +373,7 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
                 if cfg.select_every and done // cfg.select_every > first // cfg.select_every:
                     select(None, agent, done)  # in its own env in this process (the training env is closed)
                 if done // cfg.checkpoint_every > first // cfg.checkpoint_every or done == cfg.episodes:
-                    save_checkpoint(run_dir, agent, done)
+                    save_checkpoint(run_dir, agent, done, cfg.keep_checkpoints)
         if hasattr(bar, "close"):
             bar.close()
     agent.save(run_dir / "final.pt")

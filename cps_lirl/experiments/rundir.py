@@ -17,6 +17,7 @@ import csv
 import hashlib
 import json
 import logging
+import re
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator
 
@@ -117,6 +118,10 @@ def check_scenario(config_path: Path, scenario: str, env_options: dict[str, Any]
     raise UserError(f"{config_path}: field 'scenario_hash.sha256' does not match scenario {scenario!r}")
 
 
+#: a checkpoint's file name, ``ep{N:06d}.pt``
+_CHECKPOINT = re.compile(r"ep(\d+)\.pt")
+
+
 def is_run_dir(path: Path) -> bool:
     return (path / "config.json").is_file() and (path / "checkpoints").is_dir()
 
@@ -135,11 +140,19 @@ def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
     return done, run_dir / "checkpoints" / name
 
 
-def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int) -> Path:
+def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int, keep: int = 0) -> Path:
+    """Write ``checkpoints/ep{episodes_done:06d}.pt``, point ``latest.json`` at it, then (``keep`` > 0) remove the
+    older ``ep*.pt`` beyond the newest ``keep`` (by episode number; the one just written is never removed)."""
     name = f"ep{episodes_done:06d}.pt"
-    path = run_dir / "checkpoints" / name
+    folder = run_dir / "checkpoints"
+    path = folder / name
     agent.save(path)
-    atomic_write_json(run_dir / "checkpoints" / "latest.json", {"episodes_done": episodes_done, "file": name})
+    atomic_write_json(folder / "latest.json", {"episodes_done": episodes_done, "file": name})
+    if keep > 0:
+        found = sorted((int(m.group(1)), p) for p in folder.glob("ep*.pt") if (m := _CHECKPOINT.fullmatch(p.name)))
+        for _, old in found[:-keep]:
+            if old != path:
+                old.unlink(missing_ok=True)
     return path
 
 
