@@ -11,7 +11,9 @@ time).  Prints one JSON object::
      "sumo_arrived": ..., "env_arrived": ..., "env_sumo_step_s": ..., "env_overhead_s": ...,
      "env_fixed_s": ..., "env_fixed_ratio": ..., "sumo_fixed_cpu_s": ..., "env_random_cpu_s": ..., "cpu_ratio": ...,
      "env_fixed_cpu_s": ..., "env_fixed_cpu_ratio": ..., "sumo_same_plan_s": ..., "same_plan_ratio": ...,
-     "sumo_same_plan_cpu_s": ..., "same_plan_cpu_ratio": ..., "sumo_same_plan_arrived": ...}
+     "sumo_same_plan_cpu_s": ..., "same_plan_cpu_ratio": ..., "sumo_same_plan_arrived": ..., "episodes": ...,
+     "env_random_warm_s": ..., "env_random_warm_cpu_s": ..., "env_sumo_step_warm_s": ..., "env_warm_arrived": ...,
+     "sumo_same_plan_warm_s": ..., "same_plan_warm_ratio": ..., ...}
 
 ``env_sumo_step_s`` is the part of ``env_random_s`` spent inside SUMO's own ``simulationStep``
 (a random signal plan congests the network, so SUMO itself runs slower than under fixed time);
@@ -20,7 +22,10 @@ replaying the states the env's random episode showed, second by second (the same
 state set where it changes, several seconds stepped at once between changes), and ``same_plan_ratio`` = env /
 that replay: the env's cost over SUMO's own under the plan the random policy makes (issue 22's target: at most
 1.5); ``sumo_same_plan_arrived`` beside ``env_arrived`` says whether the replay is exact (libsumo does not always
-repeat a seeded run in one process, ``scripts/check_sumo_determinism.py``).  ``env_fixed_s`` runs
+repeat a seeded run in one process, ``scripts/check_sumo_determinism.py``).  With ``--episodes N`` (default 2) the
+env plays N episodes in one process and the ``*_warm*`` keys are the last one's, with its own replay: the first
+episode of a process also loads the compiled kernels from numba's cache (about 0.2-0.3 s, once per process), the
+later ones are what each further simulated hour of a long run costs.  ``env_fixed_s`` runs
 the env in ``signals="fixed-time"`` mode (SUMO's program, the same traffic as SUMO alone, every
 second still read and checked by the monitor), so ``env_fixed_ratio`` isolates the env loop's cost.
 The ``*_cpu_s`` fields are this process's CPU seconds (``time.process_time``) over the same spans:
@@ -28,7 +33,7 @@ on a shared machine they vary less than wall seconds.
 
 Usage::
 
-    python scripts/bench_traffic.py [--scenario traffic/grid3x5] [--horizon 3600] [--seed 0]
+    python scripts/bench_traffic.py [--scenario traffic/grid3x5] [--horizon 3600] [--seed 0] [--episodes 2]
 """
 
 from __future__ import annotations
@@ -92,27 +97,48 @@ def sumo_replay(net: str, routes: str, seed: int, log: list[tuple[int, list[str]
     return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
 
 
-def env_random(scenario: str, horizon: int, seed: int, **options) -> tuple[float, float, dict[str, float], int]:
-    """Wall and CPU seconds of the env (construction excluded, reset included) under a random latent policy;
-    the metrics hold ``sim_wall_s``, ``sumo_seed`` and the episode's ``signal_log`` (``ids``: the lights)."""
+def env_random(scenario: str, horizon: int, seed: int, episodes: int = 1,
+               **options) -> list[tuple[float, float, dict[str, float], int]]:
+    """Per episode, wall and CPU seconds of the env (construction excluded, reset included) under a random latent
+    policy, its metrics and its steps; one env for every episode, each reset with ``seed`` and its latents drawn
+    afresh from ``seed``. The metrics hold ``sim_wall_s``, ``sumo_seed`` and the episode's ``signal_log`` (``ids``:
+    the lights)."""
     env = make(scenario, horizon=horizon, **options)
-    rng = np.random.default_rng(seed)
-    t0, c0 = time.perf_counter(), time.process_time()
-    env.reset(seed=seed)
-    steps, infos = 0, {}
-    while env.agents:
-        acts = {a: rng.uniform(-1.0, 1.0, env.action_space(a).shape).astype(np.float32) for a in env.agents}
-        _, _, _, _, infos = env.step(acts)
-        steps += 1
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    metrics = dict(infos[env.possible_agents[0]]["episode_metrics"])
-    metrics["sim_wall_s"] = env.sim_wall_s
-    metrics["sumo_seed"] = env.sumo_seed
-    metrics["signal_log"], metrics["ids"] = list(env.signal_log), list(env.possible_agents)
-    if getattr(env, "episode_begin", 0) or getattr(env, "warmup", 0):
-        metrics["signal_log"] = None  # the replay starts SUMO at 0 with no warm-up
+    out = []
+    for _ in range(episodes):
+        rng = np.random.default_rng(seed)
+        t0, c0 = time.perf_counter(), time.process_time()
+        env.reset(seed=seed)
+        steps, infos = 0, {}
+        while env.agents:
+            acts = {a: rng.uniform(-1.0, 1.0, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+            _, _, _, _, infos = env.step(acts)
+            steps += 1
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        metrics = dict(infos[env.possible_agents[0]]["episode_metrics"])
+        metrics["sim_wall_s"] = env.sim_wall_s
+        metrics["sumo_seed"] = getattr(env, "sumo_seed", None)  # None: an older env (--trees), no replay
+        metrics["signal_log"], metrics["ids"] = list(env.signal_log), list(env.possible_agents)
+        if getattr(env, "episode_begin", 0) or getattr(env, "warmup", 0) or metrics["sumo_seed"] is None:
+            metrics["signal_log"] = None  # the replay starts SUMO at 0 with no warm-up
+        out.append((wall, cpu, metrics, steps))
     env.close()
-    return wall, cpu, metrics, steps
+    return out
+
+
+def same_plan(net: str, routes: str, m: dict, env_s: float, env_cpu: float, suffix: str = "") -> dict[str, float]:
+    """The replay of episode ``m``'s plan and the env's ratios over it (keys with ``suffix``); {} without a log."""
+    import tempfile
+
+    if m["signal_log"] is None:
+        return {}
+    with tempfile.TemporaryDirectory() as tmp:
+        rep_s, rep_cpu, rep_arrived = sumo_replay(net, routes, m["sumo_seed"], m["signal_log"], m["ids"],
+                                                  f"{tmp}/tripinfo.xml")
+    return {f"sumo_same_plan{suffix}_s": round(rep_s, 3), f"same_plan{suffix}_ratio": round(env_s / rep_s, 3),
+            f"sumo_same_plan{suffix}_cpu_s": round(rep_cpu, 3),
+            f"same_plan{suffix}_cpu_ratio": round(env_cpu / rep_cpu, 3),
+            f"sumo_same_plan{suffix}_arrived": rep_arrived}
 
 
 def main() -> None:
@@ -120,6 +146,8 @@ def main() -> None:
     p.add_argument("--scenario", default="traffic/grid3x5")
     p.add_argument("--horizon", type=int, default=3600)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=int, default=2,
+                   help="env episodes in one process: the first as a fresh process runs it, the last warm")
     args = p.parse_args()
     import tempfile
 
@@ -130,16 +158,16 @@ def main() -> None:
     net, routes = str(_resolve(kw["net"])), str(_resolve(kw["routes"]))
     with tempfile.TemporaryDirectory() as tmp:
         sumo_s, sumo_cpu, sumo_arrived = sumo_alone(net, routes, args.horizon, args.seed, f"{tmp}/tripinfo.xml")
-    env_s, env_cpu, m, steps = env_random(args.scenario, args.horizon, args.seed)
-    fixed_s, fixed_cpu, mf, _ = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
-    same = {}
-    if m["signal_log"] is not None:
-        with tempfile.TemporaryDirectory() as tmp:
-            rep_s, rep_cpu, rep_arrived = sumo_replay(net, routes, m["sumo_seed"], m["signal_log"], m["ids"],
-                                                      f"{tmp}/tripinfo.xml")
-        same = {"sumo_same_plan_s": round(rep_s, 3), "same_plan_ratio": round(env_s / rep_s, 3),
-                "sumo_same_plan_cpu_s": round(rep_cpu, 3), "same_plan_cpu_ratio": round(env_cpu / rep_cpu, 3),
-                "sumo_same_plan_arrived": rep_arrived}
+    runs = env_random(args.scenario, args.horizon, args.seed, max(1, args.episodes))
+    env_s, env_cpu, m, steps = runs[0]
+    (fixed_s, fixed_cpu, mf, _), = env_random(args.scenario, args.horizon, args.seed, signals="fixed-time")
+    same = same_plan(net, routes, m, env_s, env_cpu)
+    warm = {}
+    if len(runs) > 1:  # the last episode: the process's kernels loaded, SUMO restarted (what a long run costs an hour)
+        w_s, w_cpu, wm, _ = runs[-1]
+        warm = {"env_random_warm_s": round(w_s, 3), "env_random_warm_cpu_s": round(w_cpu, 3),
+                "env_sumo_step_warm_s": round(wm["sim_wall_s"], 3), "env_warm_arrived": int(wm["arrived"]),
+                **same_plan(net, routes, wm, w_s, w_cpu, "_warm")}
     print(json.dumps({
         "sumo_fixed_s": round(sumo_s, 3), "env_random_s": round(env_s, 3), "ratio": round(env_s / sumo_s, 3),
         "horizon_s": args.horizon, "scenario": args.scenario, "decisions": int(m["decisions"]), "env_steps": steps,
@@ -148,7 +176,7 @@ def main() -> None:
         "env_fixed_s": round(fixed_s, 3), "env_fixed_ratio": round(fixed_s / sumo_s, 3),
         "sumo_fixed_cpu_s": round(sumo_cpu, 3), "env_random_cpu_s": round(env_cpu, 3),
         "cpu_ratio": round(env_cpu / sumo_cpu, 3), "env_fixed_cpu_s": round(fixed_cpu, 3),
-        "env_fixed_cpu_ratio": round(fixed_cpu / sumo_cpu, 3), **same,
+        "env_fixed_cpu_ratio": round(fixed_cpu / sumo_cpu, 3), **same, "episodes": len(runs), **warm,
     }))
 
 
