@@ -62,11 +62,11 @@ Raw mode (``projection="raw"``):
     happens, the violation is counted); kinematically infeasible trajectories are executed and
     counted.
 
-Observation (``Dict``):
-    ``job_progress`` (J,) operations started / K; ``job_busy`` (J,) time until the job's running
-    operation ends / time scale (clipped to 10); ``cell_busy`` (R,) time until each workcell is free
-    / time scale; ``cell_pose`` (R,) index of the pose the arm(s) stand at / K; ``cell_available`` (R,)
-    1 if the workcell is up; ``progress`` (1,) fraction of all operations started.
+Observation (``Dict``, ``observation=NAME``, :mod:`~cps_lirl.domains.assembly.observe`):
+    ``default``: ``job_progress`` (J,) operations started / K; ``job_busy`` (J,) time until the job's
+    running operation ends / time scale (clipped to 10); ``cell_busy`` (R,) time until each workcell is
+    free / time scale; ``cell_pose`` (R,) pose index / K; ``cell_available`` (R,) 1 if the workcell is
+    up; ``progress`` (1,) fraction of all operations started. ``portable``: 21 pooled summaries whatever J, R, K.
 
 Reward:
     per step ``-(alpha * dC / s_C + (1 - alpha) * dE / s_E)``, with ``dC`` the growth of the
@@ -95,6 +95,7 @@ Arguments:
         ``cps-lirl evaluate --export`` verify exported schedules densely).
     max_steps: step cap (default ``20 * jobs * K``).
     trajectory_decode: ``"pareto"``, ``"tradeoff"`` or ``"box"`` (see *Hybrid action*).
+    observation: ``"default"`` or ``"portable"`` (see *Observation*).
     allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
         (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
         the next event). Off by default: decisions are non-delay. Never when nothing is running.
@@ -135,9 +136,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from cps_lirl.domains.assembly.kernels import observation_buffer
 from cps_lirl.domains.assembly.motion import CellMotion, OperationMotion
 from cps_lirl.domains.assembly.normalise import ensure_normalisation
+from cps_lirl.domains.assembly.observe import check_observation, observation_space, observe
 from cps_lirl.domains.assembly.records import EpisodeTotals, OperationRecord
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, load_scenario, parse_scenario
 from cps_lirl.domains.assembly.spec import TRAJECTORY_DECODES, AssemblySpec, AssemblyState, TrajectoryLimits
@@ -239,9 +240,11 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
     def __init__(self, scenario: str | Path | AssemblyScenario = "assembly/J10R3", alpha: float | None = None,
                  projection: str = "lirl", qp_backend: str = "osqp", physical_check: bool = False,
                  max_steps: int | None = None, allow_idle: bool = False, time_noise: float = 0.0,
-                 breakdown_p: float = 0.0, max_breakdowns: int = 10, trajectory_decode: str = "pareto") -> None:
+                 breakdown_p: float = 0.0, max_breakdowns: int = 10, trajectory_decode: str = "pareto",
+                 observation: str = "default") -> None:
         super().__init__()
         check_projection_mode(projection)
+        self.observation = check_observation(observation)
         if trajectory_decode not in TRAJECTORY_DECODES:
             raise ConfigError("env", "trajectory_decode", f"is {trajectory_decode!r}", TRAJECTORY_DECODES)
         if not (np.isfinite(time_noise) and 0.0 <= float(time_noise) <= 10.0):
@@ -270,14 +273,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         else:
             self.norm = (norm.makespan_mean, norm.makespan_std, norm.energy_mean, norm.energy_std)
             self.objective_normalisation = norm.describe()
-        self.observation_space = spaces.Dict({
-            "job_progress": spaces.Box(0.0, 1.0, (J,), np.float32),
-            "job_busy": spaces.Box(0.0, 10.0, (J,), np.float32),
-            "cell_busy": spaces.Box(0.0, 10.0, (R,), np.float32),
-            "cell_pose": spaces.Box(0.0, 1.0, (R,), np.float32),
-            "cell_available": spaces.Box(0.0, 1.0, (R,), np.float32),
-            "progress": spaces.Box(0.0, 1.0, (1,), np.float32),
-        })
+        self.observation_space = observation_space(self.observation, J, R)
         dim = self.spec_logic.latent_dim if projection == "lirl" else 2 + self.spec_logic.n_continuous
         self.action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self._eligible = np.zeros((K, R), dtype=bool)
@@ -292,17 +288,8 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
         return self.state
 
     def _obs(self) -> dict[str, np.ndarray]:
-        """The observation (one compiled call, :func:`~cps_lirl.domains.assembly.kernels.observation_buffer`, its
-        parts views of one buffer; equal to its numpy definition
-        :func:`~cps_lirl.domains.assembly.kernels.observation_reference`)."""
-        s = self.state
-        J, R = self.J, self.R
-        buf = observation_buffer(s.job_next, self.K, s.job_ready, float(s.now), self.spec_logic.t_scale, s.free_at,
-                                 s.pose, s.available, s.started)
-        o = 2 * J
-        return {"job_progress": buf[:J], "job_busy": buf[J:o], "cell_busy": buf[o:o + R],
-                "cell_pose": buf[o + R:o + 2 * R], "cell_available": buf[o + 2 * R:o + 3 * R],
-                "progress": buf[o + 3 * R:]}
+        """The observation named by ``observation`` (:mod:`~cps_lirl.domains.assembly.observe`)."""
+        return observe(self.observation, self.state, self.K, self.spec_logic.t_scale)
 
     def _has_decision(self) -> bool:
         """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""

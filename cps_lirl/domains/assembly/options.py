@@ -8,12 +8,14 @@ is built. The constructors keep their own checks (a Python caller may skip these
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from cps_lirl.options import option
 
 #: the env's ``trajectory_decode`` values (``cps_lirl.domains.assembly.env.TRAJECTORY_DECODES``)
 TRAJECTORY_DECODES = ("pareto", "tradeoff", "box")
+#: the env's ``observation`` values (``cps_lirl.domains.assembly.observe.OBSERVATIONS``)
+OBSERVATIONS = ("default", "portable")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 #: the planners' ``setup`` values (``cps_lirl.domains.assembly.schedule.SETUPS``)
@@ -48,6 +50,26 @@ class AssemblyEnvOptions:
     """Most breakdowns per episode."""
     trajectory_decode: str = option("pareto", choices=TRAJECTORY_DECODES)
     """How the latent's continuous entries map to trajectory parameters (pareto, tradeoff, box)."""
+    observation: str = option("default", choices=OBSERVATIONS)
+    """default: one entry per job and workcell; portable: 21 pooled summaries, the same on every instance."""
+
+    transfer_hint: ClassVar[str] = ("train with --env-opt observation=portable (on assembly/family too, so that the "
+                                    "run keeps it) for a policy that runs on any instance")
+
+
+@dataclass
+class AssemblyFamilyOptions(AssemblyEnvOptions):
+    """:class:`~cps_lirl.domains.assembly.family.AssemblyFamilyEnv`'s keyword arguments: the env's, the family's
+    size and first seed, the portable observation."""
+
+    observation: str = option("portable", choices=("portable",))
+    """portable (the only one: the spaces must be the same on every instance of the family)."""
+    family_size: int = option(16, low=1)
+    """Training instances N (generator seeds family_seed .. family_seed + N - 1); episode seed s plays s mod N."""
+    family_seed: int = option(0, low=0)
+    """Generator seed of the first training instance."""
+
+    scenario_inputs: ClassVar[tuple[str, ...]] = ("family_size", "family_seed")
 
 
 @dataclass
@@ -98,4 +120,4 @@ class LineFirstOptions(DispatchOptions):
     """Trajectories: the nominal speed, energy-optimal or time-optimal."""
 
 
-__all__ = ["AssemblyEnvOptions", "CPSatRefOptions", "DispatchOptions", "LineFirstOptions", "PlanPolicyOptions"]
+__all__ = ["AssemblyEnvOptions", "AssemblyFamilyOptions", "CPSatRefOptions", "DispatchOptions", "LineFirstOptions", "PlanPolicyOptions"]
