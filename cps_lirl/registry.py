@@ -193,6 +193,9 @@ POLICIES = Registry("policy")
 for _name in ("J10R3", "J20R3", "J50R5", "J100R5"):
     SCENARIOS.register(f"assembly/{_name}", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario=f"assembly/{_name}",
                        domain="assembly", options=ASSEMBLY_OPTIONS, description=f"robotic reducer assembly {_name}")
+SCENARIOS.register("assembly/family", "cps_lirl.domains.assembly.family:AssemblyFamilyEnv", scenario="assembly/family",
+                   domain="assembly", options="cps_lirl.domains.assembly.options:AssemblyFamilyOptions",
+                   description="generated reducer instances (8-30 jobs, 2-6 workcells), one per reset; portable observation")
 SCENARIOS.register("assembly/elevator-pilot", "cps_lirl.domains.assembly.env:AssemblyEnv", scenario="assembly/elevator-pilot",
                    domain="assembly", options=ASSEMBLY_OPTIONS,
                    description="elevator door-header lines, 5-workpiece pilot order (2 lines x 2 UR10)")
