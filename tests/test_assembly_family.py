@@ -122,6 +122,18 @@ def test_the_family_plays_instance_seed_mod_n():
     assert len(sizes) == 2
 
 
+def test_the_family_refuses_a_planner_in_one_line():
+    from cps_lirl.experiments.run import evaluate  # lazy: torch, for this test only
+
+    with pytest.raises(UserError, match="plan one instance") as e:
+        evaluate("assembly/family", policy="dispatch", episodes=1, env_options={"family_size": 2,
+                                                                                "family_seed": SMALL[0]})
+    assert "\n" not in str(e.value)
+    res = evaluate("assembly/family", policy="random", episodes=2, env_options={"family_size": 2,
+                                                                                "family_seed": SMALL[0]})
+    assert [m["instance"] for m in res.episodes] == [SMALL[0] + 10_000 % 2, SMALL[0] + 10_001 % 2]
+
+
 @pytest.mark.slow
 def test_a_family_run_evaluates_on_a_file_it_never_saw(tmp_path):
     from cps_lirl.experiments.run import RunConfig, evaluate, train  # lazy: torch, for this test only

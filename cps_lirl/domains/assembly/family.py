@@ -13,6 +13,9 @@ Spaces: the ``portable`` observation (:mod:`~cps_lirl.domains.assembly.observe`)
 Everything else the framework reads (``spec_logic``, ``projector``, ``checker``, ``decision_state``,
 ``export_record``, ``objective_normalisation``, ``scenario_name``, ...) is the current instance's, but for
 ``info["episode_metrics"]``, whose keys must not depend on the instance (:meth:`AssemblyFamilyEnv.pooled`).
+Latent actions only: a planner or rule (``dispatch``, ``energy-opt``, ...) plans the instance the env stood on when
+it was reset, so its actions (a ``Preference`` or raw ``HybridAction``) are refused in one line; evaluate those on
+the instance files.
 """
 
 from __future__ import annotations
@@ -25,7 +28,9 @@ import gymnasium as gym
 
 from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.domains.assembly.generate import write_instance
-from cps_lirl.errors import ConfigError
+from cps_lirl.errors import ConfigError, UserError
+from cps_lirl.logic.spec import HybridAction
+from cps_lirl.projection.projector import Preference
 
 
 def family_dir() -> Path:
@@ -72,6 +77,10 @@ class AssemblyFamilyEnv(gym.Env):
         return self.current.reset(seed=seed, options=options)
 
     def step(self, action: Any):
+        if isinstance(action, (Preference, HybridAction)):  # a planner's: it planned the instance it was reset on
+            raise UserError(f"{self.family_name}: the planners and rules plan one instance, and the family changes "
+                            "it at every reset; evaluate them on an instance's file (cps-lirl evaluate FILE --policy P, "
+                            "FILE from scripts/make_assembly_family.py)")
         obs, reward, terminated, truncated, info = self.current.step(action)
         if "episode_metrics" in info:
             info["episode_metrics"] = self.pooled(info["episode_metrics"])
