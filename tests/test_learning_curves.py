@@ -115,11 +115,12 @@ def test_tiny_run_writes_everything_reruns_nothing_and_resumes(tmp_path, monkeyp
     with (out / "curves.csv").open(newline="") as f:
         assert [float(x["mean"]) for x in csv.DictReader(f)] == pytest.approx(r.mean(axis=0).tolist())
 
-    # an interrupted run (seed 1 cut off after episode 1) resumes from its checkpoint and repeats itself
+    # an interrupted run (seed 1 cut off after episode 2; the newest two checkpoints are kept) resumes from its
+    # checkpoint and repeats itself
     run1 = out / cells[1]["run"]
     (out / "cells" / "lirl-ddpg__s1.json").unlink()
     (run1 / "final.pt").unlink()
-    (run1 / "checkpoints" / "latest.json").write_text(json.dumps({"episodes_done": 1, "file": "ep000001.pt"}))
+    (run1 / "checkpoints" / "latest.json").write_text(json.dumps({"episodes_done": 2, "file": "ep000002.pt"}))
     assert main(tiny(out)) == 0
     assert returns(run1) == r[1].tolist()
     assert json.loads((out / "cells" / "lirl-ddpg__s1.json").read_text())["run"] == cells[1]["run"]

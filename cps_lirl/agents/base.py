@@ -271,12 +271,16 @@ class Agent(abc.ABC):
         """Experience gathered before training (the search's episodes). Off-policy agents keep it in their
         replay buffer; on-policy agents learn only from their own policy's episodes and ignore it."""
 
-    def save(self, path: str | Path) -> None:
-        """A checkpoint of data only (see :mod:`cps_lirl.agents.checkpoint` for its fields), written atomically."""
+    def checkpoint_bytes(self) -> bytes:
+        """The checkpoint of the agent as it is now, serialised (what :meth:`save` writes)."""
         buf = io.BytesIO()
         torch.save({"format": FORMAT, "agent": self.name, "config": json.dumps(self.config_dict(), default=str),
                     "rng": encode_rng(self.rng), "steps": int(self.steps), "state": self.state_dict()}, buf)
-        atomic_write_bytes(path, buf.getvalue())
+        return buf.getvalue()
+
+    def save(self, path: str | Path) -> None:
+        """A checkpoint of data only (see :mod:`cps_lirl.agents.checkpoint` for its fields), written atomically."""
+        atomic_write_bytes(path, self.checkpoint_bytes())
 
     def load(self, path: str | Path) -> None:
         """Read a checkpoint without running code; a file that is not this agent's is a one-line ``UserError``."""

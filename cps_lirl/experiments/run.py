@@ -47,7 +47,7 @@ from cps_lirl.io import atomic_write_json, atomic_write_text
 from cps_lirl.domains.base import is_multiagent
 from cps_lirl.experiments.projected_critic import projection_hook
 from cps_lirl.experiments.rollout import Flattener, run_episode, run_episodes
-from cps_lirl.experiments.rundir import check_scenario, is_run_dir, latest_checkpoint, save_checkpoint, scenario_hash
+from cps_lirl.experiments.rundir import CheckpointWriter, check_scenario, is_run_dir, latest_checkpoint, scenario_hash
 from cps_lirl.experiments.selection import Selector
 from cps_lirl.experiments.subproc import SubprocEnvs
 from cps_lirl.experiments.transfer import check_spaces, transfer_options
@@ -336,46 +336,47 @@ def train(cfg: RunConfig, out: str | Path = "runs", resume: bool = False, progre
     if (cfg.select_initial or cfg.init_search) and cfg.select_every and start == 0:
         select(env, agent, 0)
     bar = _progress(range(start, cfg.episodes), progress, f"train {cfg.agent} on {cfg.scenario}", start, cfg.episodes)
-    if external_loop(cfg.agent):  # the agent's loop plays episodes start.. on env; each one reported comes here
+    with CheckpointWriter(run_dir, cfg.keep_checkpoints) as ckpt:  # files written beside the training
+        if external_loop(cfg.agent):  # the agent's loop plays episodes start.. on env; each one reported comes here
 
-        def episode_done(ep: int, m: dict[str, float]) -> None:
-            _log_episode(elog, bar, agent, ep, m)
-            if hasattr(bar, "update"):
-                bar.update(1)
-            if cfg.select_every and (ep + 1) % cfg.select_every == 0:
-                select(None, agent, ep + 1)  # in the selector's own env: the training env is mid-episode
-            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-                save_checkpoint(run_dir, agent, ep + 1, cfg.keep_checkpoints)
-
-        if start < cfg.episodes:
-            agent.learn(env, start, cfg.episodes, lambda ep: episode_seed(cfg.seed, ep), episode_done)
-        if hasattr(bar, "close"):
-            bar.close()
-    elif cfg.num_envs == 1:
-        for ep in bar:
-            m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
-            _log_episode(elog, bar, agent, ep, m)
-            if cfg.select_every and (ep + 1) % cfg.select_every == 0:
-                select(env, agent, ep + 1)
-            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-                save_checkpoint(run_dir, agent, ep + 1, cfg.keep_checkpoints)
-    else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
-        env.close()
-        with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:
-            for first in range(start, cfg.episodes, cfg.num_envs):
-                eps = list(range(first, min(first + cfg.num_envs, cfg.episodes)))
-                ms = run_episodes(envs, act, [episode_seed(cfg.seed, ep) for ep in eps], observe)
-                for ep, m in zip(eps, ms):
-                    _log_episode(elog, None, agent, ep, m)
+            def episode_done(ep: int, m: dict[str, float]) -> None:
+                _log_episode(elog, bar, agent, ep, m)
                 if hasattr(bar, "update"):
-                    bar.update(len(eps))
-                done = eps[-1] + 1
-                if cfg.select_every and done // cfg.select_every > first // cfg.select_every:
-                    select(None, agent, done)  # in its own env in this process (the training env is closed)
-                if done // cfg.checkpoint_every > first // cfg.checkpoint_every or done == cfg.episodes:
-                    save_checkpoint(run_dir, agent, done, cfg.keep_checkpoints)
-        if hasattr(bar, "close"):
-            bar.close()
+                    bar.update(1)
+                if cfg.select_every and (ep + 1) % cfg.select_every == 0:
+                    select(None, agent, ep + 1)  # in the selector's own env: the training env is mid-episode
+                if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+                    ckpt.save(agent, ep + 1)
+
+            if start < cfg.episodes:
+                agent.learn(env, start, cfg.episodes, lambda ep: episode_seed(cfg.seed, ep), episode_done)
+            if hasattr(bar, "close"):
+                bar.close()
+        elif cfg.num_envs == 1:
+            for ep in bar:
+                m = run_episode(env, act, episode_seed(cfg.seed, ep), observe)
+                _log_episode(elog, bar, agent, ep, m)
+                if cfg.select_every and (ep + 1) % cfg.select_every == 0:
+                    select(env, agent, ep + 1)
+                if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+                    ckpt.save(agent, ep + 1)
+        else:  # batches of num_envs episodes; a checkpoint falls on a batch end so that resume repeats the run
+            env.close()
+            with SubprocEnvs(cfg.scenario, cfg.num_envs, cfg.alpha, cfg.env_options) as envs:
+                for first in range(start, cfg.episodes, cfg.num_envs):
+                    eps = list(range(first, min(first + cfg.num_envs, cfg.episodes)))
+                    ms = run_episodes(envs, act, [episode_seed(cfg.seed, ep) for ep in eps], observe)
+                    for ep, m in zip(eps, ms):
+                        _log_episode(elog, None, agent, ep, m)
+                    if hasattr(bar, "update"):
+                        bar.update(len(eps))
+                    done = eps[-1] + 1
+                    if cfg.select_every and done // cfg.select_every > first // cfg.select_every:
+                        select(None, agent, done)  # in its own env in this process (the training env is closed)
+                    if done // cfg.checkpoint_every > first // cfg.checkpoint_every or done == cfg.episodes:
+                        ckpt.save(agent, done)
+            if hasattr(bar, "close"):
+                bar.close()
     agent.save(run_dir / "final.pt")
     return run_dir
 

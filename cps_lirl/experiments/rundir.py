@@ -18,11 +18,12 @@ import hashlib
 import json
 import logging
 import re
+import threading
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator
 
 from cps_lirl.errors import UserError
-from cps_lirl.io import atomic_write_json
+from cps_lirl.io import atomic_write_bytes, atomic_write_json
 from cps_lirl.paths import scenarios_dir
 from cps_lirl.registry import SCENARIOS, ScenarioRegistry
 
@@ -140,13 +141,15 @@ def latest_checkpoint(run_dir: Path) -> tuple[int, Path] | None:
     return done, run_dir / "checkpoints" / name
 
 
-def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int, keep: int = 0) -> Path:
-    """Write ``checkpoints/ep{episodes_done:06d}.pt``, point ``latest.json`` at it, then (``keep`` > 0) remove the
-    older ``ep*.pt`` beyond the newest ``keep`` (by episode number; the one just written is never removed)."""
+def write_checkpoint(run_dir: Path, data: bytes, episodes_done: int, keep: int = 0) -> Path:
+    """Write ``data`` (:meth:`Agent.checkpoint_bytes`) as ``checkpoints/ep{episodes_done:06d}.pt``, point
+    ``latest.json`` at it, then (``keep`` > 0) remove the older ``ep*.pt`` beyond the newest ``keep`` (by episode
+    number; the one just written is never removed). Each file is written atomically (fsync, then rename), so
+    ``latest.json`` always names a complete checkpoint."""
     name = f"ep{episodes_done:06d}.pt"
     folder = run_dir / "checkpoints"
     path = folder / name
-    agent.save(path)
+    atomic_write_bytes(path, data)
     atomic_write_json(folder / "latest.json", {"episodes_done": episodes_done, "file": name})
     if keep > 0:
         found = sorted((int(m.group(1)), p) for p in folder.glob("ep*.pt") if (m := _CHECKPOINT.fullmatch(p.name)))
@@ -156,10 +159,64 @@ def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int, keep: int =
     return path
 
 
+def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int, keep: int = 0) -> Path:
+    """:func:`write_checkpoint` of the agent as it is now, in this thread."""
+    return write_checkpoint(run_dir, agent.checkpoint_bytes(), episodes_done, keep)
+
+
+class CheckpointWriter:
+    """Checkpoints written beside the training: the agent is serialised in the caller's thread (the state at that
+    episode, exactly), and the file is written, synced and renamed in a background thread while training goes on.
+
+    A DDPG checkpoint holds the replay buffer (189 MB at J100R5); writing and syncing it took 1-3 s of a run's time
+    every ``checkpoint_every`` episodes, most of it waiting for the disk. At most one write is in flight: the next
+    :meth:`save` (and :meth:`wait`, and leaving the ``with`` block) waits for it, and an error of the write is
+    raised there. A process killed mid-write leaves ``latest.json`` on the previous checkpoint, which is kept until
+    the new one is complete.
+    """
+
+    def __init__(self, run_dir: Path, keep: int = 0) -> None:
+        self.run_dir, self.keep = run_dir, keep
+        self._thread: threading.Thread | None = None
+        self._error: BaseException | None = None
+
+    def save(self, agent: Agent, episodes_done: int) -> None:
+        self.wait()
+        data = agent.checkpoint_bytes()
+        self._thread = threading.Thread(target=self._write, args=(data, episodes_done),
+                                        name=f"checkpoint-{episodes_done}")
+        self._thread.start()
+
+    def _write(self, data: bytes, episodes_done: int) -> None:
+        try:
+            write_checkpoint(self.run_dir, data, episodes_done, self.keep)
+        except BaseException as e:  # raised in the training thread by wait()
+            self._error = e
+
+    def wait(self) -> None:
+        """Wait for the write in flight; raise its error, if any."""
+        if self._thread is not None:
+            self._thread.join()
+            self._thread = None
+        if self._error is not None:
+            err, self._error = self._error, None
+            raise err
+
+    def __enter__(self) -> "CheckpointWriter":
+        return self
+
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
+        if exc_type is None:
+            self.wait()
+        elif self._thread is not None:  # the body's error goes on; the write still finishes
+            self._thread.join()
+            self._thread = None
+
+
 def iter_rows(path: Path) -> Iterator[dict[str, str]]:
     with path.open() as f:
         yield from csv.DictReader(f)
 
 
-__all__ = ["check_scenario", "is_run_dir", "iter_rows", "latest_checkpoint", "save_checkpoint", "scenario_files",
-           "scenario_hash"]
+__all__ = ["CheckpointWriter", "check_scenario", "is_run_dir", "iter_rows", "latest_checkpoint", "save_checkpoint",
+           "scenario_files", "scenario_hash", "write_checkpoint"]
