@@ -97,6 +97,7 @@ class SignalMonitor:
         self.since_state = [t0] * len(self.tables)
         self.green_since = [np.full(k, t0) for k in n]
         self.red_since = [np.full(k, t0) for k in n]
+        self._red_min = [t0] * len(self.tables)  # min of red_since[i], kept by _change (check_running reads it)
         self.yellow_since = [np.full(k, t0) for k in n]
         self.yellow_end = [np.full(k, -np.inf) for k in n]
         self.conf_now = [0] * len(self.tables)
@@ -181,6 +182,7 @@ class SignalMonitor:
             self.green_since[i][:] = np.where(new >= MINOR, -np.inf, t)
             self.red_since[i][:] = t
             self.yellow_since[i][:] = np.where(new == YELLOW, -np.inf, t)
+        self._red_min[i] = float(self.red_since[i].min()) if self.red_since[i].size else np.inf
         self.last[i] = st
         self.last_cls[i] = new
         self.last_stop[i] = cached[2]
@@ -200,7 +202,7 @@ class SignalMonitor:
                 if (cls >= MINOR).any() and not (cls == YELLOW).any():
                     self._add(i, "max_green", 1)
                     self.green_flag[i] = True
-            if t_end - self.red_since[i].min() > r.max_red + 1e-9:
+            if t_end - self._red_min[i] > r.max_red + 1e-9:
                 over = ~(cls >= MINOR) & tab.served & ~self.red_flag[i] & (t_end - self.red_since[i] > r.max_red + 1e-9)
                 if over.any():
                     self._add(i, "max_red", int(np.count_nonzero(over)))

@@ -38,6 +38,8 @@ class TrafficSignal:
     green_end: int = 0
     red_since: np.ndarray = field(default_factory=lambda: np.zeros(0))
     schedule: list[tuple[int, str]] = field(default_factory=list)
+    #: (current, next phase, yellow, all-red) -> the transition's ``(state, seconds)`` steps (a pure function of them)
+    _transitions: dict[tuple[int, int, int, int], list[tuple[str, int]]] = field(default_factory=dict, repr=False)
 
     def reset(self) -> None:
         """Start of an episode: no phase chosen yet, every link red since 0."""
@@ -72,7 +74,11 @@ class TrafficSignal:
         if cur >= 0:
             y = tab.yellow_s if yellow is None else yellow
             ar = tab.allred_s if yellow is None else 0
-            steps = [(st, s) for st, s in transition(tab.phases[cur], tab.phases[phase], y, ar) if s > 0]
+            key = (cur, phase, y, ar)
+            steps = self._transitions.get(key)
+            if steps is None:  # the same few switches recur all episode: each built once
+                steps = [(st, s) for st, s in transition(tab.phases[cur], tab.phases[phase], y, ar) if s > 0]
+                self._transitions[key] = steps
             lost = tab.green[cur] & ~tab.green[phase]
             self.red_since[lost] = now
         else:
