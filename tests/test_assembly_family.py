@@ -14,7 +14,7 @@ from gymnasium.utils.env_checker import check_env
 from cps_lirl.domains.assembly import family, normalise
 from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.domains.assembly.generate import ROBOTS, instance, write_family, write_instance
-from cps_lirl.domains.assembly.observe import PORTABLE_PARTS
+from cps_lirl.domains.assembly.observe import PORTABLE_PARTS, portable_observation, portable_reference
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.registry import make_env
 
@@ -71,6 +71,25 @@ def test_portable_values_at_the_start_and_the_end():
     assert list(o["job_progress"]) == [1.0, 1.0, 1.0] and o["job_ready"][0] == 0.0
     makespan = run["info"]["episode_metrics"]["makespan"]
     assert np.isclose(o["clock"][0], makespan / (env.spec_logic.t_scale * 100 / 3), rtol=1e-6)
+
+
+@pytest.mark.parametrize("name,opts", [("assembly/J10R3", {}), ("assembly/J20R3", {"breakdown_p": 0.05, "time_noise": 0.3}),
+                                       ("assembly/elevator-pilot", {})])
+def test_the_portable_kernel_is_its_numpy_definition_bit_for_bit(name, opts):
+    env = AssemblyEnv(name, observation="portable", **opts)
+    rng = np.random.default_rng(5)
+    env.reset(seed=5)
+    done, n, down = False, 0, 0
+    while not done:
+        got, want = portable_observation(env.state, env.K, env.spec_logic.t_scale), \
+            portable_reference(env.state, env.K, env.spec_logic.t_scale)
+        assert got.keys() == want.keys()
+        for k in want:
+            assert got[k].dtype == np.float32 and np.array_equal(got[k].view(np.uint32), want[k].view(np.uint32)), k
+        down += int(got["cells"][1] < 1)
+        _, _, term, trunc, _ = env.step(rng.uniform(-1, 1, env.action_space.shape).astype(np.float32))
+        done, n = term or trunc, n + 1
+    assert n > 10 and (down > 0 or not opts)  # the breakdown case did see a workcell down
 
 
 def test_check_env_passes_with_the_portable_observation():
