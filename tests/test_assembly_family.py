@@ -167,6 +167,10 @@ def test_a_family_run_evaluates_on_a_file_it_never_saw(tmp_path):
     assert res.scenario == str(held) and "trained on assembly/family" in res.controller and m["violations"] == 0
     res = evaluate(str(run), episodes=1, seed=3, scenario="assembly/J10R3")
     assert res.episodes[0]["completed"] == 1.0
+    # trained without naming the observation: the family's own default (portable) goes with the run
+    quiet = train(RunConfig(scenario="assembly/family", agent="lirl-ddpg", episodes=1, seed=1, checkpoint_every=1,
+                            env_options={"family_size": 2, "family_seed": SMALL[0]}), out, progress=False)
+    assert evaluate(str(quiet), episodes=1, seed=3, scenario=str(held)).episodes[0]["violations"] == 0
     plain = train(RunConfig(scenario="assembly/J10R3", agent="lirl-ddpg", episodes=1, seed=0, checkpoint_every=1),
                   out, progress=False)
     with pytest.raises(UserError, match="observation=portable") as e:

@@ -4,7 +4,8 @@ scenario with another network: ``--net`` / ``--sumocfg``).
 Env options (:func:`transfer_options`): the run's, less the network inputs that its domain's options class names in
 ``scenario_inputs`` (traffic: ``sumocfg``, ``net``, ``routes``, ``additional``, ``additional_files``, ``begin``), then
 OTHER's registered ones and the flags given (the caller merges those). Everything else the run trained with (the
-observation, the reward, the rules, the horizon, ...) is kept.
+observation, the reward, the rules, the horizon, ...) is kept, the trained scenario's own defaults included where
+OTHER's options class defaults the same field otherwise (:func:`trained_defaults`).
 
 Spaces (:func:`check_spaces`): the policy's networks are sized by the spaces it trained on, so the trained scenario's
 env is built (not run: a traffic env reads its network file, SUMO is not started) and its per-agent observation and
@@ -34,6 +35,27 @@ def scenario_inputs(scenario: str) -> tuple[str, ...]:
     return tuple(getattr(cls, "scenario_inputs", ())) if cls is not None else ()
 
 
+def trained_defaults(trained: str, target: str) -> dict[str, Any]:
+    """The option defaults ``trained``'s options class has and ``target``'s has otherwise (the same field, another
+    default): what the run trained with without saying so (``assembly/family``'s ``observation=portable``), kept on
+    the target. Scenario inputs and the fields a person sets another way (``set_by``) are not carried."""
+    import dataclasses  # lazy: only a transfer reads the option classes' fields
+
+    a, b = SCENARIOS.options_class(trained), SCENARIOS.options_class(target)
+    if a is None or b is None or a is b:
+        return {}
+    theirs = {f.name: f for f in dataclasses.fields(b)}
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(a):
+        g = theirs.get(f.name)
+        rule = f.metadata.get("cps_lirl.option")  # cps_lirl.options.Rule
+        if g is None or f.default is dataclasses.MISSING or getattr(rule, "set_by", None):
+            continue
+        if g.default is dataclasses.MISSING or g.default != f.default:
+            out[f.name] = f.default
+    return out
+
+
 def transfer_options(trained: str, target: str | None, run_options: dict[str, Any],
                      given: dict[str, Any]) -> tuple[str, dict[str, Any], bool]:
     """``(scenario, run options to keep, moved)`` for evaluating a run trained on ``trained`` (with env options
@@ -45,7 +67,8 @@ def transfer_options(trained: str, target: str | None, run_options: dict[str, An
             raise UserError(f"--scenario {target}: the run was trained on {trained!r} (domain {dom or 'none'}); "
                             f"allowed: {', '.join(SCENARIOS.names(dom))}")
         drop = set(scenario_inputs(target)) | set(scenario_inputs(trained))
-        return target, {k: v for k, v in run_options.items() if k not in drop}, True
+        kept = {**trained_defaults(trained, target), **run_options}
+        return target, {k: v for k, v in kept.items() if k not in drop}, True
     drop = set(scenario_inputs(trained))
     if drop and any(given.get(k) is not None for k in NETWORK_FLAGS if k in drop):
         return trained, {k: v for k, v in run_options.items() if k not in drop}, True
@@ -102,4 +125,5 @@ def check_spaces(trained_env: Any, env: Any, trained: str, target: str) -> None:
         raise UserError(f"evaluate on {target}: {d}" + (f"; {hint}" if hint else ""))
 
 
-__all__ = ["NETWORK_FLAGS", "agent_spaces", "check_spaces", "scenario_inputs", "space_difference", "transfer_options"]
+__all__ = ["NETWORK_FLAGS", "agent_spaces", "check_spaces", "scenario_inputs", "space_difference", "trained_defaults",
+           "transfer_options"]
