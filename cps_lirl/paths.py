@@ -1,4 +1,5 @@
-"""Where the project's data lives (scenario files ship in the repository's ``scenarios/``)."""
+"""Where the project's data lives (scenario files ship in the repository's ``scenarios/``; what is computed once per
+machine goes under :func:`cache_root`)."""
 
 from __future__ import annotations
 
@@ -23,3 +24,10 @@ def scenario_file(name: str, suffix: str = ".json") -> Path:
     if not path.is_file():
         raise UserError(f"scenario file {path} not found for scenario {name!r}")
     return path
+
+
+def cache_root() -> Path:
+    """``$CPS_LIRL_CACHE`` if set, else ``~/.cache/cps_lirl``: the per-machine caches (trajectory modes, normalisation
+    statistics, generated instances) each have a folder under it."""
+    root = os.environ.get("CPS_LIRL_CACHE")
+    return Path(root) if root else Path.home() / ".cache" / "cps_lirl"

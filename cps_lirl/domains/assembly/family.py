@@ -20,7 +20,6 @@ the instance files.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
@@ -30,13 +29,13 @@ from cps_lirl.domains.assembly.env import AssemblyEnv
 from cps_lirl.domains.assembly.generate import write_instance
 from cps_lirl.errors import ConfigError, UserError
 from cps_lirl.logic.spec import HybridAction
+from cps_lirl.paths import cache_root
 from cps_lirl.projection.projector import Preference
 
 
 def family_dir() -> Path:
     """``$CPS_LIRL_CACHE/assembly-family`` (default ``~/.cache/cps_lirl/assembly-family``)."""
-    root = os.environ.get("CPS_LIRL_CACHE")
-    return (Path(root) if root else Path.home() / ".cache" / "cps_lirl") / "assembly-family"
+    return cache_root() / "assembly-family"
 
 
 class AssemblyFamilyEnv(gym.Env):

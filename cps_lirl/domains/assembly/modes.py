@@ -37,7 +37,6 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,6 +45,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.io import atomic_write_json
+from cps_lirl.paths import cache_root
 
 log = logging.getLogger(__name__)
 
@@ -56,8 +56,7 @@ SHIPPED_FILE = Path(__file__).resolve().parent / "segment_modes.json"
 
 
 def cache_dir() -> Path:
-    root = os.environ.get("CPS_LIRL_CACHE")
-    return Path(root) if root else Path.home() / ".cache" / "cps_lirl"
+    return cache_root()
 
 
 def shipped_entries(path: Path | None = None) -> dict[str, list[list[float]]]:

@@ -42,6 +42,7 @@ from typing import Any, Callable
 from cps_lirl.domains.assembly.scenario import AssemblyScenario, Normalisation
 from cps_lirl.errors import UserError
 from cps_lirl.io import atomic_write_json
+from cps_lirl.paths import cache_root
 
 log = logging.getLogger(__name__)
 
@@ -64,8 +65,7 @@ def cache_dir() -> Path:
     own = os.environ.get("CPS_LIRL_NORMALISATION_CACHE")
     if own:
         return Path(own)
-    root = os.environ.get("CPS_LIRL_CACHE")
-    return (Path(root) if root else Path.home() / ".cache" / "cps_lirl") / "assembly-normalisation"
+    return cache_root() / "assembly-normalisation"
 
 
 def _seeds(seed: int, episodes: int) -> str:
