@@ -31,17 +31,13 @@ from pathlib import Path
 
 import numpy as np
 
+from cps_lirl.cliargs import seed_list
 from cps_lirl.domains.assembly.generate import write_instance
 from cps_lirl.experiments.run import evaluate
 from cps_lirl.paths import scenario_file
 
 CONTROLLERS = ("random", "dispatch", "energy-opt", "time-opt", "lirl")  #: lirl: each run given
 ALPHA = 0.5
-
-
-def seeds_of(spec: str) -> list[int]:
-    lo, _, hi = spec.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
 
 
 def cell(name: str, target: str, controller: str, args: argparse.Namespace) -> dict:
@@ -92,7 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out", type=Path)
     ap.add_argument("run_dirs", nargs="+", help="run directories trained on assembly/family")
-    ap.add_argument("--held-out", default="1000-1019", help="generator seeds N-M of the held-out instances")
+    ap.add_argument("--held-out", type=seed_list, default="1000-1019",
+                    help="generator seeds of the held-out instances (N-M or a comma list)")
     ap.add_argument("--shipped", default="J10R3,J20R3,J50R5", help="shipped scales, comma-separated ('' for none)")
     ap.add_argument("--time-limit", type=float, default=10.0, help="energy-opt / time-opt solver limit [s]")
     ap.add_argument("--random-episodes", type=int, default=5)
@@ -108,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         args.runs[key] = str(Path(r).resolve())
         labels[key] = f"lirl s{json.loads((Path(r) / 'config.json').read_text())['run']['seed']}"
     rows: list[tuple[str, str, str]] = []  # (name, size, scenario)
-    for s in seeds_of(args.held_out):
+    for s in args.held_out:
         p = write_instance(args.out / "instances", s).resolve()
         d = json.loads(p.read_text())
         rows.append((f"generated-{s}", f"{d['jobs']} x {len(d['workcells'])}", str(p)))

@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from cps_lirl.agents.search import cem_search
-from cps_lirl.cliargs import _kv
+from cps_lirl.cliargs import _kv, seed_list
 from cps_lirl.errors import UserError
 from cps_lirl.experiments.run import build_env
 from cps_lirl.registry import SCENARIOS
@@ -44,20 +44,6 @@ MEASURES = {
     "assembly": ("objective", ("makespan", "energy")),
     "evgrid": ("revenue", ("success_rate", "energy_fraction")),
 }
-
-
-def seed_list(text: str) -> list[int]:
-    """``"0-4"`` or ``"0,3,7"`` (or a mix) -> the seeds."""
-    out: list[int] = []
-    for part in text.split(","):
-        lo, sep, hi = part.strip().partition("-")
-        try:
-            out.extend(range(int(lo), int(hi) + 1) if sep else [int(lo)])
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r}: seeds are 'A-B' or 'A,B,C' (integers)") from None
-    if not out:
-        raise argparse.ArgumentTypeError(f"{text!r}: no seeds")
-    return out
 
 
 def episode(env: Any, z: np.ndarray, seed: int, blocks: int = 1) -> dict[str, float]:

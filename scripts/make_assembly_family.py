@@ -16,27 +16,17 @@ import argparse
 import sys
 from pathlib import Path
 
+from cps_lirl.cliargs import seed_list
 from cps_lirl.domains.assembly.generate import instance, write_instance
-
-
-def seed_list(specs: list[str]) -> list[int]:
-    """``["3", "10-12"]`` -> ``[3, 10, 11, 12]``."""
-    out: list[int] = []
-    for spec in specs:
-        for part in spec.split(","):
-            lo, _, hi = part.partition("-")
-            if not lo.isdigit() or (hi and not hi.isdigit()) or (hi and int(hi) < int(lo)):
-                raise SystemExit(f"make_assembly_family: error: --seeds {spec}: expected N or N-M (0 <= N <= M)")
-            out.extend(range(int(lo), int(hi or lo) + 1))
-    return out
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out", type=Path, help="directory of the scenario files")
-    ap.add_argument("--seeds", action="append", required=True, help="seeds: N, N-M or a comma list (repeatable)")
+    ap.add_argument("--seeds", action="append", required=True, type=seed_list,
+                    help="seeds: N, N-M or a comma list (repeatable)")
     args = ap.parse_args(argv)
-    for seed in seed_list(args.seeds):
+    for seed in [s for seeds in args.seeds for s in seeds]:
         path = write_instance(args.out, seed)
         d = instance(seed)
         print(f"{path}  jobs {d['jobs']}, workcells {len(d['workcells'])}: {d['description'].split(': ', 1)[1]}")
