@@ -41,14 +41,26 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import tempfile
 import time
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 
+from cps_lirl.domains.traffic.sumocfg import sumo_command
 from cps_lirl.registry import make
 
 log = logging.getLogger("bench_traffic")
+
+
+def _start(libsumo, net: str, routes: str, seed: int, tripinfo: str) -> None:
+    """libsumo started as the env starts SUMO (its command line and defaults), from 0, without the env's outputs."""
+    libsumo.start(sumo_command(Path(net), [Path(routes)], 0, seed, tripinfo, None, [], []))
+
+
+def _arrived(tripinfo: str) -> int:
+    return sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
 
 
 def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) -> tuple[float, float, int]:
@@ -56,14 +68,12 @@ def sumo_alone(net: str, routes: str, horizon: int, seed: int, tripinfo: str) ->
     import libsumo
 
     t0, c0 = time.perf_counter(), time.process_time()
-    libsumo.start(["sumo", "-n", net, "-r", routes, "--begin", "0", "--seed", str(seed), "--no-step-log", "true",
-                   "--no-warnings", "true", "--duration-log.disable", "true", "--tripinfo-output", tripinfo,
-                   "--time-to-teleport", "300"])
+    _start(libsumo, net, routes, seed, tripinfo)
     for _ in range(horizon):
         libsumo.simulationStep()
     libsumo.close()
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
+    return wall, cpu, _arrived(tripinfo)
 
 
 def sumo_replay(net: str, routes: str, seed: int, log: list[tuple[int, list[str]]], ids: list[str],
@@ -74,9 +84,7 @@ def sumo_replay(net: str, routes: str, seed: int, log: list[tuple[int, list[str]
     import libsumo
 
     t0, c0 = time.perf_counter(), time.process_time()
-    libsumo.start(["sumo", "-n", net, "-r", routes, "--begin", "0", "--seed", str(seed), "--no-step-log", "true",
-                   "--no-warnings", "true", "--duration-log.disable", "true", "--tripinfo-output", tripinfo,
-                   "--time-to-teleport", "300"])
+    _start(libsumo, net, routes, seed, tripinfo)
     set_state = libsumo.trafficlight.setRedYellowGreenState
     shown: list[str | None] = [None] * len(ids)
     i, n = 0, len(log)
@@ -94,7 +102,7 @@ def sumo_replay(net: str, routes: str, seed: int, log: list[tuple[int, list[str]
         i = j
     libsumo.close()
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    return wall, cpu, sum(1 for _ in ET.parse(tripinfo).getroot().iter("tripinfo"))
+    return wall, cpu, _arrived(tripinfo)
 
 
 def env_random(scenario: str, horizon: int, seed: int, episodes: int = 1,
@@ -128,8 +136,6 @@ def env_random(scenario: str, horizon: int, seed: int, episodes: int = 1,
 
 def same_plan(net: str, routes: str, m: dict, env_s: float, env_cpu: float, suffix: str = "") -> dict[str, float]:
     """The replay of episode ``m``'s plan and the env's ratios over it (keys with ``suffix``); {} without a log."""
-    import tempfile
-
     if m["signal_log"] is None:
         return {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -149,8 +155,6 @@ def main() -> None:
     p.add_argument("--episodes", type=int, default=2,
                    help="env episodes in one process: the first as a fresh process runs it, the last warm")
     args = p.parse_args()
-    import tempfile
-
     from cps_lirl.registry import SCENARIOS
     from cps_lirl.domains.traffic.env import _resolve
 
