@@ -16,12 +16,14 @@ the domain's ``transfer_hint`` for an observation that depends on the network, i
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 from gymnasium import spaces
 
 from cps_lirl.domains.base import is_multiagent
 from cps_lirl.errors import UserError
+from cps_lirl.options import option_fields
 from cps_lirl.registry import SCENARIOS
 
 #: the flags that name another network; given without ``--scenario``, they replace the run's network inputs whole
@@ -39,20 +41,17 @@ def trained_defaults(trained: str, target: str) -> dict[str, Any]:
     """The option defaults ``trained``'s options class has and ``target``'s has otherwise (the same field, another
     default): what the run trained with without saying so (``assembly/family``'s ``observation=portable``), kept on
     the target. Scenario inputs and the fields a person sets another way (``set_by``) are not carried."""
-    import dataclasses  # lazy: only a transfer reads the option classes' fields
-
     a, b = SCENARIOS.options_class(trained), SCENARIOS.options_class(target)
     if a is None or b is None or a is b:
         return {}
-    theirs = {f.name: f for f in dataclasses.fields(b)}
+    theirs = option_fields(b)
     out: dict[str, Any] = {}
-    for f in dataclasses.fields(a):
-        g = theirs.get(f.name)
-        rule = f.metadata.get("cps_lirl.option")  # cps_lirl.options.Rule
-        if g is None or f.default is dataclasses.MISSING or getattr(rule, "set_by", None):
+    for name, f in option_fields(a, settable=True).items():
+        g = theirs.get(name)
+        if g is None or f.default is dataclasses.MISSING:
             continue
         if g.default is dataclasses.MISSING or g.default != f.default:
-            out[f.name] = f.default
+            out[name] = f.default
     return out
 
 
