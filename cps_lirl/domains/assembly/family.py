@@ -55,6 +55,7 @@ class AssemblyFamilyEnv(gym.Env):
         self.seeds = list(range(int(family_seed), int(family_seed) + int(family_size)))
         self._options = {**options, "observation": "portable"}
         self._members: dict[int, AssemblyEnv] = {}
+        self.instance_index = 0  #: the current instance's index into ``seeds``
         self.current = self.member(0)
         self.observation_space = self.current.observation_space
         self.action_space = self.current.action_space
@@ -71,15 +72,16 @@ class AssemblyFamilyEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        i = int(seed) % len(self.seeds) if seed is not None else int(self.np_random.integers(len(self.seeds)))
-        self.current = self.member(i)
+        n = len(self.seeds)
+        self.instance_index = int(seed) % n if seed is not None else int(self.np_random.integers(n))
+        self.current = self.member(self.instance_index)
         return self.current.reset(seed=seed, options=options)
 
     def step(self, action: Any):
         if isinstance(action, (Preference, HybridAction)):  # a planner's: it planned the instance it was reset on
             raise UserError(f"{self.family_name}: the planners and rules plan one instance, and the family changes "
-                            "it at every reset; evaluate them on an instance's file (cps-lirl evaluate FILE --policy P, "
-                            "FILE from scripts/make_assembly_family.py)")
+                            "it at every reset; evaluate them on an instance's file (cps-lirl evaluate FILE "
+                            "--policy P, FILE from scripts/make_assembly_family.py)")
         obs, reward, terminated, truncated, info = self.current.step(action)
         if "episode_metrics" in info:
             info["episode_metrics"] = self.pooled(info["episode_metrics"])
@@ -93,9 +95,9 @@ class AssemblyFamilyEnv(gym.Env):
         ``utilisation_mean`` / ``_min`` / ``_max``; plus ``instance`` (its generator seed), ``jobs``, ``workcells``."""
         util = [v for k, v in m.items() if k.startswith("utilisation_")]
         out = {k: v for k, v in m.items() if not k.startswith("utilisation_")}
-        i = self.seeds[[j for j, e in self._members.items() if e is self.current][0]]
         return out | {"utilisation_mean": float(sum(util) / len(util)), "utilisation_min": float(min(util)),
-                      "utilisation_max": float(max(util)), "instance": float(i), "jobs": float(self.current.J),
+                      "utilisation_max": float(max(util)), "instance": float(self.seeds[self.instance_index]),
+                      "jobs": float(self.current.J),
                       "workcells": float(self.current.R)}
 
     def __getattr__(self, name: str) -> Any:

@@ -53,8 +53,8 @@ class AssemblyEnvOptions:
     observation: str = option("default", choices=OBSERVATIONS)
     """default: one entry per job and workcell; portable: 21 pooled summaries, the same on every instance."""
 
-    transfer_hint: ClassVar[str] = ("train with --env-opt observation=portable (on assembly/family too, so that the "
-                                    "run keeps it) for a policy that runs on any instance")
+    transfer_hint: ClassVar[str] = ("train with --env-opt observation=portable (or on assembly/family) for a policy "
+                                    "that runs on any instance")
 
 
 @dataclass
@@ -120,4 +120,5 @@ class LineFirstOptions(DispatchOptions):
     """Trajectories: the nominal speed, energy-optimal or time-optimal."""
 
 
-__all__ = ["AssemblyEnvOptions", "AssemblyFamilyOptions", "CPSatRefOptions", "DispatchOptions", "LineFirstOptions", "PlanPolicyOptions"]
+__all__ = ["AssemblyEnvOptions", "AssemblyFamilyOptions", "CPSatRefOptions", "DispatchOptions", "LineFirstOptions",
+           "PlanPolicyOptions"]
