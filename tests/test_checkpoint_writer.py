@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from cps_lirl.experiments.rundir import CheckpointWriter, latest_checkpoint, save_checkpoint
+from cps_lirl.experiments.rundir import CheckpointWriter, latest_checkpoint, write_checkpoint
 from cps_lirl.experiments.run import build_agent
 from cps_lirl.experiments.views import make_agent_env
 
@@ -26,7 +26,7 @@ def test_background_write_equals_a_synchronous_save_and_prunes(tmp_path, agent):
         for n in (1, 2, 3):
             agent.steps = 100 * n  # the state changes between saves: each file must hold its own episode's
             w.save(agent, n)
-            save_checkpoint(tmp_path / "b", agent, n, keep=2)
+            write_checkpoint(tmp_path / "b", agent.checkpoint_bytes(), n, keep=2)  # in this thread
     for d in ("a", "b"):
         names = sorted(p.name for p in (tmp_path / d / "checkpoints").glob("ep*.pt"))
         assert names == ["ep000002.pt", "ep000003.pt"]

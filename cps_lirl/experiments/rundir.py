@@ -8,7 +8,8 @@ training is one line naming the run's ``config.json``, the field and the file. A
 this check has no hash: it is used with a logged warning.
 
 The folder's checkpoints are ``checkpoints/ep{N:06d}.pt`` with ``checkpoints/latest.json`` pointing at
-the newest (:func:`save_checkpoint`, :func:`latest_checkpoint`); its CSV files are read by :func:`iter_rows`.
+the newest (:class:`CheckpointWriter` and :func:`write_checkpoint`, :func:`latest_checkpoint`); its CSV files are
+read by :func:`iter_rows`.
 """
 
 from __future__ import annotations
@@ -159,11 +160,6 @@ def write_checkpoint(run_dir: Path, data: bytes, episodes_done: int, keep: int =
     return path
 
 
-def save_checkpoint(run_dir: Path, agent: Agent, episodes_done: int, keep: int = 0) -> Path:
-    """:func:`write_checkpoint` of the agent as it is now, in this thread."""
-    return write_checkpoint(run_dir, agent.checkpoint_bytes(), episodes_done, keep)
-
-
 class CheckpointWriter:
     """Checkpoints written beside the training: the agent is serialised in the caller's thread (the state at that
     episode, exactly), and the file is written, synced and renamed in a background thread while training goes on.
@@ -218,5 +214,5 @@ def iter_rows(path: Path) -> Iterator[dict[str, str]]:
         yield from csv.DictReader(f)
 
 
-__all__ = ["CheckpointWriter", "check_scenario", "is_run_dir", "iter_rows", "latest_checkpoint", "save_checkpoint",
-           "scenario_files", "scenario_hash", "write_checkpoint"]
+__all__ = ["CheckpointWriter", "check_scenario", "is_run_dir", "iter_rows", "latest_checkpoint", "scenario_files",
+           "scenario_hash", "write_checkpoint"]
