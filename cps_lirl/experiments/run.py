@@ -6,9 +6,10 @@ A run directory ``{out}/{scenario}__{agent}__{seed}__{time}`` holds
   that define the scenario (checked on evaluate and resume, :mod:`cps_lirl.experiments.rundir`);
 * ``episodes.csv``: one row per training episode (domain metrics, ``charts/``, ``cost/`` and
   ``losses/`` keys);
-* ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes (the newest ``keep_checkpoints`` kept) and
-  ``checkpoints/latest.json`` pointing at the newest; ``final.pt`` when training ends (data only: tensors, numbers, strings, lists
-  and dicts, read without running code, :mod:`cps_lirl.agents.checkpoint`);
+* ``checkpoints/ep{N:06d}.pt`` every ``checkpoint_every`` episodes (the newest ``keep_checkpoints`` kept, written
+  beside the training: :class:`~cps_lirl.experiments.rundir.CheckpointWriter`) and ``checkpoints/latest.json``
+  pointing at the newest; ``final.pt`` when training ends (data only: tensors, numbers, strings, lists and dicts,
+  read without running code, :mod:`cps_lirl.agents.checkpoint`);
 * ``search.json`` with ``init_search``: the search for the start (its best latent, score, history);
 * ``evaluation.json`` after ``evaluate`` (the latest), and ``evaluations/seed{S}_n{N}[...].json`` per
   setting (seed, episodes, alpha, env options), so evaluating again with other settings loses nothing.

@@ -138,7 +138,8 @@ class SignalMonitor:
             if cls.shape[0] != tab.n:
                 raise ValueError(f"traffic light {tab.inter.tls_id!r} shows {st!r}, expected {tab.n} links")
             stop = stop_of(st)
-            n_conf = int(np.count_nonzero(np.triu(conflict_matrix(tab.foes, tab.yields, cls, stop, tab.merge_yields), 1)))
+            conf = conflict_matrix(tab.foes, tab.yields, cls, stop, tab.merge_yields)
+            n_conf = int(np.count_nonzero(np.triu(conf, 1)))
             # the foes each link of this state must wait for (those it does not give way to), for the all-red rule
             cached = (cls, n_conf, stop, tab.foes & ~excused_by(tab.yields, cls, stop, tab.merge_yields))
             self._seen[i][st] = cached

@@ -252,11 +252,9 @@ class PhaseTable:
                                  f"{self.switch_s} s transition")
         self.rules = rules
         self.declared = declared
-        # bitmasks for the max-red schedule
-        self.masks = [sum(1 << int(j) for j in np.flatnonzero(g)) for g in self.green]
-        self.served_mask = sum(1 << int(j) for j in np.flatnonzero(self.served))
+        # the max-red schedule: per link, the program greens that serve it
         self.cover = [[int(q) for q in np.flatnonzero(self.program) if self.green[q, j]] for j in range(self.n)]
-        #: ``cover`` as one array for the kernel: link ``j``'s program greens are ``cover_idx[cover_ptr[j]:cover_ptr[j+1]]``
+        #: ``cover`` as one array for the kernel: link ``j``'s greens are ``cover_idx[cover_ptr[j]:cover_ptr[j+1]]``
         self.cover_ptr = np.cumsum([0] + [len(c) for c in self.cover]).astype(np.int64)
         self.cover_idx = np.array([q for c in self.cover for q in c], dtype=np.int64)
         leaves = self.green[:, None, :] & ~self.green[None, :, :]
