@@ -12,7 +12,9 @@ Per seed ``s`` (``--seeds``, default 0-4), on one setting (scenario, ``--alpha``
   (``registry.train_defaults``: assembly's ``warmup=episode, noise_type=episode, ...``), through
   :func:`cps_lirl.experiments.run.train` (``RUN/`` under ``OUT/runs/s{s}/``; its final greedy policy, no
   selection, as the train command). Its budget ``B_s`` is the env steps its training episodes played (the
-  ``steps`` column of ``episodes.csv``).
+  ``steps`` column of ``episodes.csv``). ``--init-search N`` (``RunConfig.init_search``): the learner first
+  searches ``N`` episodes for a constant latent, starts there and trains ``--episodes`` more; ``B_s`` then counts
+  the search's steps too (the replay buffer's transitions: the search's prefill plus training's).
 * **constant**: the cross-entropy search of one constant latent (:func:`cps_lirl.agents.search.cem_search`, as
   ``scripts/latent_ceiling.py`` runs it; population ``--pop``, elite ``--elite``, initial std ``--init-std``), seeded
   by ``s``, each iteration's candidates on the same ``--cem-episodes`` fresh episode seeds
@@ -60,8 +62,8 @@ if str(ROOT) not in sys.path:  # run as a file from a clone: the package beside 
 from cps_lirl.agents.search import cem_search  # noqa: E402
 from cps_lirl.cliargs import _kv, seed_list  # noqa: E402
 from cps_lirl.errors import UserError  # noqa: E402
-from cps_lirl.experiments.run import (SEARCH_EPISODE, RunConfig, build_env, episode_seed, evaluate,  # noqa: E402
-                                      find_resumable, train)
+from cps_lirl.experiments.run import (SEARCH_EPISODE, RunConfig, build_agent, build_env,  # noqa: E402
+                                      episode_seed, evaluate, find_resumable, train)
 from cps_lirl.experiments.rundir import iter_rows  # noqa: E402
 from cps_lirl.experiments.stats import t_ci  # noqa: E402
 from cps_lirl.io import atomic_write_json, atomic_write_text  # noqa: E402
@@ -175,6 +177,16 @@ def training_steps(run_dir: Path) -> int:
     return int(sum(float(r["steps"]) for r in iter_rows(run_dir / "episodes.csv")))
 
 
+def buffer_steps(run_dir: Path, cfg: RunConfig) -> int:
+    """Transitions in the final replay buffer of a run (its search's prefill and its training steps)."""
+    env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)
+    agent = build_agent(cfg.agent, env, cfg.seed, cfg.agent_options)
+    agent.load(run_dir / "final.pt")
+    if agent.buffer.full:
+        raise RuntimeError(f"{run_dir}: the replay buffer is full; its steps are not countable from it")
+    return len(agent.buffer)
+
+
 def margin_summary(margins: list[float]) -> dict[str, Any]:
     """Mean of the per-seed margins, its two-sided 95% t interval, and whether the interval lies above 0."""
     ci = t_ci(margins)
@@ -197,12 +209,15 @@ def learned_cell(a: argparse.Namespace, opts: dict[str, Any], seed: int, out: Pa
     def make() -> dict[str, Any]:
         agent_opts = train_defaults(a.scenario, AGENT)
         cfg = RunConfig(scenario=a.scenario, agent=AGENT, episodes=a.episodes, seed=seed, alpha=a.alpha,
-                        env_options=dict(opts), agent_options=agent_opts)
+                        env_options=dict(opts), agent_options=agent_opts, init_search=a.init_search,
+                        init_search_pop=a.pop)
         parent = out / "runs" / f"s{seed}"
         run_dir = train(cfg, out=parent, resume=find_resumable(parent, cfg) is not None, progress=False)
         res = evaluate(str(run_dir), episodes=a.eval_episodes, seed=a.eval_seed)
-        return {"seed": seed, "run": str(run_dir), "agent_options": agent_opts, "train_steps": training_steps(run_dir),
-                "train_episodes": a.episodes, "eval": _rows(res)}
+        steps = training_steps(run_dir)
+        search = buffer_steps(run_dir, cfg) - steps if a.init_search else 0
+        return {"seed": seed, "run": str(run_dir), "agent_options": agent_opts, "train_steps": steps + search,
+                "init_search_steps": search, "train_episodes": a.episodes, "eval": _rows(res)}
 
     return _cell(out / "cells" / f"learned__s{seed}.json", make)
 
@@ -348,6 +363,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--elite", type=int, default=4, help="search elite (default 4)")
     ap.add_argument("--init-std", type=float, default=0.5, help="search's initial std around z = 0 (default 0.5)")
     ap.add_argument("--cem-episodes", type=int, default=1, help="episodes per candidate per iteration (default 1)")
+    ap.add_argument("--init-search", type=int, default=0, metavar="N",
+                    help="the learner first searches N episodes for its start (counted in its budget; default 0)")
     ap.add_argument("--oracle-episodes", type=int, default=0, metavar="K",
                     help="diagnostic: a search on each of the first K held-out episodes alone (default 0: off)")
     ap.add_argument("--oracle-budget", type=int, default=160, help="episodes of each per-episode search")
@@ -364,7 +381,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
 
 
 SETTING_KEYS = ("scenario", "alpha", "episodes", "eval_episodes", "eval_seed", "pop", "elite", "init_std",
-                "cem_episodes", "oracle_budget")
+                "cem_episodes", "oracle_budget", "init_search")
 
 
 def main(argv: list[str] | None = None) -> dict[str, Any]:
@@ -377,7 +394,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     if sp.is_file():
         saved = json.loads(sp.read_text())
         for k, v in setting.items():
-            if saved.get(k) != v:
+            if saved.get(k, 0 if k == "init_search" else None) != v:  # (files from before --init-search: 0)
                 raise UserError(f"stochastic_margin: {out} holds cells with {k}={saved.get(k)!r}, not {v!r}; "
                                 "give another --out")
     else:

@@ -81,3 +81,28 @@ def test_mismatched_episodes_are_refused(smoke):
     C[0]["eval"] = C[0]["eval"][::-1]
     with pytest.raises(RuntimeError, match="other episodes"):
         sm.summarise(a, {"time_noise": 0.3}, L, C, {}, [])
+
+
+def test_init_search_counts_the_search_in_the_learners_budget(tmp_path):
+    from cps_lirl.agents.search import cem_search
+    from cps_lirl.experiments.rollout import run_episode
+    from cps_lirl.experiments.run import SEARCH_EPISODE, episode_seed
+
+    s = sm.main(["assembly/J10R3", "--env-opt", "breakdown_p=0.03", "--smoke", "--seeds", "0", "--init-search", "4",
+                 "--out", str(tmp_path)])
+    L = json.loads((tmp_path / "cells" / "learned__s0.json").read_text())
+    C = json.loads((tmp_path / "cells" / "constant__s0.json").read_text())
+    assert L["train_steps"] == sm.training_steps(Path(L["run"])) + L["init_search_steps"] == C["budget"]
+    # the search of the start replayed here (train's: float32 latents, pop 2, its own seeds) plays those steps
+    env = sm.build_env("assembly/J10R3", None, breakdown_p=0.03)
+    steps = []
+
+    def score(z, seed):
+        m = run_episode(env, lambda _o, _a: z.astype(np.float32), seed)
+        steps.append(int(m["steps"]))
+        return m
+
+    cem_search(score, env.action_space.shape[0], 2, 2, 1, 0.5, seed=0,
+               seeds_of=lambda i: [episode_seed(0, SEARCH_EPISODE + i)])
+    assert L["init_search_steps"] == sum(steps) and len(steps) == 4
+    assert s["per_seed"][0]["train_steps"] == L["train_steps"]
