@@ -33,6 +33,10 @@ the ``E`` held-out episodes; over the ``n`` seeds the mean ``d`` and the two-sid
 t_{0.975, n-1} sd(d_s) / sqrt(n)`` (:func:`cps_lirl.experiments.stats.t_ci`). The target is **met** when the
 interval's lower end is above 0 (so ``d > 0`` and 0 is outside the interval).
 
+A second diagnostic per seed: the learned policy replayed greedily on the held-out episodes (its latents recorded;
+the per-entry std over the states visited, averaged over the entries) and the mean of those latents played as a
+constant on the same episodes. Where the policy scores as its own mean does, it does not use the state.
+
 ``--oracle-episodes K`` adds a diagnostic: on each of the first ``K`` held-out episode seeds a search of
 ``--oracle-budget`` episodes on that seed alone (a constant latent chosen with hindsight of the episode's draws),
 against seed 0's best constant on the same episode. Its gain bounds what choosing the constant per episode can add
@@ -64,7 +68,9 @@ from cps_lirl.cliargs import _kv, seed_list  # noqa: E402
 from cps_lirl.errors import UserError  # noqa: E402
 from cps_lirl.experiments.run import (SEARCH_EPISODE, RunConfig, build_agent, build_env,  # noqa: E402
                                       episode_seed, evaluate, find_resumable, train)
+from cps_lirl.experiments.rollout import run_episode  # noqa: E402
 from cps_lirl.experiments.rundir import iter_rows  # noqa: E402
+from cps_lirl.experiments.views import agent_act  # noqa: E402
 from cps_lirl.experiments.stats import t_ci  # noqa: E402
 from cps_lirl.io import atomic_write_json, atomic_write_text  # noqa: E402
 from cps_lirl.registry import SCENARIOS, train_defaults  # noqa: E402
@@ -235,6 +241,32 @@ def constant_cell(a: argparse.Namespace, env: Any, seed: int, budget: int, out: 
     return _cell(out / "cells" / f"constant__s{seed}.json", make)
 
 
+def policy_mean_cell(a: argparse.Namespace, env: Any, L: dict[str, Any], out: Path) -> dict[str, Any]:
+    """The learned policy of ``L`` replayed on the held-out episodes: its objective, the spread of its latents over
+    the states, and their mean as a constant latent on the same episodes (module docstring)."""
+    def make() -> dict[str, Any]:
+        run = Path(L["run"])
+        cfg = RunConfig(**json.loads((run / "config.json").read_text())["run"])
+        agent_env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)  # the run's observation
+        agent = build_agent(cfg.agent, agent_env, cfg.seed, cfg.agent_options)
+        agent.load(run / "final.pt")
+        act = agent_act(agent, explore=False)
+        zs: list[np.ndarray] = []
+        greedy, stds = [], []
+        for e in L["eval"]:
+            ep: list[np.ndarray] = []
+            m = run_episode(agent_env, lambda o, i: ep.append(np.asarray(act(o, i), np.float64)) or ep[-1], e["seed"])
+            greedy.append(float(m[METRIC]))
+            stds.append(float(np.std(np.array(ep), axis=0).mean()))
+            zs.extend(ep)
+        z_mean = np.mean(np.array(zs), axis=0)
+        seeds = [e["seed"] for e in L["eval"]]
+        return {"seed": L["seed"], "greedy": greedy, "state_std": float(np.mean(stds)), "mean_latent": z_mean.tolist(),
+                "mean_latent_eval": latent_episodes(env, z_mean, seeds)}
+
+    return _cell(out / "cells" / f"policy_mean__s{L['seed']}.json", make)
+
+
 def reference_cell(a: argparse.Namespace, opts: dict[str, Any], policy: str, out: Path) -> dict[str, Any]:
     def make() -> dict[str, Any]:
         res = evaluate(a.scenario, policy=policy, episodes=a.eval_episodes, seed=a.eval_seed, alpha=a.alpha,
@@ -294,6 +326,10 @@ def summarise(a: argparse.Namespace, opts: dict[str, Any], learned: list[dict], 
                "constant_energy": _mean(C["eval"], "energy"),
                "violations": sum(r["violations"] for r in L["eval"] + C["eval"]) + C["violations"]}
         row["margin"] = row["learned"] - row["constant"]
+        if "policy_mean" in L:
+            row["policy_state_std"] = L["policy_mean"]["state_std"]
+            row["policy_mean_latent"] = _mean(L["policy_mean"]["mean_latent_eval"])
+            row["replay_matches"] = L["policy_mean"]["greedy"] == [e[METRIC] for e in L["eval"]]
         if "eval_elite_mean" in C:
             row["elite_mean"] = _mean(C["eval_elite_mean"])
             row["margin_strongest"] = row["learned"] - max(row["constant"], row["elite_mean"])
@@ -320,11 +356,13 @@ def markdown(s: dict[str, Any]) -> str:
     lines = [f"# {s['scenario']} ({opts}): {s['agent']} after {s['episodes']} episodes against the best constant latent",
              "", f"Held-out episodes, seeds {s['eval_seeds'][0]}-{s['eval_seeds'][1]}; {s['metric']}; train options: "
              + ", ".join(f"{k}={v}" for k, v in s["agent_options"].items()), "",
-             "| seed | learned | best constant | margin | CEM elite mean | train steps | search steps (episodes) |",
-             "|---|---|---|---|---|---|---|"]
+             "| seed | learned | best constant | margin | CEM elite mean | learned policy's mean latent | latent std over "
+             "states | train steps | search steps (episodes) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in s["per_seed"]:
         em = f"{r['elite_mean']:.3f}" if "elite_mean" in r else "-"
-        lines.append(f"| {r['seed']} | {r['learned']:.3f} | {r['constant']:.3f} | {r['margin']:+.3f} | {em} | "
+        pm = f"{r['policy_mean_latent']:.3f} | {r['policy_state_std']:.3f}" if "policy_mean_latent" in r else "- | -"
+        lines.append(f"| {r['seed']} | {r['learned']:.3f} | {r['constant']:.3f} | {r['margin']:+.3f} | {em} | {pm} | "
                      f"{r['train_steps']} | {r['search_steps']} ({r['search_episodes']}) |")
     m = s["margin"]
     lines += ["", f"Margin (learned - best constant) over {m['n']} seeds: {m['mean']:+.3f}, 95% t interval "
@@ -407,6 +445,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         C = constant_cell(a, env, s, L["train_steps"], out)
         log.info("seed %d: constant %.4f (%d search steps, %d episodes)", s, _mean(C["eval"]), C["steps"],
                  C["episodes"])
+        P = policy_mean_cell(a, env, L, out)
+        L = {**L, "policy_mean": P}
         learned.append(L)
         const.append(C)
     refs = {p: reference_cell(a, opts, p, out) for p in REFERENCES}

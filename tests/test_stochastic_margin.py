@@ -54,6 +54,9 @@ def test_same_episodes_and_equal_budgets(smoke):
         assert r["margin"] == pytest.approx(np.mean([e["objective"] for e in L["eval"]])
                                             - np.mean([e["objective"] for e in C["eval"]]))
         assert r["violations"] == 0
+        assert r["replay_matches"]  # the learned policy replayed on the seeds scores as its evaluation did
+        P = json.loads((out / "cells" / f"policy_mean__s{r['seed']}.json").read_text())
+        assert [e["seed"] for e in P["mean_latent_eval"]] == seeds and P["state_std"] >= 0
     # the constant latent's episodes are the episodes `evaluate` plays: z = 0 scores as the zero-latent policy
     env = sm.build_env("assembly/J10R3", None, time_noise=0.3)
     mine = [e["objective"] for e in sm.latent_episodes(env, np.zeros(env.action_space.shape[0]), seeds)]
