@@ -66,7 +66,9 @@ Observation (``Dict``, ``observation=NAME``, :mod:`~cps_lirl.domains.assembly.ob
     ``default``: ``job_progress`` (J,) operations started / K; ``job_busy`` (J,) time until the job's
     running operation ends / time scale (clipped to 10); ``cell_busy`` (R,) time until each workcell is
     free / time scale; ``cell_pose`` (R,) pose index / K; ``cell_available`` (R,) 1 if the workcell is
-    up; ``progress`` (1,) fraction of all operations started. ``portable``: 21 pooled summaries whatever J, R, K.
+    up; ``progress`` (1,) fraction of all operations started. ``repair``: ``default`` plus ``cell_repair`` (R,)
+    time until each workcell's repair ends / time scale (0 while up). ``portable``: 21 pooled summaries whatever
+    J, R, K.
 
 Reward:
     per step ``-(alpha * dC / s_C + (1 - alpha) * dE / s_E)``, with ``dC`` the growth of the
@@ -95,7 +97,7 @@ Arguments:
         ``cps-lirl evaluate --export`` verify exported schedules densely).
     max_steps: step cap (default ``20 * jobs * K``).
     trajectory_decode: ``"pareto"``, ``"tradeoff"`` or ``"box"`` (see *Hybrid action*).
-    observation: ``"default"`` or ``"portable"`` (see *Observation*).
+    observation: ``"default"``, ``"portable"`` or ``"repair"`` (see *Observation*).
     allow_idle: planners that execute a precomputed schedule may leave an idle workcell idle
         (a pair is then chosen only if its score is positive; a step that assigns nothing runs to
         the next event). Off by default: decisions are non-delay. Never when nothing is running.
@@ -289,7 +291,7 @@ class AssemblyEnv(ProjectedEnv, gym.Env):
 
     def _obs(self) -> dict[str, np.ndarray]:
         """The observation named by ``observation`` (:mod:`~cps_lirl.domains.assembly.observe`)."""
-        return observe(self.observation, self.state, self.K, self.spec_logic.t_scale)
+        return observe(self.observation, self.state, self.K, self.spec_logic.t_scale, self._repair_until)
 
     def _has_decision(self) -> bool:
         """Whether a feasible pair exists now; keeps the candidates for the projection of this step."""

@@ -11,6 +11,12 @@ at / K; ``cell_available`` (R,) 1 if the workcell is up; ``progress`` (1,) share
 call (:func:`~cps_lirl.domains.assembly.kernels.observation_buffer`), its parts views of one buffer; equal to its
 numpy definition :func:`~cps_lirl.domains.assembly.kernels.observation_reference`.
 
+``repair`` (for breakdowns, ``breakdown_p > 0``): ``default``'s parts plus ``cell_repair`` (R,)
+``clip((repair_until_r - now) / ts, 0, 10)``, the time until workcell ``r``'s repair ends (0 while it is up).
+``default`` shows *that* a workcell is down (``cell_available``) but not for how long: a down workcell's ``cell_busy`` is 0
+(its interrupted operation freed it). The dynamics are the same under every observation (a seeded episode with the
+same actions plays the same schedule).
+
 ``portable``: 21 numbers whatever ``J``, ``R`` and ``K`` (pooled summaries; nothing indexed by job, workcell or
 operation), so that one policy acts on every instance of a family (``assembly/family``) and on files it never saw
 (``cps-lirl evaluate RUN --scenario FILE``); the action side is already size-free (``AssemblySpec.latent_dim``).
@@ -47,7 +53,7 @@ from cps_lirl._jit import njit
 from cps_lirl.domains.assembly.kernels import observation_buffer
 from cps_lirl.errors import ConfigError
 
-OBSERVATIONS = ("default", "portable")
+OBSERVATIONS = ("default", "portable", "repair")
 
 #: ``portable``'s parts and their upper bounds (every lower bound is 0)
 PORTABLE_PARTS: tuple[tuple[str, tuple[float, ...]], ...] = (
@@ -75,7 +81,8 @@ def observation_space(name: str, J: int, R: int) -> spaces.Dict:  # noqa: N803 (
     if check_observation(name) == "portable":
         return spaces.Dict({k: spaces.Box(np.zeros(len(hi), np.float32), np.array(hi, np.float32), dtype=np.float32)
                             for k, hi in PORTABLE_PARTS})
-    return spaces.Dict({
+    repair = {"cell_repair": spaces.Box(0.0, 10.0, (R,), np.float32)} if name == "repair" else {}
+    return spaces.Dict({**repair,
         "job_progress": spaces.Box(0.0, 1.0, (J,), np.float32),
         "job_busy": spaces.Box(0.0, 10.0, (J,), np.float32),
         "cell_busy": spaces.Box(0.0, 10.0, (R,), np.float32),
@@ -183,10 +190,22 @@ def portable_reference(s, K: int, ts: float) -> dict[str, np.ndarray]:  # noqa: 
     return {key: np.array(v, dtype=np.float64).astype(np.float32) for key, v in parts.items()}
 
 
-def observe(name: str, s, K: int, ts: float) -> dict[str, np.ndarray]:  # noqa: N803
-    """Observation ``name`` of the decision state ``s``."""
-    return portable_observation(s, K, ts) if name == "portable" else default_observation(s, K, ts)
+def repair_observation(s, K: int, ts: float, repair_until: np.ndarray) -> dict[str, np.ndarray]:  # noqa: N803
+    """``repair`` (module docstring): ``default`` plus ``cell_repair`` from the env's repair ends (``inf``: up)."""
+    left = np.where(np.isfinite(repair_until), repair_until - float(s.now), 0.0)
+    return {**default_observation(s, K, ts), "cell_repair": np.clip(left / ts, 0.0, 10.0).astype(np.float32)}
+
+
+def observe(name: str, s, K: int, ts: float,  # noqa: N803
+            repair_until: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Observation ``name`` of the decision state ``s`` (``repair`` reads the env's ``repair_until``, per workcell the
+    time its repair ends, ``inf`` while it is up)."""
+    if name == "portable":
+        return portable_observation(s, K, ts)
+    if name == "repair":
+        return repair_observation(s, K, ts, repair_until)
+    return default_observation(s, K, ts)
 
 
 __all__ = ["OBSERVATIONS", "PORTABLE_PARTS", "check_observation", "default_observation", "observation_space",
-           "observe", "portable_buffer", "portable_observation", "portable_reference"]
+           "observe", "portable_buffer", "portable_observation", "portable_reference", "repair_observation"]

@@ -15,7 +15,7 @@ from cps_lirl.options import option
 #: the env's ``trajectory_decode`` values (``cps_lirl.domains.assembly.env.TRAJECTORY_DECODES``)
 TRAJECTORY_DECODES = ("pareto", "tradeoff", "box")
 #: the env's ``observation`` values (``cps_lirl.domains.assembly.observe.OBSERVATIONS``)
-OBSERVATIONS = ("default", "portable")
+OBSERVATIONS = ("default", "portable", "repair")
 #: the QP backends (``cps_lirl.projection.qp.BACKENDS``)
 QP_BACKENDS = ("osqp", "piqp")
 #: the planners' ``setup`` values (``cps_lirl.domains.assembly.schedule.SETUPS``)
@@ -51,7 +51,8 @@ class AssemblyEnvOptions:
     trajectory_decode: str = option("pareto", choices=TRAJECTORY_DECODES)
     """How the latent's continuous entries map to trajectory parameters (pareto, tradeoff, box)."""
     observation: str = option("default", choices=OBSERVATIONS)
-    """default: one entry per job and workcell; portable: 21 pooled summaries, the same on every instance."""
+    """default: one entry per job and workcell; repair: default plus each workcell's time to the end of its repair;
+    portable: 21 pooled summaries, the same on every instance."""
 
     transfer_hint: ClassVar[str] = ("train with --env-opt observation=portable (or on assembly/family) for a policy "
                                     "that runs on any instance")
