@@ -86,6 +86,7 @@ Arguments:
         next picked day, in order, starting over after the last (``reset(options={"day": k})``: the k-th
         picked day); ``n_days`` is how many there are.
     arrival_scale: multiplies the arrival rate.
+    latent: ``default`` or ``extended`` (three more weights, :mod:`~cps_lirl.domains.evgrid.latent_ext`).
     station_opt: ``KEY=VALUE`` overrides of the station file's fields (``transformer.kva=200``,
         ``chargers[2].max_power_kw=22``; :func:`~cps_lirl.domains.evgrid.station.apply_station_opts`), validated
         by the station file's own parser; CLI ``--station-opt``.
@@ -138,6 +139,7 @@ from gymnasium import spaces
 from cps_lirl.domains.base import ParamSlots, ProjectedEnv, ViolationLedger, check_projection_mode, projection_info
 from cps_lirl.domains.evgrid.battery import BATTERY_EXCESS_UNITS, BatteryLedger, hour_of
 from cps_lirl.domains.evgrid.sessions import SessionLog, pinned_types, read_session_file
+from cps_lirl.domains.evgrid.latent_ext import make_spec
 from cps_lirl.domains.evgrid.outcomes import (
     SATISFIED_TOL_KWH,
     CarLedger,
@@ -155,7 +157,6 @@ from cps_lirl.domains.evgrid.outcomes import (
     violations_csv,
 )
 from cps_lirl.domains.evgrid.spec import (
-    EVSpec,
     EVState,
     StationLogic,
     cars_after,
@@ -191,7 +192,8 @@ class EVGridEnv(ProjectedEnv, gym.Env):
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
-                 days: Any = "all", station_opt: Any = None, pin: bool = False) -> None:
+                 days: Any = "all", station_opt: Any = None, pin: bool = False,
+                 latent: str = "default") -> None:
         super().__init__()
         check_projection_mode(projection)
         self.station = st = apply_station_opts(resolve_station(scenario), station_opt)
@@ -218,7 +220,7 @@ class EVGridEnv(ProjectedEnv, gym.Env):
         self.e_scale = e_scale
         info = StationLogic(st.sell_price, float(np.max(st.tariff)), e_scale, laxity_scale_h=2.0,
                             max_wait_steps=st.max_wait_steps)
-        self._init_projection(EVSpec(st.grid, info, st.battery), projection, qp_backend)
+        self._init_projection(make_spec(latent, st, info), projection, qp_backend)
         self.nb = self.spec_logic.nb  # 1 with a battery: its power follows the chargers' in the executed vector
         self.qp_backend = qp_backend
         self.p_limit = st.grid.p_limit_kw

@@ -33,6 +33,10 @@ class EVGridEnvOptions:
     local day of arrival, in order (docs/evgrid.md)."""
     arrival_scale: float = option(1.0, low=0)
     """Multiplies the arrival rate."""
+    latent: str = option("default", choices=("default", "extended"))  # latent_ext.LATENTS
+    """The latent the policy acts in: default (12 weights, 13 with a battery) or extended (15, 16 with a battery:
+    the default's and three more, 0 in its prior, for a cheaper tariff within a car's slack, a dearer one before it
+    leaves, and fast chargers kept for the arrivals of the next hour; docs/evgrid.md)."""
     timezone: str | None = option(None)
     """IANA time zone of the session file's local clock (none: the file's own timezone field, else UTC)."""
     station_map: str | None = option(None)
@@ -56,6 +60,8 @@ class EVGridParallelEnvOptions(EVGridEnvOptions):
 
     projection: str = option("lirl", choices=("lirl",))
     """The per-charger view is projected only (the raw mode is the central env's)."""
+    latent: str = option("default", choices=("default",))
+    """The per-charger view reads the default latent only (its agents' candidate features are the default's)."""
 
 
 @dataclass

@@ -73,7 +73,10 @@ class EVGridParallelEnv(ParallelEnv):
     def __init__(self, scenario: str | Path | Station = "evgrid/default", projection: str = "lirl",
                  qp_backend: str = "osqp", horizon: int | None = None, sessions: str | Path | None = None,
                  arrival_scale: float = 1.0, timezone: str | None = None, station_map: str | Path | None = None,
-                 days: Any = "all", station_opt: Any = None, pin: bool = False) -> None:
+                 days: Any = "all", station_opt: Any = None, pin: bool = False, latent: str = "default") -> None:
+        if latent != "default":
+            raise ConfigError("env", "latent", f"is {latent!r}; the per-charger view reads the default latent only",
+                              ("default",))
         if projection != "lirl":
             raise ConfigError("env", "projection", f"is {projection!r}; the per-charger view is projected only "
                               "(the raw mode is the central env's)", ("lirl",))
