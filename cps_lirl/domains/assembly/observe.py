@@ -13,9 +13,9 @@ numpy definition :func:`~cps_lirl.domains.assembly.kernels.observation_reference
 
 ``repair`` (for breakdowns, ``breakdown_p > 0``): ``default``'s parts plus ``cell_repair`` (R,)
 ``clip((repair_until_r - now) / ts, 0, 10)``, the time until workcell ``r``'s repair ends (0 while it is up).
-``default`` shows *that* a workcell is down (``cell_available``) but not for how long: a down workcell's ``cell_busy`` is 0
-(its interrupted operation freed it). The dynamics are the same under every observation (a seeded episode with the
-same actions plays the same schedule).
+``default`` shows *that* a workcell is down (``cell_available``) but not for how long: a down workcell's
+``cell_busy`` is 0 (its interrupted operation freed it). The dynamics are the same under every observation (a
+seeded episode with the same actions plays the same schedule).
 
 ``portable``: 21 numbers whatever ``J``, ``R`` and ``K`` (pooled summaries; nothing indexed by job, workcell or
 operation), so that one policy acts on every instance of a family (``assembly/family``) and on files it never saw
