@@ -101,9 +101,11 @@ def _price_step_env(tmp_path: Path) -> EVGridEnv:
 def test_hand_worked_price_step_moves_the_energy_to_the_cheaper_hour(tmp_path):
     """By hand: at 00:00 the car's slack is 3 h - 20/50 h = 2.6 h (31 steps), which reaches the 0.10 hour, so
     ``cheaper = clip(2 (0.40 - 0.10) / 0.60, 0, 1) = 1``; ``dearer = 0`` (the tariff never rises). The default latent
-    charges at full power at once: 20 kWh at 0.40, revenue 20 (0.60 - 0.40) = 4.00. With the continuous weights
-    (bias 0.5, the rest 0, ``cheaper`` -1) the set-point is ``clip(50 + 200 (0.5 - 1), 0, ...) = 0`` through the
-    first hour and ``50 + 200 (0.5)`` -> 50 kW from 01:00 (no cheaper step ahead): 20 kWh at 0.10, revenue 10.00."""
+    charges at full power at once: 20 kWh at 0.40, revenue 20 (0.60 - 0.40) = 4.00. With ``cheaper``'s weight -0.5
+    (the rest the default's) the set-point is capped at ``50 max(0, 1 - 2 0.5 1) = 0`` (50 kW the pair's rate) through the first hour and
+    not at all from 01:00 (no cheaper step ahead), where the default's wish gives 50 kW: 20 kWh at 0.10, revenue
+    10.00. With weight -0.25 the cap is 25 kW in the first hour: 12 steps x 25 kW / 12 = 25 kWh > 20, so all of it
+    at 0.40 again, at half the power."""
     env = _price_step_env(tmp_path)
     spec = env.spec_logic
     env.reset(seed=0)
@@ -113,19 +115,20 @@ def test_hand_worked_price_step_moves_the_energy_to_the_cheaper_hour(tmp_path):
     assert spec.tariff_features(s, blk.label["cars"], blk.label["chargers"], blk.ub).tolist() == [[1.0, 0.0]]
     m0, _ = _day(env, np.zeros(15), 0)
     assert m0["revenue"] == pytest.approx(4.0, rel=1e-9)
-    target = spec.latent_prior.copy()
-    target[8:] = [0.5, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0]  # bias, urgency, margin, remaining, rank, cheaper, dearer
-    z = target - spec.latent_prior
-    env.reset(seed=0)
-    powers = []
-    for _ in range(24):
-        env.step(z)
-        x = env.last_projection.action.x
-        powers.append(float(x[0][0]) if x else 0.0)
-    assert max(powers[:12]) == 0.0 and powers[12] == pytest.approx(50.0, rel=1e-9)
-    m1, _ = _day(env, z, 0)
-    assert m1["revenue"] == pytest.approx(10.0, rel=1e-9)
-    assert m1["energy_delivered_kwh"] == pytest.approx(20.0, rel=1e-9)
+    for w, first_hour_kw, revenue in ((-0.5, 0.0, 10.0), (-0.25, 25.0, 4.0)):
+        z = np.zeros(15)
+        z[13] = w  # cheaper's weight (its prior is 0)
+        env.reset(seed=0)
+        powers = []
+        for _ in range(13):
+            env.step(z)
+            x = env.last_projection.action.x
+            powers.append(float(x[0][0]) if x else 0.0)
+        assert powers[0] == pytest.approx(first_hour_kw, abs=1e-9)
+        m1, _ = _day(env, z, 0)
+        assert m1["revenue"] == pytest.approx(revenue, rel=1e-9)
+        assert m1["energy_delivered_kwh"] == pytest.approx(20.0, rel=1e-9)
+    assert powers[:10] == pytest.approx([25.0] * 9 + [15.0], rel=1e-9)  # 18.75 kWh, then the last 1.25
 
 
 def test_arrivals_soon_is_the_next_hours_rate_over_the_highest():

@@ -16,13 +16,17 @@ Continuous, per connected car ``i`` (entries 5 and 6 of the continuous part, aft
     within the car's slack, ``s_i = min(d_i - t - 1, floor(laxity_i / dt))`` steps (``laxity_i`` its time left less
     its time to finish at its bound ``ub_i``; 0 where it has no slack), so deferring to that step still finishes it;
     ``dearer_i = clip(2 (max c_{t+1 .. d_i - 1} - c_t) / price_i, 0, 1)``: how much dearer the tariff gets before
-    it leaves. The preliminary set-point is the default's ``clip(ub_i + K P (phi_i . w), 0, ub_i + K P)`` with
-    ``phi_i`` the default's 5 features followed by these 2 (a negative weight on ``cheaper`` moves energy to the
-    cheaper step; where a grid row binds, a positive weight on ``dearer`` serves first the cars whose energy gets
-    dearer later).
+    it leaves. ``dearer`` enters the default's sum: ``s_i = phi_i . w`` over the default's 5 features and it, so the
+    preliminary set-point is ``v_i = clip(ub_i + K P s_i, 0, ub_i + K P)`` as the default's (where a grid row binds,
+    a positive weight serves first the cars whose energy gets dearer later). ``cheaper`` defers: its weight
+    ``w_c`` caps the set-point at ``min(v_i, r_i max(0, 1 + 2 min(w_c, 0) cheaper_i))`` (``r_i`` the lower of the
+    charger's and the car's power limits; ``w_c >= 0``: no cap).
+    It is a cap, not a term of ``s_i``, because the default prior's own terms make ``s_i`` +0.2 to +1.2 (an
+    overshoot that is a priority: a commuter on AC early in its stay about +0.7), while ``cheaper`` is 0.3-0.7 for
+    the stations' tariff steps, so a weight in [-1, 1] on it lowers a priority but seldom brings ``v_i`` below
+    ``ub_i``: a car could hardly be told to wait (a search over that additive form found nothing, docs/evgrid.md).
 
-With a battery its entry stays the continuous part's last (entry 7). The projection's rows, bounds and the
-checker
+With a battery its entry stays the continuous part's last (entry 7). The projection's rows, bounds and the checker
 are the default spec's, unchanged: only the scores of the assignment and the decoded point the projection starts
 from differ. Not fused into one compiled call as the default's front is (:mod:`~.kernels`): the features are
 computed here with numpy, then the QP's first paths at the decoded point by the same kernel.
@@ -133,15 +137,17 @@ class ExtendedEVSpec(EVSpec):
         phi[:, :N_CONTINUOUS] = lab["phi"]
         phi[:n_car, N_CONTINUOUS:] = self.tariff_features(state, lab["cars"], lab["chargers"][:n_car], ub[:n_car])
         gain, k = self._gain, N_CONTINUOUS + N_EXTRA_CONTINUOUS
+        rate = np.minimum(self.grid.p_limit_kw[lab["chargers"][:n_car]], state.max_power[lab["cars"]])
         if self.nb:
             lo, hi = float(blk.lb[n_car]), float(blk.ub[n_car])
 
-            def decoder(z: np.ndarray, _phi=phi[:n_car], _ub=ub[:n_car], _g=gain, _lo=lo, _hi=hi) -> np.ndarray:
+            def decoder(z: np.ndarray, _phi=phi[:n_car], _ub=ub[:n_car], _r=rate, _g=gain, _lo=lo,
+                        _hi=hi) -> np.ndarray:
                 z = as_vector(z)
-                return np.append(_decode_ext(_phi, _ub, _g, z), _decode_battery(_lo, _hi, z[k]))
+                return np.append(_decode_ext(_phi, _ub, _r, _g, z), _decode_battery(_lo, _hi, z[k]))
         else:
-            def decoder(z: np.ndarray, _phi=phi, _ub=ub, _g=gain) -> np.ndarray:
-                return _decode_ext(_phi, _ub, _g, as_vector(z))
+            def decoder(z: np.ndarray, _phi=phi, _ub=ub, _r=rate, _g=gain) -> np.ndarray:
+                return _decode_ext(_phi, _ub, _r, _g, as_vector(z))
         out = Block.from_kernel(blk.pattern, blk.lb, blk.ub, blk.A, blk.b, blk.anchor, decoder, {**lab, "phi": phi})
         if z_c.shape[0] == 0:
             return out, None, None
@@ -153,17 +159,21 @@ class ExtendedEVSpec(EVSpec):
         return out, v, first
 
 
-def _decode_ext(phi: np.ndarray, ub: np.ndarray, gain: float, z_c: np.ndarray) -> np.ndarray:
-    """The default decoder over the default features plus, added after them, the extended features' terms:
-    ``clip(ub + gain (phi . w), 0, ub + gain)`` with ``w = z_c[:7]`` (the sum in the default's order first, so 0 on
-    the new weights gives the default's numbers bit for bit)."""
-    base = phi[:, :N_CONTINUOUS]
-    if not np.any(z_c[N_CONTINUOUS:N_CONTINUOUS + N_EXTRA_CONTINUOUS]):
-        return _decode_powers(np.ascontiguousarray(base), ub, gain, z_c)
-    s = np.zeros(ub.shape[0])
-    for j in range(N_CONTINUOUS + N_EXTRA_CONTINUOUS):
-        s += phi[:, j] * z_c[j]
-    return np.clip(ub + gain * s, 0.0, ub + gain)
+def _decode_ext(phi: np.ndarray, ub: np.ndarray, rate: np.ndarray, gain: float, z_c: np.ndarray) -> np.ndarray:
+    """The extended decoder (module docstring): the default's over its 5 features plus ``dearer`` (column 6, added
+    after them), then the cap of ``cheaper`` (column 5); 0 on both new weights gives the default's numbers bit for
+    bit."""
+    w_c, w_d = z_c[N_CONTINUOUS], z_c[N_CONTINUOUS + 1]
+    v = _decode_powers(np.ascontiguousarray(phi[:, :N_CONTINUOUS]), ub, gain, z_c)
+    if w_d != 0.0:
+        s = np.zeros(ub.shape[0])
+        for j in range(N_CONTINUOUS):
+            s += phi[:, j] * z_c[j]
+        s += phi[:, N_CONTINUOUS + 1] * w_d
+        v = np.clip(ub + gain * s, 0.0, ub + gain)
+    if w_c < 0.0:
+        v = np.minimum(v, rate * np.maximum(0.0, 1.0 + 2.0 * w_c * phi[:, N_CONTINUOUS]))
+    return v
 
 
 def make_spec(latent: str, st: Station, info: StationLogic) -> EVSpec:
