@@ -15,6 +15,9 @@ Per seed ``s`` (``--seeds``, default 0-4), on one setting (scenario, ``--alpha``
   ``steps`` column of ``episodes.csv``). ``--init-search N`` (``RunConfig.init_search``): the learner first
   searches ``N`` episodes for a constant latent, starts there and trains ``--episodes`` more; ``B_s`` then counts
   the search's steps too (the replay buffer's transitions: the search's prefill plus training's).
+  ``--select-every N --select-episodes K`` (``RunConfig.select_every``): every ``N`` episodes the greedy policy plays
+  ``K`` selection episodes and the best checkpoint is evaluated; ``B_s`` counts those steps too
+  (``best.json``'s ``selection_env_steps_total``).
 * **constant**: the cross-entropy search of one constant latent (:func:`cps_lirl.agents.search.cem_search`, as
   ``scripts/latent_ceiling.py`` runs it; population ``--pop``, elite ``--elite``, initial std ``--init-std``), seeded
   by ``s``, each iteration's candidates on the same ``--cem-episodes`` fresh episode seeds
@@ -216,14 +219,17 @@ def learned_cell(a: argparse.Namespace, opts: dict[str, Any], seed: int, out: Pa
         agent_opts = train_defaults(a.scenario, AGENT)
         cfg = RunConfig(scenario=a.scenario, agent=AGENT, episodes=a.episodes, seed=seed, alpha=a.alpha,
                         env_options=dict(opts), agent_options=agent_opts, init_search=a.init_search,
-                        init_search_pop=a.pop)
+                        init_search_pop=a.pop, select_every=a.select_every, select_episodes=a.select_episodes)
         parent = out / "runs" / f"s{seed}"
         run_dir = train(cfg, out=parent, resume=find_resumable(parent, cfg) is not None, progress=False)
         res = evaluate(str(run_dir), episodes=a.eval_episodes, seed=a.eval_seed)
         steps = training_steps(run_dir)
         search = buffer_steps(run_dir, cfg) - steps if a.init_search else 0
-        return {"seed": seed, "run": str(run_dir), "agent_options": agent_opts, "train_steps": steps + search,
-                "init_search_steps": search, "train_episodes": a.episodes, "eval": _rows(res)}
+        select = (int(json.loads((run_dir / "best.json").read_text())["selection_env_steps_total"])
+                  if a.select_every else 0)
+        return {"seed": seed, "run": str(run_dir), "agent_options": agent_opts, "train_steps": steps + search + select,
+                "init_search_steps": search, "selection_steps": select, "train_episodes": a.episodes,
+                "eval": _rows(res)}
 
     return _cell(out / "cells" / f"learned__s{seed}.json", make)
 
@@ -249,7 +255,7 @@ def policy_mean_cell(a: argparse.Namespace, env: Any, L: dict[str, Any], out: Pa
         cfg = RunConfig(**json.loads((run / "config.json").read_text())["run"])
         agent_env = build_env(cfg.scenario, cfg.alpha, **cfg.env_options)  # the run's observation
         agent = build_agent(cfg.agent, agent_env, cfg.seed, cfg.agent_options)
-        agent.load(run / "final.pt")
+        agent.load(run / ("best.pt" if cfg.select_every and (run / "best.pt").is_file() else "final.pt"))  # as evaluate
         act = agent_act(agent, explore=False)
         zs: list[np.ndarray] = []
         greedy, stds = [], []
@@ -403,6 +409,9 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--cem-episodes", type=int, default=1, help="episodes per candidate per iteration (default 1)")
     ap.add_argument("--init-search", type=int, default=0, metavar="N",
                     help="the learner first searches N episodes for its start (counted in its budget; default 0)")
+    ap.add_argument("--select-every", type=int, default=0, metavar="N",
+                    help="the learner's greedy selection every N episodes (its steps counted in its budget; default 0)")
+    ap.add_argument("--select-episodes", type=int, default=1, metavar="K", help="episodes per selection score")
     ap.add_argument("--oracle-episodes", type=int, default=0, metavar="K",
                     help="diagnostic: a search on each of the first K held-out episodes alone (default 0: off)")
     ap.add_argument("--oracle-budget", type=int, default=160, help="episodes of each per-episode search")
@@ -418,8 +427,10 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     return a
 
 
+#: the defaults of setting keys added after the first runs (a setting.json without them was run at these)
+OLDER = {"init_search": 0, "select_every": 0, "select_episodes": 1}
 SETTING_KEYS = ("scenario", "alpha", "episodes", "eval_episodes", "eval_seed", "pop", "elite", "init_std",
-                "cem_episodes", "oracle_budget", "init_search")
+                "cem_episodes", "oracle_budget", "init_search", "select_every", "select_episodes")
 
 
 def main(argv: list[str] | None = None) -> dict[str, Any]:
@@ -432,7 +443,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     if sp.is_file():
         saved = json.loads(sp.read_text())
         for k, v in setting.items():
-            if saved.get(k, 0 if k == "init_search" else None) != v:  # (files from before --init-search: 0)
+            if saved.get(k, OLDER.get(k)) != v:  # (files written before a key was added: its default)
                 raise UserError(f"stochastic_margin: {out} holds cells with {k}={saved.get(k)!r}, not {v!r}; "
                                 "give another --out")
     else:

@@ -109,3 +109,14 @@ def test_init_search_counts_the_search_in_the_learners_budget(tmp_path):
                seeds_of=lambda i: [episode_seed(0, SEARCH_EPISODE + i)])
     assert L["init_search_steps"] == sum(steps) and len(steps) == 4
     assert s["per_seed"][0]["train_steps"] == L["train_steps"]
+
+
+def test_selection_counts_in_the_learners_budget(tmp_path):
+    sm.main(["assembly/J10R3", "--env-opt", "time_noise=0.3", "--smoke", "--seeds", "0", "--select-every", "1",
+             "--select-episodes", "2", "--out", str(tmp_path)])
+    L = json.loads((tmp_path / "cells" / "learned__s0.json").read_text())
+    sel = sum(int(r["env_steps"]) for r in iter_rows(Path(L["run"]) / "selection.csv"))
+    assert sel > 0 and L["selection_steps"] == sel
+    assert L["train_steps"] == sm.training_steps(Path(L["run"])) + sel
+    assert json.loads((tmp_path / "cells" / "constant__s0.json").read_text())["budget"] == L["train_steps"]
+    assert json.loads((tmp_path / "margin.json").read_text())["per_seed"][0]["replay_matches"]  # best.pt replayed
