@@ -102,10 +102,10 @@ def test_hand_worked_price_step_moves_the_energy_to_the_cheaper_hour(tmp_path):
     """By hand: at 00:00 the car's slack is 3 h - 20/50 h = 2.6 h (31 steps), which reaches the 0.10 hour, so
     ``cheaper = clip(2 (0.40 - 0.10) / 0.60, 0, 1) = 1``; ``dearer = 0`` (the tariff never rises). The default latent
     charges at full power at once: 20 kWh at 0.40, revenue 20 (0.60 - 0.40) = 4.00. With ``cheaper``'s weight -0.5
-    (the rest the default's) the set-point is capped at ``50 max(0, 1 - 2 0.5 1) = 0`` (50 kW the pair's rate) through the first hour and
-    not at all from 01:00 (no cheaper step ahead), where the default's wish gives 50 kW: 20 kWh at 0.10, revenue
-    10.00. With weight -0.25 the cap is 25 kW in the first hour: 12 steps x 25 kW / 12 = 25 kWh > 20, so all of it
-    at 0.40 again, at half the power."""
+    (the rest the default's) the set-point is capped at ``50 max(0, 1 - 2 0.5 1) = 0`` (50 kW the pair's rate)
+    through the first hour and not at all from 01:00 (no cheaper step ahead), where the default's wish gives 50 kW:
+    20 kWh at 0.10, revenue 10.00. With weight -0.25 the cap is 25 kW in the first hour: 12 steps x 25 kW / 12 =
+    25 kWh > 20, so all of it at 0.40 again, at half the power."""
     env = _price_step_env(tmp_path)
     spec = env.spec_logic
     env.reset(seed=0)
