@@ -336,12 +336,13 @@ def _candidate_numbers(waiting: np.ndarray, t: int, dt_h: float, arrival: np.nda
 
 @njit
 def _decode_powers(phi: np.ndarray, ub: np.ndarray, gain: float, z_c: np.ndarray) -> np.ndarray:
-    """The block's decoder (see :class:`EVSpec`): ``clip(ub + gain (phi . w), 0, ub + gain)``, ``w = z_c[:5]``."""
+    """The block's decoder (see :class:`EVSpec`): ``clip(ub + gain (phi . w), 0, ub + gain)``, ``w = z_c[:m]`` over
+    ``phi``'s ``m`` columns (the default spec's 5; the extended latent's decoder passes its own columns)."""
     n = ub.shape[0]
     v = np.empty(n)
     for i in range(n):
         s = 0.0
-        for j in range(N_CONTINUOUS):
+        for j in range(phi.shape[1]):
             s += phi[i, j] * z_c[j]
         x = ub[i] + gain * s
         hi = ub[i] + gain

@@ -164,13 +164,11 @@ def _decode_ext(phi: np.ndarray, ub: np.ndarray, rate: np.ndarray, gain: float, 
     after them), then the cap of ``cheaper`` (column 5); 0 on both new weights gives the default's numbers bit for
     bit."""
     w_c, w_d = z_c[N_CONTINUOUS], z_c[N_CONTINUOUS + 1]
-    v = _decode_powers(np.ascontiguousarray(phi[:, :N_CONTINUOUS]), ub, gain, z_c)
-    if w_d != 0.0:
-        s = np.zeros(ub.shape[0])
-        for j in range(N_CONTINUOUS):
-            s += phi[:, j] * z_c[j]
-        s += phi[:, N_CONTINUOUS + 1] * w_d
-        v = np.clip(ub + gain * s, 0.0, ub + gain)
+    if w_d != 0.0:  # the default's sum with ``dearer`` as its sixth term, through the same kernel
+        cols = np.ascontiguousarray(phi[:, [*range(N_CONTINUOUS), N_CONTINUOUS + 1]])
+        v = _decode_powers(cols, ub, gain, np.append(z_c[:N_CONTINUOUS], w_d))
+    else:
+        v = _decode_powers(np.ascontiguousarray(phi[:, :N_CONTINUOUS]), ub, gain, z_c)
     if w_c < 0.0:
         v = np.minimum(v, rate * np.maximum(0.0, 1.0 + 2.0 * w_c * phi[:, N_CONTINUOUS]))
     return v
